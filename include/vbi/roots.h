@@ -1,0 +1,100 @@
+/* vbi/roots.h: the Euler-Bernoulli beam eigenproblem for four supports.
+ *
+ * Mode n (n >= 1) of a beam of length L has the root beta_n = a_n L of its
+ * characteristic equation and the shape
+ *
+ *   ss:         Phi(x) = sin(a x)                          A_n = L/2
+ *   ff, fs, cf: Phi(x) = cos a x - cosh a x - sigma (sin a x - sinh a x)
+ *                      = cos a x - sigma sin a x - P e^{a(x-L)} - Q e^{-a x}
+ *                                                          A_n = L
+ *
+ * with A_n = integral_0^L Phi_n^2 dx.  The split form (second line) is the
+ * one evaluated: cosh and sigma sinh reach e^{beta}/2 and cancel, while P and
+ * Q are O(1).  Everything here is stable up to VBI_MODES_MAX modes and beyond.
+ *
+ * Frequencies of a bridge: omega_n = beta_n^2 sqrt(EI / (mbar L^4)) rad/s,
+ * and with the damping ratio xi_b of mode 1 (constant damping per length),
+ * xi_n = xi_b omega_1 / omega_n.
+ */
+#ifndef VBI_ROOTS_H
+#define VBI_ROOTS_H
+
+#include "vbi/common.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Dimensionless data of one mode; independent of L. */
+typedef struct {
+  vbi_bc bc;
+  int n;                  /* mode number, 1-based */
+  double beta;            /* root beta_n = a_n L */
+  double sigma;           /* sigma_n (0 for ss) */
+  double one_minus_sigma; /* 1 - sigma_n, formed without cancellation */
+  double P;               /* (1 - sigma) e^{beta} / 2 (0 for ss) */
+  double Q;               /* (1 + sigma) / 2 (0 for ss) */
+  double norm;            /* A_n / L: 1/2 for ss, 1 otherwise */
+} vbi_roots_shape;
+
+/* Bridge properties (SI units). */
+typedef struct {
+  double L;    /* span, m */
+  double EI;   /* flexural rigidity, N m^2 */
+  double mbar; /* mass per length, kg/m */
+  double xi_b; /* damping ratio of mode 1, in [0, 1) */
+} vbi_bridge;
+
+/* One mode of a given bridge. */
+typedef struct {
+  vbi_roots_shape shape;
+  double a;     /* wavenumber a_n = beta_n / L, 1/m */
+  double A;     /* A_n = integral Phi_n^2 dx, m */
+  double omega; /* undamped circular frequency, rad/s */
+  double f;     /* undamped frequency, Hz */
+  double xi;    /* modal damping ratio xi_n */
+  double omega_d; /* damped circular frequency omega sqrt(1 - xi^2), rad/s */
+  double f_d;   /* damped frequency, Hz */
+} vbi_roots_mode;
+
+/* The bounded characteristic function of bc at beta (zero at every root):
+ *   ss: sin b;  ff: cos b - 1/cosh b;  fs: sin b - cos b tanh b;
+ *   cf: cos b + 1/cosh b.
+ * Bounded by 2 in magnitude for every real b. */
+int vbi_roots_charfn(vbi_bc bc, double beta, double *f);
+
+/* Its derivative with respect to beta (for Newton polishing). */
+int vbi_roots_charfn_deriv(vbi_bc bc, double beta, double *df);
+
+/* The asymptotic root: n pi (ss, exact), (2n+1) pi/2 (ff), (4n+1) pi/4 (fs),
+ * (2n-1) pi/2 (cf).  The true roots approach it exponentially fast. */
+int vbi_roots_asymptote(vbi_bc bc, int n, double *beta);
+
+/* Root n >= 1: bracketed with GSL Brent on the bounded function, then
+ * polished by Newton.  VBI_EINVAL for n < 1 or an invalid bc. */
+int vbi_roots_beta(vbi_bc bc, int n, double *beta);
+
+/* Root, sigma, 1 - sigma, P, Q and norm of mode n. */
+int vbi_roots_shape_init(vbi_bc bc, int n, vbi_roots_shape *shape);
+
+/* Mode shape and its x-derivatives at x (m) on a beam of length L (m):
+ * d[k] = d^k Phi / dx^k for k = 0..3 (units 1/m^k).  x may be anywhere in
+ * [0, L]; outside it the analytic continuation is returned. */
+int vbi_roots_phi(const vbi_roots_shape *shape, double L, double x,
+                  double d[4]);
+
+/* Any single derivative order k >= 0 of Phi at x. */
+int vbi_roots_phi_deriv(const vbi_roots_shape *shape, double L, double x,
+                        int k, double *value);
+
+/* Checks a bridge: L, EI, mbar > 0 and finite, xi_b in [0, 1). */
+int vbi_roots_bridge_check(const vbi_bridge *bridge);
+
+/* Modes 1..N of a bridge into out[0..N-1]. */
+int vbi_roots_bridge_modes(vbi_bc bc, const vbi_bridge *bridge, int N,
+                           vbi_roots_mode *out);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,65 @@
+/* Test harness state is per test process; tests are single-threaded. */
+#include "harness.h"
+
+#include <math.h>
+#include <stdio.h>
+
+static int n_pass, n_fail;
+
+static void report(const char *fmt, va_list ap) {
+  fputs("FAIL: ", stdout);
+  vprintf(fmt, ap);
+  fputc('\n', stdout);
+}
+
+int th_check(int ok, const char *fmt, ...) {
+  if (ok) {
+    n_pass++;
+    return 1;
+  }
+  n_fail++;
+  va_list ap;
+  va_start(ap, fmt);
+  report(fmt, ap);
+  va_end(ap);
+  return 0;
+}
+
+int th_close(double obs, double exp, double rtol, double atol, const char *fmt,
+             ...) {
+  double err = fabs(obs - exp);
+  int ok = isfinite(obs) && isfinite(exp) && err <= atol + rtol * fabs(exp);
+  if (ok) {
+    n_pass++;
+    return 1;
+  }
+  n_fail++;
+  va_list ap;
+  va_start(ap, fmt);
+  report(fmt, ap);
+  va_end(ap);
+  printf("      observed %.17g\n      expected %.17g\n      |diff| %.3g "
+         "(allowed %.3g)\n",
+         obs, exp, err, atol + rtol * fabs(exp));
+  return 0;
+}
+
+int th_small(double obs, double bound, const char *fmt, ...) {
+  int ok = isfinite(obs) && fabs(obs) <= bound;
+  if (ok) {
+    n_pass++;
+    return 1;
+  }
+  n_fail++;
+  va_list ap;
+  va_start(ap, fmt);
+  report(fmt, ap);
+  va_end(ap);
+  printf("      observed %.17g\n      bound    %.17g\n", obs, bound);
+  return 0;
+}
+
+int th_summary(const char *suite) {
+  printf("%s: %d passed, %d failed\n", suite, n_pass, n_fail);
+  return n_fail ? 1 : 0;
+}

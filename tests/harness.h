@@ -1,0 +1,23 @@
+/* A small test harness: one call per check, failures printed with the
+ * observed and expected values at %.17g, and a summary line
+ * "<suite>: N passed, N failed" that tests/run sums up. */
+#ifndef VBI_TEST_HARNESS_H
+#define VBI_TEST_HARNESS_H
+
+#include <stdarg.h>
+
+/* Records one check; prints the formatted label when it fails. */
+int th_check(int ok, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+
+/* |observed - expected| <= atol + rtol |expected|, both finite. */
+int th_close(double observed, double expected, double rtol, double atol,
+             const char *fmt, ...) __attribute__((format(printf, 5, 6)));
+
+/* |observed| <= bound and finite. */
+int th_small(double observed, double bound, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+
+/* Prints the summary and returns the process exit code (0 if all passed). */
+int th_summary(const char *suite);
+
+#endif
