@@ -1,0 +1,163 @@
+/* Expansion of divided-difference terms (see series.h).
+ *
+ * Nodes closer than VBI_CLUSTER_THETA / T are grouped (single linkage).  A
+ * lone node j contributes the partial fraction
+ *   c e^{ell} e^{l_j t} / prod_{i != j} (l_j - l_i),
+ * stored as c e^{ell + l_j tau} / prod * e^{l_j (t - tau)} so that neither
+ * the coefficient nor the exponential overflows.  A cluster C contributes
+ * the divided difference over C of e^{z t} w(z) z^k, w = prod_{i not in C}
+ * 1/(z - l_i), by the Leibniz rule: the factors w and z^k are smooth near C
+ * (their tables are computed once), e^{z t} by its Taylor series about the
+ * cluster centre.  Partial fractions lose about 1/THETA digits at worst;
+ * the Taylor series loses nothing at coincidence.
+ */
+#include <math.h>
+#include <stdlib.h>
+
+#include "series.h"
+#include "vbi/common.h"
+
+/* Exponents below this are negligible (e^-700 ~ 1e-304); above the upper
+ * one, a term would overflow. */
+#define LOG_TINY (-700.0)
+#define LOG_HUGE 700.0
+
+static int find(int *parent, int i) {
+  while (parent[i] != i) i = parent[i] = parent[parent[i]];
+  return i;
+}
+
+/* Complete homogeneous symmetric polynomial h_k of x[a..b], k = 0..2. */
+static double complex hk(const double complex *x, int a, int b, int k) {
+  if (k < 0) return 0;
+  if (k == 0) return 1;
+  double complex s1 = 0, s2 = 0;
+  for (int i = a; i <= b; i++) {
+    s1 += x[i];
+    s2 += x[i] * x[i];
+  }
+  return k == 1 ? s1 : 0.5 * (s1 * s1 + s2);
+}
+
+static int make_cterm(const vbi_dd *d, const int *mem, int m1,
+                      const int *other, int no, double T, int mode,
+                      vbi_series *s) {
+  vbi_cterm ct;
+  double complex x[VBI_DD_MAXNODES], u[VBI_DD_MAXNODES], mu = 0;
+  for (int i = 0; i < m1; i++) {
+    x[i] = d->node[mem[i]];
+    mu += x[i];
+  }
+  mu /= m1;
+  for (int i = 0; i < m1; i++) u[i] = x[i] - mu;
+  ct.m1 = m1;
+  ct.mu = mu;
+  ct.tau = creal(mu) > 0 ? T : 0.0;
+  double complex E = d->ell + mu * ct.tau;
+  if (creal(E) < LOG_TINY) return VBI_SUCCESS;
+  if (creal(E) > LOG_HUGE) return VBI_ERANGE;
+  ct.pref = d->c * cexp(E);
+  ct.mode = mode;
+  ct.tag = d->tag[mem[0]];
+
+  /* h_j(u_0..u_p) / (j+p)!  by H[p][j] = H[p-1][j] + u_p H[p][j-1]. */
+  double complex H[VBI_TAYLOR_TERMS];
+  for (int j = 0; j < VBI_TAYLOR_TERMS; j++) H[j] = (j == 0) ? 1 : H[j - 1] * u[0];
+  for (int p = 0; p < m1; p++) {
+    if (p > 0)
+      for (int j = 1; j < VBI_TAYLOR_TERMS; j++) H[j] += u[p] * H[j - 1];
+    double inv_fact = 1.0; /* 1/(j+p)! built up from 1/p! */
+    for (int q = 2; q <= p; q++) inv_fact /= q;
+    for (int j = 0; j < VBI_TAYLOR_TERMS; j++) {
+      if (j > 0) inv_fact /= (j + p);
+      ct.h[p][j] = H[j] * inv_fact;
+    }
+  }
+
+  /* Tables R[a][b] = (z^k w)[x_a..x_b], composed factor by factor. */
+  for (int k = 0; k < 3; k++) {
+    double complex R[VBI_DD_MAXNODES][VBI_DD_MAXNODES] = {{0}};
+    for (int a = 0; a < m1; a++)
+      for (int b = a; b < m1; b++) R[a][b] = hk(x, a, b, k - (b - a));
+    for (int o = 0; o < no; o++) {
+      double complex lam = d->node[other[o]], W[VBI_DD_MAXNODES][VBI_DD_MAXNODES];
+      for (int a = 0; a < m1; a++) {
+        double complex prod = 1;
+        for (int b = a; b < m1; b++) {
+          prod *= (x[b] - lam);
+          W[a][b] = (((b - a) & 1) ? -1.0 : 1.0) / prod;
+        }
+      }
+      double complex Rn[VBI_DD_MAXNODES][VBI_DD_MAXNODES] = {{0}};
+      for (int a = 0; a < m1; a++)
+        for (int b = a; b < m1; b++)
+          for (int p = a; p <= b; p++) Rn[a][b] += R[a][p] * W[p][b];
+      for (int a = 0; a < m1; a++)
+        for (int b = a; b < m1; b++) R[a][b] = Rn[a][b];
+    }
+    for (int p = 0; p < m1; p++) ct.G[k][p] = R[p][m1 - 1];
+  }
+
+  if (s->nc == s->capc) {
+    size_t cap = s->capc ? 2 * s->capc : 8;
+    vbi_cterm *nc = realloc(s->c, cap * sizeof *nc);
+    if (!nc) return VBI_ENOMEM;
+    s->c = nc;
+    s->capc = cap;
+  }
+  s->c[s->nc++] = ct;
+  return VBI_SUCCESS;
+}
+
+int vbi_dd_expand(const vbi_dd *d, double T, int mode, vbi_series *s) {
+  int nn = d->nn, parent[VBI_DD_MAXNODES];
+  if (nn < 1 || nn > VBI_DD_MAXNODES || !(T > 0)) return VBI_EINVAL;
+  if (d->c == 0) return VBI_SUCCESS;
+  for (int i = 0; i < nn; i++) parent[i] = i;
+  for (int i = 0; i < nn; i++)
+    for (int j = i + 1; j < nn; j++)
+      if (cabs(d->node[i] - d->node[j]) * T < VBI_CLUSTER_THETA)
+        parent[find(parent, i)] = find(parent, j);
+
+  for (int r = 0; r < nn; r++) {
+    if (find(parent, r) != r) continue;
+    int mem[VBI_DD_MAXNODES], other[VBI_DD_MAXNODES], m1 = 0, no = 0;
+    for (int i = 0; i < nn; i++) {
+      if (find(parent, i) == r) mem[m1++] = i;
+      else other[no++] = i;
+    }
+    int status;
+    if (m1 == 1) {
+      int j = mem[0];
+      double complex lj = d->node[j], prod = 1;
+      for (int o = 0; o < no; o++) prod *= lj - d->node[other[o]];
+      vbi_xterm xt;
+      xt.tau = creal(lj) > 0 ? T : 0.0;
+      double complex E = d->ell + lj * xt.tau;
+      if (creal(E) < LOG_TINY) continue;
+      if (creal(E) > LOG_HUGE) return VBI_ERANGE;
+      xt.c = d->c * cexp(E) / prod;
+      xt.s = lj;
+      xt.mode = mode;
+      xt.tag = d->tag[j];
+      status = vbi_series_push(s, &xt);
+    } else {
+      status = make_cterm(d, mem, m1, other, no, T, mode, s);
+    }
+    if (status) return status;
+  }
+  return VBI_SUCCESS;
+}
+
+double vbi_cterm_eval(const vbi_cterm *c, double t, int k) {
+  double complex sum = 0;
+  for (int p = 0; p < c->m1; p++) {
+    double complex poly = 0;
+    for (int j = VBI_TAYLOR_TERMS - 1; j >= 0; j--) poly = poly * t + c->h[p][j];
+    for (int q = 0; q < p; q++) poly *= t;
+    sum += poly * c->G[k][p];
+  }
+  double complex E = c->mu * (t - c->tau);
+  if (creal(E) < LOG_TINY) return 0.0;
+  return creal(c->pref * cexp(E) * sum);
+}

@@ -1,0 +1,209 @@
+/* Sums of exponentials: storage, merging and evaluation.
+ *
+ * Grid evaluation (the fast path): on t_k = k dt, e^{s (t_k - tau)} is the
+ * block anchor e^{s (t_b - tau)} times the power (e^{s dt})^(k-b).  The
+ * powers are computed once per call for a block of B samples, so every
+ * output sample costs two multiply-adds per term, in loops over contiguous
+ * samples that the compiler vectorises.  Re-anchoring every block bounds the
+ * rounding growth of the powers to ~B ulps and lets terms that have decayed
+ * below e^-600 of their peak drop out before they underflow.
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "series.h"
+#include "vbi/common.h"
+
+#define BLOCK_MAX 256
+#define LOG_DROP (-600.0)
+#define LOG_DENORMAL (-700.0)
+
+void vbi_series_free(vbi_series *s) {
+  if (!s) return;
+  free(s->x);
+  free(s->c);
+  memset(s, 0, sizeof *s);
+}
+
+int vbi_series_push(vbi_series *s, const vbi_xterm *x) {
+  if (s->nx == s->capx) {
+    size_t cap = s->capx ? 2 * s->capx : 16;
+    vbi_xterm *nx = realloc(s->x, cap * sizeof *nx);
+    if (!nx) return VBI_ENOMEM;
+    s->x = nx;
+    s->capx = cap;
+  }
+  s->x[s->nx++] = *x;
+  return VBI_SUCCESS;
+}
+
+static int cmp_xterm(const void *pa, const void *pb) {
+  const vbi_xterm *a = pa, *b = pb;
+  double d[3] = {creal(a->s) - creal(b->s), cimag(a->s) - cimag(b->s), a->tau - b->tau};
+  for (int i = 0; i < 3; i++) {
+    if (d[i] < 0) return -1;
+    if (d[i] > 0) return 1;
+  }
+  return 0;
+}
+
+int vbi_series_merge(vbi_series *s) {
+  for (size_t i = 0; i < s->nx; i++) {
+    vbi_xterm *x = &s->x[i];
+    if (cimag(x->s) < 0) {
+      x->s = conj(x->s);
+      x->c = conj(x->c);
+      x->tag.ni = (signed char)-x->tag.ni;
+    }
+  }
+  qsort(s->x, s->nx, sizeof *s->x, cmp_xterm);
+  size_t w = 0;
+  for (size_t i = 0; i < s->nx;) {
+    vbi_xterm acc = s->x[i];
+    size_t j = i + 1;
+    for (; j < s->nx && cmp_xterm(&s->x[j], &acc) == 0; j++) {
+      acc.c += s->x[j].c;
+      if (s->x[j].mode != acc.mode) acc.mode = 0;
+    }
+    if (cimag(acc.s) == 0) acc.c = creal(acc.c); /* Re[c e^{st}], s real */
+    if (acc.c != 0) s->x[w++] = acc;
+    i = j;
+  }
+  s->nx = w;
+  return VBI_SUCCESS;
+}
+
+static double complex spow(double complex s, int k) {
+  return k == 0 ? 1 : (k == 1 ? s : s * s);
+}
+
+double vbi_series_eval(const vbi_series *s, double t, int k) {
+  double sum = 0;
+  for (size_t j = 0; j < s->nx; j++) {
+    const vbi_xterm *x = &s->x[j];
+    double complex E = x->s * (t - x->tau);
+    if (creal(E) < LOG_DENORMAL) continue;
+    sum += creal(x->c * spow(x->s, k) * cexp(E));
+  }
+  for (size_t j = 0; j < s->nc; j++) sum += vbi_cterm_eval(&s->c[j], t, k);
+  return sum;
+}
+
+static double *slot(const vbi_grid_out *o, int k) {
+  return k == 0 ? o->y : (k == 1 ? o->v : o->a);
+}
+
+/* Confluent terms are few (resonances only): direct evaluation. */
+static void grid_cterms(const vbi_series *ser, double dt, size_t k0, size_t k1,
+                        const vbi_grid_out *outs, size_t nouts) {
+  for (size_t c = 0; c < ser->nc; c++)
+    for (size_t i = k0; i < k1; i++) {
+      double t = (double)i * dt, val[3];
+      for (int k = 0; k < 3; k++) val[k] = vbi_cterm_eval(&ser->c[c], t, k);
+      for (size_t o = 0; o < nouts; o++)
+        for (int k = 0; k < 3; k++) {
+          double *dst = slot(&outs[o], k);
+          if (dst) dst[i] += outs[o].weight * val[k];
+        }
+    }
+}
+
+int vbi_series_grid_direct(const vbi_series *ser, double dt, size_t k0,
+                           size_t k1, const vbi_grid_out *outs, size_t nouts) {
+  for (size_t i = k0; i < k1; i++) {
+    double t = (double)i * dt, val[3] = {0, 0, 0};
+    for (size_t j = 0; j < ser->nx; j++) {
+      const vbi_xterm *x = &ser->x[j];
+      double complex E = x->s * (t - x->tau);
+      if (creal(E) < LOG_DENORMAL) continue;
+      double complex e = x->c * cexp(E);
+      val[0] += creal(e);
+      val[1] += creal(e * x->s);
+      val[2] += creal(e * x->s * x->s);
+    }
+    for (size_t o = 0; o < nouts; o++)
+      for (int k = 0; k < 3; k++) {
+        double *dst = slot(&outs[o], k);
+        if (dst) dst[i] += outs[o].weight * val[k];
+      }
+  }
+  grid_cterms(ser, dt, k0, k1, outs, nouts);
+  return VBI_SUCCESS;
+}
+
+/* y[k] += Re(Ay p_k), v[k] += Re(Av p_k), a[k] += Re(Aa p_k), p_k = pr[k] + i pi[k]:
+ * one pass over contiguous samples, vectorised (this file is built with -O3). */
+static void axpy3(double *restrict y, double *restrict v, double *restrict a,
+                  const double *restrict A, const double *restrict pr,
+                  const double *restrict pi, size_t n) {
+  const double yr = A[0], yi = A[1], vr = A[2], vi = A[3], ar = A[4], ai = A[5];
+  for (size_t k = 0; k < n; k++) {
+    double p = pr[k], q = pi[k];
+    y[k] += yr * p - yi * q;
+    v[k] += vr * p - vi * q;
+    a[k] += ar * p - ai * q;
+  }
+}
+
+int vbi_series_grid(const vbi_series *ser, double dt, size_t k0, size_t k1,
+                    const vbi_grid_out *outs, size_t nouts) {
+  size_t nx = ser->nx;
+  if (k1 <= k0) return VBI_SUCCESS;
+  if (nx > 0) {
+    double maxr = 0;
+    for (size_t j = 0; j < nx; j++) maxr = fmax(maxr, fabs(creal(ser->x[j].s)) * dt);
+    /* Powers stay within e^{+-100}: no overflow, no denormals. */
+    size_t B = maxr > 0 ? (size_t)fmin(BLOCK_MAX, floor(100.0 / maxr)) : BLOCK_MAX;
+    if (B < 1) B = 1;
+    if (B > k1 - k0) B = k1 - k0;
+    double *pr = malloc(nx * B * sizeof *pr), *pim = malloc(nx * B * sizeof *pim);
+    double complex *coef = malloc(nouts * 3 * nx * sizeof *coef);
+    double *scratch = calloc(B, sizeof *scratch); /* sink for unwanted outputs */
+    if (!pr || !pim || !coef || !scratch) {
+      free(pr);
+      free(pim);
+      free(coef);
+      free(scratch);
+      return VBI_ENOMEM;
+    }
+    for (size_t j = 0; j < nx; j++) {
+      double complex m = cexp(ser->x[j].s * dt), p = 1;
+      for (size_t k = 0; k < B; k++) {
+        pr[j * B + k] = creal(p);
+        pim[j * B + k] = cimag(p);
+        p *= m;
+      }
+      for (size_t o = 0; o < nouts; o++)
+        for (int k = 0; k < 3; k++)
+          coef[(o * 3 + k) * nx + j] = outs[o].weight * ser->x[j].c * spow(ser->x[j].s, k);
+    }
+    for (size_t kb = k0; kb < k1; kb += B) {
+      size_t nb = (k1 - kb < B) ? k1 - kb : B;
+      double tb = (double)kb * dt;
+      for (size_t j = 0; j < nx; j++) {
+        const vbi_xterm *x = &ser->x[j];
+        double complex E = x->s * (tb - x->tau);
+        double re = creal(E), G = creal(x->s) * (double)nb * dt;
+        if (re + fmax(G, 0) < LOG_DROP || re + fmin(G, 0) < LOG_DENORMAL) continue;
+        double complex an = cexp(E);
+        for (size_t o = 0; o < nouts; o++) {
+          double A[6], *dst[3];
+          for (int k = 0; k < 3; k++) {
+            double complex c = coef[(o * 3 + k) * nx + j] * an;
+            A[2 * k] = creal(c);
+            A[2 * k + 1] = cimag(c);
+            dst[k] = slot(&outs[o], k) ? slot(&outs[o], k) + kb : scratch;
+          }
+          axpy3(dst[0], dst[1], dst[2], A, pr + j * B, pim + j * B, nb);
+        }
+      }
+    }
+    free(pr);
+    free(pim);
+    free(coef);
+    free(scratch);
+  }
+  grid_cterms(ser, dt, k0, k1, outs, nouts);
+  return VBI_SUCCESS;
+}

@@ -1,0 +1,100 @@
+/* Internal: sums of exponentials and divided-difference terms.
+ *
+ * A divided-difference (dd) term is  c e^{ell} e[l_0, ..., l_m](t),  where
+ * e[...] is the divided difference of z -> e^{z t} over the nodes l_i.  It is
+ * what every piece of the model is:
+ *   - a forcing piece  phi e^{kappa (t - tau)}  is  phi e^{-kappa tau} e[kappa];
+ *   - the zero-initial-condition response of (D - r1)(D - r2) y = e[L](t) is
+ *     e[L, r1, r2](t), exactly, resonant or not;
+ *   - e^{kappa t} e[L](t) = e[L + kappa](t);
+ *   - D e[l_0..l_m] = l_m e[l_0..l_m] + e[l_0..l_{m-1}].
+ * A dd term is expanded into partial fractions (simple terms, "xterms") for
+ * its well-separated nodes and, for each cluster of nodes closer than
+ * VBI_CLUSTER_THETA / T, into one confluent term ("cterm") evaluated by a
+ * Taylor series of the divided difference: no cancellation at resonance.
+ */
+#ifndef VBI_ANALYTIC_SERIES_H
+#define VBI_ANALYTIC_SERIES_H
+
+#include <complex.h>
+#include <stddef.h>
+
+#define VBI_DD_MAXNODES 5
+#define VBI_CLUSTER_THETA 1.0
+#define VBI_TAYLOR_TERMS 48
+
+/* Node tags: which physics an exponent comes from (for the categories). */
+typedef struct {
+  signed char ni;  /* net count of +i a v (+1) and -i a v (-1) shifts */
+  signed char nr;  /* net count of +a v and -a v shifts */
+  unsigned char pole; /* contains a bridge pole r_n */
+  unsigned char veh;  /* is a vehicle pole */
+} vbi_tag;
+
+/* Re[c e^{s (t - tau)}] */
+typedef struct {
+  double complex c, s;
+  double tau;
+  int mode;
+  vbi_tag tag;
+} vbi_xterm;
+
+/* Re[pref sum_p F_p(t) G_k[p]],  F_p(t) = e^{mu (t - tau)} (e^{u t})[u_0..u_p],
+ * u_i = x_i - mu the cluster nodes about their centre. */
+typedef struct {
+  int m1;                      /* cluster size, 2..VBI_DD_MAXNODES */
+  double complex mu, pref;
+  double tau;
+  double complex h[VBI_DD_MAXNODES][VBI_TAYLOR_TERMS]; /* h_j(u_0..u_p) / (j+p)! */
+  double complex G[3][VBI_DD_MAXNODES];                /* (z^k w)[x_p..x_m] */
+  int mode;
+  vbi_tag tag;
+} vbi_cterm;
+
+typedef struct {
+  vbi_xterm *x;
+  size_t nx, capx;
+  vbi_cterm *c;
+  size_t nc, capc;
+} vbi_series;
+
+typedef struct {
+  double complex c, ell;
+  int nn;
+  double complex node[VBI_DD_MAXNODES];
+  vbi_tag tag[VBI_DD_MAXNODES];
+} vbi_dd;
+
+void vbi_series_free(vbi_series *s);
+int vbi_series_push(vbi_series *s, const vbi_xterm *x);
+/* Folds every term into the upper half plane (Re[c e^{st}] =
+ * Re[conj c e^{conj s t}]) and merges terms with equal exponent. */
+int vbi_series_merge(vbi_series *s);
+
+/* Expands a dd term over [0, T] into s (mode recorded on every term). */
+int vbi_dd_expand(const vbi_dd *d, double T, int mode, vbi_series *s);
+
+/* Derivative order k (0..2) of a confluent term at t. */
+double vbi_cterm_eval(const vbi_cterm *c, double t, int k);
+
+/* Direct evaluation of derivative order k of the series at t (real scale
+ * factor applied to every coefficient). */
+double vbi_series_eval(const vbi_series *s, double t, int k);
+
+/* One output of the grid kernel: a real weight applied to a series' terms,
+ * accumulated into y, v, a (any NULL). */
+typedef struct {
+  const vbi_series *ser;
+  double weight;
+  double *y, *v, *a;
+} vbi_grid_out;
+
+/* Accumulates samples k in [k0, k1) at t_k = k dt of every output (which
+ * must all share the series ser) by the block recurrence. */
+int vbi_series_grid(const vbi_series *ser, double dt, size_t k0, size_t k1,
+                    const vbi_grid_out *outs, size_t nouts);
+/* The same by direct evaluation at every sample. */
+int vbi_series_grid_direct(const vbi_series *ser, double dt, size_t k0,
+                           size_t k1, const vbi_grid_out *outs, size_t nouts);
+
+#endif

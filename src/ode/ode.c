@@ -1,0 +1,202 @@
+/* GSL odeiv2 integration of the VBI equations (see vbi/ode.h).
+ *
+ * State on the bridge: z_n, z_n' (n = 1..N), w = y_v - u, w', where
+ * u(t) = sum Phi_n(vt) z_n is the bridge under the wheel.  With
+ *   a_v = -2 xi_v w_v (w' + [partial] sum v Phi_n'(vt) z_n) - w_v^2 w,
+ *   z_n'' = -2 xi_n w_n z_n' - w_n^2 z_n - mv (g + [coupled] a_v) Phi_n(vt) / (mbar A_n),
+ *   w'' = a_v - u'',  u'' = sum v^2 Phi_n'' z_n + 2 v Phi_n' z_n' + Phi_n z_n''.
+ * After T: z_n free, and the vehicle in plain coordinates on rigid ground.
+ */
+#include "vbi/ode.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_odeiv2.h>
+
+typedef struct {
+  const vbi_analytic_params *p;
+  vbi_analytic_info info;
+  const vbi_roots_mode *m;
+  int N, coupled, after;
+  double *phi; /* scratch: 3 N (Phi, Phi', Phi'' at vt) */
+} sys_t;
+
+/* Mode shapes at the contact point x = v t. */
+static void contact_shapes(const sys_t *S, double t) {
+  double x = S->p->v * t;
+  for (int n = 0; n < S->N; n++) {
+    double d[4];
+    vbi_roots_phi(&S->m[n].shape, S->p->bridge.L, x, d);
+    S->phi[3 * n] = d[0];
+    S->phi[3 * n + 1] = d[1];
+    S->phi[3 * n + 2] = d[2];
+  }
+}
+
+/* Vehicle acceleration on the bridge from the state. */
+static double vehicle_accel(const sys_t *S, const double *y) {
+  double wv = S->info.omega_v, xv = S->info.xi_v, v = S->p->v;
+  const double *w = y + 2 * S->N;
+  double rel = w[1];
+  if (S->p->contact == VBI_CONTACT_PARTIAL)
+    for (int n = 0; n < S->N; n++) rel += v * S->phi[3 * n + 1] * y[2 * n];
+  return -2.0 * xv * wv * rel - wv * wv * w[0];
+}
+
+static int rhs(double t, const double *y, double *f, void *params) {
+  sys_t *S = params;
+  int N = S->N;
+  double wv = S->info.omega_v, xv = S->info.xi_v, v = S->p->v;
+  if (S->after) {
+    for (int n = 0; n < N; n++) {
+      const vbi_roots_mode *m = &S->m[n];
+      f[2 * n] = y[2 * n + 1];
+      f[2 * n + 1] = -2 * m->xi * m->omega * y[2 * n + 1] - m->omega * m->omega * y[2 * n];
+    }
+    f[2 * N] = y[2 * N + 1];
+    f[2 * N + 1] = -2 * xv * wv * y[2 * N + 1] - wv * wv * y[2 * N];
+    return GSL_SUCCESS;
+  }
+  contact_shapes(S, t);
+  double av = vehicle_accel(S, y);
+  double load = -S->p->mv * (S->p->g + (S->coupled ? av : 0.0));
+  double upp = 0;
+  for (int n = 0; n < N; n++) {
+    const vbi_roots_mode *m = &S->m[n];
+    double z = y[2 * n], zd = y[2 * n + 1];
+    double zdd = -2 * m->xi * m->omega * zd - m->omega * m->omega * z +
+                 load * S->phi[3 * n] / (S->p->bridge.mbar * m->A);
+    f[2 * n] = zd;
+    f[2 * n + 1] = zdd;
+    upp += v * v * S->phi[3 * n + 2] * z + 2 * v * S->phi[3 * n + 1] * zd + S->phi[3 * n] * zdd;
+  }
+  f[2 * N] = y[2 * N + 1];
+  f[2 * N + 1] = av - upp;
+  return GSL_SUCCESS;
+}
+
+/* Writes sample k from the state at t_k. */
+static void record(sys_t *S, const double *y, double t, size_t k, vbi_signal *veh,
+                   size_t npts, const double *x, vbi_signal *out) {
+  int N = S->N;
+  double *f = malloc((2 * N + 2) * sizeof *f);
+  if (!f) return;
+  rhs(t, y, f, S);
+  if (veh) {
+    double yv, vv, a;
+    if (S->after) {
+      yv = y[2 * N];
+      vv = y[2 * N + 1];
+      a = f[2 * N + 1];
+    } else {
+      double u = 0, ud = 0, v = S->p->v;
+      for (int n = 0; n < N; n++) {
+        u += S->phi[3 * n] * y[2 * n];
+        ud += v * S->phi[3 * n + 1] * y[2 * n] + S->phi[3 * n] * y[2 * n + 1];
+      }
+      yv = y[2 * N] + u;
+      vv = y[2 * N + 1] + ud;
+      a = vehicle_accel(S, y);
+    }
+    if (veh->y) veh->y[k] = yv;
+    if (veh->v) veh->v[k] = vv;
+    if (veh->a) veh->a[k] = a;
+  }
+  for (size_t p = 0; p < npts; p++) {
+    double yb = 0, vb = 0, ab = 0;
+    for (int n = 0; n < N; n++) {
+      double phi;
+      vbi_roots_phi_deriv(&S->m[n].shape, S->p->bridge.L, x[p], 0, &phi);
+      yb += phi * y[2 * n];
+      vb += phi * y[2 * n + 1];
+      ab += phi * f[2 * n + 1];
+    }
+    if (out[p].y) out[p].y[k] = yb;
+    if (out[p].v) out[p].v[k] = vb;
+    if (out[p].a) out[p].a[k] = ab;
+  }
+  free(f);
+}
+
+int vbi_ode_solve(const vbi_analytic_params *p, const vbi_ode_options *opt,
+                  double dt, size_t n, vbi_signal *veh, size_t npts,
+                  const double *x, vbi_signal *out) {
+  if (!p || !opt || !(dt > 0) || !isfinite(dt) || !(opt->tol > 0) || (npts && (!x || !out)))
+    return VBI_EINVAL;
+  int status = vbi_analytic_params_check(p);
+  if (status) return status;
+  for (size_t q = 0; q < npts; q++)
+    if (!isfinite(x[q]) || x[q] < 0 || x[q] > p->bridge.L) return VBI_EINVAL;
+  sys_t S;
+  memset(&S, 0, sizeof S);
+  S.p = p;
+  S.N = p->modes;
+  S.coupled = opt->coupled != 0;
+  vbi_analytic_params_info(p, &S.info);
+  int N = S.N, dim = 2 * N + 2;
+  vbi_roots_mode *m = malloc((size_t)N * sizeof *m);
+  double *y = calloc((size_t)dim, sizeof *y), *scale = malloc((size_t)dim * sizeof *scale);
+  S.phi = malloc(3 * (size_t)N * sizeof *S.phi);
+  if (!m || !y || !scale || !S.phi) {
+    status = VBI_ENOMEM;
+    goto done;
+  }
+  if ((status = vbi_roots_bridge_modes(p->bc, &p->bridge, N, m))) goto done;
+  S.m = m;
+  /* Absolute error scales: static modal deflection, and for w the part of
+   * it the suspension passes on as relative motion. */
+  double wv = S.info.omega_v;
+  for (int k = 0; k < N; k++) {
+    double zs = p->mv * p->g / (p->bridge.mbar * m[k].A * m[k].omega * m[k].omega);
+    scale[2 * k] = zs;
+    scale[2 * k + 1] = zs * m[k].omega;
+  }
+  double ws = scale[0] * fmin(1.0, pow(m[0].omega / wv, 2));
+  scale[2 * N] = ws;
+  scale[2 * N + 1] = ws * wv;
+
+  gsl_odeiv2_system sys = {rhs, NULL, (size_t)dim, &S};
+  gsl_odeiv2_driver *d = gsl_odeiv2_driver_alloc_scaled_new(
+      &sys, gsl_odeiv2_step_rk8pd, fmin(dt, 1e-4), opt->tol, opt->tol, 1.0, 0.0, scale);
+  if (!d) {
+    status = VBI_ENOMEM;
+    goto done;
+  }
+  gsl_odeiv2_driver_set_nmax(d, 0);
+  double t = 0, T = S.info.T;
+  for (size_t k = 0; k < n && !status; k++) {
+    double tk = (double)k * dt;
+    if (!S.after && tk > T) {
+      /* Leave the bridge: integrate to T, then switch the vehicle to plain
+       * coordinates y_v = w + u, y_v' = w' + u'. */
+      if (gsl_odeiv2_driver_apply(d, &t, T, y) != GSL_SUCCESS) { status = VBI_ENOCONV; break; }
+      contact_shapes(&S, T);
+      double u = 0, ud = 0;
+      for (int q = 0; q < N; q++) {
+        u += S.phi[3 * q] * y[2 * q];
+        ud += p->v * S.phi[3 * q + 1] * y[2 * q] + S.phi[3 * q] * y[2 * q + 1];
+      }
+      y[2 * N] += u;
+      y[2 * N + 1] += ud;
+      S.after = 1;
+      scale[2 * N] = scale[0];
+      scale[2 * N + 1] = scale[0] * wv;
+      gsl_odeiv2_driver_reset(d);
+    }
+    if (tk > t && gsl_odeiv2_driver_apply(d, &t, tk, y) != GSL_SUCCESS) {
+      status = VBI_ENOCONV;
+      break;
+    }
+    record(&S, y, tk, k, veh, npts, x, out);
+  }
+  gsl_odeiv2_driver_free(d);
+done:
+  free(m);
+  free(y);
+  free(scale);
+  free(S.phi);
+  return status;
+}
