@@ -94,9 +94,11 @@ int cli_parse(const char *cmd, int argc, char **argv, const cli_opt *opts,
       return cli_error(cmd, "unexpected argument '%s' (see vbi %s --help)", arg, cmd);
     }
     const cli_opt *o = find(name, len, opts, nopts);
-    if (!o) return cli_error(cmd, "unknown option '%.*s%.*s' (see vbi %s --help)",
-                             len == 1 ? 1 : 2, "--", (int)len, name, cmd);
-    const char *dash = (len == 1) ? "-" : "--";
+    if (!o) {
+      size_t shown = strcspn(arg, "=");
+      return cli_error(cmd, "unknown option '%.*s' (see vbi %s --help)", (int)shown, arg, cmd);
+    }
+    const char *dash = (arg[1] == '-') ? "--" : "-";
     if (o->kind == CLI_FLAG) {
       if (value) return cli_error(cmd, "%s%s takes no value", dash, o->name);
       *(int *)o->dest = 1;

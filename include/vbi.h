@@ -1,0 +1,11 @@
+/* vbi.h: umbrella header of libvbi (link with pkg-config --libs vbi, or
+ * -lvbi plus GSL and FFTW3). */
+#ifndef VBI_H
+#define VBI_H
+
+#include "vbi/common.h"
+#include "vbi/roots.h"
+#include "vbi/analytic.h"
+#include "vbi/ode.h"
+
+#endif
