@@ -7,5 +7,6 @@
 #include "vbi/roots.h"
 #include "vbi/analytic.h"
 #include "vbi/ode.h"
+#include "vbi/fft.h"
 
 #endif

@@ -9,6 +9,8 @@
 int cmd_modes(int argc, char **argv);
 int cmd_response(int argc, char **argv);
 int cmd_terms(int argc, char **argv);
+int cmd_spectrum(int argc, char **argv);
+int cmd_identify(int argc, char **argv);
 
 /* Shortest decimal form of x that reads back as x, e.g. "0.45". */
 void cli_shortest(double x, char *buf, size_t size);

@@ -18,6 +18,8 @@ static const command commands[] = {
     {"modes", cmd_modes, "roots, frequencies and damping of the bridge modes"},
     {"response", cmd_response, "exact vehicle and bridge time histories"},
     {"terms", cmd_terms, "frequency content of the vehicle response, term by term"},
+    {"spectrum", cmd_spectrum, "amplitude spectrum and PSD of a response or a file"},
+    {"identify", cmd_identify, "bridge frequencies from a bridge or vehicle signal"},
 };
 #define NCOMMANDS (sizeof commands / sizeof commands[0])
 

@@ -1,0 +1,362 @@
+/* Tests of src/fft: a brute-force DFT, Parseval, window and padding
+ * invariants, scipy find_peaks semantics on hand-worked cases, sub-bin
+ * interpolation of synthetic damped sinusoids, camel-hump pairs, and the
+ * accuracy targets on the closed-form signals of the paper baseline. */
+#include "vbi/fft.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <gsl/gsl_errno.h>
+
+#include "../../tests/harness.h"
+#include "vbi/analytic.h"
+
+static double lcg(unsigned *s) {
+  *s = *s * 1103515245u + 12345u;
+  return ((*s >> 8) & 0xffff) / 65536.0 - 0.5;
+}
+
+static void test_against_dft(void) {
+  unsigned seed = 7;
+  const size_t n = 37;
+  double x[37];
+  for (size_t k = 0; k < n; k++) x[k] = lcg(&seed) + 0.3;
+  for (int w = 0; w < 2; w++)
+    for (int pad = 1; pad <= 3; pad += 2) {
+      vbi_fft_plan *p;
+      th_check(vbi_fft_plan_create(n, pad, (vbi_window)w, VBI_DETREND_NONE, &p) == 0, "plan");
+      vbi_spectrum s;
+      vbi_fft_spectrum(p, x, 0.01, &s);
+      size_t nfft = n * pad;
+      double worst = 0, wsum = 0, w2 = 0, wk[37];
+      for (size_t k = 0; k < n; k++) {
+        wk[k] = w ? 0.5 - 0.5 * cos(2 * M_PI * k / n) : 1.0;
+        wsum += wk[k];
+        w2 += wk[k] * wk[k];
+      }
+      for (size_t m = 0; m < s.bins; m++) {
+        double re = 0, im = 0;
+        for (size_t k = 0; k < n; k++) {
+          re += wk[k] * x[k] * cos(2 * M_PI * (double)(k * m) / nfft);
+          im -= wk[k] * x[k] * sin(2 * M_PI * (double)(k * m) / nfft);
+        }
+        double c = (m == 0 || 2 * m == nfft) ? 1 : 2;
+        worst = fmax(worst, fabs(s.amp[m] - c * hypot(re, im) / wsum));
+        worst = fmax(worst, fabs(s.psd[m] - c * (re * re + im * im) * 0.01 / w2) / 0.01);
+      }
+      th_small(worst, 1e-13, "%s pad %d: spectrum equals brute-force DFT", w ? "hann" : "rect", pad);
+      vbi_spectrum_free(&s);
+      vbi_fft_plan_free(p);
+    }
+}
+
+static void test_parseval_and_invariants(void) {
+  unsigned seed = 3;
+  const size_t n = 1000;
+  double *x = malloc(n * sizeof *x);
+  for (size_t k = 0; k < n; k++) x[k] = lcg(&seed) + 0.2 * sin(0.05 * k);
+  for (int w = 0; w < 2; w++)
+    for (int pad = 1; pad <= 5; pad += 2) {
+      vbi_fft_plan *p;
+      vbi_fft_plan_create(n, pad, (vbi_window)w, VBI_DETREND_NONE, &p);
+      vbi_spectrum s;
+      vbi_fft_spectrum(p, x, 2e-3, &s);
+      double lhs = 0, rhs = 0, ms = 0;
+      for (size_t m = 0; m < s.bins; m++) lhs += s.psd[m] * s.df;
+      for (size_t k = 0; k < n; k++) {
+        double wk = w ? 0.5 - 0.5 * cos(2 * M_PI * k / n) : 1.0;
+        rhs += wk * wk * x[k] * x[k];
+        ms += x[k] * x[k] / n;
+      }
+      rhs /= s.w2sum;
+      th_close(lhs, rhs, 1e-12, 0, "%s pad %d: Parseval sum psd df = sum (wx)^2/sum w^2",
+               w ? "hann" : "rect", pad);
+      if (!w) th_close(lhs, ms, 1e-12, 0, "rect pad %d: sum psd df = mean square", pad);
+      vbi_spectrum_free(&s);
+      vbi_fft_plan_free(p);
+    }
+  /* padding: the padded spectrum at bins m*pad is the unpadded bin m */
+  vbi_fft_plan *p1, *p4;
+  vbi_fft_plan_create(n, 1, VBI_WINDOW_HANN, VBI_DETREND_MEAN, &p1);
+  vbi_fft_plan_create(n, 4, VBI_WINDOW_HANN, VBI_DETREND_MEAN, &p4);
+  th_check(vbi_fft_plan_bins(p4) == 2001 && vbi_fft_plan_nfft(p4) == 4000, "padded sizes");
+  vbi_spectrum s1, s4;
+  vbi_fft_spectrum(p1, x, 2e-3, &s1);
+  vbi_fft_spectrum(p4, x, 2e-3, &s4);
+  double worst = 0, mx = 0;
+  for (size_t m = 0; m < s1.bins; m++) {
+    worst = fmax(worst, fabs(s1.amp[m] - s4.amp[4 * m]));
+    mx = fmax(mx, s1.amp[m]);
+  }
+  th_small(worst / mx, 1e-12, "padding interpolates: padded bin 4m = bin m");
+  th_close(s4.df * 4, s1.df, 1e-15, 0, "padding divides the bin width");
+  vbi_spectrum_free(&s4);
+  {
+    vbi_fft_plan *pr;
+    vbi_fft_plan_create(n, 1, VBI_WINDOW_RECT, VBI_DETREND_MEAN, &pr);
+    vbi_fft_spectrum(pr, x, 2e-3, &s4); /* (with a window, sum w (x - mean) != 0) */
+    th_small(s4.amp[0] / mx, 1e-12, "rect: mean detrend removes DC");
+    vbi_fft_plan_free(pr);
+  }
+  double a;
+  vbi_fft_amplitude_at(&s1, 37 * s1.df, &a);
+  th_close(a, s1.amp[37], 1e-11, 0, "DTFT amplitude on a bin equals the FFT bin");
+  vbi_spectrum_free(&s1);
+  vbi_spectrum_free(&s4);
+  vbi_fft_plan_free(p1);
+  vbi_fft_plan_free(p4);
+
+  /* window gains: a sinusoid of amplitude 1.7 on bin 50 reads 1.7 */
+  for (int w = 0; w < 2; w++) {
+    vbi_fft_plan *p;
+    vbi_fft_plan_create(n, 1, (vbi_window)w, VBI_DETREND_NONE, &p);
+    for (size_t k = 0; k < n; k++) x[k] = 1.7 * cos(2 * M_PI * 50.0 * k / n + 0.3);
+    vbi_spectrum s;
+    vbi_fft_spectrum(p, x, 1e-3, &s);
+    th_close(s.amp[50], 1.7, 1e-12, 0, "%s: on-bin sinusoid amplitude", w ? "hann" : "rect");
+    if (w) {
+      th_close(s.wsum, n / 2.0, 1e-12, 0, "periodic Hann sum = n/2");
+      th_close(s.w2sum, 3.0 * n / 8.0, 1e-12, 0, "periodic Hann sum of squares = 3n/8");
+    }
+    vbi_spectrum_free(&s);
+    vbi_fft_plan_free(p);
+  }
+  /* linear detrend removes a line exactly */
+  vbi_fft_plan *pl;
+  vbi_fft_plan_create(n, 2, VBI_WINDOW_RECT, VBI_DETREND_LINEAR, &pl);
+  for (size_t k = 0; k < n; k++) x[k] = 3.0 - 0.02 * k;
+  vbi_spectrum s;
+  vbi_fft_spectrum(pl, x, 1e-3, &s);
+  double m2 = 0;
+  for (size_t m = 0; m < s.bins; m++) m2 = fmax(m2, s.amp[m]);
+  th_small(m2, 1e-12, "linear detrend removes a line");
+  vbi_spectrum_free(&s);
+  vbi_fft_plan_free(pl);
+  free(x);
+
+  vbi_fft_plan *bad;
+  th_check(vbi_fft_plan_create(15, 1, VBI_WINDOW_RECT, VBI_DETREND_NONE, &bad) == VBI_EINVAL,
+           "fewer than 16 samples refused");
+  th_check(vbi_fft_plan_create(100, 0, VBI_WINDOW_RECT, VBI_DETREND_NONE, &bad) == VBI_EINVAL,
+           "pad 0 refused");
+}
+
+static int peaks_equal(const double *y, size_t n, const vbi_peak_filter *f, const size_t *want,
+                       size_t nwant, const char *label) {
+  vbi_peak pk[32];
+  size_t np = 0;
+  vbi_fft_find_peaks(y, n, f, pk, 32, &np);
+  int ok = (np == nwant);
+  for (size_t k = 0; ok && k < np; k++) ok = (pk[k].index == want[k]);
+  return th_check(ok, "find_peaks: %s (%zu peaks)", label, np);
+}
+
+/* Cases worked by hand from scipy's documented semantics. */
+static void test_find_peaks(void) {
+  vbi_peak_filter f;
+  vbi_peak_filter_default(&f);
+  const double y1[] = {0, 1, 0, 2, 2, 2, 0, 3, 1, 3, 0};
+  const size_t w1[] = {1, 4, 7, 9};
+  peaks_equal(y1, 11, &f, w1, 4, "strict maxima and a plateau's middle");
+  const double y2[] = {0, 2, 2, 0};
+  const size_t w2[] = {1};
+  peaks_equal(y2, 4, &f, w2, 1, "even plateau: middle rounded down");
+  const double y3[] = {5, 1, 5};
+  peaks_equal(y3, 3, &f, NULL, 0, "first and last samples are never peaks");
+  const double y4[] = {0, 1, 1};
+  peaks_equal(y4, 3, &f, NULL, 0, "plateau running into the end is no peak");
+  const double y5[] = {0, 1, 2, 3, 4};
+  peaks_equal(y5, 5, &f, NULL, 0, "monotone: no peak");
+  const double y6[] = {0, 3, 1, 4, 0};
+  vbi_peak pk[4];
+  size_t np;
+  vbi_fft_find_peaks(y6, 5, &f, pk, 4, &np);
+  th_check(np == 2 && pk[0].prominence == 2 && pk[1].prominence == 4,
+           "prominences 2 and 4 of [0 3 1 4 0]");
+  th_check(np == 2 && pk[0].left_base == 0 && pk[0].right_base == 2, "bases of the first peak");
+  f.distance = 3;
+  const size_t w6[] = {3};
+  peaks_equal(y6, 5, &f, w6, 1, "distance 3 keeps the higher of two peaks 2 apart");
+  f.distance = 2;
+  const size_t w6b[] = {1, 3};
+  peaks_equal(y6, 5, &f, w6b, 2, "distance 2 keeps both");
+  vbi_peak_filter_default(&f);
+  f.height = 3.5;
+  peaks_equal(y6, 5, &f, w6, 1, "height filter");
+  vbi_peak_filter_default(&f);
+  f.prominence = 2.5;
+  peaks_equal(y6, 5, &f, w6, 1, "prominence filter");
+  vbi_peak_filter_default(&f);
+  /* [0 5 4 6 0 1 0]: peaks 1, 3, 5; the highest (3) goes first */
+  const double y7[] = {0, 5, 4, 6, 0, 1, 0};
+  f.distance = 3;
+  const size_t w7[] = {3};
+  peaks_equal(y7, 7, &f, w7, 1, "distance 3 removes both lower neighbours");
+  f.distance = 2;
+  const size_t w7b[] = {1, 3, 5};
+  peaks_equal(y7, 7, &f, w7b, 3, "distance 2 keeps peaks exactly 2 apart");
+}
+
+/* Damped sinusoids at fractional bins: interpolation error in bins. */
+static void test_interpolation(void) {
+  const size_t n = 2048;
+  const double dt = 1e-3;
+  double *x = malloc(n * sizeof *x);
+  double worst_dtft = 0, worst_par = 0, worst_par_pad = 0;
+  vbi_fft_plan *p, *p4;
+  vbi_fft_plan_create(n, 1, VBI_WINDOW_HANN, VBI_DETREND_NONE, &p);
+  vbi_fft_plan_create(n, 4, VBI_WINDOW_HANN, VBI_DETREND_NONE, &p4);
+  const double df = 1.0 / (n * dt);
+  for (int b = 40; b <= 300; b += 65)
+    for (double d = 0.0; d < 1.0; d += 0.17) {
+      double f0 = (b + d) * df;
+      for (size_t k = 0; k < n; k++)
+        x[k] = 2.0 * exp(-0.4 * k * dt) * cos(2 * M_PI * f0 * k * dt + 0.7) +
+               0.3 * cos(2 * M_PI * 3.3 * f0 * k * dt);
+      vbi_spectrum s, s4;
+      vbi_fft_spectrum(p, x, dt, &s);
+      vbi_fft_spectrum(p4, x, dt, &s4);
+      size_t bb = (size_t)floor(f0 / df + 0.5), b4 = (size_t)floor(f0 / s4.df + 0.5);
+      for (int j = -2; j <= 2; j++) { /* the local max near f0 */
+        if (s.amp[bb + 1] > s.amp[bb]) bb++;
+        else if (s.amp[bb - 1] > s.amp[bb]) bb--;
+        if (s4.amp[b4 + 1] > s4.amp[b4]) b4++;
+        else if (s4.amp[b4 - 1] > s4.amp[b4]) b4--;
+      }
+      double f, a;
+      vbi_fft_interpolate(&s, bb, VBI_INTERP_DTFT, &f, &a);
+      worst_dtft = fmax(worst_dtft, fabs(f - f0) / df);
+      vbi_fft_interpolate(&s, bb, VBI_INTERP_PARABOLIC, &f, &a);
+      worst_par = fmax(worst_par, fabs(f - f0) / df);
+      vbi_fft_interpolate(&s4, b4, VBI_INTERP_PARABOLIC, &f, &a);
+      worst_par_pad = fmax(worst_par_pad, fabs(f - f0) / df);
+      vbi_spectrum_free(&s);
+      vbi_spectrum_free(&s4);
+    }
+  th_small(worst_dtft, 0.01, "Hann, DTFT interpolation: error <= 0.01 bin (worst %.2g)", worst_dtft);
+  th_small(worst_par_pad, 0.01, "Hann x4 padding, parabolic: error <= 0.01 bin (worst %.2g)",
+           worst_par_pad);
+  th_small(worst_par, 0.1, "Hann, parabolic without padding: error <= 0.1 bin (worst %.2g)",
+           worst_par);
+  vbi_fft_plan_free(p);
+  vbi_fft_plan_free(p4);
+  free(x);
+}
+
+/* A synthetic camel hump: two sinusoids at f0 -+ s/2. */
+static void test_hump_pair(void) {
+  const size_t n = 4000;
+  const double dt = 1e-3, f0 = 55.0, split = 2.0;
+  double *x = malloc(n * sizeof *x);
+  for (size_t k = 0; k < n; k++) {
+    double t = k * dt;
+    x[k] = cos(2 * M_PI * (f0 - split / 2) * t) + 0.8 * cos(2 * M_PI * (f0 + split / 2) * t + 1) +
+           0.5 * cos(2 * M_PI * 20.0 * t);
+  }
+  vbi_roots_mode m[2];
+  memset(m, 0, sizeof m);
+  m[0].f = m[0].f_d = 20.0;
+  m[1].f = m[1].f_d = f0;
+  m[1].a = split / 2 * 2 * M_PI / 10.0; /* a v / 2 pi = split/2 with v = 10 */
+  m[0].a = m[1].a;
+  vbi_fft_plan *p;
+  vbi_fft_plan_create(n, 8, VBI_WINDOW_HANN, VBI_DETREND_LINEAR, &p);
+  vbi_spectrum s;
+  vbi_fft_spectrum(p, x, dt, &s);
+  vbi_id_options o = {VBI_SIGNAL_VEHICLE, VBI_ID_MIDPOINT, VBI_INTERP_DTFT};
+  vbi_id_result r[2];
+  vbi_fft_identify(&s, m, 2, 10.0, &o, r);
+  th_check(r[1].resolved, "hump pair resolved");
+  th_close(r[1].left, f0 - split / 2, 0, 0.01 * s.df * 8, "left hump");
+  th_close(r[1].right, f0 + split / 2, 0, 0.01 * s.df * 8, "right hump");
+  th_close(r[1].f_id, f0, 0, 0.01 * s.df * 8, "midpoint at the centre");
+  th_close(r[1].split, split, 0, 0.02 * s.df * 8, "measured split");
+  th_close(r[1].split_theory, split, 1e-12, 0, "theoretical split 2 a v / 2 pi");
+  th_check(r[1].trough > r[1].left && r[1].trough < r[1].right, "trough between the humps");
+  th_check(!r[0].resolved && fabs(r[0].f_id - 20.0) < 0.01 * s.df * 8, "single peak: not resolved");
+  vbi_blind_peak bp[8];
+  size_t nb;
+  vbi_fft_blind(&s, 0.1, VBI_INTERP_DTFT, bp, 8, &nb);
+  th_check(nb == 3, "blind: three prominent peaks (%zu)", nb);
+  th_check(nb >= 3 && fabs(bp[0].f - (f0 - split / 2)) < 0.01 && fabs(bp[2].f - 20.0) < 0.01,
+           "blind: strongest first, at the right frequencies");
+  vbi_spectrum_free(&s);
+  vbi_fft_plan_free(p);
+  free(x);
+}
+
+/* The paper baseline: its own reading reproduces Tables 2-4 within one
+ * bin; the refined readings meet the accuracy targets. */
+static void test_paper_targets(void) {
+  static const struct {
+    vbi_bc bc;
+    double xp;
+    double bridge[5], vehicle[5];
+  } tab[3] = {
+      {VBI_BC_FF, 0.45, {19.94, 54.84, 107.60, 178.00, 265.70}, {19.94, 54.84, 107.60, 178.00, 265.70}},
+      {VBI_BC_FS, 0.5, {13.78, 44.57, 92.67, 158.70, 242.20}, {13.78, 44.57, 92.67, 158.70, 242.20}},
+      {VBI_BC_CF, 0.25, {3.23, 19.65, 54.84, 107.60, 178.00}, {3.23, 19.65, 54.84, 107.60, 177.70}},
+  };
+  for (int i = 0; i < 3; i++) {
+    vbi_analytic_params p;
+    vbi_analytic_params_default(&p);
+    p.bc = tab[i].bc;
+    vbi_analytic *s;
+    vbi_analytic_build(&p, &s);
+    vbi_analytic_info in;
+    vbi_analytic_get_info(s, &in);
+    size_t n = 3410; /* t = k dt < T */
+    double *av = malloc(n * sizeof *av), *ab = malloc(n * sizeof *ab), x = tab[i].xp * p.bridge.L;
+    vbi_signal veh = {NULL, NULL, av}, br = {NULL, NULL, ab};
+    vbi_analytic_grid(s, 1e-3, n, &veh, 1, &x, &br);
+    vbi_roots_mode m[10];
+    for (int k = 0; k < 10; k++) vbi_analytic_get_mode(s, k + 1, &m[k]);
+    const char *bc = vbi_bc_name(p.bc);
+    for (int refined = 0; refined < 2; refined++) {
+      vbi_fft_plan *pl;
+      vbi_fft_plan_create(n, refined ? 8 : 1, refined ? VBI_WINDOW_HANN : VBI_WINDOW_RECT,
+                          refined ? VBI_DETREND_LINEAR : VBI_DETREND_NONE, &pl);
+      for (int sig = 0; sig < 2; sig++) {
+        vbi_spectrum sp;
+        vbi_fft_spectrum(pl, sig ? av : ab, 1e-3, &sp);
+        vbi_id_options o = {sig ? VBI_SIGNAL_VEHICLE : VBI_SIGNAL_BRIDGE,
+                            refined ? (sig ? VBI_ID_MIDPOINT : VBI_ID_PEAK) : VBI_ID_TROUGH,
+                            refined ? VBI_INTERP_DTFT : VBI_INTERP_NONE};
+        vbi_id_result r[5];
+        vbi_fft_identify(&sp, m, 5, p.v, &o, r);
+        for (int k = 0; k < 5; k++) {
+          const char *what = sig ? "vehicle" : "bridge";
+          if (!refined) {
+            double paper = sig ? tab[i].vehicle[k] : tab[i].bridge[k];
+            th_close(r[k].f_id, paper, 0, sp.df, "%s %s mode %d: paper's reading = its table within one bin",
+                     bc, what, k + 1);
+          } else {
+            double bound = !sig ? 0.02 : (p.bc == VBI_BC_CF ? (k == 0 ? 0.5 : 1e9) : (k == 0 ? 0.05 : 0.01));
+            if (bound < 1e9)
+              th_small(r[k].err_pct, bound, "%s %s mode %d: refined error %.4f%% <= %g%%", bc, what,
+                       k + 1, r[k].err_pct, bound);
+          }
+        }
+        vbi_spectrum_free(&sp);
+      }
+      vbi_fft_plan_free(pl);
+    }
+    free(av);
+    free(ab);
+    vbi_analytic_free(s);
+  }
+}
+
+int main(void) {
+  gsl_set_error_handler_off();
+  test_against_dft();
+  test_parseval_and_invariants();
+  test_find_peaks();
+  test_interpolation();
+  test_hump_pair();
+  test_paper_targets();
+  return th_summary("fft");
+}
