@@ -8,5 +8,6 @@
 #include "vbi/analytic.h"
 #include "vbi/ode.h"
 #include "vbi/fft.h"
+#include "vbi/study.h"
 
 #endif

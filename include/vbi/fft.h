@@ -46,6 +46,7 @@ int vbi_fft_plan_create(size_t n, int pad, vbi_window window, vbi_detrend detren
 void vbi_fft_plan_free(vbi_fft_plan *p);
 size_t vbi_fft_plan_bins(const vbi_fft_plan *p); /* nfft/2 + 1 */
 size_t vbi_fft_plan_nfft(const vbi_fft_plan *p);
+size_t vbi_fft_plan_samples(const vbi_fft_plan *p); /* n */
 
 /* A computed spectrum; keeps the conditioned (detrended, windowed) signal
  * so that the spectrum can be evaluated between bins. */

@@ -146,6 +146,13 @@ static void axpy3(double *restrict y, double *restrict v, double *restrict a,
   }
 }
 
+/* dst[k] += Re(A p_k) for one output. */
+static void axpy1(double *restrict dst, const double *restrict A, const double *restrict pr,
+                  const double *restrict pi, size_t n) {
+  const double ar = A[0], ai = A[1];
+  for (size_t k = 0; k < n; k++) dst[k] += ar * pr[k] - ai * pi[k];
+}
+
 int vbi_series_grid(const vbi_series *ser, double dt, size_t k0, size_t k1,
                     const vbi_grid_out *outs, size_t nouts) {
   size_t nx = ser->nx;
@@ -159,12 +166,10 @@ int vbi_series_grid(const vbi_series *ser, double dt, size_t k0, size_t k1,
     if (B > k1 - k0) B = k1 - k0;
     double *pr = malloc(nx * B * sizeof *pr), *pim = malloc(nx * B * sizeof *pim);
     double complex *coef = malloc(nouts * 3 * nx * sizeof *coef);
-    double *scratch = calloc(B, sizeof *scratch); /* sink for unwanted outputs */
-    if (!pr || !pim || !coef || !scratch) {
+    if (!pr || !pim || !coef) {
       free(pr);
       free(pim);
       free(coef);
-      free(scratch);
       return VBI_ENOMEM;
     }
     for (size_t j = 0; j < nx; j++) {
@@ -188,21 +193,26 @@ int vbi_series_grid(const vbi_series *ser, double dt, size_t k0, size_t k1,
         if (re + fmax(G, 0) < LOG_DROP || re + fmin(G, 0) < LOG_DENORMAL) continue;
         double complex an = cexp(E);
         for (size_t o = 0; o < nouts; o++) {
-          double A[6], *dst[3];
+          double A[6];
+          int want = 0;
           for (int k = 0; k < 3; k++) {
             double complex c = coef[(o * 3 + k) * nx + j] * an;
             A[2 * k] = creal(c);
             A[2 * k + 1] = cimag(c);
-            dst[k] = slot(&outs[o], k) ? slot(&outs[o], k) + kb : scratch;
+            want += slot(&outs[o], k) != NULL;
           }
-          axpy3(dst[0], dst[1], dst[2], A, pr + j * B, pim + j * B, nb);
+          if (want == 3) { /* one fused pass when all three are wanted */
+            axpy3(outs[o].y + kb, outs[o].v + kb, outs[o].a + kb, A, pr + j * B, pim + j * B, nb);
+          } else {
+            for (int k = 0; k < 3; k++)
+              if (slot(&outs[o], k)) axpy1(slot(&outs[o], k) + kb, A + 2 * k, pr + j * B, pim + j * B, nb);
+          }
         }
       }
     }
     free(pr);
     free(pim);
     free(coef);
-    free(scratch);
   }
   grid_cterms(ser, dt, k0, k1, outs, nouts);
   return VBI_SUCCESS;

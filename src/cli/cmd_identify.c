@@ -24,7 +24,9 @@ static void help(void) {
        "Identification:\n"
        "  --peaks K            number of modes                        [5]\n"
        "  --method peak|trough|midpoint  how f_id is read    [vehicle: midpoint, bridge: peak]\n"
-       "  --interp none|parabolic|dtft   sub-bin interpolation of peaks  [dtft]\n"
+       "  --interp none|parabolic|dtft   sub-bin interpolation of peaks  [parabolic]\n"
+       "                       (parabolic: log-parabola through 3 bins of the padded\n"
+       "                       spectrum; dtft: maximise the DTFT between bins, slower)\n"
        "  --blind              list every prominent peak instead (no theory needed):\n"
        "                       peak,f_hz,amplitude,prominence\n"
        "  --min-prominence R   blind: prominence >= R times the largest amplitude [0.01]\n"
@@ -40,7 +42,7 @@ static void cell(FILE *f, double v) {
 }
 
 int cmd_identify(int argc, char **argv) {
-  const char *cmd = "identify", *outp = NULL, *method = NULL, *interp = "dtft";
+  const char *cmd = "identify", *outp = NULL, *method = NULL, *interp = "parabolic";
   int K = 5, blind = 0;
   double minprom = 0.01;
   cli_model m;
@@ -65,7 +67,7 @@ int cmd_identify(int argc, char **argv) {
     return rc;
   if (K < 1 || K > VBI_MODES_MAX) return cli_error(cmd, "--peaks: must be in 1..%d (got %d)", VBI_MODES_MAX, K);
   vbi_id_options io = {sg.kind, sg.kind == VBI_SIGNAL_VEHICLE ? VBI_ID_MIDPOINT : VBI_ID_PEAK,
-                       VBI_INTERP_DTFT};
+                       VBI_INTERP_PARABOLIC};
   if (method) {
     if (strcmp(method, "peak") == 0) io.method = VBI_ID_PEAK;
     else if (strcmp(method, "trough") == 0) io.method = VBI_ID_TROUGH;
@@ -74,7 +76,8 @@ int cmd_identify(int argc, char **argv) {
   }
   if (strcmp(interp, "none") == 0) io.interp = VBI_INTERP_NONE;
   else if (strcmp(interp, "parabolic") == 0) io.interp = VBI_INTERP_PARABOLIC;
-  else if (strcmp(interp, "dtft") != 0)
+  else if (strcmp(interp, "dtft") == 0) io.interp = VBI_INTERP_DTFT;
+  else
     return cli_error(cmd, "--interp: must be none, parabolic or dtft (got '%s')", interp);
   if (!(minprom >= 0 && minprom < 1))
     return cli_error(cmd, "--min-prominence: must be in [0, 1) (got %g)", minprom);

@@ -18,7 +18,7 @@ void cli_signal_defaults(cli_signal *s) {
   s->dt = 1e-3;
   s->window = "hann";
   s->detrend = "linear";
-  s->pad = 8;
+  s->pad = 4;
 }
 
 size_t cli_signal_opts(cli_signal *s, cli_opt *o) {
@@ -46,7 +46,7 @@ void cli_signal_help(FILE *f) {
         "  --time-column NAME|N its time column (uniform, increasing, s)  [t]\n"
         "Spectrum:\n"
         "  --window rect|hann   window (rect is the paper's)            [hann]\n"
-        "  --pad K              zero padding to K times the length, 1..64  [8]\n"
+        "  --pad K              zero padding to K times the length, 1..64  [4]\n"
         "  --detrend none|mean|linear  trend removed before the window   [linear]\n",
         f);
 }

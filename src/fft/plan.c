@@ -93,6 +93,7 @@ void vbi_fft_plan_free(vbi_fft_plan *p) {
 
 size_t vbi_fft_plan_bins(const vbi_fft_plan *p) { return p ? p->nfft / 2 + 1 : 0; }
 size_t vbi_fft_plan_nfft(const vbi_fft_plan *p) { return p ? p->nfft : 0; }
+size_t vbi_fft_plan_samples(const vbi_fft_plan *p) { return p ? p->n : 0; }
 
 void vbi_spectrum_free(vbi_spectrum *s) {
   if (!s) return;

@@ -1,0 +1,129 @@
+/* One scenario end to end (see vbi/study.h). */
+#include "vbi/study.h"
+
+#include <math.h>
+#include <stdlib.h>
+
+void vbi_study_config_default(vbi_study_config *c) {
+  if (!c) return;
+  c->dt = 1e-3;
+  c->sensor = NAN;
+  c->K = 5;
+  c->window = VBI_WINDOW_HANN;
+  c->pad = 4;
+  c->detrend = VBI_DETREND_LINEAR;
+  c->interp = VBI_INTERP_PARABOLIC;
+  c->bridge_method = VBI_ID_PEAK;
+  c->vehicle_method = VBI_ID_MIDPOINT;
+}
+
+void vbi_study_config_paper(vbi_study_config *c) {
+  vbi_study_config_default(c);
+  if (!c) return;
+  c->window = VBI_WINDOW_RECT;
+  c->pad = 1;
+  c->detrend = VBI_DETREND_NONE;
+  c->interp = VBI_INTERP_NONE;
+  c->bridge_method = VBI_ID_TROUGH;
+  c->vehicle_method = VBI_ID_TROUGH;
+}
+
+double vbi_study_paper_sensor(vbi_bc bc) {
+  switch (bc) {
+  case VBI_BC_FF: return 0.45;
+  case VBI_BC_CF: return 0.25;
+  default: return 0.5;
+  }
+}
+
+static int check(const vbi_analytic_params *p, const vbi_study_config *c) {
+  if (!p || !c || !(c->dt > 0) || !isfinite(c->dt) || c->K < 1 || c->K > VBI_STUDY_MAX_K)
+    return VBI_EINVAL;
+  if (!isnan(c->sensor) && !(c->sensor >= 0 && c->sensor <= 1)) return VBI_EINVAL;
+  return vbi_analytic_params_check(p);
+}
+
+int vbi_study_samples(const vbi_analytic_params *p, const vbi_study_config *c, size_t *n) {
+  int st = check(p, c);
+  if (st) return st;
+  if (!n) return VBI_EINVAL;
+  double T = p->bridge.L / p->v;
+  /* t_k = k dt < T */
+  double est = ceil(T / c->dt);
+  if (!(est < 1e9)) return VBI_ENOMEM;
+  size_t k = est > 1 ? (size_t)est : 1;
+  while (k > 1 && (double)(k - 1) * c->dt >= T) k--;
+  while ((double)k * c->dt < T) k++;
+  *n = k;
+  return VBI_SUCCESS;
+}
+
+int vbi_study_plan(const vbi_analytic_params *p, const vbi_study_config *c, vbi_fft_plan **plan) {
+  size_t n;
+  int st = vbi_study_samples(p, c, &n);
+  if (st) return st;
+  return vbi_fft_plan_create(n, c->pad, c->window, c->detrend, plan);
+}
+
+int vbi_study_run(const vbi_analytic_params *p, const vbi_study_config *c,
+                  const vbi_fft_plan *plan, vbi_study_result *r) {
+  size_t n;
+  int st = vbi_study_samples(p, c, &n);
+  if (st) return st;
+  if (!r) return VBI_EINVAL;
+  vbi_fft_plan *own = NULL;
+  if (!plan) {
+    if ((st = vbi_fft_plan_create(n, c->pad, c->window, c->detrend, &own))) return st;
+    plan = own;
+  }
+  if (vbi_fft_plan_samples(plan) != n || vbi_fft_plan_nfft(plan) != n * (size_t)c->pad) {
+    vbi_fft_plan_free(own);
+    return VBI_EINVAL;
+  }
+  double sensor = isnan(c->sensor) ? vbi_study_paper_sensor(p->bc) : c->sensor;
+  double *buf = malloc(3 * n * sizeof *buf);
+  vbi_roots_mode *m = malloc((size_t)c->K * sizeof *m);
+  vbi_analytic *s = NULL;
+  vbi_spectrum sb = {0}, sv = {0};
+  if (!buf || !m) {
+    st = VBI_ENOMEM;
+    goto done;
+  }
+  double *av = buf, *ab = buf + n, *yb = buf + 2 * n, x = sensor * p->bridge.L;
+  vbi_signal veh = {NULL, NULL, av}, br = {yb, NULL, ab};
+  if ((st = vbi_analytic_build(p, &s))) goto done;
+  if ((st = vbi_analytic_grid(s, c->dt, n, &veh, 1, &x, &br))) goto done;
+  if ((st = vbi_roots_bridge_modes(p->bc, &p->bridge, c->K, m))) goto done;
+  if ((st = vbi_fft_spectrum(plan, ab, c->dt, &sb))) goto done;
+  if ((st = vbi_fft_spectrum(plan, av, c->dt, &sv))) goto done;
+  vbi_id_options ob = {VBI_SIGNAL_BRIDGE, c->bridge_method, c->interp};
+  vbi_id_options ov = {VBI_SIGNAL_VEHICLE, c->vehicle_method, c->interp};
+  if ((st = vbi_fft_identify(&sb, m, c->K, p->v, &ob, r->bridge))) goto done;
+  if ((st = vbi_fft_identify(&sv, m, c->K, p->v, &ov, r->vehicle))) goto done;
+  r->K = c->K;
+  r->samples = n;
+  r->sensor_x = x;
+  r->max_av = r->max_yb = 0;
+  r->max_err_bridge_pct = r->max_err_vehicle_pct = 0;
+  for (size_t k = 0; k < n; k++) {
+    r->max_av = fmax(r->max_av, fabs(av[k]));
+    r->max_yb = fmax(r->max_yb, fabs(yb[k]));
+  }
+  r->max_av_over_g = r->max_av / p->g;
+  for (int k = 0; k < c->K; k++) {
+    /* a mode not found counts as an infinite error */
+    r->max_err_bridge_pct = fmax(r->max_err_bridge_pct, r->bridge[k].found ? fabs(r->bridge[k].err_pct) : INFINITY);
+    r->max_err_vehicle_pct = fmax(r->max_err_vehicle_pct, r->vehicle[k].found ? fabs(r->vehicle[k].err_pct) : INFINITY);
+  }
+  double a1 = r->vehicle[0].amplitude, aK = r->vehicle[c->K - 1].amplitude;
+  r->psd_drop_pct = (r->vehicle[0].found && r->vehicle[c->K - 1].found && a1 > 0)
+                        ? 100.0 * (aK / a1) * (aK / a1) : NAN;
+done:
+  vbi_spectrum_free(&sb);
+  vbi_spectrum_free(&sv);
+  vbi_analytic_free(s);
+  vbi_fft_plan_free(own);
+  free(buf);
+  free(m);
+  return st;
+}
