@@ -9,15 +9,6 @@
 
 #include "vbi.h"
 
-static const struct {
-  vbi_bc bc;
-  double bridge[5], vehicle[5];
-} paper[3] = {
-    {VBI_BC_FF, {19.94, 54.84, 107.60, 178.00, 265.70}, {19.94, 54.84, 107.60, 178.00, 265.70}},
-    {VBI_BC_FS, {13.78, 44.57, 92.67, 158.70, 242.20}, {13.78, 44.57, 92.67, 158.70, 242.20}},
-    {VBI_BC_CF, {3.23, 19.65, 54.84, 107.60, 178.00}, {3.23, 19.65, 54.84, 107.60, 177.70}},
-};
-
 static double target(vbi_bc bc, int vehicle, int k) {
   if (!vehicle) return 0.02;
   if (bc == VBI_BC_CF) return k == 0 ? 0.5 : NAN;
@@ -33,10 +24,13 @@ int main(void) {
   printf("identification report: paper baseline, modes 1-5\n");
   printf("  paper's reading = rect window, no padding, bins, trough; refined = Hann, pad 4,\n"
          "  linear detrend, parabolic interpolation, bridge peak / vehicle hump midpoint\n");
+  static const vbi_bc bcs[3] = {VBI_BC_FF, VBI_BC_FS, VBI_BC_CF};
   for (int i = 0; i < 3; i++) {
     vbi_analytic_params p;
     vbi_analytic_params_default(&p);
-    p.bc = paper[i].bc;
+    p.bc = bcs[i];
+    vbi_study_paper_baseline pb;
+    vbi_study_paper(p.bc, &pb);
     vbi_study_result a, b;
     if (vbi_study_run(&p, &cp, NULL, &a) || vbi_study_run(&p, &cr, NULL, &b)) return 1;
     double bin = 1.0 / (a.samples * cp.dt);
@@ -46,12 +40,12 @@ int main(void) {
       double tb = target(p.bc, 0, k), tv = target(p.bc, 1, k);
       double eb = fabs(b.bridge[k].err_pct), ev = fabs(b.vehicle[k].err_pct);
       int okb = eb <= tb, okv = isnan(tv) || ev <= tv;
-      double db = fabs(a.bridge[k].f_id - paper[i].bridge[k]) / bin;
-      double dv = fabs(a.vehicle[k].f_id - paper[i].vehicle[k]) / bin;
+      double db = fabs(a.bridge[k].f_id - pb.bridge[k]) / bin;
+      double dv = fabs(a.vehicle[k].f_id - pb.vehicle[k]) / bin;
       all_met &= okb && okv && db <= 1 && dv <= 1;
       printf("  %d   %9.4f | %9.2f %9.3f %5.2f | %10.4f %6.2f %s | %9.2f %9.3f %5.2f | %10.4f ",
-             k + 1, a.bridge[k].f_theory, paper[i].bridge[k], a.bridge[k].f_id, db, b.bridge[k].err_pct,
-             tb, okb ? "ok" : "MISSED", paper[i].vehicle[k], a.vehicle[k].f_id, dv, b.vehicle[k].err_pct);
+             k + 1, a.bridge[k].f_theory, pb.bridge[k], a.bridge[k].f_id, db, b.bridge[k].err_pct,
+             tb, okb ? "ok" : "MISSED", pb.vehicle[k], a.vehicle[k].f_id, dv, b.vehicle[k].err_pct);
       if (isnan(tv)) printf("     -\n");
       else printf("%6.2f %s\n", tv, okv ? "ok" : "MISSED");
     }

@@ -26,7 +26,7 @@ extern "C" {
 typedef struct {
   double dt;            /* sampling step, s */
   double sensor;        /* bridge sensor point, fraction of L; NaN: the
-                           paper's (ff 0.45, fs 0.5, cf 0.25, ss 0.5) */
+                           paper's (ff 0.45, fs 0.5, cf 0.25; ss 0.45) */
   int K;                /* modes read, 1..VBI_STUDY_MAX_K */
   vbi_window window;
   int pad;
@@ -41,7 +41,9 @@ void vbi_study_config_default(vbi_study_config *c);
 /* The paper's reading: rectangular window, no padding, no detrend, bins
  * read without interpolation, trough of the humps. */
 void vbi_study_config_paper(vbi_study_config *c);
-/* The paper's sensor point for a support (fraction of L). */
+/* The paper's sensor point for a support (fraction of L): ff 0.45, fs 0.5,
+ * cf 0.25; for ss, which the paper does not treat, 0.45 (mid-span is a
+ * node of every even mode). */
 double vbi_study_paper_sensor(vbi_bc bc);
 
 typedef struct {
@@ -64,6 +66,19 @@ int vbi_study_plan(const vbi_analytic_params *p, const vbi_study_config *c, vbi_
  * or NULL to make (and free) one here. */
 int vbi_study_run(const vbi_analytic_params *p, const vbi_study_config *c,
                   const vbi_fft_plan *plan, vbi_study_result *r);
+
+/* The paper's printed values for a support (ff, fs, cf; VBI_ENOTFOUND for
+ * ss, which the paper does not treat): Table 1 frequencies, Tables 2-4
+ * identified frequencies from the bridge and the vehicle, and the max|a_v|
+ * of its section 3. */
+typedef struct {
+  vbi_bc bc;
+  double sensor;     /* fraction of L */
+  double f_table1[5], bridge[5], vehicle[5]; /* Hz */
+  double max_av;     /* m/s^2 */
+} vbi_study_paper_baseline;
+
+int vbi_study_paper(vbi_bc bc, vbi_study_paper_baseline *out);
 
 #ifdef __cplusplus
 }

@@ -20,6 +20,9 @@ static const command commands[] = {
     {"terms", cmd_terms, "frequency content of the vehicle response, term by term"},
     {"spectrum", cmd_spectrum, "amplitude spectrum and PSD of a response or a file"},
     {"identify", cmd_identify, "bridge frequencies from a bridge or vehicle signal"},
+    {"sweep", cmd_sweep, "parameter studies, one row per scenario, in parallel"},
+    {"plot", cmd_plot, "PNG/SVG plots of responses, spectra and sweeps (gnuplot)"},
+    {"tables", cmd_tables, "regenerate the paper's benchmark tables (CSV and Markdown)"},
 };
 #define NCOMMANDS (sizeof commands / sizeof commands[0])
 

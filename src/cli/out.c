@@ -3,9 +3,17 @@
 #include <errno.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "opts.h"
+
+/* mkstemp makes 0600 files; outputs get the usual 0666 & ~umask. */
+void cli_out_permissions(int fd) {
+  mode_t u = umask(0);
+  umask(u);
+  fchmod(fd, 0666 & ~u);
+}
 
 int cli_out_open(const char *cmd, const char *path, cli_out *o) {
   o->f = NULL;
@@ -26,6 +34,7 @@ int cli_out_open(const char *cmd, const char *path, cli_out *o) {
   }
   snprintf(o->tmp, n, "%s.tmpXXXXXX", path);
   int fd = mkstemp(o->tmp);
+  if (fd >= 0) cli_out_permissions(fd);
   if (fd < 0 || !(o->f = fdopen(fd, "w"))) {
     fprintf(stderr, "vbi %s: -o %s: cannot write: %s\n", cmd, path, strerror(errno));
     if (fd >= 0) {

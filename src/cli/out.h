@@ -18,4 +18,7 @@ int cli_out_open(const char *cmd, const char *path, cli_out *o);
  * CLI_FAIL (after printing the error). */
 int cli_out_close(const char *cmd, cli_out *o, int ok);
 
+/* Gives a file made by mkstemp the permissions of a normal new file. */
+void cli_out_permissions(int fd);
+
 #endif

@@ -37,3 +37,9 @@ int cli_max_vehicle_accel(const vbi_analytic *s, double dt, double *max) {
   *max = m;
   return st;
 }
+
+const char *cli_cell_fmt(char *buf, size_t size, double v) {
+  if (isfinite(v)) snprintf(buf, size, "%.17g", v);
+  else buf[0] = '\0';
+  return buf;
+}

@@ -30,9 +30,10 @@ void vbi_study_config_paper(vbi_study_config *c) {
 
 double vbi_study_paper_sensor(vbi_bc bc) {
   switch (bc) {
-  case VBI_BC_FF: return 0.45;
+  case VBI_BC_FS: return 0.5;
   case VBI_BC_CF: return 0.25;
-  default: return 0.5;
+  default: return 0.45; /* ff; and ss, which the paper does not treat:
+                           mid-span would miss the even modes */
   }
 }
 
