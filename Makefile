@@ -40,7 +40,7 @@ TEST_BIN := $(TEST_MOD:%=$(BUILD)/test-%) $(TEST_EXTRA:tests/%.c=$(BUILD)/test-%
 BENCH_BIN := $(patsubst bench/%.c,$(BUILD)/bench-%,$(wildcard bench/*.c))
 
 .SECONDARY:
-.PHONY: all deps demo test check test-asan bench install clean tables
+.PHONY: all deps demo test check test-asan bench install clean
 all: $(BUILD)/vbi $(BUILD)/libvbi.a
 
 $(BUILD)/obj/%.o: %.c $(HDRS)
@@ -77,7 +77,7 @@ test: deps
 	@$(MAKE) --no-print-directory check
 
 check: all $(TEST_BIN)
-	@VBI=$(BUILD)/vbi BUILD=$(BUILD) tests/run $(TEST_BIN)
+	@VBI=$(BUILD)/vbi BUILD=$(BUILD) SAN="$(SAN)" SANFLAGS="$(LDSAN)" tests/run $(TEST_BIN)
 
 test-asan: deps
 	@$(MAKE) --no-print-directory BUILD=build/asan SAN=1 check
@@ -85,6 +85,21 @@ test-asan: deps
 bench: deps
 	@$(MAKE) --no-print-directory $(BENCH_BIN) all
 	@for b in $(BENCH_BIN); do $$b || exit 1; done
+
+VERSION := $(shell sed -n 's/^\#define VBI_VERSION "\(.*\)"/\1/p' include/vbi/common.h)
+
+# make install PREFIX=/usr/local [DESTDIR=...]: the library, headers, CLI,
+# man page and pkg-config file.
+install: all
+	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/lib/pkgconfig \
+	  $(DESTDIR)$(PREFIX)/include/vbi $(DESTDIR)$(PREFIX)/share/man/man1
+	install -m 755 $(BUILD)/vbi $(DESTDIR)$(PREFIX)/bin/vbi
+	install -m 644 $(BUILD)/libvbi.a $(DESTDIR)$(PREFIX)/lib/libvbi.a
+	install -m 644 include/vbi.h $(DESTDIR)$(PREFIX)/include/vbi.h
+	install -m 644 include/vbi/*.h $(DESTDIR)$(PREFIX)/include/vbi/
+	install -m 644 docs/vbi.1 $(DESTDIR)$(PREFIX)/share/man/man1/vbi.1
+	sed -e 's|@PREFIX@|$(PREFIX)|' -e 's|@VERSION@|$(VERSION)|' vbi.pc.in \
+	  > $(DESTDIR)$(PREFIX)/lib/pkgconfig/vbi.pc
 
 clean:
 	rm -rf build

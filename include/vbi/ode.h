@@ -20,6 +20,9 @@ extern "C" {
 typedef struct {
   double tol;  /* relative (and scaled absolute) error per step, e.g. 1e-10 */
   int coupled; /* 0: decoupled (the paper's), 1: coupled */
+  /* Optional modal coordinates at every sample (caller arrays of n * modes,
+   * row k holding z_1..z_N at t_k; NULL when not wanted). */
+  double *z, *zdot;
 } vbi_ode_options;
 
 /* Same outputs and sampling as vbi_analytic_grid: t_k = k dt, k < n; for

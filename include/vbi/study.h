@@ -67,6 +67,24 @@ int vbi_study_plan(const vbi_analytic_params *p, const vbi_study_config *c, vbi_
 int vbi_study_run(const vbi_analytic_params *p, const vbi_study_config *c,
                   const vbi_fft_plan *plan, vbi_study_result *r);
 
+/* The sensor point (fraction of L) a configuration uses for p. */
+double vbi_study_sensor(const vbi_analytic_params *p, const vbi_study_config *c);
+
+/* How far the paper's decoupling assumption (|a_v| << g) can be trusted:
+ * the decoupled closed form against the coupled equations integrated by
+ * vbi_ode_solve at tolerance tol, over the same record. */
+typedef struct {
+  double d_yv, d_av, d_yb, d_ab;  /* max |coupled - decoupled| / max |decoupled| */
+  double df_bridge_pct, df_vehicle_pct; /* largest |shift| of a frequency identified in
+                                           both, % (NaN when none is) */
+  int lost_bridge, lost_vehicle;  /* modes found in the decoupled signal but not
+                                     in the coupled one (smeared by the moving mass) */
+  vbi_study_result decoupled, coupled;
+} vbi_study_decoupling_report;
+
+int vbi_study_decoupling(const vbi_analytic_params *p, const vbi_study_config *c, double tol,
+                         vbi_study_decoupling_report *rep);
+
 /* The paper's printed values for a support (ff, fs, cf; VBI_ENOTFOUND for
  * ss, which the paper does not treat): Table 1 frequencies, Tables 2-4
  * identified frequencies from the bridge and the vehicle, and the max|a_v|

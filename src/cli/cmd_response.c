@@ -7,10 +7,23 @@
 #include "commands.h"
 #include "model.h"
 #include "out.h"
+#include "vbi/ode.h"
 
 /* Refuse records needing more than this many samples (memory guard: each
  * sample takes 8 bytes per column). */
 #define MAX_SAMPLES ((size_t)50000000)
+
+static void help_coupled(void) {
+  puts("Usage: vbi coupled [options]\n"
+       "\n"
+       "The coupled equations (no |a_v| << g assumption: the bridge carries\n"
+       "mv (g + a_v)) integrated by GSL odeiv2 rk8pd, adaptive, with the same\n"
+       "options and CSV columns as vbi response:\n"
+       "  t,x,yv,vv,av,yb@P,vb@P,ab@P,...\n"
+       "  --tol REL            error tolerance of each step         [1e-10]\n"
+       "See vbi response --help for the other options, and vbi decoupling for a\n"
+       "report of how far the coupled solution is from the exact decoupled one.");
+}
 
 static void help(void) {
   puts("Usage: vbi response [options]\n"
@@ -31,23 +44,25 @@ static void help(void) {
        "  -o FILE              write to FILE (atomically) instead of stdout");
 }
 
-int cmd_response(int argc, char **argv) {
-  const char *cmd = "response", *outp = NULL, *at = "0.5";
-  double dt = 1e-3, after = 0;
+static int response_main(const char *cmd, int argc, char **argv, int coupled) {
+  const char *outp = NULL, *at = "0.5";
+  double dt = 1e-3, after = 0, tol = 1e-10;
   cli_model m;
   cli_model_defaults(&m);
-  cli_opt opts[CLI_MODEL_MAX_OPTS + 4];
+  cli_opt opts[CLI_MODEL_MAX_OPTS + 5];
   size_t no = cli_model_opts(&m, CLI_MODEL_VEHICLE, opts);
   opts[no++] = (cli_opt){"dt", CLI_DOUBLE, &dt, NULL};
   opts[no++] = (cli_opt){"at", CLI_STRING, &at, NULL};
   opts[no++] = (cli_opt){"after", CLI_DOUBLE, &after, NULL};
   opts[no++] = (cli_opt){"o", CLI_STRING, &outp, NULL};
+  if (coupled) opts[no++] = (cli_opt){"tol", CLI_DOUBLE, &tol, NULL};
   int rc = cli_parse(cmd, argc, argv, opts, no);
   if (rc == CLI_HELP) {
-    help();
+    coupled ? help_coupled() : help();
     return CLI_OK;
   }
   if (rc || (rc = cli_model_check(cmd, &m, CLI_MODEL_VEHICLE))) return rc;
+  if (!(tol > 0 && tol < 1)) return cli_error(cmd, "--tol: must be in (0, 1) (got %g)", tol);
   if (!(dt > 0)) return cli_error(cmd, "--dt: must be > 0 (got %g)", dt);
   if (!(after >= 0)) return cli_error(cmd, "--after: must be >= 0 (got %g)", after);
   double *P = NULL;
@@ -81,8 +96,14 @@ int cmd_response(int argc, char **argv) {
     x[i] = P[i] * m.p.bridge.L;
     br[i] = (vbi_signal){buf + (3 + 3 * i) * n, buf + (4 + 3 * i) * n, buf + (5 + 3 * i) * n};
   }
-  int st = vbi_analytic_build(&m.p, &s);
-  if (!st) st = vbi_analytic_grid(s, dt, n, &veh, np, x, br);
+  int st;
+  if (coupled) {
+    vbi_ode_options oo = {tol, 1, NULL, NULL};
+    st = vbi_ode_solve(&m.p, &oo, dt, n, &veh, np, x, br);
+  } else {
+    st = vbi_analytic_build(&m.p, &s);
+    if (!st) st = vbi_analytic_grid(s, dt, n, &veh, np, x, br);
+  }
   if (st) {
     fprintf(stderr, "vbi %s: %s\n", cmd, vbi_strerror(st));
     rc = CLI_FAIL;
@@ -98,7 +119,10 @@ int cmd_response(int argc, char **argv) {
     rc = CLI_FAIL;
     goto done;
   }
-  fprintf(o.f, "# vbi %s response: exact closed form, decoupled model\n", VBI_VERSION);
+  if (coupled)
+    fprintf(o.f, "# vbi %s coupled: coupled model, GSL odeiv2 rk8pd, tol %.3g\n", VBI_VERSION, tol);
+  else
+    fprintf(o.f, "# vbi %s response: exact closed form, decoupled model\n", VBI_VERSION);
   cli_model_meta(o.f, &m, CLI_MODEL_VEHICLE);
   fprintf(o.f, "# dt_s: %.17g\n# samples: %zu\n# after_s: %.17g\n", dt, n, after);
   fprintf(o.f, "# max_abs_av_on_bridge_m_s2: %.17g\n# decoupling_max_abs_av_over_g: %.17g\n", amax,
@@ -126,3 +150,6 @@ done:
   free(P);
   return rc;
 }
+
+int cmd_response(int argc, char **argv) { return response_main("response", argc, argv, 0); }
+int cmd_coupled(int argc, char **argv) { return response_main("coupled", argc, argv, 1); }

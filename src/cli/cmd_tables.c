@@ -22,6 +22,7 @@ static void help(void) {
        "                              this toolkit, and the refined reading\n"
        "  table5_vehicle_frequency, table6_speed, table7_mass, table8_damping\n"
        "                              the paper's section 4 parameter studies (ff)\n"
+       "  table9_decoupling           the decoupled solution against the coupled one\n"
        "The reading: 'paper' = rect window, no padding, bins, hump trough;\n"
        "'refined' = Hann, 4x padding, linear detrend, parabolic interpolation,\n"
        "bridge peak and vehicle hump midpoint.");
@@ -170,6 +171,54 @@ static int table_study(const char *cmd, const char *dir, const study_def *s) {
   return rc;
 }
 
+/* How far the decoupled solution can be trusted, for the paper's cases. */
+static int table9(const char *cmd, const char *dir) {
+  static const struct {
+    const char *name;
+    vbi_bc bc;
+    double fv, v, mvfrac, xi_v, xi_b;
+  } cases[] = {
+      {"ff baseline", VBI_BC_FF, 300, 8.94, 0, 0.2, 0.01},
+      {"fs baseline", VBI_BC_FS, 300, 8.94, 0, 0.2, 0.01},
+      {"cf baseline", VBI_BC_CF, 300, 8.94, 0, 0.2, 0.01},
+      {"ff undamped", VBI_BC_FF, 300, 8.94, 0, 0, 0},
+      {"ff fv 5 Hz", VBI_BC_FF, 5, 8.94, 0, 0.2, 0.01},
+      {"ff v 35.76 m/s", VBI_BC_FF, 300, 35.76, 0, 0.2, 0.01},
+      {"ff mv 1%", VBI_BC_FF, 300, 8.94, 0.01, 0.2, 0.01},
+      {"ff mv 100%", VBI_BC_FF, 300, 8.94, 1.0, 0.2, 0.01},
+      {"ff xi_v 0.5", VBI_BC_FF, 300, 8.94, 0, 0.5, 0.01},
+  };
+  cli_doc d;
+  cli_doc_init(&d, "table9_decoupling", "Table 9: the decoupled exact solution against the coupled equations",
+               "case,bc,fv_hz,v_m_s,mv_kg,xi_v,xi_b,d_yv,d_av,d_yb,d_ab,df_bridge_pct,df_vehicle_pct,"
+               "lost_bridge,lost_vehicle,decoupling_av_over_g");
+  cli_doc_note(&d, "Coupled: g replaced by g + a_v in the bridge load, integrated by GSL odeiv2 rk8pd at tolerance 1e-10; records 0 <= t < T, 1 ms steps; bridge at the paper's sensor.");
+  cli_doc_note(&d, "d_*: max |coupled - decoupled| / max |decoupled| (vehicle y, a; bridge y, a); df_*: largest shift of the first five frequencies identified (refined reading) in both; lost_*: modes found in the decoupled signal but smeared beyond identification in the coupled one.");
+  cli_doc_note(&d, "Displacements agree to max|a_v|/g or so, as the paper's assumption says; accelerations and frequencies do not: the coupled bridge carries the vehicle's inertia, which moves its frequencies while the vehicle crosses (40%% of the bridge mass in the baseline).");
+  for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+    vbi_analytic_params p;
+    vbi_analytic_params_default(&p);
+    p.bc = cases[i].bc;
+    p.fv = cases[i].fv;
+    p.v = cases[i].v;
+    if (cases[i].mvfrac > 0) p.mv = cases[i].mvfrac * p.bridge.mbar * p.bridge.L;
+    p.xi_v = cases[i].xi_v;
+    p.bridge.xi_b = cases[i].xi_b;
+    vbi_study_config c;
+    vbi_study_config_default(&c);
+    vbi_study_decoupling_report r;
+    if (vbi_study_decoupling(&p, &c, 1e-10, &r)) return CLI_FAIL;
+    char a[32], b[32];
+    cli_doc_row(&d, "%s,%s,%g,%g,%.6g,%g,%g,%.4e,%.4e,%.4e,%.4e,%s,%s,%d,%d,%.4e", cases[i].name,
+                vbi_bc_name(p.bc), p.fv, p.v, p.mv, p.xi_v, p.bridge.xi_b, r.d_yv, r.d_av, r.d_yb, r.d_ab,
+                cli_cell(a, 32, "%.4f", r.df_bridge_pct), cli_cell(b, 32, "%.4f", r.df_vehicle_pct),
+                r.lost_bridge, r.lost_vehicle, r.decoupled.max_av_over_g);
+  }
+  int rc = cli_doc_write(cmd, &d, dir);
+  cli_doc_free(&d);
+  return rc;
+}
+
 int cmd_tables(int argc, char **argv) {
   const char *cmd = "tables", *dir = "tables";
   cli_opt opts[] = {{"o", CLI_STRING, &dir, NULL}};
@@ -189,5 +238,5 @@ int cmd_tables(int argc, char **argv) {
   if ((rc = table_bc(cmd, dir, 4, "table4_cf", VBI_BC_CF))) return rc;
   for (int i = 0; i < 4; i++)
     if ((rc = table_study(cmd, dir, &studies[i]))) return rc;
-  return CLI_OK;
+  return table9(cmd, dir);
 }

@@ -12,6 +12,9 @@ int cmd_terms(int argc, char **argv);
 int cmd_spectrum(int argc, char **argv);
 int cmd_identify(int argc, char **argv);
 int cmd_tables(int argc, char **argv);
+int cmd_coupled(int argc, char **argv);
+int cmd_decoupling(int argc, char **argv);
+int cmd_compare(int argc, char **argv);
 int cmd_sweep(int argc, char **argv);
 int cmd_plot(int argc, char **argv);
 

@@ -17,6 +17,9 @@ typedef struct {
 static const command commands[] = {
     {"modes", cmd_modes, "roots, frequencies and damping of the bridge modes"},
     {"response", cmd_response, "exact vehicle and bridge time histories"},
+    {"coupled", cmd_coupled, "the coupled equations integrated numerically (GSL odeiv2)"},
+    {"decoupling", cmd_decoupling, "how far the decoupled solution is from the coupled one"},
+    {"compare", cmd_compare, "check another solver's time history against the exact one"},
     {"terms", cmd_terms, "frequency content of the vehicle response, term by term"},
     {"spectrum", cmd_spectrum, "amplitude spectrum and PSD of a response or a file"},
     {"identify", cmd_identify, "bridge frequencies from a bridge or vehicle signal"},

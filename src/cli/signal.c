@@ -78,6 +78,57 @@ int cli_signal_check(const char *cmd, cli_signal *s) {
   return CLI_OK;
 }
 
+int cli_read_series(const char *cmd, const char *path, const char *tcol, const char *col,
+                    int uniform, double **t, double **x, size_t **lines, size_t *n, char *used,
+                    size_t used_size) {
+  cli_table tb;
+  if (cli_table_read(cmd, path, &tb)) return CLI_USAGE;
+  size_t ct, cx;
+  if (cli_table_column(cmd, &tb, tcol, &ct) || cli_table_column(cmd, &tb, col, &cx)) {
+    cli_table_free(&tb);
+    return CLI_USAGE;
+  }
+  if (used) snprintf(used, used_size, "%s", tb.names[cx]);
+  size_t N = tb.nrow, C = tb.ncol;
+  if (N < VBI_FFT_MIN_SAMPLES) {
+    cli_error(cmd, "%s: %zu samples, at least %d needed", path, N, VBI_FFT_MIN_SAMPLES);
+    cli_table_free(&tb);
+    return CLI_USAGE;
+  }
+  double t0 = tb.data[ct], step = (tb.data[(N - 1) * C + ct] - t0) / (double)(N - 1);
+  for (size_t k = 1; k < N; k++) {
+    double tk = tb.data[k * C + ct], tp = tb.data[(k - 1) * C + ct];
+    const char *why = NULL;
+    if (!(tk > tp)) why = "time does not increase";
+    else if (uniform && fabs((tk - tp) - step) > STEP_TOL * step) why = "non-uniform time step";
+    if (why) {
+      cli_error(cmd, "%s:%zu: %s (step %.9g s, mean step %.9g s)", path, tb.line[k], why, tk - tp, step);
+      cli_table_free(&tb);
+      return CLI_USAGE;
+    }
+  }
+  double *tv = malloc(N * sizeof *tv), *xv = malloc(N * sizeof *xv);
+  size_t *lv = lines ? malloc(N * sizeof *lv) : NULL;
+  if (!tv || !xv || (lines && !lv)) {
+    free(tv);
+    free(xv);
+    free(lv);
+    cli_table_free(&tb);
+    return cli_error(cmd, "out of memory");
+  }
+  for (size_t k = 0; k < N; k++) {
+    tv[k] = tb.data[k * C + ct];
+    xv[k] = tb.data[k * C + cx];
+    if (lv) lv[k] = tb.line[k];
+  }
+  cli_table_free(&tb);
+  *t = tv;
+  *x = xv;
+  if (lines) *lines = lv;
+  *n = N;
+  return CLI_OK;
+}
+
 static int from_file(const char *cmd, cli_signal *s, double **x, size_t *n, double *dt) {
   char def[64];
   if (s->kind == VBI_SIGNAL_VEHICLE) {
@@ -87,44 +138,12 @@ static int from_file(const char *cmd, cli_signal *s, double **x, size_t *n, doub
     cli_shortest(s->P, p, sizeof p);
     snprintf(def, sizeof def, "%sb@%s", s->quantity, p);
   }
-  const char *colname = s->column ? s->column : def;
-  cli_table t;
-  if (cli_table_read(cmd, s->input, &t)) return CLI_USAGE;
-  size_t ct, cx;
-  if (cli_table_column(cmd, &t, s->time_column, &ct) || cli_table_column(cmd, &t, colname, &cx)) {
-    cli_table_free(&t);
-    return CLI_USAGE;
-  }
-  snprintf(s->column_used, sizeof s->column_used, "%s", t.names[cx]);
-  if (t.nrow < VBI_FFT_MIN_SAMPLES) {
-    cli_error(cmd, "%s: %zu samples, at least %d needed", s->input, t.nrow, VBI_FFT_MIN_SAMPLES);
-    cli_table_free(&t);
-    return CLI_USAGE;
-  }
-  size_t N = t.nrow, C = t.ncol;
-  double t0 = t.data[ct], step = (t.data[(N - 1) * C + ct] - t0) / (double)(N - 1);
-  for (size_t k = 1; k < N; k++) {
-    double tk = t.data[k * C + ct], tp = t.data[(k - 1) * C + ct];
-    const char *why = NULL;
-    if (!(tk > tp)) why = "time does not increase";
-    else if (fabs((tk - tp) - step) > STEP_TOL * step) why = "non-uniform time step";
-    if (why) {
-      cli_error(cmd, "%s:%zu: %s (step %.9g s, mean step %.9g s)", s->input, t.line[k], why,
-                tk - tp, step);
-      cli_table_free(&t);
-      return CLI_USAGE;
-    }
-  }
-  double *v = malloc(N * sizeof *v);
-  if (!v) {
-    cli_table_free(&t);
-    return cli_error(cmd, "out of memory");
-  }
-  for (size_t k = 0; k < N; k++) v[k] = t.data[k * C + cx];
-  cli_table_free(&t);
-  *x = v;
-  *n = N;
-  *dt = step;
+  double *t;
+  int rc = cli_read_series(cmd, s->input, s->time_column, s->column ? s->column : def, 1, &t, x, NULL,
+                           n, s->column_used, sizeof s->column_used);
+  if (rc) return rc;
+  *dt = (t[*n - 1] - t[0]) / (double)(*n - 1);
+  free(t);
   return CLI_OK;
 }
 

@@ -34,6 +34,13 @@ int cli_signal_check(const char *cmd, cli_signal *s);
 /* Samples into a malloc'd *x; *dt the step. */
 int cli_signal_get(const char *cmd, cli_signal *s, const cli_model *m, double **x, size_t *n,
                    double *dt);
+/* Reads time and value columns of a file (see table.h): at least 16
+ * samples, strictly increasing time, and uniform steps when asked.  Prints
+ * the error with the file and line; returns CLI_USAGE on bad input. */
+int cli_read_series(const char *cmd, const char *path, const char *tcol, const char *col,
+                    int uniform, double **t, double **x, size_t **lines, size_t *n, char *used,
+                    size_t used_size);
+
 void cli_signal_meta(FILE *f, const cli_signal *s, size_t n, double dt);
 
 #endif

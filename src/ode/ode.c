@@ -191,6 +191,10 @@ int vbi_ode_solve(const vbi_analytic_params *p, const vbi_ode_options *opt,
       break;
     }
     record(&S, y, tk, k, veh, npts, x, out);
+    for (int q = 0; q < N; q++) {
+      if (opt->z) opt->z[k * (size_t)N + q] = y[2 * q];
+      if (opt->zdot) opt->zdot[k * (size_t)N + q] = y[2 * q + 1];
+    }
   }
   gsl_odeiv2_driver_free(d);
 done:

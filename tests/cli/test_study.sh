@@ -6,7 +6,7 @@ ROOT=$(cd "$(dirname "$0")/../.." && pwd)
 # number shows up here (and in review).
 run tables -o "$TMP/tables"
 check "tables exit 0" [ "$RC" -eq 0 ]
-for t in table1_modes table2_ff table3_fs table4_cf table5_vehicle_frequency table6_speed table7_mass table8_damping; do
+for t in table1_modes table2_ff table3_fs table4_cf table5_vehicle_frequency table6_speed table7_mass table8_damping table9_decoupling; do
   check "$t.csv matches the committed file" cmp -s "$TMP/tables/$t.csv" "$ROOT/tables/$t.csv"
   check "$t.md matches the committed file" cmp -s "$TMP/tables/$t.md" "$ROOT/tables/$t.md"
 done

@@ -1,0 +1,43 @@
+# make install into a temporary prefix; the example program built against it
+# with pkg-config; the man page covers every option of every command.
+. "$(dirname "$0")/lib.sh"
+ROOT=$(cd "$(dirname "$0")/../.." && pwd)
+P=$TMP/prefix
+
+make -C "$ROOT" -s install PREFIX="$P" BUILD="${BUILD:-build}" SAN="${SAN:-}" >"$TMP/install.log" 2>&1
+check "make install PREFIX=..." [ $? -eq 0 ]
+for f in bin/vbi lib/libvbi.a include/vbi.h include/vbi/analytic.h include/vbi/fft.h include/vbi/roots.h \
+         include/vbi/ode.h include/vbi/study.h include/vbi/common.h share/man/man1/vbi.1 lib/pkgconfig/vbi.pc; do
+  check "installed $f" [ -s "$P/$f" ]
+done
+check "installed vbi runs" bash -c "'$P/bin/vbi' --version | grep -q '^vbi '"
+export PKG_CONFIG_PATH=$P/lib/pkgconfig
+check "pkg-config knows vbi" pkg-config --exists vbi
+check "pkg-config version" [ "$(pkg-config --modversion vbi)" = "$("$VBI" --version | cut -d' ' -f2)" ]
+cc -std=c11 -Wall -Wextra -Werror $SANFLAGS $(pkg-config --cflags vbi) "$ROOT/examples/example.c" -o "$TMP/example" \
+  $(pkg-config --libs vbi) $SANFLAGS 2>"$TMP/cc.log"
+check "the example builds against the installed library" [ -x "$TMP/example" ]
+"$TMP/example" >"$TMP/ex.out" 2>&1
+check "the example runs" [ $? -eq 0 ]
+check "the example reads five modes" [ "$(grep -c '^mode ' "$TMP/ex.out")" -eq 5 ]
+# its frequencies are those of vbi identify (same reading)
+"$VBI" identify --bc fs --signal vehicle | awk -F, '!/^#/ && $1 != "mode" { printf "%.4f\n", $4 }' >"$TMP/a"
+awk '/^mode/ { print $9 }' "$TMP/ex.out" >"$TMP/b"
+check "the example agrees with vbi identify" cmp -s "$TMP/a" "$TMP/b"
+
+# the man page: renders without warnings and names every option
+groff -man -Tascii -P-cbou -ww "$P/share/man/man1/vbi.1" >"$TMP/man.txt" 2>"$TMP/man.err"
+check "man page renders" [ -s "$TMP/man.txt" ]
+check "man page renders without warnings" [ ! -s "$TMP/man.err" ]
+for c in modes response coupled decoupling terms spectrum identify sweep tables compare; do
+  "$VBI" $c --help | grep -o -- '--[a-z][a-z-]*' | sort -u >"$TMP/opts"
+  missing=""
+  while read -r o; do grep -q -- "$o" "$TMP/man.txt" || missing="$missing $o"; done <"$TMP/opts"
+  check "man page covers every option of vbi $c${missing:+ (missing:$missing)}" [ -z "$missing" ]
+  check "man page has a section for vbi $c" grep -q "vbi $c" "$TMP/man.txt"
+done
+"$VBI" plot --help | grep -o -- '--[a-z][a-z-]*' | sort -u >"$TMP/opts"
+missing=""; while read -r o; do grep -q -- "$o" "$TMP/man.txt" || missing="$missing $o"; done <"$TMP/opts"
+check "man page covers vbi plot${missing:+ (missing:$missing)}" [ -z "$missing" ]
+
+summary cli-install
