@@ -5,6 +5,7 @@
 #   make test     the whole test suite (ends with "N passed, N failed")
 #   make test-asan  the same suite under AddressSanitizer + UBSan
 #   make bench    benchmarks (reports, not tests)
+#   make tables   regenerate tables/ from the exact solution
 #   make install PREFIX=/usr/local
 #
 # demo, test, test-asan and bench run scripts/deps first: it installs the
@@ -40,7 +41,7 @@ TEST_BIN := $(TEST_MOD:%=$(BUILD)/test-%) $(TEST_EXTRA:tests/%.c=$(BUILD)/test-%
 BENCH_BIN := $(patsubst bench/%.c,$(BUILD)/bench-%,$(wildcard bench/*.c))
 
 .SECONDARY:
-.PHONY: all deps demo test check test-asan bench install clean
+.PHONY: all deps demo test check test-asan bench install clean tables
 all: $(BUILD)/vbi $(BUILD)/libvbi.a
 
 $(BUILD)/obj/%.o: %.c $(HDRS)
@@ -81,6 +82,11 @@ check: all $(TEST_BIN)
 
 test-asan: deps
 	@$(MAKE) --no-print-directory BUILD=build/asan SAN=1 check
+
+# Regenerates the committed benchmark tables (the tests compare them).
+tables: deps
+	@$(MAKE) --no-print-directory all
+	$(BUILD)/vbi tables -o tables
 
 bench: deps
 	@$(MAKE) --no-print-directory $(BENCH_BIN) all

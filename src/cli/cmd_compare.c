@@ -73,12 +73,8 @@ int cmd_compare(int argc, char **argv) {
   opts[no++] = (cli_opt){"peaks", CLI_INT, &K, NULL};
   opts[no++] = (cli_opt){"tol", CLI_DOUBLE, &tol, &seen_tol};
   opts[no++] = (cli_opt){"o", CLI_STRING, &outp, NULL};
-  int rc = cli_parse(cmd, argc, argv, opts, no);
-  if (rc == CLI_HELP) {
-    help();
-    return CLI_OK;
-  }
-  if (rc || (rc = cli_model_check(cmd, &m, CLI_MODEL_VEHICLE))) return rc;
+  int rc = cli_parse_model(cmd, argc, argv, opts, no, &m, CLI_MODEL_VEHICLE, help);
+  if (rc) return rc == CLI_HELP ? CLI_OK : rc;
   int bridge = 0;
   char q = 0;
   double P = 0;

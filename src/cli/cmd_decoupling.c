@@ -41,12 +41,8 @@ int cmd_decoupling(int argc, char **argv) {
   opts[no++] = (cli_opt){"tol", CLI_DOUBLE, &tol, NULL};
   opts[no++] = (cli_opt){"dt", CLI_DOUBLE, &dt, NULL};
   opts[no++] = (cli_opt){"o", CLI_STRING, &outp, NULL};
-  int rc = cli_parse(cmd, argc, argv, opts, no);
-  if (rc == CLI_HELP) {
-    help();
-    return CLI_OK;
-  }
-  if (rc || (rc = cli_model_check(cmd, &m, CLI_MODEL_VEHICLE))) return rc;
+  int rc = cli_parse_model(cmd, argc, argv, opts, no, &m, CLI_MODEL_VEHICLE, help);
+  if (rc) return rc == CLI_HELP ? CLI_OK : rc;
   if (!isnan(P) && !(P >= 0 && P <= 1)) return cli_error(cmd, "--at: must be in [0, 1] (got %g)", P);
   if (K < 1 || K > VBI_STUDY_MAX_K) return cli_error(cmd, "--peaks: must be in 1..%d (got %d)", VBI_STUDY_MAX_K, K);
   if (!(tol > 0 && tol < 1)) return cli_error(cmd, "--tol: must be in (0, 1) (got %g)", tol);

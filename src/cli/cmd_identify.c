@@ -58,13 +58,9 @@ int cmd_identify(int argc, char **argv) {
   opts[no++] = (cli_opt){"blind", CLI_FLAG, &blind, NULL};
   opts[no++] = (cli_opt){"min-prominence", CLI_DOUBLE, &minprom, NULL};
   opts[no++] = (cli_opt){"o", CLI_STRING, &outp, NULL};
-  int rc = cli_parse(cmd, argc, argv, opts, no);
-  if (rc == CLI_HELP) {
-    help();
-    return CLI_OK;
-  }
-  if (rc || (rc = cli_model_check(cmd, &m, CLI_MODEL_VEHICLE)) || (rc = cli_signal_check(cmd, &sg)))
-    return rc;
+  int rc = cli_parse_model(cmd, argc, argv, opts, no, &m, CLI_MODEL_VEHICLE, help);
+  if (rc) return rc == CLI_HELP ? CLI_OK : rc;
+  if ((rc = cli_signal_check(cmd, &sg))) return rc;
   if (K < 1 || K > VBI_MODES_MAX) return cli_error(cmd, "--peaks: must be in 1..%d (got %d)", VBI_MODES_MAX, K);
   vbi_id_options io = {sg.kind, sg.kind == VBI_SIGNAL_VEHICLE ? VBI_ID_MIDPOINT : VBI_ID_PEAK,
                        VBI_INTERP_PARABOLIC};

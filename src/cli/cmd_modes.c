@@ -24,12 +24,8 @@ int cmd_modes(int argc, char **argv) {
   cli_opt opts[CLI_MODEL_MAX_OPTS + 1];
   size_t n = cli_model_opts(&m, CLI_MODEL_BRIDGE, opts);
   opts[n++] = (cli_opt){"o", CLI_STRING, &outp, NULL};
-  int rc = cli_parse(cmd, argc, argv, opts, n);
-  if (rc == CLI_HELP) {
-    help();
-    return CLI_OK;
-  }
-  if (rc || (rc = cli_model_check(cmd, &m, CLI_MODEL_BRIDGE))) return rc;
+  int rc = cli_parse_model(cmd, argc, argv, opts, n, &m, CLI_MODEL_BRIDGE, help);
+  if (rc) return rc == CLI_HELP ? CLI_OK : rc;
   int N = m.p.modes;
   vbi_roots_mode *md = malloc((size_t)N * sizeof *md);
   if (!md) return cli_error(cmd, "out of memory");

@@ -168,10 +168,9 @@ static int plot_response(int argc, char **argv) {
   opts[no++] = (cli_opt){"dt", CLI_DOUBLE, &dt, NULL};
   opts[no++] = (cli_opt){"size", CLI_STRING, &size, NULL};
   opts[no++] = (cli_opt){"o", CLI_STRING, &outp, NULL};
-  int rc = cli_parse(cmd, argc, argv, opts, no);
-  if (rc == CLI_HELP) return help(), CLI_OK;
-  if (rc || (rc = cli_model_check(cmd, &m, CLI_MODEL_VEHICLE)) || (rc = parse_size(cmd, size, &w, &h)))
-    return rc;
+  int rc = cli_parse_model(cmd, argc, argv, opts, no, &m, CLI_MODEL_VEHICLE, help);
+  if (rc) return rc == CLI_HELP ? CLI_OK : rc;
+  if ((rc = parse_size(cmd, size, &w, &h))) return rc;
   if (!outp) return cli_error(cmd, "-o FILE.png|FILE.svg: required");
   if (isnan(P)) P = vbi_study_paper_sensor(m.p.bc);
   if (!(P >= 0 && P <= 1)) return cli_error(cmd, "--at: must be in [0, 1] (got %g)", P);
@@ -233,10 +232,9 @@ static int plot_spectrum(int argc, char **argv) {
   opts[no++] = (cli_opt){"detrend", CLI_STRING, &sg.detrend, NULL};
   opts[no++] = (cli_opt){"size", CLI_STRING, &size, NULL};
   opts[no++] = (cli_opt){"o", CLI_STRING, &outp, NULL};
-  int rc = cli_parse(cmd, argc, argv, opts, no);
-  if (rc == CLI_HELP) return help(), CLI_OK;
-  if (rc || (rc = cli_model_check(cmd, &m, CLI_MODEL_VEHICLE)) || (rc = parse_size(cmd, size, &w, &h)))
-    return rc;
+  int rc = cli_parse_model(cmd, argc, argv, opts, no, &m, CLI_MODEL_VEHICLE, help);
+  if (rc) return rc == CLI_HELP ? CLI_OK : rc;
+  if ((rc = parse_size(cmd, size, &w, &h))) return rc;
   if (!outp) return cli_error(cmd, "-o FILE.png|FILE.svg: required");
   sg.signal = "vehicle";
   if ((rc = cli_signal_check(cmd, &sg))) return rc;

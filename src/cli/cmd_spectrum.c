@@ -28,13 +28,9 @@ int cmd_spectrum(int argc, char **argv) {
   size_t no = cli_model_opts(&m, CLI_MODEL_VEHICLE, opts);
   no += cli_signal_opts(&sg, opts + no);
   opts[no++] = (cli_opt){"o", CLI_STRING, &outp, NULL};
-  int rc = cli_parse(cmd, argc, argv, opts, no);
-  if (rc == CLI_HELP) {
-    help();
-    return CLI_OK;
-  }
-  if (rc || (rc = cli_model_check(cmd, &m, CLI_MODEL_VEHICLE)) || (rc = cli_signal_check(cmd, &sg)))
-    return rc;
+  int rc = cli_parse_model(cmd, argc, argv, opts, no, &m, CLI_MODEL_VEHICLE, help);
+  if (rc) return rc == CLI_HELP ? CLI_OK : rc;
+  if ((rc = cli_signal_check(cmd, &sg))) return rc;
   double *x = NULL, dt;
   size_t n;
   if ((rc = cli_signal_get(cmd, &sg, &m, &x, &n, &dt))) return rc;

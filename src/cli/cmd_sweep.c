@@ -188,7 +188,9 @@ int cli_sweep_run(const char *cmd, int argc, char **argv, cli_sweep *w, const ch
     const char *why = apply(&ps[i], param, val[i]) ? "modes: must be an integer in 1..1000"
                                                     : vbi_analytic_params_why(&ps[i]);
     size_t ns;
-    if (!*why && vbi_study_samples(&ps[i], &cfg, &ns)) why = "dt: too many samples";
+    /* each scenario holds a few records of ns doubles: keep them sane */
+    if (!*why && (vbi_study_samples(&ps[i], &cfg, &ns) || ns > 20000000))
+      why = "dt: too many samples per scenario for memory";
     if (*why) {
       rc = cli_error(cmd, "--values: %s = %g (item %zu): --%s", param, val[i], i + 1, why);
       goto done;

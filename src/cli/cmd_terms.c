@@ -28,12 +28,8 @@ int cmd_terms(int argc, char **argv) {
   cli_opt opts[CLI_MODEL_MAX_OPTS + 1];
   size_t no = cli_model_opts(&m, CLI_MODEL_VEHICLE, opts);
   opts[no++] = (cli_opt){"o", CLI_STRING, &outp, NULL};
-  int rc = cli_parse(cmd, argc, argv, opts, no);
-  if (rc == CLI_HELP) {
-    help();
-    return CLI_OK;
-  }
-  if (rc || (rc = cli_model_check(cmd, &m, CLI_MODEL_VEHICLE))) return rc;
+  int rc = cli_parse_model(cmd, argc, argv, opts, no, &m, CLI_MODEL_VEHICLE, help);
+  if (rc) return rc == CLI_HELP ? CLI_OK : rc;
   vbi_analytic *s = NULL;
   vbi_term *t = NULL;
   size_t n = 0;

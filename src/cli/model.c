@@ -107,3 +107,13 @@ void cli_model_meta(FILE *f, const cli_model *m, int what) {
           p->contact == VBI_CONTACT_TOTAL ? "total" : "partial");
   fprintf(f, "# omega_v_rad_s: %.17g\n# T_s: %.17g\n", in.omega_v, in.T);
 }
+
+int cli_parse_model(const char *cmd, int argc, char **argv, const cli_opt *opts, size_t nopts,
+                    cli_model *m, int what, void (*help)(void)) {
+  int rc = cli_parse(cmd, argc, argv, opts, nopts);
+  if (rc == CLI_HELP) {
+    help();
+    return CLI_HELP;
+  }
+  return rc ? rc : cli_model_check(cmd, m, what);
+}

@@ -25,6 +25,10 @@ size_t cli_model_opts(cli_model *m, int what, cli_opt *opts);
 /* Validates and fills the derived fields; prints the error and returns
  * CLI_USAGE on bad input. */
 int cli_model_check(const char *cmd, cli_model *m, int what);
+/* cli_parse, then: --help prints help() and gives CLI_HELP; otherwise the
+ * model is checked.  Callers: if (rc) return rc == CLI_HELP ? CLI_OK : rc; */
+int cli_parse_model(const char *cmd, int argc, char **argv, const cli_opt *opts, size_t nopts,
+                    cli_model *m, int what, void (*help)(void));
 /* Help lines for the model options. */
 void cli_model_help(FILE *f, int what);
 /* "# key: value" metadata lines for every parameter. */
