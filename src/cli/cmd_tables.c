@@ -195,24 +195,36 @@ static int table9(const char *cmd, const char *dir) {
   cli_doc_note(&d, "Coupled: g replaced by g + a_v in the bridge load, integrated by GSL odeiv2 rk8pd at tolerance 1e-10; records 0 <= t < T, 1 ms steps; bridge at the paper's sensor.");
   cli_doc_note(&d, "d_*: max |coupled - decoupled| / max |decoupled| (vehicle y, a; bridge y, a); df_*: largest shift of the first five frequencies identified (refined reading) in both; lost_*: modes found in the decoupled signal but smeared beyond identification in the coupled one.");
   cli_doc_note(&d, "Displacements agree to max|a_v|/g or so, as the paper's assumption says; accelerations and frequencies do not: the coupled bridge carries the vehicle's inertia, which moves its frequencies while the vehicle crosses (40%% of the bridge mass in the baseline).");
-  for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
-    vbi_analytic_params p;
-    vbi_analytic_params_default(&p);
-    p.bc = cases[i].bc;
-    p.fv = cases[i].fv;
-    p.v = cases[i].v;
-    if (cases[i].mvfrac > 0) p.mv = cases[i].mvfrac * p.bridge.mbar * p.bridge.L;
-    p.xi_v = cases[i].xi_v;
-    p.bridge.xi_b = cases[i].xi_b;
+  enum { NC = sizeof cases / sizeof cases[0] };
+  vbi_analytic_params p[NC];
+  vbi_study_decoupling_report r[NC];
+  int st[NC];
+  /* independent ODE runs: in parallel, rows written in order below */
+#pragma omp parallel for schedule(dynamic, 1)
+  for (int i = 0; i < NC; i++) {
+    vbi_analytic_params_default(&p[i]);
+    p[i].bc = cases[i].bc;
+    p[i].fv = cases[i].fv;
+    p[i].v = cases[i].v;
+    if (cases[i].mvfrac > 0) p[i].mv = cases[i].mvfrac * p[i].bridge.mbar * p[i].bridge.L;
+    p[i].xi_v = cases[i].xi_v;
+    p[i].bridge.xi_b = cases[i].xi_b;
     vbi_study_config c;
     vbi_study_config_default(&c);
-    vbi_study_decoupling_report r;
-    if (vbi_study_decoupling(&p, &c, 1e-10, &r)) return CLI_FAIL;
+    st[i] = vbi_study_decoupling(&p[i], &c, 1e-10, &r[i]);
+  }
+  for (int i = 0; i < NC; i++) {
+    if (st[i]) {
+      cli_doc_free(&d);
+      fprintf(stderr, "vbi %s: table 9, %s: %s\n", cmd, cases[i].name, vbi_strerror(st[i]));
+      return CLI_FAIL;
+    }
     char a[32], b[32];
     cli_doc_row(&d, "%s,%s,%g,%g,%.6g,%g,%g,%.4e,%.4e,%.4e,%.4e,%s,%s,%d,%d,%.4e", cases[i].name,
-                vbi_bc_name(p.bc), p.fv, p.v, p.mv, p.xi_v, p.bridge.xi_b, r.d_yv, r.d_av, r.d_yb, r.d_ab,
-                cli_cell(a, 32, "%.4f", r.df_bridge_pct), cli_cell(b, 32, "%.4f", r.df_vehicle_pct),
-                r.lost_bridge, r.lost_vehicle, r.decoupled.max_av_over_g);
+                vbi_bc_name(p[i].bc), p[i].fv, p[i].v, p[i].mv, p[i].xi_v, p[i].bridge.xi_b, r[i].d_yv,
+                r[i].d_av, r[i].d_yb, r[i].d_ab, cli_cell(a, 32, "%.4f", r[i].df_bridge_pct),
+                cli_cell(b, 32, "%.4f", r[i].df_vehicle_pct), r[i].lost_bridge, r[i].lost_vehicle,
+                r[i].decoupled.max_av_over_g);
   }
   int rc = cli_doc_write(cmd, &d, dir);
   cli_doc_free(&d);
