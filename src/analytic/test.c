@@ -105,6 +105,33 @@ static void test_oracle_baseline(void) {
   against_oracle("cf damped total-derivative contact", &p, 1e-3, 3500, xf);
 }
 
+/* Random parameter sets (fixed seed): every support and contact model,
+ * speeds 1-101 m/s, vehicles 1-501 Hz, damping up to 0.9 / 0.3. */
+static void test_random_cases(void) {
+  unsigned seed = 20261213;
+  for (int c = 0; c < 16; c++) {
+    vbi_analytic_params p;
+    vbi_analytic_params_default(&p);
+#define RND() ((seed = seed * 1103515245u + 12345u), ((seed >> 8) & 0xffffff) / 16777216.0)
+    p.bc = all_bc[(int)(4 * RND())];
+    p.modes = 1 + (int)(5 * RND());
+    p.v = 1 + 100 * RND();
+    p.fv = 1 + 500 * RND();
+    p.xi_v = 0.9 * RND();
+    p.bridge.xi_b = 0.3 * RND();
+    p.contact = RND() < 0.5 ? VBI_CONTACT_PARTIAL : VBI_CONTACT_TOTAL;
+#undef RND
+    vbi_analytic_info in;
+    vbi_analytic_params_info(&p, &in);
+    double dt = fmin(1e-3, in.T / 2000);
+    char label[96];
+    snprintf(label, sizeof label, "random %d (%s, N %d, v %.1f, fv %.0f, xi_v %.2f, xi_b %.2f)", c,
+             vbi_bc_name(p.bc), p.modes, p.v, p.fv, p.xi_v, p.bridge.xi_b);
+    const double xf[2] = {0.37, 0.81};
+    against_oracle(label, &p, dt, (size_t)(in.T / dt) + 100, xf);
+  }
+}
+
 static int count_confluent(const vbi_analytic *s) {
   size_t n = 0;
   vbi_analytic_vehicle_terms(s, NULL, 0, &n);
@@ -483,6 +510,7 @@ int main(void) {
   test_static_limit();
   test_linearity_and_convergence();
   test_resonance();
+  test_random_cases();
   test_oracle_baseline();
   return th_summary("analytic");
 }
