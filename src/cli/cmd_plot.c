@@ -121,7 +121,7 @@ static int plot_open(const char *cmd, const char *path, int w, int h, plot_t *pl
   else fprintf(pl->gp, "set terminal pngcairo size %d,%d enhanced font 'Sans,10'\n", w, h);
   fputs("set output ", pl->gp);
   gp_quote(pl->gp, pl->tmp);
-  fputs("\nset grid\nset key top right\n", pl->gp);
+  fputs("\nset grid\nset key top right opaque box\n", pl->gp);
   return CLI_OK;
 }
 
