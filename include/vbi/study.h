@@ -63,7 +63,7 @@ int vbi_study_samples(const vbi_analytic_params *p, const vbi_study_config *c, s
 /* The plan for that record (not thread-safe: FFTW's planner). */
 int vbi_study_plan(const vbi_analytic_params *p, const vbi_study_config *c, vbi_fft_plan **plan);
 /* Runs the scenario; plan from vbi_study_plan for the same record length,
- * or NULL to make (and free) one here. */
+ * or NULL to make (and free) one here, which is then not thread-safe. */
 int vbi_study_run(const vbi_analytic_params *p, const vbi_study_config *c,
                   const vbi_fft_plan *plan, vbi_study_result *r);
 
@@ -82,8 +82,10 @@ typedef struct {
   vbi_study_result decoupled, coupled;
 } vbi_study_decoupling_report;
 
-int vbi_study_decoupling(const vbi_analytic_params *p, const vbi_study_config *c, double tol,
-                         vbi_study_decoupling_report *rep);
+/* plan: as for vbi_study_run (NULL makes one here, which is then not
+ * thread-safe). */
+int vbi_study_decoupling(const vbi_analytic_params *p, const vbi_study_config *c,
+                         const vbi_fft_plan *plan, double tol, vbi_study_decoupling_report *rep);
 
 /* The paper's printed values for a support (ff, fs, cf; VBI_ENOTFOUND for
  * ss, which the paper does not treat): Table 1 frequencies, Tables 2-4

@@ -56,7 +56,7 @@ int cmd_decoupling(int argc, char **argv) {
   if (vbi_study_samples(&m.p, &c, &n) || n < VBI_FFT_MIN_SAMPLES)
     return cli_error(cmd, "--dt: %g s does not give 16 to 1e9 samples over the crossing", dt);
   vbi_study_decoupling_report r;
-  int st = vbi_study_decoupling(&m.p, &c, tol, &r);
+  int st = vbi_study_decoupling(&m.p, &c, NULL, tol, &r);
   if (st) {
     fprintf(stderr, "vbi %s: %s\n", cmd, vbi_strerror(st));
     return CLI_FAIL;

@@ -198,9 +198,10 @@ static int table9(const char *cmd, const char *dir) {
   enum { NC = sizeof cases / sizeof cases[0] };
   vbi_analytic_params p[NC];
   vbi_study_decoupling_report r[NC];
+  vbi_fft_plan *plan[NC];
   int st[NC];
-  /* independent ODE runs: in parallel, rows written in order below */
-#pragma omp parallel for schedule(dynamic, 1)
+  vbi_study_config c;
+  vbi_study_config_default(&c);
   for (int i = 0; i < NC; i++) {
     vbi_analytic_params_default(&p[i]);
     p[i].bc = cases[i].bc;
@@ -209,10 +210,15 @@ static int table9(const char *cmd, const char *dir) {
     if (cases[i].mvfrac > 0) p[i].mv = cases[i].mvfrac * p[i].bridge.mbar * p[i].bridge.L;
     p[i].xi_v = cases[i].xi_v;
     p[i].bridge.xi_b = cases[i].xi_b;
-    vbi_study_config c;
-    vbi_study_config_default(&c);
-    st[i] = vbi_study_decoupling(&p[i], &c, 1e-10, &r[i]);
+    /* plans first, serially: FFTW's planner is not thread-safe */
+    st[i] = vbi_study_plan(&p[i], &c, &plan[i]);
+    if (st[i]) plan[i] = NULL;
   }
+  /* independent ODE runs: in parallel, rows written in order below */
+#pragma omp parallel for schedule(dynamic, 1)
+  for (int i = 0; i < NC; i++)
+    if (!st[i]) st[i] = vbi_study_decoupling(&p[i], &c, plan[i], 1e-10, &r[i]);
+  for (int i = 0; i < NC; i++) vbi_fft_plan_free(plan[i]);
   for (int i = 0; i < NC; i++) {
     if (st[i]) {
       cli_doc_free(&d);

@@ -160,13 +160,12 @@ static double rel_diff(const double *a, const double *b, size_t n) {
   return m > 0 ? d / m : d;
 }
 
-int vbi_study_decoupling(const vbi_analytic_params *p, const vbi_study_config *c, double tol,
-                         vbi_study_decoupling_report *rep) {
+int vbi_study_decoupling(const vbi_analytic_params *p, const vbi_study_config *c,
+                         const vbi_fft_plan *plan, double tol, vbi_study_decoupling_report *rep) {
   size_t n;
   int st = vbi_study_samples(p, c, &n);
   if (st) return st;
   if (!rep || !(tol > 0)) return VBI_EINVAL;
-  const vbi_fft_plan *plan = NULL;
   vbi_fft_plan *own;
   if ((st = use_plan(c, n, &plan, &own))) return st;
   double *e = malloc(8 * n * sizeof *e), x = vbi_study_sensor(p, c) * p->bridge.L;
