@@ -149,15 +149,24 @@ int vbi_dd_expand(const vbi_dd *d, double T, int mode, vbi_series *s) {
   return VBI_SUCCESS;
 }
 
-double vbi_cterm_eval(const vbi_cterm *c, double t, int k) {
-  double complex sum = 0;
+void vbi_cterm_eval3(const vbi_cterm *c, double t, double out[3]) {
+  double complex E = c->mu * (t - c->tau), sum[3] = {0, 0, 0};
+  if (creal(E) < LOG_TINY) {
+    out[0] = out[1] = out[2] = 0.0;
+    return;
+  }
   for (int p = 0; p < c->m1; p++) {
     double complex poly = 0;
     for (int j = VBI_TAYLOR_TERMS - 1; j >= 0; j--) poly = poly * t + c->h[p][j];
     for (int q = 0; q < p; q++) poly *= t;
-    sum += poly * c->G[k][p];
+    for (int k = 0; k < 3; k++) sum[k] += poly * c->G[k][p];
   }
-  double complex E = c->mu * (t - c->tau);
-  if (creal(E) < LOG_TINY) return 0.0;
-  return creal(c->pref * cexp(E) * sum);
+  double complex f = c->pref * cexp(E);
+  for (int k = 0; k < 3; k++) out[k] = creal(f * sum[k]);
+}
+
+double vbi_cterm_eval(const vbi_cterm *c, double t, int k) {
+  double v[3];
+  vbi_cterm_eval3(c, t, v);
+  return v[k];
 }

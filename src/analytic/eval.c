@@ -18,9 +18,11 @@ int vbi_analytic_get_mode(const vbi_analytic *s, int n, vbi_roots_mode *mode) {
 }
 
 static void eval3(const vbi_series *ser, double t, double w, vbi_state *acc) {
-  acc->y += w * vbi_series_eval(ser, t, 0);
-  acc->v += w * vbi_series_eval(ser, t, 1);
-  acc->a += w * vbi_series_eval(ser, t, 2);
+  double v[3];
+  vbi_series_eval3(ser, t, v);
+  acc->y += w * v[0];
+  acc->v += w * v[1];
+  acc->a += w * v[2];
 }
 
 static int check_state(const vbi_state *st) {

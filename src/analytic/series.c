@@ -78,16 +78,28 @@ static double complex spow(double complex s, int k) {
   return k == 0 ? 1 : (k == 1 ? s : s * s);
 }
 
-double vbi_series_eval(const vbi_series *s, double t, int k) {
-  double sum = 0;
+void vbi_series_eval3(const vbi_series *s, double t, double out[3]) {
+  out[0] = out[1] = out[2] = 0.0;
   for (size_t j = 0; j < s->nx; j++) {
     const vbi_xterm *x = &s->x[j];
     double complex E = x->s * (t - x->tau);
     if (creal(E) < LOG_DENORMAL) continue;
-    sum += creal(x->c * spow(x->s, k) * cexp(E));
+    double complex e = x->c * cexp(E);
+    out[0] += creal(e);
+    out[1] += creal(e * x->s);
+    out[2] += creal(e * x->s * x->s);
   }
-  for (size_t j = 0; j < s->nc; j++) sum += vbi_cterm_eval(&s->c[j], t, k);
-  return sum;
+  for (size_t j = 0; j < s->nc; j++) {
+    double v[3];
+    vbi_cterm_eval3(&s->c[j], t, v);
+    for (int k = 0; k < 3; k++) out[k] += v[k];
+  }
+}
+
+double vbi_series_eval(const vbi_series *s, double t, int k) {
+  double v[3];
+  vbi_series_eval3(s, t, v);
+  return v[k];
 }
 
 static double *slot(const vbi_grid_out *o, int k) {
@@ -99,8 +111,8 @@ static void grid_cterms(const vbi_series *ser, double dt, size_t k0, size_t k1,
                         const vbi_grid_out *outs, size_t nouts) {
   for (size_t c = 0; c < ser->nc; c++)
     for (size_t i = k0; i < k1; i++) {
-      double t = (double)i * dt, val[3];
-      for (int k = 0; k < 3; k++) val[k] = vbi_cterm_eval(&ser->c[c], t, k);
+      double val[3];
+      vbi_cterm_eval3(&ser->c[c], (double)i * dt, val);
       for (size_t o = 0; o < nouts; o++)
         for (int k = 0; k < 3; k++) {
           double *dst = slot(&outs[o], k);
@@ -112,23 +124,14 @@ static void grid_cterms(const vbi_series *ser, double dt, size_t k0, size_t k1,
 int vbi_series_grid_direct(const vbi_series *ser, double dt, size_t k0,
                            size_t k1, const vbi_grid_out *outs, size_t nouts) {
   for (size_t i = k0; i < k1; i++) {
-    double t = (double)i * dt, val[3] = {0, 0, 0};
-    for (size_t j = 0; j < ser->nx; j++) {
-      const vbi_xterm *x = &ser->x[j];
-      double complex E = x->s * (t - x->tau);
-      if (creal(E) < LOG_DENORMAL) continue;
-      double complex e = x->c * cexp(E);
-      val[0] += creal(e);
-      val[1] += creal(e * x->s);
-      val[2] += creal(e * x->s * x->s);
-    }
+    double val[3];
+    vbi_series_eval3(ser, (double)i * dt, val);
     for (size_t o = 0; o < nouts; o++)
       for (int k = 0; k < 3; k++) {
         double *dst = slot(&outs[o], k);
         if (dst) dst[i] += outs[o].weight * val[k];
       }
   }
-  grid_cterms(ser, dt, k0, k1, outs, nouts);
   return VBI_SUCCESS;
 }
 

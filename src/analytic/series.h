@@ -74,11 +74,15 @@ int vbi_series_merge(vbi_series *s);
 /* Expands a dd term over [0, T] into s (mode recorded on every term). */
 int vbi_dd_expand(const vbi_dd *d, double T, int mode, vbi_series *s);
 
+/* Derivative orders 0, 1, 2 of a confluent term at t (one Taylor pass). */
+void vbi_cterm_eval3(const vbi_cterm *c, double t, double out[3]);
 /* Derivative order k (0..2) of a confluent term at t. */
 double vbi_cterm_eval(const vbi_cterm *c, double t, int k);
 
-/* Direct evaluation of derivative order k of the series at t (real scale
- * factor applied to every coefficient). */
+/* Direct evaluation of derivative orders 0, 1, 2 of the series at t, one
+ * exp per term. */
+void vbi_series_eval3(const vbi_series *s, double t, double out[3]);
+/* Derivative order k (0..2) of the series at t. */
 double vbi_series_eval(const vbi_series *s, double t, int k);
 
 /* One output of the grid kernel: a real weight applied to a series' terms,

@@ -327,14 +327,12 @@ static int plot_spectrum(int argc, char **argv) {
   return plot_close(cmd, &pl);
 }
 
-static void sweep_help(void) { help(); }
-
 static int plot_sweep(int argc, char **argv) {
   const char *cmd = "plot sweep", *outp = NULL, *size = "1200,800";
   int w, h;
   cli_opt extra[] = {{"size", CLI_STRING, &size, NULL}};
   cli_sweep sw;
-  int rc = cli_sweep_run(cmd, argc, argv, &sw, &outp, extra, 1, sweep_help);
+  int rc = cli_sweep_run(cmd, argc, argv, &sw, &outp, extra, 1, help);
   if (rc == CLI_HELP) return CLI_OK;
   if (rc) return rc;
   plot_t pl;

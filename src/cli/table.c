@@ -104,7 +104,6 @@ int cli_table_read(const char *cmd, const char *path, cli_table *t) {
         t->names[c] = strdup(numeric ? num : fields[c]);
         if (!t->names[c]) return fail(cmd, t, f, buf, fields);
       }
-      t->has_header = !numeric;
       if (!numeric) continue;
     }
     if (nf != t->ncol) {

@@ -15,7 +15,6 @@ typedef struct {
   size_t *line;      /* nrow source line numbers */
   size_t *bad_line;  /* per column: first line with a non-numeric cell (0: none) */
   char **bad_text;   /* per column: that cell */
-  int has_header;
 } cli_table;
 
 /* Prints the error ("vbi CMD: FILE:LINE: ...") and returns CLI_USAGE on
