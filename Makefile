@@ -1,23 +1,30 @@
 # vbi: exact vehicle-bridge interaction toolkit.
 #
-#   make          build build/vbi and build/libvbi.a
+#   make          build build/vbi, build/libvbi.a and the man page build/vbi.1
 #   make demo     the main job on the built-in paper baseline
 #   make test     the whole test suite (ends with "N passed, N failed")
+#   make check    the same without scripts/deps (for developers)
 #   make test-asan  the same suite under AddressSanitizer + UBSan
+#   make fuzz     bounded libFuzzer runs of the option parser and the readers
 #   make bench    benchmarks (reports, not tests)
 #   make tables   regenerate tables/ from the exact solution
 #   make install PREFIX=/usr/local
 #
-# demo, test, test-asan and bench run scripts/deps first: it installs the
-# Debian packages the toolkit needs and is quick when they are present.
+# demo, test, test-asan, fuzz and bench run scripts/deps first: it installs
+# the Debian packages the toolkit needs and is quick when they are present.
+# WERROR=1 turns warnings into errors (CI does; a user's build does not).
 
 BUILD   ?= build
 SAN     ?=
+WERROR  ?=
 PREFIX  ?= /usr/local
 CC      ?= cc
 PKGS    := gsl fftw3
 
-CFLAGS_BASE := -std=c11 -Wall -Wextra -Werror -O2 -D_DEFAULT_SOURCE -Iinclude
+CFLAGS_BASE := -std=c11 -Wall -Wextra -O2 -D_DEFAULT_SOURCE -Iinclude -MMD -MP
+ifeq ($(WERROR),1)
+CFLAGS_BASE += -Werror
+endif
 ifeq ($(SAN),1)
 CFLAGS_BASE += -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined -g
 LDSAN := -fsanitize=address,undefined
@@ -27,26 +34,28 @@ PKG_LIBS   = $(shell pkg-config --libs $(PKGS))
 ALL_CFLAGS = $(CFLAGS_BASE) -fopenmp $(PKG_CFLAGS) $(CFLAGS)
 ALL_LIBS   = $(PKG_LIBS) -lm -fopenmp $(LDSAN)
 
-MODULES  := common roots analytic ode fft study
+# Library modules, lowest layer first (docs/architecture.md).
+MODULES  := common io roots analytic ode fft paper study
 LIB_SRC  := $(filter-out %/test.c,$(foreach m,$(MODULES),$(wildcard src/$(m)/*.c)))
-CLI_SRC  := $(wildcard src/cli/*.c)
+CLI_SRC  := $(filter-out src/cli/main.c src/cli/test.c,$(wildcard src/cli/*.c))
 TEST_MOD := $(foreach m,$(MODULES),$(if $(wildcard src/$(m)/test.c),$(m)))
 TEST_EXTRA := $(filter-out tests/harness.c,$(wildcard tests/*.c))
-HDRS     := $(wildcard include/*.h include/vbi/*.h src/*/*.h tests/*.h)
 
 LIB_OBJ  := $(LIB_SRC:%.c=$(BUILD)/obj/%.o)
 CLI_OBJ  := $(CLI_SRC:%.c=$(BUILD)/obj/%.o)
 HARNESS  := $(BUILD)/obj/tests/harness.o
-TEST_BIN := $(TEST_MOD:%=$(BUILD)/test-%) $(TEST_EXTRA:tests/%.c=$(BUILD)/test-%)
+TEST_BIN := $(TEST_MOD:%=$(BUILD)/test-%) $(BUILD)/test-cli $(TEST_EXTRA:tests/%.c=$(BUILD)/test-%)
 BENCH_BIN := $(patsubst bench/%.c,$(BUILD)/bench-%,$(wildcard bench/*.c))
 
 .SECONDARY:
-.PHONY: all deps demo test check test-asan bench install clean tables
-all: $(BUILD)/vbi $(BUILD)/libvbi.a
+.PHONY: all deps demo test check test-asan fuzz bench install clean tables
+all: $(BUILD)/vbi $(BUILD)/libvbi.a $(BUILD)/vbi.1
 
-$(BUILD)/obj/%.o: %.c $(HDRS)
+$(BUILD)/obj/%.o: %.c
 	@mkdir -p $(dir $@)
 	$(CC) $(ALL_CFLAGS) -c $< -o $@
+
+-include $(shell find $(BUILD)/obj -name '*.d' 2>/dev/null)
 
 # The grid kernel is the hot loop: -O3 lets GCC vectorise it.
 $(BUILD)/obj/src/analytic/series.o: CFLAGS += -O3
@@ -55,17 +64,35 @@ $(BUILD)/libvbi.a: $(LIB_OBJ)
 	@mkdir -p $(dir $@)
 	rm -f $@ && ar rcs $@ $^
 
-$(BUILD)/vbi: $(CLI_OBJ) $(BUILD)/libvbi.a
-	$(CC) $(ALL_CFLAGS) -o $@ $(CLI_OBJ) $(BUILD)/libvbi.a $(ALL_LIBS)
+# The CLI's parts beside main.c, so that its own tests link them.
+$(BUILD)/libvbicli.a: $(CLI_OBJ)
+	@mkdir -p $(dir $@)
+	rm -f $@ && ar rcs $@ $^
+
+$(BUILD)/vbi: $(BUILD)/obj/src/cli/main.o $(BUILD)/libvbicli.a $(BUILD)/libvbi.a
+	$(CC) $(ALL_CFLAGS) -o $@ $^ $(ALL_LIBS)
+
+# The man page is generated from the CLI's option tables.
+$(BUILD)/vbi.1: $(BUILD)/vbi
+	$(BUILD)/vbi --man > $@.tmp && mv $@.tmp $@
+
+$(BUILD)/test-cli: $(BUILD)/obj/src/cli/test.o $(HARNESS) $(BUILD)/libvbicli.a $(BUILD)/libvbi.a
+	$(CC) $(ALL_CFLAGS) -o $@ $^ $(ALL_LIBS)
 
 $(BUILD)/test-%: $(BUILD)/obj/src/%/test.o $(HARNESS) $(BUILD)/libvbi.a
-	$(CC) $(ALL_CFLAGS) -o $@ $< $(HARNESS) $(BUILD)/libvbi.a $(ALL_LIBS)
+	$(CC) $(ALL_CFLAGS) -o $@ $^ $(ALL_LIBS)
+
+# tests/oom.c supplies the library's allocator (src/common/alloc.c) and
+# wraps the constructors of GSL and FFTW that libvbi calls, to fail them.
+OOM_WRAP := -Wl,--wrap=gsl_root_fsolver_alloc,--wrap=gsl_min_fminimizer_alloc,--wrap=gsl_odeiv2_driver_alloc_scaled_new,--wrap=fftw_plan_guru64_dft_r2c
+$(BUILD)/test-oom: $(BUILD)/obj/tests/oom.o $(HARNESS) $(BUILD)/libvbi.a
+	$(CC) $(ALL_CFLAGS) $(OOM_WRAP) -o $@ $^ $(ALL_LIBS)
 
 $(BUILD)/test-%: $(BUILD)/obj/tests/%.o $(HARNESS) $(BUILD)/libvbi.a
-	$(CC) $(ALL_CFLAGS) -o $@ $< $(HARNESS) $(BUILD)/libvbi.a $(ALL_LIBS)
+	$(CC) $(ALL_CFLAGS) -o $@ $^ $(ALL_LIBS)
 
 $(BUILD)/bench-%: $(BUILD)/obj/bench/%.o $(BUILD)/libvbi.a
-	$(CC) $(ALL_CFLAGS) -o $@ $< $(BUILD)/libvbi.a $(ALL_LIBS)
+	$(CC) $(ALL_CFLAGS) -o $@ $^ $(ALL_LIBS)
 
 deps:
 	@scripts/deps
@@ -82,6 +109,26 @@ check: all $(TEST_BIN)
 
 test-asan: deps
 	@$(MAKE) --no-print-directory BUILD=build/asan SAN=1 check
+
+# libFuzzer (clang): the option parser of every command and the table
+# reader, each for FUZZ_SECONDS from the committed corpus (tests/fuzz).
+FUZZ_SECONDS ?= 30
+FUZZ_DIR := $(BUILD)/fuzz
+FUZZ_CFLAGS := -std=c11 -g -O1 -D_DEFAULT_SOURCE -Iinclude -Wall -Wextra -Wno-unknown-pragmas \
+  -fsanitize=address,undefined -fno-sanitize-recover=undefined $(PKG_CFLAGS)
+FUZZ_LIB_OBJ := $(LIB_SRC:%.c=$(FUZZ_DIR)/obj/%.o) $(CLI_SRC:%.c=$(FUZZ_DIR)/obj/%.o)
+FUZZ_TARGETS := $(patsubst tests/fuzz/%.c,$(FUZZ_DIR)/%,$(wildcard tests/fuzz/*.c))
+
+$(FUZZ_DIR)/obj/%.o: %.c
+	@mkdir -p $(dir $@)
+	clang $(FUZZ_CFLAGS) -fsanitize=fuzzer-no-link -c $< -o $@
+
+$(FUZZ_DIR)/%: tests/fuzz/%.c $(FUZZ_LIB_OBJ)
+	clang $(FUZZ_CFLAGS) -fsanitize=fuzzer -o $@ $^ $(PKG_LIBS) -lm
+
+fuzz: deps
+	@$(MAKE) --no-print-directory $(FUZZ_TARGETS)
+	@tests/fuzz/run $(FUZZ_SECONDS) $(FUZZ_TARGETS)
 
 # Regenerates the committed benchmark tables (the tests compare them).
 tables: deps
@@ -103,7 +150,7 @@ install: all
 	install -m 644 $(BUILD)/libvbi.a $(DESTDIR)$(PREFIX)/lib/libvbi.a
 	install -m 644 include/vbi.h $(DESTDIR)$(PREFIX)/include/vbi.h
 	install -m 644 include/vbi/*.h $(DESTDIR)$(PREFIX)/include/vbi/
-	install -m 644 docs/vbi.1 $(DESTDIR)$(PREFIX)/share/man/man1/vbi.1
+	install -m 644 $(BUILD)/vbi.1 $(DESTDIR)$(PREFIX)/share/man/man1/vbi.1
 	sed -e 's|@PREFIX@|$(PREFIX)|' -e 's|@VERSION@|$(VERSION)|' vbi.pc.in \
 	  > $(DESTDIR)$(PREFIX)/lib/pkgconfig/vbi.pc
 

@@ -73,7 +73,7 @@ int main(void) {
   double c = median(tc, R), d = median(td, R);
 
   double to[3];
-  vbi_ode_options o = {1e-10, 0, NULL, NULL};
+  vbi_ode_options o = {.tol = 1e-10, .coupled = 0, .z = NULL, .zdot = NULL};
   for (int r = 0; r < 3; r++) {
     double t0 = now();
     if (vbi_ode_solve(&p, &o, 1e-3, 3410, &B.veh, 3, B.x, B.br)) return 1;

@@ -20,10 +20,11 @@ int main(void) {
   p.bc = VBI_BC_FS;
 
   /* 2. Build the solution once (it validates p), evaluate it many times. */
+  char why[256];
   vbi_analytic *s;
-  int st = vbi_analytic_build(&p, &s);
-  if (st) {
-    fprintf(stderr, "build: %s: %s\n", vbi_strerror(st), vbi_analytic_params_why(&p));
+  int st = vbi_analytic_params_why(&p, why, sizeof why);
+  if (st || (st = vbi_analytic_build(&p, &s))) {
+    fprintf(stderr, "build: %s: %s\n", vbi_strerror(st), why);
     return 1;
   }
   vbi_analytic_info info;
@@ -31,7 +32,8 @@ int main(void) {
 
   /* 3. The fast path: a uniform grid t_k = k dt over the crossing. */
   const double dt = 1e-3;
-  size_t n = (size_t)ceil(info.T / dt); /* t_k < T */
+  size_t n;
+  vbi_sample_count(info.T, dt, VBI_SAMPLES_BEFORE, &n); /* t_k = k dt < T */
   double *av = malloc(n * sizeof *av), *yb = malloc(n * sizeof *yb), x = 0.5 * p.bridge.L;
   vbi_signal vehicle = {NULL, NULL, av}; /* accelerations only */
   vbi_signal bridge = {yb, NULL, NULL};  /* displacement at mid-span */

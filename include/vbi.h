@@ -4,10 +4,12 @@
 #define VBI_H
 
 #include "vbi/common.h"
+#include "vbi/io.h"
 #include "vbi/roots.h"
 #include "vbi/analytic.h"
 #include "vbi/ode.h"
 #include "vbi/fft.h"
+#include "vbi/paper.h"
 #include "vbi/study.h"
 
 #endif

@@ -1,51 +1,149 @@
-/* vbi/common.h: status codes, version and shared types of libvbi.
+/* vbi/common.h: status codes, version, enum tables, numbers and sampling
+ * shared by every module of libvbi.
  *
- * Every libvbi function that can fail returns one of these codes (0 is
- * success) and writes its results through pointers; none calls exit or
- * abort.  vbi_strerror gives a short English reason for a code.
+ * Every libvbi function that can fail returns one of the status codes below
+ * (0 is success) and writes its results through pointers; none prints,
+ * calls exit or abort.  GSL's default error handler does abort: a program
+ * using libvbi calls gsl_set_error_handler_off() once at start (libvbi
+ * checks every GSL status itself), as GSL recommends for libraries.
+ *
+ * Messages that explain a refusal (the *_why functions) start with the C
+ * field they are about, as "bridge.xi_b: must be in [0, 1) (got 1)", so a
+ * front end can name its own spelling of that field.
  */
 #ifndef VBI_COMMON_H
 #define VBI_COMMON_H
+
+#include <stddef.h>
 
 #ifdef __cplusplus
 extern "C" {
 #endif
 
-#define VBI_VERSION "0.1.0"
+#define VBI_VERSION_MAJOR 0
+#define VBI_VERSION_MINOR 2
+#define VBI_VERSION_PATCH 0
+#define VBI_VERSION "0.2.0"
+#define VBI_VERSION_HEX ((VBI_VERSION_MAJOR << 16) | (VBI_VERSION_MINOR << 8) | VBI_VERSION_PATCH)
+
+/* The version of the library linked (VBI_VERSION is the headers'). */
+const char *vbi_version(void);
+
+/* ---- status codes: one table (X-macro), as libuv's UV_ERRNO_MAP ---- */
+
+#define VBI_STATUS_MAP(X)                                              \
+  X(SUCCESS, 0, "success")                                             \
+  X(EINVAL, 1, "invalid argument")                                     \
+  X(ENOMEM, 2, "out of memory or request too large")                   \
+  X(ENOCONV, 3, "iteration did not converge")                          \
+  X(ERANGE, 4, "result out of range")                                  \
+  X(EIO, 5, "input/output error")                                      \
+  X(EFORMAT, 6, "malformed input")                                     \
+  X(ENOTFOUND, 7, "not found")                                         \
+  X(ENOTFINITE, 8, "data not finite")                                  \
+  X(EMAXITER, 9, "step limit reached")
 
 enum {
-  VBI_SUCCESS = 0,
-  VBI_EINVAL = 1,   /* an argument is out of its domain */
-  VBI_ENOMEM = 2,   /* allocation failed or the request is too large */
-  VBI_ENOCONV = 3,  /* an iterative method did not converge */
-  VBI_ERANGE = 4,   /* a result would overflow or is not finite */
-  VBI_EIO = 5,      /* reading or writing a file failed */
-  VBI_EFORMAT = 6,  /* malformed input data */
-  VBI_ENOTFOUND = 7 /* a requested item (peak, column) is not there */
+#define VBI__STATUS_ENUM(name, code, text) VBI_##name = code,
+  VBI_STATUS_MAP(VBI__STATUS_ENUM)
+#undef VBI__STATUS_ENUM
 };
 
-/* Short description of a status code; never NULL. */
+/* VBI_EINVAL: an argument is out of its domain (a parameter, a size, an
+ *   enum value that is not in its table, a NULL pointer);
+ * VBI_ENOMEM: an allocation failed, or a size is beyond what is ever
+ *   allocated;
+ * VBI_ENOCONV: an iterative method failed;
+ * VBI_ERANGE: a result would overflow, or is not finite;
+ * VBI_EIO: a file cannot be opened or read;
+ * VBI_EFORMAT: input text is malformed (see vbi/io.h);
+ * VBI_ENOTFOUND: a requested item (a column, a printed value) is absent;
+ * VBI_ENOTFINITE: input data hold NaN or infinity;
+ * VBI_EMAXITER: an integrator reached its step limit. */
+
+/* Short English description of a status; never NULL. */
 const char *vbi_strerror(int status);
+/* The code's name without the prefix ("EINVAL"); "?" if unknown. */
+const char *vbi_status_name(int status);
 
-/* Support conditions (x = 0 / x = L). */
-typedef enum {
-  VBI_BC_SS = 0, /* pinned / pinned */
-  VBI_BC_FF = 1, /* fixed / fixed */
-  VBI_BC_FS = 2, /* fixed / pinned */
-  VBI_BC_CF = 3  /* fixed / free (cantilever) */
-} vbi_bc;
+/* ---- enum tables ----
+ * Every enum of the library has one table (an X-macro in its header) that
+ * gives its values, their names and a one-line description; parse and
+ * name functions are generated from it, and front ends list the choices
+ * from it instead of keeping lists of their own. */
 
-#define VBI_BC_COUNT 4
+typedef struct {
+  const char *name; /* as parsed and printed, e.g. "ff" */
+  const char *help; /* one line, e.g. "fixed-fixed" */
+} vbi_enum_item;
 
-/* Parse "ss", "ff", "fs" or "cf"; VBI_EINVAL for anything else. */
+typedef struct {
+  const char *what;           /* what the values are, e.g. "support" */
+  int count;                  /* values are 0..count-1 */
+  const vbi_enum_item *items; /* count entries */
+} vbi_enum;
+
+/* The value named s: VBI_SUCCESS, or VBI_EINVAL when s is not a name. */
+int vbi_enum_parse(const vbi_enum *e, const char *s, int *value);
+/* The name of value, or NULL when value is outside the table. */
+const char *vbi_enum_name(const vbi_enum *e, int value);
+
+/* Helpers for the X-macro tables (ID, name, help). */
+#define VBI_ENUM_ID(id, name, help) id,
+#define VBI_ENUM_ONE(id, name, help) +1
+
+/* ---- supports ---- */
+
+#define VBI_BC_MAP(X)                                                          \
+  X(VBI_BC_SS, "ss", "simply supported (pinned-pinned)")                       \
+  X(VBI_BC_FF, "ff", "fixed-fixed")                                            \
+  X(VBI_BC_FS, "fs", "fixed-simply supported (fixed at x=0, pinned at x=L)")   \
+  X(VBI_BC_CF, "cf", "cantilever (fixed at x=0, free at x=L)")
+
+typedef enum { VBI_BC_MAP(VBI_ENUM_ID) } vbi_bc;
+enum { VBI_BC_COUNT = 0 VBI_BC_MAP(VBI_ENUM_ONE) };
+
+const vbi_enum *vbi_bc_enum(void);
+/* "ss", "ff", "fs" or "cf"; VBI_EINVAL for anything else. */
 int vbi_bc_parse(const char *name, vbi_bc *bc);
 /* "ss", "ff", "fs", "cf"; "?" for an invalid value. */
 const char *vbi_bc_name(vbi_bc bc);
-/* Human-readable support description, e.g. "fixed-fixed". */
+/* Human-readable support description, e.g. "fixed-fixed"; "?" if invalid. */
 const char *vbi_bc_describe(vbi_bc bc);
 
 /* Largest number of modes any part of the toolkit accepts. */
 #define VBI_MODES_MAX 1000
+
+/* ---- numbers ----
+ * One grammar for every number the toolkit reads (options and files): a
+ * decimal  [-]digits[.digits][(e|E)[+|-]digits]  (or [-].digits...), with
+ * nothing before or after it: no '+' sign, no hexadecimal, no inf or nan,
+ * no spaces.  The value must be finite and either zero or a normal double:
+ * an overflow or an underflow (a nonzero decimal that would read as 0 or
+ * as a subnormal) is refused. */
+
+/* VBI_SUCCESS; VBI_EFORMAT when s is not such a decimal; VBI_ERANGE when
+ * it overflows or underflows.  *out is written only on success. */
+int vbi_parse_double(const char *s, double *out);
+/* [-]digits within int: VBI_EFORMAT or VBI_ERANGE as above. */
+int vbi_parse_int(const char *s, int *out);
+/* The shortest %g form of x that reads back as x ("0.45", "1e-05"). */
+int vbi_format_shortest(double x, char *buf, size_t size);
+
+/* ---- sampling ----
+ * A record samples t_k = k dt (k = 0, 1, ...).  Its sample count for a
+ * span T, with every t_k < T (VBI_SAMPLES_BEFORE, the crossing records of
+ * the paper) or t_k <= T (VBI_SAMPLES_THROUGH), decided in floating point
+ * exactly as the samples are computed (k * dt). */
+
+typedef enum { VBI_SAMPLES_BEFORE = 0, VBI_SAMPLES_THROUGH = 1 } vbi_sample_rule;
+
+/* Larger counts are refused (VBI_ENOMEM) before anything is allocated. */
+#define VBI_SAMPLES_MAX ((size_t)1 << 40)
+
+/* At least one sample (t_0 = 0).  VBI_EINVAL unless T >= 0 and dt > 0 are
+ * finite (dt a normal double); VBI_ENOMEM beyond VBI_SAMPLES_MAX. */
+int vbi_sample_count(double T, double dt, vbi_sample_rule rule, size_t *n);
 
 #ifdef __cplusplus
 }

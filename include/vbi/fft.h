@@ -27,12 +27,25 @@
 extern "C" {
 #endif
 
-typedef enum { VBI_WINDOW_RECT = 0, VBI_WINDOW_HANN = 1 } vbi_window;
-typedef enum { VBI_DETREND_NONE = 0, VBI_DETREND_MEAN = 1, VBI_DETREND_LINEAR = 2 } vbi_detrend;
+#define VBI_WINDOW_MAP(X)                                                  \
+  X(VBI_WINDOW_RECT, "rect", "rectangular (the paper's)")                  \
+  X(VBI_WINDOW_HANN, "hann", "periodic Hann, as scipy.signal.get_window('hann', n)")
 
+#define VBI_DETREND_MAP(X)                                      \
+  X(VBI_DETREND_NONE, "none", "nothing removed")                \
+  X(VBI_DETREND_MEAN, "mean", "the mean removed")               \
+  X(VBI_DETREND_LINEAR, "linear", "the least-squares line removed")
+
+typedef enum { VBI_WINDOW_MAP(VBI_ENUM_ID) } vbi_window;
+typedef enum { VBI_DETREND_MAP(VBI_ENUM_ID) } vbi_detrend;
+enum { VBI_WINDOW_COUNT = 0 VBI_WINDOW_MAP(VBI_ENUM_ONE) };
+enum { VBI_DETREND_COUNT = 0 VBI_DETREND_MAP(VBI_ENUM_ONE) };
+
+const vbi_enum *vbi_fft_window_enum(void);
+const vbi_enum *vbi_fft_detrend_enum(void);
 int vbi_fft_window_parse(const char *s, vbi_window *w);     /* "rect", "hann" */
 int vbi_fft_detrend_parse(const char *s, vbi_detrend *d);   /* "none", "mean", "linear" */
-const char *vbi_fft_window_name(vbi_window w);
+const char *vbi_fft_window_name(vbi_window w);              /* "?" if invalid */
 const char *vbi_fft_detrend_name(vbi_detrend d);
 
 #define VBI_FFT_MIN_SAMPLES 16
@@ -40,9 +53,17 @@ const char *vbi_fft_detrend_name(vbi_detrend d);
 
 typedef struct vbi_fft_plan vbi_fft_plan;
 
-/* n >= VBI_FFT_MIN_SAMPLES, pad in 1..VBI_FFT_MAX_PAD. */
+/* n >= VBI_FFT_MIN_SAMPLES, pad in 1..VBI_FFT_MAX_PAD, window and detrend
+ * from their tables (else VBI_EINVAL).  VBI_ENOMEM when the arrays (or a
+ * reserve of FFTW's own working memory, tried first because FFTW aborts
+ * when its planner runs out) cannot be allocated. */
 int vbi_fft_plan_create(size_t n, int pad, vbi_window window, vbi_detrend detrend,
                         vbi_fft_plan **out);
+vbi_window vbi_fft_plan_window(const vbi_fft_plan *p);
+vbi_detrend vbi_fft_plan_detrend(const vbi_fft_plan *p);
+int vbi_fft_plan_pad(const vbi_fft_plan *p);
+/* Bytes a plan and one spectrum of it hold (arrays only). */
+size_t vbi_fft_bytes(size_t n, int pad);
 void vbi_fft_plan_free(vbi_fft_plan *p);
 size_t vbi_fft_plan_bins(const vbi_fft_plan *p); /* nfft/2 + 1 */
 size_t vbi_fft_plan_nfft(const vbi_fft_plan *p);
@@ -59,7 +80,12 @@ typedef struct {
   double *psd;      /* bins, unit^2/Hz */
 } vbi_spectrum;
 
-/* Executes the plan on x[0..n-1]; fills *out (release with vbi_spectrum_free). */
+/* Executes the plan on x[0..n-1]; fills *out (release with
+ * vbi_spectrum_free; *out is overwritten, so free a filled one first).
+ * VBI_EINVAL for a bad dt; VBI_ENOTFINITE when x holds NaN or infinity;
+ * VBI_ERANGE when the spectrum itself is not finite (|x| near the top of
+ * the double range, or a dt so small that df overflows); VBI_ENOMEM.  On
+ * failure *out is left empty (all zero). */
 int vbi_fft_spectrum(const vbi_fft_plan *p, const double *x, double dt, vbi_spectrum *out);
 void vbi_spectrum_free(vbi_spectrum *s);
 
@@ -91,20 +117,44 @@ void vbi_peak_filter_default(vbi_peak_filter *f);
 int vbi_fft_find_peaks(const double *y, size_t n, const vbi_peak_filter *f,
                        vbi_peak *out, size_t cap, size_t *count);
 
-typedef enum {
-  VBI_INTERP_NONE = 0,      /* the bin itself */
-  VBI_INTERP_PARABOLIC = 1, /* parabola through log amplitude of 3 bins */
-  VBI_INTERP_DTFT = 2       /* maximise the DTFT amplitude between the neighbours */
-} vbi_interp;
+#define VBI_INTERP_MAP(X)                                                           \
+  X(VBI_INTERP_NONE, "none", "the bin itself")                                      \
+  X(VBI_INTERP_PARABOLIC, "parabolic", "log-parabola through 3 bins of the padded spectrum") \
+  X(VBI_INTERP_DTFT, "dtft", "maximise the DTFT amplitude between the neighbours (slower)")
 
-/* Sub-bin frequency (Hz) and amplitude of the peak at bin index. */
+typedef enum { VBI_INTERP_MAP(VBI_ENUM_ID) } vbi_interp;
+enum { VBI_INTERP_COUNT = 0 VBI_INTERP_MAP(VBI_ENUM_ONE) };
+const vbi_enum *vbi_fft_interp_enum(void);
+int vbi_fft_interp_parse(const char *s, vbi_interp *i);
+const char *vbi_fft_interp_name(vbi_interp i);
+
+/* Sub-bin frequency (Hz) and amplitude of the peak at bin index.
+ * VBI_EINVAL for an invalid spectrum, bin or method; VBI_ENOMEM when GSL
+ * cannot allocate its minimiser (dtft). */
 int vbi_fft_interpolate(const vbi_spectrum *s, size_t bin, vbi_interp method,
                         double *f, double *amp);
 
 /* ---- identification of bridge frequencies ---- */
 
-typedef enum { VBI_ID_PEAK = 0, VBI_ID_TROUGH = 1, VBI_ID_MIDPOINT = 2 } vbi_id_method;
-typedef enum { VBI_SIGNAL_BRIDGE = 0, VBI_SIGNAL_VEHICLE = 1 } vbi_signal_kind;
+#define VBI_ID_METHOD_MAP(X)                                                         \
+  X(VBI_ID_PEAK, "peak", "the dominant peak")                                        \
+  X(VBI_ID_TROUGH, "trough", "the trough between the camel humps (the paper's reading)") \
+  X(VBI_ID_MIDPOINT, "midpoint", "the midpoint of the camel humps")
+
+#define VBI_SIGNAL_KIND_MAP(X)                              \
+  X(VBI_SIGNAL_BRIDGE, "bridge", "a point of the bridge")   \
+  X(VBI_SIGNAL_VEHICLE, "vehicle", "the vehicle")
+
+typedef enum { VBI_ID_METHOD_MAP(VBI_ENUM_ID) } vbi_id_method;
+typedef enum { VBI_SIGNAL_KIND_MAP(VBI_ENUM_ID) } vbi_signal_kind;
+enum { VBI_ID_METHOD_COUNT = 0 VBI_ID_METHOD_MAP(VBI_ENUM_ONE) };
+enum { VBI_SIGNAL_KIND_COUNT = 0 VBI_SIGNAL_KIND_MAP(VBI_ENUM_ONE) };
+const vbi_enum *vbi_fft_method_enum(void);
+int vbi_fft_method_parse(const char *s, vbi_id_method *m);
+const char *vbi_fft_method_name(vbi_id_method m);
+const vbi_enum *vbi_signal_kind_enum(void);
+int vbi_signal_kind_parse(const char *s, vbi_signal_kind *k);
+const char *vbi_signal_kind_name(vbi_signal_kind k);
 
 typedef struct {
   vbi_signal_kind kind;
@@ -129,7 +179,8 @@ typedef struct {
 
 /* For each mode k < K (modes[] from src/roots, v the speed in m/s; v is
  * only used for the hump split), reads the bridge frequency in the
- * spectrum s. */
+ * spectrum s.  VBI_EINVAL for an empty or freed spectrum, K < 1, or an
+ * option outside its table. */
 int vbi_fft_identify(const vbi_spectrum *s, const vbi_roots_mode *modes, int K,
                      double v, const vbi_id_options *o, vbi_id_result *out);
 

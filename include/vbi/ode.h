@@ -17,16 +17,40 @@
 extern "C" {
 #endif
 
+/* Tolerances outside [VBI_ODE_TOL_MIN, VBI_ODE_TOL_MAX] are refused: below
+ * the floor rk8pd cannot meet them in double precision (it would step
+ * forever), above it the answer means nothing. */
+#define VBI_ODE_TOL_MIN 1e-15
+#define VBI_ODE_TOL_MAX 1e-2
+/* Steps the integrator may take over a whole record when max_steps is 0. */
+#define VBI_ODE_MAX_STEPS_DEFAULT 2000000
+
 typedef struct {
   double tol;  /* relative (and scaled absolute) error per step, e.g. 1e-10 */
   int coupled; /* 0: decoupled (the paper's), 1: coupled */
   /* Optional modal coordinates at every sample (caller arrays of n * modes,
    * row k holding z_1..z_N at t_k; NULL when not wanted). */
   double *z, *zdot;
+  /* Step limit over the record (0: VBI_ODE_MAX_STEPS_DEFAULT); past it the
+   * solve stops with VBI_EMAXITER.  Stiff sets (many modes, a light
+   * bridge) need many steps: raise it, or loosen tol. */
+  size_t max_steps;
+  /* Called after each sample with the time reached and the record's end
+   * (s); NULL for none.  Runs in the caller's thread. */
+  void (*progress)(double t, double t_end, void *data);
+  void *progress_data;
 } vbi_ode_options;
 
+/* Fills opt with tol 1e-10, coupled, no modal output, the default step
+ * limit and no progress callback. */
+void vbi_ode_options_default(vbi_ode_options *opt);
+
 /* Same outputs and sampling as vbi_analytic_grid: t_k = k dt, k < n; for
- * t > T the bridge vibrates freely and the vehicle runs on rigid ground. */
+ * t > T the bridge vibrates freely and the vehicle runs on rigid ground.
+ * VBI_EINVAL for invalid parameters, tolerance, dt or points; VBI_ENOMEM;
+ * VBI_EMAXITER at the step limit; VBI_ENOCONV when GSL's stepper fails;
+ * VBI_ERANGE when the state stops being finite.  On failure the arrays
+ * hold the samples before the failure and zeros after it. */
 int vbi_ode_solve(const vbi_analytic_params *p, const vbi_ode_options *opt,
                   double dt, size_t n, vbi_signal *veh, size_t npts,
                   const double *x, vbi_signal *out);

@@ -71,7 +71,8 @@ int vbi_roots_charfn_deriv(vbi_bc bc, double beta, double *df);
 int vbi_roots_asymptote(vbi_bc bc, int n, double *beta);
 
 /* Root n >= 1: bracketed with GSL Brent on the bounded function, then
- * polished by Newton.  VBI_EINVAL for n < 1 or an invalid bc. */
+ * polished by Newton.  VBI_EINVAL for n < 1, an invalid bc or beta NULL;
+ * VBI_ENOMEM when GSL cannot allocate its solver. */
 int vbi_roots_beta(vbi_bc bc, int n, double *beta);
 
 /* Root, sigma, 1 - sigma, P, Q and norm of mode n. */
@@ -79,18 +80,29 @@ int vbi_roots_shape_init(vbi_bc bc, int n, vbi_roots_shape *shape);
 
 /* Mode shape and its x-derivatives at x (m) on a beam of length L (m):
  * d[k] = d^k Phi / dx^k for k = 0..3 (units 1/m^k).  x may be anywhere in
- * [0, L]; outside it the analytic continuation is returned. */
+ * [0, L]; outside it the analytic continuation is returned, and
+ * VBI_ERANGE where that is not a finite double (nothing is written). */
 int vbi_roots_phi(const vbi_roots_shape *shape, double L, double x,
                   double d[4]);
 
-/* Any single derivative order k >= 0 of Phi at x. */
+/* Any single derivative order k >= 0 of Phi at x; VBI_ERANGE (nothing
+ * written) when the value is not a finite double (a^k or the continuation
+ * overflows). */
 int vbi_roots_phi_deriv(const vbi_roots_shape *shape, double L, double x,
                         int k, double *value);
 
 /* Checks a bridge: L, EI, mbar > 0 and finite, xi_b in [0, 1). */
 int vbi_roots_bridge_check(const vbi_bridge *bridge);
 
-/* Modes 1..N of a bridge into out[0..N-1]. */
+/* The same checks for N modes of support bc, plus bc valid, N in
+ * 1..VBI_MODES_MAX and every frequency omega_1..omega_N a normal finite
+ * double.  VBI_SUCCESS with buf set to "", or VBI_EINVAL with the first
+ * reason in buf (NULL or size 0: no text), naming the field: "bc",
+ * "modes", "bridge.L", "bridge.EI", "bridge.mbar", "bridge.xi_b". */
+int vbi_roots_bridge_why(vbi_bc bc, const vbi_bridge *bridge, int N, char *buf, size_t size);
+
+/* Modes 1..N of a bridge into out[0..N-1]; VBI_ERANGE when a frequency is
+ * not finite. */
 int vbi_roots_bridge_modes(vbi_bc bc, const vbi_bridge *bridge, int N,
                            vbi_roots_mode *out);
 

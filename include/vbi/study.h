@@ -1,50 +1,201 @@
-/* vbi/study.h: one VBI scenario end to end, as the paper's studies use it.
+/* vbi/study.h: the pipelines of the toolkit, from a parameter set or a
+ * recorded signal to results: records, spectra, identified frequencies,
+ * scalar statistics, the paper's scenario study, the decoupling report,
+ * and batches of scenarios run in parallel.
  *
- * For a parameter set: the exact response over the crossing (0 <= t < T,
- * step dt), the spectra of the bridge acceleration at a sensor point and of
- * the vehicle acceleration, the first K bridge frequencies read from each,
- * max|a_v| and the decoupling ratio max|a_v|/g, the largest bridge
- * deflection at the sensor, and the attenuation of the vehicle's PSD peak
- * from mode 1 to mode K (the paper's "PSD drops to 12.7 %").
+ * A study (vbi_study) is the configuration of a reading (window, padding,
+ * detrending, interpolation, methods, K modes) bound to an FFT plan for
+ * one record length: as in FFTW the plan is the configuration, so the two
+ * cannot disagree.  Making one plans (FFTW's planner is not thread-safe:
+ * make studies before parallel work); using one (run, spectrum, identify,
+ * decoupling) is safe from several threads at once.
  *
- * Planning is separate from execution: vbi_study_plan makes the FFTW plan
- * for a scenario's record length; vbi_study_run executes with it and may be
- * called from several threads at once with the same plan.
+ * Records sample t_k = k dt.  A scenario's record is the crossing,
+ * 0 <= t_k < T = L / v (the paper's), at the configuration's dt.
  */
 #ifndef VBI_STUDY_H
 #define VBI_STUDY_H
 
 #include "vbi/analytic.h"
 #include "vbi/fft.h"
+#include "vbi/io.h"
+#include "vbi/ode.h"
+#include "vbi/paper.h"
 
 #ifdef __cplusplus
 extern "C" {
 #endif
 
+/* Most modes read by a study (the length of the result arrays). */
 #define VBI_STUDY_MAX_K 10
+/* Working memory one run may take when a configuration gives 0. */
+#define VBI_STUDY_MAX_BYTES_DEFAULT ((size_t)1 << 30)
+
+/* The two readings of the paper's studies. */
+#define VBI_READING_MAP(X)                                                                   \
+  X(VBI_READING_REFINED, "refined",                                                          \
+    "Hann window, 4x padding, linear detrend, parabolic interpolation, bridge peak, vehicle hump midpoint") \
+  X(VBI_READING_PAPER, "paper", "rectangular window, no padding, no detrend, bins, hump trough")
+
+typedef enum { VBI_READING_MAP(VBI_ENUM_ID) } vbi_reading;
+enum { VBI_READING_COUNT = 0 VBI_READING_MAP(VBI_ENUM_ONE) };
+const vbi_enum *vbi_reading_enum(void);
+int vbi_reading_parse(const char *s, vbi_reading *r);
+const char *vbi_reading_name(vbi_reading r);
+
+/* Which solver gives a record. */
+#define VBI_SOLVER_MAP(X)                                                          \
+  X(VBI_SOLVER_EXACT, "exact", "the closed form of the decoupled model")           \
+  X(VBI_SOLVER_COUPLED, "coupled", "the coupled equations integrated by GSL odeiv2 rk8pd")
+
+typedef enum { VBI_SOLVER_MAP(VBI_ENUM_ID) } vbi_solver;
+enum { VBI_SOLVER_COUNT = 0 VBI_SOLVER_MAP(VBI_ENUM_ONE) };
+const vbi_enum *vbi_solver_enum(void);
+int vbi_solver_parse(const char *s, vbi_solver *v);
+const char *vbi_solver_name(vbi_solver v);
 
 typedef struct {
-  double dt;            /* sampling step, s */
+  double dt;            /* sampling step of computed records, s */
   double sensor;        /* bridge sensor point, fraction of L; NaN: the
-                           paper's (ff 0.45, fs 0.5, cf 0.25; ss 0.45) */
+                           paper's (vbi_paper_sensor) */
   int K;                /* modes read, 1..VBI_STUDY_MAX_K */
   vbi_window window;
-  int pad;
+  int pad;              /* zero padding factor, 1..VBI_FFT_MAX_PAD */
   vbi_detrend detrend;
   vbi_interp interp;
   vbi_id_method bridge_method, vehicle_method;
+  size_t max_bytes;     /* working memory of one run; 0: VBI_STUDY_MAX_BYTES_DEFAULT */
 } vbi_study_config;
 
-/* The refined reading: dt 1e-3, K 5, Hann, pad 4, linear detrend,
- * parabolic interpolation, bridge peak, vehicle hump midpoint. */
+/* The refined reading: dt 1e-3, K 5, the paper's sensor, Hann, pad 4,
+ * linear detrend, parabolic interpolation, bridge peak, vehicle hump
+ * midpoint. */
 void vbi_study_config_default(vbi_study_config *c);
 /* The paper's reading: rectangular window, no padding, no detrend, bins
  * read without interpolation, trough of the humps. */
 void vbi_study_config_paper(vbi_study_config *c);
-/* The paper's sensor point for a support (fraction of L): ff 0.45, fs 0.5,
- * cf 0.25; for ss, which the paper does not treat, 0.45 (mid-span is a
- * node of every even mode). */
-double vbi_study_paper_sensor(vbi_bc bc);
+/* Sets the reading fields (window..vehicle_method) of c, keeping the rest. */
+int vbi_study_config_reading(vbi_study_config *c, vbi_reading r);
+/* VBI_SUCCESS, or VBI_EINVAL with the first reason in buf, naming the
+ * field: "dt", "sensor", "K", "window", "pad", "detrend", "interp",
+ * "bridge_method", "vehicle_method". */
+int vbi_study_config_why(const vbi_study_config *c, char *buf, size_t size);
+
+/* ---- the study object ---- */
+
+typedef struct vbi_study vbi_study;
+
+/* A study for records of n samples (n >= VBI_FFT_MIN_SAMPLES).
+ * VBI_EINVAL for an invalid configuration or n; VBI_ENOMEM when the
+ * plan cannot be made or one run would need more than the configuration's
+ * max_bytes (vbi_study_bytes).  Not thread-safe (FFTW's planner). */
+int vbi_study_create(const vbi_study_config *c, size_t n, vbi_study **out);
+void vbi_study_free(vbi_study *s);
+const vbi_study_config *vbi_study_get_config(const vbi_study *s);
+size_t vbi_study_get_samples(const vbi_study *s);
+/* Working memory of one scenario run with a configuration and n samples:
+ * three signals and two spectra. */
+size_t vbi_study_bytes(const vbi_study_config *c, size_t n);
+
+/* Samples of a scenario's record (0 <= t_k < T at c->dt).  VBI_EINVAL for
+ * invalid parameters or configuration; VBI_ENOMEM past VBI_SAMPLES_MAX. */
+int vbi_study_samples(const vbi_analytic_params *p, const vbi_study_config *c, size_t *n);
+/* Whether a scenario can be run: p and c valid, a record of at least
+ * VBI_FFT_MIN_SAMPLES samples, and one run within c's max_bytes.  The
+ * reason names the fields (vbi/common.h); n may be NULL. */
+int vbi_study_scenario_why(const vbi_analytic_params *p, const vbi_study_config *c, size_t *n,
+                           char *buf, size_t size);
+
+/* The samples of any record of span seconds at dt (t_k < span; at least
+ * one), holding `arrays` arrays of n doubles within max_bytes (0: the
+ * default): VBI_SUCCESS with *n, or VBI_EINVAL / VBI_ENOMEM with a reason
+ * naming "dt, bridge.L, v" (what sets the count). */
+int vbi_study_record_why(double span, double dt, size_t arrays, size_t max_bytes, size_t *n,
+                         char *buf, size_t size);
+/* The sensor point (fraction of L) a configuration uses for p. */
+double vbi_study_sensor(const vbi_analytic_params *p, const vbi_study_config *c);
+
+/* ---- any signal: spectrum and identification ---- */
+
+/* The spectrum of x (the study's n samples at step dt), conditioned as
+ * configured.  Statuses of vbi_fft_spectrum. */
+int vbi_study_spectrum(const vbi_study *s, const double *x, double dt, vbi_spectrum *out);
+
+/* The first K modes of p's bridge read from x, a signal of the given kind
+ * (exact, coupled, measured, another solver's), with the configured
+ * method for that kind.  Only p's bc, bridge, modes count and v are used.
+ * out: K results; spectrum: the spectrum taken, or NULL. */
+int vbi_study_identify(const vbi_study *s, const vbi_analytic_params *p, vbi_signal_kind kind,
+                       const double *x, double dt, vbi_id_result *out, vbi_spectrum *spectrum);
+
+/* Every prominent peak of x's spectrum (see vbi_fft_blind), strongest
+ * first: up to cap into out, *count the number found. */
+int vbi_study_blind(const vbi_study *s, const double *x, double dt, double min_rel_prominence,
+                    vbi_blind_peak *out, size_t cap, size_t *count);
+
+/* ---- records ---- */
+
+/* A signal of a scenario: the vehicle or the bridge at x = P L, and a
+ * quantity.  Named as vbi response's columns: "yv", "av", "ab@0.45". */
+typedef struct {
+  vbi_signal_kind kind;
+  double P;            /* fraction of L (bridge) */
+  vbi_quantity quantity;
+} vbi_study_signal;
+
+/* Parses "vehicle" or "bridge@P" (quantity untouched), or "yv", "vv",
+ * "av", "yb@P", "vb@P", "ab@P" (quantity set; *has_quantity = 1).
+ * has_quantity may be NULL.  P must be a number in [0, 1]. */
+int vbi_study_signal_parse(const char *s, vbi_study_signal *sig, int *has_quantity);
+/* The column name ("ab@0.45", the shortest form of P); buf >= 48 bytes. */
+int vbi_study_signal_name(const vbi_study_signal *sig, char *buf, size_t size);
+
+/* The record of n samples at dt of the vehicle (veh) and of bridge points
+ * x[] (out[]), from the closed form or the coupled integrator (ode: its
+ * options, NULL for the defaults; used by VBI_SOLVER_COUPLED only).
+ * Statuses of vbi_analytic_grid and vbi_ode_solve. */
+int vbi_study_response(const vbi_analytic_params *p, vbi_solver solver, const vbi_ode_options *ode,
+                       double dt, size_t n, vbi_signal *veh, size_t npts, const double *x,
+                       vbi_signal *out);
+
+/* One signal of the exact record into x[0..n-1]. */
+int vbi_study_signal_record(const vbi_analytic_params *p, const vbi_study_signal *sig, double dt,
+                            size_t n, double *x);
+
+/* max |x_k| over the samples on the bridge (k dt <= T) and over the whole
+ * record (either output may be NULL). */
+int vbi_study_max_abs(const double *x, size_t n, double dt, double T, double *on_bridge,
+                      double *all);
+
+/* max |a_v| of the exact vehicle over the crossing (samples 0 <= k dt <= T):
+ * the decoupling check max|a_v| / g is *max / p->g. */
+int vbi_study_crossing_max_av(const vbi_analytic_params *p, double dt, double *max);
+
+/* ---- another solver's record against the exact one ---- */
+
+typedef struct {
+  size_t samples;
+  double max_abs_error;          /* max |x - exact| */
+  double max_rel_error;          /* that over max |exact| */
+  double rel_l2_error;           /* ||x - exact|| / ||exact|| */
+  double peak_exact, peak_input; /* the values of largest magnitude */
+  double peak_time_exact, peak_time_input; /* their times, s */
+  int uniform;                   /* steps within VBI_IO_STEP_TOL of the mean */
+  int K;                         /* modes compared when uniform */
+  vbi_id_result exact[VBI_STUDY_MAX_K], input[VBI_STUDY_MAX_K];
+  size_t bad_index;              /* the first time outside the record, on VBI_EINVAL */
+} vbi_study_comparison;
+
+/* Compares samples x at increasing times t (n >= 2) with the exact
+ * signal sig of p at the same times, on 0 <= t <= T + after.  When the
+ * times are uniform, also the first K bridge frequencies read from both
+ * (the refined reading).  VBI_EINVAL (bad_index set, or SIZE_MAX for a bad
+ * argument) when a time lies outside the record; other statuses of the
+ * closed form. */
+int vbi_study_compare(const vbi_analytic_params *p, const vbi_study_signal *sig, const double *t,
+                      const double *x, size_t n, double after, int K, vbi_study_comparison *out);
+
+/* ---- the paper's scenario study ---- */
 
 typedef struct {
   int K;
@@ -58,21 +209,26 @@ typedef struct {
   double psd_drop_pct;     /* 100 (A_K / A_1)^2 of the vehicle peaks */
 } vbi_study_result;
 
-/* Samples of a scenario's record. */
-int vbi_study_samples(const vbi_analytic_params *p, const vbi_study_config *c, size_t *n);
-/* The plan for that record (not thread-safe: FFTW's planner). */
-int vbi_study_plan(const vbi_analytic_params *p, const vbi_study_config *c, vbi_fft_plan **plan);
-/* Runs the scenario; plan from vbi_study_plan for the same record length,
- * or NULL to make (and free) one here, which is then not thread-safe. */
-int vbi_study_run(const vbi_analytic_params *p, const vbi_study_config *c,
-                  const vbi_fft_plan *plan, vbi_study_result *r);
+/* The spectra a run takes (bridge at the sensor, vehicle); release both
+ * with vbi_spectrum_free. */
+typedef struct {
+  vbi_spectrum bridge, vehicle;
+} vbi_study_spectra;
 
-/* The sensor point (fraction of L) a configuration uses for p. */
-double vbi_study_sensor(const vbi_analytic_params *p, const vbi_study_config *c);
+/* For a parameter set whose record has the study's length: the exact
+ * response over the crossing, the spectra of the bridge acceleration at
+ * the sensor and of the vehicle acceleration, the first K frequencies
+ * read from each, max|a_v|, the largest bridge deflection at the sensor,
+ * and the attenuation of the vehicle's peaks from mode 1 to K.
+ * spectra: filled when not NULL.  VBI_EINVAL for invalid parameters or a
+ * record of another length. */
+int vbi_study_run(const vbi_study *s, const vbi_analytic_params *p, vbi_study_result *r,
+                  vbi_study_spectra *spectra);
 
 /* How far the paper's decoupling assumption (|a_v| << g) can be trusted:
- * the decoupled closed form against the coupled equations integrated by
- * vbi_ode_solve at tolerance tol, over the same record. */
+ * the decoupled closed form against the coupled equations integrated at
+ * tolerance tol (vbi_ode_solve; step limit max_steps, 0 for the default),
+ * over the same record. */
 typedef struct {
   double d_yv, d_av, d_yb, d_ab;  /* max |coupled - decoupled| / max |decoupled| */
   double df_bridge_pct, df_vehicle_pct; /* largest |shift| of a frequency identified in
@@ -82,23 +238,48 @@ typedef struct {
   vbi_study_result decoupled, coupled;
 } vbi_study_decoupling_report;
 
-/* plan: as for vbi_study_run (NULL makes one here, which is then not
- * thread-safe). */
-int vbi_study_decoupling(const vbi_analytic_params *p, const vbi_study_config *c,
-                         const vbi_fft_plan *plan, double tol, vbi_study_decoupling_report *rep);
+int vbi_study_decoupling(const vbi_study *s, const vbi_analytic_params *p, double tol,
+                         size_t max_steps, vbi_study_decoupling_report *rep);
 
-/* The paper's printed values for a support (ff, fs, cf; VBI_ENOTFOUND for
- * ss, which the paper does not treat): Table 1 frequencies, Tables 2-4
- * identified frequencies from the bridge and the vehicle, and the max|a_v|
- * of its section 3. */
+/* The parameters of one of the paper's cases (the baseline with the
+ * case's changes). */
+int vbi_study_paper_case(const vbi_paper_case *c, vbi_analytic_params *p);
+
+/* ---- batches ---- */
+
+/* One scenario of a batch: called from several threads at once, with the
+ * study for its record length and its index; returns a status. */
+typedef int (*vbi_study_job)(const vbi_study *s, const vbi_analytic_params *p, size_t index,
+                             void *data);
+
 typedef struct {
-  vbi_bc bc;
-  double sensor;     /* fraction of L */
-  double f_table1[5], bridge[5], vehicle[5]; /* Hz */
-  double max_av;     /* m/s^2 */
-} vbi_study_paper_baseline;
+  vbi_study_job job;
+  void *data;     /* passed to job */
+  double weight;  /* memory of one job in units of vbi_study_bytes (1 for a run) */
+  /* Called after each finished scenario with the count done; calls are
+   * serialised.  NULL for none. */
+  void (*progress)(size_t done, size_t total, void *data);
+  void *progress_data;
+} vbi_study_batch_job;
 
-int vbi_study_paper(vbi_bc bc, vbi_study_paper_baseline *out);
+/* Runs job on every scenario ps[0..n-1] in parallel (OpenMP; no more
+ * threads at once than the configuration's max_bytes allows), with one
+ * study per distinct record length, made first.  status[i] receives each
+ * scenario's status (may be NULL).  Returns VBI_SUCCESS when every one
+ * succeeded, else the first failure's status in index order. */
+int vbi_study_batch(const vbi_study_config *c, const vbi_analytic_params *ps, size_t n,
+                    const vbi_study_batch_job *job, int *status);
+
+/* Ready-made jobs: vbi_study_run into ((vbi_study_result *)data)[index],
+ * and vbi_study_decoupling into the reports of a vbi_study_decoupling_jobs. */
+int vbi_study_job_run(const vbi_study *s, const vbi_analytic_params *p, size_t index, void *data);
+typedef struct {
+  double tol;
+  size_t max_steps;
+  vbi_study_decoupling_report *reports;
+} vbi_study_decoupling_jobs;
+int vbi_study_job_decoupling(const vbi_study *s, const vbi_analytic_params *p, size_t index,
+                             void *data);
 
 #ifdef __cplusplus
 }

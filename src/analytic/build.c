@@ -19,12 +19,12 @@
 typedef struct {
   double complex phi, kappa; /* coefficient, exponent (1/s) */
   double tau;                /* origin, s */
-  vbi_tag tag;
+  vbi__tag tag;
 } piece;
 
 static int shape_pieces(const vbi_roots_mode *m, double v, double T, piece *pc) {
   double av = m->a * v;
-  const vbi_tag ti = {1, 0, 0, 0}, tmi = {-1, 0, 0, 0}, tr = {0, 1, 0, 0}, tmr = {0, -1, 0, 0};
+  const vbi__tag ti = {1, 0, 0, 0}, tmi = {-1, 0, 0, 0}, tr = {0, 1, 0, 0}, tmr = {0, -1, 0, 0};
   if (m->shape.bc == VBI_BC_SS) {
     pc[0] = (piece){-0.5 * I, I * av, 0.0, ti};
     pc[1] = (piece){0.5 * I, -I * av, 0.0, tmi};
@@ -38,18 +38,18 @@ static int shape_pieces(const vbi_roots_mode *m, double v, double T, piece *pc) 
   return 4;
 }
 
-static vbi_tag tag_add(vbi_tag a, vbi_tag b) {
-  vbi_tag t = {(signed char)(a.ni + b.ni), (signed char)(a.nr + b.nr),
+static vbi__tag tag_add(vbi__tag a, vbi__tag b) {
+  vbi__tag t = {(signed char)(a.ni + b.ni), (signed char)(a.nr + b.nr),
                (unsigned char)(a.pole | b.pole), (unsigned char)(a.veh | b.veh)};
   return t;
 }
 
 /* Free vibration from (y, y') at T with poles r, conj r: Re[2A e^{r(t-T)}]. */
 static int free_series(double y, double yd, double complex r, double T, int mode,
-                       vbi_tag tag, vbi_series *s) {
+                       vbi__tag tag, vbi__series *s) {
   double complex r2 = conj(r), A = (yd - r2 * y) / (r - r2);
-  vbi_xterm x = {2.0 * A, r, T, mode, tag};
-  return vbi_series_push(s, &x);
+  vbi__xterm x = {2.0 * A, r, T, mode, tag};
+  return vbi__series_push(s, &x);
 }
 
 static int build_mode(vbi_analytic *S, int n) {
@@ -57,22 +57,22 @@ static int build_mode(vbi_analytic *S, int n) {
   const vbi_analytic_params *p = &S->p;
   double T = S->info.T, wv = S->info.omega_v, xv = S->info.xi_v;
   double complex r1 = -m->xi * m->omega + I * m->omega_d, r2 = conj(r1);
-  double complex rv1 = -xv * wv + I * wv * sqrt(1.0 - xv * xv), rv2 = conj(rv1);
-  const vbi_tag tpole = {0, 0, 1, 0}, tveh = {0, 0, 0, 1};
+  double complex rv1 = vbi__pole(wv, xv), rv2 = conj(rv1);
+  const vbi__tag tpole = {0, 0, 1, 0}, tveh = {0, 0, 0, 1};
   piece pc[4];
   int np = shape_pieces(m, p->v, T, pc);
   double F = -p->mv * p->g / (p->bridge.mbar * m->A);
   int status;
 
   for (int j = 0; j < np; j++) {
-    vbi_dd b = {F * pc[j].phi, -pc[j].kappa * pc[j].tau, 3,
+    vbi__dd b = {F * pc[j].phi, -pc[j].kappa * pc[j].tau, 3,
                 {pc[j].kappa, r1, r2}, {pc[j].tag, tpole, tpole}};
-    if ((status = vbi_dd_expand(&b, T, n, &S->bridge[n - 1]))) return status;
+    if ((status = vbi__dd_expand(&b, T, n, &S->bridge[n - 1]))) return status;
     for (int i = 0; i < np; i++) {
       double complex c = b.c * pc[i].phi, ell = b.ell - pc[i].kappa * pc[i].tau;
       double complex damp = 2.0 * xv * wv;
       double complex kt = (p->contact == VBI_CONTACT_TOTAL) ? pc[i].kappa : 0.0;
-      vbi_dd va, vb;
+      vbi__dd va, vb;
       va.nn = 5;
       vb.nn = 4;
       for (int q = 0; q < 3; q++) {
@@ -95,13 +95,13 @@ static int build_mode(vbi_analytic *S, int n) {
       vb.tag[0] = va.tag[0];
       vb.tag[1] = va.tag[1];
       vb.tag[2] = vb.tag[3] = tveh;
-      if ((status = vbi_dd_expand(&va, T, n, &S->vehicle))) return status;
-      if ((status = vbi_dd_expand(&vb, T, n, &S->vehicle))) return status;
+      if ((status = vbi__dd_expand(&va, T, n, &S->vehicle))) return status;
+      if ((status = vbi__dd_expand(&vb, T, n, &S->vehicle))) return status;
     }
   }
-  if ((status = vbi_series_merge(&S->bridge[n - 1]))) return status;
-  double z = vbi_series_eval(&S->bridge[n - 1], T, 0);
-  double zd = vbi_series_eval(&S->bridge[n - 1], T, 1);
+  if ((status = vbi__series_merge(&S->bridge[n - 1]))) return status;
+  double z = vbi__series_eval(&S->bridge[n - 1], T, 0);
+  double zd = vbi__series_eval(&S->bridge[n - 1], T, 1);
   return free_series(z, zd, r1, T, n, tpole, &S->bridge_after[n - 1]);
 }
 
@@ -110,26 +110,26 @@ int vbi_analytic_build(const vbi_analytic_params *p, vbi_analytic **out) {
   *out = NULL;
   int status = vbi_analytic_params_check(p);
   if (status) return status;
-  vbi_analytic *S = calloc(1, sizeof *S);
+  vbi_analytic *S = vbi__calloc(1, sizeof *S);
   if (!S) return VBI_ENOMEM;
   S->p = *p;
   vbi_analytic_params_info(p, &S->info);
   S->N = p->modes;
-  S->modes = calloc((size_t)S->N, sizeof *S->modes);
-  S->bridge = calloc((size_t)S->N, sizeof *S->bridge);
-  S->bridge_after = calloc((size_t)S->N, sizeof *S->bridge_after);
+  S->modes = vbi__calloc((size_t)S->N, sizeof *S->modes);
+  S->bridge = vbi__calloc((size_t)S->N, sizeof *S->bridge);
+  S->bridge_after = vbi__calloc((size_t)S->N, sizeof *S->bridge_after);
   if (!S->modes || !S->bridge || !S->bridge_after) {
     vbi_analytic_free(S);
     return VBI_ENOMEM;
   }
   status = vbi_roots_bridge_modes(p->bc, &p->bridge, S->N, S->modes);
   for (int n = 1; !status && n <= S->N; n++) status = build_mode(S, n);
-  if (!status) status = vbi_series_merge(&S->vehicle);
+  if (!status) status = vbi__series_merge(&S->vehicle);
   if (!status) {
-    double T = S->info.T, wv = S->info.omega_v, xv = S->info.xi_v;
-    double complex rv1 = -xv * wv + I * wv * sqrt(1.0 - xv * xv);
-    const vbi_tag tveh = {0, 0, 0, 1};
-    double y = vbi_series_eval(&S->vehicle, T, 0), yd = vbi_series_eval(&S->vehicle, T, 1);
+    double T = S->info.T;
+    double complex rv1 = vbi__pole(S->info.omega_v, S->info.xi_v);
+    const vbi__tag tveh = {0, 0, 0, 1};
+    double y = vbi__series_eval(&S->vehicle, T, 0), yd = vbi__series_eval(&S->vehicle, T, 1);
     if (!isfinite(y) || !isfinite(yd)) status = VBI_ERANGE;
     else status = free_series(y, yd, rv1, T, 0, tveh, &S->vehicle_after);
   }
@@ -144,13 +144,13 @@ int vbi_analytic_build(const vbi_analytic_params *p, vbi_analytic **out) {
 void vbi_analytic_free(vbi_analytic *S) {
   if (!S) return;
   for (int n = 0; n < S->N; n++) {
-    if (S->bridge) vbi_series_free(&S->bridge[n]);
-    if (S->bridge_after) vbi_series_free(&S->bridge_after[n]);
+    if (S->bridge) vbi__series_free(&S->bridge[n]);
+    if (S->bridge_after) vbi__series_free(&S->bridge_after[n]);
   }
-  vbi_series_free(&S->vehicle);
-  vbi_series_free(&S->vehicle_after);
-  free(S->bridge);
-  free(S->bridge_after);
-  free(S->modes);
-  free(S);
+  vbi__series_free(&S->vehicle);
+  vbi__series_free(&S->vehicle_after);
+  vbi__free(S->bridge);
+  vbi__free(S->bridge_after);
+  vbi__free(S->modes);
+  vbi__free(S);
 }

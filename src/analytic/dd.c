@@ -1,6 +1,6 @@
 /* Expansion of divided-difference terms (see series.h).
  *
- * Nodes closer than VBI_CLUSTER_THETA / T are grouped (single linkage).  A
+ * Nodes closer than VBI__CLUSTER_THETA / T are grouped (single linkage).  A
  * lone node j contributes the partial fraction
  *   c e^{ell} e^{l_j t} / prod_{i != j} (l_j - l_i),
  * stored as c e^{ell + l_j tau} / prod * e^{l_j (t - tau)} so that neither
@@ -39,11 +39,11 @@ static double complex hk(const double complex *x, int a, int b, int k) {
   return k == 1 ? s1 : 0.5 * (s1 * s1 + s2);
 }
 
-static int make_cterm(const vbi_dd *d, const int *mem, int m1,
+static int make_cterm(const vbi__dd *d, const int *mem, int m1,
                       const int *other, int no, double T, int mode,
-                      vbi_series *s) {
-  vbi_cterm ct;
-  double complex x[VBI_DD_MAXNODES], u[VBI_DD_MAXNODES], mu = 0;
+                      vbi__series *s) {
+  vbi__cterm ct;
+  double complex x[VBI__DD_MAXNODES], u[VBI__DD_MAXNODES], mu = 0;
   for (int i = 0; i < m1; i++) {
     x[i] = d->node[mem[i]];
     mu += x[i];
@@ -61,14 +61,14 @@ static int make_cterm(const vbi_dd *d, const int *mem, int m1,
   ct.tag = d->tag[mem[0]];
 
   /* h_j(u_0..u_p) / (j+p)!  by H[p][j] = H[p-1][j] + u_p H[p][j-1]. */
-  double complex H[VBI_TAYLOR_TERMS];
-  for (int j = 0; j < VBI_TAYLOR_TERMS; j++) H[j] = (j == 0) ? 1 : H[j - 1] * u[0];
+  double complex H[VBI__TAYLOR_TERMS];
+  for (int j = 0; j < VBI__TAYLOR_TERMS; j++) H[j] = (j == 0) ? 1 : H[j - 1] * u[0];
   for (int p = 0; p < m1; p++) {
     if (p > 0)
-      for (int j = 1; j < VBI_TAYLOR_TERMS; j++) H[j] += u[p] * H[j - 1];
+      for (int j = 1; j < VBI__TAYLOR_TERMS; j++) H[j] += u[p] * H[j - 1];
     double inv_fact = 1.0; /* 1/(j+p)! built up from 1/p! */
     for (int q = 2; q <= p; q++) inv_fact /= q;
-    for (int j = 0; j < VBI_TAYLOR_TERMS; j++) {
+    for (int j = 0; j < VBI__TAYLOR_TERMS; j++) {
       if (j > 0) inv_fact /= (j + p);
       ct.h[p][j] = H[j] * inv_fact;
     }
@@ -76,11 +76,11 @@ static int make_cterm(const vbi_dd *d, const int *mem, int m1,
 
   /* Tables R[a][b] = (z^k w)[x_a..x_b], composed factor by factor. */
   for (int k = 0; k < 3; k++) {
-    double complex R[VBI_DD_MAXNODES][VBI_DD_MAXNODES] = {{0}};
+    double complex R[VBI__DD_MAXNODES][VBI__DD_MAXNODES] = {{0}};
     for (int a = 0; a < m1; a++)
       for (int b = a; b < m1; b++) R[a][b] = hk(x, a, b, k - (b - a));
     for (int o = 0; o < no; o++) {
-      double complex lam = d->node[other[o]], W[VBI_DD_MAXNODES][VBI_DD_MAXNODES];
+      double complex lam = d->node[other[o]], W[VBI__DD_MAXNODES][VBI__DD_MAXNODES];
       for (int a = 0; a < m1; a++) {
         double complex prod = 1;
         for (int b = a; b < m1; b++) {
@@ -88,7 +88,7 @@ static int make_cterm(const vbi_dd *d, const int *mem, int m1,
           W[a][b] = (((b - a) & 1) ? -1.0 : 1.0) / prod;
         }
       }
-      double complex Rn[VBI_DD_MAXNODES][VBI_DD_MAXNODES] = {{0}};
+      double complex Rn[VBI__DD_MAXNODES][VBI__DD_MAXNODES] = {{0}};
       for (int a = 0; a < m1; a++)
         for (int b = a; b < m1; b++)
           for (int p = a; p <= b; p++) Rn[a][b] += R[a][p] * W[p][b];
@@ -100,7 +100,7 @@ static int make_cterm(const vbi_dd *d, const int *mem, int m1,
 
   if (s->nc == s->capc) {
     size_t cap = s->capc ? 2 * s->capc : 8;
-    vbi_cterm *nc = realloc(s->c, cap * sizeof *nc);
+    vbi__cterm *nc = vbi__realloc(s->c, cap * sizeof *nc);
     if (!nc) return VBI_ENOMEM;
     s->c = nc;
     s->capc = cap;
@@ -109,19 +109,19 @@ static int make_cterm(const vbi_dd *d, const int *mem, int m1,
   return VBI_SUCCESS;
 }
 
-int vbi_dd_expand(const vbi_dd *d, double T, int mode, vbi_series *s) {
-  int nn = d->nn, parent[VBI_DD_MAXNODES];
-  if (nn < 1 || nn > VBI_DD_MAXNODES || !(T > 0)) return VBI_EINVAL;
+int vbi__dd_expand(const vbi__dd *d, double T, int mode, vbi__series *s) {
+  int nn = d->nn, parent[VBI__DD_MAXNODES];
+  if (nn < 1 || nn > VBI__DD_MAXNODES || !(T > 0)) return VBI_EINVAL;
   if (d->c == 0) return VBI_SUCCESS;
   for (int i = 0; i < nn; i++) parent[i] = i;
   for (int i = 0; i < nn; i++)
     for (int j = i + 1; j < nn; j++)
-      if (cabs(d->node[i] - d->node[j]) * T < VBI_CLUSTER_THETA)
+      if (cabs(d->node[i] - d->node[j]) * T < VBI__CLUSTER_THETA)
         parent[find(parent, i)] = find(parent, j);
 
   for (int r = 0; r < nn; r++) {
     if (find(parent, r) != r) continue;
-    int mem[VBI_DD_MAXNODES], other[VBI_DD_MAXNODES], m1 = 0, no = 0;
+    int mem[VBI__DD_MAXNODES], other[VBI__DD_MAXNODES], m1 = 0, no = 0;
     for (int i = 0; i < nn; i++) {
       if (find(parent, i) == r) mem[m1++] = i;
       else other[no++] = i;
@@ -131,7 +131,7 @@ int vbi_dd_expand(const vbi_dd *d, double T, int mode, vbi_series *s) {
       int j = mem[0];
       double complex lj = d->node[j], prod = 1;
       for (int o = 0; o < no; o++) prod *= lj - d->node[other[o]];
-      vbi_xterm xt;
+      vbi__xterm xt;
       xt.tau = creal(lj) > 0 ? T : 0.0;
       double complex E = d->ell + lj * xt.tau;
       if (creal(E) < LOG_TINY) continue;
@@ -140,7 +140,7 @@ int vbi_dd_expand(const vbi_dd *d, double T, int mode, vbi_series *s) {
       xt.s = lj;
       xt.mode = mode;
       xt.tag = d->tag[j];
-      status = vbi_series_push(s, &xt);
+      status = vbi__series_push(s, &xt);
     } else {
       status = make_cterm(d, mem, m1, other, no, T, mode, s);
     }
@@ -149,7 +149,7 @@ int vbi_dd_expand(const vbi_dd *d, double T, int mode, vbi_series *s) {
   return VBI_SUCCESS;
 }
 
-void vbi_cterm_eval3(const vbi_cterm *c, double t, double out[3]) {
+void vbi__cterm_eval3(const vbi__cterm *c, double t, double out[3]) {
   double complex E = c->mu * (t - c->tau), sum[3] = {0, 0, 0};
   if (creal(E) < LOG_TINY) {
     out[0] = out[1] = out[2] = 0.0;
@@ -157,7 +157,7 @@ void vbi_cterm_eval3(const vbi_cterm *c, double t, double out[3]) {
   }
   for (int p = 0; p < c->m1; p++) {
     double complex poly = 0;
-    for (int j = VBI_TAYLOR_TERMS - 1; j >= 0; j--) poly = poly * t + c->h[p][j];
+    for (int j = VBI__TAYLOR_TERMS - 1; j >= 0; j--) poly = poly * t + c->h[p][j];
     for (int q = 0; q < p; q++) poly *= t;
     for (int k = 0; k < 3; k++) sum[k] += poly * c->G[k][p];
   }
@@ -165,8 +165,8 @@ void vbi_cterm_eval3(const vbi_cterm *c, double t, double out[3]) {
   for (int k = 0; k < 3; k++) out[k] = creal(f * sum[k]);
 }
 
-double vbi_cterm_eval(const vbi_cterm *c, double t, int k) {
+double vbi__cterm_eval(const vbi__cterm *c, double t, int k) {
   double v[3];
-  vbi_cterm_eval3(c, t, v);
+  vbi__cterm_eval3(c, t, v);
   return v[k];
 }

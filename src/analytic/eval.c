@@ -17,9 +17,9 @@ int vbi_analytic_get_mode(const vbi_analytic *s, int n, vbi_roots_mode *mode) {
   return VBI_SUCCESS;
 }
 
-static void eval3(const vbi_series *ser, double t, double w, vbi_state *acc) {
+static void eval3(const vbi__series *ser, double t, double w, vbi_state *acc) {
   double v[3];
-  vbi_series_eval3(ser, t, v);
+  vbi__series_eval3(ser, t, v);
   acc->y += w * v[0];
   acc->v += w * v[1];
   acc->a += w * v[2];
@@ -43,15 +43,16 @@ int vbi_analytic_bridge_at(const vbi_analytic *s, double x, double t, vbi_state 
   vbi_state st = {0, 0, 0};
   for (int n = 0; n < s->N; n++) {
     double phi;
-    vbi_roots_phi_deriv(&s->modes[n].shape, s->p.bridge.L, x, 0, &phi);
+    int status = vbi_roots_phi_deriv(&s->modes[n].shape, s->p.bridge.L, x, 0, &phi);
+    if (status) return status;
     eval3(t <= s->info.T ? &s->bridge[n] : &s->bridge_after[n], t, phi, &st);
   }
   *out = st;
   return check_state(out);
 }
 
-typedef int (*kernel_fn)(const vbi_series *, double, size_t, size_t,
-                         const vbi_grid_out *, size_t);
+typedef int (*kernel_fn)(const vbi__series *, double, size_t, size_t,
+                         const vbi__grid_out *, size_t);
 
 static void zero(double *a, size_t n) {
   if (a) memset(a, 0, n * sizeof *a);
@@ -69,23 +70,24 @@ static int grid(const vbi_analytic *s, double dt, size_t n, vbi_signal *veh,
   if (!s || !(dt > 0) || !isfinite(dt) || (npts && (!x || !out))) return VBI_EINVAL;
   for (size_t p = 0; p < npts; p++)
     if (!isfinite(x[p]) || x[p] < 0 || x[p] > s->p.bridge.L) return VBI_EINVAL;
-  if (n > (size_t)1 << 40) return VBI_ENOMEM;
+  if (n > VBI_SAMPLES_MAX) return VBI_ENOMEM;
   /* Samples k < kT lie on the bridge (t_k <= T). */
-  double T = s->info.T;
-  size_t kT = (size_t)fmin((double)n, floor(T / dt) + 1.0);
-  while (kT > 0 && (double)(kT - 1) * dt > T) kT--;
-  while (kT < n && (double)kT * dt <= T) kT++;
-  int status = VBI_SUCCESS;
+  size_t kT;
+  int status = vbi_sample_count(s->info.T, dt, VBI_SAMPLES_THROUGH, &kT);
+  if (status == VBI_ENOMEM) kT = n;
+  else if (status) return status;
+  if (kT > n) kT = n;
+  status = VBI_SUCCESS;
   if (veh) {
     zero(veh->y, n);
     zero(veh->v, n);
     zero(veh->a, n);
-    vbi_grid_out o = {&s->vehicle, 1.0, veh->y, veh->v, veh->a};
+    vbi__grid_out o = {&s->vehicle, 1.0, veh->y, veh->v, veh->a};
     status = kern(&s->vehicle, dt, 0, kT, &o, 1);
     o.ser = &s->vehicle_after;
     if (!status) status = kern(&s->vehicle_after, dt, kT, n, &o, 1);
   }
-  vbi_grid_out *outs = npts ? malloc(npts * sizeof *outs) : NULL;
+  vbi__grid_out *outs = npts ? vbi__malloc(npts * sizeof *outs) : NULL;
   if (npts && !outs) return VBI_ENOMEM;
   for (size_t p = 0; p < npts; p++) {
     zero(out[p].y, n);
@@ -93,16 +95,17 @@ static int grid(const vbi_analytic *s, double dt, size_t n, vbi_signal *veh,
     zero(out[p].a, n);
   }
   for (int m = 0; !status && npts && m < s->N; m++) {
-    for (size_t p = 0; p < npts; p++) {
-      double phi;
-      vbi_roots_phi_deriv(&s->modes[m].shape, s->p.bridge.L, x[p], 0, &phi);
-      outs[p] = (vbi_grid_out){&s->bridge[m], phi, out[p].y, out[p].v, out[p].a};
+    for (size_t p = 0; p < npts && !status; p++) {
+      double phi = 0;
+      status = vbi_roots_phi_deriv(&s->modes[m].shape, s->p.bridge.L, x[p], 0, &phi);
+      outs[p] = (vbi__grid_out){&s->bridge[m], phi, out[p].y, out[p].v, out[p].a};
     }
+    if (status) break;
     status = kern(&s->bridge[m], dt, 0, kT, outs, npts);
     for (size_t p = 0; p < npts; p++) outs[p].ser = &s->bridge_after[m];
     if (!status) status = kern(&s->bridge_after[m], dt, kT, n, outs, npts);
   }
-  free(outs);
+  vbi__free(outs);
   if (status) return status;
   if (veh && !(finite_all(veh->y, n) && finite_all(veh->v, n) && finite_all(veh->a, n)))
     return VBI_ERANGE;
@@ -114,11 +117,11 @@ static int grid(const vbi_analytic *s, double dt, size_t n, vbi_signal *veh,
 
 int vbi_analytic_grid(const vbi_analytic *s, double dt, size_t n, vbi_signal *veh,
                       size_t npts, const double *x, vbi_signal *out) {
-  return grid(s, dt, n, veh, npts, x, out, vbi_series_grid);
+  return grid(s, dt, n, veh, npts, x, out, vbi__series_grid);
 }
 
 int vbi_analytic_grid_direct(const vbi_analytic *s, double dt, size_t n,
                              vbi_signal *veh, size_t npts, const double *x,
                              vbi_signal *out) {
-  return grid(s, dt, n, veh, npts, x, out, vbi_series_grid_direct);
+  return grid(s, dt, n, veh, npts, x, out, vbi__series_grid_direct);
 }

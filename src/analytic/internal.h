@@ -10,10 +10,10 @@ struct vbi_analytic {
   vbi_analytic_info info;
   int N;
   vbi_roots_mode *modes;   /* N */
-  vbi_series *bridge;      /* N: z_n(t) on 0 <= t <= T */
-  vbi_series *bridge_after; /* N: z_n(t) for t > T (free vibration) */
-  vbi_series vehicle;      /* y_v(t) on 0 <= t <= T */
-  vbi_series vehicle_after; /* y_v(t) for t > T (rigid ground) */
+  vbi__series *bridge;      /* N: z_n(t) on 0 <= t <= T */
+  vbi__series *bridge_after; /* N: z_n(t) for t > T (free vibration) */
+  vbi__series vehicle;      /* y_v(t) on 0 <= t <= T */
+  vbi__series vehicle_after; /* y_v(t) for t > T (rigid ground) */
 };
 
 #endif

@@ -19,17 +19,17 @@
 #define LOG_DROP (-600.0)
 #define LOG_DENORMAL (-700.0)
 
-void vbi_series_free(vbi_series *s) {
+void vbi__series_free(vbi__series *s) {
   if (!s) return;
-  free(s->x);
-  free(s->c);
+  vbi__free(s->x);
+  vbi__free(s->c);
   memset(s, 0, sizeof *s);
 }
 
-int vbi_series_push(vbi_series *s, const vbi_xterm *x) {
+int vbi__series_push(vbi__series *s, const vbi__xterm *x) {
   if (s->nx == s->capx) {
     size_t cap = s->capx ? 2 * s->capx : 16;
-    vbi_xterm *nx = realloc(s->x, cap * sizeof *nx);
+    vbi__xterm *nx = vbi__realloc(s->x, cap * sizeof *nx);
     if (!nx) return VBI_ENOMEM;
     s->x = nx;
     s->capx = cap;
@@ -39,7 +39,7 @@ int vbi_series_push(vbi_series *s, const vbi_xterm *x) {
 }
 
 static int cmp_xterm(const void *pa, const void *pb) {
-  const vbi_xterm *a = pa, *b = pb;
+  const vbi__xterm *a = pa, *b = pb;
   double d[3] = {creal(a->s) - creal(b->s), cimag(a->s) - cimag(b->s), a->tau - b->tau};
   for (int i = 0; i < 3; i++) {
     if (d[i] < 0) return -1;
@@ -48,19 +48,19 @@ static int cmp_xterm(const void *pa, const void *pb) {
   return 0;
 }
 
-int vbi_series_merge(vbi_series *s) {
+int vbi__series_merge(vbi__series *s) {
   for (size_t i = 0; i < s->nx; i++) {
-    vbi_xterm *x = &s->x[i];
+    vbi__xterm *x = &s->x[i];
     if (cimag(x->s) < 0) {
       x->s = conj(x->s);
       x->c = conj(x->c);
       x->tag.ni = (signed char)-x->tag.ni;
     }
   }
-  qsort(s->x, s->nx, sizeof *s->x, cmp_xterm);
+  if (s->nx > 1) qsort(s->x, s->nx, sizeof *s->x, cmp_xterm);
   size_t w = 0;
   for (size_t i = 0; i < s->nx;) {
-    vbi_xterm acc = s->x[i];
+    vbi__xterm acc = s->x[i];
     size_t j = i + 1;
     for (; j < s->nx && cmp_xterm(&s->x[j], &acc) == 0; j++) {
       acc.c += s->x[j].c;
@@ -74,14 +74,18 @@ int vbi_series_merge(vbi_series *s) {
   return VBI_SUCCESS;
 }
 
+double complex vbi__pole(double omega, double xi) {
+  return -xi * omega + I * omega * sqrt(1.0 - xi * xi);
+}
+
 static double complex spow(double complex s, int k) {
   return k == 0 ? 1 : (k == 1 ? s : s * s);
 }
 
-void vbi_series_eval3(const vbi_series *s, double t, double out[3]) {
+void vbi__series_eval3(const vbi__series *s, double t, double out[3]) {
   out[0] = out[1] = out[2] = 0.0;
   for (size_t j = 0; j < s->nx; j++) {
-    const vbi_xterm *x = &s->x[j];
+    const vbi__xterm *x = &s->x[j];
     double complex E = x->s * (t - x->tau);
     if (creal(E) < LOG_DENORMAL) continue;
     double complex e = x->c * cexp(E);
@@ -91,28 +95,28 @@ void vbi_series_eval3(const vbi_series *s, double t, double out[3]) {
   }
   for (size_t j = 0; j < s->nc; j++) {
     double v[3];
-    vbi_cterm_eval3(&s->c[j], t, v);
+    vbi__cterm_eval3(&s->c[j], t, v);
     for (int k = 0; k < 3; k++) out[k] += v[k];
   }
 }
 
-double vbi_series_eval(const vbi_series *s, double t, int k) {
+double vbi__series_eval(const vbi__series *s, double t, int k) {
   double v[3];
-  vbi_series_eval3(s, t, v);
+  vbi__series_eval3(s, t, v);
   return v[k];
 }
 
-static double *slot(const vbi_grid_out *o, int k) {
+static double *slot(const vbi__grid_out *o, int k) {
   return k == 0 ? o->y : (k == 1 ? o->v : o->a);
 }
 
 /* Confluent terms are few (resonances only): direct evaluation. */
-static void grid_cterms(const vbi_series *ser, double dt, size_t k0, size_t k1,
-                        const vbi_grid_out *outs, size_t nouts) {
+static void grid_cterms(const vbi__series *ser, double dt, size_t k0, size_t k1,
+                        const vbi__grid_out *outs, size_t nouts) {
   for (size_t c = 0; c < ser->nc; c++)
     for (size_t i = k0; i < k1; i++) {
       double val[3];
-      vbi_cterm_eval3(&ser->c[c], (double)i * dt, val);
+      vbi__cterm_eval3(&ser->c[c], (double)i * dt, val);
       for (size_t o = 0; o < nouts; o++)
         for (int k = 0; k < 3; k++) {
           double *dst = slot(&outs[o], k);
@@ -121,11 +125,11 @@ static void grid_cterms(const vbi_series *ser, double dt, size_t k0, size_t k1,
     }
 }
 
-int vbi_series_grid_direct(const vbi_series *ser, double dt, size_t k0,
-                           size_t k1, const vbi_grid_out *outs, size_t nouts) {
+int vbi__series_grid_direct(const vbi__series *ser, double dt, size_t k0,
+                           size_t k1, const vbi__grid_out *outs, size_t nouts) {
   for (size_t i = k0; i < k1; i++) {
     double val[3];
-    vbi_series_eval3(ser, (double)i * dt, val);
+    vbi__series_eval3(ser, (double)i * dt, val);
     for (size_t o = 0; o < nouts; o++)
       for (int k = 0; k < 3; k++) {
         double *dst = slot(&outs[o], k);
@@ -156,8 +160,8 @@ static void axpy1(double *restrict dst, const double *restrict A, const double *
   for (size_t k = 0; k < n; k++) dst[k] += ar * pr[k] - ai * pi[k];
 }
 
-int vbi_series_grid(const vbi_series *ser, double dt, size_t k0, size_t k1,
-                    const vbi_grid_out *outs, size_t nouts) {
+int vbi__series_grid(const vbi__series *ser, double dt, size_t k0, size_t k1,
+                    const vbi__grid_out *outs, size_t nouts) {
   size_t nx = ser->nx;
   if (k1 <= k0) return VBI_SUCCESS;
   if (nx > 0) {
@@ -167,12 +171,12 @@ int vbi_series_grid(const vbi_series *ser, double dt, size_t k0, size_t k1,
     size_t B = maxr > 0 ? (size_t)fmin(BLOCK_MAX, floor(100.0 / maxr)) : BLOCK_MAX;
     if (B < 1) B = 1;
     if (B > k1 - k0) B = k1 - k0;
-    double *pr = malloc(nx * B * sizeof *pr), *pim = malloc(nx * B * sizeof *pim);
-    double complex *coef = malloc(nouts * 3 * nx * sizeof *coef);
+    double *pr = vbi__malloc(nx * B * sizeof *pr), *pim = vbi__malloc(nx * B * sizeof *pim);
+    double complex *coef = vbi__malloc(nouts * 3 * nx * sizeof *coef);
     if (!pr || !pim || !coef) {
-      free(pr);
-      free(pim);
-      free(coef);
+      vbi__free(pr);
+      vbi__free(pim);
+      vbi__free(coef);
       return VBI_ENOMEM;
     }
     for (size_t j = 0; j < nx; j++) {
@@ -190,7 +194,7 @@ int vbi_series_grid(const vbi_series *ser, double dt, size_t k0, size_t k1,
       size_t nb = (k1 - kb < B) ? k1 - kb : B;
       double tb = (double)kb * dt;
       for (size_t j = 0; j < nx; j++) {
-        const vbi_xterm *x = &ser->x[j];
+        const vbi__xterm *x = &ser->x[j];
         double complex E = x->s * (tb - x->tau);
         double re = creal(E), G = creal(x->s) * (double)nb * dt;
         if (re + fmax(G, 0) < LOG_DROP || re + fmin(G, 0) < LOG_DENORMAL) continue;
@@ -213,9 +217,9 @@ int vbi_series_grid(const vbi_series *ser, double dt, size_t k0, size_t k1,
         }
       }
     }
-    free(pr);
-    free(pim);
-    free(coef);
+    vbi__free(pr);
+    vbi__free(pim);
+    vbi__free(coef);
   }
   grid_cterms(ser, dt, k0, k1, outs, nouts);
   return VBI_SUCCESS;

@@ -10,7 +10,7 @@
  *   - D e[l_0..l_m] = l_m e[l_0..l_m] + e[l_0..l_{m-1}].
  * A dd term is expanded into partial fractions (simple terms, "xterms") for
  * its well-separated nodes and, for each cluster of nodes closer than
- * VBI_CLUSTER_THETA / T, into one confluent term ("cterm") evaluated by a
+ * VBI__CLUSTER_THETA / T, into one confluent term ("cterm") evaluated by a
  * Taylor series of the divided difference: no cancellation at resonance.
  */
 #ifndef VBI_ANALYTIC_SERIES_H
@@ -19,9 +19,11 @@
 #include <complex.h>
 #include <stddef.h>
 
-#define VBI_DD_MAXNODES 5
-#define VBI_CLUSTER_THETA 1.0
-#define VBI_TAYLOR_TERMS 48
+#include "../common/internal.h"
+
+#define VBI__DD_MAXNODES 5
+#define VBI__CLUSTER_THETA 1.0
+#define VBI__TAYLOR_TERMS 48
 
 /* Node tags: which physics an exponent comes from (for the categories). */
 typedef struct {
@@ -29,76 +31,79 @@ typedef struct {
   signed char nr;  /* net count of +a v and -a v shifts */
   unsigned char pole; /* contains a bridge pole r_n */
   unsigned char veh;  /* is a vehicle pole */
-} vbi_tag;
+} vbi__tag;
 
 /* Re[c e^{s (t - tau)}] */
 typedef struct {
   double complex c, s;
   double tau;
   int mode;
-  vbi_tag tag;
-} vbi_xterm;
+  vbi__tag tag;
+} vbi__xterm;
 
 /* Re[pref sum_p F_p(t) G_k[p]],  F_p(t) = e^{mu (t - tau)} (e^{u t})[u_0..u_p],
  * u_i = x_i - mu the cluster nodes about their centre. */
 typedef struct {
-  int m1;                      /* cluster size, 2..VBI_DD_MAXNODES */
+  int m1;                      /* cluster size, 2..VBI__DD_MAXNODES */
   double complex mu, pref;
   double tau;
-  double complex h[VBI_DD_MAXNODES][VBI_TAYLOR_TERMS]; /* h_j(u_0..u_p) / (j+p)! */
-  double complex G[3][VBI_DD_MAXNODES];                /* (z^k w)[x_p..x_m] */
+  double complex h[VBI__DD_MAXNODES][VBI__TAYLOR_TERMS]; /* h_j(u_0..u_p) / (j+p)! */
+  double complex G[3][VBI__DD_MAXNODES];                /* (z^k w)[x_p..x_m] */
   int mode;
-  vbi_tag tag;
-} vbi_cterm;
+  vbi__tag tag;
+} vbi__cterm;
 
 typedef struct {
-  vbi_xterm *x;
+  vbi__xterm *x;
   size_t nx, capx;
-  vbi_cterm *c;
+  vbi__cterm *c;
   size_t nc, capc;
-} vbi_series;
+} vbi__series;
 
 typedef struct {
   double complex c, ell;
   int nn;
-  double complex node[VBI_DD_MAXNODES];
-  vbi_tag tag[VBI_DD_MAXNODES];
-} vbi_dd;
+  double complex node[VBI__DD_MAXNODES];
+  vbi__tag tag[VBI__DD_MAXNODES];
+} vbi__dd;
 
-void vbi_series_free(vbi_series *s);
-int vbi_series_push(vbi_series *s, const vbi_xterm *x);
+/* Poles r, conj r of a damped oscillator (omega rad/s, ratio xi < 1). */
+double complex vbi__pole(double omega, double xi);
+
+void vbi__series_free(vbi__series *s);
+int vbi__series_push(vbi__series *s, const vbi__xterm *x);
 /* Folds every term into the upper half plane (Re[c e^{st}] =
  * Re[conj c e^{conj s t}]) and merges terms with equal exponent. */
-int vbi_series_merge(vbi_series *s);
+int vbi__series_merge(vbi__series *s);
 
 /* Expands a dd term over [0, T] into s (mode recorded on every term). */
-int vbi_dd_expand(const vbi_dd *d, double T, int mode, vbi_series *s);
+int vbi__dd_expand(const vbi__dd *d, double T, int mode, vbi__series *s);
 
 /* Derivative orders 0, 1, 2 of a confluent term at t (one Taylor pass). */
-void vbi_cterm_eval3(const vbi_cterm *c, double t, double out[3]);
+void vbi__cterm_eval3(const vbi__cterm *c, double t, double out[3]);
 /* Derivative order k (0..2) of a confluent term at t. */
-double vbi_cterm_eval(const vbi_cterm *c, double t, int k);
+double vbi__cterm_eval(const vbi__cterm *c, double t, int k);
 
 /* Direct evaluation of derivative orders 0, 1, 2 of the series at t, one
  * exp per term. */
-void vbi_series_eval3(const vbi_series *s, double t, double out[3]);
+void vbi__series_eval3(const vbi__series *s, double t, double out[3]);
 /* Derivative order k (0..2) of the series at t. */
-double vbi_series_eval(const vbi_series *s, double t, int k);
+double vbi__series_eval(const vbi__series *s, double t, int k);
 
 /* One output of the grid kernel: a real weight applied to a series' terms,
  * accumulated into y, v, a (any NULL). */
 typedef struct {
-  const vbi_series *ser;
+  const vbi__series *ser;
   double weight;
   double *y, *v, *a;
-} vbi_grid_out;
+} vbi__grid_out;
 
 /* Accumulates samples k in [k0, k1) at t_k = k dt of every output (which
  * must all share the series ser) by the block recurrence. */
-int vbi_series_grid(const vbi_series *ser, double dt, size_t k0, size_t k1,
-                    const vbi_grid_out *outs, size_t nouts);
+int vbi__series_grid(const vbi__series *ser, double dt, size_t k0, size_t k1,
+                    const vbi__grid_out *outs, size_t nouts);
 /* The same by direct evaluation at every sample. */
-int vbi_series_grid_direct(const vbi_series *ser, double dt, size_t k0,
-                           size_t k1, const vbi_grid_out *outs, size_t nouts);
+int vbi__series_grid_direct(const vbi__series *ser, double dt, size_t k0,
+                           size_t k1, const vbi__grid_out *outs, size_t nouts);
 
 #endif

@@ -4,14 +4,9 @@
 
 #include "internal.h"
 
-const char *vbi_term_category_name(vbi_term_category c) {
-  static const char *const names[] = {"vehicle", "bridge", "bridge+driving",
-                                      "bridge-driving", "driving", "twice_driving",
-                                      "drift"};
-  return ((int)c >= 0 && (int)c <= VBI_TERM_DRIFT) ? names[c] : "?";
-}
+VBI__ENUM_DEFINE(vbi_term_category, vbi_term_category, "term category", VBI_TERM_MAP)
 
-static vbi_term_category categorize(const vbi_analytic *S, vbi_tag tag, int mode,
+static vbi_term_category categorize(const vbi_analytic *S, vbi__tag tag, int mode,
                                     double complex s) {
   if (tag.veh) return VBI_TERM_VEHICLE;
   if (tag.pole) {
@@ -35,23 +30,23 @@ static int cmp_term(const void *pa, const void *pb) {
 int vbi_analytic_vehicle_terms(const vbi_analytic *S, vbi_term *terms, size_t cap,
                                size_t *count) {
   if (!S || !count || (cap && !terms)) return VBI_EINVAL;
-  const vbi_series *v = &S->vehicle;
+  const vbi__series *v = &S->vehicle;
   size_t total = v->nx + v->nc;
-  vbi_term *all = malloc((total ? total : 1) * sizeof *all);
+  vbi_term *all = vbi__malloc((total ? total : 1) * sizeof *all);
   if (!all) return VBI_ENOMEM;
   for (size_t j = 0; j < v->nx; j++) {
-    const vbi_xterm *x = &v->x[j];
+    const vbi__xterm *x = &v->x[j];
     all[j] = (vbi_term){x->mode, categorize(S, x->tag, x->mode, x->s),
                         fabs(cimag(x->s)) / (2 * M_PI), creal(x->s), cabs(x->c),
                         cabs(x->c * x->s * x->s), 0};
   }
   for (size_t j = 0; j < v->nc; j++) {
-    const vbi_cterm *c = &v->c[j];
+    const vbi__cterm *c = &v->c[j];
     double ay = 0, aa = 0, T = S->info.T;
     for (int k = 0; k <= 512; k++) { /* no closed form for the peak: sample */
       double t = T * k / 512.0;
-      ay = fmax(ay, fabs(vbi_cterm_eval(c, t, 0)));
-      aa = fmax(aa, fabs(vbi_cterm_eval(c, t, 2)));
+      ay = fmax(ay, fabs(vbi__cterm_eval(c, t, 0)));
+      aa = fmax(aa, fabs(vbi__cterm_eval(c, t, 2)));
     }
     all[v->nx + j] = (vbi_term){c->mode, categorize(S, c->tag, c->mode, c->mu),
                                 fabs(cimag(c->mu)) / (2 * M_PI), creal(c->mu), ay, aa, 1};
@@ -59,6 +54,6 @@ int vbi_analytic_vehicle_terms(const vbi_analytic *S, vbi_term *terms, size_t ca
   qsort(all, total, sizeof *all, cmp_term);
   for (size_t j = 0; j < total && j < cap; j++) terms[j] = all[j];
   *count = total;
-  free(all);
+  vbi__free(all);
   return VBI_SUCCESS;
 }

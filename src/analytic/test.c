@@ -63,7 +63,7 @@ static void against_oracle(const char *label, const vbi_analytic_params *p,
   if (st) goto out;
   st = vbi_analytic_grid(s, dt, n, &A.veh, 2, x, A.br);
   th_check(st == 0, "%s: grid status %d", label, st);
-  vbi_ode_options o = {ORACLE_TOL, 0, NULL, NULL};
+  vbi_ode_options o = {.tol = ORACLE_TOL, .coupled = 0, .z = NULL, .zdot = NULL};
   st = vbi_ode_solve(p, &o, dt, n, &B.veh, 2, x, B.br);
   th_check(st == 0, "%s: ode status %d", label, st);
   static const char *names[9] = {"yv", "vv", "av", "yb@1", "vb@1", "ab@1", "yb@2", "vb@2", "ab@2"};

@@ -1,144 +1,143 @@
 /* vbi identify: bridge frequencies read from a bridge or vehicle signal. */
 #include <math.h>
-#include <stdio.h>
 #include <stdlib.h>
-#include <string.h>
 
-#include "commands.h"
+#include "doc.h"
+#include "options.h"
 #include "out.h"
 #include "signal.h"
 
-static void help(void) {
-  puts("Usage: vbi identify --signal vehicle|bridge@P [options]\n"
-       "\n"
-       "Reads the first K bridge frequencies in the spectrum of a signal, as CSV:\n"
-       "  mode,f_theory_hz,f_damped_hz,f_id_hz,err_pct,hump_left_hz,hump_right_hz,\n"
-       "  trough_hz,split_hz,split_theory_hz,resolved\n"
-       "f_theory: undamped f_n (the paper's tables), f_damped: f_dn; err_pct is\n"
-       "against f_theory.  Vehicle signals show each bridge frequency as a camel-hump\n"
-       "pair at f_dn -+ a_n v / 2pi: hump_left/right are its interpolated peaks,\n"
-       "trough the lowest bin between them (the paper's reading), split their\n"
-       "distance (theory: 2 a_n v / 2pi); resolved 0 marks a single peak.  Empty\n"
-       "cells: not applicable or not found.  The theory comes from the model options.\n"
-       "\n"
-       "Identification:\n"
-       "  --peaks K            number of modes                        [5]\n"
-       "  --method peak|trough|midpoint  how f_id is read    [vehicle: midpoint, bridge: peak]\n"
-       "  --interp none|parabolic|dtft   sub-bin interpolation of peaks  [parabolic]\n"
-       "                       (parabolic: log-parabola through 3 bins of the padded\n"
-       "                       spectrum; dtft: maximise the DTFT between bins, slower)\n"
-       "  --blind              list every prominent peak instead (no theory needed):\n"
-       "                       peak,f_hz,amplitude,prominence\n"
-       "  --min-prominence R   blind: prominence >= R times the largest amplitude [0.01]\n"
-       "The paper's own reading: --window rect --pad 1 --detrend none --method trough --interp none\n");
-  cli_signal_help(stdout);
-  cli_model_help(stdout, CLI_MODEL_VEHICLE);
-  puts("  -o FILE              write to FILE (atomically) instead of stdout");
-}
-
-static void cell(FILE *f, double v) {
-  if (isfinite(v)) fprintf(f, ",%.17g", v);
-  else fputc(',', f);
-}
-
-int cmd_identify(int argc, char **argv) {
-  const char *cmd = "identify", *outp = NULL, *method = NULL, *interp = "parabolic";
-  int K = 5, blind = 0;
-  double minprom = 0.01;
+typedef struct {
   cli_model m;
-  cli_signal sg;
-  cli_model_defaults(&m);
-  cli_signal_defaults(&sg);
-  cli_opt opts[CLI_MODEL_MAX_OPTS + CLI_SIGNAL_OPTS + 6];
-  size_t no = cli_model_opts(&m, CLI_MODEL_VEHICLE, opts);
-  no += cli_signal_opts(&sg, opts + no);
-  opts[no++] = (cli_opt){"peaks", CLI_INT, &K, NULL};
-  opts[no++] = (cli_opt){"method", CLI_STRING, &method, NULL};
-  opts[no++] = (cli_opt){"interp", CLI_STRING, &interp, NULL};
-  opts[no++] = (cli_opt){"blind", CLI_FLAG, &blind, NULL};
-  opts[no++] = (cli_opt){"min-prominence", CLI_DOUBLE, &minprom, NULL};
-  opts[no++] = (cli_opt){"o", CLI_STRING, &outp, NULL};
-  int rc = cli_parse_model(cmd, argc, argv, opts, no, &m, CLI_MODEL_VEHICLE, help);
-  if (rc) return rc == CLI_HELP ? CLI_OK : rc;
-  if ((rc = cli_signal_check(cmd, &sg))) return rc;
-  if (K < 1 || K > VBI_MODES_MAX) return cli_error(cmd, "--peaks: must be in 1..%d (got %d)", VBI_MODES_MAX, K);
-  vbi_id_options io = {sg.kind, sg.kind == VBI_SIGNAL_VEHICLE ? VBI_ID_MIDPOINT : VBI_ID_PEAK,
-                       VBI_INTERP_PARABOLIC};
-  if (method) {
-    if (strcmp(method, "peak") == 0) io.method = VBI_ID_PEAK;
-    else if (strcmp(method, "trough") == 0) io.method = VBI_ID_TROUGH;
-    else if (strcmp(method, "midpoint") == 0) io.method = VBI_ID_MIDPOINT;
-    else return cli_error(cmd, "--method: must be peak, trough or midpoint (got '%s')", method);
-  }
-  if (strcmp(interp, "none") == 0) io.interp = VBI_INTERP_NONE;
-  else if (strcmp(interp, "parabolic") == 0) io.interp = VBI_INTERP_PARABOLIC;
-  else if (strcmp(interp, "dtft") == 0) io.interp = VBI_INTERP_DTFT;
-  else
-    return cli_error(cmd, "--interp: must be none, parabolic or dtft (got '%s')", interp);
-  if (!(minprom >= 0 && minprom < 1))
-    return cli_error(cmd, "--min-prominence: must be in [0, 1) (got %g)", minprom);
+  cli_signal s;
+  vbi_study_config cfg;
+  int method, blind;
+  double minprom;
+  const char *out;
+} args_t;
 
-  double *x = NULL, dt;
-  size_t n;
-  if ((rc = cli_signal_get(cmd, &sg, &m, &x, &n, &dt))) return rc;
-  vbi_fft_plan *plan = NULL;
-  vbi_spectrum s = {0};
-  vbi_roots_mode *md = malloc((size_t)K * sizeof *md);
-  vbi_id_result *res = malloc((size_t)K * sizeof *res);
+static const cli_option options[] = {
+    CLI_OPT_INCLUDE(args_t, s, cli_signal_options),
+    CLI_OPT_INCLUDE(args_t, cfg, cli_spectrum_options),
+    CLI_OPT_GROUP("Identification"),
+    CLI_OPT_PEAKS(args_t, cfg.K, "number of modes"),
+    CLI_OPT_ENUM(args_t, method, "method", vbi_fft_method_enum, "how f_id is read",
+                 .def = "vehicle: midpoint, bridge: peak"),
+    CLI_OPT_ENUM(args_t, cfg.interp, "interp", vbi_fft_interp_enum,
+                 "sub-bin interpolation of peaks (parabolic: log-parabola through 3 bins of the padded "
+                 "spectrum; dtft: maximise the DTFT between bins, slower)",
+                 .field = "interp"),
+    CLI_OPT_FLAG(args_t, blind, "blind",
+                 "list every prominent peak instead (no theory needed): peak,f_hz,amplitude,prominence"),
+    CLI_OPT_DOUBLE(args_t, minprom, "min-prominence", "R", "blind: prominence >= R times the largest amplitude",
+                   .min = 0, .max = 1, .range = CLI_R_MIN | CLI_R_MAX | CLI_R_MAX_OPEN),
+    CLI_OPT_INCLUDE(args_t, m, cli_model_options),
+    CLI_OPT_GROUP("Output"),
+    CLI_OPT_OUTPUT(args_t, out),
+    CLI_OPT_END,
+};
+
+static void init(void *va) {
+  args_t *a = va;
+  cli_model_init(&a->m);
+  cli_signal_init(&a->s);
+  vbi_study_config_default(&a->cfg);
+  a->method = -1;
+  a->minprom = 0.01;
+}
+
+static int check(const cli_command *c, void *va) {
+  args_t *a = va;
+  int rc = cli_model_check(c, &a->m, 1);
+  if (!rc) rc = cli_signal_check(c, &a->s);
+  if (rc) return rc;
+  if (a->method >= 0) a->cfg.bridge_method = a->cfg.vehicle_method = (vbi_id_method)a->method;
+  char why[400];
+  if (vbi_study_config_why(&a->cfg, why, sizeof why)) return cli_why(c, why);
+  return CLI_OK;
+}
+
+static int run(const cli_command *c, void *va) {
+  args_t *a = va;
+  double *x, dt;
+  size_t n, nb = 0;
+  vbi_study *study;
+  int rc = cli_signal_get(c, &a->s, &a->m, &a->cfg, &x, &n, &dt, &study);
+  if (rc) return rc;
+  int K = a->cfg.K;
+  vbi_id_result res[VBI_STUDY_MAX_K];
   vbi_blind_peak *bp = NULL;
-  size_t nb = 0;
-  int st = (!md || !res) ? VBI_ENOMEM : 0;
-  if (!st) st = vbi_fft_plan_create(n, sg.pad, sg.win, sg.det, &plan);
-  if (!st) st = vbi_fft_spectrum(plan, x, dt, &s);
-  if (!st && blind) {
-    st = vbi_fft_blind(&s, minprom, io.interp, NULL, 0, &nb);
-    if (!st && !(bp = malloc((nb ? nb : 1) * sizeof *bp))) st = VBI_ENOMEM;
-    if (!st) st = vbi_fft_blind(&s, minprom, io.interp, bp, nb, &nb);
-  } else if (!st) {
-    st = vbi_roots_bridge_modes(m.p.bc, &m.p.bridge, K, md);
-    if (!st) st = vbi_fft_identify(&s, md, K, m.p.v, &io, res);
+  vbi_spectrum s = {0};
+  int st = VBI_SUCCESS;
+  if (a->blind) {
+    /* at most one peak every other bin */
+    size_t cap = (size_t)a->cfg.pad * n / 4 + 2;
+    if (!(bp = malloc(cap * sizeof *bp))) st = VBI_ENOMEM;
+    if (!st) st = vbi_study_spectrum(study, x, dt, &s);
+    if (!st) st = vbi_fft_blind(&s, a->minprom, a->cfg.interp, bp, cap, &nb);
+    if (!st && nb > cap) nb = cap;
+  } else {
+    st = vbi_study_identify(study, &a->m.p, a->s.sig.kind, x, dt, res, &s);
   }
-  vbi_fft_plan_free(plan);
+  vbi_study_free(study);
   free(x);
-  free(md);
-  cli_out o;
-  if (st || cli_out_open(cmd, outp, &o)) {
-    if (st) fprintf(stderr, "vbi %s: %s\n", cmd, st == VBI_EINVAL ? "the signal is not finite" : vbi_strerror(st));
+  if (st) {
     vbi_spectrum_free(&s);
-    free(res);
     free(bp);
-    return st == VBI_EINVAL ? CLI_USAGE : CLI_FAIL;
+    return cli_status(c->name, st, a->s.input ? a->s.input : "the identification");
   }
-  static const char *mnames[] = {"peak", "trough", "midpoint"};
-  static const char *inames[] = {"none", "parabolic", "dtft"};
-  fprintf(o.f, "# vbi %s identify%s\n", VBI_VERSION, blind ? " (blind)" : "");
-  cli_signal_meta(o.f, &sg, n, dt);
-  if (!sg.input || !blind) cli_model_meta(o.f, &m, CLI_MODEL_VEHICLE);
-  fprintf(o.f, "# df_hz: %.17g\n# interp: %s\n", s.df, inames[io.interp]);
-  if (blind) {
-    fprintf(o.f, "# min_prominence: %.17g\n", minprom);
+  cli_out o;
+  if (cli_out_open(c->name, a->out, &o)) {
+    vbi_spectrum_free(&s);
+    free(bp);
+    return CLI_FAIL;
+  }
+  fprintf(o.f, "# vbi %s identify%s\n", VBI_VERSION, a->blind ? " (blind)" : "");
+  cli_signal_meta(o.f, &a->s, &a->cfg, n, dt);
+  if (!a->s.input || !a->blind) cli_model_meta(o.f, &a->m, 1);
+  fprintf(o.f, "# df_hz: %.17g\n# interp: %s\n", s.df, vbi_fft_interp_name(a->cfg.interp));
+  vbi_spectrum_free(&s);
+  if (a->blind) {
+    fprintf(o.f, "# min_prominence: %.17g\n", a->minprom);
     fputs("peak,f_hz,amplitude,prominence\n", o.f);
     for (size_t k = 0; k < nb; k++)
       fprintf(o.f, "%zu,%.17g,%.17g,%.17g\n", k + 1, bp[k].f, bp[k].amplitude, bp[k].prominence);
   } else {
-    fprintf(o.f, "# method: %s\n", mnames[io.method]);
+    int veh = a->s.sig.kind == VBI_SIGNAL_VEHICLE;
+    fprintf(o.f, "# method: %s\n", vbi_fft_method_name(veh ? a->cfg.vehicle_method : a->cfg.bridge_method));
     fputs("mode,f_theory_hz,f_damped_hz,f_id_hz,err_pct,hump_left_hz,hump_right_hz,trough_hz,"
           "split_hz,split_theory_hz,resolved\n", o.f);
     for (int k = 0; k < K; k++) {
       const vbi_id_result *r = &res[k];
-      fprintf(o.f, "%d,%.17g,%.17g", r->mode, r->f_theory, r->f_damped);
-      cell(o.f, r->found ? r->f_id : NAN);
-      cell(o.f, r->found ? r->err_pct : NAN);
-      cell(o.f, r->left);
-      cell(o.f, r->right);
-      cell(o.f, r->trough);
-      cell(o.f, r->split);
-      cell(o.f, sg.kind == VBI_SIGNAL_VEHICLE ? r->split_theory : NAN);
-      fprintf(o.f, ",%d\n", r->resolved);
+      char c1[32], c2[32], c3[32], c4[32], c5[32], c6[32], c7[32];
+      fprintf(o.f, "%d,%.17g,%.17g,%s,%s,%s,%s,%s,%s,%s,%d\n", r->mode, r->f_theory, r->f_damped,
+              cli_num(c1, 32, r->found ? r->f_id : NAN), cli_num(c2, 32, r->found ? r->err_pct : NAN),
+              cli_num(c3, 32, r->left), cli_num(c4, 32, r->right), cli_num(c5, 32, r->trough),
+              cli_num(c6, 32, r->split), cli_num(c7, 32, veh ? r->split_theory : NAN), r->resolved);
     }
   }
-  vbi_spectrum_free(&s);
-  free(res);
   free(bp);
-  return cli_out_close(cmd, &o, 1);
+  return cli_out_close(c->name, &o, 1);
 }
+
+const cli_command cli_cmd_identify = {
+    .name = "identify",
+    .summary = "bridge frequencies from a bridge or vehicle signal",
+    .usage = "--signal vehicle|bridge@P [options]",
+    .description =
+        "Reads the first K bridge frequencies in the spectrum of a signal, as CSV:\n"
+        "  mode,f_theory_hz,f_damped_hz,f_id_hz,err_pct,hump_left_hz,hump_right_hz,\n"
+        "  trough_hz,split_hz,split_theory_hz,resolved\n"
+        "f_theory: undamped f_n (the paper's tables), f_damped: f_dn; err_pct is\n"
+        "against f_theory.  Vehicle signals show each bridge frequency as a camel-hump\n"
+        "pair at f_dn -+ a_n v / 2pi: hump_left/right are its interpolated peaks,\n"
+        "trough the lowest bin between them (the paper's reading), split their\n"
+        "distance (theory: 2 a_n v / 2pi); resolved 0 marks a single peak.  Empty\n"
+        "cells: not applicable or not found.  The theory comes from the model options.\n"
+        "The paper's own reading: --window rect --pad 1 --detrend none --method trough --interp none",
+    .options = options,
+    .args_size = sizeof(args_t),
+    .init = init,
+    .check = check,
+    .run = run,
+};

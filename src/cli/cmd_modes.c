@@ -1,53 +1,64 @@
 /* vbi modes: the mode table of a bridge. */
-#include <stdio.h>
 #include <stdlib.h>
 
-#include "commands.h"
 #include "model.h"
 #include "out.h"
 
-static void help(void) {
-  puts("Usage: vbi modes [options]\n"
-       "\n"
-       "Roots, sigma, frequencies and damping of the first N modes, as CSV:\n"
-       "  n,beta,sigma,omega_rad_s,f_hz,xi\n"
-       "beta = a_n L (dimensionless, %.17g), sigma empty for ss, xi = xi_b omega_1/omega_n.\n"
-       "Lines starting with # carry the parameters.\n");
-  cli_model_help(stdout, CLI_MODEL_BRIDGE);
-  puts("  -o FILE              write to FILE (atomically) instead of stdout");
-}
-
-int cmd_modes(int argc, char **argv) {
-  const char *cmd = "modes", *outp = NULL;
+typedef struct {
   cli_model m;
-  cli_model_defaults(&m);
-  cli_opt opts[CLI_MODEL_MAX_OPTS + 1];
-  size_t n = cli_model_opts(&m, CLI_MODEL_BRIDGE, opts);
-  opts[n++] = (cli_opt){"o", CLI_STRING, &outp, NULL};
-  int rc = cli_parse_model(cmd, argc, argv, opts, n, &m, CLI_MODEL_BRIDGE, help);
-  if (rc) return rc == CLI_HELP ? CLI_OK : rc;
-  int N = m.p.modes;
+  const char *out;
+} args_t;
+
+static const cli_option options[] = {
+    CLI_OPT_INCLUDE(args_t, m, cli_bridge_options),
+    CLI_OPT_GROUP("Output"),
+    CLI_OPT_OUTPUT(args_t, out),
+    CLI_OPT_END,
+};
+
+static void init(void *a) { cli_model_init(&((args_t *)a)->m); }
+
+static int check(const cli_command *c, void *a) { return cli_model_check(c, &((args_t *)a)->m, 0); }
+
+static int run(const cli_command *c, void *va) {
+  args_t *a = va;
+  const vbi_analytic_params *p = &a->m.p;
+  int N = p->modes;
   vbi_roots_mode *md = malloc((size_t)N * sizeof *md);
-  if (!md) return cli_error(cmd, "out of memory");
-  int st = vbi_roots_bridge_modes(m.p.bc, &m.p.bridge, N, md);
+  if (!md) return cli_fail(c->name, "out of memory");
+  int st = vbi_roots_bridge_modes(p->bc, &p->bridge, N, md);
   if (st) {
     free(md);
-    fprintf(stderr, "vbi %s: %s\n", cmd, vbi_strerror(st));
-    return CLI_FAIL;
+    return cli_status(c->name, st, "the modes");
   }
   cli_out o;
-  if (cli_out_open(cmd, outp, &o)) {
+  if (cli_out_open(c->name, a->out, &o)) {
     free(md);
     return CLI_FAIL;
   }
   fprintf(o.f, "# vbi %s modes\n", VBI_VERSION);
-  cli_model_meta(o.f, &m, CLI_MODEL_BRIDGE);
+  cli_model_meta(o.f, &a->m, 0);
   fputs("n,beta,sigma,omega_rad_s,f_hz,xi\n", o.f);
   for (int k = 0; k < N; k++) {
     fprintf(o.f, "%d,%.17g,", k + 1, md[k].shape.beta);
-    if (m.p.bc != VBI_BC_SS) fprintf(o.f, "%.17g", md[k].shape.sigma);
+    if (p->bc != VBI_BC_SS) fprintf(o.f, "%.17g", md[k].shape.sigma);
     fprintf(o.f, ",%.17g,%.17g,%.17g\n", md[k].omega, md[k].f, md[k].xi);
   }
   free(md);
-  return cli_out_close(cmd, &o, 1);
+  return cli_out_close(c->name, &o, 1);
 }
+
+const cli_command cli_cmd_modes = {
+    .name = "modes",
+    .summary = "roots, frequencies and damping of the bridge modes",
+    .usage = "[options]",
+    .description = "Roots, sigma, frequencies and damping of the first N modes, as CSV:\n"
+                   "  n,beta,sigma,omega_rad_s,f_hz,xi\n"
+                   "beta = a_n L (dimensionless, %.17g), sigma empty for ss, xi = xi_b omega_1/omega_n.\n"
+                   "Lines starting with # carry the parameters.",
+    .options = options,
+    .args_size = sizeof(args_t),
+    .init = init,
+    .check = check,
+    .run = run,
+};

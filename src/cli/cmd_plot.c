@@ -1,374 +1,347 @@
-/* vbi plot: PNG or SVG plots drawn by gnuplot through a pipe.
- *
- * The data go inline as gnuplot datablocks (no temporary data or script
- * files); gnuplot writes a temporary image next to FILE, renamed over FILE
- * only when gnuplot succeeds.  VBI_GNUPLOT names another gnuplot program. */
-#include <errno.h>
-#include <signal.h>
+/* vbi plot: PNG or SVG plots of responses, spectra and sweeps (gnuplot). */
 #include <math.h>
-#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
-#include "commands.h"
-#include "model.h"
-#include "out.h"
+#include "options.h"
+#include "plot.h"
 #include "signal.h"
-#include "vbi/study.h"
+#include "sweep.h"
 
-static void help(void) {
-  puts("Usage: vbi plot response|spectrum|sweep [options] -o FILE.png|FILE.svg\n"
-       "\n"
-       "  response   bridge displacement and acceleration at --at P (default: the\n"
-       "             paper's sensor), vehicle displacement and acceleration (the\n"
-       "             paper's Figs. 5-6); --after s adds the free vibration\n"
-       "  spectrum   amplitude spectra of the bridge at the sensor and of the vehicle,\n"
-       "             with the theoretical frequencies f_dn (dashed), the hump pairs\n"
-       "             f_dn -+ a_n v/2pi (dotted) and the estimates (points), as the\n"
-       "             paper's Figs. 7, 13, 15; --fmax Hz limits the axis\n"
-       "  sweep      max|a_v|/g and the identification errors against the swept\n"
-       "             parameter; takes the options of vbi sweep\n"
-       "Common: --size W,H (pixels) [1200,800], -o FILE (required; .png or .svg).\n"
-       "Model options as in vbi response; spectrum also takes --window, --pad,\n"
-       "--detrend (see vbi spectrum --help).  Needs gnuplot (scripts/deps installs it).");
+/* A number for a datablock; gnuplot skips NaN. */
+static void num(FILE *g, double v, int last) {
+  if (isfinite(v)) fprintf(g, "%.9g", v);
+  else fputs("NaN", g);
+  fputc(last ? '\n' : ' ', g);
 }
 
-/* gnuplot on PATH, or $VBI_GNUPLOT. */
-static const char *find_gnuplot(char *buf, size_t size) {
-  const char *env = getenv("VBI_GNUPLOT");
-  const char *name = (env && *env) ? env : "gnuplot";
-  if (strchr(name, '/')) return access(name, X_OK) == 0 ? name : NULL;
-  const char *path = getenv("PATH");
-  if (!path) return NULL;
-  for (const char *p = path; *p;) {
-    const char *c = strchr(p, ':');
-    size_t len = c ? (size_t)(c - p) : strlen(p);
-    snprintf(buf, size, "%.*s/%s", (int)len, p, name);
-    if (len && access(buf, X_OK) == 0) return buf;
-    if (!c) break;
-    p = c + 1;
-  }
-  return NULL;
+/* Gives a finite-checked sensor as a fraction of L (NaN: the paper's). */
+static int sensor_of(const cli_command *c, const cli_model *m, double at, double *P) {
+  vbi_study_config cfg;
+  vbi_study_config_default(&cfg);
+  cfg.sensor = at;
+  char why[300];
+  if (vbi_study_config_why(&cfg, why, sizeof why)) return cli_why(c, why);
+  *P = vbi_study_sensor(&m->p, &cfg);
+  return CLI_OK;
 }
 
-/* 'text' with quotes doubled, as gnuplot reads single-quoted strings. */
-static void gp_quote(FILE *f, const char *s) {
-  fputc('\'', f);
-  for (; *s; s++) {
-    if (*s == '\'') fputc('\'', f);
-    fputc(*s, f);
-  }
-  fputc('\'', f);
-}
+/* ---- plot response ---- */
 
 typedef struct {
-  FILE *gp;
-  char *tmp;
-  const char *path;
-} plot_t;
-
-static int plot_open(const char *cmd, const char *path, int w, int h, plot_t *pl) {
-  const char *ext = strrchr(path, '.');
-  int svg = ext && !strcmp(ext, ".svg");
-  if (!ext || (!svg && strcmp(ext, ".png")))
-    return cli_error(cmd, "-o %s: the file must end in .png or .svg", path);
-  char gpbuf[4096];
-  const char *gp = find_gnuplot(gpbuf, sizeof gpbuf);
-  if (!gp) {
-    fprintf(stderr, "vbi %s: gnuplot not found (install gnuplot-nox, or run scripts/deps)\n", cmd);
-    return CLI_FAIL;
-  }
-  size_t n = strlen(path) + 16;
-  pl->tmp = malloc(n);
-  if (!pl->tmp) return CLI_FAIL;
-  snprintf(pl->tmp, n, "%s.tmpXXXXXX", path);
-  int fd = mkstemp(pl->tmp);
-  if (fd < 0) {
-    fprintf(stderr, "vbi %s: -o %s: cannot write: %s\n", cmd, path, strerror(errno));
-    free(pl->tmp);
-    return CLI_FAIL;
-  }
-  cli_out_permissions(fd);
-  close(fd);
-  if (strchr(gp, '\'')) {
-    unlink(pl->tmp);
-    free(pl->tmp);
-    return cli_error(cmd, "VBI_GNUPLOT: a program path with a quote is not supported");
-  }
-  char *shell = malloc(strlen(gp) + 32);
-  if (!shell) {
-    unlink(pl->tmp);
-    free(pl->tmp);
-    return CLI_FAIL;
-  }
-  sprintf(shell, "'%s'", gp); /* gp comes from PATH search or the user's env */
-  fflush(stdout);
-  /* A gnuplot that dies early must not kill us with SIGPIPE: the writes
-   * then fail quietly and pclose reports its status. */
-  signal(SIGPIPE, SIG_IGN);
-  pl->gp = popen(shell, "w");
-  free(shell);
-  if (!pl->gp) {
-    fprintf(stderr, "vbi %s: cannot start gnuplot: %s\n", cmd, strerror(errno));
-    unlink(pl->tmp);
-    free(pl->tmp);
-    return CLI_FAIL;
-  }
-  pl->path = path;
-  if (svg) fprintf(pl->gp, "set terminal svg size %d,%d dynamic enhanced font 'Sans,11'\n", w, h);
-  else fprintf(pl->gp, "set terminal pngcairo size %d,%d enhanced font 'Sans,10'\n", w, h);
-  fputs("set output ", pl->gp);
-  gp_quote(pl->gp, pl->tmp);
-  fputs("\nset grid\nset key top right opaque box\n", pl->gp);
-  return CLI_OK;
-}
-
-static int plot_close(const char *cmd, plot_t *pl) {
-  fputs("unset multiplot\nset output\n", pl->gp);
-  int st = pclose(pl->gp), rc = CLI_OK;
-  FILE *chk = fopen(pl->tmp, "rb");
-  long size = 0;
-  if (chk) {
-    fseek(chk, 0, SEEK_END);
-    size = ftell(chk);
-    fclose(chk);
-  }
-  if (st == -1 || !WIFEXITED(st) || WEXITSTATUS(st) != 0 || size <= 0) {
-    fprintf(stderr, "vbi %s: gnuplot failed (status %d); no plot written\n", cmd,
-            st != -1 && WIFEXITED(st) ? WEXITSTATUS(st) : -1);
-    rc = CLI_FAIL;
-  } else if (rename(pl->tmp, pl->path) != 0) {
-    fprintf(stderr, "vbi %s: -o %s: %s\n", cmd, pl->path, strerror(errno));
-    rc = CLI_FAIL;
-  }
-  if (rc) unlink(pl->tmp);
-  free(pl->tmp);
-  return rc;
-}
-
-static int parse_size(const char *cmd, const char *s, int *w, int *h) {
-  char tail;
-  if (sscanf(s, "%d,%d%c", w, h, &tail) != 2 || *w < 100 || *h < 100 || *w > 10000 || *h > 10000)
-    return cli_error(cmd, "--size: '%s' is not W,H in pixels (100..10000)", s);
-  return CLI_OK;
-}
-
-static int plot_response(int argc, char **argv) {
-  const char *cmd = "plot response", *outp = NULL, *size = "1200,800";
-  double P = NAN, after = 0, dt = 1e-3;
-  int w, h;
   cli_model m;
-  cli_model_defaults(&m);
-  cli_opt opts[CLI_MODEL_MAX_OPTS + 5];
-  size_t no = cli_model_opts(&m, CLI_MODEL_VEHICLE, opts);
-  opts[no++] = (cli_opt){"at", CLI_DOUBLE, &P, NULL};
-  opts[no++] = (cli_opt){"after", CLI_DOUBLE, &after, NULL};
-  opts[no++] = (cli_opt){"dt", CLI_DOUBLE, &dt, NULL};
-  opts[no++] = (cli_opt){"size", CLI_STRING, &size, NULL};
-  opts[no++] = (cli_opt){"o", CLI_STRING, &outp, NULL};
-  int rc = cli_parse_model(cmd, argc, argv, opts, no, &m, CLI_MODEL_VEHICLE, help);
-  if (rc) return rc == CLI_HELP ? CLI_OK : rc;
-  if ((rc = parse_size(cmd, size, &w, &h))) return rc;
-  if (!outp) return cli_error(cmd, "-o FILE.png|FILE.svg: required");
-  if (isnan(P)) P = vbi_study_paper_sensor(m.p.bc);
-  if (!(P >= 0 && P <= 1)) return cli_error(cmd, "--at: must be in [0, 1] (got %g)", P);
-  if (!(after >= 0)) return cli_error(cmd, "--after: must be >= 0 (got %g)", after);
-  if (!(dt > 0)) return cli_error(cmd, "--dt: must be > 0 (got %g)", dt);
-  vbi_analytic_info in;
-  vbi_analytic_params_info(&m.p, &in);
+  double at, after, dt;
+  const char *size, *out;
   size_t n;
-  if (cli_sample_count(in.T + after, dt, 2000000, &n))
-    return cli_error(cmd, "--dt: too many samples to plot (at most 2000000)");
-  double *b = malloc(4 * n * sizeof *b), x = P * m.p.bridge.L;
-  if (!b) return cli_error(cmd, "out of memory");
+} resp_t;
+
+#define PLOT_OPTIONS(T)                                                          \
+  CLI_OPT_GROUP("Plot"),                                                         \
+      CLI_OPT_STRING(T, size, "size", "W,H", "image size in pixels"),            \
+      CLI_OPT_STRING(T, out, "o", "FILE", "the image: FILE.png or FILE.svg (required)", .def = "")
+
+static const cli_option resp_options[] = {
+    PLOT_OPTIONS(resp_t),
+    CLI_OPT_SENSOR(resp_t, at),
+    CLI_OPT_AFTER(resp_t, after, "free vibration after the crossing"),
+    CLI_OPT_DT(resp_t, dt, "time step"),
+    CLI_OPT_INCLUDE(resp_t, m, cli_model_options),
+    CLI_OPT_END,
+};
+
+static void resp_init(void *va) {
+  resp_t *a = va;
+  cli_model_init(&a->m);
+  a->at = NAN;
+  a->dt = 1e-3;
+  a->size = "1200,800";
+}
+
+/* Plots hold at most this many samples (the data go through a pipe). */
+#define PLOT_SAMPLES 2000000
+
+static int resp_check(const cli_command *c, void *va) {
+  resp_t *a = va;
+  int rc = cli_model_check(c, &a->m, 1), w, h;
+  if (!rc) rc = cli_plot_size(c, a->size, &w, &h);
+  if (!rc) rc = sensor_of(c, &a->m, a->at, &a->at);
+  if (rc) return rc;
+  char why[400];
+  double T = a->m.p.bridge.L / a->m.p.v;
+  if (vbi_study_record_why(T + a->after, a->dt, 1, PLOT_SAMPLES * sizeof(double), &a->n, why, sizeof why))
+    return cli_why(c, why);
+  return CLI_OK;
+}
+
+static int resp_run(const cli_command *c, void *va) {
+  resp_t *a = va;
+  size_t n = a->n;
+  int w, h;
+  cli_plot_size(c, a->size, &w, &h);
+  double *b = malloc(4 * n * sizeof *b), x = a->at * a->m.p.bridge.L;
+  if (!b) return cli_fail(c->name, "out of memory");
   vbi_signal veh = {b, NULL, b + n}, br = {b + 2 * n, NULL, b + 3 * n};
-  vbi_analytic *s = NULL;
-  int st = vbi_analytic_build(&m.p, &s);
-  if (!st) st = vbi_analytic_grid(s, dt, n, &veh, 1, &x, &br);
-  vbi_analytic_free(s);
-  if (st) {
-    free(b);
-    fprintf(stderr, "vbi %s: %s\n", cmd, vbi_strerror(st));
-    return CLI_FAIL;
-  }
-  plot_t pl;
-  if ((rc = plot_open(cmd, outp, w, h, &pl))) {
+  int st = vbi_study_response(&a->m.p, VBI_SOLVER_EXACT, NULL, a->dt, n, &veh, 1, &x, &br);
+  cli_plot pl;
+  int rc = st ? cli_status(c->name, st, "the exact response") : cli_plot_begin(c, a->out, w, h, &pl);
+  if (rc) {
     free(b);
     return rc;
   }
+  vbi_analytic_info in;
+  vbi_analytic_params_info(&a->m.p, &in);
   FILE *g = pl.gp;
   fputs("$d << EOD\n", g);
   for (size_t k = 0; k < n; k++)
-    fprintf(g, "%.9g %.9g %.9g %.9g %.9g\n", k * dt, b[2 * n + k] * 1e3, b[3 * n + k], b[k] * 1e3, b[n + k]);
+    fprintf(g, "%.9g %.9g %.9g %.9g %.9g\n", (double)k * a->dt, b[2 * n + k] * 1e3, b[3 * n + k], b[k] * 1e3, b[n + k]);
   fputs("EOD\n", g);
   fprintf(g, "set multiplot layout 2,2 title \"%s bridge, v = %g m/s, f_v = %.4g Hz, %d modes (exact)\"\n",
-          vbi_bc_describe(m.p.bc), m.p.v, in.fv, m.p.modes);
+          vbi_bc_describe(a->m.p.bc), a->m.p.v, in.fv, a->m.p.modes);
   fprintf(g, "set xlabel 't (s)'\nset arrow 1 from %.9g, graph 0 to %.9g, graph 1 nohead dt 3 lc rgb 'gray'\n", in.T, in.T);
-  fprintf(g, "set ylabel 'y_b (mm)'\nplot $d u 1:2 w l lw 1.5 lc rgb '#1f77b4' title 'bridge at %g L'\n", P);
-  fprintf(g, "set ylabel 'a_b (m/s^2)'\nplot $d u 1:3 w l lc rgb '#1f77b4' title 'bridge at %g L'\n", P);
+  fprintf(g, "set ylabel 'y_b (mm)'\nplot $d u 1:2 w l lw 1.5 lc rgb '#1f77b4' title 'bridge at %g L'\n", a->at);
+  fprintf(g, "set ylabel 'a_b (m/s^2)'\nplot $d u 1:3 w l lc rgb '#1f77b4' title 'bridge at %g L'\n", a->at);
   fputs("set ylabel 'y_v (mm)'\nplot $d u 1:4 w l lw 1.5 lc rgb '#d62728' title 'vehicle'\n", g);
-  fputs("set ylabel 'a_v (m/s^2)'\nplot $d u 1:5 w l lc rgb '#d62728' title 'vehicle'\n", g);
+  fputs("set ylabel 'a_v (m/s^2)'\nplot $d u 1:5 w l lc rgb '#d62728' title 'vehicle'\nunset multiplot\n", g);
   free(b);
-  return plot_close(cmd, &pl);
+  return cli_plot_end(c, &pl, a->out);
 }
 
-static int plot_spectrum(int argc, char **argv) {
-  const char *cmd = "plot spectrum", *outp = NULL, *size = "1200,800";
-  double P = NAN, fmax = NAN;
-  int w, h, K = 5;
+/* ---- plot spectrum ---- */
+
+typedef struct {
   cli_model m;
-  cli_signal sg;
-  cli_model_defaults(&m);
-  cli_signal_defaults(&sg);
-  cli_opt opts[CLI_MODEL_MAX_OPTS + 8];
-  size_t no = cli_model_opts(&m, CLI_MODEL_VEHICLE, opts);
-  opts[no++] = (cli_opt){"at", CLI_DOUBLE, &P, NULL};
-  opts[no++] = (cli_opt){"fmax", CLI_DOUBLE, &fmax, NULL};
-  opts[no++] = (cli_opt){"peaks", CLI_INT, &K, NULL};
-  opts[no++] = (cli_opt){"window", CLI_STRING, &sg.window, NULL};
-  opts[no++] = (cli_opt){"pad", CLI_INT, &sg.pad, NULL};
-  opts[no++] = (cli_opt){"detrend", CLI_STRING, &sg.detrend, NULL};
-  opts[no++] = (cli_opt){"size", CLI_STRING, &size, NULL};
-  opts[no++] = (cli_opt){"o", CLI_STRING, &outp, NULL};
-  int rc = cli_parse_model(cmd, argc, argv, opts, no, &m, CLI_MODEL_VEHICLE, help);
-  if (rc) return rc == CLI_HELP ? CLI_OK : rc;
-  if ((rc = parse_size(cmd, size, &w, &h))) return rc;
-  if (!outp) return cli_error(cmd, "-o FILE.png|FILE.svg: required");
-  sg.signal = "vehicle";
-  if ((rc = cli_signal_check(cmd, &sg))) return rc;
-  if (K < 1 || K > VBI_STUDY_MAX_K) return cli_error(cmd, "--peaks: must be in 1..%d (got %d)", VBI_STUDY_MAX_K, K);
-  vbi_study_config c;
-  vbi_study_config_default(&c);
-  c.window = sg.win;
-  c.pad = sg.pad;
-  c.detrend = sg.det;
-  c.K = K;
-  if (!isnan(P)) {
-    if (!(P >= 0 && P <= 1)) return cli_error(cmd, "--at: must be in [0, 1] (got %g)", P);
-    c.sensor = P;
-  } else {
-    P = vbi_study_paper_sensor(m.p.bc);
-  }
-  vbi_study_result r;
-  vbi_fft_plan *plan = NULL;
+  vbi_study_config cfg;
+  double fmax;
+  const char *size, *out;
+} spec_t;
+
+static const cli_option spec_options[] = {
+    PLOT_OPTIONS(spec_t),
+    CLI_OPT_SENSOR(spec_t, cfg.sensor),
+    CLI_OPT_DOUBLE(spec_t, fmax, "fmax", "Hz", "upper end of the frequency axis", CLI_ABOVE(0),
+                   .def = "1.1 f_dK + 2"),
+    CLI_OPT_PEAKS(spec_t, cfg.K, "modes marked"),
+    CLI_OPT_INCLUDE(spec_t, cfg, cli_spectrum_options),
+    CLI_OPT_INCLUDE(spec_t, m, cli_model_options),
+    CLI_OPT_END,
+};
+
+static void spec_init(void *va) {
+  spec_t *a = va;
+  cli_model_init(&a->m);
+  vbi_study_config_default(&a->cfg);
+  a->fmax = NAN;
+  a->size = "1200,800";
+}
+
+static int spec_check(const cli_command *c, void *va) {
+  spec_t *a = va;
+  int rc = cli_model_check(c, &a->m, 1), w, h;
+  if (!rc) rc = cli_plot_size(c, a->size, &w, &h);
+  if (rc) return rc;
+  char why[400];
+  if (vbi_study_scenario_why(&a->m.p, &a->cfg, NULL, why, sizeof why)) return cli_why(c, why);
+  return CLI_OK;
+}
+
+static int spec_run(const cli_command *c, void *va) {
+  spec_t *a = va;
+  int w, h, K = a->cfg.K;
+  cli_plot_size(c, a->size, &w, &h);
   size_t n;
-  int st = vbi_study_plan(&m.p, &c, &plan);
-  if (!st) st = vbi_study_run(&m.p, &c, plan, &r);
-  if (!st) st = vbi_study_samples(&m.p, &c, &n);
-  /* the spectra themselves, for the curves */
-  double *buf = NULL;
-  vbi_spectrum sp[2] = {{0}, {0}};
-  if (!st && !(buf = malloc(2 * n * sizeof *buf))) st = VBI_ENOMEM;
-  if (!st) {
-    vbi_analytic *s = NULL;
-    double x = P * m.p.bridge.L;
-    vbi_signal veh = {NULL, NULL, buf}, br = {NULL, NULL, buf + n};
-    st = vbi_analytic_build(&m.p, &s);
-    if (!st) st = vbi_analytic_grid(s, c.dt, n, &veh, 1, &x, &br);
-    vbi_analytic_free(s);
-    if (!st) st = vbi_fft_spectrum(plan, buf + n, c.dt, &sp[0]);
-    if (!st) st = vbi_fft_spectrum(plan, buf, c.dt, &sp[1]);
+  vbi_study *s;
+  vbi_study_samples(&a->m.p, &a->cfg, &n);
+  int rc = cli_study_make(c, &a->cfg, n, &s);
+  if (rc) return rc;
+  vbi_study_result r;
+  vbi_study_spectra spc;
+  int st = vbi_study_run(s, &a->m.p, &r, &spc);
+  vbi_study_free(s);
+  if (st) return cli_status(c->name, st, "the spectra");
+  const vbi_spectrum *sp[2] = {&spc.bridge, &spc.vehicle};
+  cli_plot pl;
+  if ((rc = cli_plot_begin(c, a->out, w, h, &pl))) {
+    vbi_spectrum_free(&spc.bridge);
+    vbi_spectrum_free(&spc.vehicle);
+    return rc;
   }
-  vbi_fft_plan_free(plan);
-  free(buf);
-  plot_t pl;
-  if (st || (rc = plot_open(cmd, outp, w, h, &pl))) {
-    if (st) fprintf(stderr, "vbi %s: %s\n", cmd, vbi_strerror(st));
-    vbi_spectrum_free(&sp[0]);
-    vbi_spectrum_free(&sp[1]);
-    return st ? CLI_FAIL : rc;
-  }
-  if (isnan(fmax)) fmax = 1.1 * r.vehicle[K - 1].f_damped + 2;
+  double fmax = isnan(a->fmax) ? 1.1 * r.vehicle[K - 1].f_damped + 2 : a->fmax;
+  double P = vbi_study_sensor(&a->m.p, &a->cfg);
   FILE *g = pl.gp;
-  for (int s = 0; s < 2; s++) {
-    fprintf(g, "$s%d << EOD\n", s);
-    for (size_t k = 0; k < sp[s].bins && k * sp[s].df <= fmax; k++)
-      fprintf(g, "%.9g %.9g\n", k * sp[s].df, sp[s].amp[k] > 0 ? sp[s].amp[k] : 1e-300);
+  for (int q = 0; q < 2; q++) {
+    fprintf(g, "$s%d << EOD\n", q);
+    for (size_t k = 0; k < sp[q]->bins && (double)k * sp[q]->df <= fmax; k++)
+      fprintf(g, "%.9g %.9g\n", (double)k * sp[q]->df, sp[q]->amp[k] > 0 ? sp[q]->amp[k] : 1e-300);
     fputs("EOD\n", g);
-    const vbi_id_result *id = s ? r.vehicle : r.bridge;
-    fprintf(g, "$e%d << EOD\n", s);
+    const vbi_id_result *id = q ? r.vehicle : r.bridge;
+    fprintf(g, "$e%d << EOD\n", q);
     for (int k = 0; k < K; k++)
       if (id[k].found) fprintf(g, "%.9g %.9g\n", id[k].f_id, id[k].amplitude);
     fputs("EOD\n$h << EOD\n", g);
-    for (int k = 0; s && k < K; k++)
+    for (int k = 0; q && k < K; k++)
       if (r.vehicle[k].resolved) {
-        double a;
-        vbi_fft_amplitude_at(&sp[1], r.vehicle[k].left, &a);
-        fprintf(g, "%.9g %.9g\n", r.vehicle[k].left, a);
-        vbi_fft_amplitude_at(&sp[1], r.vehicle[k].right, &a);
-        fprintf(g, "%.9g %.9g\n", r.vehicle[k].right, a);
+        double hl = 0, hr = 0;
+        vbi_fft_amplitude_at(sp[1], r.vehicle[k].left, &hl);
+        vbi_fft_amplitude_at(sp[1], r.vehicle[k].right, &hr);
+        fprintf(g, "%.9g %.9g\n%.9g %.9g\n", r.vehicle[k].left, hl, r.vehicle[k].right, hr);
       }
     fputs("EOD\n", g);
   }
   fprintf(g, "set multiplot layout 2,1 title \"%s bridge, v = %g m/s: spectra of the accelerations (%s window, pad %d)\"\n",
-          vbi_bc_describe(m.p.bc), m.p.v, vbi_fft_window_name(c.window), c.pad);
+          vbi_bc_describe(a->m.p.bc), a->m.p.v, vbi_fft_window_name(a->cfg.window), a->cfg.pad);
   fprintf(g, "set logscale y\nset format y '10^{%%L}'\nset xrange [0:%.9g]\nset xlabel 'f (Hz)'\n", fmax);
-  for (int s = 0; s < 2; s++) {
+  for (int q = 0; q < 2; q++) {
     fputs("unset arrow\n", g);
     for (int k = 0; k < K; k++) {
       double fd = r.vehicle[k].f_damped, d = r.vehicle[k].split_theory / 2;
       fprintf(g, "set arrow from %.9g, graph 0 to %.9g, graph 1 nohead dt 2 lc rgb 'gray40'\n", fd, fd);
-      if (s)
+      if (q)
         fprintf(g, "set arrow from %.9g, graph 0 to %.9g, graph 1 nohead dt 3 lc rgb 'gray70'\n"
                    "set arrow from %.9g, graph 0 to %.9g, graph 1 nohead dt 3 lc rgb 'gray70'\n",
                 fd - d, fd - d, fd + d, fd + d);
     }
-    if (!s) fprintf(g, "set title 'bridge at %g L; dashed: theoretical f_{dn}'\n", P);
+    if (!q) fprintf(g, "set title 'bridge at %g L; dashed: theoretical f_{dn}'\n", P);
     else fputs("set title 'vehicle; dotted: f_{dn} -+ a_n v / 2{/Symbol p}'\n", g);
     fprintf(g, "set ylabel '|A| (m/s^2)'\nplot $s%d u 1:2 w l lc rgb '%s' title '%s', "
                "$e%d u 1:2 w p pt 7 ps 1.2 lc rgb 'black' title 'estimate'%s\n",
-            s, s ? "#d62728" : "#1f77b4", s ? "vehicle" : "bridge", s,
-            s ? ", $h u 1:2 w p pt 9 ps 1.2 lc rgb '#2ca02c' title 'camel humps'" : "");
+            q, q ? "#d62728" : "#1f77b4", q ? "vehicle" : "bridge", q,
+            q ? ", $h u 1:2 w p pt 9 ps 1.2 lc rgb '#2ca02c' title 'camel humps'" : "");
   }
-  vbi_spectrum_free(&sp[0]);
-  vbi_spectrum_free(&sp[1]);
-  return plot_close(cmd, &pl);
+  fputs("unset multiplot\n", g);
+  vbi_spectrum_free(&spc.bridge);
+  vbi_spectrum_free(&spc.vehicle);
+  return cli_plot_end(c, &pl, a->out);
 }
 
-static int plot_sweep(int argc, char **argv) {
-  const char *cmd = "plot sweep", *outp = NULL, *size = "1200,800";
-  int w, h;
-  cli_opt extra[] = {{"size", CLI_STRING, &size, NULL}};
-  cli_sweep sw;
-  int rc = cli_sweep_run(cmd, argc, argv, &sw, &outp, extra, 1, help);
-  if (rc == CLI_HELP) return CLI_OK;
-  if (rc) return rc;
-  plot_t pl;
-  if (!outp) rc = cli_error(cmd, "-o FILE.png|FILE.svg: required");
-  if (!rc) rc = parse_size(cmd, size, &w, &h);
-  if (!rc) rc = plot_open(cmd, outp, w, h, &pl);
-  if (rc) {
-    cli_sweep_free(&sw);
-    return rc;
-  }
-  FILE *g = pl.gp;
-  fputs("$d << EOD\n", g);
-  for (size_t i = 0; i < sw.n; i++)
-    fprintf(g, "%.9g %.9g %.9g %.9g\n", sw.val[i], 100 * sw.res[i].max_av_over_g,
-            sw.res[i].max_err_bridge_pct, sw.res[i].max_err_vehicle_pct);
-  fputs("EOD\n", g);
-  fprintf(g, "set multiplot layout 2,1 title \"sweep of %s (%s bridge, %s reading)\"\nset xlabel '%s'\n",
-          sw.param, vbi_bc_describe(sw.m.p.bc), sw.reading, sw.param);
-  fputs("set ylabel 'max|a_v| / g (%)'\nplot $d u 1:2 w lp pt 7 lc rgb '#d62728' title 'decoupling check'\n", g);
-  fputs("set ylabel 'largest |error| (%)'\nplot $d u 1:3 w lp pt 5 lc rgb '#1f77b4' title 'from the bridge', "
-        "$d u 1:4 w lp pt 7 lc rgb '#d62728' title 'from the vehicle'\n", g);
-  cli_sweep_free(&sw);
-  return plot_close(cmd, &pl);
+/* ---- plot sweep ---- */
+
+typedef struct {
+  cli_sweep w;
+  const char *size, *out;
+} sweep_t;
+
+static const cli_option sweep_options[] = {
+    PLOT_OPTIONS(sweep_t),
+    CLI_OPT_INCLUDE(sweep_t, w, cli_sweep_options),
+    CLI_OPT_END,
+};
+
+static void sweep_init(void *va) {
+  sweep_t *a = va;
+  cli_sweep_init(&a->w);
+  a->size = "1200,800";
 }
 
-int cmd_plot(int argc, char **argv) {
-  if (argc < 1 || !strcmp(argv[0], "--help") || !strcmp(argv[0], "-h")) {
-    if (argc < 1) {
-      cli_error("plot", "what to plot: response, spectrum or sweep (see vbi plot --help)");
-      return CLI_USAGE;
+static int sweep_check(const cli_command *c, void *va) {
+  sweep_t *a = va;
+  int w, h, rc = cli_plot_size(c, a->size, &w, &h);
+  return rc ? rc : cli_sweep_check(c, &a->w);
+}
+
+static void sweep_cleanup(void *va) { cli_sweep_free(&((sweep_t *)va)->w); }
+
+/* One panel of series (datablock columns), plotting only those with a
+ * finite point; a panel with none says so instead of failing. */
+static void panel(FILE *g, const cli_sweep *w, const int *col, const char *const *style, int ns) {
+  int first = 1;
+  for (int s = 0; s < ns; s++) {
+    int any = 0;
+    for (size_t i = 0; i < w->n && !any; i++) {
+      const vbi_study_result *r = &w->res[i];
+      double v = col[s] == 2 ? 100 * r->max_av_over_g : (col[s] == 3 ? r->max_err_bridge_pct : r->max_err_vehicle_pct);
+      any = isfinite(v);
     }
-    help();
-    return CLI_OK;
+    if (!any) continue;
+    fprintf(g, "%s$d u 1:%d %s", first ? "plot " : ", ", col[s], style[s]);
+    first = 0;
   }
-  if (!strcmp(argv[0], "response")) return plot_response(argc - 1, argv + 1);
-  if (!strcmp(argv[0], "spectrum")) return plot_spectrum(argc - 1, argv + 1);
-  if (!strcmp(argv[0], "sweep")) return plot_sweep(argc - 1, argv + 1);
-  return cli_error("plot", "unknown plot '%s' (response, spectrum or sweep)", argv[0]);
+  if (first) fputs("set label 1 'no mode identified' at graph 0.5, graph 0.5 center\nset yrange [0:1]\nplot NaN notitle\n"
+                   "unset label 1\nset autoscale y", g);
+  fputc('\n', g);
 }
+
+static int sweep_run(const cli_command *c, void *va) {
+  sweep_t *a = va;
+  cli_sweep *w = &a->w;
+  int wd, ht, rc = cli_sweep_run(c, w);
+  cli_plot_size(c, a->size, &wd, &ht);
+  cli_plot pl;
+  if (!rc) rc = cli_plot_begin(c, a->out, wd, ht, &pl);
+  if (rc) return rc;
+  FILE *g = pl.gp;
+  const char *param = vbi_field_name((vbi_field)w->param);
+  fputs("$d << EOD\n", g);
+  for (size_t i = 0; i < w->n; i++) {
+    num(g, w->val[i], 0);
+    num(g, 100 * w->res[i].max_av_over_g, 0);
+    num(g, w->res[i].max_err_bridge_pct, 0);
+    num(g, w->res[i].max_err_vehicle_pct, 1);
+  }
+  fputs("EOD\n", g);
+  fprintf(g, "set multiplot layout 2,1 title \"sweep of %s (%s bridge, %s reading)\"\nset xlabel '%s'\n", param,
+          vbi_bc_describe(w->m.p.bc), vbi_reading_name(w->reading), param);
+  static const int c1[1] = {2}, c2[2] = {3, 4};
+  static const char *const s1[1] = {"w lp pt 7 lc rgb '#d62728' title 'decoupling check'"};
+  static const char *const s2[2] = {"w lp pt 5 lc rgb '#1f77b4' title 'from the bridge'",
+                                    "w lp pt 7 lc rgb '#d62728' title 'from the vehicle'"};
+  fputs("set ylabel 'max|a_v| / g (%)'\n", g);
+  panel(g, w, c1, s1, 1);
+  fputs("set ylabel 'largest |error| (%)'\n", g);
+  panel(g, w, c2, s2, 2);
+  fputs("unset multiplot\n", g);
+  return cli_plot_end(c, &pl, a->out);
+}
+
+static const cli_command plot_response = {
+    .name = "plot response",
+    .summary = "bridge and vehicle displacement and acceleration (the paper's Figs. 5-6)",
+    .usage = "[options] -o FILE.png|FILE.svg",
+    .description = "Bridge displacement and acceleration at --at P (default: the paper's sensor),\n"
+                   "vehicle displacement and acceleration; --after s adds the free vibration.",
+    .options = resp_options,
+    .args_size = sizeof(resp_t),
+    .init = resp_init,
+    .check = resp_check,
+    .run = resp_run,
+};
+
+static const cli_command plot_spectrum = {
+    .name = "plot spectrum",
+    .summary = "spectra of bridge and vehicle, theory and estimates (Figs. 7, 13, 15)",
+    .usage = "[options] -o FILE.png|FILE.svg",
+    .description = "Amplitude spectra of the bridge at the sensor and of the vehicle, with the\n"
+                   "theoretical frequencies f_dn (dashed), the hump pairs f_dn -+ a_n v/2pi\n"
+                   "(dotted) and the estimates (points), as the paper's Figs. 7, 13, 15.",
+    .options = spec_options,
+    .args_size = sizeof(spec_t),
+    .init = spec_init,
+    .check = spec_check,
+    .run = spec_run,
+};
+
+static const cli_command plot_sweep = {
+    .name = "plot sweep",
+    .summary = "max|a_v|/g and the identification errors against a swept parameter",
+    .usage = "--param NAME --values LIST [options] -o FILE.png|FILE.svg",
+    .description = "max|a_v|/g and the identification errors against the swept parameter; takes\n"
+                   "the options of vbi sweep.",
+    .options = sweep_options,
+    .args_size = sizeof(sweep_t),
+    .init = sweep_init,
+    .check = sweep_check,
+    .run = sweep_run,
+    .cleanup = sweep_cleanup,
+};
+
+static const cli_command *const plots[] = {&plot_response, &plot_spectrum, &plot_sweep, NULL};
+
+const cli_command cli_cmd_plot = {
+    .name = "plot",
+    .summary = "PNG/SVG plots of responses, spectra and sweeps (gnuplot)",
+    .usage = "response|spectrum|sweep [options] -o FILE.png|FILE.svg",
+    .description = "Plots drawn by gnuplot (scripts/deps installs it): the data go to gnuplot\n"
+                   "through a pipe and the image comes back the same way, written like any -o\n"
+                   "file.  VBI_GNUPLOT names another gnuplot, VBI_GNUPLOT_TIMEOUT its time limit\n"
+                   "in seconds [60].",
+    .sub = plots,
+};

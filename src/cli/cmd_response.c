@@ -1,155 +1,178 @@
-/* vbi response: time histories of the vehicle and of bridge points. */
+/* vbi response and vbi coupled: time histories of the vehicle and of
+ * bridge points, exact (closed form) or coupled (integrated). */
 #include <math.h>
-#include <stdio.h>
 #include <stdlib.h>
-#include <string.h>
 
-#include "commands.h"
 #include "model.h"
+#include "options.h"
 #include "out.h"
-#include "vbi/ode.h"
+#include "progress.h"
 
-/* Refuse records needing more than this many samples (memory guard: each
- * sample takes 8 bytes per column). */
-#define MAX_SAMPLES ((size_t)50000000)
-
-static void help_coupled(void) {
-  puts("Usage: vbi coupled [options]\n"
-       "\n"
-       "The coupled equations (no |a_v| << g assumption: the bridge carries\n"
-       "mv (g + a_v)) integrated by GSL odeiv2 rk8pd, adaptive, with the same\n"
-       "options and CSV columns as vbi response:\n"
-       "  t,x,yv,vv,av,yb@P,vb@P,ab@P,...\n"
-       "  --tol REL            error tolerance of each step         [1e-10]\n"
-       "See vbi response --help for the other options, and vbi decoupling for a\n"
-       "report of how far the coupled solution is from the exact decoupled one.");
-}
-
-static void help(void) {
-  puts("Usage: vbi response [options]\n"
-       "\n"
-       "Exact closed-form response (decoupled model), as CSV:\n"
-       "  t,x,yv,vv,av,yb@P,vb@P,ab@P,...\n"
-       "t time (s), x = v t vehicle position (m), yv vv av vehicle displacement (m),\n"
-       "velocity (m/s), acceleration (m/s^2); yb vb ab the bridge at x = P L for each\n"
-       "point P.  Displacements are positive up, from the static position.\n"
-       "Samples t = k dt for 0 <= t < T (T = L/v), then --after seconds of free\n"
-       "vibration (bridge free, vehicle on rigid ground).  # lines carry every\n"
-       "parameter, omega_v, T and the decoupling check max|a_v|/g.\n");
-  cli_model_help(stdout, CLI_MODEL_VEHICLE);
-  puts("Sampling and output:\n"
-       "  --dt s               time step                           [0.001]\n"
-       "  --at P1,P2,...       bridge points as fractions of L in [0, 1]  [0.5]\n"
-       "  --after s            free vibration after the vehicle leaves    [0]\n"
-       "  -o FILE              write to FILE (atomically) instead of stdout");
-}
-
-static int response_main(const char *cmd, int argc, char **argv, int coupled) {
-  const char *outp = NULL, *at = "0.5";
-  double dt = 1e-3, after = 0, tol = 1e-10;
+typedef struct {
   cli_model m;
-  cli_model_defaults(&m);
-  cli_opt opts[CLI_MODEL_MAX_OPTS + 5];
-  size_t no = cli_model_opts(&m, CLI_MODEL_VEHICLE, opts);
-  opts[no++] = (cli_opt){"dt", CLI_DOUBLE, &dt, NULL};
-  opts[no++] = (cli_opt){"at", CLI_STRING, &at, NULL};
-  opts[no++] = (cli_opt){"after", CLI_DOUBLE, &after, NULL};
-  opts[no++] = (cli_opt){"o", CLI_STRING, &outp, NULL};
-  if (coupled) opts[no++] = (cli_opt){"tol", CLI_DOUBLE, &tol, NULL};
-  int rc = cli_parse(cmd, argc, argv, opts, no);
-  if (rc == CLI_HELP) {
-    coupled ? help_coupled() : help();
-    return CLI_OK;
-  }
-  if (rc || (rc = cli_model_check(cmd, &m, CLI_MODEL_VEHICLE))) return rc;
-  if (!(tol > 0 && tol < 1)) return cli_error(cmd, "--tol: must be in (0, 1) (got %g)", tol);
-  if (!(dt > 0)) return cli_error(cmd, "--dt: must be > 0 (got %g)", dt);
-  if (!(after >= 0)) return cli_error(cmd, "--after: must be >= 0 (got %g)", after);
-  double *P = NULL;
-  size_t np = 0;
-  int lr = cli_parse_list(at, &P, &np);
-  if (lr == 3) return cli_error(cmd, "out of memory");
-  if (lr) return cli_error(cmd, "--at: '%s' is not a comma-separated list of numbers", at);
-  for (size_t i = 0; i < np; i++)
-    if (!(P[i] >= 0 && P[i] <= 1)) {
-      double bad = P[i];
-      free(P);
-      return cli_error(cmd, "--at: point %g is outside [0, 1] (fractions of L)", bad);
-    }
-  vbi_analytic_info in;
-  vbi_analytic_params_info(&m.p, &in);
-  size_t n, ncol = 3 + 3 * np;
-  if (cli_sample_count(in.T + after, dt, MAX_SAMPLES / ncol, &n)) {
-    free(P);
-    return cli_error(cmd, "--dt: %g s gives too many samples over %g s for memory (limit %zu)",
-                     dt, in.T + after, MAX_SAMPLES / ncol);
-  }
+  double dt, after, tol;
+  int max_steps;
+  cli_list at;
+  const char *out;
+  size_t n; /* samples, set by check */
+} args_t;
+
+static const double half = 0.5;
+
+#define RECORD_OPTIONS                                                                            \
+  CLI_OPT_GROUP("Sampling and output"), CLI_OPT_DT(args_t, dt, "time step"),                    \
+      CLI_OPT_LIST(args_t, at, "at", "P1,P2,...", "bridge points as fractions of L", CLI_RANGE(0, 1)), \
+      CLI_OPT_AFTER(args_t, after, "free vibration after the vehicle leaves"), CLI_OPT_OUTPUT(args_t, out)
+
+static const cli_option response_options[] = {
+    CLI_OPT_INCLUDE(args_t, m, cli_model_options),
+    RECORD_OPTIONS,
+    CLI_OPT_END,
+};
+
+static const cli_option coupled_options[] = {
+    CLI_OPT_INCLUDE(args_t, m, cli_model_options),
+    RECORD_OPTIONS,
+    CLI_OPT_GROUP("Integrator"),
+    CLI_OPT_TOL(args_t, tol, "error tolerance of each step"),
+    CLI_OPT_MAX_STEPS(args_t, max_steps),
+    CLI_OPT_END,
+};
+
+static void init(void *va) {
+  args_t *a = va;
+  cli_model_init(&a->m);
+  a->dt = 1e-3;
+  a->tol = 1e-10;
+  a->max_steps = VBI_ODE_MAX_STEPS_DEFAULT;
+  a->at = (cli_list){(double *)&half, 1, 0};
+}
+
+static int check(const cli_command *c, void *va) {
+  args_t *a = va;
+  int rc = cli_model_check(c, &a->m, 1);
+  if (rc) return rc;
+  double T = a->m.p.bridge.L / a->m.p.v;
+  char why[400];
+  if (vbi_study_record_why(T + a->after, a->dt, 3 + 3 * a->at.n, 0, &a->n, why, sizeof why))
+    return cli_why(c, why);
+  return CLI_OK;
+}
+
+static void progress(double t, double t_end, void *data) { cli_bar_draw(data, t, t_end); }
+
+static int run(const cli_command *c, void *va) {
+  args_t *a = va;
+  int coupled = c->options == coupled_options;
+  size_t n = a->n, np = a->at.n, ncol = 3 + 3 * np;
   double *buf = malloc(n * ncol * sizeof *buf), *x = malloc((np ? np : 1) * sizeof *x);
   vbi_signal *br = malloc((np ? np : 1) * sizeof *br);
-  vbi_analytic *s = NULL;
+  int rc = CLI_OK;
   if (!buf || !x || !br) {
-    rc = cli_error(cmd, "--dt: %zu samples do not fit in memory", n);
+    rc = cli_fail(c->name, "--dt: %zu samples do not fit in memory", n);
     goto done;
   }
   vbi_signal veh = {buf, buf + n, buf + 2 * n};
   for (size_t i = 0; i < np; i++) {
-    x[i] = P[i] * m.p.bridge.L;
+    x[i] = a->at.v[i] * a->m.p.bridge.L;
     br[i] = (vbi_signal){buf + (3 + 3 * i) * n, buf + (4 + 3 * i) * n, buf + (5 + 3 * i) * n};
   }
-  int st;
-  if (coupled) {
-    vbi_ode_options oo = {tol, 1, NULL, NULL};
-    st = vbi_ode_solve(&m.p, &oo, dt, n, &veh, np, x, br);
-  } else {
-    st = vbi_analytic_build(&m.p, &s);
-    if (!st) st = vbi_analytic_grid(s, dt, n, &veh, np, x, br);
-  }
-  if (st) {
-    fprintf(stderr, "vbi %s: %s\n", cmd, vbi_strerror(st));
-    rc = CLI_FAIL;
+  cli_bar bar;
+  cli_bar_init(&bar, 0, "s");
+  vbi_ode_options oo;
+  vbi_ode_options_default(&oo);
+  oo.tol = a->tol;
+  oo.max_steps = (size_t)a->max_steps;
+  oo.progress = progress;
+  oo.progress_data = &bar;
+  int st = vbi_study_response(&a->m.p, coupled ? VBI_SOLVER_COUPLED : VBI_SOLVER_EXACT, &oo, a->dt, n, &veh, np,
+                              x, br);
+  cli_bar_end(&bar);
+  if (st == VBI_EMAXITER) {
+    rc = cli_fail(c->name, "the integrator reached its step limit (--max-steps %d): raise it, loosen --tol, "
+                           "or take fewer --modes", a->max_steps);
     goto done;
   }
-  double amax = 0, amax_all = 0;
-  for (size_t k = 0; k < n; k++) {
-    if ((double)k * dt <= in.T) amax = fmax(amax, fabs(veh.a[k]));
-    amax_all = fmax(amax_all, fabs(veh.a[k]));
+  if (st) {
+    rc = cli_status(c->name, st, coupled ? "the coupled integration" : "the exact response");
+    goto done;
   }
+  double T = a->m.p.bridge.L / a->m.p.v, amax, amax_all;
+  vbi_study_max_abs(veh.a, n, a->dt, T, &amax, &amax_all);
   cli_out o;
-  if (cli_out_open(cmd, outp, &o)) {
+  if (cli_out_open(c->name, a->out, &o)) {
     rc = CLI_FAIL;
     goto done;
   }
   if (coupled)
-    fprintf(o.f, "# vbi %s coupled: coupled model, GSL odeiv2 rk8pd, tol %.3g\n", VBI_VERSION, tol);
+    fprintf(o.f, "# vbi %s coupled: coupled model, GSL odeiv2 rk8pd, tol %.3g\n", VBI_VERSION, a->tol);
   else
     fprintf(o.f, "# vbi %s response: exact closed form, decoupled model\n", VBI_VERSION);
-  cli_model_meta(o.f, &m, CLI_MODEL_VEHICLE);
-  fprintf(o.f, "# dt_s: %.17g\n# samples: %zu\n# after_s: %.17g\n", dt, n, after);
+  cli_model_meta(o.f, &a->m, 1);
+  fprintf(o.f, "# dt_s: %.17g\n# samples: %zu\n# after_s: %.17g\n", a->dt, n, a->after);
   fprintf(o.f, "# max_abs_av_on_bridge_m_s2: %.17g\n# decoupling_max_abs_av_over_g: %.17g\n", amax,
-          amax / m.p.g);
-  if (after > 0) fprintf(o.f, "# max_abs_av_record_m_s2: %.17g\n", amax_all);
+          amax / a->m.p.g);
+  if (a->after > 0) fprintf(o.f, "# max_abs_av_record_m_s2: %.17g\n", amax_all);
   fputs("t,x,yv,vv,av", o.f);
   for (size_t i = 0; i < np; i++) {
-    char lab[32];
-    cli_shortest(P[i], lab, sizeof lab);
-    fprintf(o.f, ",yb@%s,vb@%s,ab@%s", lab, lab, lab);
+    char lab[48];
+    vbi_study_signal s = {VBI_SIGNAL_BRIDGE, a->at.v[i], VBI_QUANTITY_Y};
+    for (int q = 0; q < 3; q++) {
+      s.quantity = (vbi_quantity)q;
+      vbi_study_signal_name(&s, lab, sizeof lab);
+      fprintf(o.f, ",%s", lab);
+    }
   }
   fputc('\n', o.f);
   for (size_t k = 0; k < n; k++) {
-    double t = (double)k * dt;
-    fprintf(o.f, "%.17g,%.17g", t, m.p.v * t);
-    for (size_t c = 0; c < ncol; c++) fprintf(o.f, ",%.17g", buf[c * n + k]);
+    double t = (double)k * a->dt;
+    fprintf(o.f, "%.17g,%.17g", t, a->m.p.v * t);
+    for (size_t col = 0; col < ncol; col++) fprintf(o.f, ",%.17g", buf[col * n + k]);
     fputc('\n', o.f);
   }
-  rc = cli_out_close(cmd, &o, 1);
+  rc = cli_out_close(c->name, &o, 1);
 done:
-  vbi_analytic_free(s);
   free(buf);
   free(x);
   free(br);
-  free(P);
   return rc;
 }
 
-int cmd_response(int argc, char **argv) { return response_main("response", argc, argv, 0); }
-int cmd_coupled(int argc, char **argv) { return response_main("coupled", argc, argv, 1); }
+const cli_command cli_cmd_response = {
+    .name = "response",
+    .summary = "exact vehicle and bridge time histories",
+    .usage = "[options]",
+    .description =
+        "Exact closed-form response (decoupled model), as CSV:\n"
+        "  t,x,yv,vv,av,yb@P,vb@P,ab@P,...\n"
+        "t time (s), x = v t vehicle position (m), yv vv av vehicle displacement (m),\n"
+        "velocity (m/s), acceleration (m/s^2); yb vb ab the bridge at x = P L for each\n"
+        "point P.  Displacements are positive up, from the static position.\n"
+        "Samples t = k dt for 0 <= t < T (T = L/v), then --after seconds of free\n"
+        "vibration (bridge free, vehicle on rigid ground).  # lines carry every\n"
+        "parameter, omega_v, T and the decoupling check max|a_v|/g.",
+    .options = response_options,
+    .args_size = sizeof(args_t),
+    .init = init,
+    .check = check,
+    .run = run,
+};
+
+const cli_command cli_cmd_coupled = {
+    .name = "coupled",
+    .summary = "the coupled equations integrated numerically (GSL odeiv2)",
+    .usage = "[options]",
+    .description =
+        "The coupled equations (no |a_v| << g assumption: the bridge carries\n"
+        "mv (g + a_v)) integrated by GSL odeiv2 rk8pd, adaptive, with the options and\n"
+        "CSV columns of vbi response:\n"
+        "  t,x,yv,vv,av,yb@P,vb@P,ab@P,...\n"
+        "Stiff sets (many modes, a light bridge) take many steps: past --max-steps the\n"
+        "run stops with a message; a progress bar shows on a terminal.  vbi decoupling\n"
+        "reports how far the coupled solution is from the exact decoupled one.",
+    .options = coupled_options,
+    .args_size = sizeof(args_t),
+    .init = init,
+    .check = check,
+    .run = run,
+};

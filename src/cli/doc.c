@@ -6,7 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "opts.h"
+#include "cmd.h"
 #include "out.h"
 
 static char *vfmt(const char *fmt, va_list ap) {
@@ -69,6 +69,8 @@ const char *cli_cell(char *buf, size_t size, const char *fmt, double v) {
   return buf;
 }
 
+const char *cli_num(char *buf, size_t size, double v) { return cli_cell(buf, size, "%.17g", v); }
+
 /* "a,b,c" -> "| a | b | c |" */
 static void md_line(FILE *f, const char *csv) {
   fputs("|", f);
@@ -82,38 +84,53 @@ static void md_line(FILE *f, const char *csv) {
   fputc('\n', f);
 }
 
-int cli_doc_write(const char *cmd, const cli_doc *d, const char *dir) {
-  if (d->oom) {
-    fprintf(stderr, "vbi %s: out of memory\n", cmd);
-    return CLI_FAIL;
-  }
-  size_t len = strlen(dir) + strlen(d->name) + 8;
-  char *path = malloc(len);
-  if (!path) return CLI_FAIL;
-  cli_out o;
-  snprintf(path, len, "%s/%s.csv", dir, d->name);
-  if (cli_out_open(cmd, path, &o)) {
+static void write_csv(FILE *f, const cli_doc *d) {
+  fprintf(f, "# %s\n", d->title);
+  for (size_t i = 0; i < d->nnotes; i++) fprintf(f, "# %s\n", d->notes[i]);
+  fprintf(f, "%s\n", d->header);
+  for (size_t i = 0; i < d->nrows; i++) fprintf(f, "%s\n", d->rows[i]);
+}
+
+static void write_md(FILE *f, const cli_doc *d) {
+  fprintf(f, "# %s\n\n", d->title);
+  for (size_t i = 0; i < d->nnotes; i++) fprintf(f, "%s\n", d->notes[i]);
+  fputc('\n', f);
+  md_line(f, d->header);
+  fputs("|", f);
+  for (const char *p = d->header; *p; p++)
+    if (*p == ',') fputs("---|", f);
+  fputs("---|\n", f);
+  for (size_t i = 0; i < d->nrows; i++) md_line(f, d->rows[i]);
+}
+
+int cli_docs_write(const char *cmd, const cli_doc *docs, size_t n, const char *dir) {
+  for (size_t i = 0; i < n; i++)
+    if (docs[i].oom) return cli_fail(cmd, "out of memory");
+  cli_out *o = calloc(2 * n + 1, sizeof *o);
+  if (!o) return cli_fail(cmd, "out of memory");
+  int rc = CLI_OK;
+  size_t opened = 0;
+  for (size_t i = 0; !rc && i < 2 * n; i++) {
+    const cli_doc *d = &docs[i / 2];
+    size_t len = strlen(dir) + strlen(d->name) + 8;
+    char *path = malloc(len);
+    if (!path) {
+      rc = cli_fail(cmd, "out of memory");
+      break;
+    }
+    snprintf(path, len, "%s/%s.%s", dir, d->name, i % 2 ? "md" : "csv");
+    rc = cli_out_open(cmd, path, &o[i]);
     free(path);
-    return CLI_FAIL;
+    if (rc) break;
+    opened = i + 1;
+    if (i % 2) write_md(o[i].f, d);
+    else write_csv(o[i].f, d);
+    if ((rc = cli_out_finish(cmd, &o[i]))) opened = i; /* finish discarded it */
   }
-  fprintf(o.f, "# %s\n", d->title);
-  for (size_t i = 0; i < d->nnotes; i++) fprintf(o.f, "# %s\n", d->notes[i]);
-  fprintf(o.f, "%s\n", d->header);
-  for (size_t i = 0; i < d->nrows; i++) fprintf(o.f, "%s\n", d->rows[i]);
-  int rc = cli_out_close(cmd, &o, 1);
-  snprintf(path, len, "%s/%s.md", dir, d->name);
-  if (!rc && !(rc = cli_out_open(cmd, path, &o))) {
-    fprintf(o.f, "# %s\n\n", d->title);
-    for (size_t i = 0; i < d->nnotes; i++) fprintf(o.f, "%s\n", d->notes[i]);
-    fputc('\n', o.f);
-    md_line(o.f, d->header);
-    fputs("|", o.f);
-    for (const char *p = d->header; *p; p++)
-      if (*p == ',') fputs("---|", o.f);
-    fputs("---|\n", o.f);
-    for (size_t i = 0; i < d->nrows; i++) md_line(o.f, d->rows[i]);
-    rc = cli_out_close(cmd, &o, 1);
+  for (size_t i = 0; i < opened; i++) {
+    if (rc) cli_out_discard(&o[i]);
+    else if (cli_out_commit(cmd, &o[i])) rc = CLI_FAIL;
   }
-  free(path);
+  free(o);
   return rc;
 }

@@ -1,67 +1,66 @@
-/* vbi: command-line front end of libvbi.  One file per subcommand. */
+/* vbi: command-line front end of libvbi.  The commands are data
+ * (cmd.h, commands.c); one file each. */
 #include <stdio.h>
 #include <string.h>
 
 #include <gsl/gsl_errno.h>
 
-#include "commands.h"
-#include "opts.h"
-#include "vbi/common.h"
-
-typedef struct {
-  const char *name;
-  int (*run)(int, char **);
-  const char *summary;
-} command;
-
-static const command commands[] = {
-    {"modes", cmd_modes, "roots, frequencies and damping of the bridge modes"},
-    {"response", cmd_response, "exact vehicle and bridge time histories"},
-    {"coupled", cmd_coupled, "the coupled equations integrated numerically (GSL odeiv2)"},
-    {"decoupling", cmd_decoupling, "how far the decoupled solution is from the coupled one"},
-    {"compare", cmd_compare, "check another solver's time history against the exact one"},
-    {"terms", cmd_terms, "frequency content of the vehicle response, term by term"},
-    {"spectrum", cmd_spectrum, "amplitude spectrum and PSD of a response or a file"},
-    {"identify", cmd_identify, "bridge frequencies from a bridge or vehicle signal"},
-    {"sweep", cmd_sweep, "parameter studies, one row per scenario, in parallel"},
-    {"plot", cmd_plot, "PNG/SVG plots of responses, spectra and sweeps (gnuplot)"},
-    {"tables", cmd_tables, "regenerate the paper's benchmark tables (CSV and Markdown)"},
-};
-#define NCOMMANDS (sizeof commands / sizeof commands[0])
+#include "cmd.h"
 
 static void usage(FILE *f) {
   fputs("Usage: vbi <command> [options]\n"
         "       vbi <command> --help\n"
-        "       vbi --help | --version\n"
+        "       vbi --help | --version | --man\n"
         "\n"
         "Exact solutions for a damped sprung mass crossing an Euler-Bernoulli beam\n"
         "(simply supported, fixed-fixed, fixed-simply supported or cantilever).\n"
         "\n"
         "Commands:\n",
         f);
-  for (size_t i = 0; i < NCOMMANDS; i++) fprintf(f, "  %-10s %s\n", commands[i].name, commands[i].summary);
+  for (const cli_command *const *c = cli_commands; *c; c++) fprintf(f, "  %-10s %s\n", (*c)->name, (*c)->summary);
   fputs("\nOutput is CSV with '#' metadata lines, SI units.  Defaults reproduce the\n"
-        "baseline of Shi & Uddin (see docs/).  Exit status: 0 ok, 1 failure, 2 bad usage.\n",
+        "baseline of Shi & Uddin (docs/formulation.md).  --man prints the manual page.\n"
+        "Exit status: 0 ok, 1 failure, 2 bad usage or bad input.\n",
         f);
+}
+
+static const cli_command *find(const cli_command *const *list, const char *name, size_t skip) {
+  for (; *list; list++)
+    if (strcmp((*list)->name + skip, name) == 0) return *list;
+  return NULL;
 }
 
 int main(int argc, char **argv) {
   gsl_set_error_handler_off(); /* the library checks every GSL status itself */
-  if (argc < 2) {
-    usage(stderr);
-    return CLI_USAGE;
-  }
+  if (argc < 2) return cli_error("", "no command (see vbi --help)");
   const char *c = argv[1];
   if (strcmp(c, "--help") == 0 || strcmp(c, "-h") == 0 || strcmp(c, "help") == 0) {
     usage(stdout);
-    return CLI_OK;
+    return fflush(stdout) ? CLI_FAIL : CLI_OK;
   }
   if (strcmp(c, "--version") == 0) {
-    printf("vbi %s\n", VBI_VERSION);
-    return CLI_OK;
+    printf("vbi %s\n", vbi_version());
+    return fflush(stdout) ? CLI_FAIL : CLI_OK;
   }
-  for (size_t i = 0; i < NCOMMANDS; i++)
-    if (strcmp(c, commands[i].name) == 0) return commands[i].run(argc - 2, argv + 2);
-  fprintf(stderr, "vbi: unknown command '%s' (see vbi --help)\n", c);
-  return CLI_USAGE;
+  if (strcmp(c, "--man") == 0) {
+    cli_man(stdout);
+    return fflush(stdout) ? CLI_FAIL : CLI_OK;
+  }
+  const cli_command *cmd = find(cli_commands, c, 0);
+  if (!cmd) return cli_error("", "unknown command '%s' (see vbi --help)", c);
+  if (!cmd->sub) return cli_command_main(cmd, argc - 2, argv + 2);
+  if (argc < 3) {
+    char list[200] = "";
+    size_t k = 0;
+    for (const cli_command *const *s = cmd->sub; *s && k < sizeof list; s++)
+      k += (size_t)snprintf(list + k, sizeof list - k, "%s%s", k ? ", " : "", (*s)->name + strlen(cmd->name) + 1);
+    return cli_error(cmd->name, "which %s: %s (see vbi %s --help)", cmd->name, list, cmd->name);
+  }
+  if (strcmp(argv[2], "--help") == 0 || strcmp(argv[2], "-h") == 0) {
+    cli_command_help(stdout, cmd);
+    return fflush(stdout) ? CLI_FAIL : CLI_OK;
+  }
+  const cli_command *sub = find(cmd->sub, argv[2], strlen(cmd->name) + 1);
+  if (!sub) return cli_error(cmd->name, "unknown %s '%s' (see vbi %s --help)", cmd->name, argv[2], cmd->name);
+  return cli_command_main(sub, argc - 3, argv + 3);
 }

@@ -1,37 +1,31 @@
-/* Model options shared by the subcommands: support, modes, bridge and
- * vehicle parameters, with the paper baseline (THEORY.md section 4) as
- * defaults, and their validation with messages naming the option. */
+/* The model options shared by the commands that evaluate the model: the
+ * bridge (support, modes, span, rigidity, mass, damping) and the vehicle
+ * (mass, frequency or stiffness, damping ratio or coefficient, speed,
+ * gravity, contact), with the paper baseline as defaults.  They are
+ * checked by the library (vbi_analytic_params_why), whose messages name
+ * the fields these options fill. */
 #ifndef VBI_CLI_MODEL_H
 #define VBI_CLI_MODEL_H
 
 #include <stdio.h>
 
-#include "opts.h"
+#include "cmd.h"
 #include "vbi/analytic.h"
 
 typedef struct {
-  const char *bc_name;
   vbi_analytic_params p;
-  const char *contact; /* "partial" or "total" */
   int seen_fv, seen_kv, seen_xi_v, seen_cv;
 } cli_model;
 
-enum { CLI_MODEL_BRIDGE = 1, CLI_MODEL_VEHICLE = 2 };
-#define CLI_MODEL_MAX_OPTS 16
+extern const cli_option cli_bridge_options[];  /* bc, modes, L, EI, mbar, xi-b */
+extern const cli_option cli_model_options[];   /* the bridge's and the vehicle's */
 
-void cli_model_defaults(cli_model *m);
-/* Appends the model's options to opts; returns how many were added. */
-size_t cli_model_opts(cli_model *m, int what, cli_opt *opts);
-/* Validates and fills the derived fields; prints the error and returns
- * CLI_USAGE on bad input. */
-int cli_model_check(const char *cmd, cli_model *m, int what);
-/* cli_parse, then: --help prints help() and gives CLI_HELP; otherwise the
- * model is checked.  Callers: if (rc) return rc == CLI_HELP ? CLI_OK : rc; */
-int cli_parse_model(const char *cmd, int argc, char **argv, const cli_opt *opts, size_t nopts,
-                    cli_model *m, int what, void (*help)(void));
-/* Help lines for the model options. */
-void cli_model_help(FILE *f, int what);
-/* "# key: value" metadata lines for every parameter. */
-void cli_model_meta(FILE *f, const cli_model *m, int what);
+void cli_model_init(cli_model *m);
+/* Settles the alternatives (kv replaces the default fv, cv the default
+ * xi_v) and checks the bridge (vehicle = 0) or the whole model; CLI_OK or
+ * CLI_USAGE after the message. */
+int cli_model_check(const cli_command *c, cli_model *m, int vehicle);
+/* "# key: value" lines of every parameter. */
+void cli_model_meta(FILE *f, const cli_model *m, int vehicle);
 
 #endif

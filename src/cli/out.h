@@ -1,6 +1,10 @@
-/* Output to stdout or, with -o FILE, atomically to a file: written to a
- * temporary file in the same folder and renamed over FILE only on success,
- * so no half-written file is ever left behind. */
+/* Output to standard output or, with -o FILE, to a file, never half
+ * written: a regular file (new, existing, or the target of a symbolic
+ * link) is written to a temporary file beside it and renamed over it only
+ * on success, and the temporary file is removed on failure, at exit, and
+ * on SIGINT, SIGTERM, SIGHUP, SIGPIPE and SIGXFSZ (as git's lockfiles).
+ * Anything else (a device, a FIFO, /dev/stdout) is written through: it
+ * cannot be replaced, and must not be. */
 #ifndef VBI_CLI_OUT_H
 #define VBI_CLI_OUT_H
 
@@ -8,17 +12,22 @@
 
 typedef struct {
   FILE *f;
-  char *path; /* NULL for stdout */
-  char *tmp;
+  char *path; /* the file renamed onto (resolved); NULL when writing through */
+  char *tmp;  /* the temporary file */
+  int slot;   /* its cleanup slot, -1 for none */
+  int owned;  /* f is ours to close (not stdout) */
 } cli_out;
 
-/* Returns CLI_OK or prints the error and returns CLI_FAIL. */
+/* CLI_OK, or CLI_FAIL after printing the reason ("-o PATH: ..."). */
 int cli_out_open(const char *cmd, const char *path, cli_out *o);
-/* ok != 0: flush and rename into place; else discard.  Returns CLI_OK or
- * CLI_FAIL (after printing the error). */
+/* ok != 0: flush and move into place; else discard.  CLI_OK or CLI_FAIL
+ * (after printing the error). */
 int cli_out_close(const char *cmd, cli_out *o, int ok);
 
-/* Gives a file made by mkstemp the permissions of a normal new file. */
-void cli_out_permissions(int fd);
+/* For sets of files written all or none (vbi tables): close keeping the
+ * temporary file, then commit (rename) or discard each. */
+int cli_out_finish(const char *cmd, cli_out *o);
+int cli_out_commit(const char *cmd, cli_out *o);
+void cli_out_discard(cli_out *o);
 
 #endif

@@ -1,46 +1,41 @@
-/* The signal a spectrum is taken of: computed from the model (the exact
- * response over the crossing, 0 <= t < T) or read from a file. */
+/* The signal a command reads: computed from the model (the exact response
+ * over the crossing, 0 <= t < T) or read from a file; and the options of
+ * the spectrum taken of it (window, padding, detrending). */
 #ifndef VBI_CLI_SIGNAL_H
 #define VBI_CLI_SIGNAL_H
 
 #include <stdio.h>
 
+#include "cmd.h"
 #include "model.h"
-#include "vbi/fft.h"
+#include "vbi/study.h"
 
 typedef struct {
-  const char *signal;   /* "vehicle" or "bridge@P" */
-  const char *quantity; /* "a", "v" or "y" */
-  const char *input, *column, *time_column;
+  const char *signal; /* "vehicle" or "bridge@P" */
+  vbi_quantity quantity;
   double dt;
   int seen_dt;
-  /* spectral conditioning */
-  const char *window, *detrend;
-  int pad;
-  vbi_window win;
-  vbi_detrend det;
-  /* results */
-  vbi_signal_kind kind;
-  double P;             /* bridge point, fraction of L */
+  const char *input, *column, *time_column;
+  vbi_study_signal sig; /* resolved by cli_signal_check */
   char column_used[64];
 } cli_signal;
 
-#define CLI_SIGNAL_OPTS 9
-void cli_signal_defaults(cli_signal *s);
-size_t cli_signal_opts(cli_signal *s, cli_opt *o);
-void cli_signal_help(FILE *f);
-/* Parses --signal; CLI_USAGE after printing the error. */
-int cli_signal_check(const char *cmd, cli_signal *s);
-/* Samples into a malloc'd *x; *dt the step. */
-int cli_signal_get(const char *cmd, cli_signal *s, const cli_model *m, double **x, size_t *n,
-                   double *dt);
-/* Reads time and value columns of a file (see table.h): at least 16
- * samples, strictly increasing time, and uniform steps when asked.  Prints
- * the error with the file and line; returns CLI_USAGE on bad input. */
-int cli_read_series(const char *cmd, const char *path, const char *tcol, const char *col,
-                    int uniform, double **t, double **x, size_t **lines, size_t *n, char *used,
-                    size_t used_size);
+extern const cli_option cli_signal_options[];   /* --signal --quantity --dt --input --column --time-column */
+extern const cli_option cli_spectrum_options[]; /* --window --pad --detrend, into a vbi_study_config */
 
-void cli_signal_meta(FILE *f, const cli_signal *s, size_t n, double dt);
+void cli_signal_init(cli_signal *s);
+/* Parses --signal (required) and the rules between the options. */
+int cli_signal_check(const cli_command *c, cli_signal *s);
+/* The samples into a malloc'd *x, their count and step; the study for
+ * them (cfg's reading) in *study.  CLI_OK or the status after the message. */
+int cli_signal_get(const cli_command *c, cli_signal *s, const cli_model *m, const vbi_study_config *cfg,
+                   double **x, size_t *n, double *dt, vbi_study **study);
+/* A study for n samples of cfg's reading, with a message naming the
+ * options when it cannot be made. */
+int cli_study_make(const cli_command *c, const vbi_study_config *cfg, size_t n, vbi_study **study);
+/* A file read by vbi_io: the message of a failure. */
+int cli_io_error(const cli_command *c, const char *path, int status, const vbi_io_error *e);
+
+void cli_signal_meta(FILE *f, const cli_signal *s, const vbi_study_config *cfg, size_t n, double dt);
 
 #endif

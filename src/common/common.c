@@ -1,43 +1,159 @@
-/* Status strings and support-condition names. */
-#include "vbi/common.h"
-
+/* Status strings, enum tables, the number grammar and sample counts. */
+#include <errno.h>
+#include <float.h>
+#include <limits.h>
+#include <locale.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
+
+#include "internal.h"
+
+const char *vbi_version(void) { return VBI_VERSION; }
 
 const char *vbi_strerror(int status) {
   switch (status) {
-  case VBI_SUCCESS: return "success";
-  case VBI_EINVAL: return "invalid argument";
-  case VBI_ENOMEM: return "out of memory or request too large";
-  case VBI_ENOCONV: return "iteration did not converge";
-  case VBI_ERANGE: return "result out of range";
-  case VBI_EIO: return "input/output error";
-  case VBI_EFORMAT: return "malformed input";
-  case VBI_ENOTFOUND: return "not found";
+#define VBI__STATUS_TEXT(name, code, text) \
+  case code: return text;
+    VBI_STATUS_MAP(VBI__STATUS_TEXT)
+#undef VBI__STATUS_TEXT
   default: return "unknown error";
   }
 }
 
-static const char *const bc_names[VBI_BC_COUNT] = {"ss", "ff", "fs", "cf"};
-static const char *const bc_descr[VBI_BC_COUNT] = {
-    "simply supported (pinned-pinned)", "fixed-fixed",
-    "fixed-simply supported (fixed at x=0, pinned at x=L)",
-    "cantilever (fixed at x=0, free at x=L)"};
+const char *vbi_status_name(int status) {
+  switch (status) {
+#define VBI__STATUS_NAME(name, code, text) \
+  case code: return #name;
+    VBI_STATUS_MAP(VBI__STATUS_NAME)
+#undef VBI__STATUS_NAME
+  default: return "?";
+  }
+}
 
-int vbi_bc_parse(const char *name, vbi_bc *bc) {
-  if (!name || !bc) return VBI_EINVAL;
-  for (int i = 0; i < VBI_BC_COUNT; i++) {
-    if (strcmp(name, bc_names[i]) == 0) {
-      *bc = (vbi_bc)i;
+int vbi_enum_parse(const vbi_enum *e, const char *s, int *value) {
+  if (!e || !s || !value) return VBI_EINVAL;
+  for (int i = 0; i < e->count; i++)
+    if (strcmp(s, e->items[i].name) == 0) {
+      *value = i;
       return VBI_SUCCESS;
     }
-  }
   return VBI_EINVAL;
 }
 
-const char *vbi_bc_name(vbi_bc bc) {
-  return ((int)bc >= 0 && (int)bc < VBI_BC_COUNT) ? bc_names[bc] : "?";
+const char *vbi_enum_name(const vbi_enum *e, int value) {
+  return vbi__enum_valid(e, value) ? e->items[value].name : NULL;
 }
 
+int vbi__enum_valid(const vbi_enum *e, int value) { return e && value >= 0 && value < e->count; }
+
+VBI__ENUM_DEFINE(vbi_bc, vbi_bc, "support", VBI_BC_MAP)
+
 const char *vbi_bc_describe(vbi_bc bc) {
-  return ((int)bc >= 0 && (int)bc < VBI_BC_COUNT) ? bc_descr[bc] : "?";
+  const vbi_enum *e = vbi_bc_enum();
+  return vbi__enum_valid(e, (int)bc) ? e->items[bc].help : "?";
+}
+
+int vbi__why(char *buf, size_t size, int status, const char *fmt, ...) {
+  if (buf && size) {
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(buf, size, fmt, ap);
+    va_end(ap);
+  }
+  return status;
+}
+
+int vbi__positive(double x) { return isfinite(x) && x > 0.0; }
+
+size_t vbi__mul(size_t n, size_t size) {
+  if (size && n > (size_t)-1 / size) return 0;
+  return n * size;
+}
+
+/* Length of the decimal at s per the grammar of common.h, or 0; *nonzero
+ * says whether a mantissa digit is not 0. */
+static size_t decimal_length(const char *s, int *nonzero) {
+  const char *p = s;
+  size_t digits = 0;
+  *nonzero = 0;
+  if (*p == '-') p++;
+  for (; *p >= '0' && *p <= '9'; p++, digits++) *nonzero |= *p != '0';
+  if (*p == '.')
+    for (p++; *p >= '0' && *p <= '9'; p++, digits++) *nonzero |= *p != '0';
+  if (!digits) return 0;
+  if (*p == 'e' || *p == 'E') {
+    p++;
+    if (*p == '+' || *p == '-') p++;
+    if (!(*p >= '0' && *p <= '9')) return 0;
+    while (*p >= '0' && *p <= '9') p++;
+  }
+  return (size_t)(p - s);
+}
+
+int vbi_parse_double(const char *s, double *out) {
+  if (!s || !out) return VBI_EINVAL;
+  int nonzero;
+  size_t len = decimal_length(s, &nonzero);
+  if (!len || s[len] != '\0') return VBI_EFORMAT;
+  /* strtod follows the locale's decimal point; the grammar's is '.'. */
+  const char *point = localeconv()->decimal_point;
+  char local[512];
+  const char *text = s;
+  if (point && strcmp(point, ".") != 0) {
+    if (len + strlen(point) >= sizeof local) return VBI_EFORMAT;
+    const char *dot = strchr(s, '.');
+    if (dot)
+      snprintf(local, sizeof local, "%.*s%s%s", (int)(dot - s), s, point, dot + 1);
+    else
+      snprintf(local, sizeof local, "%s", s);
+    text = local;
+  }
+  double v = strtod(text, NULL);
+  if (!isfinite(v)) return VBI_ERANGE;
+  if (nonzero && !(fabs(v) >= DBL_MIN)) return VBI_ERANGE; /* underflow */
+  *out = v;
+  return VBI_SUCCESS;
+}
+
+int vbi_parse_int(const char *s, int *out) {
+  if (!s || !out) return VBI_EINVAL;
+  const char *p = s + (*s == '-');
+  if (!(*p >= '0' && *p <= '9')) return VBI_EFORMAT;
+  while (*p >= '0' && *p <= '9') p++;
+  if (*p) return VBI_EFORMAT;
+  errno = 0;
+  long v = strtol(s, NULL, 10);
+  if (errno == ERANGE || v > INT_MAX || v < INT_MIN) return VBI_ERANGE;
+  *out = (int)v;
+  return VBI_SUCCESS;
+}
+
+int vbi_format_shortest(double x, char *buf, size_t size) {
+  if (!buf || size < 32) return VBI_EINVAL;
+  for (int prec = 1; prec <= 17; prec++) {
+    snprintf(buf, size, "%.*g", prec, x);
+    if (!isfinite(x) || strtod(buf, NULL) == x) break;
+  }
+  return VBI_SUCCESS;
+}
+
+int vbi_sample_count(double T, double dt, vbi_sample_rule rule, size_t *n) {
+  if (!n || !isfinite(T) || T < 0 || !isfinite(dt) || !(dt >= DBL_MIN)) return VBI_EINVAL;
+  if (rule != VBI_SAMPLES_BEFORE && rule != VBI_SAMPLES_THROUGH) return VBI_EINVAL;
+  double est = rule == VBI_SAMPLES_BEFORE ? ceil(T / dt) : floor(T / dt) + 1.0;
+  if (!(est <= (double)VBI_SAMPLES_MAX)) return VBI_ENOMEM;
+  size_t k = est > 1 ? (size_t)est : 1;
+  /* k dt is rounded: settle the boundary as the samples themselves will. */
+  if (rule == VBI_SAMPLES_BEFORE) {
+    while (k > 1 && (double)(k - 1) * dt >= T) k--;
+    while ((double)k * dt < T) k++;
+  } else {
+    while (k > 1 && (double)(k - 1) * dt > T) k--;
+    while ((double)k * dt <= T) k++;
+  }
+  if (k > VBI_SAMPLES_MAX) return VBI_ENOMEM;
+  *n = k;
+  return VBI_SUCCESS;
 }

@@ -11,7 +11,8 @@
 #include <math.h>
 #include <stdlib.h>
 
-#include "vbi/fft.h"
+#include "../common/internal.h"
+#include "internal.h"
 
 static size_t bin_floor(const vbi_spectrum *s, double f) {
   if (f <= 0) return 0;
@@ -35,9 +36,17 @@ static void two_largest(const vbi_spectrum *s, size_t lo, size_t hi, long *p1, l
   }
 }
 
+VBI__ENUM_DEFINE(vbi_id_method, vbi_fft_method, "identification method", VBI_ID_METHOD_MAP)
+VBI__ENUM_DEFINE(vbi_signal_kind, vbi_signal_kind, "signal", VBI_SIGNAL_KIND_MAP)
+
 int vbi_fft_identify(const vbi_spectrum *s, const vbi_roots_mode *modes, int K, double v,
                      const vbi_id_options *o, vbi_id_result *out) {
-  if (!s || !modes || !o || !out || K < 1 || !(v >= 0)) return VBI_EINVAL;
+  if (!vbi__spectrum_ok(s) || !modes || !o || !out || K < 1 || !(v >= 0) || !isfinite(v))
+    return VBI_EINVAL;
+  if (!vbi__enum_valid(vbi_fft_method_enum(), (int)o->method) ||
+      !vbi__enum_valid(vbi_fft_interp_enum(), (int)o->interp) ||
+      !vbi__enum_valid(vbi_signal_kind_enum(), (int)o->kind))
+    return VBI_EINVAL;
   double nyq = 0.5 / s->dt;
   for (int k = 0; k < K; k++) {
     vbi_id_result *r = &out[k];
@@ -52,14 +61,15 @@ int vbi_fft_identify(const vbi_spectrum *s, const vbi_roots_mode *modes, int K, 
     long p1, p2;
     two_largest(s, bin_floor(s, fd - hw) + 1, bin_floor(s, fd + hw), &p1, &p2);
     if (p1 < 0) continue;
-    r->found = 1;
     double f1, a1;
-    vbi_fft_interpolate(s, (size_t)p1, o->interp, &f1, &a1);
+    int st = vbi_fft_interpolate(s, (size_t)p1, o->interp, &f1, &a1);
+    if (st) return st;
+    r->found = 1;
     r->amplitude = a1;
     double fpeak = f1;
     if (o->kind == VBI_SIGNAL_VEHICLE && p2 >= 0) {
       double f2, a2;
-      vbi_fft_interpolate(s, (size_t)p2, o->interp, &f2, &a2);
+      if ((st = vbi_fft_interpolate(s, (size_t)p2, o->interp, &f2, &a2))) return st;
       if ((f1 - fd) * (f2 - fd) < 0) {
         long bl = p1 < p2 ? p1 : p2, br = p1 < p2 ? p2 : p1;
         r->resolved = 1;
@@ -89,7 +99,9 @@ static int cmp_blind(const void *a, const void *b) {
 
 int vbi_fft_blind(const vbi_spectrum *s, double rel, vbi_interp interp, vbi_blind_peak *out,
                   size_t cap, size_t *count) {
-  if (!s || !count || (cap && !out) || !(rel >= 0)) return VBI_EINVAL;
+  if (!vbi__spectrum_ok(s) || !count || (cap && !out) || !(rel >= 0) || !isfinite(rel) ||
+      !vbi__enum_valid(vbi_fft_interp_enum(), (int)interp))
+    return VBI_EINVAL;
   double mx = 0;
   for (size_t b = 0; b < s->bins; b++) mx = fmax(mx, s->amp[b]);
   vbi_peak_filter f;
@@ -98,23 +110,28 @@ int vbi_fft_blind(const vbi_spectrum *s, double rel, vbi_interp interp, vbi_blin
   size_t np = 0;
   int st = vbi_fft_find_peaks(s->amp, s->bins, &f, NULL, 0, &np);
   if (st) return st;
-  vbi_peak *pk = malloc((np ? np : 1) * sizeof *pk);
-  vbi_blind_peak *bp = malloc((np ? np : 1) * sizeof *bp);
+  vbi_peak *pk = vbi__malloc((np ? np : 1) * sizeof *pk);
+  vbi_blind_peak *bp = vbi__malloc((np ? np : 1) * sizeof *bp);
   if (!pk || !bp) {
-    free(pk);
-    free(bp);
+    vbi__free(pk);
+    vbi__free(bp);
     return VBI_ENOMEM;
   }
-  vbi_fft_find_peaks(s->amp, s->bins, &f, pk, np, &np);
-  for (size_t k = 0; k < np; k++) {
+  st = vbi_fft_find_peaks(s->amp, s->bins, &f, pk, np, &np);
+  for (size_t k = 0; !st && k < np; k++) {
     bp[k].bin = pk[k].index;
     bp[k].prominence = pk[k].prominence;
-    vbi_fft_interpolate(s, pk[k].index, interp, &bp[k].f, &bp[k].amplitude);
+    st = vbi_fft_interpolate(s, pk[k].index, interp, &bp[k].f, &bp[k].amplitude);
   }
-  qsort(bp, np, sizeof *bp, cmp_blind);
+  if (st) {
+    vbi__free(pk);
+    vbi__free(bp);
+    return st;
+  }
+  if (np > 1) qsort(bp, np, sizeof *bp, cmp_blind);
   for (size_t k = 0; k < np && k < cap; k++) out[k] = bp[k];
   *count = np;
-  free(pk);
-  free(bp);
+  vbi__free(pk);
+  vbi__free(bp);
   return VBI_SUCCESS;
 }

@@ -6,7 +6,8 @@
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_min.h>
 
-#include "vbi/fft.h"
+#include "../common/internal.h"
+#include "internal.h"
 
 void vbi_peak_filter_default(vbi_peak_filter *f) {
   if (!f) return;
@@ -15,27 +16,48 @@ void vbi_peak_filter_default(vbi_peak_filter *f) {
   f->distance = 1;
 }
 
-/* scipy's _peak_prominences with no window length. */
-static void prominence(const double *y, size_t n, vbi_peak *pk) {
-  size_t p = pk->index, i = p, lb = p, rb = p;
-  double lmin = y[p], rmin = y[p];
-  for (;;) {
-    if (y[i] > y[p]) break;
-    if (y[i] < lmin) {
-      lmin = y[i];
-      lb = i;
+/* scipy's _peak_prominences with no window length, for the np peaks in
+ * increasing index order, in O(n): the left base of peak p is the lowest
+ * sample between p and the nearest sample to its left higher than y[p]
+ * (the closest to p among equal lows), the right base likewise.  Each
+ * sweep keeps a stack of samples with strictly decreasing values, each
+ * with the low of the stretch back to the sample below it. */
+typedef struct {
+  size_t idx, low_idx;
+  double low;
+} seg_t;
+
+static int prominences(const double *y, size_t n, vbi_peak *pk, size_t np) {
+  if (!np) return VBI_SUCCESS;
+  seg_t *st = vbi__malloc(n * sizeof *st);
+  if (!st) return VBI_ENOMEM;
+  size_t top = 0, q = 0;
+  for (size_t i = 0; i < n; i++) { /* left bases */
+    seg_t cur = {i, i, y[i]};
+    for (; top && y[st[top - 1].idx] <= y[i]; top--)
+      if (st[top - 1].low < cur.low) cur.low = st[top - 1].low, cur.low_idx = st[top - 1].low_idx;
+    if (q < np && pk[q].index == i) {
+      pk[q].left_base = cur.low_idx;
+      pk[q].prominence = cur.low; /* the left low, for now */
+      q++;
     }
-    if (i == 0) break;
-    i--;
+    st[top++] = cur;
   }
-  for (i = p; i < n && y[i] <= y[p]; i++)
-    if (y[i] < rmin) {
-      rmin = y[i];
-      rb = i;
+  top = 0;
+  q = np;
+  for (size_t i = n; i-- > 0;) { /* right bases */
+    seg_t cur = {i, i, y[i]};
+    for (; top && y[st[top - 1].idx] <= y[i]; top--)
+      if (st[top - 1].low < cur.low) cur.low = st[top - 1].low, cur.low_idx = st[top - 1].low_idx;
+    if (q > 0 && pk[q - 1].index == i) {
+      q--;
+      pk[q].right_base = cur.low_idx;
+      pk[q].prominence = y[i] - fmax(pk[q].prominence, cur.low);
     }
-  pk->left_base = lb;
-  pk->right_base = rb;
-  pk->prominence = y[p] - fmax(lmin, rmin);
+    st[top++] = cur;
+  }
+  vbi__free(st);
+  return VBI_SUCCESS;
 }
 
 typedef struct {
@@ -58,7 +80,7 @@ int vbi_fft_find_peaks(const double *y, size_t n, const vbi_peak_filter *f,
   if (f->distance < 1 || isnan(f->height) || !(f->prominence >= 0)) return VBI_EINVAL;
   *count = 0;
   if (n < 3) return VBI_SUCCESS;
-  vbi_peak *pk = malloc(n / 2 * sizeof *pk + sizeof *pk);
+  vbi_peak *pk = vbi__malloc(n / 2 * sizeof *pk + sizeof *pk);
   if (!pk) return VBI_ENOMEM;
   size_t np = 0;
   /* local maxima; a plateau is one peak at its middle (rounded down) */
@@ -78,19 +100,19 @@ int vbi_fft_find_peaks(const double *y, size_t n, const vbi_peak_filter *f,
     if (pk[k].height >= f->height) pk[w++] = pk[k];
   np = w;
   if (f->distance > 1 && np > 1) { /* highest first; neighbours too close go */
-    prio_t *pr = malloc(np * sizeof *pr);
-    unsigned char *keep = malloc(np);
+    prio_t *pr = vbi__malloc(np * sizeof *pr);
+    unsigned char *keep = vbi__malloc(np);
     if (!pr || !keep) {
-      free(pr);
-      free(keep);
-      free(pk);
+      vbi__free(pr);
+      vbi__free(keep);
+      vbi__free(pk);
       return VBI_ENOMEM;
     }
     for (size_t k = 0; k < np; k++) {
       pr[k] = (prio_t){pk[k].height, k};
       keep[k] = 1;
     }
-    qsort(pr, np, sizeof *pr, cmp_prio);
+    qsort(pr, np, sizeof *pr, cmp_prio); /* np > 1 here */
     for (size_t r = np; r-- > 0;) {
       size_t j = pr[r].pos;
       if (!keep[j]) continue;
@@ -101,18 +123,20 @@ int vbi_fft_find_peaks(const double *y, size_t n, const vbi_peak_filter *f,
     for (size_t k = 0; k < np; k++)
       if (keep[k]) pk[w++] = pk[k];
     np = w;
-    free(pr);
-    free(keep);
+    vbi__free(pr);
+    vbi__free(keep);
   }
-  w = 0; /* prominence */
-  for (size_t k = 0; k < np; k++) {
-    prominence(y, n, &pk[k]);
+  if (prominences(y, n, pk, np)) {
+    vbi__free(pk);
+    return VBI_ENOMEM;
+  }
+  w = 0;
+  for (size_t k = 0; k < np; k++)
     if (pk[k].prominence >= f->prominence) pk[w++] = pk[k];
-  }
   np = w;
   for (size_t k = 0; k < np && k < cap; k++) out[k] = pk[k];
   *count = np;
-  free(pk);
+  vbi__free(pk);
   return VBI_SUCCESS;
 }
 
@@ -138,9 +162,13 @@ static int parabolic(const vbi_spectrum *s, size_t b, double *f, double *amp) {
   return VBI_SUCCESS;
 }
 
+VBI__ENUM_DEFINE(vbi_interp, vbi_fft_interp, "interpolation", VBI_INTERP_MAP)
+
 int vbi_fft_interpolate(const vbi_spectrum *s, size_t b, vbi_interp method, double *f,
                         double *amp) {
-  if (!s || !f || !amp || b >= s->bins) return VBI_EINVAL;
+  if (!vbi__spectrum_ok(s) || !f || !amp || b >= s->bins ||
+      !vbi__enum_valid(vbi_fft_interp_enum(), (int)method))
+    return VBI_EINVAL;
   if (method == VBI_INTERP_NONE) {
     *f = (double)b * s->df;
     *amp = s->amp[b];
@@ -149,7 +177,6 @@ int vbi_fft_interpolate(const vbi_spectrum *s, size_t b, vbi_interp method, doub
   if (method == VBI_INTERP_PARABOLIC || b == 0 || b + 1 >= s->bins ||
       !(s->amp[b] > s->amp[b - 1] && s->amp[b] > s->amp[b + 1]))
     return parabolic(s, b, f, amp);
-  if (method != VBI_INTERP_DTFT) return VBI_EINVAL;
   /* The bin is a strict maximum of DTFT samples: Brent between neighbours. */
   gsl_function F = {neg_amp, (void *)s};
   gsl_min_fminimizer *m = gsl_min_fminimizer_alloc(gsl_min_fminimizer_brent);

@@ -6,7 +6,8 @@
 
 #include <fftw3.h>
 
-#include "vbi/fft.h"
+#include "../common/internal.h"
+#include "internal.h"
 
 struct vbi_fft_plan {
   size_t n, nfft;
@@ -17,30 +18,18 @@ struct vbi_fft_plan {
   fftw_plan plan;
 };
 
-int vbi_fft_window_parse(const char *s, vbi_window *w) {
-  if (!s || !w) return VBI_EINVAL;
-  if (strcmp(s, "rect") == 0) *w = VBI_WINDOW_RECT;
-  else if (strcmp(s, "hann") == 0) *w = VBI_WINDOW_HANN;
-  else return VBI_EINVAL;
-  return VBI_SUCCESS;
-}
+VBI__ENUM_DEFINE(vbi_window, vbi_fft_window, "window", VBI_WINDOW_MAP)
+VBI__ENUM_DEFINE(vbi_detrend, vbi_fft_detrend, "detrending", VBI_DETREND_MAP)
 
-int vbi_fft_detrend_parse(const char *s, vbi_detrend *d) {
-  if (!s || !d) return VBI_EINVAL;
-  if (strcmp(s, "none") == 0) *d = VBI_DETREND_NONE;
-  else if (strcmp(s, "mean") == 0) *d = VBI_DETREND_MEAN;
-  else if (strcmp(s, "linear") == 0) *d = VBI_DETREND_LINEAR;
-  else return VBI_EINVAL;
-  return VBI_SUCCESS;
-}
-
-const char *vbi_fft_window_name(vbi_window w) {
-  return w == VBI_WINDOW_HANN ? "hann" : (w == VBI_WINDOW_RECT ? "rect" : "?");
-}
-
-const char *vbi_fft_detrend_name(vbi_detrend d) {
-  static const char *const names[] = {"none", "mean", "linear"};
-  return ((int)d >= 0 && (int)d <= 2) ? names[d] : "?";
+/* Plans and spectra hold n conditioned samples and window weights, nfft
+ * inputs, bins outputs, amplitude and PSD; FFTW's planner takes about as
+ * much again for its twiddles and buffers. */
+size_t vbi_fft_bytes(size_t n, int pad) {
+  if (pad < 1 || n > VBI_SAMPLES_MAX) return 0;
+  size_t nfft = vbi__mul(n, (size_t)pad), bins = nfft / 2 + 1;
+  if (!nfft) return 0;
+  return 2 * n * sizeof(double) + nfft * sizeof(double) +
+         bins * (sizeof(fftw_complex) + 2 * sizeof(double));
 }
 
 int vbi_fft_plan_create(size_t n, int pad, vbi_window window, vbi_detrend detrend,
@@ -48,21 +37,28 @@ int vbi_fft_plan_create(size_t n, int pad, vbi_window window, vbi_detrend detren
   if (!out) return VBI_EINVAL;
   *out = NULL;
   if (n < VBI_FFT_MIN_SAMPLES || pad < 1 || pad > VBI_FFT_MAX_PAD) return VBI_EINVAL;
-  if (window != VBI_WINDOW_RECT && window != VBI_WINDOW_HANN) return VBI_EINVAL;
-  if ((int)detrend < 0 || (int)detrend > 2) return VBI_EINVAL;
-  if (n > ((size_t)1 << 40) / (size_t)pad) return VBI_ENOMEM;
-  vbi_fft_plan *p = calloc(1, sizeof *p);
+  if (!vbi__enum_valid(vbi_fft_window_enum(), (int)window)) return VBI_EINVAL;
+  if (!vbi__enum_valid(vbi_fft_detrend_enum(), (int)detrend)) return VBI_EINVAL;
+  if (n > VBI_SAMPLES_MAX / (size_t)pad) return VBI_ENOMEM;
+  /* FFTW aborts when its planner cannot allocate: reserve about what it
+   * will take (twiddles and buffers, a few complex arrays of nfft / 2)
+   * before planning, and refuse cleanly if that much is not there. */
+  size_t reserve = vbi__mul(n * (size_t)pad, 2 * sizeof(fftw_complex));
+  void *probe = reserve ? vbi__malloc(reserve) : NULL;
+  if (!probe) return VBI_ENOMEM;
+  vbi__free(probe);
+  vbi_fft_plan *p = vbi__calloc(1, sizeof *p);
   if (!p) return VBI_ENOMEM;
   p->n = n;
   p->nfft = n * (size_t)pad;
   p->window = window;
   p->detrend = detrend;
-  p->w = malloc(n * sizeof *p->w);
-  double *in = fftw_malloc(p->nfft * sizeof *in);
-  fftw_complex *o = fftw_malloc((p->nfft / 2 + 1) * sizeof *o);
+  p->w = vbi__malloc(n * sizeof *p->w);
+  double *in = vbi__aligned_malloc(p->nfft * sizeof *in);
+  fftw_complex *o = vbi__aligned_malloc((p->nfft / 2 + 1) * sizeof *o);
   if (!p->w || !in || !o) {
-    fftw_free(in);
-    fftw_free(o);
+    vbi__aligned_free(in);
+    vbi__aligned_free(o);
     vbi_fft_plan_free(p);
     return VBI_ENOMEM;
   }
@@ -72,10 +68,12 @@ int vbi_fft_plan_create(size_t n, int pad, vbi_window window, vbi_detrend detren
     p->wsum += p->w[k];
     p->w2sum += p->w[k] * p->w[k];
   }
-  /* The planner is not thread-safe; execution with new arrays is. */
-  p->plan = fftw_plan_dft_r2c_1d((int)p->nfft, in, o, FFTW_ESTIMATE);
-  fftw_free(in);
-  fftw_free(o);
+  /* The planner is not thread-safe; execution with new arrays is.  The
+   * guru64 interface takes sizes beyond INT_MAX. */
+  fftw_iodim64 dim = {(ptrdiff_t)p->nfft, 1, 1};
+  p->plan = fftw_plan_guru64_dft_r2c(1, &dim, 0, NULL, in, o, FFTW_ESTIMATE);
+  vbi__aligned_free(in);
+  vbi__aligned_free(o);
   if (!p->plan) {
     vbi_fft_plan_free(p);
     return VBI_ENOMEM;
@@ -87,19 +85,22 @@ int vbi_fft_plan_create(size_t n, int pad, vbi_window window, vbi_detrend detren
 void vbi_fft_plan_free(vbi_fft_plan *p) {
   if (!p) return;
   if (p->plan) fftw_destroy_plan(p->plan);
-  free(p->w);
-  free(p);
+  vbi__free(p->w);
+  vbi__free(p);
 }
 
+vbi_window vbi_fft_plan_window(const vbi_fft_plan *p) { return p ? p->window : VBI_WINDOW_RECT; }
+vbi_detrend vbi_fft_plan_detrend(const vbi_fft_plan *p) { return p ? p->detrend : VBI_DETREND_NONE; }
+int vbi_fft_plan_pad(const vbi_fft_plan *p) { return p ? (int)(p->nfft / p->n) : 0; }
 size_t vbi_fft_plan_bins(const vbi_fft_plan *p) { return p ? p->nfft / 2 + 1 : 0; }
 size_t vbi_fft_plan_nfft(const vbi_fft_plan *p) { return p ? p->nfft : 0; }
 size_t vbi_fft_plan_samples(const vbi_fft_plan *p) { return p ? p->n : 0; }
 
 void vbi_spectrum_free(vbi_spectrum *s) {
   if (!s) return;
-  free(s->y);
-  free(s->amp);
-  free(s->psd);
+  vbi__free(s->y);
+  vbi__free(s->amp);
+  vbi__free(s->psd);
   memset(s, 0, sizeof *s);
 }
 
@@ -125,19 +126,21 @@ static void trend(const double *x, size_t n, vbi_detrend d, double *a, double *b
 }
 
 int vbi_fft_spectrum(const vbi_fft_plan *p, const double *x, double dt, vbi_spectrum *s) {
+  if (s) memset(s, 0, sizeof *s);
   if (!p || !x || !s || !(dt > 0) || !isfinite(dt)) return VBI_EINVAL;
-  memset(s, 0, sizeof *s);
   size_t n = p->n, nfft = p->nfft, bins = nfft / 2 + 1;
+  double df = 1.0 / ((double)nfft * dt);
+  if (!isfinite(df)) return VBI_ERANGE;
   for (size_t k = 0; k < n; k++)
-    if (!isfinite(x[k])) return VBI_EINVAL;
-  double *in = fftw_malloc(nfft * sizeof *in);
-  fftw_complex *o = fftw_malloc(bins * sizeof *o);
-  s->y = malloc(n * sizeof *s->y);
-  s->amp = malloc(bins * sizeof *s->amp);
-  s->psd = malloc(bins * sizeof *s->psd);
+    if (!isfinite(x[k])) return VBI_ENOTFINITE;
+  double *in = vbi__aligned_malloc(nfft * sizeof *in);
+  fftw_complex *o = vbi__aligned_malloc(bins * sizeof *o);
+  s->y = vbi__malloc(n * sizeof *s->y);
+  s->amp = vbi__malloc(bins * sizeof *s->amp);
+  s->psd = vbi__malloc(bins * sizeof *s->psd);
   if (!in || !o || !s->y || !s->amp || !s->psd) {
-    fftw_free(in);
-    fftw_free(o);
+    vbi__aligned_free(in);
+    vbi__aligned_free(o);
     vbi_spectrum_free(s);
     return VBI_ENOMEM;
   }
@@ -146,26 +149,39 @@ int vbi_fft_spectrum(const vbi_fft_plan *p, const double *x, double dt, vbi_spec
   for (size_t k = 0; k < n; k++) in[k] = s->y[k] = p->w[k] * (x[k] - a - b * (double)k);
   memset(in + n, 0, (nfft - n) * sizeof *in);
   fftw_execute_dft_r2c(p->plan, in, o);
+  int finite = 1;
   for (size_t m = 0; m < bins; m++) {
     double c = (m == 0 || 2 * m == nfft) ? 1.0 : 2.0;
     double mag2 = creal(o[m]) * creal(o[m]) + cimag(o[m]) * cimag(o[m]); /* C99 complex: complex.h precedes fftw3.h */
     s->amp[m] = c * sqrt(mag2) / p->wsum;
     s->psd[m] = c * mag2 * dt / p->w2sum;
+    finite &= isfinite(s->amp[m]) && isfinite(s->psd[m]);
   }
-  fftw_free(in);
-  fftw_free(o);
+  vbi__aligned_free(in);
+  vbi__aligned_free(o);
+  for (size_t k = 0; finite && k < n; k++) finite = isfinite(s->y[k]);
+  if (!finite) { /* |x| near the top of the double range */
+    vbi_spectrum_free(s);
+    return VBI_ERANGE;
+  }
   s->n = n;
   s->nfft = nfft;
   s->bins = bins;
   s->dt = dt;
-  s->df = 1.0 / ((double)nfft * dt);
+  s->df = df;
   s->wsum = p->wsum;
   s->w2sum = p->w2sum;
   return VBI_SUCCESS;
 }
 
+int vbi__spectrum_ok(const vbi_spectrum *s) {
+  return s && s->y && s->amp && s->psd && s->n >= VBI_FFT_MIN_SAMPLES && s->nfft >= s->n &&
+         s->bins == s->nfft / 2 + 1 && vbi__positive(s->dt) && vbi__positive(s->df) &&
+         vbi__positive(s->wsum);
+}
+
 int vbi_fft_amplitude_at(const vbi_spectrum *s, double f, double *amp) {
-  if (!s || !amp || !s->y || !isfinite(f) || f < 0 || f > 0.5 / s->dt * (1 + 1e-12))
+  if (!vbi__spectrum_ok(s) || !amp || !isfinite(f) || f < 0 || f > 0.5 / s->dt * (1 + 1e-12))
     return VBI_EINVAL;
   /* Phasor recurrence, re-anchored every 256 samples against drift. */
   double th = -2.0 * M_PI * f * s->dt;

@@ -26,7 +26,7 @@ static void gap(const vbi_analytic_params *p, double tol, size_t n, double out[2
   double *b = calloc(8 * n, sizeof *b), x = 0.45 * p->bridge.L;
   vbi_signal v1 = {b, NULL, b + n}, b1 = {NULL, NULL, b + 2 * n};
   vbi_signal v2 = {b + 3 * n, NULL, b + 4 * n}, b2 = {NULL, NULL, b + 5 * n};
-  vbi_ode_options o = {tol, 1, NULL, NULL};
+  vbi_ode_options o = {.tol = tol, .coupled = 1, .z = NULL, .zdot = NULL};
   th_check(vbi_ode_solve(p, &o, 1e-3, n, &v1, 1, &x, &b1) == 0, "coupled solve");
   o.coupled = 0;
   th_check(vbi_ode_solve(p, &o, 1e-3, n, &v2, 1, &x, &b2) == 0, "decoupled solve");
@@ -62,7 +62,7 @@ static void test_tolerance(void) {
   double tols[3] = {1e-7, 1e-9, 1e-13};
   for (int i = 0; i < 3; i++) {
     vbi_signal v = {NULL, NULL, r + (2 * i) * n}, b = {NULL, NULL, r + (2 * i + 1) * n};
-    vbi_ode_options o = {tols[i], 1, NULL, NULL};
+    vbi_ode_options o = {.tol = tols[i], .coupled = 1, .z = NULL, .zdot = NULL};
     vbi_ode_solve(&p, &o, 1e-3, n, &v, 1, &x, &b);
   }
   for (int w = 0; w < 2; w++) {
@@ -71,7 +71,7 @@ static void test_tolerance(void) {
              w ? "ab" : "av", e7, e9);
     th_small(e9, 1e-4, "%s: tol 1e-9 within 1e-4 of tol 1e-13", w ? "ab" : "av");
   }
-  vbi_ode_options bad = {0, 1, NULL, NULL};
+  vbi_ode_options bad = {.tol = 0, .coupled = 1, .z = NULL, .zdot = NULL};
   vbi_signal v = {NULL, NULL, r};
   th_check(vbi_ode_solve(&p, &bad, 1e-3, 10, &v, 0, NULL, NULL) == VBI_EINVAL, "tol 0 refused");
   free(r);
@@ -96,7 +96,7 @@ static void test_energy(void) {
   double *z = malloc(n * N * sizeof *z), *zd = malloc(n * N * sizeof *zd), *P = malloc(n * sizeof *P),
          *E = malloc(n * sizeof *E);
   vbi_signal veh = {yv, vv, NULL};
-  vbi_ode_options o = {1e-13, 1, z, zd};
+  vbi_ode_options o = {.tol = 1e-13, .coupled = 1, .z = z, .zdot = zd};
   th_check(vbi_ode_solve(&p, &o, dt, n, &veh, 0, NULL, NULL) == 0, "energy run");
   vbi_analytic_info in;
   vbi_analytic_params_info(&p, &in);

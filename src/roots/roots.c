@@ -65,6 +65,7 @@ static double absf(vbi_bc bc, double b) {
 }
 
 int vbi_roots_beta(vbi_bc bc, int n, double *beta) {
+  if (!beta) return VBI_EINVAL;
   double guess;
   int status = vbi_roots_asymptote(bc, n, &guess);
   if (status) return status;

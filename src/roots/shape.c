@@ -65,7 +65,7 @@ int vbi_roots_phi_deriv(const vbi_roots_shape *sh, double L, double x, int k,
     return VBI_EINVAL;
   double a = sh->beta / L, ck, sk;
   quarter_turn(a * x, k, &ck, &sk);
-  double ak = pow(a, k), v;
+  double ak = pow(a, (double)k), v;
   if (sh->bc == VBI_BC_SS) {
     v = sk;
   } else {
@@ -73,15 +73,19 @@ int vbi_roots_phi_deriv(const vbi_roots_shape *sh, double L, double x, int k,
     v = ck - sh->sigma * sk - sh->P * exp(a * (x - L)) -
         sign * sh->Q * exp(-a * x);
   }
-  *value = ak * v;
+  v *= ak;
+  if (!isfinite(v)) return VBI_ERANGE;
+  *value = v;
   return VBI_SUCCESS;
 }
 
 int vbi_roots_phi(const vbi_roots_shape *sh, double L, double x, double d[4]) {
   if (!d) return VBI_EINVAL;
+  double v[4];
   for (int k = 0; k < 4; k++) {
-    int status = vbi_roots_phi_deriv(sh, L, x, k, &d[k]);
+    int status = vbi_roots_phi_deriv(sh, L, x, k, &v[k]);
     if (status) return status;
   }
+  for (int k = 0; k < 4; k++) d[k] = v[k];
   return VBI_SUCCESS;
 }

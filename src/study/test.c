@@ -13,8 +13,13 @@
 static vbi_study_result run(vbi_analytic_params *p, const vbi_study_config *c) {
   vbi_study_result r;
   memset(&r, 0, sizeof r);
-  int st = vbi_study_run(p, c, NULL, &r);
+  size_t n = 0;
+  vbi_study *s = NULL;
+  int st = vbi_study_samples(p, c, &n);
+  if (!st) st = vbi_study_create(c, n, &s);
+  if (!st) st = vbi_study_run(s, p, &r, NULL);
   th_check(st == 0, "study run status %d", st);
+  vbi_study_free(s);
   return r;
 }
 
@@ -87,38 +92,71 @@ static void test_trends(void) {
     th_close(heavy.vehicle[k].f_id, base.vehicle[k].f_id, 1e-12, 0, "mv does not move mode %d", k + 1);
 }
 
-static void test_plans(void) {
+/* The study object: its configuration and its plan are one; a record of
+ * another length is refused; a reused study gives identical results. */
+static void test_study_object(void) {
   vbi_study_config c;
   vbi_study_config_default(&c);
   vbi_analytic_params p;
   vbi_analytic_params_default(&p);
-  vbi_fft_plan *plan;
-  th_check(vbi_study_plan(&p, &c, &plan) == 0, "plan");
-  vbi_study_result a, b;
-  vbi_study_run(&p, &c, NULL, &a);
-  vbi_study_run(&p, &c, plan, &b);
-  int same = a.max_av == b.max_av && a.psd_drop_pct == b.psd_drop_pct;
+  size_t n;
+  th_check(vbi_study_samples(&p, &c, &n) == 0 && n == 3410, "3410 samples for 0 <= t < T");
+  vbi_study *s;
+  th_check(vbi_study_create(&c, n, &s) == 0, "study");
+  vbi_study_result b;
+  vbi_study_result a = run(&p, &c);
+  vbi_study_run(s, &p, &b, NULL);
+  int same = a.max_av == b.max_av && a.psd_drop_pct == b.psd_drop_pct && a.samples == 3410;
   for (int k = 0; k < 5; k++)
     same &= a.vehicle[k].f_id == b.vehicle[k].f_id && a.bridge[k].f_id == b.bridge[k].f_id &&
             a.vehicle[k].amplitude == b.vehicle[k].amplitude;
-  th_check(same, "a reused plan gives identical results");
-  size_t n;
-  vbi_study_samples(&p, &c, &n);
-  th_check(n == 3410 && a.samples == 3410, "3410 samples for 0 <= t < T");
+  th_check(same, "a reused study gives identical results");
+  /* the spectra of a run are those of the signals it reads */
+  vbi_study_spectra sp;
+  th_check(vbi_study_run(s, &p, &b, &sp) == 0 && sp.vehicle.bins == 4 * 3410 / 2 + 1 &&
+               sp.bridge.bins == sp.vehicle.bins, "a run returns its spectra on request");
+  double amp = 0;
+  vbi_fft_amplitude_at(&sp.bridge, b.bridge[2].f_id, &amp);
+  th_close(amp, b.bridge[2].amplitude, 0.02, 0, "the returned bridge spectrum holds mode 3's peak");
+  vbi_spectrum_free(&sp.bridge);
+  vbi_spectrum_free(&sp.vehicle);
   p.v = 10;
-  th_check(vbi_study_run(&p, &c, plan, &b) == VBI_EINVAL, "a plan of another length is refused");
-  vbi_fft_plan_free(plan);
+  th_check(vbi_study_run(s, &p, &b, NULL) == VBI_EINVAL, "a record of another length is refused");
+  vbi_study_free(s);
+  /* a rectangular reading gets a rectangular plan: the amplitude of a
+   * run under the paper's reading differs from the refined one's */
+  vbi_analytic_params_default(&p);
+  vbi_study_config cp;
+  vbi_study_config_paper(&cp);
+  cp.pad = c.pad;
+  vbi_study_result r1 = run(&p, &cp);
+  th_check(fabs(r1.vehicle[0].amplitude - a.vehicle[0].amplitude) > 1e-2 * a.vehicle[0].amplitude,
+           "the reading and the plan cannot disagree (rect %.4g vs hann %.4g)",
+           r1.vehicle[0].amplitude, a.vehicle[0].amplitude);
   c.K = 0;
-  th_check(vbi_study_run(&p, &c, NULL, &b) == VBI_EINVAL, "K = 0 refused");
+  th_check(vbi_study_create(&c, n, &s) == VBI_EINVAL && s == NULL, "K = 0 refused");
+  char why[200];
+  th_check(vbi_study_config_why(&c, why, sizeof why) == VBI_EINVAL && strncmp(why, "K: ", 3) == 0,
+           "the reason names the field: %s", why);
   vbi_study_config_default(&c);
   c.sensor = 1.5;
-  th_check(vbi_study_run(&p, &c, NULL, &b) == VBI_EINVAL, "sensor outside [0, 1] refused");
+  th_check(vbi_study_create(&c, n, &s) == VBI_EINVAL, "sensor outside [0, 1] refused");
+  vbi_study_config_default(&c);
+  c.interp = (vbi_interp)7;
+  th_check(vbi_study_create(&c, n, &s) == VBI_EINVAL, "interp = 7 refused");
+  vbi_study_config_default(&c);
+  c.bridge_method = (vbi_id_method)9;
+  th_check(vbi_study_create(&c, n, &s) == VBI_EINVAL, "bridge_method = 9 refused");
+  vbi_study_config_default(&c);
+  th_check(vbi_study_create(&c, 15, &s) == VBI_EINVAL, "a record under 16 samples refused");
+  c.max_bytes = 1000;
+  th_check(vbi_study_create(&c, n, &s) == VBI_ENOMEM, "a record over the memory budget refused");
 }
 
 int main(void) {
   gsl_set_error_handler_off();
   test_paper_max_av();
   test_trends();
-  test_plans();
+  test_study_object();
   return th_summary("study");
 }

@@ -1,0 +1,124 @@
+/* Running a command from its table, its help, and the one-line error
+ * funnel every failure goes through. */
+#include "cmd.h"
+
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+
+void cli_escape(const char *s, char *out, size_t size) {
+  static const char hex[] = "0123456789abcdef";
+  size_t k = 0;
+  for (; *s && k + 5 < size; s++) {
+    unsigned char c = (unsigned char)*s;
+    if (c >= 32 && c != 127) {
+      out[k++] = (char)c;
+    } else if (c == '\n' || c == '\t' || c == '\r') {
+      out[k++] = '\\';
+      out[k++] = c == '\n' ? 'n' : (c == '\t' ? 't' : 'r');
+    } else {
+      out[k++] = '\\';
+      out[k++] = 'x';
+      out[k++] = hex[c >> 4];
+      out[k++] = hex[c & 15];
+    }
+  }
+  if (*s && size > 4) { /* cut: say so */
+    if (k + 4 > size) k = size - 4;
+    memcpy(out + k, "...", 3);
+    k += 3;
+  }
+  out[k < size ? k : size - 1] = '\0';
+}
+
+static void line(const char *cmd, const char *fmt, va_list ap) {
+  char msg[1200], esc[1200];
+  vsnprintf(msg, sizeof msg, fmt, ap);
+  cli_escape(msg, esc, sizeof esc);
+  fprintf(stderr, "vbi%s%s: %s\n", *cmd ? " " : "", cmd, esc);
+}
+
+int cli_error(const char *cmd, const char *fmt, ...) {
+  va_list ap;
+  va_start(ap, fmt);
+  line(cmd, fmt, ap);
+  va_end(ap);
+  return CLI_USAGE;
+}
+
+int cli_fail(const char *cmd, const char *fmt, ...) {
+  va_list ap;
+  va_start(ap, fmt);
+  line(cmd, fmt, ap);
+  va_end(ap);
+  return CLI_FAIL;
+}
+
+int cli_why(const cli_command *c, const char *msg) {
+  char out[1000];
+  cli_map_fields(c->options, msg, out, sizeof out);
+  return cli_error(c->name, "%s", out);
+}
+
+int cli_status(const char *cmd, int st, const char *what) {
+  switch (st) {
+  case VBI_ENOTFINITE: return cli_error(cmd, "%s: the signal holds values that are not finite", what);
+  case VBI_ERANGE:
+    return cli_error(cmd, "%s: the result is out of the double range for these parameters", what);
+  case VBI_EINVAL: return cli_error(cmd, "%s: invalid input (%s)", what, vbi_strerror(st));
+  default: return cli_fail(cmd, "%s: %s", what, vbi_strerror(st));
+  }
+}
+
+void cli_enum_list(FILE *f, const vbi_enum *e) {
+  for (int i = 0; i < e->count; i++) fprintf(f, "  %-16s %s\n", e->items[i].name, e->items[i].help);
+}
+
+/* Paragraphs of a description, as help shows them. */
+static void paragraphs(FILE *f, const char *text) {
+  fputs(text, f);
+  if (*text && text[strlen(text) - 1] != '\n') fputc('\n', f);
+}
+
+void cli_command_help(FILE *f, const cli_command *c) {
+  fprintf(f, "Usage: vbi %s %s\n\n", c->name, c->usage);
+  if (c->description) {
+    paragraphs(f, c->description);
+    if (c->more) c->more(f);
+    fputc('\n', f);
+  }
+  if (c->sub) {
+    fputs("Subcommands (vbi ", f);
+    fprintf(f, "%s SUBCOMMAND --help for their options):\n", c->name);
+    for (const cli_command *const *s = c->sub; *s; s++)
+      fprintf(f, "  %-10s %s\n", strrchr((*s)->name, ' ') + 1, (*s)->summary);
+    return;
+  }
+  void *args = calloc(1, c->args_size ? c->args_size : 1);
+  if (!args) return;
+  if (c->init) c->init(args);
+  cli_help_options(f, c->options, args);
+  cli_args_free(c->options, args);
+  free(args);
+}
+
+int cli_command_main(const cli_command *c, int argc, char **argv) {
+  void *args = calloc(1, c->args_size ? c->args_size : 1);
+  if (!args) return cli_fail(c->name, "out of memory");
+  if (c->init) c->init(args);
+  char err[1000];
+  int rc = cli_parse(c->options, args, argc, argv, err, sizeof err);
+  if (rc == CLI_HELP) {
+    cli_command_help(stdout, c);
+    rc = fflush(stdout) ? cli_fail(c->name, "error writing standard output") : CLI_OK;
+  } else if (rc) {
+    int hint = strncmp(err, "unknown", 7) == 0 || strncmp(err, "unexpected", 10) == 0;
+    rc = hint ? cli_error(c->name, "%s (see vbi %s --help)", err, c->name) : cli_error(c->name, "%s", err);
+  } else if (!(c->check && (rc = c->check(c, args)))) {
+    rc = c->run(c, args);
+  }
+  if (c->cleanup) c->cleanup(args);
+  cli_args_free(c->options, args);
+  free(args);
+  return rc;
+}

@@ -1,0 +1,34 @@
+/* The options several commands take, each spelt, limited and explained
+ * once.  Fields of library structs (dt, K, sensor) are checked by the
+ * library; what only the CLI knows is limited here. */
+#ifndef VBI_CLI_OPTIONS_H
+#define VBI_CLI_OPTIONS_H
+
+#include "opt.h"
+#include "vbi/ode.h"
+#include "vbi/study.h"
+
+/* "the paper's: ss 0.45, ff 0.45, fs 0.5, cf 0.25", from vbi/paper.h. */
+void cli_paper_sensors(char *buf, size_t size);
+
+#define CLI_STR_(x) #x
+#define CLI_STR(x) CLI_STR_(x)
+
+/* A time step (checked by vbi_study_record_why or the study config). */
+#define CLI_OPT_DT(T, m, h, ...) CLI_OPT_DOUBLE(T, m, "dt", "s", h, .field = "dt", __VA_ARGS__)
+/* Modes read (vbi_study_config.K). */
+#define CLI_OPT_PEAKS(T, m, h) \
+  CLI_OPT_INT(T, m, "peaks", "K", h ", 1.." CLI_STR(VBI_STUDY_MAX_K), .field = "K")
+/* One bridge point, a fraction of L (NaN: the paper's sensor). */
+#define CLI_OPT_SENSOR(T, m) \
+  CLI_OPT_DOUBLE(T, m, "at", "P", "bridge sensor, a fraction of L in [0, 1]", .field = "sensor", \
+                 .defgen = cli_paper_sensors)
+/* Free vibration after the vehicle leaves. */
+#define CLI_OPT_AFTER(T, m, h) CLI_OPT_DOUBLE(T, m, "after", "s", h, CLI_ATLEAST(0))
+/* The integrator's tolerance and step limit (vbi/ode.h). */
+#define CLI_OPT_TOL(T, m, h) \
+  CLI_OPT_DOUBLE(T, m, "tol", "REL", h, CLI_RANGE(VBI_ODE_TOL_MIN, VBI_ODE_TOL_MAX))
+#define CLI_OPT_MAX_STEPS(T, m) \
+  CLI_OPT_INT(T, m, "max-steps", "N", "step limit of the integrator over the record", CLI_ATLEAST(1))
+
+#endif

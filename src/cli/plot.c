@@ -1,0 +1,216 @@
+/* gnuplot through pipes (see plot.h). */
+#include "plot.h"
+
+#include <errno.h>
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/wait.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "out.h"
+
+/* gnuplot on PATH, or $VBI_GNUPLOT. */
+static const char *find_gnuplot(char *buf, size_t size) {
+  const char *env = getenv("VBI_GNUPLOT");
+  const char *name = (env && *env) ? env : "gnuplot";
+  if (strchr(name, '/')) return access(name, X_OK) == 0 ? name : NULL;
+  const char *path = getenv("PATH");
+  if (!path) return NULL;
+  for (const char *p = path; *p;) {
+    const char *c = strchr(p, ':');
+    size_t len = c ? (size_t)(c - p) : strlen(p);
+    snprintf(buf, size, "%.*s/%s", (int)len, p, name);
+    if (len && access(buf, X_OK) == 0) return buf;
+    if (!c) break;
+    p = c + 1;
+  }
+  return NULL;
+}
+
+int cli_plot_size(const cli_command *c, const char *s, int *w, int *h) {
+  char tail;
+  if (sscanf(s, "%d,%d%c", w, h, &tail) != 2 || *w < 100 || *h < 100 || *w > 10000 || *h > 10000)
+    return cli_error(c->name, "--size: '%s' is not W,H in pixels (100..10000)", s);
+  return CLI_OK;
+}
+
+static int is_svg(const char *path) {
+  const char *ext = strrchr(path, '.');
+  return ext && strcmp(ext, ".svg") == 0;
+}
+
+int cli_plot_begin(const cli_command *c, const char *path, int w, int h, cli_plot *p) {
+  memset(p, 0, sizeof *p);
+  if (!path) return cli_error(c->name, "-o FILE.png|FILE.svg: required");
+  const char *ext = strrchr(path, '.');
+  if (!ext || (!is_svg(path) && strcmp(ext, ".png")))
+    return cli_error(c->name, "-o %s: the file must end in .png or .svg", path);
+  p->gp = open_memstream(&p->buf, &p->len);
+  if (!p->gp) return cli_fail(c->name, "out of memory");
+  if (is_svg(path)) fprintf(p->gp, "set terminal svg size %d,%d dynamic enhanced font 'Sans,11'\n", w, h);
+  else fprintf(p->gp, "set terminal pngcairo size %d,%d enhanced font 'Sans,10'\n", w, h);
+  fputs("set grid\nset key top right opaque box\n", p->gp);
+  return CLI_OK;
+}
+
+void cli_plot_abort(cli_plot *p) {
+  if (p->gp) fclose(p->gp);
+  free(p->buf);
+  memset(p, 0, sizeof *p);
+}
+
+static double now(void) {
+  struct timespec t;
+  clock_gettime(CLOCK_MONOTONIC, &t);
+  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+/* The first line gnuplot wrote on stderr that says something. */
+static void first_line(const char *err, char *out, size_t size) {
+  out[0] = '\0';
+  for (const char *p = err; *p;) {
+    const char *e = strchr(p, '\n');
+    size_t len = e ? (size_t)(e - p) : strlen(p);
+    const char *q = p;
+    while (q < p + len && (*q == ' ' || *q == '^')) q++;
+    if (q < p + len) {
+      snprintf(out, size, "%.*s", (int)(p + len - q), q);
+      return;
+    }
+    if (!e) break;
+    p = e + 1;
+  }
+}
+
+int cli_plot_end(const cli_command *c, cli_plot *p, const char *path) {
+  if (fclose(p->gp) != 0) {
+    p->gp = NULL;
+    cli_plot_abort(p);
+    return cli_fail(c->name, "out of memory");
+  }
+  p->gp = NULL;
+  char gpbuf[4096];
+  const char *gp = find_gnuplot(gpbuf, sizeof gpbuf);
+  if (!gp) {
+    cli_plot_abort(p);
+    return cli_fail(c->name, "gnuplot not found (install gnuplot-nox, or run scripts/deps)");
+  }
+  double limit = 60;
+  const char *env = getenv("VBI_GNUPLOT_TIMEOUT");
+  if (env && *env && (vbi_parse_double(env, &limit) || !(limit > 0))) {
+    cli_plot_abort(p);
+    return cli_error(c->name, "VBI_GNUPLOT_TIMEOUT: '%s' is not a number of seconds > 0", env);
+  }
+  cli_out o;
+  if (cli_out_open(c->name, path, &o)) {
+    cli_plot_abort(p);
+    return CLI_FAIL;
+  }
+  int in[2], outp[2], errp[2];
+  if (pipe(in) || pipe(outp) || pipe(errp)) {
+    cli_out_close(c->name, &o, 0);
+    cli_plot_abort(p);
+    return cli_fail(c->name, "cannot start gnuplot: %s", strerror(errno));
+  }
+  fflush(stdout);
+  fflush(stderr);
+  /* a gnuplot that dies early must not kill us with SIGPIPE */
+  signal(SIGPIPE, SIG_IGN);
+  pid_t pid = fork();
+  if (pid == 0) {
+    dup2(in[0], 0);
+    dup2(outp[1], 1);
+    dup2(errp[1], 2);
+    for (int fd = 3; fd < 64; fd++) close(fd);
+    char *const argv[] = {(char *)"gnuplot", NULL};
+    execv(gp, argv);
+    _exit(127);
+  }
+  close(in[0]);
+  close(outp[1]);
+  close(errp[1]);
+  if (pid < 0) {
+    close(in[1]);
+    close(outp[0]);
+    close(errp[0]);
+    cli_out_close(c->name, &o, 0);
+    cli_plot_abort(p);
+    return cli_fail(c->name, "cannot start gnuplot: %s", strerror(errno));
+  }
+  fcntl(in[1], F_SETFL, O_NONBLOCK);
+  char err[4096], chunk[65536];
+  size_t nerr = 0, sent = 0, image = 0;
+  int wfd = in[1], ofd = outp[0], efd = errp[0], timed_out = 0, werr = 0;
+  double deadline = now() + limit;
+  while (ofd >= 0 || efd >= 0) {
+    if (wfd >= 0 && sent == p->len) {
+      close(wfd);
+      wfd = -1;
+    }
+    struct pollfd fds[3];
+    int nfds = 0, iw = -1, io = -1, ie = -1;
+    if (wfd >= 0) fds[iw = nfds++] = (struct pollfd){wfd, POLLOUT, 0};
+    if (ofd >= 0) fds[io = nfds++] = (struct pollfd){ofd, POLLIN, 0};
+    if (efd >= 0) fds[ie = nfds++] = (struct pollfd){efd, POLLIN, 0};
+    double left = deadline - now();
+    if (left <= 0) {
+      timed_out = 1;
+      break;
+    }
+    int r = poll(fds, (nfds_t)nfds, (int)(left * 1000) + 1);
+    if (r < 0 && errno == EINTR) continue;
+    if (r < 0) break;
+    if (iw >= 0 && fds[iw].revents) {
+      ssize_t k = write(wfd, p->buf + sent, p->len - sent);
+      if (k > 0) sent += (size_t)k;
+      else if (k < 0 && errno != EAGAIN && errno != EINTR) sent = p->len; /* gnuplot quit: stop feeding */
+    }
+    if (io >= 0 && fds[io].revents) {
+      ssize_t k = read(ofd, chunk, sizeof chunk);
+      if (k > 0) {
+        werr |= fwrite(chunk, 1, (size_t)k, o.f) != (size_t)k;
+        image += (size_t)k;
+      } else if (k == 0 || errno != EINTR) {
+        close(ofd);
+        ofd = -1;
+      }
+    }
+    if (ie >= 0 && fds[ie].revents) {
+      ssize_t k = read(efd, chunk, sizeof chunk);
+      if (k > 0) {
+        size_t take = (size_t)k < sizeof err - 1 - nerr ? (size_t)k : sizeof err - 1 - nerr;
+        memcpy(err + nerr, chunk, take);
+        nerr += take;
+      } else if (k == 0 || errno != EINTR) {
+        close(efd);
+        efd = -1;
+      }
+    }
+  }
+  err[nerr] = '\0';
+  if (timed_out) kill(pid, SIGKILL);
+  if (wfd >= 0) close(wfd);
+  if (ofd >= 0) close(ofd);
+  if (efd >= 0) close(efd);
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  cli_plot_abort(p);
+  if (timed_out) {
+    cli_out_close(c->name, &o, 0);
+    return cli_fail(c->name, "gnuplot did not finish within %g s (VBI_GNUPLOT_TIMEOUT); no plot written", limit);
+  }
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || image == 0 || werr) {
+    char why[300];
+    first_line(err, why, sizeof why);
+    cli_out_close(c->name, &o, 0);
+    if (werr) return cli_fail(c->name, "-o %s: write failed", path);
+    return cli_fail(c->name, "gnuplot failed (status %d)%s%s; no plot written",
+                    WIFEXITED(status) ? WEXITSTATUS(status) : -1, *why ? ": " : "", why);
+  }
+  return cli_out_close(c->name, &o, 1);
+}

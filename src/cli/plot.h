@@ -1,0 +1,32 @@
+/* Plots drawn by gnuplot.  The script, with the data inline as
+ * datablocks, is written to gnuplot's standard input and the image read
+ * from its standard output (no file name ever reaches gnuplot, so a name
+ * cannot be parsed as commands), then written like any -o file.  gnuplot
+ * runs without a shell, with a time limit (VBI_GNUPLOT_TIMEOUT seconds,
+ * default 60); its diagnostics are summed up in one line.  VBI_GNUPLOT
+ * names another gnuplot program. */
+#ifndef VBI_CLI_PLOT_H
+#define VBI_CLI_PLOT_H
+
+#include <stdio.h>
+
+#include "cmd.h"
+
+typedef struct {
+  FILE *gp;    /* the script being written */
+  char *buf;
+  size_t len;
+} cli_plot;
+
+/* Checks the file name (.png or .svg) and size, starts the script.
+ * CLI_OK, or the status after the message. */
+int cli_plot_begin(const cli_command *c, const char *path, int w, int h, cli_plot *p);
+/* Runs gnuplot on the script and writes its image to path. */
+int cli_plot_end(const cli_command *c, cli_plot *p, const char *path);
+/* Frees a script not run. */
+void cli_plot_abort(cli_plot *p);
+
+/* --size W,H (pixels, 100..10000 each). */
+int cli_plot_size(const cli_command *c, const char *s, int *w, int *h);
+
+#endif

@@ -1,0 +1,156 @@
+/* The sweep (see sweep.h): scenarios run by the library's batch runner. */
+#include "sweep.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "options.h"
+#include "progress.h"
+
+#define MAX_SCENARIOS 1000000
+
+#define W cli_sweep
+const cli_option cli_sweep_options[] = {
+    CLI_OPT_GROUP("Sweep"),
+    CLI_OPT_ENUM(W, param, "param", vbi_field_enum, "the parameter swept (required)", .def = ""),
+    CLI_OPT_STRING(W, values, "values", "A:B:STEP|a,b,c", "its values: A to B inclusive by STEP, or a list (required)",
+                   .def = ""),
+    CLI_OPT_STRING(W, signal, "signal", "vehicle|bridge@P",
+                   "per-mode columns from the vehicle, or the bridge at P L (P also sets the sensor)"),
+    CLI_OPT_PEAKS(W, K, "modes read"),
+    CLI_OPT_ENUM(W, reading, "reading", vbi_reading_enum, "how the spectra are read"),
+    CLI_OPT_DT(W, dt, "time step"),
+    CLI_OPT_FLAG(W, progress, "progress", "a progress bar on stderr even when it is not a terminal"),
+    CLI_OPT_INCLUDE(W, m, cli_model_options),
+    CLI_OPT_END,
+};
+#undef W
+
+void cli_sweep_init(cli_sweep *w) {
+  memset(w, 0, sizeof *w);
+  cli_model_init(&w->m);
+  w->param = -1;
+  w->signal = "vehicle";
+  w->K = 5;
+  w->reading = VBI_READING_REFINED;
+  w->dt = 1e-3;
+}
+
+void cli_sweep_free(cli_sweep *w) {
+  free(w->val);
+  free(w->ps);
+  free(w->res);
+  w->val = NULL;
+  w->ps = NULL;
+  w->res = NULL;
+}
+
+/* A:B:STEP or a,b,c into a malloc'd list. */
+static int parse_values(const char *cmd, const char *s, double **out, size_t *n) {
+  const char *c1 = strchr(s, ':');
+  if (!c1) {
+    size_t cap = 1;
+    for (const char *p = s; *p; p++) cap += *p == ',';
+    if (cap > MAX_SCENARIOS) return cli_error(cmd, "--values: %zu scenarios (at most %d)", cap, MAX_SCENARIOS);
+    double *v = malloc(cap * sizeof *v);
+    if (!v) return cli_fail(cmd, "out of memory");
+    size_t k = 0;
+    for (const char *p = s;; k++) {
+      const char *c = strchr(p, ',');
+      size_t len = c ? (size_t)(c - p) : strlen(p);
+      char item[128];
+      if (len >= sizeof item || (memcpy(item, p, len), item[len] = '\0', vbi_parse_double(item, &v[k]))) {
+        free(v);
+        return cli_error(cmd, "--values: '%s' is not A:B:STEP or a comma-separated list of numbers", s);
+      }
+      if (!c) break;
+      p = c + 1;
+    }
+    *out = v;
+    *n = k + 1;
+    return CLI_OK;
+  }
+  const char *c2 = strchr(c1 + 1, ':');
+  char a[64], b[64];
+  double A, B, S;
+  if (!c2 || (size_t)(c1 - s) >= sizeof a || (size_t)(c2 - c1 - 1) >= sizeof b)
+    return cli_error(cmd, "--values: '%s' is not A:B:STEP", s);
+  memcpy(a, s, (size_t)(c1 - s));
+  a[c1 - s] = '\0';
+  memcpy(b, c1 + 1, (size_t)(c2 - c1 - 1));
+  b[c2 - c1 - 1] = '\0';
+  if (vbi_parse_double(a, &A) || vbi_parse_double(b, &B) || vbi_parse_double(c2 + 1, &S))
+    return cli_error(cmd, "--values: '%s': A, B and STEP must be finite numbers", s);
+  if (!(S > 0)) return cli_error(cmd, "--values: '%s': STEP must be > 0", s);
+  if (!(B >= A)) return cli_error(cmd, "--values: '%s': B must be >= A", s);
+  double cnt = floor((B - A) / S + 1e-9) + 1;
+  if (!(cnt <= MAX_SCENARIOS))
+    return cli_error(cmd, "--values: '%s' gives %.0f scenarios (at most %d)", s, cnt, MAX_SCENARIOS);
+  double *v = malloc((size_t)cnt * sizeof *v);
+  if (!v) return cli_fail(cmd, "out of memory");
+  for (size_t k = 0; k < (size_t)cnt; k++) v[k] = A + (double)k * S;
+  *out = v;
+  *n = (size_t)cnt;
+  return CLI_OK;
+}
+
+int cli_sweep_check(const cli_command *c, cli_sweep *w) {
+  int rc = cli_model_check(c, &w->m, 1);
+  if (rc) return rc;
+  if (w->param < 0) return cli_error(c->name, "--param: required (the parameter swept)");
+  if (!w->values) return cli_error(c->name, "--values: required (A:B:STEP or a,b,c)");
+  vbi_study_config_default(&w->cfg);
+  vbi_study_config_reading(&w->cfg, w->reading);
+  w->cfg.K = w->K;
+  w->cfg.dt = w->dt;
+  vbi_study_signal sig = {VBI_SIGNAL_VEHICLE, 0, VBI_QUANTITY_A};
+  int hq = 0;
+  if (vbi_study_signal_parse(w->signal, &sig, &hq) || hq)
+    return cli_error(c->name, "--signal: '%s' is not vehicle or bridge@P (P a number in [0, 1])", w->signal);
+  w->use_bridge = sig.kind == VBI_SIGNAL_BRIDGE;
+  if (w->use_bridge) w->cfg.sensor = sig.P;
+  char why[600], mapped[700];
+  if (vbi_study_config_why(&w->cfg, why, sizeof why)) return cli_why(c, why);
+  if ((rc = parse_values(c->name, w->values, &w->val, &w->n))) return rc;
+  w->ps = malloc(w->n * sizeof *w->ps);
+  w->res = malloc(w->n * sizeof *w->res);
+  if (!w->ps || !w->res) return cli_fail(c->name, "--values: %zu scenarios do not fit in memory", w->n);
+  /* Every scenario is checked before any work starts. */
+  const char *name = vbi_field_name((vbi_field)w->param);
+  for (size_t i = 0; i < w->n; i++) {
+    w->ps[i] = w->m.p;
+    int st = vbi_analytic_params_set(&w->ps[i], (vbi_field)w->param, w->val[i]);
+    if (st) snprintf(why, sizeof why, "%s: must be an integer in 1..%d", vbi_field_path((vbi_field)w->param), VBI_MODES_MAX);
+    else st = vbi_study_scenario_why(&w->ps[i], &w->cfg, NULL, why, sizeof why);
+    if (st) {
+      cli_map_fields(c->options, why, mapped, sizeof mapped);
+      return cli_error(c->name, "--values: %s = %g (item %zu): %s", name, w->val[i], i + 1, mapped);
+    }
+  }
+  return CLI_OK;
+}
+
+static void progress(size_t done, size_t total, void *data) { cli_bar_draw(data, (double)done, (double)total); }
+
+int cli_sweep_run(const cli_command *c, cli_sweep *w) {
+  int *status = malloc((w->n ? w->n : 1) * sizeof *status);
+  if (!status) return cli_fail(c->name, "out of memory");
+  cli_bar bar;
+  cli_bar_init(&bar, w->progress, "");
+  if (!w->progress && w->n < 50) bar.on = 0;
+  vbi_study_batch_job job = {vbi_study_job_run, w->res, 1, progress, &bar};
+  int st = vbi_study_batch(&w->cfg, w->ps, w->n, &job, status);
+  cli_bar_end(&bar);
+  int rc = CLI_OK;
+  for (size_t i = 0; st && i < w->n; i++)
+    if (status[i]) {
+      char what[80];
+      snprintf(what, sizeof what, "%s = %g", vbi_field_name((vbi_field)w->param), w->val[i]);
+      rc = cli_status(c->name, status[i], what);
+      break;
+    }
+  free(status);
+  return rc;
+}

@@ -1,0 +1,301 @@
+/* Tests of the CLI's parts in isolation (git's t0040-parse-options is the
+ * model): the option parser on a table of every kind, its error messages,
+ * the field-to-flag mapping, the escaping of error lines, and, for every
+ * command, that its table, its --help and the man page name the same
+ * options, both ways. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <gsl/gsl_errno.h>
+
+#include "../../tests/harness.h"
+#include "cmd.h"
+#include "opt.h"
+
+typedef struct {
+  int seen_x;
+  double x;
+} inner_t;
+
+typedef struct {
+  double d;
+  int i, flag;
+  const char *s;
+  vbi_bc bc;
+  cli_list l;
+  inner_t in;
+} args_t;
+
+static const cli_option inner[] = {
+    CLI_OPT_GROUP("Inner"),
+    CLI_OPT_DOUBLE(inner_t, x, "x", "m", "an included option", .field = "thing.x", .seen = CLI_SEEN(inner_t, seen_x)),
+    CLI_OPT_END,
+};
+
+static const cli_option table[] = {
+    CLI_OPT_GROUP("Test"),
+    CLI_OPT_DOUBLE(args_t, d, "d", "s", "a positive double", CLI_ABOVE(0), .field = "dt"),
+    CLI_OPT_INT(args_t, i, "i", "N", "an int in 1..10", CLI_RANGE(1, 10)),
+    CLI_OPT_FLAG(args_t, flag, "flag", "a flag"),
+    CLI_OPT_STRING(args_t, s, "o", "FILE", "a string"),
+    CLI_OPT_ENUM(args_t, bc, "bc", vbi_bc_enum, "an enum", .field = "bc"),
+    CLI_OPT_LIST(args_t, l, "at", "P,..", "a list in [0, 1]", CLI_RANGE(0, 1)),
+    CLI_OPT_INCLUDE(args_t, in, inner),
+    CLI_OPT_END,
+};
+
+static void init(args_t *a) {
+  memset(a, 0, sizeof *a);
+  a->d = 1;
+  a->i = 5;
+  a->bc = VBI_BC_FF;
+}
+
+/* Parses the words of line (space separated) into a fresh args_t. */
+static int parse(const char *line, args_t *a, char *err) {
+  char buf[512], *argv[32];
+  int argc = 0;
+  snprintf(buf, sizeof buf, "%s", line);
+  for (char *t = strtok(buf, " "); t && argc < 32; t = strtok(NULL, " ")) argv[argc++] = t;
+  init(a);
+  return cli_parse(table, a, argc, argv, err, 300);
+}
+
+/* The parse of line fails with a message containing want. */
+static void refused(const char *line, const char *want) {
+  args_t a;
+  char err[300];
+  int rc = parse(line, &a, err);
+  th_check(rc == CLI_USAGE && strstr(err, want), "'%s' refused naming '%s' (rc %d: %s)", line, want, rc, err);
+  cli_args_free(table, &a);
+}
+
+static void test_parse(void) {
+  args_t a;
+  char err[300];
+  int rc = parse("--d 2.5 --i=7 --flag -o out.csv --bc cf --at 0.25,0.5,1 --x -3", &a, err);
+  th_check(rc == CLI_OK, "every kind parses (%s)", err);
+  th_check(a.d == 2.5 && a.i == 7 && a.flag == 1 && strcmp(a.s, "out.csv") == 0 && a.bc == VBI_BC_CF,
+           "values land in their fields");
+  th_check(a.l.n == 3 && a.l.v[0] == 0.25 && a.l.v[2] == 1 && a.l.owned, "a list");
+  th_check(a.in.x == -3 && a.in.seen_x == 1, "an included table, with its seen flag");
+  cli_args_free(table, &a);
+  th_check(a.l.v == NULL && a.l.n == 0, "lists freed");
+  rc = parse("--d 3 --help --i 99", &a, err);
+  th_check(rc == CLI_HELP && a.d == 1 && a.i == 5, "--help anywhere: nothing parsed");
+  rc = parse("-h", &a, err);
+  th_check(rc == CLI_HELP, "-h");
+  rc = parse("", &a, err);
+  th_check(rc == CLI_OK && a.in.seen_x == 0, "no arguments: defaults");
+  rc = parse("--d 0.001 --d=0.002", &a, err);
+  th_check(rc == CLI_USAGE && strstr(err, "--d: given twice"), "a repeated option is refused (%s)", err);
+
+  refused("--nope 1", "unknown option '--nope'");
+  refused("--nope=1", "unknown option '--nope'");
+  refused("stray", "unexpected argument 'stray'");
+  refused("-x", "unexpected argument '-x'");
+  refused("--d", "--d: missing value");
+  refused("--flag=1", "--flag takes no value");
+  refused("--d abc", "--d: 'abc' is not a number");
+  refused("--d 0x10", "--d: '0x10' is not a number");
+  refused("--d +5", "--d: '+5' is not a number");
+  refused("--d 5e", "is not a number");
+  refused("--d inf", "'inf' is not a number");
+  refused("--d nan", "'nan' is not a number");
+  refused("--d 1e-400", "out of the double range");
+  refused("--d 1e-310", "out of the double range");
+  refused("--d 1e400", "out of the double range");
+  refused("--d 0", "--d: must be > 0 (got 0)");
+  refused("--d -1", "--d: must be > 0 (got -1)");
+  refused("--i 0", "--i: must be in 1..10 (got 0)");
+  refused("--i 2.5", "--i: '2.5' is not an integer");
+  refused("--i 99999999999", "--i: '99999999999' is out of range");
+  refused("--bc pinned", "--bc: must be one of ss|ff|fs|cf (got 'pinned')");
+  refused("-o", "-o: missing value");
+  refused("-o=", "unexpected argument");
+  refused("--at 0.5,,0.2", "--at: '0.5,,0.2' is not a comma-separated list");
+  refused("--at 0.5,1.5", "--at: item 2 (1.5) is not in [0, 1]");
+  refused("--at 0.5,", "is not a comma-separated list");
+  refused("--x 1 --x 2", "--x: given twice");
+  {
+    char *argv[] = {(char *)"--d", (char *)" 5"}, *argv2[] = {(char *)"--d", (char *)"5 "};
+    init(&a);
+    rc = cli_parse(table, &a, 2, argv, err, sizeof err);
+    th_check(rc == CLI_USAGE && strstr(err, "' 5' is not a number"), "a leading space is refused (%s)", err);
+    rc = cli_parse(table, &a, 2, argv2, err, sizeof err);
+    th_check(rc == CLI_USAGE && strstr(err, "'5 ' is not a number"), "a trailing space is refused (%s)", err);
+  }
+  /* accepted forms of numbers */
+  rc = parse("--d 1e-300 --x -0 --i -0", &a, err);
+  th_check(rc == CLI_USAGE && strstr(err, "--i: must be in 1..10"), "-0 is an integer (0), refused by range");
+  rc = parse("--d .5 --x 5. --at 0,1e0", &a, err);
+  th_check(rc == CLI_OK && a.d == 0.5 && a.in.x == 5 && a.l.n == 2, "'.5', '5.' and '1e0' are numbers (%s)", err);
+  cli_args_free(table, &a);
+  rc = parse("--d 2.2250738585072014e-308", &a, err);
+  th_check(rc == CLI_OK && a.d == 2.2250738585072014e-308, "the smallest normal double is accepted");
+}
+
+static void test_numbers(void) {
+  double v = 0;
+  int i = 0;
+  th_check(vbi_parse_double("1.7976931348623157e308", &v) == 0 && v == 1.7976931348623157e308, "DBL_MAX reads");
+  th_check(vbi_parse_double("1.8e308", &v) == VBI_ERANGE, "past DBL_MAX: ERANGE");
+  th_check(vbi_parse_double("0.000", &v) == 0 && v == 0, "zero is not an underflow");
+  th_check(vbi_parse_double("5e-324", &v) == VBI_ERANGE, "the smallest subnormal is refused");
+  th_check(vbi_parse_double("", &v) == VBI_EFORMAT && vbi_parse_double("-", &v) == VBI_EFORMAT &&
+               vbi_parse_double(".", &v) == VBI_EFORMAT && vbi_parse_double("1e+", &v) == VBI_EFORMAT,
+           "empty, lone sign, lone point, bare exponent: not numbers");
+  th_check(vbi_parse_int("-12", &i) == 0 && i == -12 && vbi_parse_int("+1", &i) == VBI_EFORMAT &&
+               vbi_parse_int("2147483648", &i) == VBI_ERANGE,
+           "integers");
+  char b[48];
+  vbi_format_shortest(0.45, b, sizeof b);
+  th_check(strcmp(b, "0.45") == 0, "shortest form of 0.45 (%s)", b);
+  vbi_format_shortest(0.1 + 0.2, b, sizeof b);
+  th_check(strcmp(b, "0.30000000000000004") == 0, "shortest form of 0.1 + 0.2 (%s)", b);
+}
+
+static void test_map_fields(void) {
+  char out[300];
+  cli_map_fields(table, "dt: must be > 0", out, sizeof out);
+  th_check(strcmp(out, "--d: must be > 0") == 0, "a field becomes its option (%s)", out);
+  cli_map_fields(table, "bc and thing.x: give one", out, sizeof out);
+  th_check(strcmp(out, "--bc and --x: give one") == 0, "two fields (%s)", out);
+  cli_map_fields(table, "dt, bridge.L, thing.x: too many samples", out, sizeof out);
+  th_check(strcmp(out, "--d, --x: too many samples") == 0, "fields without an option are dropped (%s)", out);
+  cli_map_fields(table, "bridge.L: must be > 0", out, sizeof out);
+  th_check(strcmp(out, "bridge.L: must be > 0") == 0, "no field known: unchanged (%s)", out);
+  cli_map_fields(table, "no field list here", out, sizeof out);
+  th_check(strcmp(out, "no field list here") == 0, "no colon: unchanged");
+}
+
+static void test_escape(void) {
+  char out[64];
+  cli_escape("a\nb\tc\x01" "d", out, sizeof out);
+  th_check(strcmp(out, "a\\nb\\tc\\x01d") == 0, "control characters escaped (%s)", out);
+  char longs[300];
+  memset(longs, 'x', sizeof longs - 1);
+  longs[sizeof longs - 1] = '\0';
+  cli_escape(longs, out, sizeof out);
+  th_check(strlen(out) < sizeof out && strstr(out, "..."), "a long text is cut, and says so");
+}
+
+/* The "--name" tokens of a text, each once. */
+static size_t tokens(const char *text, char names[][64], size_t cap) {
+  size_t n = 0;
+  for (const char *p = text; (p = strstr(p, "--")) != NULL;) {
+    p += 2;
+    size_t len = 0;
+    while ((p[len] >= 'a' && p[len] <= 'z') || (p[len] >= 'A' && p[len] <= 'Z') || p[len] == '-') len++;
+    if (!len || len >= 63 || !((p[0] >= 'a' && p[0] <= 'z') || (p[0] >= 'A' && p[0] <= 'Z'))) continue;
+    int dup = 0;
+    for (size_t k = 0; k < n; k++) dup |= strlen(names[k]) == len && strncmp(names[k], p, len) == 0;
+    if (!dup && n < cap) {
+      memcpy(names[n], p, len);
+      names[n++][len] = '\0';
+    }
+  }
+  return n;
+}
+
+static char *capture_help(const cli_command *c) {
+  char *buf = NULL;
+  size_t len = 0;
+  FILE *f = open_memstream(&buf, &len);
+  if (!f) return NULL;
+  cli_command_help(f, c);
+  fclose(f);
+  return buf;
+}
+
+static void check_command(const cli_command *c, const char *man) {
+  size_t n;
+  cli_flat *fl = cli_flatten(c->options, &n);
+  char *help = capture_help(c);
+  th_check(fl && help, "%s: table and help", c->name);
+  if (!fl || !help) {
+    free(fl);
+    free(help);
+    return;
+  }
+  /* the man page's section of this command */
+  char head[96];
+  snprintf(head, sizeof head, ".SS \"vbi %s ", c->name);
+  const char *sec = strstr(man, head), *end = sec ? strstr(sec + 1, ".SS ") : NULL;
+  if (!end && sec) end = strstr(sec, ".SH ");
+  th_check(sec != NULL, "%s: a section in the man page", c->name);
+  size_t nopt = 0, missing_help = 0, missing_man = 0, dup = 0;
+  for (size_t k = 0; k < n; k++) {
+    const cli_option *o = fl[k].o;
+    if (o->kind == CLI_OPT_GROUP_) continue;
+    nopt++;
+    char flag[64], rflag[80];
+    cli_flag(o, flag);
+    /* in --help, as "  --name" at the start of a line */
+    char needle[80];
+    snprintf(needle, sizeof needle, "\n  %s", flag);
+    if (!strstr(help, needle)) missing_help++, printf("      %s: %s not in --help\n", c->name, flag);
+    /* in the man page, escaped: \-\-name */
+    size_t j = 0;
+    for (const char *p = flag; *p && j + 3 < sizeof rflag; p++) {
+      if (*p == '-') rflag[j++] = '\\';
+      rflag[j++] = *p;
+    }
+    rflag[j] = '\0';
+    const char *hit = sec ? strstr(sec, rflag) : NULL;
+    int in_section = hit && (!end || hit < end);
+    int in_shared = fl[k].group && (fl[k].group->flags & CLI_G_SHARED) && strstr(strstr(man, ".SH \"MODEL OPTIONS\""), rflag);
+    if (!in_section || (fl[k].group && (fl[k].group->flags & CLI_G_SHARED) && !in_shared))
+      missing_man++, printf("      %s: %s not in the man page\n", c->name, flag);
+    for (size_t i = 0; i < k; i++)
+      if (fl[i].o->kind != CLI_OPT_GROUP_ && strcmp(fl[i].o->name, o->name) == 0) dup++;
+  }
+  th_check(nopt > 0 && missing_help == 0, "%s: --help lists every option of the table (%zu of %zu missing)", c->name,
+           missing_help, nopt);
+  th_check(missing_man == 0, "%s: the man page names every option of the table (%zu missing)", c->name, missing_man);
+  th_check(dup == 0, "%s: every option once", c->name);
+  /* and back: every --name in --help is an option of the table */
+  char names[128][64];
+  size_t nt = tokens(help, names, 128), unknown = 0;
+  for (size_t t = 0; t < nt; t++) {
+    int found = strcmp(names[t], "help") == 0;
+    for (size_t k = 0; k < n && !found; k++)
+      found = fl[k].o->kind != CLI_OPT_GROUP_ && strcmp(fl[k].o->name, names[t]) == 0;
+    if (!found) unknown++, printf("      %s: --help names --%s, which it does not take\n", c->name, names[t]);
+  }
+  th_check(unknown == 0, "%s: --help names no option the table lacks", c->name);
+  free(fl);
+  free(help);
+}
+
+static void test_commands(void) {
+  char *man = NULL;
+  size_t len = 0;
+  FILE *f = open_memstream(&man, &len);
+  cli_man(f);
+  fclose(f);
+  th_check(man && strncmp(man, ".TH VBI 1", 9) == 0, "the man page is generated");
+  size_t count = 0;
+  for (const cli_command *const *c = cli_commands; *c; c++) {
+    if ((*c)->sub) {
+      for (const cli_command *const *s = (*c)->sub; *s; s++, count++) check_command(*s, man);
+      continue;
+    }
+    check_command(*c, man);
+    count++;
+  }
+  th_check(count == 13, "13 commands and subcommands checked (%zu)", count);
+  free(man);
+}
+
+int main(void) {
+  gsl_set_error_handler_off();
+  test_parse();
+  test_numbers();
+  test_map_fields();
+  test_escape();
+  test_commands();
+  return th_summary("cli");
+}

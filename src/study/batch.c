@@ -1,0 +1,115 @@
+/* Batches of scenarios: one study per record length, made serially
+ * (FFTW's planner is not thread-safe), the scenarios run in parallel with
+ * OpenMP, no more at once than the memory budget allows.  Scenarios are
+ * taken in waves of at most WAVE_STUDIES distinct lengths, so a sweep
+ * over speeds (a new length for every value) holds a few plans at a time,
+ * not one per scenario. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+#include "../common/internal.h"
+#include "vbi/study.h"
+
+#define WAVE_STUDIES 64
+
+typedef struct {
+  size_t n, index;
+} item;
+
+static int cmp_item(const void *a, const void *b) {
+  const item *x = a, *y = b;
+  if (x->n != y->n) return x->n < y->n ? -1 : 1;
+  return x->index < y->index ? -1 : (x->index > y->index);
+}
+
+int vbi_study_job_run(const vbi_study *s, const vbi_analytic_params *p, size_t index, void *data) {
+  if (!data) return VBI_EINVAL;
+  return vbi_study_run(s, p, &((vbi_study_result *)data)[index], NULL);
+}
+
+int vbi_study_job_decoupling(const vbi_study *s, const vbi_analytic_params *p, size_t index,
+                             void *data) {
+  vbi_study_decoupling_jobs *j = data;
+  if (!j || !j->reports) return VBI_EINVAL;
+  return vbi_study_decoupling(s, p, j->tol, j->max_steps, &j->reports[index]);
+}
+
+static int threads_for(const vbi_study_config *c, size_t n, double weight) {
+  int nt = 1;
+#ifdef _OPENMP
+  nt = omp_get_max_threads();
+#endif
+  double one = (double)vbi_study_bytes(c, n) * (weight > 0 ? weight : 1);
+  double budget = (double)(c->max_bytes ? c->max_bytes : VBI_STUDY_MAX_BYTES_DEFAULT);
+  double fit = floor(budget / one);
+  if (fit < nt) nt = fit < 1 ? 1 : (int)fit;
+  return nt;
+}
+
+int vbi_study_batch(const vbi_study_config *c, const vbi_analytic_params *ps, size_t n,
+                    const vbi_study_batch_job *job, int *status) {
+  if (!c || (n && !ps) || !job || !job->job) return VBI_EINVAL;
+  int st = vbi_study_config_why(c, NULL, 0);
+  if (st) return st;
+  if (n == 0) return VBI_SUCCESS;
+  item *it = vbi__malloc(n * sizeof *it);
+  int *own = status ? NULL : vbi__malloc(n * sizeof *own);
+  vbi_study **study = vbi__calloc(n, sizeof *study);
+  vbi_study **live = vbi__calloc(WAVE_STUDIES, sizeof *live);
+  if (!it || (!status && !own) || !study || !live) {
+    vbi__free(it);
+    vbi__free(own);
+    vbi__free(study);
+    vbi__free(live);
+    return VBI_ENOMEM;
+  }
+  if (!status) status = own;
+  size_t m = 0; /* scenarios with a valid record, sorted by length */
+  for (size_t i = 0; i < n; i++) {
+    size_t len = 0;
+    status[i] = vbi_study_scenario_why(&ps[i], c, &len, NULL, 0);
+    if (!status[i]) it[m++] = (item){len, i};
+  }
+  if (m > 1) qsort(it, m, sizeof *it, cmp_item);
+  size_t done = 0;
+  for (size_t w0 = 0; w0 < m;) {
+    /* a wave: up to WAVE_STUDIES distinct lengths, studies made here */
+    size_t w1 = w0, nlive = 0, longest = 0;
+    while (w1 < m) {
+      if (w1 == w0 || it[w1].n != it[w1 - 1].n) {
+        if (nlive == WAVE_STUDIES) break;
+        st = vbi_study_create(c, it[w1].n, &live[nlive]);
+        if (st) live[nlive] = NULL;
+        nlive++;
+        longest = it[w1].n;
+      }
+      study[it[w1].index] = live[nlive - 1];
+      if (!live[nlive - 1]) status[it[w1].index] = st;
+      w1++;
+    }
+    int nt = threads_for(c, longest, job->weight);
+    long lo = (long)w0, hi = (long)w1;
+#pragma omp parallel for schedule(dynamic, 1) num_threads(nt)
+    for (long k = lo; k < hi; k++) {
+      size_t i = it[k].index;
+      if (study[i]) status[i] = job->job(study[i], &ps[i], i, job->data);
+      if (job->progress) {
+#pragma omp critical(vbi_study_progress)
+        job->progress(++done, m, job->progress_data);
+      }
+    }
+    for (size_t k = 0; k < nlive; k++) vbi_study_free(live[k]);
+    w0 = w1;
+  }
+  st = VBI_SUCCESS;
+  for (size_t i = 0; i < n && !st; i++) st = status[i];
+  vbi__free(it);
+  vbi__free(own);
+  vbi__free(study);
+  vbi__free(live);
+  return st;
+}

@@ -1,0 +1,112 @@
+/* Records: which signal, from which solver, and their scalar statistics. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "../common/internal.h"
+#include "vbi/study.h"
+
+int vbi_study_signal_parse(const char *s, vbi_study_signal *sig, int *has_quantity) {
+  if (!s || !sig) return VBI_EINVAL;
+  vbi_study_signal r = *sig;
+  int hq = 0;
+  const char *at = NULL;
+  if (strcmp(s, "vehicle") == 0) {
+    r.kind = VBI_SIGNAL_VEHICLE;
+  } else if (strncmp(s, "bridge@", 7) == 0) {
+    r.kind = VBI_SIGNAL_BRIDGE;
+    at = s + 7;
+  } else if (s[0] && strchr("yva", s[0]) && (s[1] == 'v' || s[1] == 'b')) {
+    hq = 1;
+    r.quantity = s[0] == 'y' ? VBI_QUANTITY_Y : (s[0] == 'v' ? VBI_QUANTITY_V : VBI_QUANTITY_A);
+    r.kind = s[1] == 'v' ? VBI_SIGNAL_VEHICLE : VBI_SIGNAL_BRIDGE;
+    if (s[1] == 'v' && s[2]) return VBI_EINVAL;
+    if (s[1] == 'b') {
+      if (s[2] != '@') return VBI_EINVAL;
+      at = s + 3;
+    }
+  } else {
+    return VBI_EINVAL;
+  }
+  if (at && (vbi_parse_double(at, &r.P) || !(r.P >= 0 && r.P <= 1))) return VBI_EINVAL;
+  if (!at) r.P = 0;
+  *sig = r;
+  if (has_quantity) *has_quantity = hq;
+  return VBI_SUCCESS;
+}
+
+int vbi_study_signal_name(const vbi_study_signal *sig, char *buf, size_t size) {
+  if (!sig || !buf || size < 48) return VBI_EINVAL;
+  const char *q = vbi_quantity_name(sig->quantity);
+  if (sig->kind == VBI_SIGNAL_VEHICLE) {
+    snprintf(buf, size, "%sv", q);
+    return VBI_SUCCESS;
+  }
+  char p[40];
+  vbi_format_shortest(sig->P, p, sizeof p);
+  snprintf(buf, size, "%sb@%s", q, p);
+  return VBI_SUCCESS;
+}
+
+int vbi_study_response(const vbi_analytic_params *p, vbi_solver solver, const vbi_ode_options *ode,
+                       double dt, size_t n, vbi_signal *veh, size_t npts, const double *x,
+                       vbi_signal *out) {
+  if (solver == VBI_SOLVER_COUPLED) {
+    vbi_ode_options o;
+    if (ode) o = *ode;
+    else vbi_ode_options_default(&o);
+    o.coupled = 1;
+    return vbi_ode_solve(p, &o, dt, n, veh, npts, x, out);
+  }
+  if (solver != VBI_SOLVER_EXACT) return VBI_EINVAL;
+  vbi_analytic *s = NULL;
+  int st = vbi_analytic_build(p, &s);
+  if (!st) st = vbi_analytic_grid(s, dt, n, veh, npts, x, out);
+  vbi_analytic_free(s);
+  return st;
+}
+
+int vbi_study_signal_record(const vbi_analytic_params *p, const vbi_study_signal *sig, double dt,
+                            size_t n, double *x) {
+  if (!p || !sig || !x || !vbi__enum_valid(vbi_quantity_enum(), (int)sig->quantity) ||
+      !vbi__enum_valid(vbi_signal_kind_enum(), (int)sig->kind))
+    return VBI_EINVAL;
+  vbi_signal s = {NULL, NULL, NULL};
+  if (sig->quantity == VBI_QUANTITY_Y) s.y = x;
+  else if (sig->quantity == VBI_QUANTITY_V) s.v = x;
+  else s.a = x;
+  if (sig->kind == VBI_SIGNAL_VEHICLE)
+    return vbi_study_response(p, VBI_SOLVER_EXACT, NULL, dt, n, &s, 0, NULL, NULL);
+  double xp = sig->P * p->bridge.L;
+  return vbi_study_response(p, VBI_SOLVER_EXACT, NULL, dt, n, NULL, 1, &xp, &s);
+}
+
+int vbi_study_max_abs(const double *x, size_t n, double dt, double T, double *on_bridge, double *all) {
+  if ((n && !x) || !(dt > 0)) return VBI_EINVAL;
+  double a = 0, b = 0;
+  for (size_t k = 0; k < n; k++) {
+    double v = fabs(x[k]);
+    if ((double)k * dt <= T) b = fmax(b, v);
+    a = fmax(a, v);
+  }
+  if (on_bridge) *on_bridge = b;
+  if (all) *all = a;
+  return VBI_SUCCESS;
+}
+
+int vbi_study_crossing_max_av(const vbi_analytic_params *p, double dt, double *max) {
+  if (!p || !max) return VBI_EINVAL;
+  int st = vbi_analytic_params_check(p);
+  if (st) return st;
+  double T = p->bridge.L / p->v;
+  size_t n;
+  if ((st = vbi_sample_count(T, dt, VBI_SAMPLES_THROUGH, &n))) return st;
+  if (n > VBI_STUDY_MAX_BYTES_DEFAULT / sizeof(double)) return VBI_ENOMEM;
+  double *a = vbi__malloc(n * sizeof *a);
+  if (!a) return VBI_ENOMEM;
+  vbi_study_signal sig = {VBI_SIGNAL_VEHICLE, 0, VBI_QUANTITY_A};
+  st = vbi_study_signal_record(p, &sig, dt, n, a);
+  if (!st) st = vbi_study_max_abs(a, n, dt, T, max, NULL);
+  vbi__free(a);
+  return st;
+}

@@ -1,0 +1,319 @@
+/* Allocation failure, libuv's test-loop-oom: this test supplies libvbi's
+ * allocator (src/common/alloc.c) and wraps the constructors of GSL and
+ * FFTW the library calls (-Wl,--wrap, see the Makefile), then fails the
+ * k-th allocation of each public entry point for k = 0, 1, ... until the
+ * call succeeds.  Every failure must be VBI_ENOMEM, leave no allocation
+ * behind (counted here; ASan's leak check runs at exit under make
+ * test-asan) and no half-filled output. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include <fftw3.h>
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_min.h>
+#include <gsl/gsl_odeiv2.h>
+#include <gsl/gsl_roots.h>
+
+#include "harness.h"
+#include "vbi.h"
+
+/* ---- the allocator: fail allocation number fail_at (0-based) ---- */
+
+static long counter, fail_at = -1, live;
+
+static int fails(void) {
+  long k = __atomic_fetch_add(&counter, 1, __ATOMIC_SEQ_CST);
+  return fail_at >= 0 && k == fail_at;
+}
+
+static void *track(void *p) {
+  if (p) __atomic_fetch_add(&live, 1, __ATOMIC_SEQ_CST);
+  return p;
+}
+
+void *vbi__malloc(size_t size) { return fails() ? NULL : track(malloc(size ? size : 1)); }
+void *vbi__calloc(size_t n, size_t size) { return fails() ? NULL : track(calloc(n ? n : 1, size ? size : 1)); }
+void *vbi__realloc(void *p, size_t size) {
+  if (fails()) return NULL;
+  void *q = realloc(p, size ? size : 1);
+  if (q && !p) __atomic_fetch_add(&live, 1, __ATOMIC_SEQ_CST);
+  return q;
+}
+void vbi__free(void *p) {
+  if (p) __atomic_fetch_sub(&live, 1, __ATOMIC_SEQ_CST);
+  free(p);
+}
+void *vbi__aligned_malloc(size_t size) { return fails() ? NULL : track(fftw_malloc(size ? size : 1)); }
+void vbi__aligned_free(void *p) {
+  if (p) __atomic_fetch_sub(&live, 1, __ATOMIC_SEQ_CST);
+  fftw_free(p);
+}
+
+/* ---- the third-party constructors ---- */
+
+gsl_root_fsolver *__real_gsl_root_fsolver_alloc(const gsl_root_fsolver_type *T);
+gsl_root_fsolver *__wrap_gsl_root_fsolver_alloc(const gsl_root_fsolver_type *T) {
+  return fails() ? NULL : __real_gsl_root_fsolver_alloc(T);
+}
+gsl_min_fminimizer *__real_gsl_min_fminimizer_alloc(const gsl_min_fminimizer_type *T);
+gsl_min_fminimizer *__wrap_gsl_min_fminimizer_alloc(const gsl_min_fminimizer_type *T) {
+  return fails() ? NULL : __real_gsl_min_fminimizer_alloc(T);
+}
+gsl_odeiv2_driver *__real_gsl_odeiv2_driver_alloc_scaled_new(const gsl_odeiv2_system *sys,
+                                                             const gsl_odeiv2_step_type *T, double hstart,
+                                                             double epsabs, double epsrel, double a_y,
+                                                             double a_dydt, const double scale_abs[]);
+gsl_odeiv2_driver *__wrap_gsl_odeiv2_driver_alloc_scaled_new(const gsl_odeiv2_system *sys,
+                                                             const gsl_odeiv2_step_type *T, double hstart,
+                                                             double epsabs, double epsrel, double a_y,
+                                                             double a_dydt, const double scale_abs[]) {
+  return fails() ? NULL
+                 : __real_gsl_odeiv2_driver_alloc_scaled_new(sys, T, hstart, epsabs, epsrel, a_y, a_dydt, scale_abs);
+}
+fftw_plan __real_fftw_plan_guru64_dft_r2c(int rank, const fftw_iodim64 *dims, int howmany_rank,
+                                          const fftw_iodim64 *howmany_dims, double *in, fftw_complex *out,
+                                          unsigned flags);
+fftw_plan __wrap_fftw_plan_guru64_dft_r2c(int rank, const fftw_iodim64 *dims, int howmany_rank,
+                                          const fftw_iodim64 *howmany_dims, double *in, fftw_complex *out,
+                                          unsigned flags) {
+  return fails() ? NULL : __real_fftw_plan_guru64_dft_r2c(rank, dims, howmany_rank, howmany_dims, in, out, flags);
+}
+
+/* ---- the loop ---- */
+
+typedef struct fixture fixture;
+typedef int (*entry)(fixture *f);
+typedef int (*untouched)(const fixture *f);
+
+struct fixture {
+  vbi_analytic_params p;
+  vbi_analytic *s;      /* a built solution (for the grid and the terms) */
+  vbi_study *study;     /* a study of the baseline's record */
+  vbi_spectrum spec;    /* a spectrum (for peaks and identification) */
+  vbi_roots_mode modes[3];
+  double *x, *t;
+  size_t n;
+  char path[64];        /* a table file */
+  /* outputs */
+  vbi_analytic *out_s;
+  vbi_fft_plan *out_plan;
+  vbi_study *out_study;
+  vbi_spectrum out_spec;
+  vbi_table out_table;
+  vbi_io_series out_series;
+  vbi_study_spectra out_spectra;
+};
+
+/* Runs e with the k-th allocation failing for every k until it succeeds. */
+static void oom_loop(const char *name, fixture *f, entry e, untouched clean, void (*release)(fixture *f)) {
+  int bad_status = 0, leaks = 0, dirty = 0;
+  long k, total = 0;
+  for (k = 0; k < 100000; k++) {
+    long before = live;
+    counter = 0;
+    fail_at = k;
+    int st = e(f);
+    fail_at = -1;
+    if (st == VBI_SUCCESS) {
+      total = k;
+      if (release) release(f);
+      break;
+    }
+    if (st != VBI_ENOMEM) {
+      if (!bad_status) printf("      %s: allocation %ld failing gives status %d (%s)\n", name, k, st, vbi_strerror(st));
+      bad_status++;
+    }
+    if (live != before) {
+      if (!leaks) printf("      %s: allocation %ld failing leaks %ld allocations\n", name, k, live - before);
+      leaks++;
+    }
+    if (clean && !clean(f)) dirty++;
+  }
+  th_check(k < 100000 && total > 0, "%s: succeeds once its %ld allocations do", name, total);
+  th_check(bad_status == 0, "%s: every failing allocation gives VBI_ENOMEM (%d did not)", name, bad_status);
+  th_check(leaks == 0, "%s: nothing leaks after a failure (%d leaked)", name, leaks);
+  th_check(dirty == 0, "%s: no half-filled output after a failure (%d)", name, dirty);
+}
+
+static int e_beta(fixture *f) {
+  (void)f;
+  double b;
+  return vbi_roots_beta(VBI_BC_FF, 3, &b);
+}
+static int e_build(fixture *f) { return vbi_analytic_build(&f->p, &f->out_s); }
+static int c_build(const fixture *f) { return f->out_s == NULL; }
+static void r_build(fixture *f) {
+  vbi_analytic_free(f->out_s);
+  f->out_s = NULL;
+}
+
+static int e_grid(fixture *f) {
+  double x[2] = {0.3 * f->p.bridge.L, 0.7 * f->p.bridge.L};
+  vbi_signal veh = {f->x, NULL, f->x + f->n}, out[2] = {{f->x + 2 * f->n, NULL, NULL}, {NULL, NULL, f->x + 3 * f->n}};
+  return vbi_analytic_grid(f->s, 1e-3, f->n, &veh, 2, x, out);
+}
+static int e_terms(fixture *f) {
+  size_t n;
+  return vbi_analytic_vehicle_terms(f->s, NULL, 0, &n);
+}
+static int e_ode(fixture *f) {
+  vbi_analytic_params p = f->p;
+  p.modes = 2;
+  vbi_ode_options o;
+  vbi_ode_options_default(&o);
+  o.tol = 1e-8;
+  double x = 0.5 * p.bridge.L;
+  vbi_signal veh = {f->x, NULL, f->x + 200}, out = {f->x + 400, NULL, NULL};
+  return vbi_ode_solve(&p, &o, 1e-3, 200, &veh, 1, &x, &out);
+}
+static int e_plan(fixture *f) { return vbi_fft_plan_create(f->n, 4, VBI_WINDOW_HANN, VBI_DETREND_LINEAR, &f->out_plan); }
+static int c_plan(const fixture *f) { return f->out_plan == NULL; }
+static void r_plan(fixture *f) {
+  vbi_fft_plan_free(f->out_plan);
+  f->out_plan = NULL;
+}
+static int e_spectrum(fixture *f) { return vbi_study_spectrum(f->study, f->x, 1e-3, &f->out_spec); }
+static int c_spectrum(const fixture *f) { return f->out_spec.amp == NULL && f->out_spec.bins == 0; }
+static void r_spectrum(fixture *f) { vbi_spectrum_free(&f->out_spec); }
+static int e_peaks(fixture *f) {
+  vbi_peak_filter pf;
+  vbi_peak_filter_default(&pf);
+  pf.distance = 5;
+  size_t n;
+  return vbi_fft_find_peaks(f->spec.amp, f->spec.bins, &pf, NULL, 0, &n);
+}
+static int e_blind(fixture *f) {
+  vbi_blind_peak b[8];
+  size_t n;
+  return vbi_fft_blind(&f->spec, 0.01, VBI_INTERP_DTFT, b, 8, &n);
+}
+static int e_identify(fixture *f) {
+  vbi_id_options o = {VBI_SIGNAL_VEHICLE, VBI_ID_MIDPOINT, VBI_INTERP_DTFT};
+  vbi_id_result r[3];
+  return vbi_fft_identify(&f->spec, f->modes, 3, f->p.v, &o, r);
+}
+static int e_study_create(fixture *f) {
+  vbi_study_config c;
+  vbi_study_config_default(&c);
+  return vbi_study_create(&c, f->n, &f->out_study);
+}
+static int c_study_create(const fixture *f) { return f->out_study == NULL; }
+static void r_study_create(fixture *f) {
+  vbi_study_free(f->out_study);
+  f->out_study = NULL;
+}
+static int e_run(fixture *f) {
+  vbi_study_result r;
+  return vbi_study_run(f->study, &f->p, &r, &f->out_spectra);
+}
+static int c_run(const fixture *f) { return f->out_spectra.bridge.amp == NULL && f->out_spectra.vehicle.amp == NULL; }
+static void r_run(fixture *f) {
+  vbi_spectrum_free(&f->out_spectra.bridge);
+  vbi_spectrum_free(&f->out_spectra.vehicle);
+}
+static int e_study_identify(fixture *f) {
+  vbi_id_result r[VBI_STUDY_MAX_K];
+  return vbi_study_identify(f->study, &f->p, VBI_SIGNAL_VEHICLE, f->x, 1e-3, r, NULL);
+}
+static int e_decoupling(fixture *f) {
+  vbi_analytic_params p = f->p;
+  p.modes = 2;
+  vbi_study_decoupling_report rep;
+  return vbi_study_decoupling(f->study, &p, 1e-8, 0, &rep);
+}
+static int e_batch(fixture *f) {
+  vbi_analytic_params ps[3] = {f->p, f->p, f->p};
+  ps[1].v = 10;
+  ps[2].mv *= 2;
+  for (int i = 0; i < 3; i++) ps[i].modes = 3;
+  vbi_study_result r[3];
+  vbi_study_config c;
+  vbi_study_config_default(&c);
+  vbi_study_batch_job job = {vbi_study_job_run, r, 1, NULL, NULL};
+  return vbi_study_batch(&c, ps, 3, &job, NULL);
+}
+static int e_compare(fixture *f) {
+  vbi_study_signal sig = {VBI_SIGNAL_VEHICLE, 0, VBI_QUANTITY_A};
+  vbi_study_comparison r;
+  return vbi_study_compare(&f->p, &sig, f->t, f->x, f->n, 0, 3, &r);
+}
+static int e_crossing(fixture *f) {
+  double m;
+  return vbi_study_crossing_max_av(&f->p, 1e-3, &m);
+}
+static const char table_text[] = "# a table\nt,av,note\n0,1,a\n0.001,2,b\n0.002,3,c\n";
+static int e_table_parse(fixture *f) {
+  vbi_io_error e;
+  return vbi_io_table_parse(table_text, sizeof table_text - 1, &f->out_table, &e);
+}
+static int e_table_read(fixture *f) {
+  vbi_io_error e;
+  return vbi_io_table_read(f->path, &f->out_table, &e);
+}
+static int c_table(const fixture *f) { return f->out_table.data == NULL && f->out_table.ncol == 0; }
+static void r_table(fixture *f) { vbi_io_table_free(&f->out_table); }
+static int e_series(fixture *f) {
+  vbi_io_error e;
+  return vbi_io_series_read(f->path, "t", "av", 2, 1, &f->out_series, &e);
+}
+static int c_series(const fixture *f) { return f->out_series.n == 0 && f->out_series.x == NULL; }
+static void r_series(fixture *f) { vbi_io_series_free(&f->out_series); }
+
+int main(void) {
+  gsl_set_error_handler_off();
+  static fixture f;
+  vbi_analytic_params_default(&f.p);
+  f.p.modes = 4;
+  vbi_study_config c;
+  vbi_study_config_default(&c);
+  vbi_study_samples(&f.p, &c, &f.n);
+  f.x = calloc(4 * f.n, sizeof *f.x);
+  f.t = calloc(f.n, sizeof *f.t);
+  int st = vbi_analytic_build(&f.p, &f.s);
+  if (!st) st = vbi_study_create(&c, f.n, &f.study);
+  vbi_signal veh = {NULL, NULL, f.x};
+  if (!st) st = vbi_analytic_grid(f.s, 1e-3, f.n, &veh, 0, NULL, NULL);
+  if (!st) st = vbi_study_spectrum(f.study, f.x, 1e-3, &f.spec);
+  if (!st) st = vbi_roots_bridge_modes(f.p.bc, &f.p.bridge, 3, f.modes);
+  for (size_t k = 0; k < f.n; k++) f.t[k] = (double)k * 1e-3;
+  snprintf(f.path, sizeof f.path, "/tmp/vbi-oom-%d.csv", (int)getpid());
+  FILE *tf = fopen(f.path, "w");
+  if (tf) {
+    fputs(table_text, tf);
+    fclose(tf);
+  }
+  th_check(st == 0 && tf, "fixtures (status %d)", st);
+
+  oom_loop("vbi_roots_beta", &f, e_beta, NULL, NULL);
+  oom_loop("vbi_analytic_build", &f, e_build, c_build, r_build);
+  oom_loop("vbi_analytic_grid", &f, e_grid, NULL, NULL);
+  oom_loop("vbi_analytic_vehicle_terms", &f, e_terms, NULL, NULL);
+  oom_loop("vbi_ode_solve", &f, e_ode, NULL, NULL);
+  oom_loop("vbi_fft_plan_create", &f, e_plan, c_plan, r_plan);
+  oom_loop("vbi_study_spectrum", &f, e_spectrum, c_spectrum, r_spectrum);
+  oom_loop("vbi_fft_find_peaks", &f, e_peaks, NULL, NULL);
+  oom_loop("vbi_fft_blind", &f, e_blind, NULL, NULL);
+  oom_loop("vbi_fft_identify (dtft)", &f, e_identify, NULL, NULL);
+  oom_loop("vbi_study_create", &f, e_study_create, c_study_create, r_study_create);
+  oom_loop("vbi_study_run", &f, e_run, c_run, r_run);
+  oom_loop("vbi_study_identify", &f, e_study_identify, NULL, NULL);
+  oom_loop("vbi_study_decoupling", &f, e_decoupling, NULL, NULL);
+  oom_loop("vbi_study_batch", &f, e_batch, NULL, NULL);
+  oom_loop("vbi_study_compare", &f, e_compare, NULL, NULL);
+  oom_loop("vbi_study_crossing_max_av", &f, e_crossing, NULL, NULL);
+  oom_loop("vbi_io_table_parse", &f, e_table_parse, c_table, r_table);
+  oom_loop("vbi_io_table_read", &f, e_table_read, c_table, r_table);
+  oom_loop("vbi_io_series_read", &f, e_series, c_series, r_series);
+
+  unlink(f.path);
+  vbi_spectrum_free(&f.spec);
+  vbi_study_free(f.study);
+  vbi_analytic_free(f.s);
+  free(f.x);
+  free(f.t);
+  th_check(live == 0, "every allocation of the run freed (%ld left)", live);
+  return th_summary("oom");
+}
