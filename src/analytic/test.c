@@ -6,6 +6,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include <gsl/gsl_errno.h>
 
@@ -499,6 +500,42 @@ static void test_params(void) {
   vbi_analytic_params_info(&q, &in);
   th_close(in.xi_v, 0.2, 1e-14, 0, "xi_v derived from cv");
   th_close(in.fv, 300, 1e-4, 0, "fv derived from kv");
+  /* every refusal names its C field */
+  static const struct {
+    const char *field;
+    int which;
+    double value;
+  } named[] = {{"bridge.L: ", 0, -1}, {"bridge.xi_b: ", 1, 1}, {"mv: ", 2, 0}, {"v: ", 3, NAN},
+               {"fv and kv: give one", 4, 1e9}, {"xi_v: ", 5, 1.5}, {"fv: gives", 6, 1e300}, {"modes: ", 7, 0}};
+  for (size_t i = 0; i < sizeof named / sizeof named[0]; i++) {
+    q = p;
+    switch (named[i].which) {
+    case 0: q.bridge.L = named[i].value; break;
+    case 1: q.bridge.xi_b = named[i].value; break;
+    case 2: q.mv = named[i].value; break;
+    case 3: q.v = named[i].value; break;
+    case 4: q.kv = named[i].value; break;
+    case 5: q.xi_v = named[i].value; break;
+    case 6: q.fv = named[i].value; break;
+    default: q.modes = (int)named[i].value; break;
+    }
+    char why[200] = "x";
+    int st = vbi_analytic_params_why(&q, why, sizeof why);
+    th_check(st == VBI_EINVAL && strncmp(why, named[i].field, strlen(named[i].field)) == 0,
+             "the refusal names '%s' (%s)", named[i].field, why);
+  }
+  char why[200] = "x";
+  th_check(vbi_analytic_params_why(&p, why, sizeof why) == 0 && why[0] == 0, "valid: an empty reason");
+  /* the fields a study varies */
+  q = p;
+  th_check(vbi_analytic_params_set(&q, VBI_FIELD_KV, 1e9) == 0 && q.kv == 1e9 && q.fv == 0, "setting kv clears fv");
+  th_check(vbi_analytic_params_set(&q, VBI_FIELD_CV, 10) == 0 && q.cv == 10 && q.xi_v == 0, "setting cv clears xi_v");
+  th_check(vbi_analytic_params_set(&q, VBI_FIELD_MODES, 2.5) == VBI_EINVAL && q.modes == p.modes &&
+               vbi_analytic_params_set(&q, VBI_FIELD_MODES, 7) == 0 && q.modes == 7,
+           "modes must be an integer");
+  th_check(vbi_analytic_params_set(&q, (vbi_field)99, 1) == VBI_EINVAL, "an unknown field");
+  th_check(strcmp(vbi_field_path(VBI_FIELD_XI_B), "bridge.xi_b") == 0 && strcmp(vbi_field_name(VBI_FIELD_XI_B), "xi_b") == 0,
+           "a field's name and its path");
 }
 
 int main(void) {

@@ -102,19 +102,24 @@ void cli_command_help(FILE *f, const cli_command *c) {
   free(args);
 }
 
-int cli_command_main(const cli_command *c, int argc, char **argv) {
+static int main_of(const cli_command *c, int argc, char **argv, int run);
+
+int cli_command_main(const cli_command *c, int argc, char **argv) { return main_of(c, argc, argv, 1); }
+int cli_command_check_only(const cli_command *c, int argc, char **argv) { return main_of(c, argc, argv, 0); }
+
+static int main_of(const cli_command *c, int argc, char **argv, int run) {
   void *args = calloc(1, c->args_size ? c->args_size : 1);
   if (!args) return cli_fail(c->name, "out of memory");
   if (c->init) c->init(args);
   char err[1000];
   int rc = cli_parse(c->options, args, argc, argv, err, sizeof err);
   if (rc == CLI_HELP) {
-    cli_command_help(stdout, c);
+    if (run) cli_command_help(stdout, c);
     rc = fflush(stdout) ? cli_fail(c->name, "error writing standard output") : CLI_OK;
   } else if (rc) {
     int hint = strncmp(err, "unknown", 7) == 0 || strncmp(err, "unexpected", 10) == 0;
     rc = hint ? cli_error(c->name, "%s (see vbi %s --help)", err, c->name) : cli_error(c->name, "%s", err);
-  } else if (!(c->check && (rc = c->check(c, args)))) {
+  } else if (!(c->check && (rc = c->check(c, args))) && run) {
     rc = c->run(c, args);
   }
   if (c->cleanup) c->cleanup(args);

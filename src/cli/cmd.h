@@ -35,6 +35,8 @@ extern const cli_command *const cli_commands[];
 
 /* Parses argv for c and runs it: the exit status. */
 int cli_command_main(const cli_command *c, int argc, char **argv);
+/* Parses and checks argv for c without running it (the fuzz target). */
+int cli_command_check_only(const cli_command *c, int argc, char **argv);
 /* The help of c: usage, description, options with their defaults. */
 void cli_command_help(FILE *f, const cli_command *c);
 /* The manual page (roff) of every command. */

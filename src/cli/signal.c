@@ -69,8 +69,8 @@ int cli_study_make(const cli_command *c, const vbi_study_config *cfg, size_t n, 
   if (vbi_study_config_why(cfg, why, sizeof why)) return cli_why(c, why);
   size_t need = vbi_study_bytes(cfg, n), max = cfg->max_bytes ? cfg->max_bytes : VBI_STUDY_MAX_BYTES_DEFAULT;
   if (need > max)
-    return cli_error(c->name, "--dt, --pad: %zu samples padded %d times need %.3g MB, more than %.3g MB", n,
-                     cfg->pad, (double)need / 1e6, (double)max / 1e6);
+    return cli_error(c->name, "--dt, --pad: %zu samples padded %d times need %.3g GiB, more than %.3g GiB", n,
+                     cfg->pad, (double)need / 1073741824.0, (double)max / 1073741824.0);
   int st = vbi_study_create(cfg, n, study);
   if (st == VBI_ENOMEM) return cli_fail(c->name, "out of memory planning the FFT of %zu samples", n);
   if (st) return cli_status(c->name, st, "the spectrum");

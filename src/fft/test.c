@@ -350,8 +350,110 @@ static void test_paper_targets(void) {
   }
 }
 
+/* scipy's prominence by its definition, walking from each peak: the
+ * oracle of the O(n) sweeps in peaks.c. */
+static double naive_prominence(const double *y, size_t n, size_t p, size_t *lb, size_t *rb) {
+  double lmin = y[p], rmin = y[p];
+  *lb = *rb = p;
+  for (size_t i = p + 1; i-- > 0;) {
+    if (y[i] > y[p]) break;
+    if (y[i] < lmin) lmin = y[i], *lb = i;
+  }
+  for (size_t i = p; i < n && y[i] <= y[p]; i++)
+    if (y[i] < rmin) rmin = y[i], *rb = i;
+  return y[p] - fmax(lmin, rmin);
+}
+
+static void test_prominence_oracle(void) {
+  unsigned seed = 11;
+  int bad = 0, total = 0;
+  for (int trial = 0; trial < 200; trial++) {
+    size_t n = 3 + (size_t)(trial * 7 % 300);
+    double *y = malloc(n * sizeof *y);
+    for (size_t k = 0; k < n; k++) /* few levels: many ties and plateaus */
+      y[k] = trial % 2 ? floor(4 * (lcg(&seed) + 0.5)) : lcg(&seed) + 0.01 * (double)(k % 17);
+    vbi_peak pk[200];
+    size_t np = 0;
+    vbi_fft_find_peaks(y, n, NULL, pk, 200, &np);
+    for (size_t k = 0; k < np && k < 200; k++) {
+      size_t lb, rb;
+      double pr = naive_prominence(y, n, pk[k].index, &lb, &rb);
+      bad += pr != pk[k].prominence || lb != pk[k].left_base || rb != pk[k].right_base;
+      total++;
+    }
+    free(y);
+  }
+  th_check(total > 1000 && bad == 0, "prominences and bases equal the walk from each peak (%d of %d differ)", bad, total);
+}
+
+/* Bad arguments and bad data: a status, never a crash or an infinity. */
+static void test_refusals(void) {
+  const size_t n = 64;
+  double x[64];
+  for (size_t k = 0; k < n; k++) x[k] = sin(0.3 * (double)k);
+  vbi_fft_plan *p;
+  th_check(vbi_fft_plan_create(n, 2, VBI_WINDOW_HANN, VBI_DETREND_MEAN, &p) == 0 &&
+               vbi_fft_plan_window(p) == VBI_WINDOW_HANN && vbi_fft_plan_detrend(p) == VBI_DETREND_MEAN &&
+               vbi_fft_plan_pad(p) == 2,
+           "a plan says what it was made for");
+  vbi_fft_plan *q = (vbi_fft_plan *)p;
+  th_check(vbi_fft_plan_create(n, 1, (vbi_window)2, VBI_DETREND_NONE, &q) == VBI_EINVAL && q == NULL &&
+               vbi_fft_plan_create(n, 1, VBI_WINDOW_RECT, (vbi_detrend)3, &q) == VBI_EINVAL,
+           "windows and detrendings outside their tables refused");
+  vbi_spectrum s;
+  th_check(vbi_fft_spectrum(p, x, 1e-3, &s) == 0, "spectrum");
+  vbi_roots_mode m[2];
+  memset(m, 0, sizeof m);
+  m[0].f = m[0].f_d = 40;
+  m[1].f = m[1].f_d = 100;
+  vbi_id_result r[2];
+  vbi_id_options o = {VBI_SIGNAL_BRIDGE, VBI_ID_PEAK, (vbi_interp)9};
+  th_check(vbi_fft_identify(&s, m, 2, 1, &o, r) == VBI_EINVAL, "interp = 9 refused");
+  o.interp = VBI_INTERP_PARABOLIC;
+  o.method = (vbi_id_method)5;
+  th_check(vbi_fft_identify(&s, m, 2, 1, &o, r) == VBI_EINVAL, "method = 5 refused");
+  o.method = VBI_ID_PEAK;
+  o.kind = (vbi_signal_kind)3;
+  th_check(vbi_fft_identify(&s, m, 2, 1, &o, r) == VBI_EINVAL, "kind = 3 refused");
+  double f, a;
+  th_check(vbi_fft_interpolate(&s, 3, (vbi_interp)9, &f, &a) == VBI_EINVAL, "interpolate: method 9 refused");
+  vbi_spectrum_free(&s);
+  o.kind = VBI_SIGNAL_BRIDGE;
+  size_t nb;
+  vbi_blind_peak bp[4];
+  th_check(vbi_fft_identify(&s, m, 2, 1, &o, r) == VBI_EINVAL && vbi_fft_blind(&s, 0.1, VBI_INTERP_NONE, bp, 4, &nb) == VBI_EINVAL &&
+               vbi_fft_amplitude_at(&s, 1, &a) == VBI_EINVAL && vbi_fft_interpolate(&s, 1, VBI_INTERP_NONE, &f, &a) == VBI_EINVAL,
+           "a freed spectrum is refused by every reader");
+  x[7] = NAN;
+  th_check(vbi_fft_spectrum(p, x, 1e-3, &s) == VBI_ENOTFINITE && s.amp == NULL && s.bins == 0,
+           "a NaN sample: ENOTFINITE, an empty spectrum");
+  for (size_t k = 0; k < n; k++) x[k] = (k % 2 ? -1.7e308 : 1.7e308);
+  th_check(vbi_fft_spectrum(p, x, 1e-3, &s) == VBI_ERANGE && s.amp == NULL, "+-1.7e308: ERANGE, no infinity");
+  for (size_t k = 0; k < n; k++) x[k] = 1e200 * sin((double)k);
+  th_check(vbi_fft_spectrum(p, x, 1e-3, &s) == VBI_ERANGE, "1e200: its PSD overflows, ERANGE");
+  for (size_t k = 0; k < n; k++) x[k] = 1e100 * sin((double)k);
+  int st = vbi_fft_spectrum(p, x, 1e-3, &s), fin = st == 0;
+  for (size_t k = 0; fin && k < s.bins; k++) fin = isfinite(s.amp[k]) && isfinite(s.psd[k]);
+  th_check(fin, "1e100: a finite spectrum");
+  vbi_spectrum_free(&s);
+  th_check(vbi_fft_spectrum(p, x, 1e-320, &s) == VBI_EINVAL || vbi_fft_spectrum(p, x, 1e-320, &s) == VBI_ERANGE,
+           "a subnormal step: refused, no df = inf");
+  vbi_fft_plan_free(p);
+  const vbi_enum *e[4] = {vbi_fft_window_enum(), vbi_fft_detrend_enum(), vbi_fft_interp_enum(), vbi_fft_method_enum()};
+  int round = 1;
+  for (int t = 0; t < 4; t++)
+    for (int i = 0; i < e[t]->count; i++) {
+      int v = -1;
+      round &= vbi_enum_parse(e[t], e[t]->items[i].name, &v) == 0 && v == i;
+    }
+  th_check(round && e[0]->count == 2 && e[1]->count == 3 && e[2]->count == 3 && e[3]->count == 3,
+           "every fft enum parses its names back");
+}
+
 int main(void) {
   gsl_set_error_handler_off();
+  test_refusals();
+  test_prominence_oracle();
   test_against_dft();
   test_parseval_and_invariants();
   test_find_peaks();

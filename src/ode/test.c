@@ -133,8 +133,43 @@ static void test_energy(void) {
   free(E);
 }
 
+static void count_progress(double t, double t_end, void *data) {
+  int *c = data;
+  c[0]++;
+  if (!(t >= 0 && t <= t_end)) c[1]++;
+}
+
+/* Tolerances outside the documented range, the step limit, the progress
+ * callback. */
+static void test_limits(void) {
+  vbi_analytic_params p;
+  vbi_analytic_params_default(&p);
+  p.modes = 3;
+  double a[200];
+  vbi_signal v = {NULL, NULL, a};
+  vbi_ode_options o;
+  vbi_ode_options_default(&o);
+  static const double bad[] = {0, 1e-16, 1e-20, 0.1, 10, INFINITY, NAN};
+  int refused = 0;
+  for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+    o.tol = bad[i];
+    refused += vbi_ode_solve(&p, &o, 1e-3, 200, &v, 0, NULL, NULL) == VBI_EINVAL;
+  }
+  th_check(refused == 7, "tolerances outside [1e-15, 1e-2] refused (%d of 7)", refused);
+  vbi_ode_options_default(&o);
+  o.max_steps = 50;
+  th_check(vbi_ode_solve(&p, &o, 1e-3, 200, &v, 0, NULL, NULL) == VBI_EMAXITER, "50 steps are not enough: EMAXITER");
+  int calls[2] = {0, 0};
+  vbi_ode_options_default(&o);
+  o.progress = count_progress;
+  o.progress_data = calls;
+  th_check(vbi_ode_solve(&p, &o, 1e-3, 200, &v, 0, NULL, NULL) == 0 && calls[0] == 200 && calls[1] == 0,
+           "progress after each of the 200 samples (%d calls)", calls[0]);
+}
+
 int main(void) {
   gsl_set_error_handler_off();
+  test_limits();
   test_light_vehicle();
   test_tolerance();
   test_energy();

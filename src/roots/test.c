@@ -6,6 +6,7 @@
 #include <float.h>
 #include <math.h>
 #include <stdio.h>
+#include <string.h>
 
 #include <gsl/gsl_deriv.h>
 #include <gsl/gsl_errno.h>
@@ -15,7 +16,7 @@
 
 static const vbi_bc all_bc[4] = {VBI_BC_SS, VBI_BC_FF, VBI_BC_FS, VBI_BC_CF};
 
-/* THEORY.md section 2 (independent high-precision computation). */
+/* Reference digits from an independent high-precision computation. */
 static void test_reference_digits(void) {
   static const struct {
     vbi_bc bc;
@@ -250,7 +251,7 @@ static void test_derivatives(void) {
     }
 }
 
-/* The paper's Table 1 (THEORY.md section 4), to its printed rounding. */
+/* The paper's Table 1 (docs/formulation.md, section 0), to its printed rounding. */
 static void test_table1(void) {
   const vbi_bridge br = {30.48, 5.0695e10, 1.8779e3, 0.01};
   static const struct {
@@ -311,8 +312,40 @@ static void test_mode_1000(void) {
   }
 }
 
+/* Bad arguments get a status, never a crash or a non-finite success. */
+static void test_refusals(void) {
+  th_check(vbi_roots_beta(VBI_BC_FF, 1, NULL) == VBI_EINVAL, "beta into NULL refused");
+  vbi_roots_shape sh;
+  vbi_roots_shape_init(VBI_BC_FF, 3, &sh);
+  double v = 42, d[4] = {1, 2, 3, 4};
+  th_check(vbi_roots_phi_deriv(&sh, 1.0, 0.5, 2147483647, &v) == VBI_ERANGE && v == 42,
+           "derivative order INT_MAX with a > 1 (a^k overflows): ERANGE, nothing written");
+  th_check(vbi_roots_phi_deriv(&sh, 30.48, 1.0, 2147483647, &v) == 0 && v == 0,
+           "... with a < 1 it underflows to 0, a finite answer");
+  v = 42;
+  th_check(vbi_roots_phi_deriv(&sh, 30.48, 30.48e6, 0, &v) == VBI_ERANGE && v == 42,
+           "x = 1e6 L (the continuation overflows): ERANGE");
+  th_check(vbi_roots_phi(&sh, 30.48, 30.48e6, d) == VBI_ERANGE && d[0] == 1 && d[3] == 4, "phi: nothing half written");
+  char why[200];
+  vbi_bridge br = {30.48, 5.0695e10, 1.8779e3, 0.01};
+  th_check(vbi_roots_bridge_why(VBI_BC_FF, &br, 10, why, sizeof why) == 0 && why[0] == 0, "the baseline bridge is valid");
+  br.xi_b = 1;
+  th_check(vbi_roots_bridge_why(VBI_BC_FF, &br, 10, why, sizeof why) == VBI_EINVAL && strncmp(why, "bridge.xi_b: ", 13) == 0,
+           "the reason names the field (%s)", why);
+  br.xi_b = 0.01;
+  br.L = 1e-300;
+  th_check(vbi_roots_bridge_why(VBI_BC_FF, &br, 10, why, sizeof why) == VBI_EINVAL && strstr(why, "bridge.L") &&
+               strstr(why, "out of range"),
+           "frequencies out of range are refused before any work (%s)", why);
+  br.L = 30.48;
+  th_check(vbi_roots_bridge_why((vbi_bc)9, &br, 10, why, sizeof why) == VBI_EINVAL && strncmp(why, "bc: ", 4) == 0 &&
+               vbi_roots_bridge_why(VBI_BC_FF, &br, 1001, why, sizeof why) == VBI_EINVAL && strncmp(why, "modes: ", 7) == 0,
+           "bc and modes named");
+}
+
 int main(void) {
   gsl_set_error_handler_off();
+  test_refusals();
   test_reference_digits();
   test_charfn_at_roots();
   test_sigma_naive();

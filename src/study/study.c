@@ -28,7 +28,8 @@ size_t vbi_study_bytes(const vbi_study_config *c, size_t n) {
 }
 
 static const char *mb(double bytes, char buf[32]) {
-  snprintf(buf, 32, "%.3g MB", bytes / 1e6);
+  if (bytes >= 1073741824.0) snprintf(buf, 32, "%.3g GiB", bytes / 1073741824.0);
+  else snprintf(buf, 32, "%.3g MiB", bytes / 1048576.0);
   return buf;
 }
 
@@ -44,7 +45,7 @@ int vbi_study_record_why(double span, double dt, size_t arrays, size_t max_bytes
   if (st || k > limit) {
     char a[32];
     return vbi__why(buf, size, VBI_ENOMEM,
-                    "dt, bridge.L, v: %g s over %g s gives %.3g samples, more than the %zu that fit in %s",
+                    "dt, bridge.L, v: dt = %g s over %g s gives %.3g samples, more than the %zu that fit in %s",
                     dt, span, span / dt, limit, mb((double)(max_bytes ? max_bytes : VBI_STUDY_MAX_BYTES_DEFAULT), a));
   }
   if (n) *n = k;

@@ -4,6 +4,7 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include <gsl/gsl_errno.h>
@@ -153,10 +154,119 @@ static void test_study_object(void) {
   th_check(vbi_study_create(&c, n, &s) == VBI_ENOMEM, "a record over the memory budget refused");
 }
 
+static int job_count(const vbi_study *s, const vbi_analytic_params *p, size_t i, void *data) {
+  (void)p;
+  ((size_t *)data)[i] = vbi_study_get_samples(s);
+  return VBI_SUCCESS;
+}
+
+static void progress_count(size_t done, size_t total, void *data) {
+  size_t *c = data;
+  c[0]++;
+  if (done > total) c[1]++;
+}
+
+/* Batches: the same results as one run at a time, in input order, with a
+ * status per scenario, through more distinct record lengths than a wave. */
+static void test_batch(void) {
+  enum { N = 150 };
+  static vbi_analytic_params ps[N];
+  static vbi_study_result r[N];
+  static size_t len[N];
+  vbi_study_config c;
+  vbi_study_config_default(&c);
+  for (int i = 0; i < N; i++) {
+    vbi_analytic_params_default(&ps[i]);
+    ps[i].modes = 3;
+    ps[i].v = 5 + 0.2 * i; /* a new record length for almost every scenario */
+  }
+  int status[N];
+  size_t calls[2] = {0, 0};
+  vbi_study_batch_job job = {vbi_study_job_run, r, 1, progress_count, calls};
+  th_check(vbi_study_batch(&c, ps, N, &job, status) == 0, "a batch of %d scenarios", N);
+  th_check(calls[0] == N && calls[1] == 0, "progress once per scenario (%zu)", calls[0]);
+  int same = 1;
+  for (int i = 0; i < N; i += 37) {
+    vbi_study_result one = run(&ps[i], &c);
+    same &= one.max_av == r[i].max_av && one.vehicle[2].f_id == r[i].vehicle[2].f_id && one.samples == r[i].samples;
+  }
+  th_check(same, "batch results equal runs one at a time, in input order");
+  vbi_study_batch_job lj = {job_count, len, 1, NULL, NULL};
+  vbi_study_batch(&c, ps, N, &lj, NULL);
+  int lengths = 1;
+  for (int i = 0; i < N; i++) {
+    size_t n;
+    vbi_study_samples(&ps[i], &c, &n);
+    lengths &= len[i] == n;
+  }
+  th_check(lengths, "each scenario gets the study of its own record length");
+  ps[3].v = -1;
+  ps[5].bridge.L = 0;
+  int st = vbi_study_batch(&c, ps, N, &job, status);
+  th_check(st == VBI_EINVAL && status[3] == VBI_EINVAL && status[5] == VBI_EINVAL && status[4] == 0 && status[149] == 0,
+           "a bad scenario fails alone, with its status");
+  vbi_study_decoupling_report rep[2];
+  vbi_study_decoupling_jobs dj = {1e-8, 0, rep};
+  vbi_study_batch_job d = {vbi_study_job_decoupling, &dj, 3, NULL, NULL};
+  th_check(vbi_study_batch(&c, ps, 2, &d, NULL) == 0 && rep[0].d_yv > 0 && rep[0].d_yv < 1e-3, "a batch of decoupling reports");
+}
+
+/* Signals by name, statistics, the check of another solver's record. */
+static void test_records(void) {
+  vbi_study_signal s = {VBI_SIGNAL_VEHICLE, 0, VBI_QUANTITY_A};
+  int hq = -1;
+  char name[48];
+  th_check(vbi_study_signal_parse("yb@0.45", &s, &hq) == 0 && hq == 1 && s.kind == VBI_SIGNAL_BRIDGE && s.P == 0.45 &&
+               s.quantity == VBI_QUANTITY_Y && vbi_study_signal_name(&s, name, sizeof name) == 0 && strcmp(name, "yb@0.45") == 0,
+           "yb@0.45 parses and names back");
+  th_check(vbi_study_signal_parse("vehicle", &s, &hq) == 0 && hq == 0 && s.kind == VBI_SIGNAL_VEHICLE &&
+               s.quantity == VBI_QUANTITY_Y,
+           "vehicle keeps the quantity given");
+  static const char *bad[] = {"bridge@2", "bridge@", "ab@", "ab@x", "av2", "wheel", "bridge@0x1", "zb@0.5", ""};
+  int refused = 0;
+  for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) refused += vbi_study_signal_parse(bad[i], &s, NULL) == VBI_EINVAL;
+  th_check(refused == 9, "malformed signals refused (%d of 9)", refused);
+  double x[5] = {1, -3, 2, -7, 4}, on, all;
+  th_check(vbi_study_max_abs(x, 5, 1.0, 2.5, &on, &all) == 0 && on == 3 && all == 7, "max |x| on the bridge and overall");
+
+  vbi_analytic_params p;
+  vbi_analytic_params_default(&p);
+  size_t n;
+  vbi_sample_count(p.bridge.L / p.v, 1e-3, VBI_SAMPLES_THROUGH, &n);
+  double *a = malloc(n * sizeof *a), *t = malloc(n * sizeof *t), m = 0, max = 0;
+  vbi_study_signal av = {VBI_SIGNAL_VEHICLE, 0, VBI_QUANTITY_A};
+  th_check(vbi_study_signal_record(&p, &av, 1e-3, n, a) == 0, "the exact vehicle acceleration");
+  for (size_t k = 0; k < n; k++) m = fmax(m, fabs(a[k])), t[k] = (double)k * 1e-3;
+  th_check(vbi_study_crossing_max_av(&p, 1e-3, &max) == 0 && max == m, "max|a_v| over the crossing (%.6g)", max);
+  vbi_study_comparison cmp;
+  th_check(vbi_study_compare(&p, &av, t, a, n, 0, 5, &cmp) == 0 && cmp.max_rel_error <= 1e-12 && cmp.uniform && cmp.K == 5,
+           "the exact record against itself: no error (%.3g)", cmp.max_rel_error);
+  a[100] += 1e-5;
+  th_check(vbi_study_compare(&p, &av, t, a, n, 0, 5, &cmp) == 0 && fabs(cmp.max_abs_error - 1e-5) < 1e-12,
+           "a known 1e-5 error is measured");
+  t[n - 1] = 100;
+  th_check(vbi_study_compare(&p, &av, t, a, n, 0, 5, &cmp) == VBI_EINVAL && cmp.bad_index == n - 1,
+           "a time past the record: refused, with its index");
+  free(a);
+  free(t);
+  char why[300];
+  vbi_study_config c;
+  vbi_study_config_default(&c);
+  c.dt = 1;
+  th_check(vbi_study_scenario_why(&p, &c, NULL, why, sizeof why) == VBI_EINVAL && strstr(why, "at least 16") &&
+               strncmp(why, "dt, bridge.L, v: ", 17) == 0,
+           "a record under 16 samples: the reason names dt, L and v (%s)", why);
+  c.dt = 1e-7;
+  th_check(vbi_study_scenario_why(&p, &c, NULL, why, sizeof why) == VBI_ENOMEM && strstr(why, "GiB"),
+           "a run past the memory budget (%s)", why);
+}
+
 int main(void) {
   gsl_set_error_handler_off();
   test_paper_max_av();
   test_trends();
   test_study_object();
+  test_batch();
+  test_records();
   return th_summary("study");
 }

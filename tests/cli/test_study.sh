@@ -3,13 +3,23 @@
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
 
 # The committed tables are what the toolkit computes now: any change in a
-# number shows up here (and in review).
+# number shows up here (and in review).  Compared cell by cell, numbers
+# within 1e-12 or one unit of their last printed digit (tests/cli/tablecmp):
+# another libm that moves a last bit is no failure.
 run tables -o "$TMP/tables"
 check "tables exit 0" [ "$RC" -eq 0 ]
 for t in table1_modes table2_ff table3_fs table4_cf table5_vehicle_frequency table6_speed table7_mass table8_damping table9_decoupling; do
-  check "$t.csv matches the committed file" cmp -s "$TMP/tables/$t.csv" "$ROOT/tables/$t.csv"
-  check "$t.md matches the committed file" cmp -s "$TMP/tables/$t.md" "$ROOT/tables/$t.md"
+  check "$t.csv matches the committed file" "$ROOT/tests/cli/tablecmp" "$TMP/tables/$t.csv" "$ROOT/tables/$t.csv"
+  check "$t.md matches the committed file" "$ROOT/tests/cli/tablecmp" "$TMP/tables/$t.md" "$ROOT/tables/$t.md"
 done
+# ... and tablecmp itself tells a real change from a last-digit one
+sed "s/^ff,1,4.7300407448627038,/ff,1,4.7300407449627038,/" "$ROOT/tables/table1_modes.csv" >"$TMP/t1.csv"
+check "tablecmp refuses a change beyond rounding" bash -c "! '$ROOT/tests/cli/tablecmp' '$TMP/t1.csv' '$ROOT/tables/table1_modes.csv' >/dev/null"
+# a set is written whole or not at all: with one file impossible, none appears
+mkdir -p "$TMP/partial/table9_decoupling.md"
+run tables -o "$TMP/partial"
+check "tables with one file impossible: exit 1, one line" [ "$RC" -eq 1 ] && [ "$(wc -l <"$ERR")" -eq 1 ]
+check "... and no other file written, no temporary left" [ "$(ls "$TMP/partial")" = "table9_decoupling.md" ]
 check "table 2 header" [ "$(header "$TMP/tables/table2_ff.csv" | cut -d, -f1-3)" = "mode,f_theory_hz,f_damped_hz" ]
 check "table 1 has 40 rows" [ "$(rows "$TMP/tables/table1_modes.csv")" -eq 40 ]
 run tables -o /proc/no/such

@@ -1,0 +1,106 @@
+/* Tests of src/common: status and enum tables, sample counts against a
+ * direct count of k dt, the number grammar's edge cases. */
+#include <float.h>
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "../../tests/harness.h"
+#include "vbi/common.h"
+
+static void test_tables(void) {
+  th_check(strcmp(vbi_strerror(VBI_ENOTFINITE), "data not finite") == 0 &&
+               strcmp(vbi_status_name(VBI_EMAXITER), "EMAXITER") == 0 &&
+               strcmp(vbi_strerror(12345), "unknown error") == 0 && strcmp(vbi_status_name(-1), "?") == 0,
+           "status names and texts from one table");
+  int distinct = 1;
+  for (int a = 0; a <= VBI_EMAXITER; a++)
+    for (int b = a + 1; b <= VBI_EMAXITER; b++) distinct &= strcmp(vbi_strerror(a), vbi_strerror(b)) != 0;
+  th_check(distinct, "every status has its own text");
+  const vbi_enum *e = vbi_bc_enum();
+  th_check(e && e->count == VBI_BC_COUNT && VBI_BC_COUNT == 4, "bc table: 4 supports");
+  for (int i = 0; i < e->count; i++) {
+    vbi_bc bc;
+    th_check(vbi_bc_parse(e->items[i].name, &bc) == 0 && (int)bc == i && strcmp(vbi_bc_name(bc), e->items[i].name) == 0,
+             "bc %s parses back", e->items[i].name);
+  }
+  vbi_bc bc = VBI_BC_FF;
+  th_check(vbi_bc_parse("FF", &bc) == VBI_EINVAL && bc == VBI_BC_FF, "names are exact (FF refused, output untouched)");
+  th_check(strcmp(vbi_bc_name((vbi_bc)7), "?") == 0 && strcmp(vbi_bc_describe((vbi_bc)-1), "?") == 0 &&
+               vbi_enum_name(e, 4) == NULL,
+           "out-of-table values have no name");
+  th_check(strcmp(vbi_version(), VBI_VERSION) == 0 && VBI_VERSION_HEX == ((VBI_VERSION_MAJOR << 16) | (VBI_VERSION_MINOR << 8) | VBI_VERSION_PATCH),
+           "version");
+}
+
+/* Sample counts against counting k dt < T (or <= T) one by one. */
+static void test_sample_count(void) {
+  static const double dts[] = {1e-3, 0.1, 0.3, 1.0 / 3.0, 7e-4, 0.001 * 3};
+  static const double Ts[] = {0, 1e-9, 0.3, 0.9, 1, 3.4093959731543624, 2.9999999999999996, 0.30000000000000004};
+  int bad = 0;
+  for (size_t i = 0; i < sizeof dts / sizeof dts[0]; i++)
+    for (size_t j = 0; j < sizeof Ts / sizeof Ts[0]; j++)
+      for (int rule = 0; rule < 2; rule++) {
+        size_t n, direct = 0;
+        while (rule ? (double)direct * dts[i] <= Ts[j] : (double)direct * dts[i] < Ts[j]) direct++;
+        if (direct == 0) direct = 1;
+        if (vbi_sample_count(Ts[j], dts[i], (vbi_sample_rule)rule, &n) || n != direct) {
+          bad++;
+          printf("      T %.17g dt %.17g rule %d: %zu vs %zu\n", Ts[j], dts[i], rule, n, direct);
+        }
+      }
+  th_check(bad == 0, "sample counts equal a direct count of k dt (%d wrong)", bad);
+  size_t n;
+  th_check(vbi_sample_count(1, 0, VBI_SAMPLES_BEFORE, &n) == VBI_EINVAL &&
+               vbi_sample_count(1, 1e-310, VBI_SAMPLES_BEFORE, &n) == VBI_EINVAL &&
+               vbi_sample_count(-1, 1, VBI_SAMPLES_BEFORE, &n) == VBI_EINVAL &&
+               vbi_sample_count(INFINITY, 1, VBI_SAMPLES_BEFORE, &n) == VBI_EINVAL &&
+               vbi_sample_count(1, 1, (vbi_sample_rule)5, &n) == VBI_EINVAL,
+           "bad spans, steps and rules refused");
+  th_check(vbi_sample_count(1e300, 1e-3, VBI_SAMPLES_BEFORE, &n) == VBI_ENOMEM, "a count past VBI_SAMPLES_MAX: ENOMEM");
+  th_check(vbi_sample_count(3.4094, 1e-3, VBI_SAMPLES_BEFORE, &n) == 0 && n == 3410, "the paper's record: 3410");
+}
+
+static void test_numbers(void) {
+  static const struct {
+    const char *s;
+    int st;
+    double v;
+  } c[] = {
+      {"0", 0, 0}, {"-0", 0, 0}, {"1", 0, 1}, {"1.5e3", 0, 1500}, {"1.5E+3", 0, 1500}, {"2.5e-3", 0, 2.5e-3},
+      {".5", 0, 0.5}, {"5.", 0, 5}, {"-.5e-1", 0, -0.05}, {"00012", 0, 12}, {"1e308", 0, 1e308},
+      {"2.2250738585072014e-308", 0, DBL_MIN}, {"0e-999", 0, 0},
+      {"", VBI_EFORMAT, 0}, {" 1", VBI_EFORMAT, 0}, {"1 ", VBI_EFORMAT, 0}, {"+1", VBI_EFORMAT, 0},
+      {"0x10", VBI_EFORMAT, 0}, {"inf", VBI_EFORMAT, 0}, {"-nan", VBI_EFORMAT, 0}, {"1e", VBI_EFORMAT, 0},
+      {"1e+", VBI_EFORMAT, 0}, {"e5", VBI_EFORMAT, 0}, {"1.2.3", VBI_EFORMAT, 0}, {"1,5", VBI_EFORMAT, 0},
+      {"--1", VBI_EFORMAT, 0}, {"1e400", VBI_ERANGE, 0}, {"-1e400", VBI_ERANGE, 0}, {"1e-400", VBI_ERANGE, 0},
+      {"4e-320", VBI_ERANGE, 0}, {"2.2250738585072e-308", VBI_ERANGE, 0},
+  };
+  int bad = 0;
+  for (size_t i = 0; i < sizeof c / sizeof c[0]; i++) {
+    double v = -123;
+    int st = vbi_parse_double(c[i].s, &v);
+    if (st != c[i].st || (st == 0 && v != c[i].v) || (st != 0 && v != -123)) {
+      bad++;
+      printf("      '%s': status %d value %.17g\n", c[i].s, st, v);
+    }
+  }
+  th_check(bad == 0, "the number grammar on %zu cases (%d wrong)", sizeof c / sizeof c[0], bad);
+  char b[48];
+  static const double rt[] = {0.1, 1.0 / 3.0, 5e-324, 1.7976931348623157e308, 123456789.0, -2.5e-5};
+  int badr = 0;
+  for (size_t i = 0; i < sizeof rt / sizeof rt[0]; i++) {
+    vbi_format_shortest(rt[i], b, sizeof b);
+    double back = 0;
+    sscanf(b, "%lf", &back);
+    badr += back != rt[i];
+  }
+  th_check(badr == 0, "shortest forms read back exactly");
+}
+
+int main(void) {
+  test_tables();
+  test_sample_count();
+  test_numbers();
+  return th_summary("common");
+}

@@ -1,0 +1,150 @@
+# The defects found by review and by fuzzing, each reproduced: bad input is
+# refused with one line and exit 2, outputs are never half written or put
+# where they must not go, nothing hangs, no NaN or infinity comes out.
+. "$(dirname "$0")/lib.sh"
+
+# ---- one line on stderr, whatever the input ----
+run
+check "vbi alone: exit 2, one line" [ "$RC" -eq 2 ] && [ "$(wc -l <"$ERR")" -eq 1 ]
+usage_error "--bc" modes --bc $'x\ny\nvbi modes: forged'
+check "a value with newlines cannot forge lines" grep -q 'x\\ny\\nvbi modes: forged' "$ERR"
+usage_error "--signal" spectrum --signal $'\x1b[31mred'
+
+# ---- one number rule, no repeats ----
+usage_error "--L: '0x10' is not a number" modes --L 0x10
+usage_error "--L: ' 5' is not a number" modes --L " 5"
+usage_error "--L: '5 ' is not a number" modes --L "5 "
+usage_error "--L: '+5' is not a number" modes --L +5
+usage_error "--xi-b: '1e-400' is out of the double range" modes --xi-b 1e-400
+usage_error "--dt: '1e-310' is out of the double range" response --dt 1e-310
+usage_error "--L: given twice" modes --L 20 --L 30
+
+# ---- the right reason, naming the option ----
+usage_error "at least 16" sweep --param v --values 8.94 --dt 1
+usage_error "--L" modes --L 1e-300
+usage_error "--fv" response --fv 1e300
+usage_error "--fv and --kv" response --fv 300 --kv 1e9
+usage_error "--kv" response --kv 0
+usage_error "--peaks: must be in 1..10" identify --signal vehicle --peaks 11
+usage_error "--peaks: must be in 1..10" compare --input x --signal av --peaks 11
+
+# ---- memory: refused before anything is allocated ----
+usage_error "--L, --v" terms --v 1e-4
+usage_error "--L, --v" terms --L 1e10
+usage_error "--dt" decoupling --v 1e-3
+usage_error "--dt" response --dt 1e-9
+usage_error "item 1" sweep --param v --values 1e-4
+( ulimit -v 4194304; "$VBI" spectrum --signal vehicle --dt 1e-6 --pad 64 >"$TMP/out" 2>"$TMP/err"; echo $? >"$TMP/rc" )
+check "a 218 M-point FFT under a 4 GiB limit: refused, exit 2, one line" \
+  [ "$(cat "$TMP/rc")" -eq 2 ] && [ "$(wc -l <"$TMP/err")" -eq 1 ] && grep -q -- "--dt" "$TMP/err"
+head -c 1000000 /dev/zero >"$TMP/zero"
+usage_error "zero:1: NUL byte" spectrum --signal vehicle --input "$TMP/zero"
+( ulimit -v 4194304; timeout 20 "$VBI" spectrum --signal vehicle --input /dev/zero >"$TMP/out" 2>"$TMP/err"; echo $? >"$TMP/rc" )
+check "spectrum --input /dev/zero: refused at once" [ "$(cat "$TMP/rc")" -eq 2 ] && grep -q "NUL byte" "$TMP/err"
+
+# ---- nothing hangs ----
+usage_error "--tol" coupled --tol 1e-20
+usage_error "--tol" decoupling --tol 1e-300
+usage_error "--tol" coupled --tol 10
+start=$(date +%s)
+run coupled --modes 100 --max-steps 2000
+check "a stiff set at its step limit: exit 1 with a reason, quickly" [ "$RC" -eq 1 ] && grep -q "step limit" "$ERR" && \
+  [ $(( $(date +%s) - start )) -lt 20 ] && [ ! -s "$OUT" ]
+printf '#!/bin/sh\nsleep 30\n' >"$TMP/slow-gnuplot"; chmod +x "$TMP/slow-gnuplot"
+start=$(date +%s)
+VBI_GNUPLOT=$TMP/slow-gnuplot VBI_GNUPLOT_TIMEOUT=1 run plot response -o "$TMP/slow.png"
+check "a hung gnuplot is killed after VBI_GNUPLOT_TIMEOUT" [ "$RC" -eq 1 ] && grep -q "did not finish" "$ERR" && \
+  [ $(( $(date +%s) - start )) -lt 10 ]
+check "... leaving no file and no temporary" [ ! -e "$TMP/slow.png" ] && [ "$(ls "$TMP" | grep -c 'tmp[A-Za-z0-9]\{6\}$')" -eq 0 ]
+printf '#!/bin/sh\necho "line 1" >&2\necho "  ^" >&2\necho "line 0: bad" >&2\necho more >&2\nexit 1\n' >"$TMP/noisy-gnuplot"
+chmod +x "$TMP/noisy-gnuplot"
+VBI_GNUPLOT=$TMP/noisy-gnuplot run plot response -o "$TMP/noisy.png"
+check "gnuplot's diagnostics: one line" [ "$RC" -eq 1 ] && [ "$(wc -l <"$ERR")" -eq 1 ] && grep -q "gnuplot failed" "$ERR"
+
+# ---- no NaN or infinity from finite input ----
+printf 't,av\n' >"$TMP/big.csv"; for i in $(seq 0 39); do echo "$i,1e200"; done >>"$TMP/big.csv"
+sed -i '5s/,1e200$/,-1e200/' "$TMP/big.csv"
+usage_error "double range" spectrum --signal vehicle --input "$TMP/big.csv"
+printf 't,av\n' >"$TMP/max.csv"; for i in $(seq 0 39); do [ $((i % 2)) -eq 0 ] && v=1.7e308 || v=-1.7e308; echo "$i,$v"; done >>"$TMP/max.csv"
+usage_error "double range" spectrum --signal vehicle --input "$TMP/max.csv"
+printf 't,av\n' >"$TMP/tiny.csv"; for i in $(seq 0 39); do echo "${i}e-320,1"; done >>"$TMP/tiny.csv"
+usage_error "tiny.csv:3" spectrum --signal vehicle --input "$TMP/tiny.csv"
+run response --mbar 1e308 --dt 0.01
+check "response --mbar 1e308: exit 0 or a clear refusal, never NaN" bash -c "[ $RC -eq 0 ] || [ $RC -eq 2 ]" && \
+  bash -c "! grep -v '^#' '$OUT' | grep -qiE 'nan|inf'"
+
+# ---- input quirks ----
+printf '\xef\xbb\xbf0,1\n' >"$TMP/bom.csv"; for i in $(seq 1 19); do echo "$i,1"; done >>"$TMP/bom.csv"
+run spectrum --signal vehicle --input "$TMP/bom.csv" --time-column 1 --column 2
+check "a headerless file whose first row has a BOM keeps that row" [ "$RC" -eq 0 ] && [ "$(meta "$OUT" samples)" = 20 ]
+printf '\xef\xbb\xbft,av\n' >"$TMP/bomh.csv"; for i in $(seq 0 19); do echo "$i,1"; done >>"$TMP/bomh.csv"
+run spectrum --signal vehicle --input "$TMP/bomh.csv"
+check "a BOM before a real header" [ "$RC" -eq 0 ] && [ "$(meta "$OUT" samples)" = 20 ]
+printf '0,nan\n' >"$TMP/nan.csv"; for i in $(seq 1 19); do echo "$i,1"; done >>"$TMP/nan.csv"
+usage_error "nan.csv:1:" spectrum --signal vehicle --input "$TMP/nan.csv" --time-column 1 --column 2
+printf 't,av\n0,1\n\0\0\0\n' >"$TMP/nul.csv"; for i in $(seq 1 19); do echo "$i,1"; done >>"$TMP/nul.csv"
+usage_error "nul.csv:3: NUL byte" spectrum --signal vehicle --input "$TMP/nul.csv"
+printf 't,av,av\n' >"$TMP/dup.csv"; for i in $(seq 0 19); do echo "$i,1,2"; done >>"$TMP/dup.csv"
+usage_error "dup.csv:1: column name 'av' appears twice" spectrum --signal vehicle --input "$TMP/dup.csv"
+
+# ---- -o: never a device or a link replaced, never a temporary left ----
+run modes -o /dev/null
+check "-o /dev/null: exit 0, still a character device" [ "$RC" -eq 0 ] && [ -c /dev/null ]
+if [ "$(id -u)" -eq 0 ] && mknod "$TMP/null" c 1 3 2>/dev/null; then
+  run modes -o "$TMP/null"
+  check "-o onto a device node: written through, not replaced" [ "$RC" -eq 0 ] && [ -c "$TMP/null" ]
+fi
+mkfifo "$TMP/fifo"
+cat "$TMP/fifo" >"$TMP/fifo.out" & reader=$!
+run modes --modes 2 -o "$TMP/fifo"
+wait $reader
+check "-o onto a FIFO: written through, still a FIFO" [ "$RC" -eq 0 ] && [ -p "$TMP/fifo" ] && grep -q '^n,beta' "$TMP/fifo.out"
+echo old >"$TMP/target.csv"; ln -s target.csv "$TMP/link.csv"
+run modes --modes 2 -o "$TMP/link.csv"
+check "-o onto a symbolic link: the link stays, its target is written" [ "$RC" -eq 0 ] && [ -L "$TMP/link.csv" ] && \
+  grep -q '^n,beta' "$TMP/target.csv"
+ln -s nowhere "$TMP/dangling.csv"
+run modes -o "$TMP/dangling.csv"
+check "-o onto a dangling link: exit 1, one line" [ "$RC" -eq 1 ] && [ "$(wc -l <"$ERR")" -eq 1 ] && [ -L "$TMP/dangling.csv" ]
+run modes --modes 2 -o /dev/stdout
+check "-o /dev/stdout writes standard output" [ "$RC" -eq 0 ] && grep -q '^n,beta' "$OUT"
+chmod 640 "$TMP/target.csv"
+run modes -o "$TMP/target.csv"
+check "-o keeps the mode of the file it replaces" [ "$(stat -c %a "$TMP/target.csv")" = 640 ]
+
+# a temporary file exists only while the output is written: kill it then
+tmps() { ls "$1" 2>/dev/null | grep -c '\.tmp[A-Za-z0-9]\{6\}$'; }
+for sig in INT TERM; do
+  mkdir -p "$TMP/sig$sig"
+  "$VBI" response --dt 2e-6 --at 0.1,0.2,0.3,0.4,0.5 -o "$TMP/sig$sig/r.csv" 2>/dev/null & pid=$!
+  for i in $(seq 1 200); do [ "$(tmps "$TMP/sig$sig")" -gt 0 ] && break; sleep 0.05; done
+  seen=$(tmps "$TMP/sig$sig")
+  kill -$sig $pid; wait $pid 2>/dev/null
+  check "SIG$sig while writing -o: the temporary file is removed (it existed: $seen)" \
+    [ "$seen" -eq 1 ] && [ "$(tmps "$TMP/sig$sig")" -eq 0 ] && [ ! -e "$TMP/sig$sig/r.csv" ]
+done
+mkdir -p "$TMP/xfsz"
+( ulimit -f 200; "$VBI" response --dt 1e-4 -o "$TMP/xfsz/r.csv" ) 2>/dev/null
+check "SIGXFSZ (file size limit) while writing -o: nothing left" [ "$(ls "$TMP/xfsz" | wc -l)" -eq 0 ]
+
+# ---- gnuplot never reads a file name as commands ----
+mkdir -p "$TMP/inj" && cd "$TMP/inj" || exit 1
+for what in response spectrum sweep; do
+  extra=(); [ "$what" = sweep ] && extra=(--param v --values 5,10)
+  "$VBI" plot $what "${extra[@]}" -o $'x\nsystem("touch PWNED")\n#.png' >/dev/null 2>&1
+  check "plot $what: a file name with commands runs none" [ ! -e PWNED ] && [ ! -e "$TMP/PWNED" ]
+done
+cd - >/dev/null || exit 1
+usage_error "--fmax" plot spectrum --fmax 0 -o "$TMP/x.png"
+run plot sweep --param v --values 5,10 --dt 0.02 --peaks 10 -o "$TMP/none.png"
+check "plot sweep when no error is finite: a plot all the same" [ "$RC" -eq 0 ] && [ -s "$TMP/none.png" ]
+
+# ---- compare: exit 1 means beyond --tol, and nothing else ----
+"$VBI" response --at 0.5 -o "$TMP/exact.csv"
+run compare --input "$TMP/exact.csv" --signal av --tol 1e-6 -o "$TMP/no/such/dir/r.csv"
+check "compare with an unwritable -o: exit 2, not 1" [ "$RC" -eq 2 ]
+run compare --input "$TMP/exact.csv" --signal av --mbar 1e308 --tol 1e-6
+check "compare with a model far from the record: exit 1 only for the tolerance" \
+  bash -c "[ $RC -eq 1 ] && grep -q 'exceeds --tol' '$ERR' || [ $RC -eq 2 ]"
+
+summary cli-robust
