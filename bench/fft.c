@@ -15,6 +15,13 @@ static double target(vbi_bc bc, int vehicle, int k) {
   return k == 0 ? 0.05 : 0.01;
 }
 
+/* Both readings of one scenario. */
+static int run2(const vbi_analytic_params *p, const vbi_study_config *cp, const vbi_study_config *cr,
+                vbi_study_result *a, vbi_study_result *b) {
+  vbi_study_batch_job ja = {vbi_study_job_run, a, 1, NULL, NULL}, jb = {vbi_study_job_run, b, 1, NULL, NULL};
+  return vbi_study_batch(cp, p, 1, &ja, NULL) || vbi_study_batch(cr, p, 1, &jb, NULL);
+}
+
 int main(void) {
   gsl_set_error_handler_off();
   vbi_study_config cp, cr;
@@ -29,12 +36,12 @@ int main(void) {
     vbi_analytic_params p;
     vbi_analytic_params_default(&p);
     p.bc = bcs[i];
-    vbi_study_paper_baseline pb;
-    vbi_study_paper(p.bc, &pb);
+    vbi_paper_support pb;
+    vbi_paper_support_get(p.bc, &pb);
     vbi_study_result a, b;
-    if (vbi_study_run(&p, &cp, NULL, &a) || vbi_study_run(&p, &cr, NULL, &b)) return 1;
+    if (run2(&p, &cp, &cr, &a, &b)) return 1;
     double bin = 1.0 / (a.samples * cp.dt);
-    printf("\n%s (sensor %.2f L), bin %.4f Hz\n", vbi_bc_name(p.bc), vbi_study_paper_sensor(p.bc), bin);
+    printf("\n%s (sensor %.2f L), bin %.4f Hz\n", vbi_bc_name(p.bc), vbi_paper_sensor(p.bc), bin);
     printf("  mode  theory    | bridge: paper  ours(paper) bins | refined err%%  target | vehicle: paper  ours(paper) bins | refined err%%  target\n");
     for (int k = 0; k < 5; k++) {
       double tb = target(p.bc, 0, k), tv = target(p.bc, 1, k);
@@ -54,7 +61,7 @@ int main(void) {
   vbi_analytic_params_default(&p);
   p.v = 35.76;
   vbi_study_result a, b;
-  if (vbi_study_run(&p, &cp, NULL, &a) || vbi_study_run(&p, &cr, NULL, &b)) return 1;
+  if (run2(&p, &cp, &cr, &a, &b)) return 1;
   printf("\nff at 35.76 m/s (record %.3f s, bin %.3f Hz): errors %% per mode\n",
          a.samples * cp.dt, 1.0 / (a.samples * cp.dt));
   const char *row[4] = {"bridge, paper's reading", "vehicle, paper's reading", "bridge, refined", "vehicle, refined"};

@@ -1,7 +1,8 @@
 /* Benchmark (a report): scenarios per second of a sweep on the baseline-size
  * model (10 modes, 3410 samples) with identification from the bridge and the
- * vehicle, serial and on all threads, side by side; target >= 2000/s on 2
- * cores.  Also checks the parallel results equal the serial ones. */
+ * vehicle, through the library's batch runner, on one thread and on all,
+ * side by side; target >= 2000/s on 2 cores.  Also checks the parallel
+ * results equal the serial ones. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -13,11 +14,14 @@
 #include "vbi.h"
 
 static double run(int threads, int n, const vbi_analytic_params *ps, const vbi_study_config *c,
-                  const vbi_fft_plan *plan, vbi_study_result *res) {
+                  vbi_study_result *res) {
   omp_set_num_threads(threads);
+  vbi_study_batch_job job = {vbi_study_job_run, res, 1, NULL, NULL};
   double t0 = omp_get_wtime();
-#pragma omp parallel for schedule(dynamic, 1)
-  for (int i = 0; i < n; i++) vbi_study_run(&ps[i], c, plan, &res[i]);
+  if (vbi_study_batch(c, ps, (size_t)n, &job, NULL)) {
+    fprintf(stderr, "batch failed\n");
+    exit(1);
+  }
   return omp_get_wtime() - t0;
 }
 
@@ -32,11 +36,9 @@ int main(void) {
     vbi_analytic_params_default(&ps[i]);
     ps[i].mv = 1000.0 + 25.0 * i;
   }
-  vbi_fft_plan *plan;
-  if (vbi_study_plan(&ps[0], &c, &plan)) return 1;
   int th = omp_get_max_threads();
-  run(th, 50, ps, &c, plan, r2); /* warm-up */
-  double t1 = run(1, N, ps, &c, plan, r1), tn = run(th, N, ps, &c, plan, r2);
+  run(th, 50, ps, &c, r2); /* warm-up */
+  double t1 = run(1, N, ps, &c, r1), tn = run(th, N, ps, &c, r2);
   int same = 1;
   for (int i = 0; i < N; i++)
     for (int k = 0; k < 5; k++)
@@ -47,7 +49,6 @@ int main(void) {
   printf("  %d threads:  %8.0f scenarios/s   speed-up %.2fx   (target >= 2000/s on 2 cores: %s)\n", th,
          N / tn, t1 / tn, N / tn >= 2000 ? "met" : "NOT met");
   printf("  parallel results identical to serial: %s\n", same ? "yes" : "NO");
-  vbi_fft_plan_free(plan);
   free(ps);
   free(r1);
   free(r2);

@@ -145,7 +145,8 @@ typedef struct {
 
 /* Parses "vehicle" or "bridge@P" (quantity untouched), or "yv", "vv",
  * "av", "yb@P", "vb@P", "ab@P" (quantity set; *has_quantity = 1).
- * has_quantity may be NULL.  P must be a number in [0, 1]. */
+ * has_quantity may be NULL.  P must be a number in [0, 1]; without "@P"
+ * ("bridge", "ab") P is NaN: the caller's default sensor. */
 int vbi_study_signal_parse(const char *s, vbi_study_signal *sig, int *has_quantity);
 /* The column name ("ab@0.45", the shortest form of P); buf >= 48 bytes. */
 int vbi_study_signal_name(const vbi_study_signal *sig, char *buf, size_t size);

@@ -30,6 +30,14 @@ struct cli_command {
   const cli_command *const *sub; /* subcommands, NULL-terminated (vbi plot) */
 };
 
+/* A command's name, usage and summary in one line. */
+#define CLI_ABOUT(nm, use, sum) .name = nm, .usage = use, .summary = sum
+
+/* The handlers of a command in one line: its table, argument struct and
+ * functions. */
+#define CLI_HANDLERS(T, opts, init_fn, check_fn, run_fn) \
+  .options = opts, .args_size = sizeof(T), .init = init_fn, .check = check_fn, .run = run_fn
+
 /* Every command, in the order --help lists them (NULL-terminated). */
 extern const cli_command *const cli_commands[];
 

@@ -31,10 +31,7 @@ static const cli_option options[] = {
     CLI_OPT_DOUBLE(args_t, tol, "tol", "REL",
                    "exit 0 if the max relative error is <= REL, 1 if not (for another project's CI)",
                    CLI_ATLEAST(0), .seen = CLI_SEEN(args_t, seen_tol), .def = ""),
-    CLI_OPT_INCLUDE(args_t, m, cli_model_options),
-    CLI_OPT_GROUP("Output"),
-    CLI_OPT_OUTPUT(args_t, out),
-    CLI_OPT_END,
+    CLI_OPT_MODEL_AND_OUTPUT(args_t, m, out),
 };
 
 static void init(void *va) {
@@ -50,7 +47,8 @@ static int check(const cli_command *c, void *va) {
   if (rc) return rc;
   if (!a->signal) return cli_error(c->name, "--signal: required (yv, vv, av, yb@P, vb@P or ab@P)");
   if (vbi_study_signal_parse(a->signal, &a->sig, &hq) || !hq)
-    return cli_error(c->name, "--signal: '%s' is not yv, vv, av, yb@P, vb@P or ab@P (P in [0, 1])", a->signal);
+    return cli_error(c->name, "--signal: '%s' is not yv, vv, av, yb[@P], vb[@P] or ab[@P] (P in [0, 1])", a->signal);
+  if (isnan(a->sig.P)) a->sig.P = vbi_paper_sensor(a->m.p.bc);
   if (!a->input) return cli_error(c->name, "--input: required (the other solver's time history)");
   vbi_study_config cfg;
   vbi_study_config_default(&cfg);
@@ -134,9 +132,8 @@ static int run_compare(const cli_command *c, void *va) {
 }
 
 const cli_command cli_cmd_compare = {
-    .name = "compare",
-    .summary = "check another solver's time history against the exact one",
-    .usage = "--input FILE --signal yv|vv|av|yb@P|vb@P|ab@P [options]",
+    CLI_ABOUT("compare", "--input FILE --signal yv|vv|av|yb@P|vb@P|ab@P [options]",
+              "check another solver's time history against the exact one"),
     .description =
         "Reads a time history computed elsewhere (finite elements, Newmark, modal\n"
         "codes, commercial software; CSV or whitespace separated, with or without a\n"
@@ -148,9 +145,5 @@ const cli_command cli_cmd_compare = {
         "Exit status: 0 within --tol (or no --tol), 1 beyond --tol, 2 for anything\n"
         "else (bad input, an unwritable -o, a model that cannot be evaluated), so\n"
         "that a CI job can tell them apart.",
-    .options = options,
-    .args_size = sizeof(args_t),
-    .init = init,
-    .check = check,
-    .run = run_compare,
+    CLI_HANDLERS(args_t, options, init, check, run_compare),
 };

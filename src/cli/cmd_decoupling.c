@@ -23,10 +23,7 @@ static const cli_option options[] = {
     CLI_OPT_TOL(args_t, tol, "ODE tolerance"),
     CLI_OPT_MAX_STEPS(args_t, max_steps),
     CLI_OPT_DT(args_t, cfg.dt, "time step"),
-    CLI_OPT_INCLUDE(args_t, m, cli_model_options),
-    CLI_OPT_GROUP("Output"),
-    CLI_OPT_OUTPUT(args_t, out),
-    CLI_OPT_END,
+    CLI_OPT_MODEL_AND_OUTPUT(args_t, m, out),
 };
 
 static void init(void *va) {
@@ -39,19 +36,14 @@ static void init(void *va) {
 
 static int check(const cli_command *c, void *va) {
   args_t *a = va;
-  int rc = cli_model_check(c, &a->m, 1);
-  if (rc) return rc;
-  char why[400];
-  if (vbi_study_scenario_why(&a->m.p, &a->cfg, NULL, why, sizeof why)) return cli_why(c, why);
-  return CLI_OK;
+  return cli_scenario_check(c, &a->m, &a->cfg);
 }
 
 static int run(const cli_command *c, void *va) {
   args_t *a = va;
   size_t n;
   vbi_study *s;
-  vbi_study_samples(&a->m.p, &a->cfg, &n);
-  int rc = cli_study_make(c, &a->cfg, n, &s);
+  int rc = cli_scenario_study(c, &a->m, &a->cfg, &n, &s);
   if (rc) return rc;
   vbi_study_decoupling_report r;
   int st = vbi_study_decoupling(s, &a->m.p, a->tol, (size_t)a->max_steps, &r);
@@ -76,9 +68,7 @@ static int run(const cli_command *c, void *va) {
 }
 
 const cli_command cli_cmd_decoupling = {
-    .name = "decoupling",
-    .summary = "how far the decoupled solution is from the coupled one",
-    .usage = "[options]",
+    CLI_ABOUT("decoupling", "[options]", "how far the decoupled solution is from the coupled one"),
     .description =
         "Compares the exact decoupled solution with the coupled one (vbi coupled)\n"
         "over the crossing and prints one CSV row:\n"
@@ -89,9 +79,5 @@ const cli_command cli_cmd_decoupling = {
         "the first K frequencies identified from the bridge and the vehicle (refined\n"
         "reading), over the modes found in both; lost_*: modes the coupled signal\n"
         "smears beyond identification.",
-    .options = options,
-    .args_size = sizeof(args_t),
-    .init = init,
-    .check = check,
-    .run = run,
+    CLI_HANDLERS(args_t, options, init, check, run),
 };

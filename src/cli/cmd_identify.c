@@ -8,22 +8,19 @@
 #include "signal.h"
 
 typedef struct {
-  cli_model m;
-  cli_signal s;
-  vbi_study_config cfg;
+  cli_reading r;
   int method, blind;
   double minprom;
-  const char *out;
 } args_t;
 
 static const cli_option options[] = {
-    CLI_OPT_INCLUDE(args_t, s, cli_signal_options),
-    CLI_OPT_INCLUDE(args_t, cfg, cli_spectrum_options),
+    CLI_OPT_INCLUDE(args_t, r.s, cli_signal_options),
+    CLI_OPT_INCLUDE(args_t, r.cfg, cli_spectrum_options),
     CLI_OPT_GROUP("Identification"),
-    CLI_OPT_PEAKS(args_t, cfg.K, "number of modes"),
+    CLI_OPT_PEAKS(args_t, r.cfg.K, "number of modes"),
     CLI_OPT_ENUM(args_t, method, "method", vbi_fft_method_enum, "how f_id is read",
                  .def = "vehicle: midpoint, bridge: peak"),
-    CLI_OPT_ENUM(args_t, cfg.interp, "interp", vbi_fft_interp_enum,
+    CLI_OPT_ENUM(args_t, r.cfg.interp, "interp", vbi_fft_interp_enum,
                  "sub-bin interpolation of peaks (parabolic: log-parabola through 3 bins of the padded "
                  "spectrum; dtft: maximise the DTFT between bins, slower)",
                  .field = "interp"),
@@ -31,34 +28,29 @@ static const cli_option options[] = {
                  "list every prominent peak instead (no theory needed): peak,f_hz,amplitude,prominence"),
     CLI_OPT_DOUBLE(args_t, minprom, "min-prominence", "R", "blind: prominence >= R times the largest amplitude",
                    .min = 0, .max = 1, .range = CLI_R_MIN | CLI_R_MAX | CLI_R_MAX_OPEN),
-    CLI_OPT_INCLUDE(args_t, m, cli_model_options),
-    CLI_OPT_GROUP("Output"),
-    CLI_OPT_OUTPUT(args_t, out),
-    CLI_OPT_END,
+    CLI_OPT_MODEL_AND_OUTPUT(args_t, r.m, r.out),
 };
 
 static void init(void *va) {
   args_t *a = va;
-  cli_model_init(&a->m);
-  cli_signal_init(&a->s);
-  vbi_study_config_default(&a->cfg);
+  cli_reading_init(&a->r);
   a->method = -1;
   a->minprom = 0.01;
 }
 
 static int check(const cli_command *c, void *va) {
   args_t *a = va;
-  int rc = cli_model_check(c, &a->m, 1);
-  if (!rc) rc = cli_signal_check(c, &a->s);
+  int rc = cli_reading_check(c, &a->r);
   if (rc) return rc;
-  if (a->method >= 0) a->cfg.bridge_method = a->cfg.vehicle_method = (vbi_id_method)a->method;
+  if (a->method >= 0) a->r.cfg.bridge_method = a->r.cfg.vehicle_method = (vbi_id_method)a->method;
   char why[400];
-  if (vbi_study_config_why(&a->cfg, why, sizeof why)) return cli_why(c, why);
+  if (vbi_study_config_why(&a->r.cfg, why, sizeof why)) return cli_why(c, why);
   return CLI_OK;
 }
 
 static int run(const cli_command *c, void *va) {
-  args_t *a = va;
+  args_t *ia = va;
+  cli_reading *a = &ia->r;
   double *x, dt;
   size_t n, nb = 0;
   vbi_study *study;
@@ -69,12 +61,12 @@ static int run(const cli_command *c, void *va) {
   vbi_blind_peak *bp = NULL;
   vbi_spectrum s = {0};
   int st = VBI_SUCCESS;
-  if (a->blind) {
+  if (ia->blind) {
     /* at most one peak every other bin */
     size_t cap = (size_t)a->cfg.pad * n / 4 + 2;
     if (!(bp = malloc(cap * sizeof *bp))) st = VBI_ENOMEM;
     if (!st) st = vbi_study_spectrum(study, x, dt, &s);
-    if (!st) st = vbi_fft_blind(&s, a->minprom, a->cfg.interp, bp, cap, &nb);
+    if (!st) st = vbi_fft_blind(&s, ia->minprom, a->cfg.interp, bp, cap, &nb);
     if (!st && nb > cap) nb = cap;
   } else {
     st = vbi_study_identify(study, &a->m.p, a->s.sig.kind, x, dt, res, &s);
@@ -92,13 +84,13 @@ static int run(const cli_command *c, void *va) {
     free(bp);
     return CLI_FAIL;
   }
-  fprintf(o.f, "# vbi %s identify%s\n", VBI_VERSION, a->blind ? " (blind)" : "");
+  fprintf(o.f, "# vbi %s identify%s\n", VBI_VERSION, ia->blind ? " (blind)" : "");
   cli_signal_meta(o.f, &a->s, &a->cfg, n, dt);
-  if (!a->s.input || !a->blind) cli_model_meta(o.f, &a->m, 1);
+  if (!a->s.input || !ia->blind) cli_model_meta(o.f, &a->m, 1);
   fprintf(o.f, "# df_hz: %.17g\n# interp: %s\n", s.df, vbi_fft_interp_name(a->cfg.interp));
   vbi_spectrum_free(&s);
-  if (a->blind) {
-    fprintf(o.f, "# min_prominence: %.17g\n", a->minprom);
+  if (ia->blind) {
+    fprintf(o.f, "# min_prominence: %.17g\n", ia->minprom);
     fputs("peak,f_hz,amplitude,prominence\n", o.f);
     for (size_t k = 0; k < nb; k++)
       fprintf(o.f, "%zu,%.17g,%.17g,%.17g\n", k + 1, bp[k].f, bp[k].amplitude, bp[k].prominence);
@@ -121,9 +113,8 @@ static int run(const cli_command *c, void *va) {
 }
 
 const cli_command cli_cmd_identify = {
-    .name = "identify",
-    .summary = "bridge frequencies from a bridge or vehicle signal",
-    .usage = "--signal vehicle|bridge@P [options]",
+    CLI_ABOUT("identify", "--signal vehicle|bridge@P [options]",
+              "bridge frequencies from a bridge or vehicle signal"),
     .description =
         "Reads the first K bridge frequencies in the spectrum of a signal, as CSV:\n"
         "  mode,f_theory_hz,f_damped_hz,f_id_hz,err_pct,hump_left_hz,hump_right_hz,\n"
@@ -135,9 +126,5 @@ const cli_command cli_cmd_identify = {
         "distance (theory: 2 a_n v / 2pi); resolved 0 marks a single peak.  Empty\n"
         "cells: not applicable or not found.  The theory comes from the model options.\n"
         "The paper's own reading: --window rect --pad 1 --detrend none --method trough --interp none",
-    .options = options,
-    .args_size = sizeof(args_t),
-    .init = init,
-    .check = check,
-    .run = run,
+    CLI_HANDLERS(args_t, options, init, check, run),
 };

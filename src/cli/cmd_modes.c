@@ -9,12 +9,7 @@ typedef struct {
   const char *out;
 } args_t;
 
-static const cli_option options[] = {
-    CLI_OPT_INCLUDE(args_t, m, cli_bridge_options),
-    CLI_OPT_GROUP("Output"),
-    CLI_OPT_OUTPUT(args_t, out),
-    CLI_OPT_END,
-};
+static const cli_option options[] = {CLI_OPT_WITH_OUTPUT(args_t, m, cli_bridge_options, out)};
 
 static void init(void *a) { cli_model_init(&((args_t *)a)->m); }
 
@@ -27,38 +22,28 @@ static int run(const cli_command *c, void *va) {
   vbi_roots_mode *md = malloc((size_t)N * sizeof *md);
   if (!md) return cli_fail(c->name, "out of memory");
   int st = vbi_roots_bridge_modes(p->bc, &p->bridge, N, md);
-  if (st) {
-    free(md);
-    return cli_status(c->name, st, "the modes");
-  }
   cli_out o;
-  if (cli_out_open(c->name, a->out, &o)) {
-    free(md);
-    return CLI_FAIL;
-  }
-  fprintf(o.f, "# vbi %s modes\n", VBI_VERSION);
-  cli_model_meta(o.f, &a->m, 0);
-  fputs("n,beta,sigma,omega_rad_s,f_hz,xi\n", o.f);
-  for (int k = 0; k < N; k++) {
-    fprintf(o.f, "%d,%.17g,", k + 1, md[k].shape.beta);
-    if (p->bc != VBI_BC_SS) fprintf(o.f, "%.17g", md[k].shape.sigma);
-    fprintf(o.f, ",%.17g,%.17g,%.17g\n", md[k].omega, md[k].f, md[k].xi);
+  int rc = st ? cli_status(c->name, st, "the modes") : cli_out_open(c->name, a->out, &o);
+  if (!rc) {
+    fprintf(o.f, "# vbi %s modes\n", VBI_VERSION);
+    cli_model_meta(o.f, &a->m, 0);
+    fputs("n,beta,sigma,omega_rad_s,f_hz,xi\n", o.f);
+    for (int k = 0; k < N; k++) {
+      fprintf(o.f, "%d,%.17g,", k + 1, md[k].shape.beta);
+      if (p->bc != VBI_BC_SS) fprintf(o.f, "%.17g", md[k].shape.sigma);
+      fprintf(o.f, ",%.17g,%.17g,%.17g\n", md[k].omega, md[k].f, md[k].xi);
+    }
+    rc = cli_out_close(c->name, &o, 1);
   }
   free(md);
-  return cli_out_close(c->name, &o, 1);
+  return rc;
 }
 
 const cli_command cli_cmd_modes = {
-    .name = "modes",
-    .summary = "roots, frequencies and damping of the bridge modes",
-    .usage = "[options]",
+    CLI_ABOUT("modes", "[options]", "roots, frequencies and damping of the bridge modes"),
     .description = "Roots, sigma, frequencies and damping of the first N modes, as CSV:\n"
                    "  n,beta,sigma,omega_rad_s,f_hz,xi\n"
                    "beta = a_n L (dimensionless, %.17g), sigma empty for ss, xi = xi_b omega_1/omega_n.\n"
                    "Lines starting with # carry the parameters.",
-    .options = options,
-    .args_size = sizeof(args_t),
-    .init = init,
-    .check = check,
-    .run = run,
+    CLI_HANDLERS(args_t, options, init, check, run),
 };

@@ -136,12 +136,8 @@ static void spec_init(void *va) {
 
 static int spec_check(const cli_command *c, void *va) {
   spec_t *a = va;
-  int rc = cli_model_check(c, &a->m, 1), w, h;
-  if (!rc) rc = cli_plot_size(c, a->size, &w, &h);
-  if (rc) return rc;
-  char why[400];
-  if (vbi_study_scenario_why(&a->m.p, &a->cfg, NULL, why, sizeof why)) return cli_why(c, why);
-  return CLI_OK;
+  int w, h, rc = cli_plot_size(c, a->size, &w, &h);
+  return rc ? rc : cli_scenario_check(c, &a->m, &a->cfg);
 }
 
 static int spec_run(const cli_command *c, void *va) {
@@ -150,8 +146,7 @@ static int spec_run(const cli_command *c, void *va) {
   cli_plot_size(c, a->size, &w, &h);
   size_t n;
   vbi_study *s;
-  vbi_study_samples(&a->m.p, &a->cfg, &n);
-  int rc = cli_study_make(c, &a->cfg, n, &s);
+  int rc = cli_scenario_study(c, &a->m, &a->cfg, &n, &s);
   if (rc) return rc;
   vbi_study_result r;
   vbi_study_spectra spc;
@@ -293,52 +288,36 @@ static int sweep_run(const cli_command *c, void *va) {
 }
 
 static const cli_command plot_response = {
-    .name = "plot response",
-    .summary = "bridge and vehicle displacement and acceleration (the paper's Figs. 5-6)",
-    .usage = "[options] -o FILE.png|FILE.svg",
+    CLI_ABOUT("plot response", "[options] -o FILE.png|FILE.svg",
+              "bridge and vehicle displacement and acceleration (the paper's Figs. 5-6)"),
     .description = "Bridge displacement and acceleration at --at P (default: the paper's sensor),\n"
                    "vehicle displacement and acceleration; --after s adds the free vibration.",
-    .options = resp_options,
-    .args_size = sizeof(resp_t),
-    .init = resp_init,
-    .check = resp_check,
-    .run = resp_run,
+    CLI_HANDLERS(resp_t, resp_options, resp_init, resp_check, resp_run),
 };
 
 static const cli_command plot_spectrum = {
-    .name = "plot spectrum",
-    .summary = "spectra of bridge and vehicle, theory and estimates (Figs. 7, 13, 15)",
-    .usage = "[options] -o FILE.png|FILE.svg",
+    CLI_ABOUT("plot spectrum", "[options] -o FILE.png|FILE.svg",
+              "spectra of bridge and vehicle, theory and estimates (Figs. 7, 13, 15)"),
     .description = "Amplitude spectra of the bridge at the sensor and of the vehicle, with the\n"
                    "theoretical frequencies f_dn (dashed), the hump pairs f_dn -+ a_n v/2pi\n"
                    "(dotted) and the estimates (points), as the paper's Figs. 7, 13, 15.",
-    .options = spec_options,
-    .args_size = sizeof(spec_t),
-    .init = spec_init,
-    .check = spec_check,
-    .run = spec_run,
+    CLI_HANDLERS(spec_t, spec_options, spec_init, spec_check, spec_run),
 };
 
 static const cli_command plot_sweep = {
-    .name = "plot sweep",
-    .summary = "max|a_v|/g and the identification errors against a swept parameter",
-    .usage = "--param NAME --values LIST [options] -o FILE.png|FILE.svg",
+    CLI_ABOUT("plot sweep", "--param NAME --values LIST [options] -o FILE.png|FILE.svg",
+              "max|a_v|/g and the identification errors against a swept parameter"),
     .description = "max|a_v|/g and the identification errors against the swept parameter; takes\n"
                    "the options of vbi sweep.",
-    .options = sweep_options,
-    .args_size = sizeof(sweep_t),
-    .init = sweep_init,
-    .check = sweep_check,
-    .run = sweep_run,
+    CLI_HANDLERS(sweep_t, sweep_options, sweep_init, sweep_check, sweep_run),
     .cleanup = sweep_cleanup,
 };
 
 static const cli_command *const plots[] = {&plot_response, &plot_spectrum, &plot_sweep, NULL};
 
 const cli_command cli_cmd_plot = {
-    .name = "plot",
-    .summary = "PNG/SVG plots of responses, spectra and sweeps (gnuplot)",
-    .usage = "response|spectrum|sweep [options] -o FILE.png|FILE.svg",
+    CLI_ABOUT("plot", "response|spectrum|sweep [options] -o FILE.png|FILE.svg",
+              "PNG/SVG plots of responses, spectra and sweeps (gnuplot)"),
     .description = "Plots drawn by gnuplot (scripts/deps installs it): the data go to gnuplot\n"
                    "through a pipe and the image comes back the same way, written like any -o\n"
                    "file.  VBI_GNUPLOT names another gnuplot, VBI_GNUPLOT_TIMEOUT its time limit\n"

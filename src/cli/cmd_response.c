@@ -139,9 +139,7 @@ done:
 }
 
 const cli_command cli_cmd_response = {
-    .name = "response",
-    .summary = "exact vehicle and bridge time histories",
-    .usage = "[options]",
+    CLI_ABOUT("response", "[options]", "exact vehicle and bridge time histories"),
     .description =
         "Exact closed-form response (decoupled model), as CSV:\n"
         "  t,x,yv,vv,av,yb@P,vb@P,ab@P,...\n"
@@ -151,17 +149,11 @@ const cli_command cli_cmd_response = {
         "Samples t = k dt for 0 <= t < T (T = L/v), then --after seconds of free\n"
         "vibration (bridge free, vehicle on rigid ground).  # lines carry every\n"
         "parameter, omega_v, T and the decoupling check max|a_v|/g.",
-    .options = response_options,
-    .args_size = sizeof(args_t),
-    .init = init,
-    .check = check,
-    .run = run,
+    CLI_HANDLERS(args_t, response_options, init, check, run),
 };
 
 const cli_command cli_cmd_coupled = {
-    .name = "coupled",
-    .summary = "the coupled equations integrated numerically (GSL odeiv2)",
-    .usage = "[options]",
+    CLI_ABOUT("coupled", "[options]", "the coupled equations integrated numerically (GSL odeiv2)"),
     .description =
         "The coupled equations (no |a_v| << g assumption: the bridge carries\n"
         "mv (g + a_v)) integrated by GSL odeiv2 rk8pd, adaptive, with the options and\n"
@@ -170,9 +162,5 @@ const cli_command cli_cmd_coupled = {
         "Stiff sets (many modes, a light bridge) take many steps: past --max-steps the\n"
         "run stops with a message; a progress bar shows on a terminal.  vbi decoupling\n"
         "reports how far the coupled solution is from the exact decoupled one.",
-    .options = coupled_options,
-    .args_size = sizeof(args_t),
-    .init = init,
-    .check = check,
-    .run = run,
+    CLI_HANDLERS(args_t, coupled_options, init, check, run),
 };

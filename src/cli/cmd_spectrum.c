@@ -4,34 +4,16 @@
 #include "out.h"
 #include "signal.h"
 
-typedef struct {
-  cli_model m;
-  cli_signal s;
-  vbi_study_config cfg;
-  const char *out;
-} args_t;
+typedef cli_reading args_t;
 
 static const cli_option options[] = {
     CLI_OPT_INCLUDE(args_t, s, cli_signal_options),
     CLI_OPT_INCLUDE(args_t, cfg, cli_spectrum_options),
-    CLI_OPT_INCLUDE(args_t, m, cli_model_options),
-    CLI_OPT_GROUP("Output"),
-    CLI_OPT_OUTPUT(args_t, out),
-    CLI_OPT_END,
+    CLI_OPT_MODEL_AND_OUTPUT(args_t, m, out),
 };
 
-static void init(void *va) {
-  args_t *a = va;
-  cli_model_init(&a->m);
-  cli_signal_init(&a->s);
-  vbi_study_config_default(&a->cfg);
-}
-
-static int check(const cli_command *c, void *va) {
-  args_t *a = va;
-  int rc = cli_model_check(c, &a->m, 1);
-  return rc ? rc : cli_signal_check(c, &a->s);
-}
+static void init(void *a) { cli_reading_init(a); }
+static int check(const cli_command *c, void *a) { return cli_reading_check(c, a); }
 
 static int run(const cli_command *c, void *va) {
   args_t *a = va;
@@ -61,16 +43,11 @@ static int run(const cli_command *c, void *va) {
 }
 
 const cli_command cli_cmd_spectrum = {
-    .name = "spectrum",
-    .summary = "amplitude spectrum and PSD of a response or a file",
-    .usage = "--signal vehicle|bridge@P [options]",
+    CLI_ABOUT("spectrum", "--signal vehicle|bridge@P [options]",
+              "amplitude spectrum and PSD of a response or a file"),
     .description = "One-sided spectrum of a signal, as CSV: f_hz,amplitude,psd\n"
                    "amplitude: a sinusoid of amplitude A reads A (unit of the signal);\n"
                    "psd: unit^2/Hz, with sum(psd) df = sum (w x)^2 / sum w^2 (Parseval).\n"
                    "The signal is the exact response over the crossing (0 <= t < T), or --input.",
-    .options = options,
-    .args_size = sizeof(args_t),
-    .init = init,
-    .check = check,
-    .run = run,
+    CLI_HANDLERS(args_t, options, init, check, run),
 };

@@ -12,12 +12,7 @@ typedef struct {
   const char *out;
 } args_t;
 
-static const cli_option options[] = {
-    CLI_OPT_INCLUDE(args_t, w, cli_sweep_options),
-    CLI_OPT_GROUP("Output"),
-    CLI_OPT_OUTPUT(args_t, out),
-    CLI_OPT_END,
-};
+static const cli_option options[] = {CLI_OPT_WITH_OUTPUT(args_t, w, cli_sweep_options, out)};
 
 static void init(void *a) { cli_sweep_init(&((args_t *)a)->w); }
 
@@ -37,7 +32,7 @@ static int run(const cli_command *c, void *va) {
   fprintf(o.f, "# vbi %s sweep of %s over %zu values\n", VBI_VERSION, param, w->n);
   cli_model_meta(o.f, &w->m, 1);
   fprintf(o.f, "# reading: %s\n# signal: %s\n# dt_s: %.17g\n# sensor: %s\n", vbi_reading_name(w->reading),
-          w->signal, w->dt, w->use_bridge ? w->signal + 7 : sensors);
+          w->signal, w->dt, w->use_bridge && !isnan(w->cfg.sensor) ? w->signal + 7 : sensors);
   fprintf(o.f, "%s,max_av_m_s2,max_av_pct_g,max_yb_m,bridge_max_err_pct,vehicle_max_err_pct,psd_drop_pct,"
                "decoupling_av_over_g", param);
   for (int k = 1; k <= w->K; k++) fprintf(o.f, ",f_id_%d_hz,err_%d_pct", k, k);
@@ -58,9 +53,8 @@ static int run(const cli_command *c, void *va) {
 }
 
 const cli_command cli_cmd_sweep = {
-    .name = "sweep",
-    .summary = "parameter studies, one row per scenario, in parallel",
-    .usage = "--param NAME --values A:B:STEP|a,b,c [options]",
+    CLI_ABOUT("sweep", "--param NAME --values A:B:STEP|a,b,c [options]",
+              "parameter studies, one row per scenario, in parallel"),
     .description =
         "Runs one scenario per value (every other parameter from the model options) and\n"
         "prints one CSV row each:\n"
@@ -71,10 +65,6 @@ const cli_command cli_cmd_sweep = {
         "from --signal.  Scenarios run in parallel (OpenMP; OMP_NUM_THREADS, no more at\n"
         "once than 1 GB of working memory allows), rows in input order.  Every value is\n"
         "checked before any work starts.",
-    .options = options,
-    .args_size = sizeof(args_t),
-    .init = init,
-    .check = check,
-    .run = run,
+    CLI_HANDLERS(args_t, options, init, check, run),
     .cleanup = cleanup,
 };

@@ -208,9 +208,7 @@ static int run(const cli_command *c, void *va) {
 }
 
 const cli_command cli_cmd_tables = {
-    .name = "tables",
-    .summary = "regenerate the paper's benchmark tables (CSV and Markdown)",
-    .usage = "[-o DIR]",
+    CLI_ABOUT("tables", "[-o DIR]", "regenerate the paper's benchmark tables (CSV and Markdown)"),
     .description =
         "Regenerates the paper's benchmark tables from the exact solution into DIR,\n"
         "each as NAME.csv and NAME.md, all or none:\n"
@@ -223,8 +221,5 @@ const cli_command cli_cmd_tables = {
         "  table9_decoupling           the decoupled solution against the coupled one\n"
         "The readings:",
     .more = readings,
-    .options = options,
-    .args_size = sizeof(args_t),
-    .init = init,
-    .run = run,
+    CLI_HANDLERS(args_t, options, init, NULL, run),
 };

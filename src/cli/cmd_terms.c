@@ -11,10 +11,7 @@ typedef struct {
 } args_t;
 
 static const cli_option options[] = {
-    CLI_OPT_INCLUDE(args_t, m, cli_model_options),
-    CLI_OPT_GROUP("Output"),
-    CLI_OPT_OUTPUT(args_t, out),
-    CLI_OPT_END,
+    CLI_OPT_MODEL_AND_OUTPUT(args_t, m, out),
 };
 
 /* The decoupling check is read at this step over the crossing. */
@@ -47,30 +44,24 @@ static int run(const cli_command *c, void *va) {
   if (!st) st = vbi_analytic_vehicle_terms(s, t, n, &n);
   vbi_analytic_free(s);
   if (!st) st = vbi_study_crossing_max_av(&a->m.p, CHECK_DT, &amax);
-  if (st) {
-    free(t);
-    return cli_status(c->name, st, "the terms");
-  }
   cli_out o;
-  if (cli_out_open(c->name, a->out, &o)) {
-    free(t);
-    return CLI_FAIL;
+  int rc = st ? cli_status(c->name, st, "the terms") : cli_out_open(c->name, a->out, &o);
+  if (!rc) {
+    fprintf(o.f, "# vbi %s terms: frequency content of the vehicle response\n", VBI_VERSION);
+    cli_model_meta(o.f, &a->m, 1);
+    fprintf(o.f, "# terms: %zu\n# decoupling_max_abs_av_over_g: %.17g (dt %g s)\n", n, amax / a->m.p.g, CHECK_DT);
+    fputs("mode,category,freq_hz,growth_1_s,amp_y_m,amp_a_m_s2,confluent\n", o.f);
+    for (size_t k = 0; k < n; k++)
+      fprintf(o.f, "%d,%s,%.17g,%.17g,%.17g,%.17g,%d\n", t[k].mode, vbi_term_category_name(t[k].category),
+              t[k].freq_hz, t[k].growth, t[k].amp_y, t[k].amp_a, t[k].confluent);
+    rc = cli_out_close(c->name, &o, 1);
   }
-  fprintf(o.f, "# vbi %s terms: frequency content of the vehicle response\n", VBI_VERSION);
-  cli_model_meta(o.f, &a->m, 1);
-  fprintf(o.f, "# terms: %zu\n# decoupling_max_abs_av_over_g: %.17g (dt %g s)\n", n, amax / a->m.p.g, CHECK_DT);
-  fputs("mode,category,freq_hz,growth_1_s,amp_y_m,amp_a_m_s2,confluent\n", o.f);
-  for (size_t k = 0; k < n; k++)
-    fprintf(o.f, "%d,%s,%.17g,%.17g,%.17g,%.17g,%d\n", t[k].mode, vbi_term_category_name(t[k].category),
-            t[k].freq_hz, t[k].growth, t[k].amp_y, t[k].amp_a, t[k].confluent);
   free(t);
-  return cli_out_close(c->name, &o, 1);
+  return rc;
 }
 
 const cli_command cli_cmd_terms = {
-    .name = "terms",
-    .summary = "frequency content of the vehicle response, term by term",
-    .usage = "[options]",
+    CLI_ABOUT("terms", "[options]", "frequency content of the vehicle response, term by term"),
     .description =
         "Every term of the exact vehicle response on the bridge, as CSV:\n"
         "  mode,category,freq_hz,growth_1_s,amp_y_m,amp_a_m_s2,confluent\n"
@@ -79,9 +70,5 @@ const cli_command cli_cmd_terms = {
         "mode 0: shared by all modes.  confluent 1: a resonant group evaluated as one\n"
         "term.  The categories (omega_dn +- a_n v is the camel-hump pair):",
     .more = categories,
-    .options = options,
-    .args_size = sizeof(args_t),
-    .init = init,
-    .check = check,
-    .run = run,
+    CLI_HANDLERS(args_t, options, init, check, run),
 };

@@ -20,6 +20,9 @@ typedef struct {
 extern const cli_option cli_bridge_options[];  /* bc, modes, L, EI, mbar, xi-b */
 extern const cli_option cli_model_options[];   /* the bridge's and the vehicle's */
 
+/* The model options, then -o, closing a command's table. */
+#define CLI_OPT_MODEL_AND_OUTPUT(T, m, out) CLI_OPT_WITH_OUTPUT(T, m, cli_model_options, out)
+
 void cli_model_init(cli_model *m);
 /* Settles the alternatives (kv replaces the default fv, cv the default
  * xi_v) and checks the bridge (vehicle = 0) or the whole model; CLI_OK or

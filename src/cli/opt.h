@@ -95,6 +95,9 @@ typedef struct {
 /* The options every command spells the same way, each defined once. */
 #define CLI_OPT_OUTPUT(T, m) \
   CLI_OPT_STRING(T, m, "o", "FILE", "write to FILE (atomically) instead of standard output", .def = "")
+/* A shared table, then -o, closing a command's table. */
+#define CLI_OPT_WITH_OUTPUT(T, m, table, out) \
+  CLI_OPT_INCLUDE(T, m, table), CLI_OPT_GROUP("Output"), CLI_OPT_OUTPUT(T, out), CLI_OPT_END
 
 /* Results of cli_parse (and of the commands: exit statuses). */
 enum { CLI_OK = 0, CLI_FAIL = 1, CLI_USAGE = 2, CLI_HELP = -1 };

@@ -12,8 +12,8 @@
 #define S cli_signal
 const cli_option cli_signal_options[] = {
     CLI_OPT_GROUP("Signal"),
-    CLI_OPT_STRING(S, signal, "signal", "vehicle|bridge@P", "the vehicle, or the bridge at x = P L (required)",
-                   .def = ""),
+    CLI_OPT_STRING(S, signal, "signal", "vehicle|bridge[@P]",
+                   "the vehicle, or the bridge at x = P L (bridge alone: the paper's sensor) (required)", .def = ""),
     CLI_OPT_ENUM(S, quantity, "quantity", vbi_quantity_enum, "acceleration, velocity or displacement"),
     CLI_OPT_DT(S, dt, "time step of the computed response", .seen = CLI_SEEN(S, seen_dt)),
     CLI_OPT_STRING(S, input, "input", "FILE",
@@ -43,12 +43,25 @@ void cli_signal_init(cli_signal *s) {
   s->dt = 1e-3;
 }
 
-int cli_signal_check(const cli_command *c, cli_signal *s) {
-  if (!s->signal) return cli_error(c->name, "--signal: required (vehicle or bridge@P)");
+void cli_reading_init(cli_reading *r) {
+  cli_model_init(&r->m);
+  cli_signal_init(&r->s);
+  vbi_study_config_default(&r->cfg);
+  r->out = NULL;
+}
+
+int cli_reading_check(const cli_command *c, cli_reading *r) {
+  int rc = cli_model_check(c, &r->m, 1);
+  return rc ? rc : cli_signal_check(c, &r->s, &r->m);
+}
+
+int cli_signal_check(const cli_command *c, cli_signal *s, const cli_model *m) {
+  if (!s->signal) return cli_error(c->name, "--signal: required (vehicle, bridge or bridge@P)");
   int has_quantity = 0;
   if (vbi_study_signal_parse(s->signal, &s->sig, &has_quantity) || has_quantity)
-    return cli_error(c->name, "--signal: '%s' is not vehicle or bridge@P (P a number in [0, 1], a fraction of L)",
+    return cli_error(c->name, "--signal: '%s' is not vehicle, bridge or bridge@P (P a number in [0, 1], a fraction of L)",
                      s->signal);
+  if (isnan(s->sig.P)) s->sig.P = vbi_paper_sensor(m->p.bc);
   s->sig.quantity = s->quantity;
   if (s->input && s->seen_dt)
     return cli_error(c->name, "--dt: not used with --input (the time column sets the step)");
@@ -64,6 +77,14 @@ int cli_io_error(const cli_command *c, const char *path, int st, const vbi_io_er
   return cli_error(c->name, "%s: %s", path, e->msg);
 }
 
+int cli_scenario_check(const cli_command *c, cli_model *m, const vbi_study_config *cfg) {
+  int rc = cli_model_check(c, m, 1);
+  if (rc) return rc;
+  char why[400];
+  if (vbi_study_scenario_why(&m->p, cfg, NULL, why, sizeof why)) return cli_why(c, why);
+  return CLI_OK;
+}
+
 int cli_study_make(const cli_command *c, const vbi_study_config *cfg, size_t n, vbi_study **study) {
   char why[400];
   if (vbi_study_config_why(cfg, why, sizeof why)) return cli_why(c, why);
@@ -75,6 +96,12 @@ int cli_study_make(const cli_command *c, const vbi_study_config *cfg, size_t n, 
   if (st == VBI_ENOMEM) return cli_fail(c->name, "out of memory planning the FFT of %zu samples", n);
   if (st) return cli_status(c->name, st, "the spectrum");
   return CLI_OK;
+}
+
+int cli_scenario_study(const cli_command *c, const cli_model *m, const vbi_study_config *cfg, size_t *n,
+                       vbi_study **study) {
+  int st = vbi_study_samples(&m->p, cfg, n);
+  return st ? cli_status(c->name, st, "the record") : cli_study_make(c, cfg, *n, study);
 }
 
 static int from_file(const cli_command *c, cli_signal *s, double **x, size_t *n, double *dt) {
@@ -109,6 +136,7 @@ static int computed(const cli_command *c, cli_signal *s, const cli_model *m, dou
     return cli_status(c->name, st, "the exact response");
   }
   snprintf(s->column_used, sizeof s->column_used, "%s", s->signal);
+  if (s->sig.kind == VBI_SIGNAL_BRIDGE) vbi_study_signal_name(&s->sig, s->column_used, sizeof s->column_used);
   *x = v;
   *dt = s->dt;
   return CLI_OK;
@@ -130,7 +158,11 @@ int cli_signal_get(const cli_command *c, cli_signal *s, const cli_model *m, cons
 void cli_signal_meta(FILE *f, const cli_signal *s, const vbi_study_config *cfg, size_t n, double dt) {
   if (s->input)
     fprintf(f, "# input: %s\n# column: %s\n# time_column: %s\n", s->input, s->column_used, s->time_column);
-  else
+  else if (!strchr(s->signal, '@') && s->sig.kind == VBI_SIGNAL_BRIDGE) {
+    char p[40];
+    vbi_format_shortest(s->sig.P, p, sizeof p);
+    fprintf(f, "# signal: bridge@%s (closed form, 0 <= t < T; the paper's sensor)\n", p);
+  } else
     fprintf(f, "# signal: %s (closed form, 0 <= t < T)\n", s->signal);
   fprintf(f, "# quantity: %s\n# samples: %zu\n# dt_s: %.17g\n", vbi_quantity_name(s->quantity), n, dt);
   fprintf(f, "# window: %s\n# pad: %d\n# detrend: %s\n", vbi_fft_window_name(cfg->window), cfg->pad,

@@ -20,16 +20,34 @@ typedef struct {
   char column_used[64];
 } cli_signal;
 
+/* What spectrum and identify share: the model, the signal, the reading of
+ * its spectrum and the output. */
+typedef struct {
+  cli_model m;
+  cli_signal s;
+  vbi_study_config cfg;
+  const char *out;
+} cli_reading;
+
 extern const cli_option cli_signal_options[];   /* --signal --quantity --dt --input --column --time-column */
 extern const cli_option cli_spectrum_options[]; /* --window --pad --detrend, into a vbi_study_config */
 
 void cli_signal_init(cli_signal *s);
-/* Parses --signal (required) and the rules between the options. */
-int cli_signal_check(const cli_command *c, cli_signal *s);
+void cli_reading_init(cli_reading *r);
+/* The model and the signal of r checked. */
+int cli_reading_check(const cli_command *c, cli_reading *r);
+/* Parses --signal (required; "bridge" alone is the paper's sensor for
+ * m's support) and the rules between the options. */
+int cli_signal_check(const cli_command *c, cli_signal *s, const cli_model *m);
 /* The samples into a malloc'd *x, their count and step; the study for
  * them (cfg's reading) in *study.  CLI_OK or the status after the message. */
 int cli_signal_get(const cli_command *c, cli_signal *s, const cli_model *m, const vbi_study_config *cfg,
                    double **x, size_t *n, double *dt, vbi_study **study);
+/* The model, then a scenario of it under cfg (vbi_study_scenario_why). */
+int cli_scenario_check(const cli_command *c, cli_model *m, const vbi_study_config *cfg);
+/* The study of m's scenario record under cfg, and its length. */
+int cli_scenario_study(const cli_command *c, const cli_model *m, const vbi_study_config *cfg, size_t *n,
+                       vbi_study **study);
 /* A study for n samples of cfg's reading, with a message naming the
  * options when it cannot be made. */
 int cli_study_make(const cli_command *c, const vbi_study_config *cfg, size_t n, vbi_study **study);

@@ -17,8 +17,9 @@ const cli_option cli_sweep_options[] = {
     CLI_OPT_ENUM(W, param, "param", vbi_field_enum, "the parameter swept (required)", .def = ""),
     CLI_OPT_STRING(W, values, "values", "A:B:STEP|a,b,c", "its values: A to B inclusive by STEP, or a list (required)",
                    .def = ""),
-    CLI_OPT_STRING(W, signal, "signal", "vehicle|bridge@P",
-                   "per-mode columns from the vehicle, or the bridge at P L (P also sets the sensor)"),
+    CLI_OPT_STRING(W, signal, "signal", "vehicle|bridge[@P]",
+                   "per-mode columns from the vehicle, or the bridge at P L (P also sets the sensor; bridge "
+                   "alone: the paper's)"),
     CLI_OPT_PEAKS(W, K, "modes read"),
     CLI_OPT_ENUM(W, reading, "reading", vbi_reading_enum, "how the spectra are read"),
     CLI_OPT_DT(W, dt, "time step"),
@@ -108,9 +109,9 @@ int cli_sweep_check(const cli_command *c, cli_sweep *w) {
   vbi_study_signal sig = {VBI_SIGNAL_VEHICLE, 0, VBI_QUANTITY_A};
   int hq = 0;
   if (vbi_study_signal_parse(w->signal, &sig, &hq) || hq)
-    return cli_error(c->name, "--signal: '%s' is not vehicle or bridge@P (P a number in [0, 1])", w->signal);
+    return cli_error(c->name, "--signal: '%s' is not vehicle, bridge or bridge@P (P a number in [0, 1])", w->signal);
   w->use_bridge = sig.kind == VBI_SIGNAL_BRIDGE;
-  if (w->use_bridge) w->cfg.sensor = sig.P;
+  if (w->use_bridge) w->cfg.sensor = sig.P; /* NaN for "bridge": the paper's */
   char why[600], mapped[700];
   if (vbi_study_config_why(&w->cfg, why, sizeof why)) return cli_why(c, why);
   if ((rc = parse_values(c->name, w->values, &w->val, &w->n))) return rc;

@@ -13,6 +13,9 @@ int vbi_study_signal_parse(const char *s, vbi_study_signal *sig, int *has_quanti
   const char *at = NULL;
   if (strcmp(s, "vehicle") == 0) {
     r.kind = VBI_SIGNAL_VEHICLE;
+  } else if (strcmp(s, "bridge") == 0) {
+    r.kind = VBI_SIGNAL_BRIDGE;
+    r.P = NAN;
   } else if (strncmp(s, "bridge@", 7) == 0) {
     r.kind = VBI_SIGNAL_BRIDGE;
     at = s + 7;
@@ -22,14 +25,15 @@ int vbi_study_signal_parse(const char *s, vbi_study_signal *sig, int *has_quanti
     r.kind = s[1] == 'v' ? VBI_SIGNAL_VEHICLE : VBI_SIGNAL_BRIDGE;
     if (s[1] == 'v' && s[2]) return VBI_EINVAL;
     if (s[1] == 'b') {
-      if (s[2] != '@') return VBI_EINVAL;
-      at = s + 3;
+      if (s[2] && s[2] != '@') return VBI_EINVAL;
+      if (s[2]) at = s + 3;
+      else r.P = NAN;
     }
   } else {
     return VBI_EINVAL;
   }
   if (at && (vbi_parse_double(at, &r.P) || !(r.P >= 0 && r.P <= 1))) return VBI_EINVAL;
-  if (!at) r.P = 0;
+  if (r.kind == VBI_SIGNAL_VEHICLE) r.P = 0;
   *sig = r;
   if (has_quantity) *has_quantity = hq;
   return VBI_SUCCESS;

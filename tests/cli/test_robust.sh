@@ -124,7 +124,7 @@ for sig in INT TERM; do
     [ "$seen" -eq 1 ] && [ "$(tmps "$TMP/sig$sig")" -eq 0 ] && [ ! -e "$TMP/sig$sig/r.csv" ]
 done
 mkdir -p "$TMP/xfsz"
-( ulimit -f 200; "$VBI" response --dt 1e-4 -o "$TMP/xfsz/r.csv" ) 2>/dev/null
+( ulimit -f 200; "$VBI" response --dt 1e-4 -o "$TMP/xfsz/r.csv"; true ) 2>/dev/null
 check "SIGXFSZ (file size limit) while writing -o: nothing left" [ "$(ls "$TMP/xfsz" | wc -l)" -eq 0 ]
 
 # ---- gnuplot never reads a file name as commands ----
