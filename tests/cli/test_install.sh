@@ -25,12 +25,40 @@ check "the example reads five modes" [ "$(grep -c '^mode ' "$TMP/ex.out")" -eq 5
 awk '/^mode/ { print $9 }' "$TMP/ex.out" >"$TMP/b"
 check "the example agrees with vbi identify" cmp -s "$TMP/a" "$TMP/b"
 
+# the batch runner (OpenMP inside the library) links from the installed copy too
+cat >"$TMP/batch.c" <<'EOC'
+#include <gsl/gsl_errno.h>
+#include <vbi.h>
+int main(void) {
+  gsl_set_error_handler_off();
+  vbi_analytic_params p[2];
+  vbi_analytic_params_default(&p[0]);
+  p[1] = p[0];
+  p[1].v = 10;
+  vbi_study_config c;
+  vbi_study_config_default(&c);
+  vbi_study_result r[2];
+  vbi_study_batch_job job = {vbi_study_job_run, r, 1, NULL, NULL};
+  return vbi_study_batch(&c, p, 2, &job, NULL) != 0 || !(r[1].max_av > 0);
+}
+EOC
+cc -std=c11 -Wall -Wextra -Werror $SANFLAGS $(pkg-config --cflags vbi) "$TMP/batch.c" -o "$TMP/batch" $(pkg-config --libs vbi) $SANFLAGS 2>"$TMP/cc2.log"
+check "a program using the batch runner links with pkg-config --libs vbi" [ -x "$TMP/batch" ] && "$TMP/batch"
+
+# every symbol libvbi exports under vbi_ is declared in the installed headers
+missing=""
+for s in $(nm -g --defined-only "$P/lib/libvbi.a" 2>/dev/null | awk '$2 == "T" { print $3 }' | grep '^vbi_[^_]'); do
+  grep -q "\b$s\b" "$P"/include/vbi/*.h || missing="$missing $s"
+done
+check "no internal symbol under the public prefix${missing:+ (undeclared:$missing)}" [ -z "$missing" ]
+check "internals carry vbi__" bash -c "nm -g --defined-only '$P/lib/libvbi.a' | awk '\$2 == \"T\" { print \$3 }' | grep -q '^vbi__series_grid\$'"
+
 # the man page: renders without warnings and names every option
 groff -man -Tascii -P-cbou -ww "$P/share/man/man1/vbi.1" >"$TMP/man.txt" 2>"$TMP/man.err"
 check "man page renders" [ -s "$TMP/man.txt" ]
 check "man page renders without warnings" [ ! -s "$TMP/man.err" ]
-for c in modes response coupled decoupling terms spectrum identify sweep tables compare; do
-  "$VBI" $c --help | grep -o -- '--[a-z][a-z-]*' | sort -u >"$TMP/opts"
+for c in modes response coupled decoupling terms spectrum identify sweep tables compare "plot response" "plot spectrum" "plot sweep"; do
+  "$VBI" $c --help | grep -o -- '--[a-zA-Z][a-zA-Z-]*' | sort -u >"$TMP/opts"
   missing=""
   while read -r o; do grep -q -- "$o" "$TMP/man.txt" || missing="$missing $o"; done <"$TMP/opts"
   check "man page covers every option of vbi $c${missing:+ (missing:$missing)}" [ -z "$missing" ]
