@@ -31,13 +31,14 @@ static int sensor_of(const cli_command *c, const cli_model *m, double at, double
 typedef struct {
   cli_model m;
   double at, after, dt;
-  const char *size, *out;
+  cli_size size;
+  const char *out;
   size_t n;
 } resp_t;
 
 #define PLOT_OPTIONS(T)                                                          \
   CLI_OPT_GROUP("Plot"),                                                         \
-      CLI_OPT_STRING(T, size, "size", "W,H", "image size in pixels"),            \
+      CLI_OPT_SIZE(T, size),                                                     \
       CLI_OPT_STRING(T, out, "o", "FILE", "the image: FILE.png or FILE.svg (required)", .def = "")
 
 static const cli_option resp_options[] = {
@@ -54,7 +55,7 @@ static void resp_init(void *va) {
   cli_model_init(&a->m);
   a->at = NAN;
   a->dt = 1e-3;
-  a->size = "1200,800";
+  a->size = (cli_size){1200, 800};
 }
 
 /* Plots hold at most this many samples (the data go through a pipe). */
@@ -62,8 +63,7 @@ static void resp_init(void *va) {
 
 static int resp_check(const cli_command *c, void *va) {
   resp_t *a = va;
-  int rc = cli_model_check(c, &a->m, 1), w, h;
-  if (!rc) rc = cli_plot_size(c, a->size, &w, &h);
+  int rc = cli_model_check(c, &a->m, 1);
   if (!rc) rc = sensor_of(c, &a->m, a->at, &a->at);
   if (rc) return rc;
   char why[400];
@@ -76,14 +76,12 @@ static int resp_check(const cli_command *c, void *va) {
 static int resp_run(const cli_command *c, void *va) {
   resp_t *a = va;
   size_t n = a->n;
-  int w, h;
-  cli_plot_size(c, a->size, &w, &h);
   double *b = malloc(4 * n * sizeof *b), x = a->at * a->m.p.bridge.L;
   if (!b) return cli_fail(c->name, "out of memory");
   vbi_signal veh = {b, NULL, b + n}, br = {b + 2 * n, NULL, b + 3 * n};
   int st = vbi_study_response(&a->m.p, VBI_SOLVER_EXACT, NULL, a->dt, n, &veh, 1, &x, &br);
   cli_plot pl;
-  int rc = st ? cli_status(c->name, st, "the exact response") : cli_plot_begin(c, a->out, w, h, &pl);
+  int rc = st ? cli_status(c->name, st, "the exact response") : cli_plot_begin(c, a->out, a->size, &pl);
   if (rc) {
     free(b);
     return rc;
@@ -112,7 +110,8 @@ typedef struct {
   cli_model m;
   vbi_study_config cfg;
   double fmax;
-  const char *size, *out;
+  cli_size size;
+  const char *out;
 } spec_t;
 
 static const cli_option spec_options[] = {
@@ -131,19 +130,17 @@ static void spec_init(void *va) {
   cli_model_init(&a->m);
   vbi_study_config_default(&a->cfg);
   a->fmax = NAN;
-  a->size = "1200,800";
+  a->size = (cli_size){1200, 800};
 }
 
 static int spec_check(const cli_command *c, void *va) {
   spec_t *a = va;
-  int w, h, rc = cli_plot_size(c, a->size, &w, &h);
-  return rc ? rc : cli_scenario_check(c, &a->m, &a->cfg);
+  return cli_scenario_check(c, &a->m, &a->cfg);
 }
 
 static int spec_run(const cli_command *c, void *va) {
   spec_t *a = va;
-  int w, h, K = a->cfg.K;
-  cli_plot_size(c, a->size, &w, &h);
+  int K = a->cfg.K;
   size_t n;
   vbi_study *s;
   int rc = cli_scenario_study(c, &a->m, &a->cfg, &n, &s);
@@ -155,7 +152,7 @@ static int spec_run(const cli_command *c, void *va) {
   if (st) return cli_status(c->name, st, "the spectra");
   const vbi_spectrum *sp[2] = {&spc.bridge, &spc.vehicle};
   cli_plot pl;
-  if ((rc = cli_plot_begin(c, a->out, w, h, &pl))) {
+  if ((rc = cli_plot_begin(c, a->out, a->size, &pl))) {
     vbi_spectrum_free(&spc.bridge);
     vbi_spectrum_free(&spc.vehicle);
     return rc;
@@ -212,7 +209,8 @@ static int spec_run(const cli_command *c, void *va) {
 
 typedef struct {
   cli_sweep w;
-  const char *size, *out;
+  cli_size size;
+  const char *out;
 } sweep_t;
 
 static const cli_option sweep_options[] = {
@@ -224,14 +222,10 @@ static const cli_option sweep_options[] = {
 static void sweep_init(void *va) {
   sweep_t *a = va;
   cli_sweep_init(&a->w);
-  a->size = "1200,800";
+  a->size = (cli_size){1200, 800};
 }
 
-static int sweep_check(const cli_command *c, void *va) {
-  sweep_t *a = va;
-  int w, h, rc = cli_plot_size(c, a->size, &w, &h);
-  return rc ? rc : cli_sweep_check(c, &a->w);
-}
+static int sweep_check(const cli_command *c, void *va) { return cli_sweep_check(c, &((sweep_t *)va)->w); }
 
 static void sweep_cleanup(void *va) { cli_sweep_free(&((sweep_t *)va)->w); }
 
@@ -258,10 +252,9 @@ static void panel(FILE *g, const cli_sweep *w, const int *col, const char *const
 static int sweep_run(const cli_command *c, void *va) {
   sweep_t *a = va;
   cli_sweep *w = &a->w;
-  int wd, ht, rc = cli_sweep_run(c, w);
-  cli_plot_size(c, a->size, &wd, &ht);
+  int rc = cli_sweep_run(c, w);
   cli_plot pl;
-  if (!rc) rc = cli_plot_begin(c, a->out, wd, ht, &pl);
+  if (!rc) rc = cli_plot_begin(c, a->out, a->size, &pl);
   if (rc) return rc;
   FILE *g = pl.gp;
   const char *param = vbi_field_name((vbi_field)w->param);

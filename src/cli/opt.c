@@ -204,6 +204,11 @@ static int set_value(const cli_option *o, void *d, const char *value, char *err,
     memcpy(d, &i, sizeof i);
     return CLI_OK;
   case CLI_OPT_LIST_: return parse_list(o, value, d, err, size);
+  case CLI_OPT_CALLBACK_: {
+    char why[300] = "";
+    if (o->parse(value, d, why, sizeof why) == CLI_OK) return CLI_OK;
+    return bad(err, size, o, "%s", why, 0);
+  }
   default: return CLI_OK;
   }
 }

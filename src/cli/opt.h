@@ -32,7 +32,8 @@ typedef enum {
   CLI_OPT_STRING_,  /* const char * (the argv string) */
   CLI_OPT_ENUM_,    /* an int-sized enum named in a library table */
   CLI_OPT_FLAG_,    /* int set to 1 */
-  CLI_OPT_LIST_     /* cli_list: comma-separated doubles */
+  CLI_OPT_LIST_,    /* cli_list: comma-separated doubles */
+  CLI_OPT_CALLBACK_ /* parsed by the entry's own function */
 } cli_kind;
 
 /* Range flags. */
@@ -55,6 +56,9 @@ typedef struct cli_option {
   size_t seen;       /* 1 + offset of an int set to 1 when given; 0: none */
   unsigned flags;    /* GROUP: CLI_G_* */
   const struct cli_option *sub; /* INCLUDE */
+  /* CALLBACK: parses value into dest; CLI_OK, or CLI_USAGE with the
+   * reason in err (without the option's name). */
+  int (*parse)(const char *value, void *dest, char *err, size_t size);
 } cli_option;
 
 /* A list option's value; n == 0 when not given and without a default. */
@@ -86,6 +90,10 @@ typedef struct {
   {.kind = CLI_OPT_FLAG_, .name = nm, .off = CLI_OFF(T, m, int), .help = h, __VA_ARGS__}
 #define CLI_OPT_LIST(T, m, nm, a, h, ...) \
   {.kind = CLI_OPT_LIST_, .name = nm, .off = CLI_OFF(T, m, cli_list), .arg = a, .help = h, __VA_ARGS__}
+
+#define CLI_OPT_CALLBACK(T, m, type, nm, a, h, fn, ...)                                              \
+  {.kind = CLI_OPT_CALLBACK_, .name = nm, .off = CLI_OFF(T, m, type), .arg = a, .help = h, .parse = fn, \
+   __VA_ARGS__}
 
 /* Ranges (closed unless said). */
 #define CLI_RANGE(lo, hi) .min = (lo), .max = (hi), .range = CLI_R_MIN | CLI_R_MAX

@@ -31,10 +31,17 @@ static const char *find_gnuplot(char *buf, size_t size) {
   return NULL;
 }
 
-int cli_plot_size(const cli_command *c, const char *s, int *w, int *h) {
-  char tail;
-  if (sscanf(s, "%d,%d%c", w, h, &tail) != 2 || *w < 100 || *h < 100 || *w > 10000 || *h > 10000)
-    return cli_error(c->name, "--size: '%s' is not W,H in pixels (100..10000)", s);
+int cli_plot_size(const char *value, void *dest, char *err, size_t size) {
+  const char *comma = strchr(value, ',');
+  char a[16] = "";
+  cli_size s;
+  if (comma && (size_t)(comma - value) < sizeof a) memcpy(a, value, (size_t)(comma - value));
+  if (!comma || vbi_parse_int(a, &s.w) || vbi_parse_int(comma + 1, &s.h) || s.w < 100 || s.h < 100 ||
+      s.w > 10000 || s.h > 10000) {
+    snprintf(err, size, "'%s' is not W,H in pixels (100..10000)", value);
+    return CLI_USAGE;
+  }
+  memcpy(dest, &s, sizeof s);
   return CLI_OK;
 }
 
@@ -43,7 +50,8 @@ static int is_svg(const char *path) {
   return ext && strcmp(ext, ".svg") == 0;
 }
 
-int cli_plot_begin(const cli_command *c, const char *path, int w, int h, cli_plot *p) {
+int cli_plot_begin(const cli_command *c, const char *path, cli_size size, cli_plot *p) {
+  int w = size.w, h = size.h;
   memset(p, 0, sizeof *p);
   if (!path) return cli_error(c->name, "-o FILE.png|FILE.svg: required");
   const char *ext = strrchr(path, '.');

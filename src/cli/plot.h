@@ -12,6 +12,15 @@
 
 #include "cmd.h"
 
+/* An image size in pixels. */
+typedef struct {
+  int w, h;
+} cli_size;
+/* --size W,H (pixels, 100..10000 each): an option callback. */
+int cli_plot_size(const char *value, void *dest, char *err, size_t size);
+#define CLI_OPT_SIZE(T, m) \
+  CLI_OPT_CALLBACK(T, m, cli_size, "size", "W,H", "image size in pixels, 100..10000 each", cli_plot_size, .def = "1200,800")
+
 typedef struct {
   FILE *gp;    /* the script being written */
   char *buf;
@@ -20,13 +29,11 @@ typedef struct {
 
 /* Checks the file name (.png or .svg) and size, starts the script.
  * CLI_OK, or the status after the message. */
-int cli_plot_begin(const cli_command *c, const char *path, int w, int h, cli_plot *p);
+int cli_plot_begin(const cli_command *c, const char *path, cli_size size, cli_plot *p);
 /* Runs gnuplot on the script and writes its image to path. */
 int cli_plot_end(const cli_command *c, cli_plot *p, const char *path);
 /* Frees a script not run. */
 void cli_plot_abort(cli_plot *p);
 
-/* --size W,H (pixels, 100..10000 each). */
-int cli_plot_size(const cli_command *c, const char *s, int *w, int *h);
 
 #endif

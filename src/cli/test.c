@@ -20,8 +20,25 @@ typedef struct {
 } inner_t;
 
 typedef struct {
+  int lo, hi;
+} pair_t;
+
+/* A callback: "LO-HI" with LO <= HI. */
+static int parse_pair(const char *v, void *dest, char *err, size_t size) {
+  pair_t p;
+  char tail;
+  if (sscanf(v, "%d-%d%c", &p.lo, &p.hi, &tail) != 2 || p.lo > p.hi) {
+    snprintf(err, size, "'%s' is not LO-HI", v);
+    return CLI_USAGE;
+  }
+  *(pair_t *)dest = p;
+  return CLI_OK;
+}
+
+typedef struct {
   double d;
   int i, flag;
+  pair_t pr;
   const char *s;
   vbi_bc bc;
   cli_list l;
@@ -42,6 +59,7 @@ static const cli_option table[] = {
     CLI_OPT_STRING(args_t, s, "o", "FILE", "a string"),
     CLI_OPT_ENUM(args_t, bc, "bc", vbi_bc_enum, "an enum", .field = "bc"),
     CLI_OPT_LIST(args_t, l, "at", "P,..", "a list in [0, 1]", CLI_RANGE(0, 1)),
+    CLI_OPT_CALLBACK(args_t, pr, pair_t, "pair", "LO-HI", "a callback", parse_pair),
     CLI_OPT_INCLUDE(args_t, in, inner),
     CLI_OPT_END,
 };
@@ -83,6 +101,8 @@ static void test_parse(void) {
   th_check(a.in.x == -3 && a.in.seen_x == 1, "an included table, with its seen flag");
   cli_args_free(table, &a);
   th_check(a.l.v == NULL && a.l.n == 0, "lists freed");
+  rc = parse("--pair 3-7", &a, err);
+  th_check(rc == CLI_OK && a.pr.lo == 3 && a.pr.hi == 7, "a callback parses its value (%s)", err);
   rc = parse("--d 3 --help --i 99", &a, err);
   th_check(rc == CLI_HELP && a.d == 1 && a.i == 5, "--help anywhere: nothing parsed");
   rc = parse("-h", &a, err);
@@ -119,6 +139,7 @@ static void test_parse(void) {
   refused("--at 0.5,1.5", "--at: item 2 (1.5) is not in [0, 1]");
   refused("--at 0.5,", "is not a comma-separated list");
   refused("--x 1 --x 2", "--x: given twice");
+  refused("--pair 7-3", "--pair: '7-3' is not LO-HI");
   {
     char *argv[] = {(char *)"--d", (char *)" 5"}, *argv2[] = {(char *)"--d", (char *)"5 "};
     init(&a);
