@@ -113,7 +113,8 @@ void vbi_peak_filter_default(vbi_peak_filter *f);
 
 /* A peak is strictly greater than its neighbours (a plateau counts once, at
  * its middle); the first and last samples never are.  Writes up to cap
- * peaks in increasing index; *count gets the number found. */
+ * peaks in increasing index; *count gets the number found.  VBI_ENOTFINITE
+ * when y holds NaN or infinity. */
 int vbi_fft_find_peaks(const double *y, size_t n, const vbi_peak_filter *f,
                        vbi_peak *out, size_t cap, size_t *count);
 

@@ -25,7 +25,7 @@ extern "C" {
 #endif
 
 #define VBI_IO_LINE_MAX ((size_t)1 << 20)   /* bytes in one line */
-#define VBI_IO_CELLS_MAX ((size_t)50000000) /* rows x columns of one table */
+#define VBI_IO_CELLS_MAX ((size_t)1 << 24)  /* rows x columns of one table (128 MiB of doubles) */
 /* Steps of a uniform time column may differ from the mean step by this
  * fraction (room for printed rounding, not for jitter). */
 #define VBI_IO_STEP_TOL 1e-3

@@ -22,8 +22,12 @@ extern "C" {
  * forever), above it the answer means nothing. */
 #define VBI_ODE_TOL_MIN 1e-15
 #define VBI_ODE_TOL_MAX 1e-2
-/* Steps the integrator may take over a whole record when max_steps is 0. */
-#define VBI_ODE_MAX_STEPS_DEFAULT 2000000
+/* The work the integrator may do over a whole record when max_steps is 0,
+ * in steps times modes (a step costs about 3 us per mode on a 2026 core,
+ * so about a minute): the step limit is this over the mode count. */
+#define VBI_ODE_MAX_WORK_DEFAULT 20000000
+/* The default step limit for N modes. */
+#define VBI_ODE_MAX_STEPS_DEFAULT(N) (VBI_ODE_MAX_WORK_DEFAULT / ((N) > 0 ? (size_t)(N) : 1))
 
 typedef struct {
   double tol;  /* relative (and scaled absolute) error per step, e.g. 1e-10 */
@@ -31,14 +35,15 @@ typedef struct {
   /* Optional modal coordinates at every sample (caller arrays of n * modes,
    * row k holding z_1..z_N at t_k; NULL when not wanted). */
   double *z, *zdot;
-  /* Step limit over the record (0: VBI_ODE_MAX_STEPS_DEFAULT); past it the
-   * solve stops with VBI_EMAXITER.  Stiff sets (many modes, a light
+  /* Step limit over the record (0: VBI_ODE_MAX_STEPS_DEFAULT(modes)); past
+   * it the solve stops with VBI_EMAXITER.  Stiff sets (many modes, a light
    * bridge) need many steps: raise it, or loosen tol. */
   size_t max_steps;
   /* Called after each sample with the time reached and the record's end
    * (s); NULL for none.  Runs in the caller's thread. */
   void (*progress)(double t, double t_end, void *data);
   void *progress_data;
+  size_t *steps; /* receives the steps taken (also on failure); may be NULL */
 } vbi_ode_options;
 
 /* Fills opt with tol 1e-10, coupled, no modal output, the default step

@@ -12,9 +12,15 @@
  * one evaluated: cosh and sigma sinh reach e^{beta}/2 and cancel, while P and
  * Q are O(1).  Everything here is stable up to VBI_MODES_MAX modes and beyond.
  *
- * Frequencies of a bridge: omega_n = beta_n^2 sqrt(EI / (mbar L^4)) rad/s,
- * and with the damping ratio xi_b of mode 1 (constant damping per length),
- * xi_n = xi_b omega_1 / omega_n.
+ * Frequencies of a bridge: omega_n = beta_n^2 sqrt(EI / (mbar L^4)) rad/s.
+ * Modal damping follows one of three laws (vbi_damping):
+ *   mass      xi_n = xi_b omega_1 / omega_n (damping proportional to mass,
+ *             constant per length: the paper's);
+ *   constant  xi_n = xi_b for every mode (railway practice, EN 1991-2);
+ *   rayleigh  C = alpha M + beta K, xi_n = alpha / (2 omega_n) + beta omega_n / 2,
+ *             with alpha, beta fitted to two target ratios xi1, xi2 at two
+ *             frequencies f1 != f2 (both alpha and beta >= 0).
+ * Every xi_n must be below 1 (underdamped modes).
  */
 #ifndef VBI_ROOTS_H
 #define VBI_ROOTS_H
@@ -37,13 +43,29 @@ typedef struct {
   double norm;            /* A_n / L: 1/2 for ss, 1 otherwise */
 } vbi_roots_shape;
 
+#define VBI_DAMPING_MAP(X)                                                                   \
+  X(VBI_DAMPING_MASS, "mass", "xi_n = xi_b omega_1 / omega_n (the paper's)")                 \
+  X(VBI_DAMPING_CONSTANT, "constant", "xi_n = xi_b for every mode (railway practice)")       \
+  X(VBI_DAMPING_RAYLEIGH, "rayleigh", "alpha M + beta K fitted to two ratios at two frequencies")
+
+typedef enum { VBI_DAMPING_MAP(VBI_ENUM_ID) } vbi_damping;
+enum { VBI_DAMPING_COUNT = 0 VBI_DAMPING_MAP(VBI_ENUM_ONE) };
+const vbi_enum *vbi_damping_enum(void);
+int vbi_damping_parse(const char *name, vbi_damping *d);
+const char *vbi_damping_name(vbi_damping d);
+
 /* Bridge properties (SI units). */
 typedef struct {
   double L;    /* span, m */
   double EI;   /* flexural rigidity, N m^2 */
   double mbar; /* mass per length, kg/m */
-  double xi_b; /* damping ratio of mode 1, in [0, 1) */
+  double xi_b; /* damping ratio of mode 1 (mass) or of every mode (constant), in [0, 1) */
+  vbi_damping damping;         /* the law; 0 (mass) when left out */
+  double f1, xi1, f2, xi2;     /* rayleigh: the target ratios xi1 at f1 Hz, xi2 at f2 Hz */
 } vbi_bridge;
+
+/* The Rayleigh coefficients (alpha 1/s, beta s) of a bridge's targets. */
+int vbi_roots_rayleigh(const vbi_bridge *bridge, double *alpha, double *beta);
 
 /* One mode of a given bridge. */
 typedef struct {
@@ -91,18 +113,21 @@ int vbi_roots_phi(const vbi_roots_shape *shape, double L, double x,
 int vbi_roots_phi_deriv(const vbi_roots_shape *shape, double L, double x,
                         int k, double *value);
 
-/* Checks a bridge: L, EI, mbar > 0 and finite, xi_b in [0, 1). */
+/* Checks a bridge: L, EI, mbar > 0 and finite, a damping law from its
+ * table, xi_b in [0, 1) (mass, constant) or valid Rayleigh targets. */
 int vbi_roots_bridge_check(const vbi_bridge *bridge);
 
 /* The same checks for N modes of support bc, plus bc valid, N in
  * 1..VBI_MODES_MAX and every frequency omega_1..omega_N a normal finite
  * double.  VBI_SUCCESS with buf set to "", or VBI_EINVAL with the first
  * reason in buf (NULL or size 0: no text), naming the field: "bc",
- * "modes", "bridge.L", "bridge.EI", "bridge.mbar", "bridge.xi_b". */
+ * "modes", "bridge.L", "bridge.EI", "bridge.mbar", "bridge.xi_b",
+ * "bridge.damping", "bridge.rayleigh" (the targets, or an xi_n >= 1 they
+ * give at mode 1 or N). */
 int vbi_roots_bridge_why(vbi_bc bc, const vbi_bridge *bridge, int N, char *buf, size_t size);
 
-/* Modes 1..N of a bridge into out[0..N-1]; VBI_ERANGE when a frequency is
- * not finite. */
+/* Modes 1..N (N <= VBI_MODES_MAX) of a bridge into out[0..N-1]; VBI_ERANGE
+ * when a frequency is not finite. */
 int vbi_roots_bridge_modes(vbi_bc bc, const vbi_bridge *bridge, int N,
                            vbi_roots_mode *out);
 

@@ -164,7 +164,7 @@ int vbi_study_signal_record(const vbi_analytic_params *p, const vbi_study_signal
                             size_t n, double *x);
 
 /* max |x_k| over the samples on the bridge (k dt <= T) and over the whole
- * record (either output may be NULL). */
+ * record (either output may be NULL); VBI_ENOTFINITE for NaN or infinity. */
 int vbi_study_max_abs(const double *x, size_t n, double dt, double T, double *on_bridge,
                       double *all);
 
@@ -187,12 +187,13 @@ typedef struct {
   size_t bad_index;              /* the first time outside the record, on VBI_EINVAL */
 } vbi_study_comparison;
 
-/* Compares samples x at increasing times t (n >= 2) with the exact
- * signal sig of p at the same times, on 0 <= t <= T + after.  When the
- * times are uniform, also the first K bridge frequencies read from both
- * (the refined reading).  VBI_EINVAL (bad_index set, or SIZE_MAX for a bad
- * argument) when a time lies outside the record; other statuses of the
- * closed form. */
+/* Compares samples x at strictly increasing times t (n >= 2) with the
+ * exact signal sig of p at the same times, on 0 <= t <= T + after.  When
+ * the times are uniform, also the first K bridge frequencies read from
+ * both (the refined reading).  VBI_EINVAL (bad_index set, or SIZE_MAX for
+ * a bad argument) when a time lies outside the record or does not
+ * increase; VBI_ENOTFINITE for a sample that is not finite; other
+ * statuses of the closed form. */
 int vbi_study_compare(const vbi_analytic_params *p, const vbi_study_signal *sig, const double *t,
                       const double *x, size_t n, double after, int K, vbi_study_comparison *out);
 
@@ -256,7 +257,7 @@ typedef int (*vbi_study_job)(const vbi_study *s, const vbi_analytic_params *p, s
 typedef struct {
   vbi_study_job job;
   void *data;     /* passed to job */
-  double weight;  /* memory of one job in units of vbi_study_bytes (1 for a run) */
+  double weight;  /* memory of one job in units of vbi_study_bytes (1 for a run), in (0, 1e6] */
   /* Called after each finished scenario with the count done; calls are
    * serialised.  NULL for none. */
   void (*progress)(size_t done, size_t total, void *data);

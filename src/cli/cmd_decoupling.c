@@ -31,7 +31,7 @@ static void init(void *va) {
   cli_model_init(&a->m);
   vbi_study_config_default(&a->cfg);
   a->tol = 1e-10;
-  a->max_steps = VBI_ODE_MAX_STEPS_DEFAULT;
+  a->max_steps = 0; /* the library's default for the mode count */
 }
 
 static int check(const cli_command *c, void *va) {
@@ -49,8 +49,9 @@ static int run(const cli_command *c, void *va) {
   int st = vbi_study_decoupling(s, &a->m.p, a->tol, (size_t)a->max_steps, &r);
   vbi_study_free(s);
   if (st == VBI_EMAXITER)
-    return cli_fail(c->name, "the integrator reached its step limit (--max-steps %d): raise it, loosen --tol, "
-                             "or take fewer --modes", a->max_steps);
+    return cli_fail(c->name, "the integrator reached its step limit (--max-steps %zu): raise it, loosen --tol, "
+                             "or take fewer --modes",
+                    a->max_steps ? (size_t)a->max_steps : VBI_ODE_MAX_STEPS_DEFAULT(a->m.p.modes));
   if (st) return cli_status(c->name, st, "the decoupling report");
   cli_out o;
   if (cli_out_open(c->name, a->out, &o)) return CLI_FAIL;

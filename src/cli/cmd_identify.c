@@ -9,7 +9,7 @@
 
 typedef struct {
   cli_reading r;
-  int method, blind;
+  int method, blind, seen_minprom, seen_peaks;
   double minprom;
 } args_t;
 
@@ -17,7 +17,7 @@ static const cli_option options[] = {
     CLI_OPT_INCLUDE(args_t, r.s, cli_signal_options),
     CLI_OPT_INCLUDE(args_t, r.cfg, cli_spectrum_options),
     CLI_OPT_GROUP("Identification"),
-    CLI_OPT_PEAKS(args_t, r.cfg.K, "number of modes"),
+    CLI_OPT_PEAKS(args_t, r.cfg.K, "number of modes", .seen = CLI_SEEN(args_t, seen_peaks)),
     CLI_OPT_ENUM(args_t, method, "method", vbi_fft_method_enum, "how f_id is read",
                  .def = "vehicle: midpoint, bridge: peak"),
     CLI_OPT_ENUM(args_t, r.cfg.interp, "interp", vbi_fft_interp_enum,
@@ -27,7 +27,8 @@ static const cli_option options[] = {
     CLI_OPT_FLAG(args_t, blind, "blind",
                  "list every prominent peak instead (no theory needed): peak,f_hz,amplitude,prominence"),
     CLI_OPT_DOUBLE(args_t, minprom, "min-prominence", "R", "blind: prominence >= R times the largest amplitude",
-                   .min = 0, .max = 1, .range = CLI_R_MIN | CLI_R_MAX | CLI_R_MAX_OPEN),
+                   .min = 0, .max = 1, .range = CLI_R_MIN | CLI_R_MAX | CLI_R_MAX_OPEN,
+                   .seen = CLI_SEEN(args_t, seen_minprom)),
     CLI_OPT_MODEL_AND_OUTPUT(args_t, r.m, r.out),
 };
 
@@ -42,6 +43,9 @@ static int check(const cli_command *c, void *va) {
   args_t *a = va;
   int rc = cli_reading_check(c, &a->r);
   if (rc) return rc;
+  if (a->seen_minprom && !a->blind) return cli_error(c->name, "--min-prominence: only with --blind");
+  if (a->blind && (a->method >= 0 || a->seen_peaks))
+    return cli_error(c->name, "--%s: not with --blind (it lists every prominent peak)", a->method >= 0 ? "method" : "peaks");
   if (a->method >= 0) a->r.cfg.bridge_method = a->r.cfg.vehicle_method = (vbi_id_method)a->method;
   char why[400];
   if (vbi_study_config_why(&a->r.cfg, why, sizeof why)) return cli_why(c, why);

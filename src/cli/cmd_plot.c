@@ -68,8 +68,10 @@ static int resp_check(const cli_command *c, void *va) {
   if (rc) return rc;
   char why[400];
   double T = a->m.p.bridge.L / a->m.p.v;
-  if (vbi_study_record_why(T + a->after, a->dt, 1, PLOT_SAMPLES * sizeof(double), &a->n, why, sizeof why))
-    return cli_why(c, why);
+  if (vbi_study_record_why(T + a->after, a->dt, 1, PLOT_SAMPLES * sizeof(double), &a->n, why, sizeof why)) {
+    const char *rest = strstr(why, ": ");
+    return cli_error(c->name, "--dt, --after%s (a plot takes at most %d samples)", rest ? rest : why, PLOT_SAMPLES);
+  }
   return CLI_OK;
 }
 

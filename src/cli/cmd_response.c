@@ -2,6 +2,7 @@
  * bridge points, exact (closed form) or coupled (integrated). */
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "model.h"
 #include "options.h"
@@ -11,13 +12,12 @@
 typedef struct {
   cli_model m;
   double dt, after, tol;
-  int max_steps;
+  int max_steps, progress;
   cli_list at;
+  double at_default[1];
   const char *out;
   size_t n; /* samples, set by check */
 } args_t;
-
-static const double half = 0.5;
 
 #define RECORD_OPTIONS                                                                            \
   CLI_OPT_GROUP("Sampling and output"), CLI_OPT_DT(args_t, dt, "time step"),                    \
@@ -36,6 +36,7 @@ static const cli_option coupled_options[] = {
     CLI_OPT_GROUP("Integrator"),
     CLI_OPT_TOL(args_t, tol, "error tolerance of each step"),
     CLI_OPT_MAX_STEPS(args_t, max_steps),
+    CLI_OPT_FLAG(args_t, progress, "progress", "a progress bar on stderr even when it is not a terminal"),
     CLI_OPT_END,
 };
 
@@ -44,18 +45,27 @@ static void init(void *va) {
   cli_model_init(&a->m);
   a->dt = 1e-3;
   a->tol = 1e-10;
-  a->max_steps = VBI_ODE_MAX_STEPS_DEFAULT;
-  a->at = (cli_list){(double *)&half, 1, 0};
+  a->max_steps = 0; /* the library's default for the mode count */
+  a->at_default[0] = 0.5;
+  a->at = (cli_list){a->at_default, 1, 0};
 }
 
 static int check(const cli_command *c, void *va) {
   args_t *a = va;
   int rc = cli_model_check(c, &a->m, 1);
   if (rc) return rc;
+  for (size_t i = 0; i < a->at.n; i++) {
+    a->at.v[i] += 0.0; /* -0 is the point 0 */
+    for (size_t j = 0; j < i; j++)
+      if (a->at.v[j] == a->at.v[i]) return cli_error(c->name, "--at: the point %g is given twice", a->at.v[i]);
+  }
   double T = a->m.p.bridge.L / a->m.p.v;
   char why[400];
-  if (vbi_study_record_why(T + a->after, a->dt, 3 + 3 * a->at.n, 0, &a->n, why, sizeof why))
-    return cli_why(c, why);
+  if (vbi_study_record_why(T + a->after, a->dt, 3 + 3 * a->at.n, 0, &a->n, why, sizeof why)) {
+    /* the record is the crossing plus --after, of 3 + 3 columns per point */
+    const char *rest = strstr(why, ": ");
+    return cli_error(c->name, "--dt, --after, --at%s", rest ? rest : why);
+  }
   return CLI_OK;
 }
 
@@ -78,7 +88,8 @@ static int run(const cli_command *c, void *va) {
     br[i] = (vbi_signal){buf + (3 + 3 * i) * n, buf + (4 + 3 * i) * n, buf + (5 + 3 * i) * n};
   }
   cli_bar bar;
-  cli_bar_init(&bar, 0, "s");
+  cli_bar_init(&bar, a->progress, "s");
+  if (!coupled) bar.on = 0; /* the closed form takes milliseconds */
   vbi_ode_options oo;
   vbi_ode_options_default(&oo);
   oo.tol = a->tol;
@@ -89,8 +100,9 @@ static int run(const cli_command *c, void *va) {
                               x, br);
   cli_bar_end(&bar);
   if (st == VBI_EMAXITER) {
-    rc = cli_fail(c->name, "the integrator reached its step limit (--max-steps %d): raise it, loosen --tol, "
-                           "or take fewer --modes", a->max_steps);
+    rc = cli_fail(c->name, "the integrator reached its step limit (--max-steps %zu): raise it, loosen --tol, "
+                           "or take fewer --modes",
+                  a->max_steps ? (size_t)a->max_steps : VBI_ODE_MAX_STEPS_DEFAULT(a->m.p.modes));
     goto done;
   }
   if (st) {

@@ -63,7 +63,7 @@ const cli_command cli_cmd_sweep = {
         "max_yb at the bridge sensor; the errors are the largest |error| over the K modes\n"
         "read from the bridge (at the sensor) and from the vehicle; f_id/err per mode are\n"
         "from --signal.  Scenarios run in parallel (OpenMP; OMP_NUM_THREADS, no more at\n"
-        "once than 1 GB of working memory allows), rows in input order.  Every value is\n"
+        "once than 1 GiB of working memory allows), rows in input order.  Every value is\n"
         "checked before any work starts.",
     CLI_HANDLERS(args_t, options, init, check, run),
     .cleanup = cleanup,

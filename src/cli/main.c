@@ -34,6 +34,9 @@ int main(int argc, char **argv) {
   gsl_set_error_handler_off(); /* the library checks every GSL status itself */
   if (argc < 2) return cli_error("", "no command (see vbi --help)");
   const char *c = argv[1];
+  int global = strcmp(c, "--help") == 0 || strcmp(c, "-h") == 0 || strcmp(c, "help") == 0 ||
+               strcmp(c, "--version") == 0 || strcmp(c, "--man") == 0;
+  if (global && argc > 2) return cli_error("", "%s takes no argument (got '%s')", c, argv[2]);
   if (strcmp(c, "--help") == 0 || strcmp(c, "-h") == 0 || strcmp(c, "help") == 0) {
     usage(stdout);
     return fflush(stdout) ? CLI_FAIL : CLI_OK;

@@ -184,9 +184,9 @@ void cli_man(FILE *f) {
   shared(f);
   fputs(".SH COMMANDS\n", f);
   for (const cli_command *const *c = cli_commands; *c; c++) command(f, *c);
-  fputs(".SH \"COMMON OPTIONS\"\n.TP\n.BR \\-h \", \" \\-\\-help\nHelp for the command.\n"
-        ".TP\n.B \\-\\-version\nThe version (vbi \\-\\-version).\n"
-        ".TP\n.B \\-\\-man\nThis manual page, in roff (vbi \\-\\-man).\n"
+  fputs(".SH \"GLOBAL OPTIONS\"\n.TP\n.BR \\-h \", \" \\-\\-help\nHelp: vbi \\-\\-help, or vbi\n.I command\n\\-\\-help for a command.\n"
+        ".TP\n.B vbi \\-\\-version\nThe version.\n"
+        ".TP\n.B vbi \\-\\-man\nThis manual page, in roff.\n"
         ".SH \"EXIT STATUS\"\n0 success; 1 failure (cannot write, gnuplot missing or failing, an\n"
         "integrator at its step limit; for vbi compare only: beyond \\-\\-tol); 2 bad\n"
         "usage or bad input (for vbi compare: every failure but \\-\\-tol).\n"

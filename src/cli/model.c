@@ -9,26 +9,30 @@
 const cli_option cli_bridge_options[] = {
     CLI_OPT_GROUP("Model options (defaults: the paper baseline, docs/formulation.md)", .flags = CLI_G_SHARED),
     CLI_OPT_ENUM(M, p.bc, "bc", vbi_bc_enum, "supports", .field = "bc"),
-    CLI_OPT_INT(M, p.modes, "modes", "N", "number of bridge modes, 1..1000", .field = "modes"),
-    CLI_OPT_DOUBLE(M, p.bridge.L, "L", "m", "span", .field = "bridge.L"),
-    CLI_OPT_DOUBLE(M, p.bridge.EI, "EI", "N*m^2", "flexural rigidity", .field = "bridge.EI"),
-    CLI_OPT_DOUBLE(M, p.bridge.mbar, "mbar", "kg/m", "mass per length", .field = "bridge.mbar"),
+    CLI_OPT_INT(M, p.modes, "modes", "N", "number of bridge modes, 1..1000", .field = "modes",
+                .seen = CLI_SEEN(M, seen[VBI_FIELD_MODES])),
+    CLI_OPT_DOUBLE(M, p.bridge.L, "L", "m", "span", .field = "bridge.L", .seen = CLI_SEEN(M, seen[VBI_FIELD_L])),
+    CLI_OPT_DOUBLE(M, p.bridge.EI, "EI", "N*m^2", "flexural rigidity", .field = "bridge.EI",
+                   .seen = CLI_SEEN(M, seen[VBI_FIELD_EI])),
+    CLI_OPT_DOUBLE(M, p.bridge.mbar, "mbar", "kg/m", "mass per length", .field = "bridge.mbar",
+                   .seen = CLI_SEEN(M, seen[VBI_FIELD_MBAR])),
     CLI_OPT_DOUBLE(M, p.bridge.xi_b, "xi-b", "ratio",
-                   "damping ratio of mode 1, [0, 1); xi_n = xi_b omega_1 / omega_n", .field = "bridge.xi_b"),
+                   "damping ratio of mode 1, [0, 1); xi_n = xi_b omega_1 / omega_n", .field = "bridge.xi_b",
+                   .seen = CLI_SEEN(M, seen[VBI_FIELD_XI_B])),
     CLI_OPT_END,
 };
 
 static const cli_option vehicle_options[] = {
-    CLI_OPT_DOUBLE(M, p.mv, "mv", "kg", "vehicle mass", .field = "mv"),
+    CLI_OPT_DOUBLE(M, p.mv, "mv", "kg", "vehicle mass", .field = "mv", .seen = CLI_SEEN(M, seen[VBI_FIELD_MV])),
     CLI_OPT_DOUBLE(M, p.fv, "fv", "Hz", "vehicle frequency (or give --kv)", .field = "fv",
-                   .seen = CLI_SEEN(M, seen_fv)),
+                   .seen = CLI_SEEN(M, seen[VBI_FIELD_FV])),
     CLI_OPT_DOUBLE(M, p.kv, "kv", "N/m", "vehicle stiffness, instead of --fv", .field = "kv",
-                   .seen = CLI_SEEN(M, seen_kv), .def = ""),
+                   .seen = CLI_SEEN(M, seen[VBI_FIELD_KV]), .def = ""),
     CLI_OPT_DOUBLE(M, p.xi_v, "xi-v", "ratio", "vehicle damping ratio, [0, 1) (or give --cv)", .field = "xi_v",
-                   .seen = CLI_SEEN(M, seen_xi_v)),
+                   .seen = CLI_SEEN(M, seen[VBI_FIELD_XI_V])),
     CLI_OPT_DOUBLE(M, p.cv, "cv", "N*s/m", "vehicle damping coefficient, instead of --xi-v", .field = "cv",
-                   .seen = CLI_SEEN(M, seen_cv), .def = ""),
-    CLI_OPT_DOUBLE(M, p.v, "v", "m/s", "speed", .field = "v"),
+                   .seen = CLI_SEEN(M, seen[VBI_FIELD_CV]), .def = ""),
+    CLI_OPT_DOUBLE(M, p.v, "v", "m/s", "speed", .field = "v", .seen = CLI_SEEN(M, seen[VBI_FIELD_V])),
     CLI_OPT_DOUBLE(M, p.g, "g", "m/s^2", "gravitational acceleration", .field = "g"),
     CLI_OPT_ENUM(M, p.contact, "contact-velocity", vbi_contact_enum,
                  "the velocity the damper sees under the wheel: partial dz/dt (the paper's) or the "
@@ -58,8 +62,8 @@ int cli_model_check(const cli_command *c, cli_model *m, int vehicle) {
   }
   /* a given kv replaces the default fv, a given cv the default xi_v; when
    * both of a pair are given the library refuses them */
-  if (m->seen_kv && !m->seen_fv) p->fv = 0;
-  if (m->seen_cv && !m->seen_xi_v) p->xi_v = 0;
+  if (m->seen[VBI_FIELD_KV] && !m->seen[VBI_FIELD_FV]) p->fv = 0;
+  if (m->seen[VBI_FIELD_CV] && !m->seen[VBI_FIELD_XI_V]) p->xi_v = 0;
   if (vbi_analytic_params_why(p, why, sizeof why)) return cli_why(c, why);
   return CLI_OK;
 }

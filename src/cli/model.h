@@ -14,7 +14,7 @@
 
 typedef struct {
   vbi_analytic_params p;
-  int seen_fv, seen_kv, seen_xi_v, seen_cv;
+  int seen[VBI_FIELD_COUNT]; /* which study fields were given (vbi_field) */
 } cli_model;
 
 extern const cli_option cli_bridge_options[];  /* bc, modes, L, EI, mbar, xi-b */

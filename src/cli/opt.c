@@ -154,6 +154,11 @@ static int parse_list(const cli_option *o, const char *s, cli_list *l, char *err
     int st = len < sizeof item ? (memcpy(item, p, len), item[len] = '\0', vbi_parse_double(item, &v[n])) : VBI_EFORMAT;
     if (st) {
       free(v);
+      if (st == VBI_ERANGE) {
+        char text[300];
+        snprintf(text, sizeof text, "item %zu ('%.128s') is out of the double range (overflow or underflow)", n + 1, item);
+        return bad(err, size, o, "%s", text, 0);
+      }
       return bad(err, size, o, "'%s' is not a comma-separated list of numbers", s, 0);
     }
     if (o->range && !in_range(o, v[n])) {

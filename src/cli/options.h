@@ -17,8 +17,8 @@ void cli_paper_sensors(char *buf, size_t size);
 /* A time step (checked by vbi_study_record_why or the study config). */
 #define CLI_OPT_DT(T, m, h, ...) CLI_OPT_DOUBLE(T, m, "dt", "s", h, .field = "dt", __VA_ARGS__)
 /* Modes read (vbi_study_config.K). */
-#define CLI_OPT_PEAKS(T, m, h) \
-  CLI_OPT_INT(T, m, "peaks", "K", h ", 1.." CLI_STR(VBI_STUDY_MAX_K), .field = "K")
+#define CLI_OPT_PEAKS(T, m, h, ...) \
+  CLI_OPT_INT(T, m, "peaks", "K", h ", 1.." CLI_STR(VBI_STUDY_MAX_K), .field = "K", __VA_ARGS__)
 /* One bridge point, a fraction of L (NaN: the paper's sensor). */
 #define CLI_OPT_SENSOR(T, m) \
   CLI_OPT_DOUBLE(T, m, "at", "P", "bridge sensor, a fraction of L in [0, 1]", .field = "sensor", \
@@ -28,7 +28,8 @@ void cli_paper_sensors(char *buf, size_t size);
 /* The integrator's tolerance and step limit (vbi/ode.h). */
 #define CLI_OPT_TOL(T, m, h) \
   CLI_OPT_DOUBLE(T, m, "tol", "REL", h, CLI_RANGE(VBI_ODE_TOL_MIN, VBI_ODE_TOL_MAX))
-#define CLI_OPT_MAX_STEPS(T, m) \
-  CLI_OPT_INT(T, m, "max-steps", "N", "step limit of the integrator over the record", CLI_ATLEAST(1))
+#define CLI_OPT_MAX_STEPS(T, m)                                                                        \
+  CLI_OPT_INT(T, m, "max-steps", "N", "step limit of the integrator over the record", CLI_ATLEAST(1), \
+              .def = CLI_STR(VBI_ODE_MAX_WORK_DEFAULT) " / modes (about a minute)")
 
 #endif

@@ -17,6 +17,7 @@
 static char slot_path[SLOTS][PATH_MAX];
 static volatile sig_atomic_t slot_used[SLOTS];
 static volatile sig_atomic_t handlers_installed;
+static volatile sig_atomic_t child_pid;
 
 static void remove_all(void) {
   for (int i = 0; i < SLOTS; i++)
@@ -24,6 +25,7 @@ static void remove_all(void) {
 }
 
 static void on_signal(int sig) {
+  if (child_pid > 0) kill(-(pid_t)child_pid, SIGKILL);
   remove_all();
   signal(sig, SIG_DFL);
   raise(sig);
@@ -44,6 +46,11 @@ static void install(void) {
     if (sigaction(sigs[i], NULL, &old) == 0 && old.sa_handler == SIG_IGN) continue;
     sigaction(sigs[i], &sa, NULL);
   }
+}
+
+void cli_out_child(int pid) {
+  child_pid = pid;
+  if (pid > 0) install();
 }
 
 static int slot_take(const char *path) {
@@ -82,35 +89,86 @@ static int open_direct(const char *cmd, const char *path, cli_out *o) {
   return CLI_OK;
 }
 
+/* The file a dangling symbolic link names (relative to the link's
+ * folder), to be created; NULL when it cannot be read. */
+static char *link_target(const char *path) {
+  char buf[PATH_MAX];
+  ssize_t n = readlink(path, buf, sizeof buf - 1);
+  if (n < 0) return NULL;
+  buf[n] = '\0';
+  if (buf[0] == '/') return strdup(buf);
+  const char *slash = strrchr(path, '/');
+  size_t dir = slash ? (size_t)(slash - path) + 1 : 0, len = dir + (size_t)n + 1;
+  char *t = malloc(len);
+  if (t) snprintf(t, len, "%.*s%s", (int)dir, path, buf);
+  return t;
+}
+
 /* Where the temporary file goes and what it is renamed onto: path itself,
- * or the regular file a symbolic link points to.  *direct: write through. */
+ * or the file a symbolic link points to (made when it does not exist yet).
+ * *direct: write through (a device, a FIFO, a pipe behind /dev/fd/N). */
 static int target_of(const char *cmd, const char *path, char **target, int *direct) {
   struct stat ls, st;
   *target = NULL;
   *direct = 0;
-  if (lstat(path, &ls) != 0) {
-    if (errno != ENOENT) return cli_fail(cmd, "-o %s: %s", path, strerror(errno));
-    *target = strdup(path); /* a new file */
-  } else if (S_ISLNK(ls.st_mode)) {
-    if (stat(path, &st) != 0) return cli_fail(cmd, "-o %s: a symbolic link to nothing (%s)", path, strerror(errno));
-    char *real = realpath(path, NULL);
-    if (!real) return cli_fail(cmd, "-o %s: %s", path, strerror(errno));
-    if (!S_ISREG(st.st_mode) || strncmp(real, "/proc/", 6) == 0) {
-      free(real);
+  char *cur = strdup(path);
+  for (int depth = 0; cur && depth < 16; depth++) {
+    if (lstat(cur, &ls) != 0) {
+      if (errno != ENOENT) break;
+      *target = cur; /* a new file */
+      return CLI_OK;
+    }
+    if (S_ISLNK(ls.st_mode)) {
+      if (stat(cur, &st) != 0) { /* dangling: create what it names */
+        if (errno != ENOENT) break;
+        char *next = link_target(cur);
+        free(cur);
+        cur = next;
+        continue;
+      }
+      if (!S_ISREG(st.st_mode)) {
+        free(cur);
+        *direct = 1;
+        return CLI_OK;
+      }
+      char *real = realpath(cur, NULL);
+      free(cur);
+      if (!real) return cli_fail(cmd, "-o %s: %s", path, strerror(errno));
+      if (strncmp(real, "/proc/", 6) == 0) {
+        free(real);
+        *direct = 1;
+        return CLI_OK;
+      }
+      *target = real;
+      return CLI_OK;
+    }
+    if (S_ISDIR(ls.st_mode)) {
+      free(cur);
+      return cli_fail(cmd, "-o %s: is a directory", path);
+    }
+    if (!S_ISREG(ls.st_mode)) { /* a device, a FIFO, a socket: written through, never replaced */
+      free(cur);
       *direct = 1;
       return CLI_OK;
     }
-    *target = real;
-  } else if (S_ISDIR(ls.st_mode)) {
-    return cli_fail(cmd, "-o %s: is a directory", path);
-  } else if (!S_ISREG(ls.st_mode)) {
-    *direct = 1; /* a device, a FIFO, a socket: written through, never replaced */
+    *target = cur;
     return CLI_OK;
-  } else {
-    *target = strdup(path);
   }
-  if (!*target) return cli_fail(cmd, "out of memory");
-  return CLI_OK;
+  int e = cur ? errno : ENOMEM;
+  free(cur);
+  return cli_fail(cmd, "-o %s: %s", path, e ? strerror(e) : "too many levels of symbolic links");
+}
+
+/* The temporary file's name: TARGET.tmpXXXXXX, or in the same folder
+ * .vbi.tmpXXXXXX when the name would grow past NAME_MAX. */
+static char *temp_name(const char *target) {
+  const char *slash = strrchr(target, '/'), *base = slash ? slash + 1 : target;
+  size_t dir = (size_t)(base - target), n = strlen(target) + 16;
+  char *t = malloc(n);
+  if (!t) return NULL;
+  if (strlen(base) + 10 <= NAME_MAX) snprintf(t, n, "%s.tmpXXXXXX", target);
+  else snprintf(t, n, "%.*s.vbi.tmpXXXXXX", (int)dir, target);
+  return t;
 }
 
 int cli_out_open(const char *cmd, const char *path, cli_out *o) {
@@ -123,14 +181,16 @@ int cli_out_open(const char *cmd, const char *path, cli_out *o) {
   char *target;
   int direct, rc = target_of(cmd, path, &target, &direct);
   if (rc) return rc;
-  if (direct) return open_direct(cmd, path, o);
-  size_t n = strlen(target) + 16;
-  o->tmp = malloc(n);
+  if (direct) {
+    if ((rc = open_direct(cmd, path, o))) return rc;
+    o->shown = path;
+    return CLI_OK;
+  }
+  o->tmp = temp_name(target);
   if (!o->tmp) {
     free(target);
     return cli_fail(cmd, "out of memory");
   }
-  snprintf(o->tmp, n, "%s.tmpXXXXXX", target);
   int fd = mkstemp(o->tmp);
   if (fd >= 0) {
     o->slot = slot_take(o->tmp);
@@ -150,6 +210,7 @@ int cli_out_open(const char *cmd, const char *path, cli_out *o) {
   }
   o->path = target;
   o->owned = 1;
+  o->shown = path;
   return CLI_OK;
 }
 
@@ -168,11 +229,13 @@ int cli_out_finish(const char *cmd, cli_out *o) {
     if (fflush(stdout) != 0 || ferror(stdout)) return cli_fail(cmd, "error writing standard output");
     return CLI_OK;
   }
-  int werr = ferror(o->f);
+  errno = 0;
+  int werr = ferror(o->f) || fflush(o->f) != 0;
   if (fclose(o->f) != 0) werr = 1;
   o->f = NULL;
   if (werr) {
-    int rc = cli_fail(cmd, "-o %s: write failed", o->path ? o->path : "(output)");
+    int rc = cli_fail(cmd, "-o %s: write failed%s%s", o->shown ? o->shown : "-", errno ? ": " : "",
+                      errno ? strerror(errno) : "");
     cli_out_discard(o);
     return rc;
   }

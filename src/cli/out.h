@@ -16,6 +16,7 @@ typedef struct {
   char *tmp;  /* the temporary file */
   int slot;   /* its cleanup slot, -1 for none */
   int owned;  /* f is ours to close (not stdout) */
+  const char *shown; /* the name the user gave (messages) */
 } cli_out;
 
 /* CLI_OK, or CLI_FAIL after printing the reason ("-o PATH: ..."). */
@@ -29,5 +30,9 @@ int cli_out_close(const char *cmd, cli_out *o, int ok);
 int cli_out_finish(const char *cmd, cli_out *o);
 int cli_out_commit(const char *cmd, cli_out *o);
 void cli_out_discard(cli_out *o);
+
+/* A child process (gnuplot) to kill, with its group, if vbi is killed
+ * itself; 0 for none. */
+void cli_out_child(int pid);
 
 #endif

@@ -13,6 +13,9 @@
 
 #include "out.h"
 
+/* An image is never larger than this; past it gnuplot is stopped. */
+#define PLOT_MAX_BYTES (256 << 20)
+
 /* gnuplot on PATH, or $VBI_GNUPLOT. */
 static const char *find_gnuplot(char *buf, size_t size) {
   const char *env = getenv("VBI_GNUPLOT");
@@ -130,6 +133,7 @@ int cli_plot_end(const cli_command *c, cli_plot *p, const char *path) {
   signal(SIGPIPE, SIG_IGN);
   pid_t pid = fork();
   if (pid == 0) {
+    setpgid(0, 0); /* its own group: a time-out kills whatever it started */
     dup2(in[0], 0);
     dup2(outp[1], 1);
     dup2(errp[1], 2);
@@ -149,10 +153,12 @@ int cli_plot_end(const cli_command *c, cli_plot *p, const char *path) {
     cli_plot_abort(p);
     return cli_fail(c->name, "cannot start gnuplot: %s", strerror(errno));
   }
+  setpgid(pid, pid);
+  cli_out_child(pid);
   fcntl(in[1], F_SETFL, O_NONBLOCK);
-  char err[4096], chunk[65536];
+  char err[4096], chunk[65536], head[8] = {0};
   size_t nerr = 0, sent = 0, image = 0;
-  int wfd = in[1], ofd = outp[0], efd = errp[0], timed_out = 0, werr = 0;
+  int wfd = in[1], ofd = outp[0], efd = errp[0], timed_out = 0, werr = 0, too_big = 0;
   double deadline = now() + limit;
   while (ofd >= 0 || efd >= 0) {
     if (wfd >= 0 && sent == p->len) {
@@ -180,8 +186,13 @@ int cli_plot_end(const cli_command *c, cli_plot *p, const char *path) {
     if (io >= 0 && fds[io].revents) {
       ssize_t k = read(ofd, chunk, sizeof chunk);
       if (k > 0) {
+        if (image < sizeof head) memcpy(head + image, chunk, (size_t)k < sizeof head - image ? (size_t)k : sizeof head - image);
         werr |= fwrite(chunk, 1, (size_t)k, o.f) != (size_t)k;
         image += (size_t)k;
+        if (image > PLOT_MAX_BYTES) {
+          too_big = 1;
+          break;
+        }
       } else if (k == 0 || errno != EINTR) {
         close(ofd);
         ofd = -1;
@@ -200,25 +211,37 @@ int cli_plot_end(const cli_command *c, cli_plot *p, const char *path) {
     }
   }
   err[nerr] = '\0';
-  if (timed_out) kill(pid, SIGKILL);
+  if (timed_out || too_big) kill(-pid, SIGKILL);
   if (wfd >= 0) close(wfd);
   if (ofd >= 0) close(ofd);
   if (efd >= 0) close(efd);
   int status = 0;
   while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
+  cli_out_child(0);
   cli_plot_abort(p);
   if (timed_out) {
     cli_out_close(c->name, &o, 0);
     return cli_fail(c->name, "gnuplot did not finish within %g s (VBI_GNUPLOT_TIMEOUT); no plot written", limit);
   }
+  if (too_big) {
+    cli_out_close(c->name, &o, 0);
+    return cli_fail(c->name, "gnuplot wrote more than %d MiB; no plot written", PLOT_MAX_BYTES >> 20);
+  }
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || image == 0 || werr) {
-    char why[300];
+    char why[300], how[64];
     first_line(err, why, sizeof why);
     cli_out_close(c->name, &o, 0);
     if (werr) return cli_fail(c->name, "-o %s: write failed", path);
-    return cli_fail(c->name, "gnuplot failed (status %d)%s%s; no plot written",
-                    WIFEXITED(status) ? WEXITSTATUS(status) : -1, *why ? ": " : "", why);
+    if (WIFSIGNALED(status)) snprintf(how, sizeof how, "killed by signal %d", WTERMSIG(status));
+    else snprintf(how, sizeof how, "status %d", WIFEXITED(status) ? WEXITSTATUS(status) : -1);
+    return cli_fail(c->name, "gnuplot failed (%s)%s%s; no plot written", how, *why ? ": " : "", why);
+  }
+  /* what came back is the image asked for, not diagnostics on stdout */
+  int png = memcmp(head, "\x89PNG\r\n\x1a\n", 8) == 0, svg = memcmp(head, "<?xml", 5) == 0 || memcmp(head, "<svg", 4) == 0;
+  if (is_svg(path) ? !svg : !png) {
+    cli_out_close(c->name, &o, 0);
+    return cli_fail(c->name, "gnuplot wrote no %s image; no plot written", is_svg(path) ? "SVG" : "PNG");
   }
   return cli_out_close(c->name, &o, 1);
 }

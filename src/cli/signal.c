@@ -14,13 +14,14 @@ const cli_option cli_signal_options[] = {
     CLI_OPT_GROUP("Signal"),
     CLI_OPT_STRING(S, signal, "signal", "vehicle|bridge[@P]",
                    "the vehicle, or the bridge at x = P L (bridge alone: the paper's sensor) (required)", .def = ""),
-    CLI_OPT_ENUM(S, quantity, "quantity", vbi_quantity_enum, "acceleration, velocity or displacement"),
+    CLI_OPT_ENUM(S, quantity, "quantity", vbi_quantity_enum, "displacement, velocity or acceleration"),
     CLI_OPT_DT(S, dt, "time step of the computed response", .seen = CLI_SEEN(S, seen_dt)),
     CLI_OPT_STRING(S, input, "input", "FILE",
                    "read the signal from FILE instead (CSV or whitespace separated, '#' comments, header "
                    "optional)", .def = ""),
     CLI_OPT_STRING(S, column, "column", "NAME|N", "its column", .def = "av, vv, yv or ab@P, ... as vbi response writes"),
-    CLI_OPT_STRING(S, time_column, "time-column", "NAME|N", "its time column (uniform, increasing, s)"),
+    CLI_OPT_STRING(S, time_column, "time-column", "NAME|N", "its time column (uniform, increasing, s)",
+                   .seen = CLI_SEEN(S, seen_time_column)),
     CLI_OPT_END,
 };
 #undef S
@@ -65,7 +66,7 @@ int cli_signal_check(const cli_command *c, cli_signal *s, const cli_model *m) {
   s->sig.quantity = s->quantity;
   if (s->input && s->seen_dt)
     return cli_error(c->name, "--dt: not used with --input (the time column sets the step)");
-  if (!s->input && (s->column || strcmp(s->time_column, "t")))
+  if (!s->input && (s->column || s->seen_time_column))
     return cli_error(c->name, "--column, --time-column: only with --input");
   return CLI_OK;
 }
@@ -85,17 +86,23 @@ int cli_scenario_check(const cli_command *c, cli_model *m, const vbi_study_confi
   return CLI_OK;
 }
 
-int cli_study_make(const cli_command *c, const vbi_study_config *cfg, size_t n, vbi_study **study) {
+static int study_make(const cli_command *c, const vbi_study_config *cfg, size_t n, int from_file,
+                      vbi_study **study) {
   char why[400];
   if (vbi_study_config_why(cfg, why, sizeof why)) return cli_why(c, why);
   size_t need = vbi_study_bytes(cfg, n), max = cfg->max_bytes ? cfg->max_bytes : VBI_STUDY_MAX_BYTES_DEFAULT;
   if (need > max)
-    return cli_error(c->name, "--dt, --pad: %zu samples padded %d times need %.3g GiB, more than %.3g GiB", n,
-                     cfg->pad, (double)need / 1073741824.0, (double)max / 1073741824.0);
+    return cli_error(c->name, "%s, --pad: %zu samples padded %d times need %.3g GiB, more than %.3g GiB",
+                     from_file ? "--input" : "--dt", n, cfg->pad, (double)need / 1073741824.0,
+                     (double)max / 1073741824.0);
   int st = vbi_study_create(cfg, n, study);
   if (st == VBI_ENOMEM) return cli_fail(c->name, "out of memory planning the FFT of %zu samples", n);
   if (st) return cli_status(c->name, st, "the spectrum");
   return CLI_OK;
+}
+
+int cli_study_make(const cli_command *c, const vbi_study_config *cfg, size_t n, vbi_study **study) {
+  return study_make(c, cfg, n, 0, study);
 }
 
 int cli_scenario_study(const cli_command *c, const cli_model *m, const vbi_study_config *cfg, size_t *n,
@@ -147,7 +154,7 @@ int cli_signal_get(const cli_command *c, cli_signal *s, const cli_model *m, cons
   *x = NULL;
   *study = NULL;
   int rc = s->input ? from_file(c, s, x, n, dt) : computed(c, s, m, x, n, dt);
-  if (!rc) rc = cli_study_make(c, cfg, *n, study);
+  if (!rc) rc = study_make(c, cfg, *n, s->input != NULL, study);
   if (rc) {
     free(*x);
     *x = NULL;

@@ -14,7 +14,7 @@ typedef struct {
   const char *signal; /* "vehicle" or "bridge@P" */
   vbi_quantity quantity;
   double dt;
-  int seen_dt;
+  int seen_dt, seen_time_column;
   const char *input, *column, *time_column;
   vbi_study_signal sig; /* resolved by cli_signal_check */
   char column_used[64];

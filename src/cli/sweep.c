@@ -88,7 +88,7 @@ static int parse_values(const char *cmd, const char *s, double **out, size_t *n)
   if (!(B >= A)) return cli_error(cmd, "--values: '%s': B must be >= A", s);
   double cnt = floor((B - A) / S + 1e-9) + 1;
   if (!(cnt <= MAX_SCENARIOS))
-    return cli_error(cmd, "--values: '%s' gives %.0f scenarios (at most %d)", s, cnt, MAX_SCENARIOS);
+    return cli_error(cmd, "--values: '%s' gives %.3g scenarios (at most %d)", s, cnt, MAX_SCENARIOS);
   double *v = malloc((size_t)cnt * sizeof *v);
   if (!v) return cli_fail(cmd, "out of memory");
   for (size_t k = 0; k < (size_t)cnt; k++) v[k] = A + (double)k * S;
@@ -102,6 +102,16 @@ int cli_sweep_check(const cli_command *c, cli_sweep *w) {
   if (rc) return rc;
   if (w->param < 0) return cli_error(c->name, "--param: required (the parameter swept)");
   if (!w->values) return cli_error(c->name, "--values: required (A:B:STEP or a,b,c)");
+  /* the swept field, or its alternative, given as a model option too */
+  static const int alt[VBI_FIELD_COUNT] = {[VBI_FIELD_FV] = VBI_FIELD_KV + 1, [VBI_FIELD_KV] = VBI_FIELD_FV + 1,
+                                           [VBI_FIELD_XI_V] = VBI_FIELD_CV + 1, [VBI_FIELD_CV] = VBI_FIELD_XI_V + 1};
+  int also = w->m.seen[w->param] ? w->param : (alt[w->param] && w->m.seen[alt[w->param] - 1] ? alt[w->param] - 1 : -1);
+  if (also >= 0) {
+    char msg[200];
+    snprintf(msg, sizeof msg, "%s: not with --param %s (the sweep sets it)", vbi_field_path((vbi_field)also),
+             vbi_field_name((vbi_field)w->param));
+    return cli_why(c, msg);
+  }
   vbi_study_config_default(&w->cfg);
   vbi_study_config_reading(&w->cfg, w->reading);
   w->cfg.K = w->K;

@@ -79,6 +79,8 @@ int vbi_fft_find_peaks(const double *y, size_t n, const vbi_peak_filter *f,
   if (!f) f = &def;
   if (f->distance < 1 || isnan(f->height) || !(f->prominence >= 0)) return VBI_EINVAL;
   *count = 0;
+  for (size_t i = 0; i < n; i++)
+    if (!isfinite(y[i])) return VBI_ENOTFINITE;
   if (n < 3) return VBI_SUCCESS;
   vbi_peak *pk = vbi__malloc(n / 2 * sizeof *pk + sizeof *pk);
   if (!pk) return VBI_ENOMEM;

@@ -439,6 +439,11 @@ static void test_refusals(void) {
   th_check(vbi_fft_spectrum(p, x, 1e-320, &s) == VBI_EINVAL || vbi_fft_spectrum(p, x, 1e-320, &s) == VBI_ERANGE,
            "a subnormal step: refused, no df = inf");
   vbi_fft_plan_free(p);
+  double yn[5] = {0, 1, NAN, 1, 0};
+  size_t npk;
+  th_check(vbi_fft_find_peaks(yn, 5, NULL, NULL, 0, &npk) == VBI_ENOTFINITE, "find_peaks: a NaN sample refused");
+  yn[2] = INFINITY;
+  th_check(vbi_fft_find_peaks(yn, 5, NULL, NULL, 0, &npk) == VBI_ENOTFINITE, "find_peaks: an infinite sample refused");
   const vbi_enum *e[4] = {vbi_fft_window_enum(), vbi_fft_detrend_enum(), vbi_fft_interp_enum(), vbi_fft_method_enum()};
   int round = 1;
   for (int t = 0; t < 4; t++)

@@ -14,6 +14,7 @@ typedef struct {
   size_t len, pos;
   char *line;       /* the current line, NUL-terminated */
   size_t cap, n, lineno;
+  int started; /* a byte was read: a byte-order mark is only at the very start */
 } reader;
 
 static int fail(vbi_io_error *err, size_t line, int status, const char *fmt, ...)
@@ -38,9 +39,9 @@ static void shown(const char *s, char out[48]) {
 }
 
 static int put(reader *r, int c, vbi_io_error *err) {
+  if (r->n >= VBI_IO_LINE_MAX)
+    return fail(err, r->lineno, VBI_EFORMAT, "line longer than %zu bytes", VBI_IO_LINE_MAX);
   if (r->n + 1 >= r->cap) {
-    if (r->cap > VBI_IO_LINE_MAX)
-      return fail(err, r->lineno, VBI_EFORMAT, "line longer than %zu bytes", VBI_IO_LINE_MAX);
     size_t cap = r->cap ? 2 * r->cap : 256;
     char *nl = vbi__realloc(r->line, cap);
     if (!nl) return fail(err, r->lineno, VBI_ENOMEM, "out of memory");
@@ -61,7 +62,9 @@ static int next_line(reader *r, vbi_io_error *err) {
     else c = r->pos < r->len ? (unsigned char)r->text[r->pos++] : EOF;
     if (c == EOF || c == '\n') break;
     any = 1;
-    if (!r->n && r->lineno == 0 && c == 0xEF) { /* a UTF-8 BOM starts the file */
+    int first = !r->started;
+    r->started = 1;
+    if (first && c == 0xEF) { /* a UTF-8 BOM starts the file */
       int b1 = r->f ? getc(r->f) : (r->pos < r->len ? (unsigned char)r->text[r->pos++] : EOF);
       int b2 = r->f ? getc(r->f) : (r->pos < r->len ? (unsigned char)r->text[r->pos++] : EOF);
       if (b1 == 0xBB && b2 == 0xBF) continue;

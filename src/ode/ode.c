@@ -165,6 +165,7 @@ int vbi_ode_solve(const vbi_analytic_params *p, const vbi_ode_options *opt, doub
                   vbi_signal *veh, size_t npts, const double *x, vbi_signal *out) {
   if (!p || !opt || !(dt > 0) || !isfinite(dt) || (npts && (!x || !out))) return VBI_EINVAL;
   if (!(opt->tol >= VBI_ODE_TOL_MIN && opt->tol <= VBI_ODE_TOL_MAX)) return VBI_EINVAL;
+  if (opt->coupled != 0 && opt->coupled != 1) return VBI_EINVAL;
   int status = vbi_analytic_params_check(p);
   if (status) return status;
   for (size_t q = 0; q < npts; q++)
@@ -193,6 +194,7 @@ int vbi_ode_solve(const vbi_analytic_params *p, const vbi_ode_options *opt, doub
   double *phix = vbi__malloc((npts ? npts : 1) * (size_t)N * sizeof *phix);
   S.phi = vbi__malloc(3 * (size_t)N * sizeof *S.phi);
   gsl_odeiv2_driver *d = NULL;
+  size_t budget = 0, left = 0;
   if (!m || !y || !scale || !f || !phix || !S.phi) {
     status = VBI_ENOMEM;
     goto done;
@@ -227,7 +229,7 @@ int vbi_ode_solve(const vbi_analytic_params *p, const vbi_ode_options *opt, doub
     status = VBI_ENOMEM;
     goto done;
   }
-  size_t left = opt->max_steps ? opt->max_steps : VBI_ODE_MAX_STEPS_DEFAULT;
+  budget = left = opt->max_steps ? opt->max_steps : VBI_ODE_MAX_STEPS_DEFAULT(N);
   double t = 0, T = S.info.T, tend = (double)(n ? n - 1 : 0) * dt;
   for (size_t k = 0; k < n && !status; k++) {
     double tk = (double)k * dt;
@@ -257,6 +259,7 @@ int vbi_ode_solve(const vbi_analytic_params *p, const vbi_ode_options *opt, doub
     if (opt->progress) opt->progress(tk, tend, opt->progress_data);
   }
 done:
+  if (opt->steps) *opt->steps = budget - left;
   if (d) gsl_odeiv2_driver_free(d);
   vbi__free(m);
   vbi__free(y);

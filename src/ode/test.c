@@ -157,8 +157,14 @@ static void test_limits(void) {
   }
   th_check(refused == 7, "tolerances outside [1e-15, 1e-2] refused (%d of 7)", refused);
   vbi_ode_options_default(&o);
+  o.coupled = 7;
+  th_check(vbi_ode_solve(&p, &o, 1e-3, 200, &v, 0, NULL, NULL) == VBI_EINVAL, "coupled = 7 refused");
+  vbi_ode_options_default(&o);
+  size_t steps = 0;
+  o.steps = &steps;
   o.max_steps = 50;
-  th_check(vbi_ode_solve(&p, &o, 1e-3, 200, &v, 0, NULL, NULL) == VBI_EMAXITER, "50 steps are not enough: EMAXITER");
+  th_check(vbi_ode_solve(&p, &o, 1e-3, 200, &v, 0, NULL, NULL) == VBI_EMAXITER && steps == 50,
+           "50 steps are not enough: EMAXITER, after 50 (%zu)", steps);
   int calls[2] = {0, 0};
   vbi_ode_options_default(&o);
   o.progress = count_progress;

@@ -253,7 +253,7 @@ static void test_derivatives(void) {
 
 /* The paper's Table 1 (docs/formulation.md, section 0), to its printed rounding. */
 static void test_table1(void) {
-  const vbi_bridge br = {30.48, 5.0695e10, 1.8779e3, 0.01};
+  const vbi_bridge br = {.L = 30.48, .EI = 5.0695e10, .mbar = 1.8779e3, .xi_b = 0.01};
   static const struct {
     vbi_bc bc;
     double f[5];
@@ -327,7 +327,7 @@ static void test_refusals(void) {
            "x = 1e6 L (the continuation overflows): ERANGE");
   th_check(vbi_roots_phi(&sh, 30.48, 30.48e6, d) == VBI_ERANGE && d[0] == 1 && d[3] == 4, "phi: nothing half written");
   char why[200];
-  vbi_bridge br = {30.48, 5.0695e10, 1.8779e3, 0.01};
+  vbi_bridge br = {.L = 30.48, .EI = 5.0695e10, .mbar = 1.8779e3, .xi_b = 0.01};
   th_check(vbi_roots_bridge_why(VBI_BC_FF, &br, 10, why, sizeof why) == 0 && why[0] == 0, "the baseline bridge is valid");
   br.xi_b = 1;
   th_check(vbi_roots_bridge_why(VBI_BC_FF, &br, 10, why, sizeof why) == VBI_EINVAL && strncmp(why, "bridge.xi_b: ", 13) == 0,
@@ -338,14 +338,63 @@ static void test_refusals(void) {
                strstr(why, "out of range"),
            "frequencies out of range are refused before any work (%s)", why);
   br.L = 30.48;
+  vbi_roots_mode big[1];
+  th_check(vbi_roots_bridge_modes(VBI_BC_FF, &br, VBI_MODES_MAX + 1, big) == VBI_EINVAL,
+           "more than VBI_MODES_MAX modes refused, as vbi_roots_bridge_why does");
   th_check(vbi_roots_bridge_why((vbi_bc)9, &br, 10, why, sizeof why) == VBI_EINVAL && strncmp(why, "bc: ", 4) == 0 &&
                vbi_roots_bridge_why(VBI_BC_FF, &br, 1001, why, sizeof why) == VBI_EINVAL && strncmp(why, "modes: ", 7) == 0,
            "bc and modes named");
 }
 
+/* The three damping laws: constant gives xi to every mode; Rayleigh meets
+ * its two targets (solved here by Cramer's rule on the 2x2 system) and
+ * follows alpha/(2w) + beta w/2 in between; refusals name the law. */
+static void test_damping(void) {
+  vbi_bridge br = {.L = 30.48, .EI = 5.0695e10, .mbar = 1.8779e3, .xi_b = 0.02, .damping = VBI_DAMPING_CONSTANT};
+  vbi_roots_mode m[10];
+  th_check(vbi_roots_bridge_modes(VBI_BC_FF, &br, 10, m) == 0, "constant damping");
+  int same = 1;
+  for (int n = 0; n < 10; n++) same &= m[n].xi == 0.02;
+  th_check(same, "constant: xi_n = 0.02 for every mode");
+  br.damping = VBI_DAMPING_RAYLEIGH;
+  br.f1 = 19.914357653902275; /* ff mode 1 */
+  br.xi1 = 0.02;
+  br.f2 = 177.89395;
+  br.xi2 = 0.03;
+  double a, b;
+  th_check(vbi_roots_rayleigh(&br, &a, &b) == 0 && a > 0 && b > 0, "rayleigh coefficients (alpha %g, beta %g)", a, b);
+  double w1 = 2 * M_PI * br.f1, w2 = 2 * M_PI * br.f2;
+  /* Cramer on [1/(2 w1), w1/2; 1/(2 w2), w2/2] [a; b] = [xi1; xi2] */
+  double det = (1 / (2 * w1)) * (w2 / 2) - (w1 / 2) * (1 / (2 * w2));
+  double ac = (br.xi1 * w2 / 2 - w1 / 2 * br.xi2) / det, bc = (1 / (2 * w1) * br.xi2 - br.xi1 / (2 * w2)) / det;
+  th_close(a, ac, 1e-12, 0, "alpha by Cramer's rule");
+  th_close(b, bc, 1e-12, 0, "beta by Cramer's rule");
+  th_check(vbi_roots_bridge_modes(VBI_BC_FF, &br, 10, m) == 0, "rayleigh damping");
+  th_close(m[0].xi, 0.02, 1e-9, 0, "rayleigh: mode 1 at its target f1");
+  int bad = 0;
+  for (int n = 0; n < 10; n++) bad += fabs(m[n].xi - (a / (2 * m[n].omega) + b * m[n].omega / 2)) > 1e-15;
+  th_check(bad == 0, "rayleigh: xi_n = alpha/(2 w_n) + beta w_n/2");
+  char why[300];
+  br.xi2 = 0.001; /* falls faster than 1/w: beta < 0 */
+  th_check(vbi_roots_bridge_why(VBI_BC_FF, &br, 10, why, sizeof why) == VBI_EINVAL && strstr(why, "bridge.rayleigh") &&
+               strstr(why, "negative beta"),
+           "targets giving beta < 0 refused (%s)", why);
+  br.xi2 = 0.03;
+  br.f2 = br.f1;
+  th_check(vbi_roots_bridge_why(VBI_BC_FF, &br, 10, why, sizeof why) == VBI_EINVAL && strstr(why, "f1 != f2"),
+           "equal frequencies refused (%s)", why);
+  br.f2 = 177.89395;
+  th_check(vbi_roots_bridge_why(VBI_BC_FF, &br, 1000, why, sizeof why) == VBI_EINVAL && strstr(why, ">= 1 at mode 1000"),
+           "a mode Rayleigh overdamps is refused, with its number (%s)", why);
+  br.damping = (vbi_damping)7;
+  th_check(vbi_roots_bridge_why(VBI_BC_FF, &br, 10, why, sizeof why) == VBI_EINVAL && strstr(why, "bridge.damping"),
+           "an unknown law refused");
+}
+
 int main(void) {
   gsl_set_error_handler_off();
   test_refusals();
+  test_damping();
   test_reference_digits();
   test_charfn_at_roots();
   test_sigma_naive();

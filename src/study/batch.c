@@ -38,11 +38,12 @@ int vbi_study_job_decoupling(const vbi_study *s, const vbi_analytic_params *p, s
   return vbi_study_decoupling(s, p, j->tol, j->max_steps, &j->reports[index]);
 }
 
-static int threads_for(const vbi_study_config *c, size_t n, double weight) {
+static int threads_for(const vbi_study_config *c, size_t n, double weight, size_t jobs) {
   int nt = 1;
 #ifdef _OPENMP
   nt = omp_get_max_threads();
 #endif
+  if ((size_t)nt > jobs) nt = jobs ? (int)jobs : 1;
   double one = (double)vbi_study_bytes(c, n) * (weight > 0 ? weight : 1);
   double budget = (double)(c->max_bytes ? c->max_bytes : VBI_STUDY_MAX_BYTES_DEFAULT);
   double fit = floor(budget / one);
@@ -52,10 +53,11 @@ static int threads_for(const vbi_study_config *c, size_t n, double weight) {
 
 int vbi_study_batch(const vbi_study_config *c, const vbi_analytic_params *ps, size_t n,
                     const vbi_study_batch_job *job, int *status) {
-  if (!c || (n && !ps) || !job || !job->job) return VBI_EINVAL;
+  if (!c || (n && !ps) || !job || !job->job || !(job->weight > 0 && job->weight <= 1e6)) return VBI_EINVAL;
   int st = vbi_study_config_why(c, NULL, 0);
   if (st) return st;
   if (n == 0) return VBI_SUCCESS;
+  if (!vbi__mul(n, sizeof(item)) || !vbi__mul(n, sizeof(vbi_study *))) return VBI_ENOMEM;
   item *it = vbi__malloc(n * sizeof *it);
   int *own = status ? NULL : vbi__malloc(n * sizeof *own);
   vbi_study **study = vbi__calloc(n, sizeof *study);
@@ -91,7 +93,7 @@ int vbi_study_batch(const vbi_study_config *c, const vbi_analytic_params *ps, si
       if (!live[nlive - 1]) status[it[w1].index] = st;
       w1++;
     }
-    int nt = threads_for(c, longest, job->weight);
+    int nt = threads_for(c, longest, job->weight, w1 - w0);
     long lo = (long)w0, hi = (long)w1;
 #pragma omp parallel for schedule(dynamic, 1) num_threads(nt)
     for (long k = lo; k < hi; k++) {

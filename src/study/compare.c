@@ -38,7 +38,7 @@ int vbi_study_compare(const vbi_analytic_params *p, const vbi_study_signal *sig,
   if (st) return st;
   double tend = p->bridge.L / p->v + after, slack = 1e-9 * tend;
   for (size_t k = 0; k < n; k++)
-    if (!(t[k] >= -slack && t[k] <= tend + slack) || !isfinite(x[k])) {
+    if (!(t[k] >= -slack && t[k] <= tend + slack) || !isfinite(x[k]) || (k && !(t[k] > t[k - 1]))) {
       r->bad_index = k;
       return isfinite(x[k]) ? VBI_EINVAL : VBI_ENOTFINITE;
     }

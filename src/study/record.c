@@ -40,7 +40,10 @@ int vbi_study_signal_parse(const char *s, vbi_study_signal *sig, int *has_quanti
 }
 
 int vbi_study_signal_name(const vbi_study_signal *sig, char *buf, size_t size) {
-  if (!sig || !buf || size < 48) return VBI_EINVAL;
+  if (!sig || !buf || size < 48 || !vbi__enum_valid(vbi_quantity_enum(), (int)sig->quantity) ||
+      !vbi__enum_valid(vbi_signal_kind_enum(), (int)sig->kind) ||
+      (sig->kind == VBI_SIGNAL_BRIDGE && !(sig->P >= 0 && sig->P <= 1)))
+    return VBI_EINVAL;
   const char *q = vbi_quantity_name(sig->quantity);
   if (sig->kind == VBI_SIGNAL_VEHICLE) {
     snprintf(buf, size, "%sv", q);
@@ -90,6 +93,7 @@ int vbi_study_max_abs(const double *x, size_t n, double dt, double T, double *on
   double a = 0, b = 0;
   for (size_t k = 0; k < n; k++) {
     double v = fabs(x[k]);
+    if (!isfinite(v)) return VBI_ENOTFINITE;
     if ((double)k * dt <= T) b = fmax(b, v);
     a = fmax(a, v);
   }

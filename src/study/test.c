@@ -205,6 +205,11 @@ static void test_batch(void) {
   int st = vbi_study_batch(&c, ps, N, &job, status);
   th_check(st == VBI_EINVAL && status[3] == VBI_EINVAL && status[5] == VBI_EINVAL && status[4] == 0 && status[149] == 0,
            "a bad scenario fails alone, with its status");
+  vbi_study_batch_job badw = {vbi_study_job_run, r, -1, NULL, NULL};
+  th_check(vbi_study_batch(&c, ps, N, &badw, NULL) == VBI_EINVAL, "a negative job weight refused");
+  badw.weight = NAN;
+  th_check(vbi_study_batch(&c, ps, N, &badw, NULL) == VBI_EINVAL, "a NaN job weight refused");
+  th_check(vbi_study_batch(&c, ps, (size_t)-1, &job, NULL) == VBI_ENOMEM, "a count that overflows a size: ENOMEM");
   vbi_study_decoupling_report rep[2];
   vbi_study_decoupling_jobs dj = {1e-8, 0, rep};
   vbi_study_batch_job d = {vbi_study_job_decoupling, &dj, 3, NULL, NULL};
@@ -228,6 +233,11 @@ static void test_records(void) {
   th_check(refused == 9, "malformed signals refused (%d of 9)", refused);
   double x[5] = {1, -3, 2, -7, 4}, on, all;
   th_check(vbi_study_max_abs(x, 5, 1.0, 2.5, &on, &all) == 0 && on == 3 && all == 7, "max |x| on the bridge and overall");
+  x[2] = NAN;
+  th_check(vbi_study_max_abs(x, 5, 1.0, 2.5, &on, &all) == VBI_ENOTFINITE, "a NaN sample: ENOTFINITE, not a silent skip");
+  vbi_study_signal odd = {(vbi_signal_kind)7, 0.5, (vbi_quantity)9}, nanp = {VBI_SIGNAL_BRIDGE, NAN, VBI_QUANTITY_A};
+  th_check(vbi_study_signal_name(&odd, name, sizeof name) == VBI_EINVAL && vbi_study_signal_name(&nanp, name, sizeof name) == VBI_EINVAL,
+           "no name for an invalid signal or a point that is not in [0, 1]");
 
   vbi_analytic_params p;
   vbi_analytic_params_default(&p);
@@ -247,6 +257,10 @@ static void test_records(void) {
   t[n - 1] = 100;
   th_check(vbi_study_compare(&p, &av, t, a, n, 0, 5, &cmp) == VBI_EINVAL && cmp.bad_index == n - 1,
            "a time past the record: refused, with its index");
+  t[n - 1] = (double)(n - 1) * 1e-3;
+  t[50] = t[49];
+  th_check(vbi_study_compare(&p, &av, t, a, n, 0, 5, &cmp) == VBI_EINVAL && cmp.bad_index == 50,
+           "a time that does not increase: refused, with its index");
   free(a);
   free(t);
   char why[300];

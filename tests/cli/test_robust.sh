@@ -34,13 +34,18 @@ usage_error "--L, --v" terms --L 1e10
 usage_error "--dt" decoupling --v 1e-3
 usage_error "--dt" response --dt 1e-9
 usage_error "item 1" sweep --param v --values 1e-4
-( ulimit -v 4194304; "$VBI" spectrum --signal vehicle --dt 1e-6 --pad 64 >"$TMP/out" 2>"$TMP/err"; echo $? >"$TMP/rc" )
-check "a 218 M-point FFT under a 4 GiB limit: refused, exit 2, one line" \
-  [ "$(cat "$TMP/rc")" -eq 2 ] && [ "$(wc -l <"$TMP/err")" -eq 1 ] && grep -q -- "--dt" "$TMP/err"
+# (AddressSanitizer reserves terabytes of address space: under ulimit -v
+# it cannot start, so these two run in the plain build only)
+if [ "${SAN:-}" != 1 ]; then
+  ( ulimit -v 4194304; "$VBI" spectrum --signal vehicle --dt 1e-6 --pad 64 >"$TMP/out" 2>"$TMP/err"; echo $? >"$TMP/rc" )
+  check "a 218 M-point FFT under a 4 GiB limit: refused, exit 2, one line" \
+    [ "$(cat "$TMP/rc")" -eq 2 ] && [ "$(wc -l <"$TMP/err")" -eq 1 ] && grep -q -- "--dt" "$TMP/err"
+  ( ulimit -v 4194304; timeout 20 "$VBI" spectrum --signal vehicle --input /dev/zero >"$TMP/out" 2>"$TMP/err"; echo $? >"$TMP/rc" )
+  check "spectrum --input /dev/zero: refused at once" [ "$(cat "$TMP/rc")" -eq 2 ] && grep -q "NUL byte" "$TMP/err"
+fi
+usage_error "--dt" spectrum --signal vehicle --dt 1e-6 --pad 64
 head -c 1000000 /dev/zero >"$TMP/zero"
 usage_error "zero:1: NUL byte" spectrum --signal vehicle --input "$TMP/zero"
-( ulimit -v 4194304; timeout 20 "$VBI" spectrum --signal vehicle --input /dev/zero >"$TMP/out" 2>"$TMP/err"; echo $? >"$TMP/rc" )
-check "spectrum --input /dev/zero: refused at once" [ "$(cat "$TMP/rc")" -eq 2 ] && grep -q "NUL byte" "$TMP/err"
 
 # ---- nothing hangs ----
 usage_error "--tol" coupled --tol 1e-20
@@ -60,6 +65,13 @@ printf '#!/bin/sh\necho "line 1" >&2\necho "  ^" >&2\necho "line 0: bad" >&2\nec
 chmod +x "$TMP/noisy-gnuplot"
 VBI_GNUPLOT=$TMP/noisy-gnuplot run plot response -o "$TMP/noisy.png"
 check "gnuplot's diagnostics: one line" [ "$RC" -eq 1 ] && [ "$(wc -l <"$ERR")" -eq 1 ] && grep -q "gnuplot failed" "$ERR"
+printf '#!/bin/sh\ncat >/dev/null\necho garbage\n' >"$TMP/liar-gnuplot"; chmod +x "$TMP/liar-gnuplot"
+VBI_GNUPLOT=$TMP/liar-gnuplot run plot response -o "$TMP/liar.png"
+check "a gnuplot that writes no image: exit 1, no file" [ "$RC" -eq 1 ] && grep -q "no PNG image" "$ERR" && [ ! -e "$TMP/liar.png" ]
+printf '#!/bin/sh\nsleep 77 &\nsleep 78\n' >"$TMP/forking-gnuplot"; chmod +x "$TMP/forking-gnuplot"
+VBI_GNUPLOT=$TMP/forking-gnuplot VBI_GNUPLOT_TIMEOUT=1 run plot response -o "$TMP/fork.png"
+sleep 0.3
+check "a time-out kills what gnuplot started too" [ "$RC" -eq 1 ] && ! pgrep -f "sleep 7[78]" >/dev/null
 
 # ---- no NaN or infinity from finite input ----
 printf 't,av\n' >"$TMP/big.csv"; for i in $(seq 0 39); do echo "$i,1e200"; done >>"$TMP/big.csv"
@@ -88,6 +100,7 @@ printf 't,av,av\n' >"$TMP/dup.csv"; for i in $(seq 0 19); do echo "$i,1,2"; done
 usage_error "dup.csv:1: column name 'av' appears twice" spectrum --signal vehicle --input "$TMP/dup.csv"
 
 # ---- -o: never a device or a link replaced, never a temporary left ----
+tmps() { ls -a "$1" 2>/dev/null | grep -c '\.tmp[A-Za-z0-9]\{6\}$'; }
 run modes -o /dev/null
 check "-o /dev/null: exit 0, still a character device" [ "$RC" -eq 0 ] && [ -c /dev/null ]
 if [ "$(id -u)" -eq 0 ] && mknod "$TMP/null" c 1 3 2>/dev/null; then
@@ -103,9 +116,20 @@ echo old >"$TMP/target.csv"; ln -s target.csv "$TMP/link.csv"
 run modes --modes 2 -o "$TMP/link.csv"
 check "-o onto a symbolic link: the link stays, its target is written" [ "$RC" -eq 0 ] && [ -L "$TMP/link.csv" ] && \
   grep -q '^n,beta' "$TMP/target.csv"
-ln -s nowhere "$TMP/dangling.csv"
-run modes -o "$TMP/dangling.csv"
-check "-o onto a dangling link: exit 1, one line" [ "$RC" -eq 1 ] && [ "$(wc -l <"$ERR")" -eq 1 ] && [ -L "$TMP/dangling.csv" ]
+ln -s made.csv "$TMP/dangling.csv"
+run modes --modes 2 -o "$TMP/dangling.csv"
+check "-o onto a dangling link: the file it names is made, the link stays" [ "$RC" -eq 0 ] && [ -L "$TMP/dangling.csv" ] && \
+  grep -q '^n,beta' "$TMP/made.csv"
+ln -s no/such/dir/x.csv "$TMP/nowhere.csv"
+run modes -o "$TMP/nowhere.csv"
+check "-o onto a link into a missing folder: exit 1, one line" [ "$RC" -eq 1 ] && [ "$(wc -l <"$ERR")" -eq 1 ]
+"$VBI" modes --modes 1 -o /dev/stderr 2>&1 >/dev/null | cat >"$TMP/pipe.out"
+check "-o /dev/stderr onto a pipe: written through" grep -q '^n,beta' "$TMP/pipe.out"
+"$VBI" modes --modes 1 -o /dev/fd/1 | cat >"$TMP/pipe.out"
+check "-o /dev/fd/1 onto a pipe: written through" grep -q '^n,beta' "$TMP/pipe.out"
+long=$(printf 'a%.0s' $(seq 1 250))
+run modes --modes 1 -o "$TMP/$long.csv"
+check "-o with a 254-byte file name" [ "$RC" -eq 0 ] && [ -s "$TMP/$long.csv" ] && [ "$(tmps "$TMP")" -eq 0 ]
 run modes --modes 2 -o /dev/stdout
 check "-o /dev/stdout writes standard output" [ "$RC" -eq 0 ] && grep -q '^n,beta' "$OUT"
 chmod 640 "$TMP/target.csv"
@@ -113,7 +137,6 @@ run modes -o "$TMP/target.csv"
 check "-o keeps the mode of the file it replaces" [ "$(stat -c %a "$TMP/target.csv")" = 640 ]
 
 # a temporary file exists only while the output is written: kill it then
-tmps() { ls "$1" 2>/dev/null | grep -c '\.tmp[A-Za-z0-9]\{6\}$'; }
 for sig in INT TERM; do
   mkdir -p "$TMP/sig$sig"
   "$VBI" response --dt 2e-6 --at 0.1,0.2,0.3,0.4,0.5 -o "$TMP/sig$sig/r.csv" 2>/dev/null & pid=$!
@@ -126,6 +149,21 @@ done
 mkdir -p "$TMP/xfsz"
 ( ulimit -f 200; "$VBI" response --dt 1e-4 -o "$TMP/xfsz/r.csv"; true ) 2>/dev/null
 check "SIGXFSZ (file size limit) while writing -o: nothing left" [ "$(ls "$TMP/xfsz" | wc -l)" -eq 0 ]
+
+# ---- options that would be ignored are refused, and clashes too ----
+usage_error "--at: the point 0.5 is given twice" response --at 0.5,0.50
+run response --at -0 --dt 0.1
+check "--at -0 is the point 0" [ "$(header "$OUT" | cut -d, -f6)" = "yb@0" ]
+usage_error "--v: not with --param v" sweep --param v --values 1 --v 2
+usage_error "--fv: not with --param kv" sweep --param kv --values 1e9 --fv 3
+usage_error "--min-prominence: only with --blind" identify --signal vehicle --min-prominence 0.5
+usage_error "--method: not with --blind" identify --signal vehicle --blind --method trough
+usage_error "--peaks: not with --blind" identify --signal vehicle --blind --peaks 3
+usage_error "--time-column: only with --input" spectrum --signal vehicle --time-column t
+usage_error "takes no argument" --version x
+usage_error "--values" sweep --param v --values 1:2:1e-300
+usage_error "--after" response --after 1e300
+usage_error "out of the double range" response --at 1e-320
 
 # ---- gnuplot never reads a file name as commands ----
 mkdir -p "$TMP/inj" && cd "$TMP/inj" || exit 1
