@@ -35,7 +35,7 @@ ALL_CFLAGS = $(CFLAGS_BASE) -fopenmp $(PKG_CFLAGS) $(CFLAGS)
 ALL_LIBS   = $(PKG_LIBS) -lm -fopenmp $(LDSAN)
 
 # Library modules, lowest layer first (docs/architecture.md).
-MODULES  := common io roots analytic ode fft paper study
+MODULES  := common io profile roots analytic ode fft paper study
 LIB_SRC  := $(filter-out %/test.c,$(foreach m,$(MODULES),$(wildcard src/$(m)/*.c)))
 CLI_SRC  := $(filter-out src/cli/main.c src/cli/test.c,$(wildcard src/cli/*.c))
 TEST_MOD := $(foreach m,$(MODULES),$(if $(wildcard src/$(m)/test.c),$(m)))

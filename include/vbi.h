@@ -5,6 +5,7 @@
 
 #include "vbi/common.h"
 #include "vbi/io.h"
+#include "vbi/profile.h"
 #include "vbi/roots.h"
 #include "vbi/analytic.h"
 #include "vbi/ode.h"

@@ -1,0 +1,164 @@
+/* Tests of src/profile: ISO 8608 profiles against their target PSD (the
+ * realised PSD of 200 seeds, per octave), reproducibility per seed, the
+ * trigonometric interpolant through every sample, ramps and steps, and
+ * refusals. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <gsl/gsl_errno.h>
+
+#include "../../tests/harness.h"
+#include "vbi/profile.h"
+
+static void test_iso(void) {
+  /* the band [0.1, 3.2]: five octaves, eight harmonics in the lowest */
+  const double nmin = 0.1, nmax = 3.2, dx = 0.125;
+  const int K = 248, seeds = 200;
+  const size_t N = 6400; /* 800 m: 80 bins in the lowest octave */
+  double *psd = malloc((N / 2 + 1) * sizeof *psd), *mean = calloc(N / 2 + 1, sizeof *mean);
+  int st = 0;
+  vbi_profile *p = NULL;
+  for (int s = 0; s < seeds && !st; s++) {
+    st = vbi_profile_iso('C', 1000 + s, nmin, nmax, K, &p, NULL, 0);
+    if (!st) st = vbi_profile_psd(p, 0, dx, N, psd);
+    for (size_t m = 0; !st && m <= N / 2; m++) mean[m] += psd[m] / seeds;
+    vbi_profile_free(p);
+  }
+  th_check(st == 0, "200 ISO class C profiles and their periodograms");
+  double dn = 1.0 / (N * dx), gd = vbi_profile_iso_gd('C');
+  int octaves = 0, bad = 0;
+  for (double lo = nmin; lo < nmax * 0.999; lo *= 2, octaves++) {
+    double hi = fmin(2 * lo, nmax), got = 0;
+    for (size_t m = 0; m <= N / 2; m++) {
+      double n = (double)m * dn;
+      if (n >= lo && n < hi) got += mean[m] * dn;
+    }
+    /* the target's integral over the octave: G_d(n0) n0^2 (1/lo - 1/hi) */
+    double want = gd * 0.01 * (1 / lo - 1 / hi);
+    if (fabs(got - want) > 0.05 * want) bad++;
+    if (fabs(got - want) > 0.05 * want) printf("      octave [%.3g, %.3g) cycles/m: realised %.4g, target %.4g m^2 (%+.2f %%)\n", lo, hi, got, want,
+           100 * (got - want) / want);
+  }
+  th_check(octaves == 5 && bad == 0, "ISO C: the mean realised PSD within 5 %% of the target in every octave (%d off)", bad);
+  free(psd);
+  free(mean);
+  /* class ratios: each four times the one before, A = 16e-6 m^3 */
+  th_check(vbi_profile_iso_gd('A') == 16e-6 && vbi_profile_iso_gd('H') == 262144e-6 && isnan(vbi_profile_iso_gd('I')),
+           "ISO 8608 geometric means, A 16e-6 .. H 262144e-6 m^3");
+  /* the same seed gives the same profile, another seed another one */
+  vbi_profile *a, *b, *c;
+  vbi_profile_iso('B', 42, 0.011, 2.83, 1000, &a, NULL, 0);
+  vbi_profile_iso('B', 42, 0.011, 2.83, 1000, &b, NULL, 0);
+  vbi_profile_iso('B', 43, 0.011, 2.83, 1000, &c, NULL, 0);
+  vbi_profile_info ia, ib, ic;
+  vbi_profile_get_info(a, &ia);
+  vbi_profile_get_info(b, &ib);
+  vbi_profile_get_info(c, &ic);
+  th_check(ia.harmonics == 1000 && memcmp(ia.phase, ib.phase, 1000 * sizeof(double)) == 0 &&
+               memcmp(ia.amp, ib.amp, 1000 * sizeof(double)) == 0,
+           "the same seed: the same profile, bit for bit");
+  th_check(memcmp(ia.phase, ic.phase, 1000 * sizeof(double)) != 0, "another seed: another profile");
+  /* its variance is the PSD's integral over the band, to the midpoint rule */
+  double var = 0;
+  for (size_t k = 0; k < ia.harmonics; k++) var += 0.5 * ia.amp[k] * ia.amp[k];
+  double want = vbi_profile_iso_gd('B') * 0.01 * (1 / 0.011 - 1 / 2.83);
+  th_close(var, want, 0.01, 0, "ISO B over the default band: variance = integral of G_d");
+  vbi_profile_free(a);
+  vbi_profile_free(b);
+  vbi_profile_free(c);
+}
+
+static void test_samples(void) {
+  const size_t N = 257;
+  double r[257], mx = 0;
+  unsigned s = 9;
+  for (size_t i = 0; i < N; i++) {
+    s = s * 1103515245u + 12345u;
+    r[i] = 1e-3 * (((s >> 8) & 0xffff) / 65536.0 - 0.5) + 2e-3 * sin(0.05 * (double)i);
+    mx = fmax(mx, fabs(r[i]));
+  }
+  vbi_profile *p;
+  th_check(vbi_profile_samples(-3.0, 0.25, r, N, &p, NULL, 0) == 0, "a measured profile");
+  double worst = 0;
+  for (size_t i = 0; i < N; i++) {
+    double v[3];
+    vbi_profile_eval(p, -3.0 + 0.25 * (double)i, v);
+    worst = fmax(worst, fabs(v[0] - r[i]));
+  }
+  th_small(worst / mx, 1e-13, "the trigonometric interpolant passes through every sample (rel. %.2g)", worst / mx);
+  double lo, hi;
+  vbi_profile_span(p, &lo, &hi);
+  th_check(lo == -3.0 && fabs(hi - (-3.0 + 257 * 0.25)) < 1e-12, "its span is the record's");
+  vbi_profile_free(p);
+  double even[64];
+  for (int i = 0; i < 64; i++) even[i] = (i % 3) - 1.0;
+  th_check(vbi_profile_samples(0, 0.5, even, 64, &p, NULL, 0) == 0, "an even number of samples (a Nyquist term)");
+  worst = 0;
+  for (int i = 0; i < 64; i++) {
+    double v[3];
+    vbi_profile_eval(p, 0.5 * i, v);
+    worst = fmax(worst, fabs(v[0] - even[i]));
+  }
+  th_small(worst, 1e-13, "... through every sample");
+  vbi_profile_free(p);
+}
+
+static void test_shapes(void) {
+  vbi_profile *p;
+  double v[3];
+  vbi_profile_ramp(0.02, 5, 7, &p, NULL, 0);
+  vbi_profile_eval(p, 4.9, v);
+  th_check(v[0] == 0 && v[1] == 0, "ramp: flat before x1");
+  vbi_profile_eval(p, 6, v);
+  th_check(fabs(v[0] - 0.01) < 1e-17 && fabs(v[1] - 0.01) < 1e-17, "ramp: linear between");
+  vbi_profile_eval(p, 7, v);
+  th_check(v[0] == 0.02 && v[1] == 0, "ramp: h after x2");
+  vbi_profile_free(p);
+  vbi_profile_step(-0.01, 3, &p, NULL, 0);
+  vbi_profile_eval(p, 2.999, v);
+  double before = v[0];
+  vbi_profile_eval(p, 3, v);
+  th_check(before == 0 && v[0] == -0.01, "step: h from x on");
+  vbi_profile_free(p);
+  const double n[2] = {0.5, 2}, A[2] = {1e-3, 2e-4}, ph[2] = {0.3, -1};
+  vbi_profile_harmonics(n, A, ph, 2, &p, NULL, 0);
+  vbi_profile_eval(p, 1.7, v);
+  double want = 1e-3 * cos(2 * M_PI * 0.5 * 1.7 + 0.3) + 2e-4 * cos(2 * M_PI * 2 * 1.7 - 1);
+  double d1 = -1e-3 * M_PI * sin(M_PI * 1.7 + 0.3) - 2e-4 * 4 * M_PI * sin(4 * M_PI * 1.7 - 1);
+  th_close(v[0], want, 1e-14, 0, "harmonics: r");
+  th_close(v[1], d1, 1e-13, 0, "harmonics: r'");
+  vbi_profile *q;
+  th_check(vbi_profile_copy(p, &q) == 0 && vbi_profile_eval(q, 1.7, v) == 0 && fabs(v[0] - want) < 1e-18, "a copy");
+  vbi_profile_free(p);
+  vbi_profile_free(q);
+}
+
+static void test_refusals(void) {
+  vbi_profile *p = (vbi_profile *)1;
+  char why[200];
+  th_check(vbi_profile_iso('J', 1, 0.01, 1, 10, &p, why, sizeof why) == VBI_EINVAL && p == NULL && strncmp(why, "class", 5) == 0,
+           "class J refused (%s)", why);
+  th_check(vbi_profile_iso('A', 1, 1, 0.5, 10, &p, why, sizeof why) == VBI_EINVAL && strncmp(why, "band", 4) == 0,
+           "nmin >= nmax refused");
+  th_check(vbi_profile_iso('A', 1, 0.01, 1, 0, &p, why, sizeof why) == VBI_EINVAL &&
+               vbi_profile_iso('A', 1, 0.01, 1, VBI_PROFILE_MAX_HARMONICS + 1, &p, why, sizeof why) == VBI_EINVAL &&
+               strncmp(why, "harmonics", 9) == 0,
+           "0 harmonics, or past the maximum, refused");
+  double r[3] = {0, 1, 0};
+  th_check(vbi_profile_samples(0, 1, r, 3, &p, why, sizeof why) == VBI_EINVAL, "three samples refused");
+  th_check(vbi_profile_ramp(1, 2, 2, &p, why, sizeof why) == VBI_EINVAL, "a ramp with x1 = x2 refused");
+  const double n[1] = {-1}, A[1] = {1}, ph[1] = {0};
+  th_check(vbi_profile_harmonics(n, A, ph, 1, &p, why, sizeof why) == VBI_EINVAL && strstr(why, "harmonics[0]"),
+           "a negative spatial frequency refused");
+}
+
+int main(void) {
+  gsl_set_error_handler_off();
+  test_iso();
+  test_samples();
+  test_shapes();
+  test_refusals();
+  return th_summary("profile");
+}
