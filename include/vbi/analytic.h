@@ -1,15 +1,35 @@
 /* vbi/analytic.h: the exact closed-form solution of the decoupled VBI model.
  *
- * A damped sprung mass (mv, kv, cv) crosses a damped Euler-Bernoulli beam
- * (L, EI, mbar, xi_b; support bc) at constant speed v, entering at x = 0 at
- * t = 0 and leaving at T = L / v.  Under the paper's assumption |y_v''| << g
- * the bridge modes z_n are forced by the gravity load alone and the vehicle
- * by the bridge motion under it (docs/formulation.md derives the model).
+ * A set of axles crosses a damped Euler-Bernoulli beam (L, EI, mbar, a
+ * damping law; support bc) at constant speed v.  Axle j runs d_j behind
+ * the first and enters x = 0 at t_j = d_j / v; it loads the bridge with its
+ * static load P_j, and may carry a damped sprung mass (a vehicle: m_j, k_j,
+ * c_j) riding on the road profile r(x) and, while on the bridge, on the
+ * bridge under it.  Under the paper's assumption |y_v''| << g the bridge
+ * modes z_n are forced by the static loads alone and every vehicle by the
+ * motion under it.  Without an axle set: one axle carrying the sprung mass
+ * (mv, fv or kv, xi_v or cv) with P = mv g, entering at t = 0 (the paper).
  *
- * Every signal is Re sum_k c_k e^{s_k (t - tau_k)} with tau_k = T for growing
- * terms and 0 otherwise (so |c_k| is the term's largest value on [0, T]),
- * plus, near a resonance, a few confluent terms evaluated without
- * cancellation.  docs/formulation.md derives it.
+ * The equations (x_j(t) = v (t - t_j); u_j the contact point's height):
+ *   z_n'' + 2 xi_n w_n z_n' + w_n^2 z_n = -sum_{j on the bridge} P_j Phi_n(x_j) / (mbar A_n)
+ *   y_k'' + 2 xi_k w_k (y_k' - u_k') + w_k^2 (y_k - u_k) = 0,
+ *   u_j = r(x_j) + sum_n Phi_n(x_j) z_n          (the sum while on the bridge)
+ *   u_j' = v r'(x_j) + sum_n Phi_n(x_j) z_n'     (+ v Phi_n'(x_j) z_n for the
+ *                                                 total contact derivative)
+ * Before x = -approach the road is flat at r(-approach): vehicle k starts
+ * at rest there, y_k = r(-approach), y_k' = 0, at s_k = t_k - approach / v.
+ * Displacements are positive up, from the static equilibrium on flat
+ * ground at height 0.  The contact force a vehicle exerts is
+ * P_j + m_j y_k'' (what the decoupling leaves out of the bridge load).
+ *
+ * The bridge response is the superposition of time-shifted single-load
+ * solutions, merged on every interval between entries and exits into one
+ * sum of exponentials per mode: Re sum_k c_k e^{s_k (t - tau_k)}, tau_k
+ * the interval's end for growing terms and its start otherwise, plus, near
+ * a resonance, a few confluent terms evaluated without cancellation.  Each
+ * vehicle is driven exactly by its forcing on each interval, the road part
+ * (harmonics, ramps: sums of exponentials and polynomials) included.
+ * docs/formulation.md derives it.
  *
  * Use: fill vbi_analytic_params (vbi_analytic_params_default gives the paper
  * baseline), vbi_analytic_build once, then evaluate as often as needed (at
@@ -23,6 +43,7 @@
 #include <stddef.h>
 
 #include "vbi/common.h"
+#include "vbi/profile.h"
 #include "vbi/roots.h"
 
 #ifdef __cplusplus
@@ -52,45 +73,90 @@ const vbi_enum *vbi_quantity_enum(void);
 int vbi_quantity_parse(const char *name, vbi_quantity *q);
 const char *vbi_quantity_name(vbi_quantity q);
 
+/* Most axles in a set. */
+#define VBI_AXLES_MAX 10000
+
+/* One axle of a set: a moving force, or a sprung mass on its wheel. */
+typedef struct {
+  double offset; /* d_j, m behind the first axle's reference (>= 0, increasing) */
+  double load;   /* P_j, static load on the bridge, N (> 0) */
+  double mv;     /* sprung mass, kg; 0: a moving force (the rest unused) */
+  double fv, kv; /* frequency (Hz) or stiffness (N/m): one of them > 0 */
+  double xi_v, cv; /* damping ratio in [0, 1) or damping (N s/m): at most one nonzero */
+} vbi_axle;
+
 typedef struct {
   vbi_bc bc;
   int modes;         /* N, 1..VBI_MODES_MAX */
-  vbi_bridge bridge; /* L (m), EI (N m^2), mbar (kg/m), xi_b */
+  vbi_bridge bridge; /* L (m), EI (N m^2), mbar (kg/m), damping law and ratios */
+  /* The single vehicle of the paper (used when axles is NULL): */
   double mv;         /* vehicle mass, kg */
   double fv;         /* vehicle frequency, Hz; 0 when kv is given */
   double kv;         /* vehicle stiffness, N/m; 0 when fv is given */
   double xi_v;       /* vehicle damping ratio in [0, 1); used when cv == 0 */
   double cv;         /* vehicle damping, N s/m; 0 when xi_v is given */
   double v;          /* speed, m/s */
-  double g;          /* gravitational acceleration, m/s^2 */
+  double g;          /* gravitational acceleration, m/s^2 (the load mv g) */
   vbi_contact contact;
+  /* An axle set (naxles of them, 1..VBI_AXLES_MAX), or NULL for the single
+   * vehicle above.  Read by vbi_analytic_build, which keeps a copy. */
+  const vbi_axle *axles;
+  size_t naxles;
+  /* The road profile every vehicle rides, or NULL for a smooth road.  A
+   * sampled profile must cover [-approach, L]. */
+  const vbi_profile *profile;
+  double approach; /* m of profile before the bridge (>= 0; 0: the paper) */
+  /* s past the last exit the record runs (>= 0): the window the free
+   * vibration on a rough road is prepared for (evaluation later than the
+   * last exit + max(after, T) is refused when there is a profile). */
+  double after;
 } vbi_analytic_params;
 
 /* Derived quantities of a valid parameter set. */
 typedef struct {
-  double kv, cv;   /* N/m, N s/m */
+  double kv, cv;   /* N/m, N s/m (vehicle 1; 0 when there is none) */
   double omega_v;  /* rad/s */
   double fv;       /* Hz */
   double xi_v;
   double T;        /* crossing time L / v, s */
+  size_t axles;    /* axles in the set (1 without one) */
+  size_t vehicles; /* sprung axles */
+  double t_exit;   /* the last axle's exit, d_last / v + T, s */
 } vbi_analytic_info;
+
+/* An axle of a valid parameter set, resolved. */
+typedef struct {
+  double offset, load;  /* m, N */
+  double mv;            /* kg; 0 for a moving force */
+  double kv, cv, omega_v, fv, xi_v;
+  double t_entry;       /* d_j / v, s */
+  double t_start;       /* t_entry - approach / v: where it starts at rest */
+  long vehicle;         /* its vehicle's index (0-based), -1 for a moving force */
+} vbi_axle_info;
 
 /* The paper baseline (docs/formulation.md, section 0): ff, 10 modes,
  * partial contact. */
 void vbi_analytic_params_default(vbi_analytic_params *p);
 
 /* VBI_SUCCESS or VBI_EINVAL.  Checks: bc, modes and bridge as in
- * vbi_roots_bridge_why; mv, v, g > 0; exactly one of fv > 0 or kv > 0; not
- * both xi_v and cv nonzero; xi_v in [0, 1) (also when derived from cv);
- * contact valid; every derived quantity (kv, cv, omega_v, T) a finite
- * number > 0 (>= 0 for cv). */
+ * vbi_roots_bridge_why; v > 0; contact valid; T = L / v finite > 0;
+ * without an axle set: mv, g > 0, exactly one of fv > 0 or kv > 0, not
+ * both xi_v and cv nonzero, xi_v in [0, 1) (also when derived from cv);
+ * with one ("axles[j].offset" ...): 1..VBI_AXLES_MAX axles, offsets finite,
+ * >= 0 and strictly increasing, loads finite > 0, and for a sprung axle the
+ * same vehicle checks; approach and after finite >= 0; a sampled profile
+ * covering [-approach, L]; every derived quantity finite. */
 int vbi_analytic_params_check(const vbi_analytic_params *p);
 /* The same, with the first reason written to buf (see vbi/common.h: it
  * starts with the field, "bridge.xi_b: must be in [0, 1) (got 1)"; "" when
  * valid).  buf may be NULL. */
 int vbi_analytic_params_why(const vbi_analytic_params *p, char *buf, size_t size);
-/* Derived kv, cv, omega_v, xi_v and T of valid parameters. */
+/* Derived quantities of valid parameters. */
 int vbi_analytic_params_info(const vbi_analytic_params *p, vbi_analytic_info *info);
+/* Axle j (0-based, < info.axles) of valid parameters. */
+int vbi_analytic_params_axle(const vbi_analytic_params *p, size_t j, vbi_axle_info *out);
+/* The axle index of vehicle k (0-based, < info.vehicles). */
+int vbi_analytic_params_vehicle_axle(const vbi_analytic_params *p, size_t k, size_t *axle);
 
 /* The parameters a study may vary one at a time (vbi sweep, scenario
  * files), with the name users give them and the C field they set. */
@@ -138,20 +204,27 @@ typedef struct {
   double y, v, a;
 } vbi_state;
 
-/* Vehicle at time t >= 0.  For t > T the vehicle runs on rigid ground
- * (free vibration from its state at T).  VBI_ERANGE if not finite. */
+/* Vehicle 1 (the first sprung axle) at time t >= 0; VBI_EINVAL when
+ * there is none.  After its exit it runs on rigid ground (free vibration
+ * from its state at exit, and the road).  VBI_ERANGE if not finite. */
 int vbi_analytic_vehicle_at(const vbi_analytic *s, double t, vbi_state *out);
-/* Bridge at x in [0, L] and t >= 0 (free vibration after T). */
+/* Vehicle k (0-based, < info.vehicles) at time t >= 0. */
+int vbi_analytic_vehicle_k_at(const vbi_analytic *s, size_t k, double t, vbi_state *out);
+/* Bridge at x in [0, L] and t >= 0 (free vibration after the last exit). */
 int vbi_analytic_bridge_at(const vbi_analytic *s, double x, double t,
                            vbi_state *out);
+/* Axle j of s, resolved (as vbi_analytic_params_axle). */
+int vbi_analytic_get_axle(const vbi_analytic *s, size_t j, vbi_axle_info *out);
+/* The profile s was built with (its own copy), or NULL. */
+const vbi_profile *vbi_analytic_get_profile(const vbi_analytic *s);
 
 /* Caller arrays for a grid; any pointer may be NULL when not wanted. */
 typedef struct {
   double *y, *v, *a;
 } vbi_signal;
 
-/* The fast path: samples t_k = k dt, k = 0..n-1 (dt > 0), of the vehicle
- * (veh, may be NULL) and of the bridge at npts points x[] (out[p] for point
+/* The fast path: samples t_k = k dt, k = 0..n-1 (dt > 0), of vehicle 1
+ * (veh, may be NULL; VBI_EINVAL when given and there is none) and of the bridge at npts points x[] (out[p] for point
  * p), evaluated by a recurrence re-anchored every block of samples.
  * VBI_EINVAL for a bad dt or point, VBI_ENOMEM, VBI_ERANGE when a sample
  * is not finite (the arrays then hold partial results). */
@@ -164,6 +237,46 @@ int vbi_analytic_grid(const vbi_analytic *s, double dt, size_t n,
 int vbi_analytic_grid_direct(const vbi_analytic *s, double dt, size_t n,
                              vbi_signal *veh, size_t npts, const double *x,
                              vbi_signal *out);
+
+/* The grid of every vehicle: veh is NULL or an array of info.vehicles
+ * signals (veh[k] for vehicle k; entries with NULL pointers are skipped). */
+int vbi_analytic_grid_vehicles(const vbi_analytic *s, double dt, size_t n, vbi_signal *veh,
+                               size_t npts, const double *x, vbi_signal *out);
+/* The part of the grid that mode m (1..N) gives (the bridge's and each
+ * vehicle's response to it), or, for m = 0, the road's part of the
+ * vehicles (zero on the bridge): the sum over m = 0..N is the grid. */
+int vbi_analytic_grid_mode(const vbi_analytic *s, int m, double dt, size_t n, vbi_signal *veh,
+                           size_t npts, const double *x, vbi_signal *out);
+
+/* An output of a solution: vehicle k, or the bridge at x, and a quantity. */
+typedef struct {
+  int bridge;      /* 0: vehicle `vehicle`; 1: the bridge at x */
+  size_t vehicle;  /* 0-based */
+  double x;        /* m, in [0, L] */
+  vbi_quantity quantity;
+} vbi_analytic_output;
+
+/* Derivative order k (0..3) of an output's displacement at t >= 0 (so
+ * k = 2 is its acceleration, k = 3 the jerk); at an entry or exit, where
+ * accelerations jump, the value of the interval that ends there. */
+int vbi_analytic_output_at(const vbi_analytic *s, const vbi_analytic_output *o, double t, int k,
+                           double *value);
+
+/* Extrema of an output over a record. */
+typedef struct {
+  double max, t_max; /* the largest value and its time, s */
+  double min, t_min;
+} vbi_peaks;
+
+/* The exact extrema of an output on [t0, t1] (0 <= t0 < t1): samples dt
+ * apart (dt > 0) bracket every local extremum wider than about 2 dt, whose
+ * time is then found by Brent's method (GSL) on the output's derivative
+ * to 1e-12 s; entries, exits and the ends of the record are candidates
+ * too (accelerations jump there).  The result is never below the largest
+ * sample.  VBI_EINVAL for a bad output or times, VBI_ERANGE, VBI_ENOCONV
+ * if a root search fails. */
+int vbi_analytic_peaks(const vbi_analytic *s, const vbi_analytic_output *o, double t0, double t1,
+                       double dt, vbi_peaks *out);
 
 /* Categories of the terms of the vehicle response (the paper's five and
  * the non-periodic drift). */
@@ -192,7 +305,8 @@ typedef struct {
   int confluent;              /* 1 for a resonant (confluent) group */
 } vbi_term;
 
-/* The terms of the vehicle response on the bridge, sorted by frequency.
+/* The terms of vehicle 1's response on its first interval on the bridge
+ * (the whole crossing for a single vehicle), sorted by frequency.
  * Writes up to cap terms; *count receives the total number. */
 int vbi_analytic_vehicle_terms(const vbi_analytic *s, vbi_term *terms,
                                size_t cap, size_t *count);

@@ -50,8 +50,10 @@ typedef struct {
  * limit and no progress callback. */
 void vbi_ode_options_default(vbi_ode_options *opt);
 
-/* Same outputs and sampling as vbi_analytic_grid: t_k = k dt, k < n; for
- * t > T the bridge vibrates freely and the vehicle runs on rigid ground.
+/* Same outputs and sampling as vbi_analytic_grid: t_k = k dt, k < n, of
+ * vehicle 1 (veh; VBI_EINVAL when given and there is none) and the bridge;
+ * after the last exit the bridge vibrates freely, and after its own exit
+ * each vehicle runs on rigid ground (with the road profile).
  * VBI_EINVAL for invalid parameters, tolerance, dt or points; VBI_ENOMEM;
  * VBI_EMAXITER at the step limit; VBI_ENOCONV when GSL's stepper fails;
  * VBI_ERANGE when the state stops being finite.  On failure the arrays
@@ -59,6 +61,11 @@ void vbi_ode_options_default(vbi_ode_options *opt);
 int vbi_ode_solve(const vbi_analytic_params *p, const vbi_ode_options *opt,
                   double dt, size_t n, vbi_signal *veh, size_t npts,
                   const double *x, vbi_signal *out);
+
+/* The same for every vehicle: veh is NULL or an array of info.vehicles
+ * signals (veh[k] for vehicle k; NULL pointers inside are skipped). */
+int vbi_ode_solve_vehicles(const vbi_analytic_params *p, const vbi_ode_options *opt, double dt,
+                           size_t n, vbi_signal *veh, size_t npts, const double *x, vbi_signal *out);
 
 #ifdef __cplusplus
 }

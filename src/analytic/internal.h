@@ -16,4 +16,8 @@ struct vbi_analytic {
   vbi__series vehicle_after; /* y_v(t) for t > T (rigid ground) */
 };
 
+/* Axle count and axle j of parameters, unchecked (params.c). */
+size_t vbi__params_naxles(const vbi_analytic_params *p);
+void vbi__params_axle(const vbi_analytic_params *p, size_t j, vbi_axle_info *a);
+
 #endif

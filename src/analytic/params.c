@@ -2,10 +2,10 @@
  * a reason naming the field, the derived vehicle quantities, and the
  * fields a study may vary. */
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 
-#include "../common/internal.h"
-#include "vbi/analytic.h"
+#include "internal.h"
 
 VBI__ENUM_DEFINE(vbi_contact, vbi_contact, "contact model", VBI_CONTACT_MAP)
 VBI__ENUM_DEFINE(vbi_quantity, vbi_quantity, "quantity", VBI_QUANTITY_MAP)
@@ -30,24 +30,126 @@ void vbi_analytic_params_default(vbi_analytic_params *p) {
   p->contact = VBI_CONTACT_PARTIAL;
 }
 
-/* Unchecked: the formulas only (params_why calls it on checked inputs). */
+/* The sprung-mass quantities of (mv, fv, kv, xi_v, cv), unchecked. */
+static void sprung_of(double mv, double fv, double kv, double xi_v, double cv, vbi_axle_info *a) {
+  if (fv > 0) {
+    a->omega_v = 2.0 * M_PI * fv;
+    a->kv = mv * a->omega_v * a->omega_v;
+  } else {
+    a->kv = kv;
+    a->omega_v = sqrt(kv / mv);
+  }
+  a->fv = a->omega_v / (2.0 * M_PI);
+  if (cv > 0) {
+    a->cv = cv;
+    a->xi_v = cv / (2.0 * mv * a->omega_v);
+  } else {
+    a->xi_v = xi_v;
+    a->cv = 2.0 * mv * a->omega_v * xi_v;
+  }
+}
+
+size_t vbi__params_naxles(const vbi_analytic_params *p) { return p->axles ? p->naxles : 1; }
+
+/* Axle j, unchecked: the formulas only (params_why calls it on checked
+ * fields). */
+void vbi__params_axle(const vbi_analytic_params *p, size_t j, vbi_axle_info *a) {
+  memset(a, 0, sizeof *a);
+  if (!p->axles) {
+    a->load = p->mv * p->g;
+    a->mv = p->mv;
+    sprung_of(p->mv, p->fv, p->kv, p->xi_v, p->cv, a);
+    a->vehicle = 0;
+  } else {
+    const vbi_axle *x = &p->axles[j];
+    a->offset = x->offset;
+    a->load = x->load;
+    a->vehicle = -1;
+    if (x->mv > 0) {
+      a->mv = x->mv;
+      sprung_of(x->mv, x->fv, x->kv, x->xi_v, x->cv, a);
+      long k = 0;
+      for (size_t i = 0; i < j; i++) k += p->axles[i].mv > 0;
+      a->vehicle = k;
+    }
+  }
+  a->t_entry = a->offset / p->v;
+  a->t_start = a->t_entry - p->approach / p->v;
+}
+
 static void info_of(const vbi_analytic_params *p, vbi_analytic_info *in) {
-  if (p->fv > 0) {
-    in->omega_v = 2.0 * M_PI * p->fv;
-    in->kv = p->mv * in->omega_v * in->omega_v;
-  } else {
-    in->kv = p->kv;
-    in->omega_v = sqrt(p->kv / p->mv);
-  }
-  in->fv = in->omega_v / (2.0 * M_PI);
-  if (p->cv > 0) {
-    in->cv = p->cv;
-    in->xi_v = p->cv / (2.0 * p->mv * in->omega_v);
-  } else {
-    in->xi_v = p->xi_v;
-    in->cv = 2.0 * p->mv * in->omega_v * p->xi_v;
-  }
+  memset(in, 0, sizeof *in);
   in->T = p->bridge.L / p->v;
+  in->axles = vbi__params_naxles(p);
+  int first = 1;
+  for (size_t j = 0; j < in->axles; j++) {
+    vbi_axle_info a;
+    vbi__params_axle(p, j, &a);
+    if (a.vehicle < 0) continue;
+    in->vehicles++;
+    if (first) {
+      in->kv = a.kv;
+      in->cv = a.cv;
+      in->omega_v = a.omega_v;
+      in->fv = a.fv;
+      in->xi_v = a.xi_v;
+      first = 0;
+    }
+  }
+  in->t_exit = (p->axles ? p->axles[in->axles - 1].offset : 0.0) / p->v + in->T;
+}
+
+/* The sprung-mass checks, with the fields named prefix + "mv", ... */
+static int sprung_why(const char *pre, double mv, double fv, double kv, double xi_v, double cv,
+                      char *buf, size_t size) {
+  if (!vbi__positive(mv))
+    return vbi__why(buf, size, VBI_EINVAL, "%smv: must be a finite number > 0 (got %g)", pre, mv);
+  if (!isfinite(fv) || fv < 0)
+    return vbi__why(buf, size, VBI_EINVAL, "%sfv: must be a finite number > 0 (got %g)", pre, fv);
+  if (!isfinite(kv) || kv < 0)
+    return vbi__why(buf, size, VBI_EINVAL, "%skv: must be a finite number > 0 (got %g)", pre, kv);
+  if (fv > 0 && kv > 0) return vbi__why(buf, size, VBI_EINVAL, "%sfv and %skv: give one, not both", pre, pre);
+  if (!(fv > 0) && !(kv > 0))
+    return vbi__why(buf, size, VBI_EINVAL, "%sfv and %skv: one of them must be > 0 (both are 0)", pre, pre);
+  if (!isfinite(cv) || cv < 0)
+    return vbi__why(buf, size, VBI_EINVAL, "%scv: must be a finite number >= 0 (got %g)", pre, cv);
+  if (!isfinite(xi_v) || xi_v < 0 || xi_v >= 1)
+    return vbi__why(buf, size, VBI_EINVAL, "%sxi_v: must be in [0, 1) (got %g)", pre, xi_v);
+  if (xi_v != 0 && cv != 0) return vbi__why(buf, size, VBI_EINVAL, "%sxi_v and %scv: give one, not both", pre, pre);
+  vbi_axle_info a;
+  sprung_of(mv, fv, kv, xi_v, cv, &a);
+  if (!vbi__positive(a.omega_v) || !vbi__positive(a.kv))
+    return vbi__why(buf, size, VBI_EINVAL, "%s%s: gives a vehicle stiffness or frequency out of range", pre,
+                    fv > 0 ? "fv" : "kv");
+  if (!isfinite(a.cv) || !(a.xi_v < 1))
+    return vbi__why(buf, size, VBI_EINVAL, "%scv: gives a vehicle damping ratio %g, not in [0, 1)", pre, a.xi_v);
+  return VBI_SUCCESS;
+}
+
+static int axles_why(const vbi_analytic_params *p, char *buf, size_t size) {
+  if (p->naxles < 1 || p->naxles > VBI_AXLES_MAX)
+    return vbi__why(buf, size, VBI_EINVAL, "naxles: must be in 1..%d (got %zu)", VBI_AXLES_MAX, p->naxles);
+  for (size_t j = 0; j < p->naxles; j++) {
+    const vbi_axle *a = &p->axles[j];
+    if (!isfinite(a->offset) || a->offset < 0)
+      return vbi__why(buf, size, VBI_EINVAL, "axles[%zu].offset: must be a finite number >= 0 (got %g)", j,
+                      a->offset);
+    if (j > 0 && !(a->offset > p->axles[j - 1].offset))
+      return vbi__why(buf, size, VBI_EINVAL,
+                      "axles[%zu].offset: offsets must increase strictly (%g after %g)", j, a->offset,
+                      p->axles[j - 1].offset);
+    if (!vbi__positive(a->load))
+      return vbi__why(buf, size, VBI_EINVAL, "axles[%zu].load: must be a finite number > 0 (got %g)", j, a->load);
+    if (!isfinite(a->mv) || a->mv < 0)
+      return vbi__why(buf, size, VBI_EINVAL, "axles[%zu].mv: must be a finite number >= 0 (got %g)", j, a->mv);
+    if (a->mv > 0) {
+      char pre[48];
+      snprintf(pre, sizeof pre, "axles[%zu].", j);
+      int st = sprung_why(pre, a->mv, a->fv, a->kv, a->xi_v, a->cv, buf, size);
+      if (st) return st;
+    }
+  }
+  return VBI_SUCCESS;
 }
 
 int vbi_analytic_params_why(const vbi_analytic_params *p, char *buf, size_t size) {
@@ -55,40 +157,38 @@ int vbi_analytic_params_why(const vbi_analytic_params *p, char *buf, size_t size
   if (!p) return vbi__why(buf, size, VBI_EINVAL, "params: none given");
   int st = vbi_roots_bridge_why(p->bc, &p->bridge, p->modes, buf, size);
   if (st) return st;
-  static const struct {
-    const char *name;
-    size_t off;
-  } pos[3] = {{"mv", offsetof(vbi_analytic_params, mv)},
-              {"v", offsetof(vbi_analytic_params, v)},
-              {"g", offsetof(vbi_analytic_params, g)}};
-  for (int i = 0; i < 3; i++) {
-    double x = *(const double *)((const char *)p + pos[i].off);
-    if (!vbi__positive(x))
-      return vbi__why(buf, size, VBI_EINVAL, "%s: must be a finite number > 0 (got %g)", pos[i].name, x);
+  if (!vbi__positive(p->v)) return vbi__why(buf, size, VBI_EINVAL, "v: must be a finite number > 0 (got %g)", p->v);
+  if (!p->axles) {
+    if (!vbi__positive(p->mv))
+      return vbi__why(buf, size, VBI_EINVAL, "mv: must be a finite number > 0 (got %g)", p->mv);
+    if (!vbi__positive(p->g)) return vbi__why(buf, size, VBI_EINVAL, "g: must be a finite number > 0 (got %g)", p->g);
+    if ((st = sprung_why("", p->mv, p->fv, p->kv, p->xi_v, p->cv, buf, size))) return st;
+  } else if ((st = axles_why(p, buf, size))) {
+    return st;
   }
-  if (!isfinite(p->fv) || p->fv < 0)
-    return vbi__why(buf, size, VBI_EINVAL, "fv: must be a finite number > 0 (got %g)", p->fv);
-  if (!isfinite(p->kv) || p->kv < 0)
-    return vbi__why(buf, size, VBI_EINVAL, "kv: must be a finite number > 0 (got %g)", p->kv);
-  if (p->fv > 0 && p->kv > 0) return vbi__why(buf, size, VBI_EINVAL, "fv and kv: give one, not both");
-  if (!(p->fv > 0) && !(p->kv > 0))
-    return vbi__why(buf, size, VBI_EINVAL, "fv and kv: one of them must be > 0 (both are 0)");
-  if (!isfinite(p->cv) || p->cv < 0)
-    return vbi__why(buf, size, VBI_EINVAL, "cv: must be a finite number >= 0 (got %g)", p->cv);
-  if (!isfinite(p->xi_v) || p->xi_v < 0 || p->xi_v >= 1)
-    return vbi__why(buf, size, VBI_EINVAL, "xi_v: must be in [0, 1) (got %g)", p->xi_v);
-  if (p->xi_v != 0 && p->cv != 0) return vbi__why(buf, size, VBI_EINVAL, "xi_v and cv: give one, not both");
   if (!vbi__enum_valid(vbi_contact_enum(), (int)p->contact))
     return vbi__why(buf, size, VBI_EINVAL, "contact: unknown contact model (%d)", (int)p->contact);
+  if (!isfinite(p->approach) || p->approach < 0)
+    return vbi__why(buf, size, VBI_EINVAL, "approach: must be a finite number >= 0 (got %g)", p->approach);
+  if (!isfinite(p->after) || p->after < 0)
+    return vbi__why(buf, size, VBI_EINVAL, "after: must be a finite number >= 0 (got %g)", p->after);
   vbi_analytic_info in;
   info_of(p, &in);
-  if (!vbi__positive(in.omega_v) || !vbi__positive(in.kv))
-    return vbi__why(buf, size, VBI_EINVAL, "%s: gives a vehicle stiffness or frequency out of range",
-                    p->fv > 0 ? "fv" : "kv");
-  if (!isfinite(in.cv) || !(in.xi_v < 1))
-    return vbi__why(buf, size, VBI_EINVAL, "cv: gives a vehicle damping ratio %g, not in [0, 1)", in.xi_v);
   if (!vbi__positive(in.T))
     return vbi__why(buf, size, VBI_EINVAL, "bridge.L and v: give a crossing time L/v out of range (%g s)", in.T);
+  if (!isfinite(in.t_exit + p->after) || !isfinite(p->approach / p->v))
+    return vbi__why(buf, size, VBI_EINVAL, "axles, approach, after and v: give a record out of range");
+  if (p->profile) {
+    double lo, hi;
+    if ((st = vbi_profile_span(p->profile, &lo, &hi)))
+      return vbi__why(buf, size, VBI_EINVAL, "profile: not a valid profile");
+    /* the trigonometric interpolant repeats past its samples: they must
+     * cover everything a vehicle rides on the way in and over the bridge */
+    if (lo > -p->approach || hi < p->bridge.L)
+      return vbi__why(buf, size, VBI_EINVAL,
+                      "profile: the samples cover x in [%g, %g] m, shorter than the approach and bridge [%g, %g] m",
+                      lo, hi, -p->approach, p->bridge.L);
+  }
   return VBI_SUCCESS;
 }
 
@@ -97,9 +197,28 @@ int vbi_analytic_params_check(const vbi_analytic_params *p) {
 }
 
 int vbi_analytic_params_info(const vbi_analytic_params *p, vbi_analytic_info *in) {
-  if (!p || !in) return VBI_EINVAL;
+  if (!p || !in || vbi_analytic_params_check(p)) return VBI_EINVAL;
   info_of(p, in);
   return VBI_SUCCESS;
+}
+
+int vbi_analytic_params_axle(const vbi_analytic_params *p, size_t j, vbi_axle_info *out) {
+  if (!p || !out || vbi_analytic_params_check(p) || j >= vbi__params_naxles(p)) return VBI_EINVAL;
+  vbi__params_axle(p, j, out);
+  return VBI_SUCCESS;
+}
+
+int vbi_analytic_params_vehicle_axle(const vbi_analytic_params *p, size_t k, size_t *axle) {
+  if (!p || !axle || vbi_analytic_params_check(p)) return VBI_EINVAL;
+  size_t J = vbi__params_naxles(p), seen = 0;
+  for (size_t j = 0; j < J; j++) {
+    int sprung = p->axles ? p->axles[j].mv > 0 : 1;
+    if (sprung && seen++ == k) {
+      *axle = j;
+      return VBI_SUCCESS;
+    }
+  }
+  return VBI_EINVAL;
 }
 
 const char *vbi_field_path(vbi_field f) {
