@@ -1,15 +1,40 @@
-/* GSL odeiv2 integration of the VBI equations (see vbi/ode.h).
+/* GSL odeiv2 integration of the VBI equations (see vbi/ode.h and the model
+ * at the top of vbi/analytic.h).
  *
- * State on the bridge: z_n, z_n' (n = 1..N), w = y_v - u, w', where
- * u(t) = sum Phi_n(vt) z_n is the bridge under the wheel.  With
- *   a_v = -2 xi_v w_v (w' + [partial] sum v Phi_n'(vt) z_n) - w_v^2 w,
- *   z_n'' = -2 xi_n w_n z_n' - w_n^2 z_n - mv (g + [coupled] a_v) Phi_n(vt) / (mbar A_n),
- *   w'' = a_v - u'',  u'' = sum v^2 Phi_n'' z_n + 2 v Phi_n' z_n' + Phi_n z_n''.
- * After T: z_n free, and the vehicle in plain coordinates on rigid ground.
+ * State: z_n, z_n' (n = 1..N), then for every vehicle k  q_k = y_k - u_k,
+ * q_k', with u_k the full height of its contact point: the road r(x_j) and,
+ * while the axle is on the bridge, the deck under it, ub = sum Phi_n(x_j) z_n.
+ * Measuring from the whole contact point (not the deck alone) keeps q small
+ * on a rough road too: a stiff suspension follows the road closely, and its
+ * acceleration -2 xi w (q' + ...) - w^2 q is then not the difference of two
+ * large numbers; nor does the road (r, r') enter the vehicle's force at all,
+ * only r'' in q'' = a - u'':
+ *   a_k  = -2 xi_k w_k (q_k' + [partial, on the bridge] v sum Phi_n'(x_j) z_n) - w_k^2 q_k,
+ *   z_n'' = -2 xi_n w_n z_n' - w_n^2 z_n - sum_{j on} (P_j + [coupled] m_j a_k) Phi_n(x_j) / (mbar A_n),
+ *   q_k'' = a_k - v^2 r''(x_j) - [on] sum (v^2 Phi_n'' z_n + 2 v Phi_n' z_n' + Phi_n z_n'').
+ *
+ * The right-hand side is smooth between breakpoints: every vehicle start,
+ * entry, exit, and every ramp corner or step a vehicle passes.  The record
+ * is integrated piecewise between them (and the samples), with the driver
+ * reset at each, and the state mapped across: y and y' are continuous
+ * (except y' at a step, below), so q, q' are rebased on the contact point's
+ * definition after the breakpoint.  Which axles are on the bridge, and which
+ * piece of the ramp a wheel is on, is state set at the breakpoints, never
+ * decided from x = v (t - t_j), which rounding can put on the wrong side.
+ * A sample on a breakpoint holds the interval that ends there (as
+ * vbi_analytic_output_at does).  Before its start a vehicle's state is
+ * frozen (it rests at r(-approach)); an exit from a cantilever's moving tip
+ * drops the contact point by ub(L) with no impulse, as the model's u' has
+ * none.
+ *
+ * A step of height h under a damped wheel: u' holds h delta(t - t_s), so
+ * integrating y'' = -2 xi w (y' - u') - w^2 (y - u) across it gives
+ * [y'] = 2 xi w h, y continuous; then q jumps by -h and q' by 2 xi w h.
  */
 #include "vbi/ode.h"
 
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include <gsl/gsl_errno.h>
@@ -17,12 +42,46 @@
 
 #include "../common/internal.h"
 
+/* Breakpoint kinds, in the order ties are applied: a vehicle starts before
+ * its axle can enter at the same instant (approach 0). */
+enum { EV_START, EV_ENTRY, EV_ROAD, EV_EXIT };
+
 typedef struct {
-  const vbi_analytic_params *p;
-  vbi_analytic_info info;
+  double t;
+  int kind;
+  int which;    /* EV_ROAD: 0 the ramp's start or the step, 1 the ramp's end */
+  size_t index; /* vehicle (start, road) or axle (entry, exit) */
+} event_t;
+
+typedef struct {
+  size_t axle;
+  double m, omega, xi, t_entry, t_start;
+} veh_t;
+
+typedef struct {
   const vbi_roots_mode *m;
-  int N, coupled, after;
-  double *phi; /* scratch: 3 N (Phi, Phi', Phi'' at vt) */
+  int N, coupled, partial;
+  double v, L;
+  const vbi_axle_info *ax; /* every axle, resolved */
+  const veh_t *veh;
+  size_t V;
+  double *inv_mA;          /* 1 / (mbar A_n) */
+  /* The axles on the bridge are [lo, hi): offsets increase and all run at
+   * v, so they enter and leave in index order.  Their mode shapes at the
+   * last right-hand side are kept in a ring of cap slots (axle j in slot
+   * j % cap; cap is the most that are ever on at once). */
+  size_t lo, hi, cap;
+  double *ring;            /* 3 N cap: Phi, Phi', Phi'' per mode */
+  double *g;               /* scratch: N modal forces */
+  double *acc;             /* V: each vehicle's acceleration at the last rhs */
+  int *started;            /* V */
+  int *piece;              /* V: road breakpoints behind the wheel */
+  /* The road */
+  const vbi_profile *prof;
+  double approach, h, x1, x2; /* the ramp or step (h = 0: none) */
+  int nbreak;                 /* 0, 1 (a step) or 2 (a ramp's corners) */
+  int piece0;                 /* breakpoints at or before -approach */
+  double rest;                /* r(-approach): every vehicle's height before it starts */
 } sys_t;
 
 void vbi_ode_options_default(vbi_ode_options *o) {
@@ -32,95 +91,214 @@ void vbi_ode_options_default(vbi_ode_options *o) {
   o->coupled = 1;
 }
 
-/* Mode shapes at the contact point x = v t. */
-static int contact_shapes(const sys_t *S, double t) {
-  double x = S->p->v * t;
+/* Mode shapes Phi, Phi', Phi'' at x into ph (3 N). */
+static int shapes(const sys_t *S, double x, double *ph) {
   for (int n = 0; n < S->N; n++) {
     double d[4];
-    int st = vbi_roots_phi(&S->m[n].shape, S->p->bridge.L, x, d);
+    int st = vbi_roots_phi(&S->m[n].shape, S->L, x, d);
     if (st) return st;
-    S->phi[3 * n] = d[0];
-    S->phi[3 * n + 1] = d[1];
-    S->phi[3 * n + 2] = d[2];
+    ph[3 * n] = d[0];
+    ph[3 * n + 1] = d[1];
+    ph[3 * n + 2] = d[2];
   }
   return VBI_SUCCESS;
 }
 
-/* The bridge under the wheel, u, and its total rate du/dt. */
-static void contact_state(const sys_t *S, const double *y, double *u, double *ud) {
-  double v = S->p->v;
-  *u = *ud = 0;
-  for (int n = 0; n < S->N; n++) {
-    *u += S->phi[3 * n] * y[2 * n];
-    *ud += v * S->phi[3 * n + 1] * y[2 * n] + S->phi[3 * n] * y[2 * n + 1];
+/* The ramp or step part of r, r' on piece pc (breakpoints passed). */
+static void ramp_part(const sys_t *S, int pc, double x, double *r, double *r1) {
+  *r = *r1 = 0;
+  if (S->nbreak == 1) {
+    if (pc >= 1) *r = S->h;
+  } else if (S->nbreak == 2) {
+    if (pc == 1) {
+      *r1 = S->h / (S->x2 - S->x1);
+      *r = *r1 * (x - S->x1);
+    } else if (pc >= 2) {
+      *r = S->h;
+    }
   }
 }
 
-/* Vehicle acceleration on the bridge from the state. */
-static double vehicle_accel(const sys_t *S, const double *y) {
-  double wv = S->info.omega_v, xv = S->info.xi_v, v = S->p->v;
-  const double *w = y + 2 * S->N;
+/* The piece vbi_profile_eval takes at x (its corners from the right). */
+static int piece_of(const sys_t *S, double x) {
+  if (S->nbreak == 0) return 0;
+  if (S->nbreak == 1) return x >= S->x1;
+  return (x >= S->x1) + (x >= S->x2);
+}
+
+/* r, r', r'' of the road at x on piece pc: the profile's value, with its
+ * ramp or step part taken from pc rather than from x (they differ only
+ * when x lies within rounding of a corner, or on it). */
+static int road(const sys_t *S, double x, int pc, double r[3]) {
+  r[0] = r[1] = r[2] = 0;
+  if (!S->prof) return VBI_SUCCESS;
+  x = fmax(x, -S->approach); /* flat before the approach: only rounding gets here */
+  int st = vbi_profile_eval(S->prof, x, r);
+  if (st) return st;
+  int px = piece_of(S, x);
+  if (px != pc) {
+    double a, a1, b, b1;
+    ramp_part(S, px, x, &a, &a1);
+    ramp_part(S, pc, x, &b, &b1);
+    r[0] += b - a;
+    r[1] += b1 - a1;
+  }
+  return VBI_SUCCESS;
+}
+
+static int on_bridge(const sys_t *S, size_t j) { return j >= S->lo && j < S->hi; }
+
+static double *slot(const sys_t *S, size_t j) { return S->ring + 3 * (size_t)S->N * (j % S->cap); }
+
+/* Vehicle k's acceleration on the bridge (ph: the shapes under it). */
+static double accel_on(const sys_t *S, size_t k, const double *y, const double *ph) {
+  const veh_t *V = &S->veh[k];
+  const double *w = y + 2 * (size_t)S->N + 2 * k;
   double rel = w[1];
-  if (S->p->contact == VBI_CONTACT_PARTIAL)
-    for (int n = 0; n < S->N; n++) rel += v * S->phi[3 * n + 1] * y[2 * n];
-  return -2.0 * xv * wv * rel - wv * wv * w[0];
+  if (S->partial)
+    for (int n = 0; n < S->N; n++) rel += S->v * ph[3 * n + 1] * y[2 * n];
+  return -2.0 * V->xi * V->omega * rel - V->omega * V->omega * w[0];
 }
 
 static int rhs(double t, const double *y, double *f, void *params) {
   sys_t *S = params;
   int N = S->N;
-  double wv = S->info.omega_v, xv = S->info.xi_v, v = S->p->v;
-  if (S->after) {
-    for (int n = 0; n < N; n++) {
-      const vbi_roots_mode *m = &S->m[n];
-      f[2 * n] = y[2 * n + 1];
-      f[2 * n + 1] = -2 * m->xi * m->omega * y[2 * n + 1] - m->omega * m->omega * y[2 * n];
+  double v = S->v;
+  for (int n = 0; n < N; n++) S->g[n] = 0;
+  for (size_t j = S->lo; j < S->hi; j++) {
+    const vbi_axle_info *a = &S->ax[j];
+    double *ph = slot(S, j);
+    if (shapes(S, v * (t - a->t_entry), ph)) return GSL_EBADFUNC;
+    double F = a->load;
+    if (a->vehicle >= 0) {
+      size_t k = (size_t)a->vehicle;
+      S->acc[k] = accel_on(S, k, y, ph);
+      if (S->coupled) F += a->mv * S->acc[k];
     }
-    f[2 * N] = y[2 * N + 1];
-    f[2 * N + 1] = -2 * xv * wv * y[2 * N + 1] - wv * wv * y[2 * N];
-    return GSL_SUCCESS;
+    for (int n = 0; n < N; n++) S->g[n] -= F * ph[3 * n] * S->inv_mA[n];
   }
-  if (contact_shapes(S, t)) return GSL_EBADFUNC;
-  double av = vehicle_accel(S, y);
-  double load = -S->p->mv * (S->p->g + (S->coupled ? av : 0.0));
-  double upp = 0;
   for (int n = 0; n < N; n++) {
     const vbi_roots_mode *m = &S->m[n];
-    double z = y[2 * n], zd = y[2 * n + 1];
-    double zdd = -2 * m->xi * m->omega * zd - m->omega * m->omega * z +
-                 load * S->phi[3 * n] / (S->p->bridge.mbar * m->A);
-    f[2 * n] = zd;
-    f[2 * n + 1] = zdd;
-    upp += v * v * S->phi[3 * n + 2] * z + 2 * v * S->phi[3 * n + 1] * zd + S->phi[3 * n] * zdd;
+    f[2 * n] = y[2 * n + 1];
+    f[2 * n + 1] = -2 * m->xi * m->omega * y[2 * n + 1] - m->omega * m->omega * y[2 * n] + S->g[n];
   }
-  f[2 * N] = y[2 * N + 1];
-  f[2 * N + 1] = av - upp;
+  for (size_t k = 0; k < S->V; k++) {
+    const veh_t *V = &S->veh[k];
+    const double *w = y + 2 * (size_t)N + 2 * k;
+    double *fw = f + 2 * (size_t)N + 2 * k;
+    if (!S->started[k]) {
+      fw[0] = fw[1] = S->acc[k] = 0;
+      continue;
+    }
+    double upp = 0;
+    if (on_bridge(S, V->axle)) {
+      const double *ph = slot(S, V->axle);
+      for (int n = 0; n < N; n++)
+        upp += v * v * ph[3 * n + 2] * y[2 * n] + 2 * v * ph[3 * n + 1] * y[2 * n + 1] + ph[3 * n] * f[2 * n + 1];
+    } else {
+      S->acc[k] = -2.0 * V->xi * V->omega * w[1] - V->omega * V->omega * w[0];
+    }
+    if (S->prof) {
+      double r[3];
+      if (road(S, v * (t - V->t_entry), S->piece[k], r)) return GSL_EBADFUNC;
+      upp += v * v * r[2];
+    }
+    fw[0] = w[1];
+    fw[1] = S->acc[k] - upp;
+  }
   return GSL_SUCCESS;
 }
 
-/* Writes sample k from the state at t_k (f: scratch of 2N + 2; phix: the
- * mode shapes at the output points, npts x N). */
-static int record(sys_t *S, const double *y, double t, size_t k, double *f, vbi_signal *veh,
+/* The deck under a wheel at x: ub and its total rate d/dt ub(v t, t). */
+static int deck_at(const sys_t *S, double x, const double *y, double *ub, double *ubd) {
+  double d[4];
+  *ub = *ubd = 0;
+  for (int n = 0; n < S->N; n++) {
+    int st = vbi_roots_phi(&S->m[n].shape, S->L, x, d);
+    if (st) return st;
+    *ub += d[0] * y[2 * n];
+    *ubd += d[0] * y[2 * n + 1] + S->v * d[1] * y[2 * n];
+  }
+  return VBI_SUCCESS;
+}
+
+/* Applies a breakpoint to the state (see the top comment). */
+static int apply(sys_t *S, const event_t *e, double *y) {
+  size_t N2 = 2 * (size_t)S->N;
+  switch (e->kind) {
+  case EV_START: {
+    size_t k = e->index;
+    double r[3];
+    S->started[k] = 1;
+    S->piece[k] = S->piece0;
+    int st = road(S, -S->approach, S->piece0, r);
+    if (st) return st;
+    /* at rest at r(-approach): q = 0, and q' = 0 - u' as the road starts */
+    y[N2 + 2 * k] = 0;
+    y[N2 + 2 * k + 1] = -S->v * r[1];
+    return VBI_SUCCESS;
+  }
+  case EV_ENTRY:
+  case EV_EXIT: {
+    size_t j = e->index;
+    if (e->kind == EV_ENTRY) S->hi = j + 1;
+    else S->lo = j + 1;
+    long k = S->ax[j].vehicle;
+    if (k < 0) return VBI_SUCCESS;
+    double ub, ubd, sign = e->kind == EV_ENTRY ? -1.0 : 1.0;
+    int st = deck_at(S, e->kind == EV_ENTRY ? 0.0 : S->L, y, &ub, &ubd);
+    if (st) return st;
+    y[N2 + 2 * (size_t)k] += sign * ub;
+    y[N2 + 2 * (size_t)k + 1] += sign * ubd;
+    return VBI_SUCCESS;
+  }
+  default: {
+    size_t k = e->index;
+    const veh_t *V = &S->veh[k];
+    double *w = y + N2 + 2 * k;
+    if (S->nbreak == 1) {
+      w[0] -= S->h;
+      w[1] += 2.0 * V->xi * V->omega * S->h;
+    } else {
+      /* r' jumps by +-h / (x2 - x1): u' by v times that, y' not at all */
+      double s = S->v * S->h / (S->x2 - S->x1);
+      w[1] += e->which == 0 ? -s : s;
+    }
+    S->piece[k]++;
+    return VBI_SUCCESS;
+  }
+  }
+}
+
+/* Writes sample k from the state at t_k (f: scratch of dim; phix: the mode
+ * shapes at the output points, npts x N). */
+static int record(sys_t *S, const double *y, double t, size_t k, double *f, vbi_signal *veh, size_t nveh,
                   size_t npts, const double *phix, vbi_signal *out) {
   int N = S->N;
   if (rhs(t, y, f, S) != GSL_SUCCESS) return VBI_ERANGE;
-  if (veh) {
-    double yv, vv, a;
-    if (S->after) {
-      yv = y[2 * N];
-      vv = y[2 * N + 1];
-      a = f[2 * N + 1];
-    } else {
-      double u, ud;
-      contact_state(S, y, &u, &ud);
-      yv = y[2 * N] + u;
-      vv = y[2 * N + 1] + ud;
-      a = vehicle_accel(S, y);
+  for (size_t i = 0; i < nveh; i++) {
+    if (!veh[i].y && !veh[i].v && !veh[i].a) continue;
+    double yv = S->rest, vv = 0, a = 0;
+    if (S->started[i]) {
+      const veh_t *V = &S->veh[i];
+      const double *w = y + 2 * (size_t)N + 2 * i;
+      double r[3];
+      if (road(S, S->v * (t - V->t_entry), S->piece[i], r)) return VBI_ERANGE;
+      yv = w[0] + r[0];
+      vv = w[1] + S->v * r[1];
+      if (on_bridge(S, V->axle)) {
+        const double *ph = slot(S, V->axle);
+        for (int n = 0; n < N; n++) {
+          yv += ph[3 * n] * y[2 * n];
+          vv += ph[3 * n] * y[2 * n + 1] + S->v * ph[3 * n + 1] * y[2 * n];
+        }
+      }
+      a = S->acc[i];
     }
     if (!isfinite(yv) || !isfinite(vv) || !isfinite(a)) return VBI_ERANGE;
-    if (veh->y) veh->y[k] = yv;
-    if (veh->v) veh->v[k] = vv;
-    if (veh->a) veh->a[k] = a;
+    if (veh[i].y) veh[i].y[k] = yv;
+    if (veh[i].v) veh[i].v[k] = vv;
+    if (veh[i].a) veh[i].a[k] = a;
   }
   for (size_t p = 0; p < npts; p++) {
     double yb = 0, vb = 0, ab = 0;
@@ -161,20 +339,59 @@ static void zero(double *a, size_t n) {
   if (a) memset(a, 0, n * sizeof *a);
 }
 
-int vbi_ode_solve(const vbi_analytic_params *p, const vbi_ode_options *opt, double dt, size_t n,
-                  vbi_signal *veh, size_t npts, const double *x, vbi_signal *out) {
-  if (!p || !opt || !(dt > 0) || !isfinite(dt) || (npts && (!x || !out))) return VBI_EINVAL;
-  if (!(opt->tol >= VBI_ODE_TOL_MIN && opt->tol <= VBI_ODE_TOL_MAX)) return VBI_EINVAL;
-  if (opt->coupled != 0 && opt->coupled != 1) return VBI_EINVAL;
-  int status = vbi_analytic_params_check(p);
-  if (status) return status;
-  for (size_t q = 0; q < npts; q++)
-    if (!isfinite(x[q]) || x[q] < 0 || x[q] > p->bridge.L) return VBI_EINVAL;
-  if (n > VBI_SAMPLES_MAX) return VBI_ENOMEM;
-  if (veh) {
-    zero(veh->y, n);
-    zero(veh->v, n);
-    zero(veh->a, n);
+static int event_cmp(const void *pa, const void *pb) {
+  const event_t *a = pa, *b = pb;
+  if (a->t != b->t) return a->t < b->t ? -1 : 1;
+  if (a->kind != b->kind) return a->kind < b->kind ? -1 : 1;
+  if (a->index != b->index) return a->index < b->index ? -1 : 1;
+  return (a->which > b->which) - (a->which < b->which);
+}
+
+/* The largest total load within any bridge length of the set: what can
+ * stand on the bridge at once, for the modal error scales. */
+static double window_load(const vbi_axle_info *ax, size_t J, double L) {
+  double best = 0, sum = 0;
+  size_t lo = 0;
+  for (size_t j = 0; j < J; j++) {
+    sum += ax[j].load;
+    while (ax[j].offset - ax[lo].offset > L) sum -= ax[lo++].load;
+    best = fmax(best, sum);
+  }
+  return best;
+}
+
+/* The road's share of a vehicle's q scale: the relative motion a wheel
+ * passes on, |q| ~ min(1, (W / w)^2) A for a harmonic at W = 2 pi n v, the
+ * whole height of a step, and for a ramp the lag (1 + 2 xi) v r' / w. */
+static double road_scale(const vbi_profile_info *pi, double v, const veh_t *V) {
+  double s2 = 0;
+  for (size_t i = 0; i < pi->harmonics; i++) {
+    double W = 2 * M_PI * pi->n[i] * v, q = fabs(pi->amp[i]) * fmin(1.0, (W / V->omega) * (W / V->omega));
+    s2 += q * q;
+  }
+  double s = sqrt(s2), h = fabs(pi->h);
+  if (h > 0 && pi->x1 == pi->x2) s += h;
+  else if (h > 0) s += h * fmin(1.0, (1 + 2 * V->xi) * v / ((pi->x2 - pi->x1) * V->omega));
+  return s;
+}
+
+/* n (>= 1) elements of size, or NULL also when n * size overflows. */
+static void *alloc_array(size_t n, size_t size) {
+  size_t bytes = vbi__mul(n, size);
+  return bytes ? vbi__malloc(bytes) : NULL;
+}
+
+/* Both public entry points: veh holds signals for vehicles 0..nveh-1. */
+static int solve(const vbi_analytic_params *p, const vbi_ode_options *opt, double dt, size_t n, vbi_signal *veh,
+                 size_t nveh, size_t npts, const double *x, vbi_signal *out) {
+  vbi_analytic_info info;
+  if (vbi_analytic_params_info(p, &info)) return VBI_EINVAL;
+  size_t J = info.axles, V = info.vehicles, N_ = (size_t)p->modes, dim = 2 * N_ + 2 * V;
+  int N = p->modes;
+  for (size_t i = 0; i < nveh; i++) {
+    zero(veh[i].y, n);
+    zero(veh[i].v, n);
+    zero(veh[i].a, n);
   }
   for (size_t q = 0; q < npts; q++) {
     zero(out[q].y, n);
@@ -183,89 +400,197 @@ int vbi_ode_solve(const vbi_analytic_params *p, const vbi_ode_options *opt, doub
   }
   sys_t S;
   memset(&S, 0, sizeof S);
-  S.p = p;
-  S.N = p->modes;
+  S.N = N;
   S.coupled = opt->coupled != 0;
-  vbi_analytic_params_info(p, &S.info);
-  int N = S.N, dim = 2 * N + 2;
-  vbi_roots_mode *m = vbi__malloc((size_t)N * sizeof *m);
-  double *y = vbi__calloc((size_t)dim, sizeof *y), *scale = vbi__malloc((size_t)dim * sizeof *scale);
-  double *f = vbi__malloc((size_t)dim * sizeof *f);
-  double *phix = vbi__malloc((npts ? npts : 1) * (size_t)N * sizeof *phix);
-  S.phi = vbi__malloc(3 * (size_t)N * sizeof *S.phi);
+  S.partial = p->contact == VBI_CONTACT_PARTIAL;
+  S.v = p->v;
+  S.L = p->bridge.L;
+  S.V = V;
+  S.prof = p->profile;
+  S.approach = p->approach;
+  int status = VBI_SUCCESS;
   gsl_odeiv2_driver *d = NULL;
-  size_t budget = 0, left = 0;
-  if (!m || !y || !scale || !f || !phix || !S.phi) {
+  size_t budget = 0, left = 0, nev = 2 * J + 3 * V;
+  vbi_roots_mode *m = vbi__malloc(N_ * sizeof *m);
+  vbi_axle_info *ax = vbi__malloc(J * sizeof *ax);
+  veh_t *vh = vbi__malloc((V ? V : 1) * sizeof *vh);
+  event_t *ev = alloc_array(nev, sizeof *ev);
+  double *y = vbi__calloc(dim, sizeof *y), *scale = vbi__malloc(dim * sizeof *scale);
+  double *f = vbi__malloc(dim * sizeof *f);
+  double *phix = alloc_array(npts ? npts : 1, N_ * sizeof *phix);
+  double *work = vbi__malloc((2 * N_ + V) * sizeof *work);
+  int *flags = vbi__calloc(2 * (V ? V : 1), sizeof *flags);
+  if (!m || !ax || !vh || !ev || !y || !scale || !f || !phix || !work || !flags) {
     status = VBI_ENOMEM;
     goto done;
   }
+  S.inv_mA = work;
+  S.g = work + N_;
+  S.acc = work + 2 * N_;
+  S.started = flags;
+  S.piece = flags + V;
   if ((status = vbi_roots_bridge_modes(p->bc, &p->bridge, N, m))) goto done;
   S.m = m;
+  for (int k = 0; k < N; k++) S.inv_mA[k] = 1.0 / (p->bridge.mbar * m[k].A);
   for (size_t q = 0; q < npts && !status; q++)
     for (int k = 0; k < N && !status; k++)
-      status = vbi_roots_phi_deriv(&m[k].shape, p->bridge.L, x[q], 0, &phix[q * (size_t)N + k]);
+      status = vbi_roots_phi_deriv(&m[k].shape, S.L, x[q], 0, &phix[q * N_ + k]);
   if (status) goto done;
-  /* Absolute error scales: static modal deflection, and for w the part of
-   * it the suspension passes on as relative motion. */
-  double wv = S.info.omega_v;
+
+  /* Axles, vehicles and the road's breakpoints. */
+  vbi_profile_info pi;
+  memset(&pi, 0, sizeof pi);
+  if (S.prof) {
+    if ((status = vbi_profile_get_info(S.prof, &pi))) goto done;
+    double r[3];
+    if ((status = vbi_profile_eval(S.prof, -S.approach, r))) goto done;
+    S.rest = r[0];
+    if (pi.h != 0) {
+      S.h = pi.h;
+      S.x1 = pi.x1;
+      S.x2 = pi.x2;
+      S.nbreak = pi.x1 == pi.x2 ? 1 : 2;
+      S.piece0 = piece_of(&S, -S.approach);
+    }
+  }
+  double xb[2] = {S.x1, S.x2};
+  nev = 0;
+  for (size_t j = 0; j < J; j++) {
+    if ((status = vbi_analytic_params_axle(p, j, &ax[j]))) goto done;
+    ev[nev++] = (event_t){ax[j].t_entry, EV_ENTRY, 0, j};
+    ev[nev++] = (event_t){ax[j].t_entry + info.T, EV_EXIT, 0, j};
+    if (ax[j].vehicle < 0) continue;
+    size_t k = (size_t)ax[j].vehicle;
+    vh[k] = (veh_t){j, ax[j].mv, ax[j].omega_v, ax[j].xi_v, ax[j].t_entry, ax[j].t_start};
+    ev[nev++] = (event_t){ax[j].t_start, EV_START, 0, k};
+    for (int b = S.piece0; b < S.nbreak; b++) /* those past -approach, after the start */
+      ev[nev++] = (event_t){fmax(ax[j].t_entry + xb[b] / S.v, ax[j].t_start), EV_ROAD, b, k};
+  }
+  qsort(ev, nev, sizeof *ev, event_cmp);
+  S.ax = ax;
+  S.veh = vh;
+  /* The ring holds the most axles ever on the bridge at once, counted on
+   * the very sequence the integration applies. */
+  size_t on = 0;
+  S.cap = 1;
+  for (size_t e = 0; e < nev; e++) {
+    if (ev[e].kind == EV_ENTRY) on++;
+    else if (ev[e].kind == EV_EXIT) on--;
+    if (on > S.cap) S.cap = on;
+  }
+  S.ring = alloc_array(S.cap, 3 * N_ * sizeof *S.ring);
+  if (!S.ring) {
+    status = VBI_ENOMEM;
+    goto done;
+  }
+
+  /* Absolute error scales: the static modal deflection under the most load
+   * the bridge carries at once; for q the part of it a suspension passes
+   * on as relative motion, plus the road's. */
+  double P = window_load(ax, J, S.L);
   for (int k = 0; k < N; k++) {
-    double zs = p->mv * p->g / (p->bridge.mbar * m[k].A * m[k].omega * m[k].omega);
+    double zs = P * S.inv_mA[k] / (m[k].omega * m[k].omega);
     scale[2 * k] = zs;
     scale[2 * k + 1] = zs * m[k].omega;
   }
-  double ws = scale[0] * fmin(1.0, pow(m[0].omega / wv, 2));
-  scale[2 * N] = ws;
-  scale[2 * N + 1] = ws * wv;
-  for (int k = 0; k < dim; k++)
+  for (size_t k = 0; k < V; k++) {
+    double wv = vh[k].omega;
+    double ws = scale[0] * fmin(1.0, pow(m[0].omega / wv, 2)) + road_scale(&pi, S.v, &vh[k]);
+    scale[2 * N_ + 2 * k] = ws;
+    scale[2 * N_ + 2 * k + 1] = ws * wv;
+  }
+  for (size_t k = 0; k < dim; k++)
     if (!vbi__positive(scale[k])) {
       status = VBI_ERANGE;
       goto done;
     }
 
-  gsl_odeiv2_system sys = {rhs, NULL, (size_t)dim, &S};
-  d = gsl_odeiv2_driver_alloc_scaled_new(&sys, gsl_odeiv2_step_rk8pd, fmin(dt, 1e-4), opt->tol,
-                                         opt->tol, 1.0, 0.0, scale);
+  gsl_odeiv2_system sys = {rhs, NULL, dim, &S};
+  d = gsl_odeiv2_driver_alloc_scaled_new(&sys, gsl_odeiv2_step_rk8pd, fmin(dt, 1e-4), opt->tol, opt->tol, 1.0,
+                                         0.0, scale);
   if (!d) {
     status = VBI_ENOMEM;
     goto done;
   }
   budget = left = opt->max_steps ? opt->max_steps : VBI_ODE_MAX_STEPS_DEFAULT(N);
-  double t = 0, T = S.info.T, tend = (double)(n ? n - 1 : 0) * dt;
-  for (size_t k = 0; k < n && !status; k++) {
+  /* Vehicles that start before t = 0 are integrated from their start. */
+  double t = 0, tend = (double)(n ? n - 1 : 0) * dt;
+  for (size_t k = 0; k < V; k++) t = fmin(t, vh[k].t_start);
+  size_t e = 0;
+  for (size_t k = 0; k < n && !status;) {
     double tk = (double)k * dt;
-    if (!S.after && tk > T) {
-      /* Leave the bridge: integrate to T, then switch the vehicle to plain
-       * coordinates y_v = w + u, y_v' = w' + u'. */
-      if ((status = advance(d, &t, T, y, &left))) break;
-      if (contact_shapes(&S, T)) {
+    if (e < nev && ev[e].t < tk) {
+      /* A sample on a breakpoint holds the interval that ends there. */
+      double te = ev[e].t;
+      if (te > t && (status = advance(d, &t, te, y, &left))) break;
+      for (; e < nev && ev[e].t == te; e++)
+        if ((status = apply(&S, &ev[e], y))) break;
+      if (status) {
         status = VBI_ERANGE;
         break;
       }
-      double u, ud;
-      contact_state(&S, y, &u, &ud);
-      y[2 * N] += u;
-      y[2 * N + 1] += ud;
-      S.after = 1;
-      scale[2 * N] = scale[0];
-      scale[2 * N + 1] = scale[0] * wv;
       gsl_odeiv2_driver_reset(d);
+      continue;
     }
     if (tk > t && (status = advance(d, &t, tk, y, &left))) break;
-    if ((status = record(&S, y, tk, k, f, veh, npts, phix, out))) break;
+    if ((status = record(&S, y, tk, k, f, veh, nveh, npts, phix, out))) break;
     for (int q = 0; q < N; q++) {
-      if (opt->z) opt->z[k * (size_t)N + q] = y[2 * q];
-      if (opt->zdot) opt->zdot[k * (size_t)N + q] = y[2 * q + 1];
+      if (opt->z) opt->z[k * N_ + q] = y[2 * q];
+      if (opt->zdot) opt->zdot[k * N_ + q] = y[2 * q + 1];
     }
     if (opt->progress) opt->progress(tk, tend, opt->progress_data);
+    k++;
   }
 done:
   if (opt->steps) *opt->steps = budget - left;
   if (d) gsl_odeiv2_driver_free(d);
   vbi__free(m);
+  vbi__free(ax);
+  vbi__free(vh);
+  vbi__free(ev);
   vbi__free(y);
   vbi__free(scale);
   vbi__free(f);
   vbi__free(phix);
-  vbi__free(S.phi);
+  vbi__free(work);
+  vbi__free(flags);
+  vbi__free(S.ring);
   return status;
+}
+
+/* The checks both entry points share. */
+static int check_args(const vbi_analytic_params *p, const vbi_ode_options *opt, double dt, size_t n, size_t npts,
+                      const double *x, const vbi_signal *out) {
+  if (!p || !opt || !(dt > 0) || !isfinite(dt) || (npts && (!x || !out))) return VBI_EINVAL;
+  if (!(opt->tol >= VBI_ODE_TOL_MIN && opt->tol <= VBI_ODE_TOL_MAX)) return VBI_EINVAL;
+  if (opt->coupled != 0 && opt->coupled != 1) return VBI_EINVAL;
+  int status = vbi_analytic_params_check(p);
+  if (status) return status;
+  for (size_t q = 0; q < npts; q++)
+    if (!isfinite(x[q]) || x[q] < 0 || x[q] > p->bridge.L) return VBI_EINVAL;
+  if (n > VBI_SAMPLES_MAX) return VBI_ENOMEM;
+  return VBI_SUCCESS;
+}
+
+int vbi_ode_solve_vehicles(const vbi_analytic_params *p, const vbi_ode_options *opt, double dt, size_t n,
+                           vbi_signal *veh, size_t npts, const double *x, vbi_signal *out) {
+  int st = check_args(p, opt, dt, n, npts, x, out);
+  if (st) return st;
+  vbi_analytic_info info;
+  if (vbi_analytic_params_info(p, &info) || (veh && info.vehicles == 0)) return VBI_EINVAL;
+  return solve(p, opt, dt, n, veh, veh ? info.vehicles : 0, npts, x, out);
+}
+
+/* Vehicle 1 only: every vehicle's solve, the others' outputs left out. */
+int vbi_ode_solve(const vbi_analytic_params *p, const vbi_ode_options *opt, double dt, size_t n, vbi_signal *veh,
+                  size_t npts, const double *x, vbi_signal *out) {
+  if (!veh) return vbi_ode_solve_vehicles(p, opt, dt, n, NULL, npts, x, out);
+  vbi_analytic_info info;
+  if (!p || vbi_analytic_params_info(p, &info) || info.vehicles == 0) return VBI_EINVAL;
+  vbi_signal *all = vbi__calloc(info.vehicles, sizeof *all);
+  if (!all) return VBI_ENOMEM;
+  all[0] = *veh;
+  int st = vbi_ode_solve_vehicles(p, opt, dt, n, all, npts, x, out);
+  vbi__free(all);
+  return st;
 }
