@@ -40,11 +40,14 @@ typedef struct {
 typedef struct {
   size_t ncol, nrow;
   int header;       /* 1 when the first line named the columns */
+  size_t header_line; /* the header's source line (0: no header) */
   char **names;     /* ncol names (the header's, or "1", "2", ...) */
   double *data;     /* nrow x ncol, row-major; NaN where a cell is not a number */
   size_t *line;     /* nrow source line numbers */
   size_t *bad_line; /* per column: the first line with a cell that is not a number (0: none) */
   char **bad_text;  /* per column: that cell */
+  size_t *word_line; /* per column: the first line with a cell neither a number nor empty (0: none) */
+  char **word_text;  /* per column: that cell */
 } vbi_table;
 
 /* Reads a file (path) or a buffer (text, len bytes).  VBI_EIO when the
@@ -59,6 +62,10 @@ void vbi_io_table_free(vbi_table *t);
  * name, with every cell a number: VBI_ENOTFOUND, or VBI_EFORMAT naming
  * the first bad cell's line. */
 int vbi_io_table_column(const vbi_table *t, const char *sel, size_t *col, vbi_io_error *err);
+/* The same for a column of optional values: every cell a number or empty
+ * (an empty CSV cell reads NaN in data); VBI_EFORMAT names the first cell
+ * that is neither. */
+int vbi_io_table_column_optional(const vbi_table *t, const char *sel, size_t *col, vbi_io_error *err);
 
 /* A time series: a time column and a value column of a table. */
 typedef struct {

@@ -147,10 +147,13 @@ void vbi_io_table_free(vbi_table *t) {
   for (size_t c = 0; c < t->ncol; c++) {
     if (t->names) vbi__free(t->names[c]);
     if (t->bad_text) vbi__free(t->bad_text[c]);
+    if (t->word_text) vbi__free(t->word_text[c]);
   }
   vbi__free(t->names);
   vbi__free(t->bad_text);
   vbi__free(t->bad_line);
+  vbi__free(t->word_text);
+  vbi__free(t->word_line);
   vbi__free(t->data);
   vbi__free(t->line);
   memset(t, 0, sizeof *t);
@@ -179,11 +182,15 @@ static int first_line(vbi_table *t, char **fields, size_t nf, size_t lineno, vbi
       }
   }
   t->header = numeric == 0;
+  t->header_line = t->header ? lineno : 0;
   t->ncol = nf;
   t->names = vbi__calloc(nf, sizeof *t->names);
   t->bad_line = vbi__calloc(nf, sizeof *t->bad_line);
   t->bad_text = vbi__calloc(nf, sizeof *t->bad_text);
-  if (!t->names || !t->bad_line || !t->bad_text) return fail(err, lineno, VBI_ENOMEM, "out of memory");
+  t->word_line = vbi__calloc(nf, sizeof *t->word_line);
+  t->word_text = vbi__calloc(nf, sizeof *t->word_text);
+  if (!t->names || !t->bad_line || !t->bad_text || !t->word_line || !t->word_text)
+    return fail(err, lineno, VBI_ENOMEM, "out of memory");
   for (size_t c = 0; c < nf; c++) {
     char num[24];
     snprintf(num, sizeof num, "%zu", c + 1);
@@ -220,6 +227,10 @@ static int add_row(vbi_table *t, char **fields, size_t lineno, size_t *cap, vbi_
       if (!t->bad_line[c]) {
         if (!(t->bad_text[c] = dup(fields[c]))) return fail(err, lineno, VBI_ENOMEM, "out of memory");
         t->bad_line[c] = lineno;
+      }
+      if (fields[c][0] && !t->word_line[c]) {
+        if (!(t->word_text[c] = dup(fields[c]))) return fail(err, lineno, VBI_ENOMEM, "out of memory");
+        t->word_line[c] = lineno;
       }
     }
     t->data[t->nrow * t->ncol + c] = d;
@@ -289,7 +300,8 @@ int vbi_io_table_parse(const char *text, size_t len, vbi_table *t, vbi_io_error 
   return read_all(&r, t, err);
 }
 
-int vbi_io_table_column(const vbi_table *t, const char *sel, size_t *col, vbi_io_error *err) {
+/* The column sel (name, or number when no column has that name). */
+static int find_column(const vbi_table *t, const char *sel, size_t *col, vbi_io_error *err) {
   if (err) memset(err, 0, sizeof *err);
   if (!t || !sel || !col || !t->names) return VBI_EINVAL;
   size_t c = t->ncol;
@@ -298,17 +310,37 @@ int vbi_io_table_column(const vbi_table *t, const char *sel, size_t *col, vbi_io
   int idx;
   if (c == t->ncol && vbi_parse_int(sel, &idx) == 0 && idx >= 1 && (size_t)idx <= t->ncol)
     c = (size_t)idx - 1;
-  char s[48];
   if (c == t->ncol) {
+    char s[48];
     shown(sel, s);
     return fail(err, 0, VBI_ENOTFOUND, "no column '%s'", s);
   }
-  if (t->bad_line[c]) {
-    char n[48];
-    shown(t->names[c], n);
-    shown(t->bad_text[c] ? t->bad_text[c] : "", s);
-    return fail(err, t->bad_line[c], VBI_EFORMAT, "column '%s': '%s' is not a number", n, s);
-  }
   *col = c;
   return VBI_SUCCESS;
+}
+
+/* The first bad cell of column c (bad_line/bad_text or word_line/word_text). */
+static int column_cells(const vbi_table *t, size_t c, const size_t *bad_line, char *const *bad_text,
+                        vbi_io_error *err) {
+  if (!bad_line[c]) return VBI_SUCCESS;
+  char n[48], s[48];
+  shown(t->names[c], n);
+  shown(bad_text[c] ? bad_text[c] : "", s);
+  return fail(err, bad_line[c], VBI_EFORMAT, "column '%s': '%s' is not a number", n, s);
+}
+
+int vbi_io_table_column(const vbi_table *t, const char *sel, size_t *col, vbi_io_error *err) {
+  size_t c;
+  int st = find_column(t, sel, &c, err);
+  if (!st) st = column_cells(t, c, t->bad_line, t->bad_text, err);
+  if (!st) *col = c;
+  return st;
+}
+
+int vbi_io_table_column_optional(const vbi_table *t, const char *sel, size_t *col, vbi_io_error *err) {
+  size_t c;
+  int st = find_column(t, sel, &c, err);
+  if (!st) st = column_cells(t, c, t->word_line, t->word_text, err);
+  if (!st) *col = c;
+  return st;
 }

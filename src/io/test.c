@@ -74,6 +74,20 @@ static void test_columns(void) {
   th_check(vbi_io_table_column(&t, "4", &c, &e) == VBI_ENOTFOUND, "a number past the last column");
   vbi_io_table_free(&t);
   th_check(t.names == NULL && t.ncol == 0, "freed");
+
+  /* optional values: empty cells read NaN, words are still refused */
+  parse("# a comment\n\nd,m,w\n0,,x\n1,5,\n2,,y\n", &t, &e);
+  th_check(t.header_line == 3 && t.line[0] == 4, "the header's line is kept (%zu)", t.header_line);
+  th_check(vbi_io_table_column_optional(&t, "m", &c, &e) == 0 && c == 1 && isnan(t.data[1]) && t.data[4] == 5,
+           "an optional column: empty cells are NaN (%s)", e.msg);
+  th_check(vbi_io_table_column(&t, "m", &c, &e) == VBI_EFORMAT && e.line == 4, "... which a plain column refuses");
+  th_check(vbi_io_table_column_optional(&t, "w", &c, &e) == VBI_EFORMAT && e.line == 4 && strstr(e.msg, "'x' is not"),
+           "a word in an optional column: refused at its line (%zu: %s)", e.line, e.msg);
+  th_check(vbi_io_table_column_optional(&t, "zz", &c, &e) == VBI_ENOTFOUND, "an optional column that is missing");
+  vbi_io_table_free(&t);
+  parse("0,1\n", &t, &e);
+  th_check(t.header_line == 0, "no header: header_line 0");
+  vbi_io_table_free(&t);
 }
 
 static void test_series(void) {

@@ -15,6 +15,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     for (size_t c = 0; c < t.ncol; c++) {
       size_t col;
       vbi_io_table_column(&t, t.names[c], &col, &e);
+      vbi_io_table_column_optional(&t, t.names[c], &col, &e);
       char num[24];
       snprintf(num, sizeof num, "%zu", c + 1);
       vbi_io_table_column(&t, num, &col, &e);
