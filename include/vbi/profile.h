@@ -104,6 +104,12 @@ int vbi_profile_get_info(const vbi_profile *p, vbi_profile_info *info);
  * analytic forms, [x0, x0 + N dx) for samples. */
 int vbi_profile_span(const vbi_profile *p, double *lo, double *hi);
 
+/* r at x0 + i dx, i < N (dx > 0), into the caller's array r: the same
+ * values as vbi_profile_eval to rounding (each harmonic by a rotation
+ * re-anchored every 256 samples), at a cost of about harmonics x N.
+ * VBI_EINVAL for bad arguments, VBI_ERANGE when a value is not finite. */
+int vbi_profile_grid(const vbi_profile *p, double x0, double dx, size_t N, double *r);
+
 /* The realised one-sided PSD of r sampled at x0 + i dx (i < N, N >= 16):
  * psd[m] at n = m / (N dx), m < N/2 + 1 (a periodogram of the samples with
  * a rectangular window, unit m^3, sum psd dn = mean square).  psd is the

@@ -263,6 +263,12 @@ static int synthesize(const vbi_profile *p, double x0, double dx, size_t N, doub
   return VBI_SUCCESS;
 }
 
+int vbi_profile_grid(const vbi_profile *p, double x0, double dx, size_t N, double *r) {
+  if (!p || !r || !N || N > VBI_SAMPLES_MAX || !isfinite(x0) || !vbi__positive(dx)) return VBI_EINVAL;
+  if (!isfinite(x0 + (double)(N - 1) * dx)) return VBI_EINVAL;
+  return synthesize(p, x0, dx, N, r);
+}
+
 int vbi_profile_psd(const vbi_profile *p, double x0, double dx, size_t N, double *psd) {
   if (!p || !psd || N < 16 || N > VBI_SAMPLES_MAX || !isfinite(x0) || !vbi__positive(dx)) return VBI_EINVAL;
   size_t bins = N / 2 + 1;

@@ -135,6 +135,42 @@ static void test_shapes(void) {
   vbi_profile_free(q);
 }
 
+/* The grid against pointwise evaluation, for every kind. */
+static void test_grid(void) {
+  vbi_profile *p[4] = {NULL, NULL, NULL, NULL};
+  vbi_profile_iso('D', 7, 0.01, 10, 300, &p[0], NULL, 0);
+  vbi_profile_ramp(0.02, 1, 3, &p[1], NULL, 0);
+  vbi_profile_step(-0.01, 2.5, &p[2], NULL, 0);
+  double r[64];
+  for (int i = 0; i < 64; i++) r[i] = 1e-3 * sin(0.3 * i) + 2e-4 * i;
+  vbi_profile_samples(-1, 0.125, r, 64, &p[3], NULL, 0);
+  const size_t N = 1001;
+  double *g = malloc(N * sizeof *g);
+  for (int k = 0; k < 4; k++) {
+    int st = vbi_profile_grid(p[k], -1, 0.01, N, g);
+    double worst = 0;
+    for (size_t i = 0; !st && i < N; i++) {
+      double v[3];
+      vbi_profile_eval(p[k], -1 + (double)i * 0.01, v);
+      worst = fmax(worst, fabs(g[i] - v[0]));
+    }
+    th_check(st == 0, "grid of kind %d", k);
+    th_small(worst, 1e-14, "grid of kind %d: as vbi_profile_eval", k);
+  }
+  double back = 0;
+  for (int i = 0; i < 64; i++) {
+    double v;
+    vbi_profile_grid(p[3], -1 + 0.125 * i, 1, 1, &v);
+    back = fmax(back, fabs(v - r[i]));
+  }
+  th_small(back, 1e-15, "grid of samples: through every sample");
+  th_check(vbi_profile_grid(p[0], 0, 0, 10, g) == VBI_EINVAL && vbi_profile_grid(p[0], 0, 0.1, 0, g) == VBI_EINVAL &&
+               vbi_profile_grid(NULL, 0, 0.1, 10, g) == VBI_EINVAL,
+           "grid: dx 0, no samples, no profile refused");
+  for (int k = 0; k < 4; k++) vbi_profile_free(p[k]);
+  free(g);
+}
+
 static void test_refusals(void) {
   vbi_profile *p = (vbi_profile *)1;
   char why[200];
@@ -159,6 +195,7 @@ int main(void) {
   test_iso();
   test_samples();
   test_shapes();
+  test_grid();
   test_refusals();
   return th_summary("profile");
 }
