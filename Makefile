@@ -35,16 +35,19 @@ ALL_CFLAGS = $(CFLAGS_BASE) -fopenmp $(PKG_CFLAGS) $(CFLAGS)
 ALL_LIBS   = $(PKG_LIBS) -lm -fopenmp $(LDSAN)
 
 # Library modules, lowest layer first (docs/architecture.md).
+TEST_SUB := $(wildcard src/*/test_*.c)
 MODULES  := common io profile roots analytic ode fft paper study
-LIB_SRC  := $(filter-out %/test.c,$(foreach m,$(MODULES),$(wildcard src/$(m)/*.c)))
+LIB_SRC  := $(filter-out %/test.c $(TEST_SUB),$(foreach m,$(MODULES),$(wildcard src/$(m)/*.c)))
 CLI_SRC  := $(filter-out src/cli/main.c src/cli/test.c,$(wildcard src/cli/*.c))
 TEST_MOD := $(foreach m,$(MODULES),$(if $(wildcard src/$(m)/test.c),$(m)))
+# A module's further test programs, src/<m>/test_<name>.c -> build/test-<name>.
+TEST_SUB_NAME = $(patsubst test_%,%,$(basename $(notdir $(1))))
 TEST_EXTRA := $(filter-out tests/harness.c,$(wildcard tests/*.c))
 
 LIB_OBJ  := $(LIB_SRC:%.c=$(BUILD)/obj/%.o)
 CLI_OBJ  := $(CLI_SRC:%.c=$(BUILD)/obj/%.o)
 HARNESS  := $(BUILD)/obj/tests/harness.o
-TEST_BIN := $(TEST_MOD:%=$(BUILD)/test-%) $(BUILD)/test-cli $(TEST_EXTRA:tests/%.c=$(BUILD)/test-%)
+TEST_BIN := $(TEST_MOD:%=$(BUILD)/test-%) $(foreach f,$(TEST_SUB),$(BUILD)/test-$(call TEST_SUB_NAME,$(f))) $(BUILD)/test-cli $(TEST_EXTRA:tests/%.c=$(BUILD)/test-%)
 BENCH_BIN := $(patsubst bench/%.c,$(BUILD)/bench-%,$(wildcard bench/*.c))
 
 .SECONDARY:
@@ -81,6 +84,12 @@ $(BUILD)/test-cli: $(BUILD)/obj/src/cli/test.o $(HARNESS) $(BUILD)/libvbicli.a $
 
 $(BUILD)/test-%: $(BUILD)/obj/src/%/test.o $(HARNESS) $(BUILD)/libvbi.a
 	$(CC) $(ALL_CFLAGS) -o $@ $^ $(ALL_LIBS)
+
+define SUB_TEST
+$(BUILD)/test-$(call TEST_SUB_NAME,$(1)): $(BUILD)/obj/$(1:.c=.o) $(HARNESS) $(BUILD)/libvbi.a
+	$$(CC) $$(ALL_CFLAGS) -o $$@ $$^ $$(ALL_LIBS)
+endef
+$(foreach f,$(TEST_SUB),$(eval $(call SUB_TEST,$(f))))
 
 # tests/oom.c supplies the library's allocator (src/common/alloc.c) and
 # wraps the constructors of GSL and FFTW that libvbi calls, to fail them.

@@ -1,14 +1,20 @@
-/* Construction of the closed form (docs/formulation.md).
+/* Construction of the closed form (docs/formulation.md, sections 10-14).
  *
- * Mode shape under the load, x = v t, as exponentials in t:
- *   ss:  sin(a v t) = [e^{i a v t} - e^{-i a v t}] / 2i
- *   else cos - sigma sin - P e^{a v (t - T)} - Q e^{-a v t}
- *      = (1+i sigma)/2 e^{i a v t} + (1-i sigma)/2 e^{-i a v t} - P e^{..} - Q e^{..}
- * Bridge: z_n'' + 2 xi w z_n' + w^2 z_n = F_n Phi_n(vt), F_n = -mv g/(mbar A_n),
- *   so z_n = sum_j F_n phi_j e^{-kappa_j tau_j} e[kappa_j, r1, r2](t).
- * Vehicle: y'' + 2 xi_v w_v y' + w_v^2 y = sum_n (w_v^2 z_n + 2 xi_v w_v z_n') Phi_n(vt)
- *   (+ 2 xi_v w_v v Phi_n'(vt) z_n for the total derivative), and every
- *   product of a bridge dd term with a shape piece is again a dd term.
+ * Mode shape under axle j, x = v (t - t_j), as exponentials in t:
+ *   ss:  sin(a x) = [e^{i a x} - e^{-i a x}] / 2i
+ *   else cos - sigma sin - P e^{a (x - L)} - Q e^{-a x}
+ * Bridge, mode n, on each interval (tau_i, tau_{i+1}] between entries and
+ * exits: the forcing of every axle on the bridge merged per exponent,
+ *   f(t) = sum_kappa C_kappa e^{kappa t'},  t' = t - tau_i,
+ * (growing exponents anchored at the interval's end, so nothing overflows),
+ * whose zero-state response is sum C_kappa e[kappa, r1, r2](t'), plus the
+ * free vibration from the state at tau_i.  Each vehicle on the same
+ * interval is driven by w_v^2 u + 2 xi_v w_v u', u = Phi_n(x_j) z_n, and
+ * every product of a shape piece with a bridge term is again a divided
+ * difference (of the shifted nodes): its zero-state response adds the
+ * vehicle's poles; plus its free vibration from its state at tau_i.  The
+ * road part of every vehicle (harmonics, a constant, a ramp or a step)
+ * runs on its own pieces from the vehicle's start at rest.
  */
 #include <math.h>
 #include <stdlib.h>
@@ -18,7 +24,7 @@
 
 typedef struct {
   double complex phi, kappa; /* coefficient, exponent (1/s) */
-  double tau;                /* origin, s */
+  double tau;                /* origin after the entry, s */
   vbi__tag tag;
 } piece;
 
@@ -40,69 +46,266 @@ static int shape_pieces(const vbi_roots_mode *m, double v, double T, piece *pc) 
 
 static vbi__tag tag_add(vbi__tag a, vbi__tag b) {
   vbi__tag t = {(signed char)(a.ni + b.ni), (signed char)(a.nr + b.nr),
-               (unsigned char)(a.pole | b.pole), (unsigned char)(a.veh | b.veh)};
+                (unsigned char)(a.pole | b.pole), (unsigned char)(a.veh | b.veh)};
   return t;
 }
 
-/* Free vibration from (y, y') at T with poles r, conj r: Re[2A e^{r(t-T)}]. */
-static int free_series(double y, double yd, double complex r, double T, int mode,
-                       vbi__tag tag, vbi__series *s) {
-  double complex r2 = conj(r), A = (yd - r2 * y) / (r - r2);
-  vbi__xterm x = {2.0 * A, r, T, mode, tag};
-  return vbi__series_push(s, &x);
+static const vbi__tag TPOLE = {0, 0, 1, 0}, TVEH = {0, 0, 0, 1}, TNONE = {0, 0, 0, 0};
+
+/* The response on (t0, t0 + len] of (D - r)(D - conj r) y = sum of the nf
+ * forcing terms f (in the local time t - t0; each gets the poles appended)
+ * from the state (y, yd) at t0, appended to ser and merged. */
+static int osc_piece(double complex r, vbi__tag rtag, vbi__dd *f, size_t nf, double len, double t0,
+                     double y, double yd, int mode, vbi__series *ser) {
+  int status;
+  for (size_t i = 0; i < nf; i++) {
+    vbi__dd *d = &f[i];
+    if (d->c == 0) continue;
+    d->node[d->nn] = r;
+    d->node[d->nn + 1] = conj(r);
+    d->tag[d->nn] = d->tag[d->nn + 1] = rtag;
+    d->nn += 2;
+    status = vbi__dd_expand_at(d, len, t0, mode, ser);
+    d->nn -= 2;
+    if (status) return status;
+  }
+  if (y != 0 || yd != 0) {
+    double complex r2 = conj(r), A = (yd - r2 * y) / (r - r2);
+    vbi__xterm x = {2.0 * A, r, t0, mode, rtag};
+    if ((status = vbi__series_push(ser, &x))) return status;
+  }
+  return vbi__series_merge(ser);
 }
 
-static int build_mode(vbi_analytic *S, int n) {
-  const vbi_roots_mode *m = &S->modes[n - 1];
-  const vbi_analytic_params *p = &S->p;
-  double T = S->info.T, wv = S->info.omega_v, xv = S->info.xi_v;
-  double complex r1 = -m->xi * m->omega + I * m->omega_d, r2 = conj(r1);
-  double complex rv1 = vbi__pole(wv, xv), rv2 = conj(rv1);
-  const vbi__tag tpole = {0, 0, 1, 0}, tveh = {0, 0, 0, 1};
-  piece pc[4];
-  int np = shape_pieces(m, p->v, T, pc);
-  double F = -p->mv * p->g / (p->bridge.mbar * m->A);
-  int status;
+static int state_at(const vbi__series *s, double t, double *y, double *yd) {
+  double v[3];
+  vbi__series_eval3(s, t, v);
+  *y = v[0];
+  *yd = v[1];
+  return (isfinite(v[0]) && isfinite(v[1])) ? VBI_SUCCESS : VBI_ERANGE;
+}
 
-  for (int j = 0; j < np; j++) {
-    vbi__dd b = {F * pc[j].phi, -pc[j].kappa * pc[j].tau, 3,
-                {pc[j].kappa, r1, r2}, {pc[j].tag, tpole, tpole}};
-    if ((status = vbi__dd_expand(&b, T, n, &S->bridge[n - 1]))) return status;
-    for (int i = 0; i < np; i++) {
-      double complex c = b.c * pc[i].phi, ell = b.ell - pc[i].kappa * pc[i].tau;
-      double complex damp = 2.0 * xv * wv;
-      double complex kt = (p->contact == VBI_CONTACT_TOTAL) ? pc[i].kappa : 0.0;
-      vbi__dd va, vb;
-      va.nn = 5;
-      vb.nn = 4;
-      for (int q = 0; q < 3; q++) {
-        va.node[q] = b.node[q] + pc[i].kappa;
-        va.tag[q] = tag_add(b.tag[q], pc[i].tag);
-      }
-      va.node[3] = rv1;
-      va.node[4] = rv2;
-      va.tag[3] = va.tag[4] = tveh;
-      /* w_v^2 z_n + 2 xi_v w_v (z_n' [+ v Phi'/Phi z_n]) with
-       * D e[k, r1, r2] = r2 e[k, r1, r2] + e[k, r1]. */
-      va.c = c * (wv * wv + damp * (r2 + kt));
-      va.ell = ell;
-      vb.c = c * damp;
-      vb.ell = ell;
-      vb.node[0] = va.node[0];
-      vb.node[1] = va.node[1];
-      vb.node[2] = rv1;
-      vb.node[3] = rv2;
-      vb.tag[0] = va.tag[0];
-      vb.tag[1] = va.tag[1];
-      vb.tag[2] = vb.tag[3] = tveh;
-      if ((status = vbi__dd_expand(&va, T, n, &S->vehicle))) return status;
-      if ((status = vbi__dd_expand(&vb, T, n, &S->vehicle))) return status;
-    }
+static int track_alloc(vbi__track *tr, size_t n) {
+  tr->start = vbi__calloc(n, sizeof *tr->start);
+  tr->ser = vbi__calloc(n, sizeof *tr->ser);
+  if (!tr->start || !tr->ser) return VBI_ENOMEM;
+  tr->n = n;
+  tr->start[0] = -INFINITY;
+  return VBI_SUCCESS;
+}
+
+static void track_free(vbi__track *tr) {
+  if (!tr) return;
+  for (size_t p = 0; tr->ser && p < tr->n; p++) vbi__series_free(&tr->ser[p]);
+  vbi__free(tr->ser);
+  vbi__free(tr->start);
+  memset(tr, 0, sizeof *tr);
+}
+
+/* The bridge forcing of one interval and mode, kept for the vehicles. */
+typedef struct {
+  double complex A2;  /* free vibration Re[A2 e^{r1 t'}] */
+  int nf;
+  vbi__dd f[4];       /* C e^{ell} e[kappa](t'), one per exponent */
+} bpiece;
+
+static size_t index_of(const double *tb, size_t nb, double t) {
+  size_t lo = 0, hi = nb;
+  while (lo < hi) {
+    size_t mid = lo + (hi - lo) / 2;
+    if (tb[mid] < t) lo = mid + 1;
+    else hi = mid;
   }
-  if ((status = vbi__series_merge(&S->bridge[n - 1]))) return status;
-  double z = vbi__series_eval(&S->bridge[n - 1], T, 0);
-  double zd = vbi__series_eval(&S->bridge[n - 1], T, 1);
-  return free_series(z, zd, r1, T, n, tpole, &S->bridge_after[n - 1]);
+  return lo;
+}
+
+static int cmp_double(const void *a, const void *b) {
+  double x = *(const double *)a, y = *(const double *)b;
+  return x < y ? -1 : (x > y);
+}
+
+/* Bridge mode n: its track and the forcing of every interval (bp[i] for
+ * (tb[i], tb[i+1]]). */
+static int build_bridge(vbi_analytic *S, int n, const size_t *ent, const size_t *ext, bpiece *bp) {
+  const vbi_roots_mode *m = &S->modes[n - 1];
+  double T = S->info.T, v = S->p.v;
+  double complex r1 = -m->xi * m->omega + I * m->omega_d, r2 = conj(r1);
+  piece pc[4];
+  int np = shape_pieces(m, v, T, pc), status;
+  double inv = -1.0 / (S->p.bridge.mbar * m->A);
+  vbi__track *tr = &S->bridge[n - 1];
+  if ((status = track_alloc(tr, S->nb + 1))) return status;
+  for (size_t i = 0; i < S->nb; i++) tr->start[i + 1] = S->tb[i];
+  double y = 0, yd = 0;
+  for (size_t i = 0; i + 1 < S->nb; i++) {
+    double t0 = S->tb[i], len = S->tb[i + 1] - t0;
+    bpiece *b = &bp[i];
+    b->nf = np;
+    for (int k = 0; k < np; k++) {
+      int grow = creal(pc[k].kappa) > 0;
+      double anchor = grow ? S->tb[i + 1] : t0;
+      double complex C = 0;
+      for (size_t j = 0; j < S->J; j++)
+        if (ent[j] <= i && i < ext[j])
+          C += S->ax[j].load * inv * pc[k].phi *
+               cexp(pc[k].kappa * (anchor - S->ax[j].t_entry - pc[k].tau));
+      b->f[k] = (vbi__dd){C, grow ? -pc[k].kappa * len : 0.0, 1, {pc[k].kappa}, {pc[k].tag}};
+    }
+    double complex A = (yd - r2 * y) / (r1 - r2);
+    b->A2 = 2.0 * A;
+    vbi__dd f[4];
+    memcpy(f, b->f, sizeof f);
+    if ((status = osc_piece(r1, TPOLE, f, (size_t)np, len, t0, y, yd, n, &tr->ser[i + 1]))) return status;
+    if ((status = state_at(&tr->ser[i + 1], S->tb[i + 1], &y, &yd))) return status;
+  }
+  return osc_piece(r1, TPOLE, NULL, 0, 0, S->tb[S->nb - 1], y, yd, n, &tr->ser[S->nb]);
+}
+
+/* Vehicle k's response to mode n, from the bridge forcing bp. */
+static int build_vehicle_mode(vbi_analytic *S, size_t k, int n, const size_t *ent, const size_t *ext,
+                              const bpiece *bp) {
+  const vbi_roots_mode *m = &S->modes[n - 1];
+  size_t j = S->veh_axle[k];
+  const vbi_axle_info *a = &S->ax[j];
+  double T = S->info.T;
+  double complex r1 = -m->xi * m->omega + I * m->omega_d, r2 = conj(r1);
+  double complex rv = vbi__pole(a->omega_v, a->xi_v);
+  double wv2 = a->omega_v * a->omega_v, damp = 2.0 * a->xi_v * a->omega_v;
+  int total = S->p.contact == VBI_CONTACT_TOTAL, status;
+  piece pc[4];
+  int np = shape_pieces(m, S->p.v, T, pc);
+  vbi__track *tr = &S->vmode[k * (size_t)S->N + (size_t)(n - 1)];
+  size_t e = ent[j], x = ext[j];
+  if ((status = track_alloc(tr, x - e + 2))) return status;
+  for (size_t i = e; i <= x; i++) tr->start[i - e + 1] = S->tb[i];
+  double y = 0, yd = 0;
+  vbi__dd f[4 + 2 * 4 * 4];
+  for (size_t i = e; i < x; i++) {
+    double t0 = S->tb[i], len = S->tb[i + 1] - t0;
+    const bpiece *b = &bp[i];
+    size_t nf = 0;
+    for (int q = 0; q < np; q++) {
+      double complex kq = pc[q].kappa, kt = total ? kq : 0.0;
+      double complex ellq = kq * (t0 - a->t_entry - pc[q].tau);
+      /* free vibration of the bridge times the shape piece */
+      f[nf++] = (vbi__dd){b->A2 * pc[q].phi * (wv2 + damp * (r1 + kt)), ellq, 1, {r1 + kq},
+                          {tag_add(TPOLE, pc[q].tag)}};
+      for (int c = 0; c < b->nf; c++) {
+        const vbi__dd *bf = &b->f[c];
+        double complex c0 = bf->c * pc[q].phi, ell = bf->ell + ellq;
+        vbi__tag tk = tag_add(bf->tag[0], pc[q].tag), tp = tag_add(TPOLE, pc[q].tag);
+        /* w^2 u + damp (Phi z' [+ v Phi' z]), D e[k, r1, r2] = r2 e[k, r1, r2] + e[k, r1] */
+        f[nf++] = (vbi__dd){c0 * (wv2 + damp * (r2 + kt)), ell, 3, {bf->node[0] + kq, r1 + kq, r2 + kq},
+                            {tk, tp, tp}};
+        f[nf++] = (vbi__dd){c0 * damp, ell, 2, {bf->node[0] + kq, r1 + kq}, {tk, tp}};
+      }
+    }
+    if ((status = osc_piece(rv, TVEH, f, nf, len, t0, y, yd, n, &tr->ser[i - e + 1]))) return status;
+    if ((status = state_at(&tr->ser[i - e + 1], S->tb[i + 1], &y, &yd))) return status;
+  }
+  return osc_piece(rv, TVEH, NULL, 0, 0, S->tb[x], y, yd, n, &tr->ser[x - e + 1]);
+}
+
+/* Vehicle k's response to the road: at rest at r(-approach) until its
+ * start, then driven by w^2 r + damp v r' along x = v (t - t_entry). */
+static int build_road(vbi_analytic *S, size_t k) {
+  vbi__track *tr = &S->road[k];
+  int status;
+  if (!S->prof) return track_alloc(tr, 1);
+  const vbi_axle_info *a = &S->ax[S->veh_axle[k]];
+  vbi_profile_info pi;
+  if ((status = vbi_profile_get_info(S->prof, &pi))) return status;
+  double v = S->p.v, x0 = -S->p.approach;
+  double complex rv = vbi__pole(a->omega_v, a->xi_v);
+  double wv2 = a->omega_v * a->omega_v, damp = 2.0 * a->xi_v * a->omega_v;
+  int step = pi.h != 0 && pi.x1 == pi.x2;
+  /* road breakpoints past the start, in x */
+  double xb[3];
+  int nxb = 0;
+  xb[nxb++] = x0;
+  if (pi.h != 0) {
+    if (pi.x1 > x0) xb[nxb++] = pi.x1;
+    if (!step && pi.x2 > x0) xb[nxb++] = pi.x2;
+  }
+  if ((status = track_alloc(tr, (size_t)nxb + 1))) return status;
+  for (int b = 0; b < nxb; b++) tr->start[b + 1] = a->t_start + (xb[b] - x0) / v;
+  double r[3];
+  if ((status = vbi_profile_eval(S->prof, x0, r))) return status;
+  double y = r[0], yd = 0;
+  if (y != 0) {
+    vbi__xterm c = {y, 0, 0, 0, TNONE};
+    if ((status = vbi__series_push(&tr->ser[0], &c))) return status;
+  }
+  size_t H = pi.harmonics;
+  vbi__dd *f = vbi__malloc((H + 2) * sizeof *f);
+  if (!f) return VBI_ENOMEM;
+  double t_end = S->info.t_exit + fmax(S->p.after, S->info.T);
+  for (int b = 0; b < nxb && !status; b++) {
+    double t0 = tr->start[b + 1], xs = xb[b];
+    double len = b + 1 < nxb ? tr->start[b + 2] - t0 : fmax(t_end - t0, S->info.T);
+    size_t nf = 0;
+    for (size_t h = 0; h < H; h++) {
+      double om = 2.0 * M_PI * pi.n[h] * v;
+      double complex c = pi.amp[h] * cexp(I * (2.0 * M_PI * pi.n[h] * xs + pi.phase[h]));
+      f[nf++] = (vbi__dd){c * (wv2 + damp * I * om), 0, 1, {I * om}, {TNONE}};
+    }
+    /* the constant and the ramp on this piece: alpha + slope (x - xs) */
+    double alpha = pi.r0, slope = 0;
+    if (pi.h != 0) {
+      if (step) alpha += xs >= pi.x1 ? pi.h : 0;
+      else if (xs >= pi.x2) alpha += pi.h;
+      else if (xs >= pi.x1) {
+        slope = pi.h / (pi.x2 - pi.x1);
+        alpha += pi.h * (xs - pi.x1) / (pi.x2 - pi.x1);
+      }
+    }
+    f[nf++] = (vbi__dd){wv2 * alpha + damp * v * slope, 0, 1, {0}, {TNONE}};
+    f[nf++] = (vbi__dd){wv2 * v * slope, 0, 2, {0, 0}, {TNONE, TNONE}};
+    if (b > 0 && step && xs == pi.x1) yd += damp * pi.h; /* the damper's delta */
+    status = osc_piece(rv, TVEH, f, nf, len, t0, y, yd, 0, &tr->ser[b + 1]);
+    if (!status && b + 1 < nxb) status = state_at(&tr->ser[b + 1], tr->start[b + 2], &y, &yd);
+  }
+  vbi__free(f);
+  return status;
+}
+
+static int setup(vbi_analytic *S, const vbi_analytic_params *p) {
+  S->p = *p;
+  vbi_analytic_params_info(p, &S->info);
+  S->N = p->modes;
+  S->J = S->info.axles;
+  S->V = S->info.vehicles;
+  if (p->axles) {
+    S->axles = vbi__malloc(S->J * sizeof *S->axles);
+    if (!S->axles) return VBI_ENOMEM;
+    memcpy(S->axles, p->axles, S->J * sizeof *S->axles);
+    S->p.axles = S->axles;
+  }
+  if (p->profile) {
+    int status = vbi_profile_copy(p->profile, &S->prof);
+    if (status) return status;
+    S->p.profile = S->prof;
+  }
+  S->modes = vbi__calloc((size_t)S->N, sizeof *S->modes);
+  S->ax = vbi__calloc(S->J, sizeof *S->ax);
+  S->veh_axle = vbi__calloc(S->V ? S->V : 1, sizeof *S->veh_axle);
+  S->tb = vbi__calloc(2 * S->J, sizeof *S->tb);
+  S->bridge = vbi__calloc((size_t)S->N, sizeof *S->bridge);
+  S->vmode = vbi__calloc(S->V * (size_t)S->N + 1, sizeof *S->vmode);
+  S->road = vbi__calloc(S->V + 1, sizeof *S->road);
+  if (!S->modes || !S->ax || !S->veh_axle || !S->tb || !S->bridge || !S->vmode || !S->road) return VBI_ENOMEM;
+  for (size_t j = 0; j < S->J; j++) {
+    vbi__params_axle(&S->p, j, &S->ax[j]);
+    if (S->ax[j].vehicle >= 0) S->veh_axle[S->ax[j].vehicle] = j;
+    S->tb[2 * j] = S->ax[j].t_entry;
+    S->tb[2 * j + 1] = S->ax[j].t_entry + S->info.T;
+  }
+  qsort(S->tb, 2 * S->J, sizeof *S->tb, cmp_double);
+  size_t w = 0;
+  for (size_t i = 0; i < 2 * S->J; i++)
+    if (w == 0 || S->tb[i] != S->tb[w - 1]) S->tb[w++] = S->tb[i];
+  S->nb = w;
+  return vbi_roots_bridge_modes(p->bc, &p->bridge, S->N, S->modes);
 }
 
 int vbi_analytic_build(const vbi_analytic_params *p, vbi_analytic **out) {
@@ -112,27 +315,27 @@ int vbi_analytic_build(const vbi_analytic_params *p, vbi_analytic **out) {
   if (status) return status;
   vbi_analytic *S = vbi__calloc(1, sizeof *S);
   if (!S) return VBI_ENOMEM;
-  S->p = *p;
-  vbi_analytic_params_info(p, &S->info);
-  S->N = p->modes;
-  S->modes = vbi__calloc((size_t)S->N, sizeof *S->modes);
-  S->bridge = vbi__calloc((size_t)S->N, sizeof *S->bridge);
-  S->bridge_after = vbi__calloc((size_t)S->N, sizeof *S->bridge_after);
-  if (!S->modes || !S->bridge || !S->bridge_after) {
-    vbi_analytic_free(S);
-    return VBI_ENOMEM;
-  }
-  status = vbi_roots_bridge_modes(p->bc, &p->bridge, S->N, S->modes);
-  for (int n = 1; !status && n <= S->N; n++) status = build_mode(S, n);
-  if (!status) status = vbi__series_merge(&S->vehicle);
+  size_t *ent = NULL, *ext = NULL;
+  bpiece *bp = NULL;
+  status = setup(S, p);
   if (!status) {
-    double T = S->info.T;
-    double complex rv1 = vbi__pole(S->info.omega_v, S->info.xi_v);
-    const vbi__tag tveh = {0, 0, 0, 1};
-    double y = vbi__series_eval(&S->vehicle, T, 0), yd = vbi__series_eval(&S->vehicle, T, 1);
-    if (!isfinite(y) || !isfinite(yd)) status = VBI_ERANGE;
-    else status = free_series(y, yd, rv1, T, 0, tveh, &S->vehicle_after);
+    ent = vbi__malloc(S->J * sizeof *ent);
+    ext = vbi__malloc(S->J * sizeof *ext);
+    bp = vbi__calloc(S->nb, sizeof *bp);
+    if (!ent || !ext || !bp) status = VBI_ENOMEM;
   }
+  for (size_t j = 0; !status && j < S->J; j++) {
+    ent[j] = index_of(S->tb, S->nb, S->ax[j].t_entry);
+    ext[j] = index_of(S->tb, S->nb, S->ax[j].t_entry + S->info.T);
+  }
+  for (int n = 1; !status && n <= S->N; n++) {
+    status = build_bridge(S, n, ent, ext, bp);
+    for (size_t k = 0; !status && k < S->V; k++) status = build_vehicle_mode(S, k, n, ent, ext, bp);
+  }
+  for (size_t k = 0; !status && k < S->V; k++) status = build_road(S, k);
+  vbi__free(ent);
+  vbi__free(ext);
+  vbi__free(bp);
   if (status) {
     vbi_analytic_free(S);
     return status;
@@ -143,14 +346,17 @@ int vbi_analytic_build(const vbi_analytic_params *p, vbi_analytic **out) {
 
 void vbi_analytic_free(vbi_analytic *S) {
   if (!S) return;
-  for (int n = 0; n < S->N; n++) {
-    if (S->bridge) vbi__series_free(&S->bridge[n]);
-    if (S->bridge_after) vbi__series_free(&S->bridge_after[n]);
-  }
-  vbi__series_free(&S->vehicle);
-  vbi__series_free(&S->vehicle_after);
+  for (int n = 0; S->bridge && n < S->N; n++) track_free(&S->bridge[n]);
+  for (size_t i = 0; S->vmode && i < S->V * (size_t)S->N; i++) track_free(&S->vmode[i]);
+  for (size_t k = 0; S->road && k < S->V; k++) track_free(&S->road[k]);
   vbi__free(S->bridge);
-  vbi__free(S->bridge_after);
+  vbi__free(S->vmode);
+  vbi__free(S->road);
   vbi__free(S->modes);
+  vbi__free(S->ax);
+  vbi__free(S->veh_axle);
+  vbi__free(S->tb);
+  vbi__free(S->axles);
+  vbi_profile_free(S->prof);
   vbi__free(S);
 }

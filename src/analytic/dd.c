@@ -31,6 +31,12 @@ static int find(int *parent, int i) {
 static double complex hk(const double complex *x, int a, int b, int k) {
   if (k < 0) return 0;
   if (k == 0) return 1;
+  if (k == 3) { /* h_j(S + {x}) = h_j(S) + x h_{j-1}(S + {x}) */
+    double complex H[4] = {1, 0, 0, 0};
+    for (int i = a; i <= b; i++)
+      for (int j = 1; j <= 3; j++) H[j] += x[i] * H[j - 1];
+    return H[3];
+  }
   double complex s1 = 0, s2 = 0;
   for (int i = a; i <= b; i++) {
     s1 += x[i];
@@ -40,7 +46,7 @@ static double complex hk(const double complex *x, int a, int b, int k) {
 }
 
 static int make_cterm(const vbi__dd *d, const int *mem, int m1,
-                      const int *other, int no, double T, int mode,
+                      const int *other, int no, double T, double t0, int mode,
                       vbi__series *s) {
   vbi__cterm ct;
   double complex x[VBI__DD_MAXNODES], u[VBI__DD_MAXNODES], mu = 0;
@@ -52,6 +58,7 @@ static int make_cterm(const vbi__dd *d, const int *mem, int m1,
   for (int i = 0; i < m1; i++) u[i] = x[i] - mu;
   ct.m1 = m1;
   ct.mu = mu;
+  ct.t0 = t0;
   ct.tau = creal(mu) > 0 ? T : 0.0;
   double complex E = d->ell + mu * ct.tau;
   if (creal(E) < LOG_TINY) return VBI_SUCCESS;
@@ -75,7 +82,7 @@ static int make_cterm(const vbi__dd *d, const int *mem, int m1,
   }
 
   /* Tables R[a][b] = (z^k w)[x_a..x_b], composed factor by factor. */
-  for (int k = 0; k < 3; k++) {
+  for (int k = 0; k < 4; k++) {
     double complex R[VBI__DD_MAXNODES][VBI__DD_MAXNODES] = {{0}};
     for (int a = 0; a < m1; a++)
       for (int b = a; b < m1; b++) R[a][b] = hk(x, a, b, k - (b - a));
@@ -98,18 +105,14 @@ static int make_cterm(const vbi__dd *d, const int *mem, int m1,
     for (int p = 0; p < m1; p++) ct.G[k][p] = R[p][m1 - 1];
   }
 
-  if (s->nc == s->capc) {
-    size_t cap = s->capc ? 2 * s->capc : 8;
-    vbi__cterm *nc = vbi__realloc(s->c, cap * sizeof *nc);
-    if (!nc) return VBI_ENOMEM;
-    s->c = nc;
-    s->capc = cap;
-  }
-  s->c[s->nc++] = ct;
-  return VBI_SUCCESS;
+  return vbi__series_push_c(s, &ct);
 }
 
 int vbi__dd_expand(const vbi__dd *d, double T, int mode, vbi__series *s) {
+  return vbi__dd_expand_at(d, T, 0.0, mode, s);
+}
+
+int vbi__dd_expand_at(const vbi__dd *d, double T, double t0, int mode, vbi__series *s) {
   int nn = d->nn, parent[VBI__DD_MAXNODES];
   if (nn < 1 || nn > VBI__DD_MAXNODES || !(T > 0)) return VBI_EINVAL;
   if (d->c == 0) return VBI_SUCCESS;
@@ -137,12 +140,13 @@ int vbi__dd_expand(const vbi__dd *d, double T, int mode, vbi__series *s) {
       if (creal(E) < LOG_TINY) continue;
       if (creal(E) > LOG_HUGE) return VBI_ERANGE;
       xt.c = d->c * cexp(E) / prod;
+      xt.tau += t0;
       xt.s = lj;
       xt.mode = mode;
       xt.tag = d->tag[j];
       status = vbi__series_push(s, &xt);
     } else {
-      status = make_cterm(d, mem, m1, other, no, T, mode, s);
+      status = make_cterm(d, mem, m1, other, no, T, t0, mode, s);
     }
     if (status) return status;
   }
@@ -150,6 +154,7 @@ int vbi__dd_expand(const vbi__dd *d, double T, int mode, vbi__series *s) {
 }
 
 void vbi__cterm_eval3(const vbi__cterm *c, double t, double out[3]) {
+  t -= c->t0;
   double complex E = c->mu * (t - c->tau), sum[3] = {0, 0, 0};
   if (creal(E) < LOG_TINY) {
     out[0] = out[1] = out[2] = 0.0;
@@ -163,6 +168,21 @@ void vbi__cterm_eval3(const vbi__cterm *c, double t, double out[3]) {
   }
   double complex f = c->pref * cexp(E);
   for (int k = 0; k < 3; k++) out[k] = creal(f * sum[k]);
+}
+
+void vbi__cterm_eval4(const vbi__cterm *c, double t, double out[4]) {
+  t -= c->t0;
+  double complex E = c->mu * (t - c->tau), sum[4] = {0, 0, 0, 0};
+  for (int k = 0; k < 4; k++) out[k] = 0.0;
+  if (creal(E) < LOG_TINY) return;
+  for (int p = 0; p < c->m1; p++) {
+    double complex poly = 0;
+    for (int j = VBI__TAYLOR_TERMS - 1; j >= 0; j--) poly = poly * t + c->h[p][j];
+    for (int q = 0; q < p; q++) poly *= t;
+    for (int k = 0; k < 4; k++) sum[k] += poly * c->G[k][p];
+  }
+  double complex f = c->pref * cexp(E);
+  for (int k = 0; k < 4; k++) out[k] = creal(f * sum[k]);
 }
 
 double vbi__cterm_eval(const vbi__cterm *c, double t, int k) {

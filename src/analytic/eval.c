@@ -1,9 +1,23 @@
-/* Public evaluation: at one time, and on a uniform grid. */
+/* Public evaluation: at one time, and on a uniform grid, track by track. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "internal.h"
+
+size_t vbi__track_piece(const vbi__track *tr, double t) {
+  size_t lo = 1, hi = tr->n; /* first start >= t */
+  while (lo < hi) {
+    size_t mid = lo + (hi - lo) / 2;
+    if (tr->start[mid] < t) lo = mid + 1;
+    else hi = mid;
+  }
+  return lo - 1;
+}
+
+void vbi__track_eval4_add(const vbi__track *tr, double t, double w, double out[4]) {
+  vbi__series_eval4_add(&tr->ser[vbi__track_piece(tr, t)], t, w, out);
+}
 
 int vbi_analytic_get_info(const vbi_analytic *s, vbi_analytic_info *info) {
   if (!s || !info) return VBI_EINVAL;
@@ -17,9 +31,17 @@ int vbi_analytic_get_mode(const vbi_analytic *s, int n, vbi_roots_mode *mode) {
   return VBI_SUCCESS;
 }
 
-static void eval3(const vbi__series *ser, double t, double w, vbi_state *acc) {
+int vbi_analytic_get_axle(const vbi_analytic *s, size_t j, vbi_axle_info *out) {
+  if (!s || !out || j >= s->J) return VBI_EINVAL;
+  *out = s->ax[j];
+  return VBI_SUCCESS;
+}
+
+const vbi_profile *vbi_analytic_get_profile(const vbi_analytic *s) { return s ? s->prof : NULL; }
+
+static void eval3(const vbi__track *tr, double t, double w, vbi_state *acc) {
   double v[3];
-  vbi__series_eval3(ser, t, v);
+  vbi__series_eval3(&tr->ser[vbi__track_piece(tr, t)], t, v);
   acc->y += w * v[0];
   acc->v += w * v[1];
   acc->a += w * v[2];
@@ -29,12 +51,17 @@ static int check_state(const vbi_state *st) {
   return (isfinite(st->y) && isfinite(st->v) && isfinite(st->a)) ? VBI_SUCCESS : VBI_ERANGE;
 }
 
-int vbi_analytic_vehicle_at(const vbi_analytic *s, double t, vbi_state *out) {
-  if (!s || !out || !isfinite(t) || t < 0) return VBI_EINVAL;
+int vbi_analytic_vehicle_k_at(const vbi_analytic *s, size_t k, double t, vbi_state *out) {
+  if (!s || !out || !isfinite(t) || t < 0 || k >= s->V) return VBI_EINVAL;
   vbi_state st = {0, 0, 0};
-  eval3(t <= s->info.T ? &s->vehicle : &s->vehicle_after, t, 1.0, &st);
+  for (int n = 0; n < s->N; n++) eval3(&s->vmode[k * (size_t)s->N + (size_t)n], t, 1.0, &st);
+  eval3(&s->road[k], t, 1.0, &st);
   *out = st;
   return check_state(out);
+}
+
+int vbi_analytic_vehicle_at(const vbi_analytic *s, double t, vbi_state *out) {
+  return vbi_analytic_vehicle_k_at(s, 0, t, out);
 }
 
 int vbi_analytic_bridge_at(const vbi_analytic *s, double x, double t, vbi_state *out) {
@@ -45,14 +72,39 @@ int vbi_analytic_bridge_at(const vbi_analytic *s, double x, double t, vbi_state 
     double phi;
     int status = vbi_roots_phi_deriv(&s->modes[n].shape, s->p.bridge.L, x, 0, &phi);
     if (status) return status;
-    eval3(t <= s->info.T ? &s->bridge[n] : &s->bridge_after[n], t, phi, &st);
+    eval3(&s->bridge[n], t, phi, &st);
   }
   *out = st;
   return check_state(out);
 }
 
-typedef int (*kernel_fn)(const vbi__series *, double, size_t, size_t,
-                         const vbi__grid_out *, size_t);
+typedef int (*kernel_fn)(const vbi__series *, double, size_t, size_t, const vbi__grid_out *, size_t);
+
+/* Samples k < n with k dt <= t. */
+static size_t count_through(double t, double dt, size_t n) {
+  if (!(t >= 0)) return 0;
+  if (t / dt >= (double)n) return n;
+  size_t k = (size_t)(t / dt);
+  while (k > 0 && (double)k * dt > t) k--;
+  while (k + 1 < n && (double)(k + 1) * dt <= t) k++;
+  return (double)k * dt <= t ? k + 1 : 0;
+}
+
+/* Adds a track, on every sample of [0, n), to the outputs (weights
+ * theirs). */
+static int grid_track(const vbi__track *tr, double dt, size_t n, vbi__grid_out *outs, size_t nouts,
+                      kernel_fn kern) {
+  size_t ka = 0;
+  for (size_t p = 0; p < tr->n && ka < n; p++) {
+    size_t kb = p + 1 < tr->n ? count_through(tr->start[p + 1], dt, n) : n;
+    if (kb <= ka) continue;
+    for (size_t o = 0; o < nouts; o++) outs[o].ser = &tr->ser[p];
+    int status = kern(&tr->ser[p], dt, ka, kb, outs, nouts);
+    if (status) return status;
+    ka = kb;
+  }
+  return VBI_SUCCESS;
+}
 
 static void zero(double *a, size_t n) {
   if (a) memset(a, 0, n * sizeof *a);
@@ -65,27 +117,29 @@ static int finite_all(const double *a, size_t n) {
   return 1;
 }
 
-static int grid(const vbi_analytic *s, double dt, size_t n, vbi_signal *veh,
-                size_t npts, const double *x, vbi_signal *out, kernel_fn kern) {
-  if (!s || !(dt > 0) || !isfinite(dt) || (npts && (!x || !out))) return VBI_EINVAL;
+static int finite_signal(const vbi_signal *g, size_t n) {
+  return finite_all(g->y, n) && finite_all(g->v, n) && finite_all(g->a, n);
+}
+
+/* The grid of the vehicles in veh (V of them; NULL: none) and the bridge,
+ * from mode m only (1..N), the road only (m = 0) or everything (m = -1). */
+static int grid(const vbi_analytic *s, int m, double dt, size_t n, vbi_signal *veh, size_t npts,
+                const double *x, vbi_signal *out, kernel_fn kern) {
+  if (!s || !(dt > 0) || !isfinite(dt) || (npts && (!x || !out)) || m < -1 || m > s->N) return VBI_EINVAL;
   for (size_t p = 0; p < npts; p++)
     if (!isfinite(x[p]) || x[p] < 0 || x[p] > s->p.bridge.L) return VBI_EINVAL;
   if (n > VBI_SAMPLES_MAX) return VBI_ENOMEM;
-  /* Samples k < kT lie on the bridge (t_k <= T). */
-  size_t kT;
-  int status = vbi_sample_count(s->info.T, dt, VBI_SAMPLES_THROUGH, &kT);
-  if (status == VBI_ENOMEM) kT = n;
-  else if (status) return status;
-  if (kT > n) kT = n;
-  status = VBI_SUCCESS;
-  if (veh) {
-    zero(veh->y, n);
-    zero(veh->v, n);
-    zero(veh->a, n);
-    vbi__grid_out o = {&s->vehicle, 1.0, veh->y, veh->v, veh->a};
-    status = kern(&s->vehicle, dt, 0, kT, &o, 1);
-    o.ser = &s->vehicle_after;
-    if (!status) status = kern(&s->vehicle_after, dt, kT, n, &o, 1);
+  int status = VBI_SUCCESS;
+  int n0 = m > 0 ? m - 1 : 0, n1 = m > 0 ? m : (m == 0 ? 0 : s->N);
+  for (size_t k = 0; veh && k < s->V; k++) {
+    zero(veh[k].y, n);
+    zero(veh[k].v, n);
+    zero(veh[k].a, n);
+    vbi__grid_out o = {NULL, 1.0, veh[k].y, veh[k].v, veh[k].a};
+    if (!o.y && !o.v && !o.a) continue;
+    for (int q = n0; !status && q < n1; q++)
+      status = grid_track(&s->vmode[k * (size_t)s->N + (size_t)q], dt, n, &o, 1, kern);
+    if (!status && m <= 0) status = grid_track(&s->road[k], dt, n, &o, 1, kern);
   }
   vbi__grid_out *outs = npts ? vbi__malloc(npts * sizeof *outs) : NULL;
   if (npts && !outs) return VBI_ENOMEM;
@@ -94,34 +148,96 @@ static int grid(const vbi_analytic *s, double dt, size_t n, vbi_signal *veh,
     zero(out[p].v, n);
     zero(out[p].a, n);
   }
-  for (int m = 0; !status && npts && m < s->N; m++) {
+  for (int q = n0; !status && npts && q < n1; q++) {
     for (size_t p = 0; p < npts && !status; p++) {
       double phi = 0;
-      status = vbi_roots_phi_deriv(&s->modes[m].shape, s->p.bridge.L, x[p], 0, &phi);
-      outs[p] = (vbi__grid_out){&s->bridge[m], phi, out[p].y, out[p].v, out[p].a};
+      status = vbi_roots_phi_deriv(&s->modes[q].shape, s->p.bridge.L, x[p], 0, &phi);
+      outs[p] = (vbi__grid_out){NULL, phi, out[p].y, out[p].v, out[p].a};
     }
-    if (status) break;
-    status = kern(&s->bridge[m], dt, 0, kT, outs, npts);
-    for (size_t p = 0; p < npts; p++) outs[p].ser = &s->bridge_after[m];
-    if (!status) status = kern(&s->bridge_after[m], dt, kT, n, outs, npts);
+    if (!status) status = grid_track(&s->bridge[q], dt, n, outs, npts, kern);
   }
   vbi__free(outs);
   if (status) return status;
-  if (veh && !(finite_all(veh->y, n) && finite_all(veh->v, n) && finite_all(veh->a, n)))
-    return VBI_ERANGE;
+  for (size_t k = 0; veh && k < s->V; k++)
+    if (!finite_signal(&veh[k], n)) return VBI_ERANGE;
   for (size_t p = 0; p < npts; p++)
-    if (!(finite_all(out[p].y, n) && finite_all(out[p].v, n) && finite_all(out[p].a, n)))
-      return VBI_ERANGE;
+    if (!finite_signal(&out[p], n)) return VBI_ERANGE;
   return VBI_SUCCESS;
 }
 
-int vbi_analytic_grid(const vbi_analytic *s, double dt, size_t n, vbi_signal *veh,
-                      size_t npts, const double *x, vbi_signal *out) {
-  return grid(s, dt, n, veh, npts, x, out, vbi__series_grid);
+/* vehicle 1 alone as the array of every vehicle */
+static int grid1(const vbi_analytic *s, double dt, size_t n, vbi_signal *veh, size_t npts, const double *x,
+                 vbi_signal *out, kernel_fn kern) {
+  if (!s || (veh && s->V == 0)) return VBI_EINVAL;
+  vbi_signal *all = NULL;
+  if (veh) {
+    all = vbi__calloc(s->V, sizeof *all);
+    if (!all) return VBI_ENOMEM;
+    all[0] = *veh;
+  }
+  int status = grid(s, -1, dt, n, all, npts, x, out, kern);
+  vbi__free(all);
+  return status;
 }
 
-int vbi_analytic_grid_direct(const vbi_analytic *s, double dt, size_t n,
-                             vbi_signal *veh, size_t npts, const double *x,
-                             vbi_signal *out) {
-  return grid(s, dt, n, veh, npts, x, out, vbi__series_grid_direct);
+int vbi_analytic_grid(const vbi_analytic *s, double dt, size_t n, vbi_signal *veh, size_t npts,
+                      const double *x, vbi_signal *out) {
+  return grid1(s, dt, n, veh, npts, x, out, vbi__series_grid);
+}
+
+int vbi_analytic_grid_direct(const vbi_analytic *s, double dt, size_t n, vbi_signal *veh, size_t npts,
+                             const double *x, vbi_signal *out) {
+  return grid1(s, dt, n, veh, npts, x, out, vbi__series_grid_direct);
+}
+
+int vbi_analytic_grid_vehicles(const vbi_analytic *s, double dt, size_t n, vbi_signal *veh, size_t npts,
+                               const double *x, vbi_signal *out) {
+  return grid(s, -1, dt, n, veh, npts, x, out, vbi__series_grid);
+}
+
+int vbi_analytic_grid_mode(const vbi_analytic *s, int m, double dt, size_t n, vbi_signal *veh, size_t npts,
+                           const double *x, vbi_signal *out) {
+  if (m < 0) return VBI_EINVAL;
+  return grid(s, m, dt, n, veh, npts, x, out, vbi__series_grid);
+}
+
+int vbi__output_check(const vbi_analytic *s, const vbi_analytic_output *o) {
+  if (!s || !o || !vbi__enum_valid(vbi_quantity_enum(), (int)o->quantity)) return VBI_EINVAL;
+  if (o->bridge) return (o->bridge == 1 && isfinite(o->x) && o->x >= 0 && o->x <= s->p.bridge.L) ? VBI_SUCCESS
+                                                                                                  : VBI_EINVAL;
+  return o->vehicle < s->V ? VBI_SUCCESS : VBI_EINVAL;
+}
+
+/* Derivative orders 0..3 of an output's displacement at t, from the
+ * pieces that hold tp (t itself, or a time inside the same pieces). */
+int vbi__output_eval(const vbi_analytic *s, const vbi_analytic_output *o, double t, double tp, double out[4]) {
+  for (int k = 0; k < 4; k++) out[k] = 0;
+  if (o->bridge) {
+    for (int n = 0; n < s->N; n++) {
+      double phi;
+      int status = vbi_roots_phi_deriv(&s->modes[n].shape, s->p.bridge.L, o->x, 0, &phi);
+      if (status) return status;
+      const vbi__track *tr = &s->bridge[n];
+      vbi__series_eval4_add(&tr->ser[vbi__track_piece(tr, tp)], t, phi, out);
+    }
+  } else {
+    for (int n = 0; n < s->N; n++) {
+      const vbi__track *tr = &s->vmode[o->vehicle * (size_t)s->N + (size_t)n];
+      vbi__series_eval4_add(&tr->ser[vbi__track_piece(tr, tp)], t, 1.0, out);
+    }
+    const vbi__track *tr = &s->road[o->vehicle];
+    vbi__series_eval4_add(&tr->ser[vbi__track_piece(tr, tp)], t, 1.0, out);
+  }
+  for (int k = 0; k < 4; k++)
+    if (!isfinite(out[k])) return VBI_ERANGE;
+  return VBI_SUCCESS;
+}
+
+int vbi_analytic_output_at(const vbi_analytic *s, const vbi_analytic_output *o, double t, int k, double *value) {
+  if (vbi__output_check(s, o) || !value || !isfinite(t) || t < 0 || k < 0 || k > 3) return VBI_EINVAL;
+  double v[4];
+  int status = vbi__output_eval(s, o, t, t, v);
+  if (status) return status;
+  *value = v[k];
+  return VBI_SUCCESS;
 }

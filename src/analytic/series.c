@@ -38,6 +38,18 @@ int vbi__series_push(vbi__series *s, const vbi__xterm *x) {
   return VBI_SUCCESS;
 }
 
+int vbi__series_push_c(vbi__series *s, const vbi__cterm *c) {
+  if (s->nc == s->capc) {
+    size_t cap = s->capc ? 2 * s->capc : 8;
+    vbi__cterm *nc = vbi__realloc(s->c, cap * sizeof *nc);
+    if (!nc) return VBI_ENOMEM;
+    s->c = nc;
+    s->capc = cap;
+  }
+  s->c[s->nc++] = *c;
+  return VBI_SUCCESS;
+}
+
 static int cmp_xterm(const void *pa, const void *pb) {
   const vbi__xterm *a = pa, *b = pb;
   double d[3] = {creal(a->s) - creal(b->s), cimag(a->s) - cimag(b->s), a->tau - b->tau};
@@ -97,6 +109,21 @@ void vbi__series_eval3(const vbi__series *s, double t, double out[3]) {
     double v[3];
     vbi__cterm_eval3(&s->c[j], t, v);
     for (int k = 0; k < 3; k++) out[k] += v[k];
+  }
+}
+
+void vbi__series_eval4_add(const vbi__series *s, double t, double w, double out[4]) {
+  for (size_t j = 0; j < s->nx; j++) {
+    const vbi__xterm *x = &s->x[j];
+    double complex E = x->s * (t - x->tau);
+    if (creal(E) < LOG_DENORMAL) continue;
+    double complex e = w * x->c * cexp(E);
+    for (int k = 0; k < 4; k++, e *= x->s) out[k] += creal(e);
+  }
+  for (size_t j = 0; j < s->nc; j++) {
+    double v[4];
+    vbi__cterm_eval4(&s->c[j], t, v);
+    for (int k = 0; k < 4; k++) out[k] += w * v[k];
   }
 }
 

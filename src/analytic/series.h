@@ -46,9 +46,10 @@ typedef struct {
 typedef struct {
   int m1;                      /* cluster size, 2..VBI__DD_MAXNODES */
   double complex mu, pref;
-  double tau;
+  double t0;                   /* origin of the local time t - t0 it is written in */
+  double tau;                  /* local */
   double complex h[VBI__DD_MAXNODES][VBI__TAYLOR_TERMS]; /* h_j(u_0..u_p) / (j+p)! */
-  double complex G[3][VBI__DD_MAXNODES];                /* (z^k w)[x_p..x_m] */
+  double complex G[4][VBI__DD_MAXNODES];                /* (z^k w)[x_p..x_m], k = 0..3 */
   int mode;
   vbi__tag tag;
 } vbi__cterm;
@@ -72,23 +73,31 @@ double complex vbi__pole(double omega, double xi);
 
 void vbi__series_free(vbi__series *s);
 int vbi__series_push(vbi__series *s, const vbi__xterm *x);
+int vbi__series_push_c(vbi__series *s, const vbi__cterm *c);
 /* Folds every term into the upper half plane (Re[c e^{st}] =
  * Re[conj c e^{conj s t}]) and merges terms with equal exponent. */
 int vbi__series_merge(vbi__series *s);
 
 /* Expands a dd term over [0, T] into s (mode recorded on every term). */
 int vbi__dd_expand(const vbi__dd *d, double T, int mode, vbi__series *s);
+/* The same for a term written in the local time t - t0 on [t0, t0 + T]:
+ * the terms pushed are functions of the absolute time t. */
+int vbi__dd_expand_at(const vbi__dd *d, double T, double t0, int mode, vbi__series *s);
 
 /* Derivative orders 0, 1, 2 of a confluent term at t (one Taylor pass). */
 void vbi__cterm_eval3(const vbi__cterm *c, double t, double out[3]);
 /* Derivative order k (0..2) of a confluent term at t. */
 double vbi__cterm_eval(const vbi__cterm *c, double t, int k);
+/* Derivative orders 0..3. */
+void vbi__cterm_eval4(const vbi__cterm *c, double t, double out[4]);
 
 /* Direct evaluation of derivative orders 0, 1, 2 of the series at t, one
  * exp per term. */
 void vbi__series_eval3(const vbi__series *s, double t, double out[3]);
 /* Derivative order k (0..2) of the series at t. */
 double vbi__series_eval(const vbi__series *s, double t, int k);
+/* Derivative orders 0..3 of the series at t (added to out). */
+void vbi__series_eval4_add(const vbi__series *s, double t, double w, double out[4]);
 
 /* One output of the grid kernel: a real weight applied to a series' terms,
  * accumulated into y, v, a (any NULL). */

@@ -29,11 +29,23 @@ static int cmp_term(const void *pa, const void *pb) {
 
 int vbi_analytic_vehicle_terms(const vbi_analytic *S, vbi_term *terms, size_t cap,
                                size_t *count) {
-  if (!S || !count || (cap && !terms)) return VBI_EINVAL;
-  const vbi__series *v = &S->vehicle;
+  if (!S || !count || (cap && !terms) || S->V == 0) return VBI_EINVAL;
+  /* vehicle 1's first piece on the bridge, every mode's terms merged */
+  vbi__series merged = {0}, *v = &merged;
+  int status = VBI_SUCCESS;
+  for (int n = 0; !status && n < S->N; n++) {
+    const vbi__series *p = &S->vmode[n].ser[1];
+    for (size_t j = 0; !status && j < p->nx; j++) status = vbi__series_push(v, &p->x[j]);
+    for (size_t j = 0; !status && j < p->nc; j++) status = vbi__series_push_c(v, &p->c[j]);
+  }
+  if (!status) status = vbi__series_merge(v);
   size_t total = v->nx + v->nc;
-  vbi_term *all = vbi__malloc((total ? total : 1) * sizeof *all);
-  if (!all) return VBI_ENOMEM;
+  vbi_term *all = status ? NULL : vbi__malloc((total ? total : 1) * sizeof *all);
+  if (!all) {
+    vbi__series_free(v);
+    return status ? status : VBI_ENOMEM;
+  }
+  double t0 = S->vmode[0].start[1], T = S->vmode[0].n > 2 ? S->vmode[0].start[2] - t0 : S->info.T;
   for (size_t j = 0; j < v->nx; j++) {
     const vbi__xterm *x = &v->x[j];
     all[j] = (vbi_term){x->mode, categorize(S, x->tag, x->mode, x->s),
@@ -42,9 +54,9 @@ int vbi_analytic_vehicle_terms(const vbi_analytic *S, vbi_term *terms, size_t ca
   }
   for (size_t j = 0; j < v->nc; j++) {
     const vbi__cterm *c = &v->c[j];
-    double ay = 0, aa = 0, T = S->info.T;
+    double ay = 0, aa = 0;
     for (int k = 0; k <= 512; k++) { /* no closed form for the peak: sample */
-      double t = T * k / 512.0;
+      double t = t0 + T * k / 512.0;
       ay = fmax(ay, fabs(vbi__cterm_eval(c, t, 0)));
       aa = fmax(aa, fabs(vbi__cterm_eval(c, t, 2)));
     }
@@ -55,5 +67,6 @@ int vbi_analytic_vehicle_terms(const vbi_analytic *S, vbi_term *terms, size_t ca
   for (size_t j = 0; j < total && j < cap; j++) terms[j] = all[j];
   *count = total;
   vbi__free(all);
+  vbi__series_free(v);
   return VBI_SUCCESS;
 }
