@@ -150,6 +150,48 @@ static void r_build(fixture *f) {
   f->out_s = NULL;
 }
 
+/* A set of two sprung axles and a moving force on an ISO road, with an
+ * approach: every allocation of the general engine. */
+static const vbi_axle oom_axles[3] = {
+    {0, 5e4, 4e3, 2.0, 0, 0.1, 0}, {4, 6e4, 0, 0, 0, 0, 0}, {9, 5e4, 3e3, 3.0, 0, 0.05, 0}};
+static int train_params(vbi_analytic_params *p, vbi_profile **prof) {
+  vbi_analytic_params_default(p);
+  p->modes = 3;
+  p->axles = oom_axles;
+  p->naxles = 3;
+  p->approach = 3;
+  int st = vbi_profile_iso('C', 2, 0.1, 1, 8, prof, NULL, 0);
+  p->profile = *prof;
+  return st;
+}
+static int e_build_train(fixture *f) {
+  vbi_analytic_params p;
+  vbi_profile *prof = NULL;
+  int st = train_params(&p, &prof);
+  if (!st) st = vbi_analytic_build(&p, &f->out_s);
+  vbi_profile_free(prof);
+  return st;
+}
+static int e_train_outputs(fixture *f) {
+  vbi_analytic_params p;
+  vbi_profile *prof = NULL;
+  vbi_analytic *s = NULL;
+  int st = train_params(&p, &prof);
+  if (!st) st = vbi_analytic_build(&p, &s);
+  vbi_signal veh[2] = {{f->x, NULL, NULL}, {NULL, NULL, f->x + 100}};
+  double x = 3;
+  vbi_signal out = {f->x + 200, NULL, NULL};
+  if (!st) st = vbi_analytic_grid_vehicles(s, 1e-3, 100, veh, 1, &x, &out);
+  vbi_analytic_output o = {0, 1, 0, VBI_QUANTITY_A};
+  vbi_peaks pk;
+  if (!st) st = vbi_analytic_peaks(s, &o, 0, 1.5, 1e-3, &pk);
+  size_t n;
+  if (!st) st = vbi_analytic_vehicle_terms(s, NULL, 0, &n);
+  vbi_analytic_free(s);
+  vbi_profile_free(prof);
+  return st;
+}
+
 static int e_grid(fixture *f) {
   double x[2] = {0.3 * f->p.bridge.L, 0.7 * f->p.bridge.L};
   vbi_signal veh = {f->x, NULL, f->x + f->n}, out[2] = {{f->x + 2 * f->n, NULL, NULL}, {NULL, NULL, f->x + 3 * f->n}};
@@ -236,7 +278,7 @@ static int e_batch(fixture *f) {
   return vbi_study_batch(&c, ps, 3, &job, NULL);
 }
 static int e_compare(fixture *f) {
-  vbi_study_signal sig = {VBI_SIGNAL_VEHICLE, 0, VBI_QUANTITY_A};
+  vbi_study_signal sig = {VBI_SIGNAL_VEHICLE, 0, VBI_QUANTITY_A, 0};
   vbi_study_comparison r;
   return vbi_study_compare(&f->p, &sig, f->t, f->x, f->n, 0, 3, &r);
 }
@@ -290,6 +332,8 @@ int main(void) {
   oom_loop("vbi_roots_beta", &f, e_beta, NULL, NULL);
   oom_loop("vbi_analytic_build", &f, e_build, c_build, r_build);
   oom_loop("vbi_analytic_grid", &f, e_grid, NULL, NULL);
+  oom_loop("vbi_analytic_build (axle set, ISO road)", &f, e_build_train, c_build, r_build);
+  oom_loop("vbi_analytic_grid_vehicles, _peaks, _vehicle_terms (axle set)", &f, e_train_outputs, NULL, NULL);
   oom_loop("vbi_analytic_vehicle_terms", &f, e_terms, NULL, NULL);
   oom_loop("vbi_ode_solve", &f, e_ode, NULL, NULL);
   oom_loop("vbi_fft_plan_create", &f, e_plan, c_plan, r_plan);

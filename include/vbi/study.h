@@ -141,10 +141,12 @@ typedef struct {
   vbi_signal_kind kind;
   double P;            /* fraction of L (bridge) */
   vbi_quantity quantity;
+  size_t vehicle;      /* which vehicle, 0-based ("av" and "av1" are 0, "av2" is 1) */
 } vbi_study_signal;
 
 /* Parses "vehicle" or "bridge@P" (quantity untouched), or "yv", "vv",
- * "av", "yb@P", "vb@P", "ab@P" (quantity set; *has_quantity = 1).
+ * "av", "yvK", "vvK", "avK" (vehicle K >= 1), "yb@P", "vb@P", "ab@P"
+ * (quantity set; *has_quantity = 1).
  * has_quantity may be NULL.  P must be a number in [0, 1]; without "@P"
  * ("bridge", "ab") P is NaN: the caller's default sensor. */
 int vbi_study_signal_parse(const char *s, vbi_study_signal *sig, int *has_quantity);
@@ -158,6 +160,12 @@ int vbi_study_signal_name(const vbi_study_signal *sig, char *buf, size_t size);
 int vbi_study_response(const vbi_analytic_params *p, vbi_solver solver, const vbi_ode_options *ode,
                        double dt, size_t n, vbi_signal *veh, size_t npts, const double *x,
                        vbi_signal *out);
+
+/* The same for every vehicle: veh is NULL or an array of one signal per
+ * vehicle (info.vehicles of them; NULL pointers inside are skipped). */
+int vbi_study_response_vehicles(const vbi_analytic_params *p, vbi_solver solver, const vbi_ode_options *ode,
+                                double dt, size_t n, vbi_signal *veh, size_t npts, const double *x,
+                                vbi_signal *out);
 
 /* One signal of the exact record into x[0..n-1]. */
 int vbi_study_signal_record(const vbi_analytic_params *p, const vbi_study_signal *sig, double dt,

@@ -50,6 +50,19 @@ static void init(void *va) {
   a->at = (cli_list){a->at_default, 1, 0};
 }
 
+/* An axle set or a profile: per-vehicle contact force and road columns. */
+static int extended(const args_t *a) { return a->m.p.axles != NULL || a->m.p.profile != NULL; }
+
+/* Columns after t, x: y, v, a (+ fc, r) per vehicle, y, v, a per point. */
+static size_t ncols(const args_t *a, const vbi_analytic_info *in) {
+  return (extended(a) ? 5 : 3) * in->vehicles + 3 * a->at.n;
+}
+
+static void vehicle_label(char *buf, size_t size, const char *what, size_t k, size_t V) {
+  if (V == 1) snprintf(buf, size, "%s", what);
+  else snprintf(buf, size, "%s%zu", what, k + 1);
+}
+
 static int check(const cli_command *c, void *va) {
   args_t *a = va;
   int rc = cli_model_check(c, &a->m, 1);
@@ -59,10 +72,11 @@ static int check(const cli_command *c, void *va) {
     for (size_t j = 0; j < i; j++)
       if (a->at.v[j] == a->at.v[i]) return cli_error(c->name, "--at: the point %g is given twice", a->at.v[i]);
   }
-  double T = a->m.p.bridge.L / a->m.p.v;
+  vbi_analytic_info in;
+  vbi_analytic_params_info(&a->m.p, &in);
   char why[400];
-  if (vbi_study_record_why(T + a->after, a->dt, 3 + 3 * a->at.n, 0, &a->n, why, sizeof why)) {
-    /* the record is the crossing plus --after, of 3 + 3 columns per point */
+  if (vbi_study_record_why(in.t_exit + a->after, a->dt, ncols(a, &in), 0, &a->n, why, sizeof why)) {
+    /* the record runs to the last exit plus --after */
     const char *rest = strstr(why, ": ");
     return cli_error(c->name, "--dt, --after, --at%s", rest ? rest : why);
   }
@@ -73,19 +87,30 @@ static void progress(double t, double t_end, void *data) { cli_bar_draw(data, t,
 
 static int run(const cli_command *c, void *va) {
   args_t *a = va;
-  int coupled = c->options == coupled_options;
-  size_t n = a->n, np = a->at.n, ncol = 3 + 3 * np;
-  double *buf = malloc(n * ncol * sizeof *buf), *x = malloc((np ? np : 1) * sizeof *x);
-  vbi_signal *br = malloc((np ? np : 1) * sizeof *br);
+  int coupled = c->options == coupled_options, ext = extended(a);
+  const vbi_analytic_params *p = &a->m.p;
+  vbi_analytic_info in;
+  vbi_analytic_params_info(p, &in);
+  size_t n = a->n, np = a->at.n, V = in.vehicles, ncol = ncols(a, &in);
+  double *buf = malloc((n * ncol > 0 ? n * ncol : 1) * sizeof *buf), *x = malloc((np ? np : 1) * sizeof *x);
+  vbi_signal *br = malloc((np ? np : 1) * sizeof *br), *veh = malloc((V ? V : 1) * sizeof *veh);
+  vbi_axle_info *ax = malloc((V ? V : 1) * sizeof *ax);
+  size_t *aj = malloc((V ? V : 1) * sizeof *aj);
   int rc = CLI_OK;
-  if (!buf || !x || !br) {
+  if (!buf || !x || !br || !veh || !ax || !aj) {
     rc = cli_fail(c->name, "--dt: %zu samples do not fit in memory", n);
     goto done;
   }
-  vbi_signal veh = {buf, buf + n, buf + 2 * n};
+  for (size_t k = 0; k < V; k++) {
+    veh[k] = (vbi_signal){buf + 3 * k * n, buf + (3 * k + 1) * n, buf + (3 * k + 2) * n};
+    aj[k] = 0;
+    vbi_analytic_params_vehicle_axle(p, k, &aj[k]);
+    vbi_analytic_params_axle(p, aj[k], &ax[k]);
+  }
+  size_t b0 = (ext ? 5 : 3) * V; /* the bridge's first column */
   for (size_t i = 0; i < np; i++) {
-    x[i] = a->at.v[i] * a->m.p.bridge.L;
-    br[i] = (vbi_signal){buf + (3 + 3 * i) * n, buf + (4 + 3 * i) * n, buf + (5 + 3 * i) * n};
+    x[i] = a->at.v[i] * p->bridge.L;
+    br[i] = (vbi_signal){buf + (b0 + 3 * i) * n, buf + (b0 + 3 * i + 1) * n, buf + (b0 + 3 * i + 2) * n};
   }
   cli_bar bar;
   cli_bar_init(&bar, a->progress, "s");
@@ -96,21 +121,36 @@ static int run(const cli_command *c, void *va) {
   oo.max_steps = (size_t)a->max_steps;
   oo.progress = progress;
   oo.progress_data = &bar;
-  int st = vbi_study_response(&a->m.p, coupled ? VBI_SOLVER_COUPLED : VBI_SOLVER_EXACT, &oo, a->dt, n, &veh, np,
-                              x, br);
+  int st = vbi_study_response_vehicles(p, coupled ? VBI_SOLVER_COUPLED : VBI_SOLVER_EXACT, &oo, a->dt, n,
+                                       V ? veh : NULL, np, x, br);
   cli_bar_end(&bar);
   if (st == VBI_EMAXITER) {
     rc = cli_fail(c->name, "the integrator reached its step limit (--max-steps %zu): raise it, loosen --tol, "
                            "or take fewer --modes",
-                  a->max_steps ? (size_t)a->max_steps : VBI_ODE_MAX_STEPS_DEFAULT(a->m.p.modes));
+                  a->max_steps ? (size_t)a->max_steps : VBI_ODE_MAX_STEPS_DEFAULT(p->modes));
     goto done;
   }
   if (st) {
     rc = cli_status(c->name, st, coupled ? "the coupled integration" : "the exact response");
     goto done;
   }
-  double T = a->m.p.bridge.L / a->m.p.v, amax, amax_all;
-  vbi_study_max_abs(veh.a, n, a->dt, T, &amax, &amax_all);
+  /* contact forces P + m a_v and the road under each wheel */
+  for (size_t k = 0; ext && k < V; k++) {
+    double *fc = buf + (3 * V + 2 * k) * n, *r = fc + n;
+    for (size_t i = 0; i < n; i++) {
+      fc[i] = ax[k].load + ax[k].mv * veh[k].a[i];
+      r[i] = 0;
+      if (p->profile) {
+        double xr = fmax(p->v * ((double)i * a->dt - ax[k].t_entry), -p->approach), rr[3];
+        if ((st = vbi_profile_eval(p->profile, xr, rr))) break;
+        r[i] = rr[0];
+      }
+    }
+    if (st) {
+      rc = cli_status(c->name, st, "the road profile");
+      goto done;
+    }
+  }
   cli_out o;
   if (cli_out_open(c->name, a->out, &o)) {
     rc = CLI_FAIL;
@@ -122,13 +162,43 @@ static int run(const cli_command *c, void *va) {
     fprintf(o.f, "# vbi %s response: exact closed form, decoupled model\n", VBI_VERSION);
   cli_model_meta(o.f, &a->m, 1);
   fprintf(o.f, "# dt_s: %.17g\n# samples: %zu\n# after_s: %.17g\n", a->dt, n, a->after);
-  fprintf(o.f, "# max_abs_av_on_bridge_m_s2: %.17g\n# decoupling_max_abs_av_over_g: %.17g\n", amax,
-          amax / a->m.p.g);
-  if (a->after > 0) fprintf(o.f, "# max_abs_av_record_m_s2: %.17g\n", amax_all);
-  fputs("t,x,yv,vv,av", o.f);
+  if (!ext) {
+    double amax, amax_all;
+    vbi_study_max_abs(veh[0].a, n, a->dt, in.T, &amax, &amax_all);
+    fprintf(o.f, "# max_abs_av_on_bridge_m_s2: %.17g\n# decoupling_max_abs_av_over_g: %.17g\n", amax,
+            amax / p->g);
+    if (a->after > 0) fprintf(o.f, "# max_abs_av_record_m_s2: %.17g\n", amax_all);
+  } else {
+    fprintf(o.f, "# t_exit_s: %.17g\n", in.t_exit);
+    for (size_t k = 0; k < V; k++) {
+      double on = 0, all = 0;
+      for (size_t i = 0; i < n; i++) {
+        double t = (double)i * a->dt, v = fabs(veh[k].a[i]);
+        if (t >= ax[k].t_entry && t <= ax[k].t_entry + in.T) on = fmax(on, v);
+        all = fmax(all, v);
+      }
+      fprintf(o.f, "# vehicle_%zu: axle %zu, offset_m %.17g, max_abs_av_on_bridge_m_s2 %.17g, "
+                   "max_abs_av_record_m_s2 %.17g, decoupling_max_abs_av_over_g %.17g\n",
+              k + 1, aj[k] + 1, ax[k].offset, on, all, on / p->g);
+    }
+  }
+  fputs("t,x", o.f);
+  static const char *vq[5] = {"yv", "vv", "av", "fc", "r"};
+  for (size_t k = 0; k < V; k++)
+    for (int q = 0; q < 3; q++) {
+      char lab[48];
+      vehicle_label(lab, sizeof lab, vq[q], k, V);
+      fprintf(o.f, ",%s", lab);
+    }
+  for (size_t k = 0; ext && k < V; k++)
+    for (int q = 3; q < 5; q++) {
+      char lab[48];
+      vehicle_label(lab, sizeof lab, vq[q], k, V);
+      fprintf(o.f, ",%s", lab);
+    }
   for (size_t i = 0; i < np; i++) {
     char lab[48];
-    vbi_study_signal s = {VBI_SIGNAL_BRIDGE, a->at.v[i], VBI_QUANTITY_Y};
+    vbi_study_signal s = {VBI_SIGNAL_BRIDGE, a->at.v[i], VBI_QUANTITY_Y, 0};
     for (int q = 0; q < 3; q++) {
       s.quantity = (vbi_quantity)q;
       vbi_study_signal_name(&s, lab, sizeof lab);
@@ -136,9 +206,10 @@ static int run(const cli_command *c, void *va) {
     }
   }
   fputc('\n', o.f);
+  double d0 = p->axles ? p->axles[0].offset : 0.0;
   for (size_t k = 0; k < n; k++) {
     double t = (double)k * a->dt;
-    fprintf(o.f, "%.17g,%.17g", t, a->m.p.v * t);
+    fprintf(o.f, "%.17g,%.17g", t, p->v * t - d0 + 0.0);
     for (size_t col = 0; col < ncol; col++) fprintf(o.f, ",%.17g", buf[col * n + k]);
     fputc('\n', o.f);
   }
@@ -147,6 +218,9 @@ done:
   free(buf);
   free(x);
   free(br);
+  free(veh);
+  free(ax);
+  free(aj);
   return rc;
 }
 
@@ -160,7 +234,12 @@ const cli_command cli_cmd_response = {
         "point P.  Displacements are positive up, from the static position.\n"
         "Samples t = k dt for 0 <= t < T (T = L/v), then --after seconds of free\n"
         "vibration (bridge free, vehicle on rigid ground).  # lines carry every\n"
-        "parameter, omega_v, T and the decoupling check max|a_v|/g.",
+        "parameter, omega_v, T and the decoupling check max|a_v|/g.\n"
+        "With --axles or --profile: x is the first axle's position, the record runs\n"
+        "to the last exit plus --after, and each vehicle k (sprung axle) has\n"
+        "yvk,vvk,avk (yv,vv,av when there is one), its contact force fck = P + m a_v\n"
+        "(N, what the decoupling leaves out of the bridge load) and the road rk\n"
+        "under its wheel (m).  A set of moving forces alone has no vehicle columns.",
     CLI_HANDLERS(args_t, response_options, init, check, run),
 };
 

@@ -1,6 +1,7 @@
 /* Records: which signal, from which solver, and their scalar statistics. */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "../common/internal.h"
@@ -23,7 +24,15 @@ int vbi_study_signal_parse(const char *s, vbi_study_signal *sig, int *has_quanti
     hq = 1;
     r.quantity = s[0] == 'y' ? VBI_QUANTITY_Y : (s[0] == 'v' ? VBI_QUANTITY_V : VBI_QUANTITY_A);
     r.kind = s[1] == 'v' ? VBI_SIGNAL_VEHICLE : VBI_SIGNAL_BRIDGE;
-    if (s[1] == 'v' && s[2]) return VBI_EINVAL;
+    if (s[1] == 'v' && s[2]) { /* yvK: vehicle K >= 1 */
+      char *end;
+      if (s[2] < '1' || s[2] > '9') return VBI_EINVAL;
+      unsigned long K = strtoul(s + 2, &end, 10);
+      if (*end || K > VBI_AXLES_MAX) return VBI_EINVAL;
+      r.vehicle = (size_t)K - 1;
+    } else if (s[1] == 'v') {
+      r.vehicle = 0;
+    }
     if (s[1] == 'b') {
       if (s[2] && s[2] != '@') return VBI_EINVAL;
       if (s[2]) at = s + 3;
@@ -34,6 +43,7 @@ int vbi_study_signal_parse(const char *s, vbi_study_signal *sig, int *has_quanti
   }
   if (at && (vbi_parse_double(at, &r.P) || !(r.P >= 0 && r.P <= 1))) return VBI_EINVAL;
   if (r.kind == VBI_SIGNAL_VEHICLE) r.P = 0;
+  else r.vehicle = 0;
   *sig = r;
   if (has_quantity) *has_quantity = hq;
   return VBI_SUCCESS;
@@ -46,7 +56,8 @@ int vbi_study_signal_name(const vbi_study_signal *sig, char *buf, size_t size) {
     return VBI_EINVAL;
   const char *q = vbi_quantity_name(sig->quantity);
   if (sig->kind == VBI_SIGNAL_VEHICLE) {
-    snprintf(buf, size, "%sv", q);
+    if (sig->vehicle) snprintf(buf, size, "%sv%zu", q, sig->vehicle + 1);
+    else snprintf(buf, size, "%sv", q);
     return VBI_SUCCESS;
   }
   char p[40];
@@ -73,6 +84,24 @@ int vbi_study_response(const vbi_analytic_params *p, vbi_solver solver, const vb
   return st;
 }
 
+int vbi_study_response_vehicles(const vbi_analytic_params *p, vbi_solver solver, const vbi_ode_options *ode,
+                                double dt, size_t n, vbi_signal *veh, size_t npts, const double *x,
+                                vbi_signal *out) {
+  if (solver == VBI_SOLVER_COUPLED) {
+    vbi_ode_options o;
+    if (ode) o = *ode;
+    else vbi_ode_options_default(&o);
+    o.coupled = 1;
+    return vbi_ode_solve_vehicles(p, &o, dt, n, veh, npts, x, out);
+  }
+  if (solver != VBI_SOLVER_EXACT) return VBI_EINVAL;
+  vbi_analytic *s = NULL;
+  int st = vbi_analytic_build(p, &s);
+  if (!st) st = vbi_analytic_grid_vehicles(s, dt, n, veh, npts, x, out);
+  vbi_analytic_free(s);
+  return st;
+}
+
 int vbi_study_signal_record(const vbi_analytic_params *p, const vbi_study_signal *sig, double dt,
                             size_t n, double *x) {
   if (!p || !sig || !x || !vbi__enum_valid(vbi_quantity_enum(), (int)sig->quantity) ||
@@ -82,8 +111,18 @@ int vbi_study_signal_record(const vbi_analytic_params *p, const vbi_study_signal
   if (sig->quantity == VBI_QUANTITY_Y) s.y = x;
   else if (sig->quantity == VBI_QUANTITY_V) s.v = x;
   else s.a = x;
-  if (sig->kind == VBI_SIGNAL_VEHICLE)
-    return vbi_study_response(p, VBI_SOLVER_EXACT, NULL, dt, n, &s, 0, NULL, NULL);
+  if (sig->kind == VBI_SIGNAL_VEHICLE) {
+    vbi_analytic_info in;
+    int st = vbi_analytic_params_info(p, &in);
+    if (st) return st;
+    if (sig->vehicle >= in.vehicles) return VBI_EINVAL;
+    vbi_signal *all = vbi__calloc(in.vehicles, sizeof *all);
+    if (!all) return VBI_ENOMEM;
+    all[sig->vehicle] = s;
+    st = vbi_study_response_vehicles(p, VBI_SOLVER_EXACT, NULL, dt, n, all, 0, NULL, NULL);
+    vbi__free(all);
+    return st;
+  }
   double xp = sig->P * p->bridge.L;
   return vbi_study_response(p, VBI_SOLVER_EXACT, NULL, dt, n, NULL, 1, &xp, &s);
 }
@@ -112,7 +151,7 @@ int vbi_study_crossing_max_av(const vbi_analytic_params *p, double dt, double *m
   if (n > VBI_STUDY_MAX_BYTES_DEFAULT / sizeof(double)) return VBI_ENOMEM;
   double *a = vbi__malloc(n * sizeof *a);
   if (!a) return VBI_ENOMEM;
-  vbi_study_signal sig = {VBI_SIGNAL_VEHICLE, 0, VBI_QUANTITY_A};
+  vbi_study_signal sig = {VBI_SIGNAL_VEHICLE, 0, VBI_QUANTITY_A, 0};
   st = vbi_study_signal_record(p, &sig, dt, n, a);
   if (!st) st = vbi_study_max_abs(a, n, dt, T, max, NULL);
   vbi__free(a);

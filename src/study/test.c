@@ -218,7 +218,7 @@ static void test_batch(void) {
 
 /* Signals by name, statistics, the check of another solver's record. */
 static void test_records(void) {
-  vbi_study_signal s = {VBI_SIGNAL_VEHICLE, 0, VBI_QUANTITY_A};
+  vbi_study_signal s = {VBI_SIGNAL_VEHICLE, 0, VBI_QUANTITY_A, 0};
   int hq = -1;
   char name[48];
   th_check(vbi_study_signal_parse("yb@0.45", &s, &hq) == 0 && hq == 1 && s.kind == VBI_SIGNAL_BRIDGE && s.P == 0.45 &&
@@ -227,15 +227,21 @@ static void test_records(void) {
   th_check(vbi_study_signal_parse("vehicle", &s, &hq) == 0 && hq == 0 && s.kind == VBI_SIGNAL_VEHICLE &&
                s.quantity == VBI_QUANTITY_Y,
            "vehicle keeps the quantity given");
-  static const char *bad[] = {"bridge@2", "bridge@", "ab@", "ab@x", "av2", "wheel", "bridge@0x1", "zb@0.5", ""};
+  static const char *bad[] = {"bridge@2", "bridge@", "ab@", "ab@x", "av0", "wheel", "bridge@0x1", "zb@0.5", ""};
   int refused = 0;
   for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) refused += vbi_study_signal_parse(bad[i], &s, NULL) == VBI_EINVAL;
   th_check(refused == 9, "malformed signals refused (%d of 9)", refused);
+  th_check(vbi_study_signal_parse("av12", &s, &hq) == 0 && s.vehicle == 11 && vbi_study_signal_name(&s, name, sizeof name) == 0 &&
+               strcmp(name, "av12") == 0,
+           "av12 is vehicle 12 and names back");
+  th_check(vbi_study_signal_parse("yv1", &s, &hq) == 0 && s.vehicle == 0 && vbi_study_signal_parse("av01", &s, &hq) == VBI_EINVAL &&
+               vbi_study_signal_parse("av1x", &s, &hq) == VBI_EINVAL,
+           "yv1 is vehicle 1; av01, av1x refused");
   double x[5] = {1, -3, 2, -7, 4}, on, all;
   th_check(vbi_study_max_abs(x, 5, 1.0, 2.5, &on, &all) == 0 && on == 3 && all == 7, "max |x| on the bridge and overall");
   x[2] = NAN;
   th_check(vbi_study_max_abs(x, 5, 1.0, 2.5, &on, &all) == VBI_ENOTFINITE, "a NaN sample: ENOTFINITE, not a silent skip");
-  vbi_study_signal odd = {(vbi_signal_kind)7, 0.5, (vbi_quantity)9}, nanp = {VBI_SIGNAL_BRIDGE, NAN, VBI_QUANTITY_A};
+  vbi_study_signal odd = {(vbi_signal_kind)7, 0.5, (vbi_quantity)9, 0}, nanp = {VBI_SIGNAL_BRIDGE, NAN, VBI_QUANTITY_A, 0};
   th_check(vbi_study_signal_name(&odd, name, sizeof name) == VBI_EINVAL && vbi_study_signal_name(&nanp, name, sizeof name) == VBI_EINVAL,
            "no name for an invalid signal or a point that is not in [0, 1]");
 
@@ -244,7 +250,7 @@ static void test_records(void) {
   size_t n;
   vbi_sample_count(p.bridge.L / p.v, 1e-3, VBI_SAMPLES_THROUGH, &n);
   double *a = malloc(n * sizeof *a), *t = malloc(n * sizeof *t), m = 0, max = 0;
-  vbi_study_signal av = {VBI_SIGNAL_VEHICLE, 0, VBI_QUANTITY_A};
+  vbi_study_signal av = {VBI_SIGNAL_VEHICLE, 0, VBI_QUANTITY_A, 0};
   th_check(vbi_study_signal_record(&p, &av, 1e-3, n, a) == 0, "the exact vehicle acceleration");
   for (size_t k = 0; k < n; k++) m = fmax(m, fabs(a[k])), t[k] = (double)k * 1e-3;
   th_check(vbi_study_crossing_max_av(&p, 1e-3, &max) == 0 && max == m, "max|a_v| over the crossing (%.6g)", max);
