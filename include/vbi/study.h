@@ -171,6 +171,37 @@ int vbi_study_response_vehicles(const vbi_analytic_params *p, vbi_solver solver,
 int vbi_study_signal_record(const vbi_analytic_params *p, const vbi_study_signal *sig, double dt,
                             size_t n, double *x);
 
+/* The record of a model: from t = 0 to the last exit plus after (s). */
+int vbi_study_record_end(const vbi_analytic_params *p, double after, double *t_end);
+
+/* A search step for exact peaks: a tenth of the period of the fastest
+ * frequency in the model (the highest damped mode plus its driving
+ * frequency a_N v, the stiffest vehicle), s. */
+int vbi_study_peak_step(const vbi_analytic_params *p, double *dt);
+
+/* The exact extrema of a signal over [t0, t1] (vbi_analytic_peaks): the
+ * bridge at sig->P (NaN is refused) or vehicle sig->vehicle; dt as
+ * vbi_study_peak_step when 0. */
+int vbi_study_peaks(const vbi_analytic_params *p, const vbi_study_signal *sig, double t0, double t1, double dt,
+                    vbi_peaks *out);
+
+/* How many modes an output needs. */
+typedef struct {
+  vbi_study_signal signal;
+  int modes_peak;    /* fewest N from which max |x| stays within tol of the reference's */
+  int modes_history; /* fewest N from which max_t |x_N - x_ref| <= tol max |x_ref| */
+  double peak_ref;   /* the reference's max |x| */
+} vbi_study_convergence;
+
+/* The convergence of yb@P, ab@P and every vehicle's yv, av (in that
+ * order; 2 + 2 vehicles outputs, written up to cap, *count the number)
+ * on samples k dt of [0, t_end], against the closed form with
+ * modes_ref modes (p->modes is ignored): the N-mode answer is the sum of
+ * the first N modal parts of the same solution (vbi_analytic_grid_mode).
+ * VBI_EINVAL for bad arguments. */
+int vbi_study_converge(const vbi_analytic_params *p, int modes_ref, double tol, double P, double dt, double t_end,
+                       vbi_study_convergence *out, size_t cap, size_t *count);
+
 /* max |x_k| over the samples on the bridge (k dt <= T) and over the whole
  * record (either output may be NULL); VBI_ENOTFINITE for NaN or infinity. */
 int vbi_study_max_abs(const double *x, size_t n, double dt, double T, double *on_bridge,

@@ -1,0 +1,133 @@
+/* Exact peaks and the modal convergence of a model's outputs. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "../common/internal.h"
+#include "vbi/study.h"
+
+int vbi_study_record_end(const vbi_analytic_params *p, double after, double *t_end) {
+  vbi_analytic_info in;
+  if (!t_end || !isfinite(after) || after < 0) return VBI_EINVAL;
+  int st = vbi_analytic_params_info(p, &in);
+  if (st) return st;
+  *t_end = in.t_exit + after;
+  return isfinite(*t_end) ? VBI_SUCCESS : VBI_EINVAL;
+}
+
+int vbi_study_peak_step(const vbi_analytic_params *p, double *dt) {
+  vbi_analytic_info in;
+  if (!dt) return VBI_EINVAL;
+  int st = vbi_analytic_params_info(p, &in);
+  if (st) return st;
+  vbi_roots_mode *m = vbi__malloc((size_t)p->modes * sizeof *m);
+  if (!m) return VBI_ENOMEM;
+  st = vbi_roots_bridge_modes(p->bc, &p->bridge, p->modes, m);
+  double f = 0;
+  for (int n = 0; !st && n < p->modes; n++) f = fmax(f, m[n].f_d + m[n].a * p->v / (2 * M_PI));
+  vbi__free(m);
+  for (size_t j = 0; !st && j < in.axles; j++) {
+    vbi_axle_info a;
+    vbi_analytic_params_axle(p, j, &a);
+    if (a.vehicle >= 0) f = fmax(f, a.fv);
+  }
+  if (st) return st;
+  *dt = 0.1 / f;
+  return VBI_SUCCESS;
+}
+
+static int output_of(const vbi_analytic_params *p, const vbi_study_signal *sig, vbi_analytic_output *o) {
+  if (!sig || !vbi__enum_valid(vbi_quantity_enum(), (int)sig->quantity)) return VBI_EINVAL;
+  memset(o, 0, sizeof *o);
+  o->quantity = sig->quantity;
+  if (sig->kind == VBI_SIGNAL_BRIDGE) {
+    if (!(sig->P >= 0 && sig->P <= 1)) return VBI_EINVAL;
+    o->bridge = 1;
+    o->x = sig->P * p->bridge.L;
+  } else if (sig->kind == VBI_SIGNAL_VEHICLE) {
+    o->vehicle = sig->vehicle;
+  } else {
+    return VBI_EINVAL;
+  }
+  return VBI_SUCCESS;
+}
+
+int vbi_study_peaks(const vbi_analytic_params *p, const vbi_study_signal *sig, double t0, double t1, double dt,
+                    vbi_peaks *out) {
+  vbi_analytic_output o;
+  int st = vbi_analytic_params_check(p);
+  if (!st) st = output_of(p, sig, &o);
+  if (!st && dt == 0) st = vbi_study_peak_step(p, &dt);
+  if (st) return st;
+  vbi_analytic *s = NULL;
+  if ((st = vbi_analytic_build(p, &s))) return st;
+  st = vbi_analytic_peaks(s, &o, t0, t1, dt, out);
+  vbi_analytic_free(s);
+  return st;
+}
+
+static double max_abs(const double *x, size_t n) {
+  double m = 0;
+  for (size_t i = 0; i < n; i++) m = fmax(m, fabs(x[i]));
+  return m;
+}
+
+int vbi_study_converge(const vbi_analytic_params *p, int modes_ref, double tol, double P, double dt, double t_end,
+                       vbi_study_convergence *out, size_t cap, size_t *count) {
+  if (!p || !count || (cap && !out) || modes_ref < 1 || modes_ref > VBI_MODES_MAX || !(tol > 0) || !isfinite(tol) ||
+      !(P >= 0 && P <= 1) || !(dt > 0) || !isfinite(dt) || !(t_end >= 0) || !isfinite(t_end))
+    return VBI_EINVAL;
+  vbi_analytic_params q = *p;
+  q.modes = modes_ref;
+  vbi_analytic_info in;
+  int st = vbi_analytic_params_info(&q, &in);
+  if (st) return st;
+  size_t n, V = in.vehicles, K = 2 + 2 * V;
+  if ((st = vbi_sample_count(t_end, dt, VBI_SAMPLES_THROUGH, &n))) return st;
+  if (n > VBI_STUDY_MAX_BYTES_DEFAULT / (3 * K * sizeof(double))) return VBI_ENOMEM;
+  double *ref = vbi__calloc(3 * K * n, sizeof *ref), *sum = ref + K * n, *part = sum + K * n;
+  vbi_signal *veh = vbi__calloc(2 * V + 1, sizeof *veh), *pveh = veh + V;
+  vbi_analytic *s = NULL;
+  if (!ref || !veh) st = VBI_ENOMEM;
+  if (!st) st = vbi_analytic_build(&q, &s);
+  double x = P * q.bridge.L;
+  /* rows: yb, ab, then yv, av of each vehicle */
+  vbi_signal br = {ref, NULL, ref + n}, pbr = {part, NULL, part + n};
+  for (size_t k = 0; k < V; k++) {
+    veh[k] = (vbi_signal){ref + (2 + 2 * k) * n, NULL, ref + (3 + 2 * k) * n};
+    pveh[k] = (vbi_signal){part + (2 + 2 * k) * n, NULL, part + (3 + 2 * k) * n};
+  }
+  if (!st) st = vbi_analytic_grid_vehicles(s, dt, n, veh, 1, &x, &br);
+  int *last_peak = vbi__calloc(2 * K, sizeof *last_peak), *last_hist = last_peak ? last_peak + K : NULL;
+  if (!st && !last_peak) st = VBI_ENOMEM;
+  double *pref = vbi__calloc(K, sizeof *pref);
+  if (!st && !pref) st = VBI_ENOMEM;
+  for (size_t r = 0; !st && r < K; r++) pref[r] = max_abs(ref + r * n, n);
+  /* partial sums: the road's part (m = 0), then mode by mode */
+  for (int m = 0; !st && m <= modes_ref; m++) {
+    if ((st = vbi_analytic_grid_mode(s, m, dt, n, pveh, 1, &x, &pbr))) break;
+    for (size_t i = 0; i < K * n; i++) sum[i] += part[i];
+    if (m == 0) continue;
+    for (size_t r = 0; r < K; r++) {
+      const double *a = sum + r * n, *b = ref + r * n;
+      double d = 0;
+      for (size_t i = 0; i < n; i++) d = fmax(d, fabs(a[i] - b[i]));
+      if (fabs(max_abs(a, n) - pref[r]) > tol * pref[r]) last_peak[r] = m;
+      if (d > tol * pref[r]) last_hist[r] = m;
+    }
+  }
+  for (size_t r = 0; !st && r < K && r < cap; r++) {
+    vbi_study_signal sg = {r < 2 ? VBI_SIGNAL_BRIDGE : VBI_SIGNAL_VEHICLE, r < 2 ? P : 0,
+                           (r % 2) ? VBI_QUANTITY_A : VBI_QUANTITY_Y, r < 2 ? 0 : (r - 2) / 2};
+    out[r] = (vbi_study_convergence){sg, last_peak[r] + 1, last_hist[r] + 1, pref[r]};
+    if (out[r].modes_peak > modes_ref) out[r].modes_peak = modes_ref;
+    if (out[r].modes_history > modes_ref) out[r].modes_history = modes_ref;
+  }
+  if (!st) *count = K;
+  vbi_analytic_free(s);
+  vbi__free(ref);
+  vbi__free(veh);
+  vbi__free(last_peak);
+  vbi__free(pref);
+  return st;
+}
