@@ -126,7 +126,8 @@ static int cmp_double(const void *a, const void *b) {
 
 /* Bridge mode n: its track and the forcing of every interval (bp[i] for
  * (tb[i], tb[i+1]]). */
-static int build_bridge(vbi_analytic *S, int n, const size_t *ent, const size_t *ext, bpiece *bp) {
+static int build_bridge(vbi_analytic *S, int n, const size_t *ent, const size_t *ext, bpiece *bp,
+                        double complex *ph) {
   const vbi_roots_mode *m = &S->modes[n - 1];
   double T = S->info.T, v = S->p.v;
   double complex r1 = -m->xi * m->omega + I * m->omega_d, r2 = conj(r1);
@@ -136,19 +137,30 @@ static int build_bridge(vbi_analytic *S, int n, const size_t *ent, const size_t 
   vbi__track *tr = &S->bridge[n - 1];
   if ((status = track_alloc(tr, S->nb + 1))) return status;
   for (size_t i = 0; i < S->nb; i++) tr->start[i + 1] = S->tb[i];
+  for (size_t j = 0; j < S->J; j++) ph[j] = cexp(-I * m->a * v * S->ax[j].t_entry);
   double y = 0, yd = 0;
+  /* the axles on the bridge during interval i are [lo, hi): they enter and
+   * leave in index order */
+  size_t range[2] = {0, 0}, *lo = &range[0], *hi = &range[1];
   for (size_t i = 0; i + 1 < S->nb; i++) {
     double t0 = S->tb[i], len = S->tb[i + 1] - t0;
     bpiece *b = &bp[i];
+    while (*hi < S->J && ent[*hi] <= i) ++*hi;
+    while (*lo < *hi && ext[*lo] <= i) ++*lo;
     b->nf = np;
     for (int k = 0; k < np; k++) {
       int grow = creal(pc[k].kappa) > 0;
       double anchor = grow ? S->tb[i + 1] : t0;
       double complex C = 0;
-      for (size_t j = 0; j < S->J; j++)
-        if (ent[j] <= i && i < ext[j])
-          C += S->ax[j].load * inv * pc[k].phi *
-               cexp(pc[k].kappa * (anchor - S->ax[j].t_entry - pc[k].tau));
+      if (creal(pc[k].kappa) == 0) { /* e^{i a v (t0 - t_j)}: phasors, |.| = 1 */
+        double complex rot = cexp(pc[k].kappa * t0);
+        for (size_t j = *lo; j < *hi; j++) C += S->ax[j].load * (cimag(pc[k].kappa) > 0 ? ph[j] : conj(ph[j]));
+        C *= inv * pc[k].phi * rot;
+      } else {
+        for (size_t j = *lo; j < *hi; j++)
+          C += S->ax[j].load * exp(creal(pc[k].kappa) * (anchor - S->ax[j].t_entry - pc[k].tau));
+        C *= inv * pc[k].phi;
+      }
       b->f[k] = (vbi__dd){C, grow ? -pc[k].kappa * len : 0.0, 1, {pc[k].kappa}, {pc[k].tag}};
     }
     double complex A = (yd - r2 * y) / (r1 - r2);
@@ -317,25 +329,28 @@ int vbi_analytic_build(const vbi_analytic_params *p, vbi_analytic **out) {
   if (!S) return VBI_ENOMEM;
   size_t *ent = NULL, *ext = NULL;
   bpiece *bp = NULL;
+  double complex *ph = NULL;
   status = setup(S, p);
   if (!status) {
     ent = vbi__malloc(S->J * sizeof *ent);
     ext = vbi__malloc(S->J * sizeof *ext);
     bp = vbi__calloc(S->nb, sizeof *bp);
-    if (!ent || !ext || !bp) status = VBI_ENOMEM;
+    ph = vbi__malloc(S->J * sizeof *ph);
+    if (!ent || !ext || !bp || !ph) status = VBI_ENOMEM;
   }
   for (size_t j = 0; !status && j < S->J; j++) {
     ent[j] = index_of(S->tb, S->nb, S->ax[j].t_entry);
     ext[j] = index_of(S->tb, S->nb, S->ax[j].t_entry + S->info.T);
   }
   for (int n = 1; !status && n <= S->N; n++) {
-    status = build_bridge(S, n, ent, ext, bp);
+    status = build_bridge(S, n, ent, ext, bp, ph);
     for (size_t k = 0; !status && k < S->V; k++) status = build_vehicle_mode(S, k, n, ent, ext, bp);
   }
   for (size_t k = 0; !status && k < S->V; k++) status = build_road(S, k);
   vbi__free(ent);
   vbi__free(ext);
   vbi__free(bp);
+  vbi__free(ph);
   if (status) {
     vbi_analytic_free(S);
     return status;

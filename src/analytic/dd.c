@@ -139,7 +139,7 @@ int vbi__dd_expand_at(const vbi__dd *d, double T, double t0, int mode, vbi__seri
       double complex E = d->ell + lj * xt.tau;
       if (creal(E) < LOG_TINY) continue;
       if (creal(E) > LOG_HUGE) return VBI_ERANGE;
-      xt.c = d->c * cexp(E) / prod;
+      xt.c = (E == 0 ? d->c : d->c * cexp(E)) / prod;
       xt.tau += t0;
       xt.s = lj;
       xt.mode = mode;

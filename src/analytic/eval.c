@@ -94,16 +94,20 @@ static size_t count_through(double t, double dt, size_t n) {
  * theirs). */
 static int grid_track(const vbi__track *tr, double dt, size_t n, vbi__grid_out *outs, size_t nouts,
                       kernel_fn kern) {
+  /* the pieces share their exponents: their powers are computed once */
+  vbi__powers *pw = NULL;
+  int status = kern == vbi__series_grid ? vbi__powers_make(tr->ser, tr->n, dt, 64, &pw) : VBI_SUCCESS;
   size_t ka = 0;
-  for (size_t p = 0; p < tr->n && ka < n; p++) {
+  for (size_t p = 0; !status && p < tr->n && ka < n; p++) {
     size_t kb = p + 1 < tr->n ? count_through(tr->start[p + 1], dt, n) : n;
     if (kb <= ka) continue;
     for (size_t o = 0; o < nouts; o++) outs[o].ser = &tr->ser[p];
-    int status = kern(&tr->ser[p], dt, ka, kb, outs, nouts);
-    if (status) return status;
+    status = pw ? vbi__series_grid_pw(&tr->ser[p], dt, ka, kb, outs, nouts, pw)
+                : kern(&tr->ser[p], dt, ka, kb, outs, nouts);
     ka = kb;
   }
-  return VBI_SUCCESS;
+  vbi__powers_free(pw);
+  return status;
 }
 
 static void zero(double *a, size_t n) {

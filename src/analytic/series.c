@@ -69,7 +69,19 @@ int vbi__series_merge(vbi__series *s) {
       x->tag.ni = (signed char)-x->tag.ni;
     }
   }
-  if (s->nx > 1) qsort(s->x, s->nx, sizeof *s->x, cmp_xterm);
+  if (s->nx > 32) {
+    qsort(s->x, s->nx, sizeof *s->x, cmp_xterm);
+  } else { /* a piece's few terms: insertion sort (stable, as glibc's merge sort) */
+    for (size_t i = 1; i < s->nx; i++) {
+      vbi__xterm t = s->x[i];
+      size_t j = i;
+      while (j > 0 && cmp_xterm(&s->x[j - 1], &t) > 0) {
+        s->x[j] = s->x[j - 1];
+        j--;
+      }
+      s->x[j] = t;
+    }
+  }
   size_t w = 0;
   for (size_t i = 0; i < s->nx;) {
     vbi__xterm acc = s->x[i];
@@ -187,41 +199,108 @@ static void axpy1(double *restrict dst, const double *restrict A, const double *
   for (size_t k = 0; k < n; k++) dst[k] += ar * pr[k] - ai * pi[k];
 }
 
-int vbi__series_grid(const vbi__series *ser, double dt, size_t k0, size_t k1,
-                    const vbi__grid_out *outs, size_t nouts) {
+/* The block length for exponents with largest |Re s| dt = maxr: powers
+ * stay within e^{+-100}, no overflow, no denormals. */
+static size_t block_of(double maxr) {
+  size_t B = maxr > 0 ? (size_t)fmin(BLOCK_MAX, floor(100.0 / maxr)) : BLOCK_MAX;
+  return B < 1 ? 1 : B;
+}
+
+static void fill_powers(double complex s, double dt, size_t B, double *pr, double *pi) {
+  double complex m = cexp(s * dt), p = 1;
+  for (size_t k = 0; k < B; k++) {
+    pr[k] = creal(p);
+    pi[k] = cimag(p);
+    p *= m;
+  }
+}
+
+void vbi__powers_free(vbi__powers *pw) {
+  if (!pw) return;
+  vbi__free(pw->s);
+  vbi__free(pw->pr);
+  vbi__free(pw->pi);
+  vbi__free(pw);
+}
+
+int vbi__powers_make(const vbi__series *ser, size_t nser, double dt, size_t max_exponents, vbi__powers **out) {
+  *out = NULL;
+  vbi__powers *pw = vbi__calloc(1, sizeof *pw);
+  if (!pw) return VBI_ENOMEM;
+  pw->s = vbi__malloc(max_exponents * sizeof *pw->s);
+  if (!pw->s) {
+    vbi__powers_free(pw);
+    return VBI_ENOMEM;
+  }
+  double maxr = 0;
+  for (size_t i = 0; i < nser; i++)
+    for (size_t j = 0; j < ser[i].nx; j++) {
+      double complex x = ser[i].x[j].s;
+      size_t q = 0;
+      while (q < pw->n && pw->s[q] != x) q++;
+      if (q < pw->n) continue;
+      if (pw->n == max_exponents) {
+        vbi__powers_free(pw);
+        return VBI_SUCCESS;
+      }
+      pw->s[pw->n++] = x;
+      maxr = fmax(maxr, fabs(creal(x)) * dt);
+    }
+  pw->B = block_of(maxr);
+  pw->pr = vbi__malloc((pw->n ? pw->n : 1) * pw->B * sizeof *pw->pr);
+  pw->pi = vbi__malloc((pw->n ? pw->n : 1) * pw->B * sizeof *pw->pi);
+  if (!pw->pr || !pw->pi) {
+    vbi__powers_free(pw);
+    return VBI_ENOMEM;
+  }
+  for (size_t q = 0; q < pw->n; q++) fill_powers(pw->s[q], dt, pw->B, pw->pr + q * pw->B, pw->pi + q * pw->B);
+  *out = pw;
+  return VBI_SUCCESS;
+}
+
+/* Real exponents: Re[A p] with p real is Re(A) p, one multiply-add. */
+static void axpy3r(double *restrict y, double *restrict v, double *restrict a, const double *restrict A,
+                   const double *restrict pr, size_t n) {
+  const double yr = A[0], vr = A[2], ar = A[4];
+  for (size_t k = 0; k < n; k++) {
+    double p = pr[k];
+    y[k] += yr * p;
+    v[k] += vr * p;
+    a[k] += ar * p;
+  }
+}
+
+static void axpy1r(double *restrict dst, const double *restrict A, const double *restrict pr, size_t n) {
+  const double ar = A[0];
+  for (size_t k = 0; k < n; k++) dst[k] += ar * pr[k];
+}
+
+int vbi__series_grid_pw(const vbi__series *ser, double dt, size_t k0, size_t k1, const vbi__grid_out *outs,
+                        size_t nouts, const vbi__powers *pw) {
   size_t nx = ser->nx;
   if (k1 <= k0) return VBI_SUCCESS;
   if (nx > 0) {
-    double maxr = 0;
-    for (size_t j = 0; j < nx; j++) maxr = fmax(maxr, fabs(creal(ser->x[j].s)) * dt);
-    /* Powers stay within e^{+-100}: no overflow, no denormals. */
-    size_t B = maxr > 0 ? (size_t)fmin(BLOCK_MAX, floor(100.0 / maxr)) : BLOCK_MAX;
-    if (B < 1) B = 1;
-    if (B > k1 - k0) B = k1 - k0;
-    double *pr = vbi__malloc(nx * B * sizeof *pr), *pim = vbi__malloc(nx * B * sizeof *pim);
-    double complex *coef = vbi__malloc(nouts * 3 * nx * sizeof *coef);
-    if (!pr || !pim || !coef) {
-      vbi__free(pr);
-      vbi__free(pim);
-      vbi__free(coef);
-      return VBI_ENOMEM;
+    vbi__powers *own = NULL;
+    if (!pw) {
+      int st = vbi__powers_make(ser, 1, dt, nx, &own);
+      if (st) return st;
+      if (!own) return VBI_ENOMEM; /* cannot happen: nx exponents at most */
+      pw = own;
     }
+    size_t B = pw->B;
     for (size_t j = 0; j < nx; j++) {
-      double complex m = cexp(ser->x[j].s * dt), p = 1;
-      for (size_t k = 0; k < B; k++) {
-        pr[j * B + k] = creal(p);
-        pim[j * B + k] = cimag(p);
-        p *= m;
+      const vbi__xterm *x = &ser->x[j];
+      size_t q = 0;
+      while (q < pw->n && pw->s[q] != x->s) q++;
+      if (q == pw->n) {
+        vbi__powers_free(own);
+        return VBI_EINVAL;
       }
-      for (size_t o = 0; o < nouts; o++)
-        for (int k = 0; k < 3; k++)
-          coef[(o * 3 + k) * nx + j] = outs[o].weight * ser->x[j].c * spow(ser->x[j].s, k);
-    }
-    for (size_t kb = k0; kb < k1; kb += B) {
-      size_t nb = (k1 - kb < B) ? k1 - kb : B;
-      double tb = (double)kb * dt;
-      for (size_t j = 0; j < nx; j++) {
-        const vbi__xterm *x = &ser->x[j];
+      const double *pr = pw->pr + q * B, *pim = pw->pi + q * B;
+      int real = cimag(x->s) == 0;
+      for (size_t kb = k0; kb < k1; kb += B) {
+        size_t nb = (k1 - kb < B) ? k1 - kb : B;
+        double tb = (double)kb * dt;
         double complex E = x->s * (tb - x->tau);
         double re = creal(E), G = creal(x->s) * (double)nb * dt;
         if (re + fmax(G, 0) < LOG_DROP || re + fmin(G, 0) < LOG_DENORMAL) continue;
@@ -230,24 +309,31 @@ int vbi__series_grid(const vbi__series *ser, double dt, size_t k0, size_t k1,
           double A[6];
           int want = 0;
           for (int k = 0; k < 3; k++) {
-            double complex c = coef[(o * 3 + k) * nx + j] * an;
+            double complex c = outs[o].weight * x->c * spow(x->s, k) * an;
             A[2 * k] = creal(c);
             A[2 * k + 1] = cimag(c);
             want += slot(&outs[o], k) != NULL;
           }
           if (want == 3) { /* one fused pass when all three are wanted */
-            axpy3(outs[o].y + kb, outs[o].v + kb, outs[o].a + kb, A, pr + j * B, pim + j * B, nb);
+            if (real) axpy3r(outs[o].y + kb, outs[o].v + kb, outs[o].a + kb, A, pr, nb);
+            else axpy3(outs[o].y + kb, outs[o].v + kb, outs[o].a + kb, A, pr, pim, nb);
           } else {
-            for (int k = 0; k < 3; k++)
-              if (slot(&outs[o], k)) axpy1(slot(&outs[o], k) + kb, A + 2 * k, pr + j * B, pim + j * B, nb);
+            for (int k = 0; k < 3; k++) {
+              if (!slot(&outs[o], k)) continue;
+              if (real) axpy1r(slot(&outs[o], k) + kb, A + 2 * k, pr, nb);
+              else axpy1(slot(&outs[o], k) + kb, A + 2 * k, pr, pim, nb);
+            }
           }
         }
       }
     }
-    vbi__free(pr);
-    vbi__free(pim);
-    vbi__free(coef);
+    vbi__powers_free(own);
   }
   grid_cterms(ser, dt, k0, k1, outs, nouts);
   return VBI_SUCCESS;
+}
+
+int vbi__series_grid(const vbi__series *ser, double dt, size_t k0, size_t k1, const vbi__grid_out *outs,
+                     size_t nouts) {
+  return vbi__series_grid_pw(ser, dt, k0, k1, outs, nouts, NULL);
 }

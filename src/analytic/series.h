@@ -111,6 +111,23 @@ typedef struct {
  * must all share the series ser) by the block recurrence. */
 int vbi__series_grid(const vbi__series *ser, double dt, size_t k0, size_t k1,
                     const vbi__grid_out *outs, size_t nouts);
+/* Powers (e^{s dt})^k, k < B, of the exponents of several series (the
+ * pieces of a track share theirs): computed once per grid. */
+typedef struct {
+  size_t B, n;
+  double complex *s; /* n */
+  double *pr, *pi;   /* n B */
+} vbi__powers;
+
+/* The powers of every exponent of the nser series (NULL *out, status 0,
+ * when there are more than max_exponents of them). */
+int vbi__powers_make(const vbi__series *ser, size_t nser, double dt, size_t max_exponents, vbi__powers **out);
+void vbi__powers_free(vbi__powers *pw);
+/* vbi__series_grid with the powers of pw (which must hold every exponent
+ * of ser; NULL: computed here). */
+int vbi__series_grid_pw(const vbi__series *ser, double dt, size_t k0, size_t k1, const vbi__grid_out *outs,
+                        size_t nouts, const vbi__powers *pw);
+
 /* The same by direct evaluation at every sample. */
 int vbi__series_grid_direct(const vbi__series *ser, double dt, size_t k0,
                            size_t k1, const vbi__grid_out *outs, size_t nouts);
