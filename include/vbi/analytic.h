@@ -73,8 +73,9 @@ const vbi_enum *vbi_quantity_enum(void);
 int vbi_quantity_parse(const char *name, vbi_quantity *q);
 const char *vbi_quantity_name(vbi_quantity q);
 
-/* Most axles in a set. */
-#define VBI_AXLES_MAX 10000
+/* Most axles in a set (each adds two breakpoints; memory grows as axles
+ * times modes times vehicles). */
+#define VBI_AXLES_MAX 1000
 
 /* One axle of a set: a moving force, or a sprung mass on its wheel. */
 typedef struct {
@@ -106,9 +107,9 @@ typedef struct {
    * sampled profile must cover [-approach, L]. */
   const vbi_profile *profile;
   double approach; /* m of profile before the bridge (>= 0; 0: the paper) */
-  /* s past the last exit the record runs (>= 0): the window the free
-   * vibration on a rough road is prepared for (evaluation later than the
-   * last exit + max(after, T) is refused when there is a profile). */
+  /* s past the last exit the record is meant to run (>= 0): sets the time
+   * scale resonances on the road are resolved over.  Evaluation at any
+   * t >= 0 is exact (a sampled profile repeats beyond its samples). */
   double after;
 } vbi_analytic_params;
 
@@ -189,9 +190,15 @@ int vbi_analytic_params_set(vbi_analytic_params *p, vbi_field f, double value);
 
 typedef struct vbi_analytic vbi_analytic;
 
+/* The most memory a built solution may take (its terms, estimated before
+ * they are made): larger models are refused with VBI_ENOMEM rather than
+ * left to the system's overcommit. */
+#define VBI_ANALYTIC_MAX_BYTES ((size_t)2 << 30)
+
 /* Builds the solution; *out must be released with vbi_analytic_free.
- * VBI_EINVAL for invalid parameters (*out = NULL), VBI_ENOMEM, VBI_ERANGE
- * when a coefficient of the closed form overflows. */
+ * VBI_EINVAL for invalid parameters (*out = NULL), VBI_ENOMEM (also beyond
+ * VBI_ANALYTIC_MAX_BYTES), VBI_ERANGE when a coefficient of the closed form
+ * overflows. */
 int vbi_analytic_build(const vbi_analytic_params *p, vbi_analytic **out);
 void vbi_analytic_free(vbi_analytic *s);
 

@@ -342,6 +342,16 @@ int vbi_analytic_build(const vbi_analytic_params *p, vbi_analytic **out) {
     ent[j] = index_of(S->tb, S->nb, S->ax[j].t_entry);
     ext[j] = index_of(S->tb, S->nb, S->ax[j].t_entry + S->info.T);
   }
+  if (!status) { /* terms: ~6 per bridge piece, ~20 per vehicle piece and mode, the road's harmonics */
+    double pieces = (double)S->nb, vpieces = 0, H = 0;
+    for (size_t k = 0; k < S->V; k++) vpieces += (double)(ext[S->veh_axle[k]] - ent[S->veh_axle[k]] + 2);
+    if (S->prof) {
+      vbi_profile_info pi;
+      if (!vbi_profile_get_info(S->prof, &pi)) H = (double)pi.harmonics;
+    }
+    double bytes = sizeof(vbi__xterm) * (S->N * (6.0 * pieces + 20.0 * vpieces) + 4.0 * (H + 2) * (double)S->V);
+    if (bytes > (double)VBI_ANALYTIC_MAX_BYTES) status = VBI_ENOMEM;
+  }
   for (int n = 1; !status && n <= S->N; n++) {
     status = build_bridge(S, n, ent, ext, bp, ph);
     for (size_t k = 0; !status && k < S->V; k++) status = build_vehicle_mode(S, k, n, ent, ext, bp);

@@ -394,12 +394,34 @@ static void test_peaks(void) {
   vbi_analytic_free(s);
 }
 
+/* 7. A model too big for memory is refused before it is built. */
+static void test_too_big(void) {
+  enum { J = 1000 };
+  vbi_axle *set = calloc(J, sizeof *set);
+  for (int j = 0; j < J; j++) set[j] = (vbi_axle){0.5 * j, 1e4, 1e3, 2.0, 0, 0.1, 0};
+  vbi_analytic_params p;
+  vbi_analytic_params_default(&p);
+  p.modes = 1000;
+  p.axles = set;
+  p.naxles = J;
+  vbi_analytic *s = (vbi_analytic *)&p;
+  int st = vbi_analytic_build(&p, &s);
+  th_check(st == VBI_ENOMEM && s == NULL, "1000 sprung axles x 1000 modes: VBI_ENOMEM, no solution (status %d)", st);
+  p.modes = 2;
+  p.naxles = 40;
+  st = vbi_analytic_build(&p, &s);
+  th_check(st == 0, "40 sprung axles x 2 modes build (status %d)", st);
+  vbi_analytic_free(s);
+  free(set);
+}
+
 int main(void) {
   gsl_set_error_handler_off();
   test_one_axle();
   test_superposition();
   test_consistency();
   test_peaks();
+  test_too_big();
   test_oracle_ramp_step();
   test_oracle_train();
   return th_summary("train");
