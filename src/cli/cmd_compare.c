@@ -44,6 +44,7 @@ static void init(void *va) {
 static int check(const cli_command *c, void *va) {
   args_t *a = va;
   int rc = cli_model_check(c, &a->m, 1), hq = 0;
+  if (!rc) rc = cli_model_single(c, &a->m);
   if (rc) return rc;
   if (!a->signal) return cli_error(c->name, "--signal: required (yv, vv, av, yb@P, vb@P or ab@P)");
   if (vbi_study_signal_parse(a->signal, &a->sig, &hq) || !hq)

@@ -51,6 +51,14 @@ static const cli_option converge_options[] = {
     CLI_OPT_END,
 };
 
+/* A signal's column name; vehicle 1 is yv1 when there are several. */
+static void signal_label(const vbi_study_signal *sg, size_t vehicles, char *name, size_t size) {
+  if (sg->kind == VBI_SIGNAL_VEHICLE && vehicles > 1 && sg->vehicle == 0)
+    snprintf(name, size, "%sv1", vbi_quantity_name(sg->quantity));
+  else
+    vbi_study_signal_name(sg, name, size);
+}
+
 static void init(void *va) {
   args_t *a = va;
   cli_model_init(&a->m);
@@ -139,9 +147,11 @@ static int run_peaks(const cli_command *c, void *va) {
   cli_model_meta(o.f, &a->m, 1);
   fprintf(o.f, "# record_s: 0 to %.17g\n# search_dt_s: %.17g\n", a->t_end, a->dt);
   fputs("signal,max,t_max_s,min,t_min_s\n", o.f);
+  vbi_analytic_info in;
+  vbi_analytic_params_info(&a->m.p, &in);
   for (size_t i = 0; i < a->nsig; i++) {
     char name[48];
-    vbi_study_signal_name(&a->sig[i], name, sizeof name);
+    signal_label(&a->sig[i], in.vehicles, name, sizeof name);
     fprintf(o.f, "%s,%.17g,%.17g,%.17g,%.17g\n", name, pk[i].max, pk[i].t_max, pk[i].min, pk[i].t_min);
   }
   return cli_out_close(c->name, &o, 1);
@@ -171,12 +181,7 @@ static int run_converge(const cli_command *c, void *va) {
   fputs("output,modes_peak,modes_history\n", o.f);
   for (size_t i = 0; i < count; i++) {
     char name[48];
-    vbi_study_signal sg = r[i].signal;
-    if (sg.kind == VBI_SIGNAL_VEHICLE && in.vehicles > 1 && sg.vehicle == 0) {
-      snprintf(name, sizeof name, "%sv1", vbi_quantity_name(sg.quantity));
-    } else {
-      vbi_study_signal_name(&sg, name, sizeof name);
-    }
+    signal_label(&r[i].signal, in.vehicles, name, sizeof name);
     fprintf(o.f, "%s,%d,%d\n", name, r[i].modes_peak, r[i].modes_history);
   }
   free(r);

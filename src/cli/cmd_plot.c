@@ -64,6 +64,7 @@ static void resp_init(void *va) {
 static int resp_check(const cli_command *c, void *va) {
   resp_t *a = va;
   int rc = cli_model_check(c, &a->m, 1);
+  if (!rc) rc = cli_model_single(c, &a->m);
   if (!rc) rc = sensor_of(c, &a->m, a->at, &a->at);
   if (rc) return rc;
   char why[400];

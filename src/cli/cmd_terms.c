@@ -23,6 +23,10 @@ static int check(const cli_command *c, void *va) {
   args_t *a = va;
   int rc = cli_model_check(c, &a->m, 1);
   if (rc) return rc;
+  vbi_analytic_info in;
+  vbi_analytic_params_info(&a->m.p, &in);
+  if (in.vehicles == 0)
+    return cli_error(c->name, "--axles: the set has only moving forces: no vehicle response to list (give an axle an mv_kg)");
   char why[400];
   size_t n;
   double T = a->m.p.bridge.L / a->m.p.v;

@@ -51,8 +51,17 @@ void cli_reading_init(cli_reading *r) {
   r->out = NULL;
 }
 
+int cli_model_single(const cli_command *c, const cli_model *m) {
+  const char *opt = m->p.axles ? "--axles" : (m->p.profile ? "--profile" : (m->p.approach != 0 ? "--approach" : NULL));
+  if (opt)
+    return cli_error(c->name, "%s: not taken by this command yet (vbi response, coupled, peaks and converge take it)",
+                     opt);
+  return CLI_OK;
+}
+
 int cli_reading_check(const cli_command *c, cli_reading *r) {
   int rc = cli_model_check(c, &r->m, 1);
+  if (!rc) rc = cli_model_single(c, &r->m);
   return rc ? rc : cli_signal_check(c, &r->s, &r->m);
 }
 
@@ -80,6 +89,7 @@ int cli_io_error(const cli_command *c, const char *path, int st, const vbi_io_er
 
 int cli_scenario_check(const cli_command *c, cli_model *m, const vbi_study_config *cfg) {
   int rc = cli_model_check(c, m, 1);
+  if (!rc) rc = cli_model_single(c, m);
   if (rc) return rc;
   char why[400];
   if (vbi_study_scenario_why(&m->p, cfg, NULL, why, sizeof why)) return cli_why(c, why);

@@ -39,6 +39,9 @@ int cli_reading_check(const cli_command *c, cli_reading *r);
 /* Parses --signal (required; "bridge" alone is the paper's sensor for
  * m's support) and the rules between the options. */
 int cli_signal_check(const cli_command *c, cli_signal *s, const cli_model *m);
+/* Refuses an axle set, a profile or an approach in a command that reads
+ * the single vehicle's crossing (CLI_USAGE after the message). */
+int cli_model_single(const cli_command *c, const cli_model *m);
 /* The samples into a malloc'd *x, their count and step; the study for
  * them (cfg's reading) in *study.  CLI_OK or the status after the message. */
 int cli_signal_get(const cli_command *c, cli_signal *s, const cli_model *m, const vbi_study_config *cfg,

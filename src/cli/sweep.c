@@ -1,5 +1,6 @@
 /* The sweep (see sweep.h): scenarios run by the library's batch runner. */
 #include "sweep.h"
+#include "signal.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -99,6 +100,7 @@ static int parse_values(const char *cmd, const char *s, double **out, size_t *n)
 
 int cli_sweep_check(const cli_command *c, cli_sweep *w) {
   int rc = cli_model_check(c, &w->m, 1);
+  if (!rc) rc = cli_model_single(c, &w->m);
   if (rc) return rc;
   if (w->param < 0) return cli_error(c->name, "--param: required (the parameter swept)");
   if (!w->values) return cli_error(c->name, "--values: required (A:B:STEP or a,b,c)");
