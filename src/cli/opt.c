@@ -298,7 +298,7 @@ void cli_args_free(const cli_option *opts, void *base) {
   size_t nf;
   cli_flat *f = cli_flatten(opts, &nf);
   if (!f) return;
-  for (size_t k = 0; k < nf; k++)
+  for (size_t k = 0; k < nf; k++) {
     if (f[k].o->kind == CLI_OPT_LIST_) {
       cli_list *l = at(base, f[k].off);
       if (l->owned) free(l->v);
@@ -306,6 +306,8 @@ void cli_args_free(const cli_option *opts, void *base) {
       l->n = 0;
       l->owned = 0;
     }
+    if (f[k].o->release) f[k].o->release(at(base, f[k].off));
+  }
   free(f);
 }
 

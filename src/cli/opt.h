@@ -59,6 +59,10 @@ typedef struct cli_option {
   /* CALLBACK: parses value into dest; CLI_OK, or CLI_USAGE with the
    * reason in err (without the option's name). */
   int (*parse)(const char *value, void *dest, char *err, size_t size);
+  /* Frees what was loaded into dest (a file a check read), or NULL;
+   * cli_args_free calls it, so every path of every command that takes
+   * the option releases it.  Must leave dest safe to release again. */
+  void (*release)(void *dest);
 } cli_option;
 
 /* A list option's value; n == 0 when not given and without a default. */
@@ -125,7 +129,8 @@ cli_flat *cli_flatten(const cli_option *opts, size_t *n);
  * appears (anywhere: nothing is parsed then); CLI_USAGE with the reason in
  * err ("--dt: 'x' is not a number"). */
 int cli_parse(const cli_option *opts, void *base, int argc, char **argv, char *err, size_t size);
-/* Frees what cli_parse allocated in base (list values). */
+/* Frees what cli_parse allocated in base (list values) and what the
+ * options' release functions own. */
 void cli_args_free(const cli_option *opts, void *base);
 
 /* "--name" for an option ("-o" for o). */
