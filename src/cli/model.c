@@ -1,9 +1,47 @@
 /* The model options (see model.h). */
 #include "model.h"
 
+#include <math.h>
 #include <string.h>
 
+#include "options.h"
 #include "vbi/roots.h"
+
+/* --rayleigh f1,xi1,f2,xi2: four numbers (the library checks them). */
+static int parse_rayleigh(const char *v, void *dest, char *err, size_t size) {
+  double x[4];
+  const char *p = v;
+  for (int i = 0; i < 4; i++) {
+    size_t len = strcspn(p, ",");
+    char item[128];
+    int last = p[len] == '\0';
+    if (len >= sizeof item || last != (i == 3) || (memcpy(item, p, len), item[len] = '\0', vbi_parse_double(item, &x[i]))) {
+      snprintf(err, size, "'%s' is not f1,xi1,f2,xi2 (four numbers: Hz, ratio, Hz, ratio)", v);
+      return CLI_USAGE;
+    }
+    p += len + 1;
+  }
+  vbi_bridge *b = dest;
+  b->f1 = x[0];
+  b->xi1 = x[1];
+  b->f2 = x[2];
+  b->xi2 = x[3];
+  return CLI_OK;
+}
+
+/* --axles FILE and --profile SPEC keep their value; cli_model_check loads it. */
+static int parse_axles(const char *v, void *dest, char *err, size_t size) {
+  if (!*v) return snprintf(err, size, "empty value"), CLI_USAGE;
+  ((cli_axles *)dest)->path = v;
+  return CLI_OK;
+}
+static int parse_profile(const char *v, void *dest, char *err, size_t size) {
+  if (!*v) return snprintf(err, size, "empty value"), CLI_USAGE;
+  ((cli_road *)dest)->spec = v;
+  return CLI_OK;
+}
+static void release_axles(void *d) { cli_axles_free(d); }
+static void release_road(void *d) { cli_road_free(d); }
 
 #define M cli_model
 const cli_option cli_bridge_options[] = {
@@ -16,9 +54,16 @@ const cli_option cli_bridge_options[] = {
                    .seen = CLI_SEEN(M, seen[VBI_FIELD_EI])),
     CLI_OPT_DOUBLE(M, p.bridge.mbar, "mbar", "kg/m", "mass per length", .field = "bridge.mbar",
                    .seen = CLI_SEEN(M, seen[VBI_FIELD_MBAR])),
+    CLI_OPT_ENUM(M, p.bridge.damping, "damping", vbi_damping_enum, "the law of the modal damping ratios xi_n",
+                 .field = "bridge.damping"),
     CLI_OPT_DOUBLE(M, p.bridge.xi_b, "xi-b", "ratio",
-                   "damping ratio of mode 1, [0, 1); xi_n = xi_b omega_1 / omega_n", .field = "bridge.xi_b",
-                   .seen = CLI_SEEN(M, seen[VBI_FIELD_XI_B])),
+                   "bridge damping ratio, [0, 1): xi_1 for --damping mass (xi_n = xi_b omega_1 / omega_n), every "
+                   "mode's for constant; not used by rayleigh",
+                   .field = "bridge.xi_b", .seen = CLI_SEEN(M, seen[VBI_FIELD_XI_B])),
+    CLI_OPT_CALLBACK(M, p.bridge, vbi_bridge, "rayleigh", "f1,xi1,f2,xi2",
+                     "for --damping rayleigh (required there, refused otherwise): the ratio xi1 at f1 Hz and xi2 at "
+                     "f2 Hz that C = alpha M + beta K gives",
+                     parse_rayleigh, .field = "bridge.rayleigh", .seen = CLI_SEEN(M, seen_rayleigh)),
     CLI_OPT_END,
 };
 
@@ -32,6 +77,12 @@ static const cli_option vehicle_options[] = {
                    .seen = CLI_SEEN(M, seen[VBI_FIELD_XI_V])),
     CLI_OPT_DOUBLE(M, p.cv, "cv", "N*s/m", "vehicle damping coefficient, instead of --xi-v", .field = "cv",
                    .seen = CLI_SEEN(M, seen[VBI_FIELD_CV]), .def = ""),
+    CLI_OPT_CALLBACK(M, axles, cli_axles, "axles", "FILE",
+                     "an axle set instead of the vehicle above (--mv .. --cv): CSV with a header naming the "
+                     "columns, in any order, " CLI_AXLE_COLUMNS ", one row per axle: its offset behind the "
+                     "first (m, increasing), static load (N), and a sprung mass riding on it (empty mv_kg: a "
+                     "moving force)",
+                     parse_axles, .field = "axles", .release = release_axles, .def = "one vehicle"),
     CLI_OPT_DOUBLE(M, p.v, "v", "m/s", "speed", .field = "v", .seen = CLI_SEEN(M, seen[VBI_FIELD_V])),
     CLI_OPT_DOUBLE(M, p.g, "g", "m/s^2", "gravitational acceleration", .field = "g"),
     CLI_OPT_ENUM(M, p.contact, "contact-velocity", vbi_contact_enum,
@@ -41,9 +92,26 @@ static const cli_option vehicle_options[] = {
     CLI_OPT_END,
 };
 
+const cli_option cli_road_options[] = {
+    CLI_OPT_CALLBACK(M, road, cli_road, "profile", "SPEC",
+                     "road profile r(x) under every vehicle (x = 0 at the bridge's entry): iso:C (ISO 8608 class "
+                     "A..H, random phases; seed=N in 1..4294967295 [" CLI_STR(CLI_ISO_SEED) "], band nmin=A to "
+                     "nmax=B cycles/m [" CLI_STR(CLI_ISO_NMIN) " to " CLI_STR(CLI_ISO_NMAX) "], harmonics=K in "
+                     "1.." CLI_STR(VBI_PROFILE_MAX_HARMONICS) " [" CLI_STR(CLI_ISO_HARMONICS) "]), harmonics:FILE "
+                     "(CSV n_cyc_m,amplitude_m,phase_rad: r = sum A cos(2 pi n x + phase)), samples:FILE (CSV x_m,r_m "
+                     "on a uniform grid covering the approach and the bridge), ramp:H,X1,X2 (a height H m reached "
+                     "linearly from x = X1 to X2) or step:H,X (H m from x = X on); without it the road is smooth",
+                     parse_profile, .field = "profile", .release = release_road, .def = ""),
+    CLI_OPT_DOUBLE(M, p.approach, "approach", "m",
+                   "road ridden before the bridge: every vehicle starts at rest at x = -approach (with --profile)",
+                   .field = "approach", .seen = CLI_SEEN(M, seen_approach)),
+    CLI_OPT_END,
+};
+
 const cli_option cli_model_options[] = {
     CLI_OPT_ALSO(cli_bridge_options),
     CLI_OPT_ALSO(vehicle_options),
+    CLI_OPT_ALSO(cli_road_options),
     CLI_OPT_END,
 };
 #undef M
@@ -53,32 +121,134 @@ void cli_model_init(cli_model *m) {
   vbi_analytic_params_default(&m->p);
 }
 
+void cli_model_free(cli_model *m) {
+  cli_axles_free(&m->axles);
+  cli_road_free(&m->road);
+  m->p.axles = NULL;
+  m->p.naxles = 0;
+  m->p.profile = NULL;
+}
+
+/* A load's status: the message printed when it failed. */
+static int loaded(const cli_command *c, int rc, const char *msg) {
+  if (rc == CLI_FAIL) return cli_fail(c->name, "%s", msg);
+  if (rc) return cli_error(c->name, "%s", msg);
+  return CLI_OK;
+}
+
+int cli_model_road(const cli_command *c, cli_model *m, double lo, double hi) {
+  char why[600];
+  int rc = loaded(c, cli_road_load(&m->road, why, sizeof why), why);
+  if (!rc) rc = loaded(c, cli_road_covers(&m->road, lo, hi, why, sizeof why), why);
+  if (!rc) m->p.profile = m->road.p;
+  return rc;
+}
+
 int cli_model_check(const cli_command *c, cli_model *m, int vehicle) {
   vbi_analytic_params *p = &m->p;
-  char why[600];
+  char why[600], mapped[800];
+  vbi_damping law = p->bridge.damping;
+  if (m->seen_rayleigh && law != VBI_DAMPING_RAYLEIGH)
+    return cli_error(c->name, "--rayleigh: only with --damping rayleigh (the law is %s)", vbi_damping_name(law));
+  if (law == VBI_DAMPING_RAYLEIGH && !m->seen_rayleigh)
+    return cli_error(c->name, "--damping rayleigh: needs --rayleigh f1,xi1,f2,xi2 (the two target ratios)");
+  if (law == VBI_DAMPING_RAYLEIGH && m->seen[VBI_FIELD_XI_B])
+    return cli_error(c->name, "--xi-b: not used by --damping rayleigh (--rayleigh gives the ratios)");
   if (!vehicle) {
     if (vbi_roots_bridge_why(p->bc, &p->bridge, p->modes, why, sizeof why)) return cli_why(c, why);
     return CLI_OK;
   }
+  if (m->axles.path) {
+    static const struct {
+      vbi_field f;
+      const char *flag;
+    } one[] = {{VBI_FIELD_MV, "--mv"}, {VBI_FIELD_FV, "--fv"}, {VBI_FIELD_KV, "--kv"},
+               {VBI_FIELD_XI_V, "--xi-v"}, {VBI_FIELD_CV, "--cv"}};
+    for (size_t i = 0; i < sizeof one / sizeof one[0]; i++)
+      if (m->seen[one[i].f])
+        return cli_error(c->name, "%s: not with --axles (the file gives every axle's load and vehicle)", one[i].flag);
+  }
+  if (m->seen_approach && !m->road.spec)
+    return cli_error(c->name, "--approach: only with --profile (on a smooth road nothing moves before the bridge)");
+  int rc = loaded(c, cli_axles_load(&m->axles, why, sizeof why), why);
+  if (!rc) rc = loaded(c, cli_road_load(&m->road, why, sizeof why), why);
+  if (rc) return rc;
+  if (m->axles.v) {
+    p->axles = m->axles.v;
+    p->naxles = m->axles.n;
+  }
+  p->profile = m->road.p;
   /* a given kv replaces the default fv, a given cv the default xi_v; when
    * both of a pair are given the library refuses them */
   if (m->seen[VBI_FIELD_KV] && !m->seen[VBI_FIELD_FV]) p->fv = 0;
   if (m->seen[VBI_FIELD_CV] && !m->seen[VBI_FIELD_XI_V]) p->xi_v = 0;
-  if (vbi_analytic_params_why(p, why, sizeof why)) return cli_why(c, why);
+  /* a sampled profile must cover the approach and the bridge (said with
+   * the file's name, once the span and the approach are known good) */
+  if (m->road.p && !vbi_roots_bridge_why(p->bc, &p->bridge, p->modes, NULL, 0) && isfinite(p->approach) &&
+      p->approach >= 0 && cli_road_covers(&m->road, 0.0 - p->approach, p->bridge.L, why, sizeof why))
+    return cli_error(c->name, "%s", why);
+  if (vbi_analytic_params_why(p, why, sizeof why)) {
+    if (cli_axles_why(&m->axles, why, mapped, sizeof mapped)) return cli_error(c->name, "%s", mapped);
+    return cli_why(c, why);
+  }
   return CLI_OK;
+}
+
+/* The axle set, one line per axle with the values its row gave. */
+static void axles_meta(FILE *f, const cli_model *m) {
+  const cli_axles *a = &m->axles;
+  char path[1200];
+  cli_escape(a->path, path, sizeof path);
+  fprintf(f, "# axles_file: %s\n# axles: %zu\n# vehicles: %zu\n", path, a->n, a->vehicles);
+  for (size_t j = 0, k = 0; j < a->n; j++) {
+    const vbi_axle *x = &a->v[j];
+    fprintf(f, "# axle_%zu: offset_m %.17g, load_N %.17g", j + 1, x->offset, x->load);
+    if (!(x->mv > 0)) {
+      fputs(", moving force\n", f);
+      continue;
+    }
+    fprintf(f, ", vehicle %zu: mv_kg %.17g", ++k, x->mv);
+    if (x->fv != 0) fprintf(f, ", fv_hz %.17g", x->fv);
+    if (x->kv != 0) fprintf(f, ", kv_N_m %.17g", x->kv);
+    if (x->xi_v != 0 || x->cv == 0) fprintf(f, ", xi_v %.17g", x->xi_v);
+    if (x->cv != 0) fprintf(f, ", cv_N_s_m %.17g", x->cv);
+    fputc('\n', f);
+  }
 }
 
 void cli_model_meta(FILE *f, const cli_model *m, int vehicle) {
   const vbi_analytic_params *p = &m->p;
+  const vbi_bridge *b = &p->bridge;
   fprintf(f, "# bc: %s (%s)\n# modes: %d\n", vbi_bc_name(p->bc), vbi_bc_describe(p->bc), p->modes);
-  fprintf(f, "# L_m: %.17g\n# EI_N_m2: %.17g\n# mbar_kg_m: %.17g\n# xi_b: %.17g\n", p->bridge.L,
-          p->bridge.EI, p->bridge.mbar, p->bridge.xi_b);
+  fprintf(f, "# L_m: %.17g\n# EI_N_m2: %.17g\n# mbar_kg_m: %.17g\n", b->L, b->EI, b->mbar);
+  if (b->damping != VBI_DAMPING_RAYLEIGH) fprintf(f, "# xi_b: %.17g\n", b->xi_b);
+  if (b->damping != VBI_DAMPING_MASS) {
+    const vbi_enum *e = vbi_damping_enum();
+    fprintf(f, "# damping: %s (%s)\n", vbi_damping_name(b->damping), e->items[b->damping].help);
+  }
+  if (b->damping == VBI_DAMPING_RAYLEIGH) {
+    double alpha = NAN, beta = NAN;
+    vbi_roots_rayleigh(b, &alpha, &beta);
+    fprintf(f, "# rayleigh_f1_hz: %.17g\n# rayleigh_xi1: %.17g\n# rayleigh_f2_hz: %.17g\n# rayleigh_xi2: %.17g\n",
+            b->f1, b->xi1, b->f2, b->xi2);
+    fprintf(f, "# rayleigh_alpha_1_s: %.17g\n# rayleigh_beta_s: %.17g\n", alpha, beta);
+  }
   if (!vehicle) return;
   vbi_analytic_info in;
   vbi_analytic_params_info(p, &in);
-  fprintf(f, "# mv_kg: %.17g\n# fv_hz: %.17g\n# kv_N_m: %.17g\n# xi_v: %.17g\n# cv_N_s_m: %.17g\n",
-          p->mv, in.fv, in.kv, in.xi_v, in.cv);
+  if (p->axles)
+    axles_meta(f, m);
+  else
+    fprintf(f, "# mv_kg: %.17g\n# fv_hz: %.17g\n# kv_N_m: %.17g\n# xi_v: %.17g\n# cv_N_s_m: %.17g\n", p->mv, in.fv,
+            in.kv, in.xi_v, in.cv);
   fprintf(f, "# v_m_s: %.17g\n# g_m_s2: %.17g\n# contact_velocity: %s\n", p->v, p->g,
           vbi_contact_name(p->contact));
-  fprintf(f, "# omega_v_rad_s: %.17g\n# T_s: %.17g\n", in.omega_v, in.T);
+  if (p->axles)
+    fprintf(f, "# T_s: %.17g\n", in.T);
+  else
+    fprintf(f, "# omega_v_rad_s: %.17g\n# T_s: %.17g\n", in.omega_v, in.T);
+  if (p->profile) {
+    cli_road_meta(f, &m->road);
+    fprintf(f, "# approach_m: %.17g\n", p->approach);
+  }
 }

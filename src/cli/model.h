@@ -1,34 +1,50 @@
 /* The model options shared by the commands that evaluate the model: the
- * bridge (support, modes, span, rigidity, mass, damping) and the vehicle
- * (mass, frequency or stiffness, damping ratio or coefficient, speed,
- * gravity, contact), with the paper baseline as defaults.  They are
- * checked by the library (vbi_analytic_params_why), whose messages name
- * the fields these options fill. */
+ * bridge (support, modes, span, rigidity, mass, damping law and ratios),
+ * the vehicle (mass, frequency or stiffness, damping ratio or
+ * coefficient, speed, gravity, contact) or an axle set from a file, and
+ * the road (a profile and the approach before the bridge), with the
+ * paper baseline as defaults.  They are checked by the library
+ * (vbi_analytic_params_why), whose messages name the fields these options
+ * fill; an axle set's are turned into the file's lines (load.h). */
 #ifndef VBI_CLI_MODEL_H
 #define VBI_CLI_MODEL_H
 
 #include <stdio.h>
 
 #include "cmd.h"
+#include "load.h"
 #include "vbi/analytic.h"
 
 typedef struct {
   vbi_analytic_params p;
   int seen[VBI_FIELD_COUNT]; /* which study fields were given (vbi_field) */
+  int seen_rayleigh, seen_approach;
+  cli_axles axles; /* --axles: loaded by cli_model_check into p.axles */
+  cli_road road;   /* --profile: loaded by cli_model_check into p.profile */
 } cli_model;
 
-extern const cli_option cli_bridge_options[];  /* bc, modes, L, EI, mbar, xi-b */
-extern const cli_option cli_model_options[];   /* the bridge's and the vehicle's */
+extern const cli_option cli_bridge_options[];  /* bc, modes, L, EI, mbar, xi-b, damping, rayleigh */
+extern const cli_option cli_road_options[];    /* profile, approach */
+extern const cli_option cli_model_options[];   /* the bridge's, the vehicle's (or axles) and the road's */
 
 /* The model options, then -o, closing a command's table. */
 #define CLI_OPT_MODEL_AND_OUTPUT(T, m, out) CLI_OPT_WITH_OUTPUT(T, m, cli_model_options, out)
 
 void cli_model_init(cli_model *m);
+/* Frees what cli_model_check loaded (the axle set, the profile) and
+ * unhooks it from m->p; safe to call again.  The tables release it too
+ * (cli_option.release), so cli_args_free frees it for every command. */
+void cli_model_free(cli_model *m);
 /* Settles the alternatives (kv replaces the default fv, cv the default
- * xi_v) and checks the bridge (vehicle = 0) or the whole model; CLI_OK or
- * CLI_USAGE after the message. */
+ * xi_v, the rules between the damping options), loads the axle file and
+ * the profile, and checks the bridge (vehicle = 0) or the whole model;
+ * CLI_OK, or CLI_USAGE (CLI_FAIL when out of memory) after the message. */
 int cli_model_check(const cli_command *c, cli_model *m, int vehicle);
-/* "# key: value" lines of every parameter. */
+/* Loads --profile alone and checks that it covers [lo, hi] (vbi profile). */
+int cli_model_road(const cli_command *c, cli_model *m, double lo, double hi);
+/* "# key: value" lines of every parameter: the damping law when it is not
+ * the paper's, the axle set and the profile when given (with none of the
+ * new options the lines are those of the paper baseline, unchanged). */
 void cli_model_meta(FILE *f, const cli_model *m, int vehicle);
 
 #endif

@@ -1,0 +1,82 @@
+/* What the model options load from files and specs: an axle set
+ * (--axles FILE) and a road profile (--profile SPEC), each kept with what
+ * its messages need: the file and the source line of every row, so that
+ * a refusal, the loader's or the library's, names the file and line.
+ *
+ * Messages are one line without the command's name, starting with the
+ * option: "--axles trains.csv:4: offset_m: offsets must increase strictly
+ * (3 after 5)", "--profile: iso:C,seed=x: seed: 'x' is not an integer in
+ * 1..4294967295".  Loads return CLI_OK, CLI_USAGE (bad input: exit 2) or
+ * CLI_FAIL (out of memory). */
+#ifndef VBI_CLI_LOAD_H
+#define VBI_CLI_LOAD_H
+
+#include <stddef.h>
+#include <stdio.h>
+
+#include "vbi/analytic.h"
+#include "vbi/profile.h"
+
+/* ---- axle sets ---- */
+
+/* The columns of an axle file, in the order the help names them:
+ * offset_m, load_N (required), mv_kg (empty or 0: a moving force), fv_hz
+ * or kv_N_m, xi_v or cv_N_s_m (empty: 0). */
+#define CLI_AXLE_COLUMNS "offset_m,load_N[,mv_kg,fv_hz|kv_N_m,xi_v|cv_N_s_m]"
+
+typedef struct {
+  const char *path; /* --axles FILE (an argv string), NULL: none */
+  vbi_axle *v;      /* n axles, loaded by cli_axles_load */
+  size_t n;
+  size_t *line;     /* the file line of each axle */
+  size_t vehicles;  /* how many carry a sprung mass */
+} cli_axles;
+
+/* Reads a->path (once: a loaded set is kept).  The file's header names the
+ * columns, in any order; an unknown or missing column, a cell that is not
+ * a number, vehicle data on a moving force, or more than VBI_AXLES_MAX
+ * axles are refused here; the rest (offsets >= 0 and increasing, loads
+ * and masses > 0, one of fv/kv, ratios < 1) by the library, whose message
+ * cli_axles_why turns into the file's line. */
+int cli_axles_load(cli_axles *a, char *err, size_t size);
+void cli_axles_free(cli_axles *a);
+/* A library message about axle j, "axles[j].fv and axles[j].kv: give
+ * one, not both", as "--axles FILE:LINE: fv_hz and kv_N_m: give one, not
+ * both"; returns 0 (out untouched) when msg names no axle of a. */
+int cli_axles_why(const cli_axles *a, const char *msg, char *out, size_t size);
+
+/* ---- road profiles ---- */
+
+/* The defaults of an ISO 8608 profile: the band follows ISO 8608's notes
+ * (0.01 cycles/m is low enough for on-road vehicles; the tyre's
+ * enveloping filters above 10 cycles/m). */
+#define CLI_ISO_SEED 1
+#define CLI_ISO_SEED_MAX 4294967295UL /* mt19937 takes 32-bit seeds */
+#define CLI_ISO_NMIN 0.01
+#define CLI_ISO_NMAX 10
+#define CLI_ISO_HARMONICS 200
+
+/* The forms of SPEC, as help shows them. */
+#define CLI_PROFILE_SPECS \
+  "iso:C[,seed=N][,nmin=A][,nmax=B][,harmonics=K]|harmonics:FILE|samples:FILE|ramp:H,X1,X2|step:H,X"
+
+typedef struct {
+  const char *spec; /* --profile SPEC (an argv string), NULL: a smooth road */
+  vbi_profile *p;   /* made by cli_road_load */
+  const char *file; /* the file of harmonics:FILE or samples:FILE (points into spec) */
+} cli_road;
+
+/* Parses r->spec and makes the profile (once).  harmonics:FILE is CSV
+ * n_cyc_m,amplitude_m,phase_rad (r = sum A cos(2 pi n x + phase));
+ * samples:FILE is CSV x_m,r_m on a uniform grid (steps within
+ * VBI_IO_STEP_TOL of the mean), at least 4 samples. */
+int cli_road_load(cli_road *r, char *err, size_t size);
+void cli_road_free(cli_road *r);
+/* CLI_OK when the profile is defined without repeating on [lo, hi] (a
+ * sampled one must cover it), else CLI_USAGE with the reason. */
+int cli_road_covers(const cli_road *r, double lo, double hi, char *err, size_t size);
+/* "# profile...: value" lines: the kind, its parameters (class, seed,
+ * band, harmonics; file and grid; height and positions). */
+void cli_road_meta(FILE *f, const cli_road *r);
+
+#endif
