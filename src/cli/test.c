@@ -7,11 +7,14 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include <gsl/gsl_errno.h>
 
 #include "../../tests/harness.h"
 #include "cmd.h"
+#include "load.h"
+#include "model.h"
 #include "opt.h"
 
 typedef struct {
@@ -311,8 +314,173 @@ static void test_commands(void) {
   free(man);
 }
 
+/* A file of text in /tmp, its path in path. */
+static void write_file(char *path, size_t size, const char *name, const char *text) {
+  snprintf(path, size, "/tmp/vbi-cli-test-%d-%s", (int)getpid(), name);
+  FILE *f = fopen(path, "w");
+  if (f) {
+    fputs(text, f);
+    fclose(f);
+  }
+}
+
+/* An axle file that loads (or not, with want in the message). */
+static void axles_case(const char *what, const char *text, int rc_want, const char *want) {
+  char path[128], err[400] = "";
+  write_file(path, sizeof path, "axles.csv", text);
+  cli_axles a = {.path = path};
+  int rc = cli_axles_load(&a, err, sizeof err);
+  th_check(rc == rc_want && (rc ? strstr(err, want) != NULL && a.v == NULL : 1), "axles: %s (rc %d: %s)", what, rc, err);
+  cli_axles_free(&a);
+  unlink(path);
+}
+
+static void test_load_axles(void) {
+  char path[128], err[400], out[600];
+  write_file(path, sizeof path, "train.csv",
+             "# a train\n\nload_N,offset_m,mv_kg,fv_hz,cv_N_s_m\n6e4,0,,,\n5e4,3,5000,2.2,100\n# gap\n7e4,6.5,0,,\n");
+  cli_axles a = {.path = path};
+  int rc = cli_axles_load(&a, err, sizeof err);
+  th_check(rc == CLI_OK && a.n == 3 && a.vehicles == 1, "axles: a set loads (%s)", rc ? err : "");
+  if (!rc) {
+    th_check(a.v[0].offset == 0 && a.v[0].load == 6e4 && a.v[0].mv == 0 && a.v[1].mv == 5000 && a.v[1].fv == 2.2 &&
+                 a.v[1].cv == 100 && a.v[1].kv == 0 && a.v[1].xi_v == 0 && a.v[2].offset == 6.5,
+             "axles: columns in any order land in their fields, empty cells are 0");
+    th_check(a.line[0] == 4 && a.line[1] == 5 && a.line[2] == 7, "axles: the source line of every row, past comments");
+    th_check(cli_axles_load(&a, err, sizeof err) == CLI_OK && a.n == 3, "axles: loading again keeps the set");
+    th_check(cli_axles_why(&a, "axles[1].offset: offsets must increase strictly (3 after 5)", out, sizeof out) &&
+                 strstr(out, "--axles ") == out && strstr(out, "train.csv:5: offset_m: offsets must increase strictly"),
+             "axles: a library message on axle 1 is line 5 (%s)", out);
+    th_check(cli_axles_why(&a, "axles[2].fv and axles[2].kv: give one, not both", out, sizeof out) &&
+                 strstr(out, ":7: fv_hz and kv_N_m: give one, not both"),
+             "axles: two fields of one axle (%s)", out);
+    th_check(cli_axles_why(&a, "axles[0].xi_v and axles[0].cv: give one, not both", out, sizeof out) &&
+                 strstr(out, ":4: xi_v and cv_N_s_m: give one"),
+             "axles: xi_v and cv (%s)", out);
+    strcpy(out, "untouched");
+    th_check(!cli_axles_why(&a, "axles[3].offset: x", out, sizeof out) && !cli_axles_why(&a, "bridge.L: x", out, sizeof out) &&
+                 !cli_axles_why(&a, "axles[0].frob: x", out, sizeof out) && !cli_axles_why(&a, "axles[0].mv", out, sizeof out) &&
+                 strcmp(out, "untouched") == 0,
+             "axles: messages about no axle of the set are left alone");
+  }
+  cli_axles_free(&a);
+  th_check(a.v == NULL && a.n == 0, "axles: freed");
+  cli_axles_free(&a);
+  unlink(path);
+  cli_axles none = {0};
+  th_check(cli_axles_load(&none, err, sizeof err) == CLI_OK && none.v == NULL, "axles: no file, no set");
+
+  axles_case("a bad cell", "offset_m,load_N\n0,1\n1,x2\n", CLI_USAGE, "axles.csv:3: load_N: 'x2' is not a number");
+  axles_case("an empty required cell", "offset_m,load_N\n,1\n", CLI_USAGE, "axles.csv:2: offset_m: '' is not a number");
+  axles_case("a word among optional cells", "offset_m,load_N,mv_kg\n0,1,\n1,1,heavy\n", CLI_USAGE,
+             ":3: mv_kg: 'heavy' is not a number");
+  axles_case("an unknown column", "# x\noffset_m,load_N,speed\n0,1,2\n", CLI_USAGE, "axles.csv:2: unknown column 'speed'");
+  axles_case("a missing column", "load_N\n1\n", CLI_USAGE, ":1: no column 'offset_m' (required: offset_m, load_N)");
+  axles_case("no header", "0,1\n", CLI_USAGE, ":1: the first line must name the columns");
+  axles_case("no rows", "offset_m,load_N\n", CLI_USAGE, "no axles");
+  axles_case("vehicle data on a moving force", "offset_m,load_N,mv_kg,xi_v\n0,1,,0.1\n", CLI_USAGE,
+             ":2: xi_v: given for a moving force");
+  axles_case("a ragged row", "offset_m,load_N\n0,1\n1,1,1\n", CLI_USAGE, "axles.csv:3: 3 fields");
+  char big[64 + 16 * (VBI_AXLES_MAX + 1)];
+  size_t k = (size_t)snprintf(big, sizeof big, "offset_m,load_N\n");
+  for (int j = 0; j <= VBI_AXLES_MAX; j++) k += (size_t)snprintf(big + k, sizeof big - k, "%d,1\n", j);
+  axles_case("too many axles", big, CLI_USAGE, "at most");
+  cli_axles missing = {.path = "/nonexistent/vbi.csv"};
+  th_check(cli_axles_load(&missing, err, sizeof err) == CLI_USAGE && strstr(err, "--axles /nonexistent/vbi.csv: No such file"),
+           "axles: a missing file (%s)", err);
+}
+
+static void road_case(const char *spec, int rc_want, const char *want) {
+  char err[400] = "";
+  cli_road r = {.spec = spec};
+  int rc = cli_road_load(&r, err, sizeof err);
+  th_check(rc == rc_want && (rc ? strstr(err, want) != NULL && r.p == NULL : r.p != NULL), "profile '%s' (rc %d: %s)",
+           spec, rc, err);
+  cli_road_free(&r);
+}
+
+static void test_load_road(void) {
+  char err[400];
+  cli_road r = {.spec = "iso:E"};
+  vbi_profile_info in;
+  th_check(cli_road_load(&r, err, sizeof err) == CLI_OK && vbi_profile_get_info(r.p, &in) == 0 && in.cls == 'E' &&
+               in.seed == CLI_ISO_SEED && in.nmin == CLI_ISO_NMIN && in.nmax == CLI_ISO_NMAX &&
+               in.harmonics == CLI_ISO_HARMONICS,
+           "iso: the documented defaults");
+  cli_road_free(&r);
+  r = (cli_road){.spec = "iso:B,harmonics=50,nmax=3,seed=42,nmin=0.1"};
+  th_check(cli_road_load(&r, err, sizeof err) == CLI_OK && vbi_profile_get_info(r.p, &in) == 0 && in.cls == 'B' &&
+               in.seed == 42 && in.nmin == 0.1 && in.nmax == 3 && in.harmonics == 50,
+           "iso: keys in any order");
+  cli_road_free(&r);
+  r = (cli_road){.spec = "ramp:0.02,-1,2.5"};
+  th_check(cli_road_load(&r, err, sizeof err) == CLI_OK && vbi_profile_get_info(r.p, &in) == 0 &&
+               in.kind == VBI_PROFILE_RAMP && in.h == 0.02 && in.x1 == -1 && in.x2 == 2.5,
+           "ramp: h, x1, x2");
+  th_check(cli_road_covers(&r, -100, 100, err, sizeof err) == CLI_OK, "ramp: defined everywhere");
+  cli_road_free(&r);
+  char path[128];
+  write_file(path, sizeof path, "s.csv", "x_m,r_m\n-1,0\n-0.5,0.001\n0,0\n0.5,-0.001\n1,0\n");
+  char spec[160];
+  snprintf(spec, sizeof spec, "samples:%s", path);
+  r = (cli_road){.spec = spec};
+  th_check(cli_road_load(&r, err, sizeof err) == CLI_OK && vbi_profile_get_info(r.p, &in) == 0 && in.samples == 5 &&
+               in.x0 == -1 && in.dx == 0.5 && strcmp(r.file, path) == 0,
+           "samples: x0, dx, the file (%s)", err);
+  th_check(cli_road_covers(&r, -1, 1.49, err, sizeof err) == CLI_OK, "samples: cover [x0, x0 + N dx)");
+  th_check(cli_road_covers(&r, -1.1, 1, err, sizeof err) == CLI_USAGE && strstr(err, "the samples cover x in [-1, 1.5) m"),
+           "samples: not before x0 (%s)", err);
+  cli_road_free(&r);
+  unlink(path);
+
+  road_case("step:0.01,3", CLI_OK, "");
+  road_case("iso:K", CLI_USAGE, "--profile: class: must be an ISO 8608 class A..H (got 'K')");
+  road_case("iso:", CLI_USAGE, "--profile: 'iso:' is not iso:C");
+  road_case("iso:C,,seed=1", CLI_USAGE, "is not iso:C");
+  road_case("iso:C,seed=1,nmin=1,nmax=2,harmonics=3,seed=4", CLI_USAGE, "is not iso:C");
+  road_case("iso:C,seed=01x", CLI_USAGE, "--profile: seed: '01x' is not an integer in 1..4294967295");
+  road_case("iso:C,seed=+5", CLI_USAGE, "seed: '+5'");
+  road_case("iso:C,nmin=0.5,nmax=0.5", CLI_USAGE, "--profile: band: needs 0 < nmin < nmax");
+  road_case("iso:C,harmonics=2.5", CLI_USAGE, "--profile: harmonics: '2.5' is not an integer");
+  road_case("iso:C,harmonics=20001", CLI_USAGE, "--profile: harmonics: must be in 1..20000");
+  road_case("iso:C,colour=pink", CLI_USAGE, "unknown key 'colour'");
+  road_case("ISO:C", CLI_USAGE, "'ISO:C' is not one of iso:C");
+  road_case("ramp:1,2,x", CLI_USAGE, "ramp:H,X1,X2: 'x' is not a number");
+  road_case("ramp:1,,2", CLI_USAGE, "ramp:H,X1,X2 needs 3 numbers");
+  road_case("step:1,2,3", CLI_USAGE, "step:H,X needs 2 numbers");
+  road_case("samples:", CLI_USAGE, "samples: the file is missing");
+  road_case("harmonics:/nonexistent/h.csv", CLI_USAGE, "--profile /nonexistent/h.csv: No such file");
+  cli_road none = {0};
+  th_check(cli_road_load(&none, err, sizeof err) == CLI_OK && none.p == NULL, "profile: none, a smooth road");
+}
+
+/* The model's table frees what a check loaded, through cli_args_free. */
+static void test_model_release(void) {
+  static const cli_command cmd = {.name = "test", .options = cli_model_options};
+  char path[128], err[300];
+  write_file(path, sizeof path, "m.csv", "offset_m,load_N,mv_kg,fv_hz\n0,1e4,1000,2\n4,1e4,,\n");
+  char a0[] = "--axles", a2[] = "--profile", a3[] = "iso:A", a4[] = "--damping", a5[] = "constant";
+  char *argv[] = {a0, path, a2, a3, a4, a5};
+  cli_model m;
+  cli_model_init(&m);
+  int rc = cli_parse(cli_model_options, &m, 6, argv, err, sizeof err);
+  th_check(rc == CLI_OK && m.axles.path == path && m.road.spec == a3 && m.p.bridge.damping == VBI_DAMPING_CONSTANT,
+           "model: the new options parse (%s)", err);
+  rc = rc ? rc : cli_model_check(&cmd, &m, 1);
+  th_check(rc == CLI_OK && m.p.axles == m.axles.v && m.p.naxles == 2 && m.p.profile == m.road.p && m.p.profile,
+           "model: the check loads the set and the profile into the parameters");
+  cli_args_free(cli_model_options, &m);
+  th_check(m.axles.v == NULL && m.road.p == NULL, "model: cli_args_free releases them");
+  cli_model_free(&m);
+  th_check(m.p.axles == NULL && m.p.profile == NULL, "model: cli_model_free unhooks them, and may run twice");
+  unlink(path);
+}
+
 int main(void) {
   gsl_set_error_handler_off();
+  test_load_axles();
+  test_load_road();
+  test_model_release();
   test_parse();
   test_numbers();
   test_map_fields();

@@ -1,0 +1,220 @@
+# vbi profile and the new model options: every profile kind written, seeds
+# reproduce, samples round-trip through their interpolant, the PSD file,
+# the damping laws in vbi modes, axle files and their refusals (one line,
+# exit 2, no output file).
+. "$(dirname "$0")/lib.sh"
+ROOT=$(cd "$(dirname "$0")/../.." && pwd)
+
+# refused NEEDLE ARGS...: a usage error (see lib.sh) that creates no -o file
+refused() {
+  local needle=$1; shift
+  rm -f "$TMP/never.csv"
+  usage_error "$needle" "$@" -o "$TMP/never.csv"
+  check "vbi $* leaves no output file" [ ! -e "$TMP/never.csv" ]
+}
+# data FILE: the rows without the header and the # lines
+data() { grep -v '^#' "$1" | tail -n +2; }
+# maxdiff A B COL: the largest |difference| of column COL between two CSV files
+maxdiff() {
+  paste -d, <(data "$1" | cut -d, -f"$3") <(data "$2" | cut -d, -f"$3") |
+    awk -F, '{ d = $1 - $2; if (d < 0) d = -d; if (d > m) m = d } END { printf "%.3g\n", m + 0 }'
+}
+
+# ---- every kind of profile is written ----
+run profile --profile iso:C
+check "iso: exit 0" [ "$RC" -eq 0 ]
+check "iso: header x_m,r_m" [ "$(header "$OUT")" = "x_m,r_m" ]
+check "iso: 3049 samples from 0 to 30.48 m every 0.01 m" [ "$(rows "$OUT")" -eq 3049 ]
+check "iso: last x is L" [ "$(data "$OUT" | tail -n 1 | cut -d, -f1)" = "30.48" ]
+check "iso: kind, class, seed, band, harmonics in the metadata" \
+  [ "$(meta "$OUT" profile_class)" = C ] && [ "$(meta "$OUT" profile_seed)" = 1 ] && \
+  [ "$(meta "$OUT" profile_nmin_cyc_m)" = 0.01 ] && [ "$(meta "$OUT" profile_nmax_cyc_m)" = 10 ] && \
+  [ "$(meta "$OUT" profile_harmonics)" = 200 ] && grep -q '^# profile_kind: iso ' "$OUT"
+check "iso: class C's G_d(n0) = 256e-6 m^3" awk -v g="$(meta "$OUT" profile_gd_n0_m3)" 'BEGIN { exit !(g == 256e-6) }'
+check "iso: a rough road (rms between 1 mm and 5 cm)" bash -c "grep -v '^#' '$OUT' | tail -n +2 | awk -F, '{ s += \$2 * \$2; n++ } END { r = sqrt(s / n); exit !(r > 1e-3 && r < 5e-2) }'"
+cp "$OUT" "$TMP/iso1.csv"
+run profile --profile iso:C,seed=1
+check "the default seed is 1: the same samples" cmp -s <(data "$OUT") <(data "$TMP/iso1.csv")
+run profile --profile iso:C,seed=1,nmin=0.01,nmax=10,harmonics=200 -o "$TMP/iso1b.csv"
+check "the defaults spelt out: the same samples" cmp -s <(data "$TMP/iso1b.csv") <(data "$TMP/iso1.csv")
+run profile --profile iso:C
+check "the same seed again: byte-identical output" cmp -s "$OUT" "$TMP/iso1.csv"
+run profile --profile iso:C,seed=2
+check "another seed: another profile" bash -c "! cmp -s <(grep -v '^#' '$OUT') <(grep -v '^#' '$TMP/iso1.csv')"
+check "another seed: the same band and class" [ "$(meta "$OUT" profile_seed)" = 2 ] && [ "$(meta "$OUT" profile_class)" = C ]
+run profile --profile iso:H,seed=4294967295,nmin=0.05,nmax=3,harmonics=20000 --L 10 --dx 0.05
+check "iso: the largest seed and harmonic count" [ "$RC" -eq 0 ] && [ "$(meta "$OUT" profile_harmonics)" = 20000 ] && \
+  [ "$(meta "$OUT" profile_seed)" = 4294967295 ]
+run profile --profile iso:A --approach 5 --L 10 --dx 0.5
+check "approach: x from -5 m" [ "$(data "$OUT" | head -n 1 | cut -d, -f1)" = "-5" ] && [ "$(rows "$OUT")" -eq 31 ] && \
+  [ "$(meta "$OUT" approach_m)" = 5 ] && [ "$(meta "$OUT" x0_m)" = -5 ]
+
+run profile --profile "harmonics:$ROOT/examples/profile_harmonics.csv" --dx 0.5
+check "harmonics: exit 0" [ "$RC" -eq 0 ] && grep -q '^# profile_kind: harmonics' "$OUT" && [ "$(meta "$OUT" profile_harmonics)" = 3 ]
+check "harmonics: r(0) = sum A cos(phase)" awk -v r="$(data "$OUT" | head -n 1 | cut -d, -f2)" \
+  'BEGIN { w = 0.004 + 0.001 * cos(1.2) + 0.0002 * cos(-0.5); d = r - w; exit !(d < 1e-15 && d > -1e-15) }'
+check "harmonics: r(1.5) = sum A cos(2 pi n x + phase)" awk -v r="$(data "$OUT" | sed -n 4p | cut -d, -f2)" \
+  'BEGIN { p = atan2(0, -1); x = 1.5; w = 0.004 * cos(2 * p * 0.05 * x) + 0.001 * cos(2 * p * 0.2 * x + 1.2) + 0.0002 * cos(2 * p * x - 0.5);
+           d = r - w; exit !(d < 1e-15 && d > -1e-15) }'
+
+run profile --profile ramp:0.02,5,7 --dx 1
+check "ramp: 0 before, linear, h after" [ "$(data "$OUT" | sed -n '5p;7p;8p;31p' | cut -d, -f2 | tr '\n' ' ')" = "0 0.01 0.02 0.02 " ] && \
+  [ "$(meta "$OUT" profile_h_m)" = 0.02 ] && [ "$(meta "$OUT" profile_x1_m)" = 5 ] && [ "$(meta "$OUT" profile_x2_m)" = 7 ]
+run profile --profile step:-0.01,3 --dx 1
+check "step: h from x on" [ "$(data "$OUT" | sed -n '3p;4p;31p' | cut -d, -f2 | tr '\n' ' ')" = "0 -0.01 -0.01 " ] && \
+  [ "$(meta "$OUT" profile_x_m)" = 3 ]
+
+# ---- samples round-trip: the interpolant passes through every sample ----
+"$VBI" profile --profile iso:B,seed=7 --approach 2 -o "$TMP/s.csv"
+run profile --profile "samples:$TMP/s.csv" --approach 2
+check "samples: exit 0" [ "$RC" -eq 0 ] && grep -q '^# profile_kind: samples' "$OUT" && [ "$(meta "$OUT" profile_samples)" = 3249 ]
+check "samples: the same x" cmp -s <(data "$OUT" | cut -d, -f1) <(data "$TMP/s.csv" | cut -d, -f1)
+check "samples: through every sample within 1e-12 ($(maxdiff "$OUT" "$TMP/s.csv" 2))" \
+  awk -v d="$(maxdiff "$OUT" "$TMP/s.csv" 2)" 'BEGIN { exit !(d <= 1e-12) }'
+printf 'r_m,x_m\n0,0\n0.001,1\n0,2\n-0.001,3\n' > "$TMP/swap.csv"
+run profile --profile "samples:$TMP/swap.csv" --L 3 --dx 1
+check "samples: columns in any order" [ "$RC" -eq 0 ] && [ "$(data "$OUT" | cut -d, -f2 | tr '\n' ' ')" = "0 0.001 0 -0.001 " ]
+
+# ---- the PSD against the ISO target ----
+run profile --profile iso:D --L 100 --dx 0.05 --psd "$TMP/psd.csv" -o "$TMP/r.csv"
+check "psd: both files" [ "$RC" -eq 0 ] && [ -s "$TMP/psd.csv" ] && [ -s "$TMP/r.csv" ] && [ ! -s "$OUT" ]
+check "psd: header" [ "$(header "$TMP/psd.csv")" = "n_cyc_m,psd_m3,target_m3" ]
+check "psd: N/2 + 1 bins" [ "$(rows "$TMP/psd.csv")" -eq $(( 2001 / 2 + 1 )) ]
+check "psd: the target is G_d(n0) (n/n0)^-2 (class D, 1024e-6)" bash -c "grep -v '^#' '$TMP/psd.csv' | tail -n +2 | awk -F, '
+  \$1 > 0 { w = 1024e-6 * (\$1 / 0.1) ^ -2; d = (\$3 - w) / w; if (d < 0) d = -d; if (d > 1e-12) bad++ } END { exit bad > 0 }'"
+check "psd: the realised variance near the target's over the band (within 30 %)" bash -c "grep -v '^#' '$TMP/psd.csv' | tail -n +2 | awk -F, '
+  NR == 2 { dn = \$1 } \$1 >= 0.05 && \$1 <= 5 { s += \$2 * dn; t += \$3 * dn } END { exit !(s > 0.7 * t && s < 1.3 * t) }'"
+run profile --profile ramp:0.01,1,2 --psd "$TMP/psd2.csv"
+check "psd of a ramp: target 0" [ "$RC" -eq 0 ] && bash -c "grep -v '^#' '$TMP/psd2.csv' | tail -n +2 | cut -d, -f3 | sort -u | grep -qx 0"
+
+# ---- bad input: one line, exit 2, no output file ----
+refused "--profile: required" profile
+refused "--profile" profile --profile iso:J
+refused "--profile" profile --profile iso:c
+refused "--profile" profile --profile iso:CC
+refused "--profile" profile --profile iso:
+refused "--profile" profile --profile iso:C,nmin=1,nmax=0.5
+refused "--profile" profile --profile iso:C,nmin=1,nmax=1
+refused "--profile" profile --profile iso:C,nmin=0
+refused "--profile" profile --profile iso:C,harmonics=0
+refused "--profile" profile --profile iso:C,harmonics=20001
+refused "--profile: seed" profile --profile iso:C,seed=0
+refused "--profile: seed" profile --profile iso:C,seed=-1
+refused "--profile: seed" profile --profile iso:C,seed=4294967296
+refused "--profile: iso: unknown key" profile --profile iso:C,sead=3
+refused "--profile: iso: seed given twice" profile --profile iso:C,seed=1,seed=2
+refused "--profile" profile --profile iso:C,
+refused "--profile: nmax: 'inf' is not a number" profile --profile iso:C,nmax=inf
+refused "--profile" profile --profile bump:1
+refused "--profile" profile --profile ramp:1,2
+refused "--profile" profile --profile ramp:0.01,2,2
+refused "--profile" profile --profile ramp:0.01,2,1
+refused "--profile" profile --profile step:1
+refused "--profile" profile --profile step:1,x
+refused "--profile" profile --profile harmonics:
+refused "No such file" profile --profile "harmonics:$TMP/nope.csv"
+printf 'n_cyc_m,amplitude_m,phase_rad\n0.1,0.001,0\n-0.2,0.001,0\n' > "$TMP/h_neg.csv"
+refused "h_neg.csv:3: n_cyc_m: must be > 0" profile --profile "harmonics:$TMP/h_neg.csv"
+printf '# comment\nn_cyc_m,amplitude_m,phase_rad\n0.1,0.001,0\n0.2,x,0\n' > "$TMP/h_cell.csv"
+refused "h_cell.csv:4: amplitude_m: 'x' is not a number" profile --profile "harmonics:$TMP/h_cell.csv"
+printf 'n_cyc_m,amplitude_m\n0.1,0.001\n' > "$TMP/h_col.csv"
+refused "h_col.csv:1: no column 'phase_rad'" profile --profile "harmonics:$TMP/h_col.csv"
+printf 'n_cyc_m,amplitude_m,phase_rad,note\n0.1,0.001,0,1\n' > "$TMP/h_unk.csv"
+refused "h_unk.csv:1: unknown column 'note'" profile --profile "harmonics:$TMP/h_unk.csv"
+printf 'n_cyc_m,amplitude_m,phase_rad\n' > "$TMP/h_none.csv"
+refused "h_none.csv: 0 harmonics" profile --profile "harmonics:$TMP/h_none.csv"
+printf 'x_m,r_m\n0,0\n1,0\n2,0\n3.5,0\n4,0\n' > "$TMP/s_nonuni.csv"
+refused "s_nonuni.csv:5: x_m: not uniform" profile --profile "samples:$TMP/s_nonuni.csv"
+printf 'x_m,r_m\n0,0\n0,0\n1.5,0\n3,0\n4.5,0\n' > "$TMP/s_dup.csv"
+refused "s_dup.csv:3: x_m: does not increase" profile --profile "samples:$TMP/s_dup.csv"
+printf 'x_m,r_m\n0,0\n1,0\n2,0\n' > "$TMP/s_three.csv"
+refused "s_three.csv: 3 samples, at least 4" profile --profile "samples:$TMP/s_three.csv"
+printf 'x_m,r_m\n0,0\n10,0\n20,0\n30,0\n' > "$TMP/s_short.csv"
+refused "s_short.csv: the samples cover x in .0, 40) m, not all of .0, 45. m" profile --profile "samples:$TMP/s_short.csv" --L 45
+refused "s_short.csv: the samples cover" profile --profile "samples:$TMP/s_short.csv" --approach 1 --L 30
+refused "s_short.csv: the samples cover" terms --profile "samples:$TMP/s_short.csv" --L 45
+printf 'x_m,r_m\n0,0\n1,0\n2,zz\n3,0\n' > "$TMP/s_cell.csv"
+refused "s_cell.csv:4: r_m: 'zz' is not a number" profile --profile "samples:$TMP/s_cell.csv"
+refused "--dx: must be > 0" profile --profile iso:C --dx 0
+refused "--dx" profile --profile iso:C --dx 1e-6
+refused "--dx" profile --profile iso:C,harmonics=20000 --dx 0.0001
+refused "--approach: must be >= 0" profile --profile iso:C --approach -1
+refused "--L" profile --profile iso:C --L 0
+refused "--psd: 4 samples, at least 16" profile --profile iso:C --dx 10 --psd "$TMP/never_psd.csv"
+check "... and no PSD file" [ ! -e "$TMP/never_psd.csv" ]
+refused "--psd: the same file as -o" profile --profile iso:C --psd "$TMP/never.csv"
+refused "--approach: only with --profile" terms --approach 3
+refused "--profile: given twice" profile --profile iso:A --profile iso:B
+
+# ---- damping laws (vbi modes) ----
+run modes --damping constant --xi-b 0.02
+check "constant: exit 0, the law in the metadata" [ "$RC" -eq 0 ] && grep -q '^# damping: constant' "$OUT"
+check "constant: xi_n = 0.02 for every mode" [ "$(data "$OUT" | cut -d, -f6 | sort -u)" = 0.02 ] && [ "$(rows "$OUT")" -eq 10 ]
+run modes --damping mass
+check "--damping mass: the paper's output, byte for byte" cmp -s "$OUT" <("$VBI" modes)
+f1=$(data "$OUT" | sed -n 1p | cut -d, -f5); f3=$(data "$OUT" | sed -n 3p | cut -d, -f5)
+run modes --damping rayleigh --rayleigh "$f1,0.02,$f3,0.035"
+check "rayleigh: exit 0, targets and coefficients in the metadata" [ "$RC" -eq 0 ] && grep -q '^# damping: rayleigh' "$OUT" && \
+  [ "$(meta "$OUT" rayleigh_xi1)" = 0.02 ] && grep -q '^# rayleigh_alpha_1_s: ' "$OUT" && ! grep -q '^# xi_b' "$OUT"
+check "rayleigh: xi1 at f1 (mode 1) and xi2 at f2 (mode 3)" awk -v a="$(data "$OUT" | sed -n 1p | cut -d, -f6)" \
+  -v b="$(data "$OUT" | sed -n 3p | cut -d, -f6)" 'BEGIN { d = a - 0.02; e = b - 0.035; exit !(d < 1e-12 && d > -1e-12 && e < 1e-12 && e > -1e-12) }'
+check "rayleigh: mode 2 below the line between the targets (convex in omega)" \
+  awk -v c="$(data "$OUT" | sed -n 2p | cut -d, -f6)" 'BEGIN { exit !(c < 0.035 && c > 0) }'
+refused "--rayleigh: only with --damping rayleigh" modes --rayleigh 5,0.02,60,0.03
+refused "--rayleigh: only with --damping rayleigh" modes --damping constant --rayleigh 5,0.02,60,0.03
+refused "--damping rayleigh: needs --rayleigh" modes --damping rayleigh
+refused "--xi-b: not used by --damping rayleigh" modes --damping rayleigh --rayleigh 5,0.02,60,0.03 --xi-b 0.01
+refused "--rayleigh: '5,0.02,60' is not f1,xi1,f2,xi2" modes --damping rayleigh --rayleigh 5,0.02,60
+refused "--rayleigh: '5,0.02,60,0.03,1' is not" modes --damping rayleigh --rayleigh 5,0.02,60,0.03,1
+refused "--rayleigh" modes --damping rayleigh --rayleigh 5,0.02,5,0.03
+refused "--rayleigh" modes --damping rayleigh --rayleigh 5,1.5,60,0.03
+refused "--rayleigh: the targets give a negative" modes --damping rayleigh --rayleigh 5,0.5,60,0.001
+refused "--damping: must be one of mass|constant|rayleigh" modes --damping viscous
+refused "--xi-b" modes --damping constant --xi-b 1
+
+# ---- axle files ----
+run terms --axles "$ROOT/examples/train.csv"
+check "examples/train.csv: 4 axles, 2 vehicles" [ "$RC" -eq 0 ] && [ "$(meta "$OUT" axles)" = 4 ] && [ "$(meta "$OUT" vehicles)" = 2 ]
+check "... each axle in the metadata" grep -q '^# axle_3: offset_m 6.5, load_N 70000, moving force$' "$OUT" && \
+  grep -q '^# axle_4: offset_m 9, load_N 40000, vehicle 2: mv_kg 4000, fv_hz 3.1' "$OUT"
+check "... no single-vehicle lines" bash -c "! grep -q '^# mv_kg' '$OUT'"
+printf 'xi_v,kv_N_m,mv_kg,load_N,offset_m\n0.1,1e6,1000,9800,0\n' > "$TMP/order.csv"
+run terms --axles "$TMP/order.csv"
+check "axles: columns in any order, kv for fv" [ "$RC" -eq 0 ] && grep -q '^# axle_1: offset_m 0, load_N 9800, vehicle 1: mv_kg 1000, kv_N_m 1000000, xi_v 0.1$' "$OUT"
+printf 'offset_m,load_N\n0,1e5\n5,1e5\n3,1e5\n' > "$TMP/unsorted.csv"
+refused "unsorted.csv:4: offset_m: offsets must increase strictly (3 after 5)" terms --axles "$TMP/unsorted.csv"
+printf '# a train\n\noffset_m,load_N\n0,1e5\n0,1e5\n' > "$TMP/dup.csv"
+refused "dup.csv:5: offset_m: offsets must increase strictly" terms --axles "$TMP/dup.csv"
+printf 'offset_m,load_N\n0,1e5\n2,12x\n' > "$TMP/cell.csv"
+refused "cell.csv:3: load_N: '12x' is not a number" terms --axles "$TMP/cell.csv"
+printf 'offset_m,load_N\n0,1e5\n2,\n' > "$TMP/empty_load.csv"
+refused "empty_load.csv:3: load_N: '' is not a number" terms --axles "$TMP/empty_load.csv"
+printf 'offset_m,load_N,axle_mass\n0,1e5,3\n' > "$TMP/unknown.csv"
+refused "unknown.csv:1: unknown column 'axle_mass'" terms --axles "$TMP/unknown.csv"
+printf 'offset_m,mv_kg\n0,3\n' > "$TMP/noload.csv"
+refused "noload.csv:1: no column 'load_N'" terms --axles "$TMP/noload.csv"
+printf '0,1e5\n' > "$TMP/noheader.csv"
+refused "noheader.csv:1: the first line must name the columns" terms --axles "$TMP/noheader.csv"
+printf 'offset_m,load_N\n' > "$TMP/none.csv"
+refused "none.csv: no axles" terms --axles "$TMP/none.csv"
+printf 'offset_m,load_N\n-1,1e5\n' > "$TMP/negoff.csv"
+refused "negoff.csv:2: offset_m: must be a finite number >= 0" terms --axles "$TMP/negoff.csv"
+printf 'offset_m,load_N\n0,-1e5\n' > "$TMP/negload.csv"
+refused "negload.csv:2: load_N: must be a finite number > 0" terms --axles "$TMP/negload.csv"
+printf 'offset_m,load_N,mv_kg,fv_hz\n0,1e5,-3,2\n' > "$TMP/negmass.csv"
+refused "negmass.csv:2: mv_kg: must be a finite number >= 0" terms --axles "$TMP/negmass.csv"
+printf 'offset_m,load_N,mv_kg,fv_hz,kv_N_m\n0,1e5,1000,2,1e6\n' > "$TMP/both.csv"
+refused "both.csv:2: fv_hz and kv_N_m: give one, not both" terms --axles "$TMP/both.csv"
+printf 'offset_m,load_N,mv_kg\n0,1e5,1000\n' > "$TMP/nofreq.csv"
+refused "nofreq.csv:2: fv_hz and kv_N_m: one of them must be > 0" terms --axles "$TMP/nofreq.csv"
+printf 'offset_m,load_N,mv_kg,fv_hz\n0,1e5,,2\n' > "$TMP/force_fv.csv"
+refused "force_fv.csv:2: fv_hz: given for a moving force" terms --axles "$TMP/force_fv.csv"
+printf 'offset_m,load_N,mv_kg,fv_hz,xi_v\n0,1e5,1000,2,1\n' > "$TMP/xi.csv"
+refused "xi.csv:2: xi_v: must be in .0, 1)" terms --axles "$TMP/xi.csv"
+printf 'offset_m,load_N,load_N\n0,1,2\n' > "$TMP/twice.csv"
+refused "twice.csv:1: column name 'load_N' appears twice" terms --axles "$TMP/twice.csv"
+refused "No such file" terms --axles "$TMP/missing.csv"
+refused "--mv: not with --axles" terms --axles "$ROOT/examples/train.csv" --mv 1000
+refused "--kv: not with --axles" terms --axles "$ROOT/examples/train.csv" --kv 1e6
+
+summary cli-profile
