@@ -57,7 +57,10 @@ static const vbi__tag TPOLE = {0, 0, 1, 0}, TVEH = {0, 0, 0, 1}, TNONE = {0, 0, 
  * from the state (y, yd) at t0, appended to ser and merged. */
 static int osc_piece(double complex r, vbi__tag rtag, vbi__dd *f, size_t nf, double len, double t0,
                      double y, double yd, int mode, vbi__series *ser) {
-  int status;
+  size_t need = 1;
+  for (size_t i = 0; i < nf; i++) need += (size_t)f[i].nn + 2;
+  int status = vbi__series_reserve(ser, need);
+  if (status) return status;
   for (size_t i = 0; i < nf; i++) {
     vbi__dd *d = &f[i];
     if (d->c == 0) continue;
@@ -74,7 +77,8 @@ static int osc_piece(double complex r, vbi__tag rtag, vbi__dd *f, size_t nf, dou
     vbi__xterm x = {2.0 * A, r, t0, mode, rtag};
     if ((status = vbi__series_push(ser, &x))) return status;
   }
-  return vbi__series_merge(ser);
+  if ((status = vbi__series_merge(ser))) return status;
+  return vbi__series_shrink(ser); /* merged: most terms are gone */
 }
 
 static int state_at(const vbi__series *s, double t, double *y, double *yd) {

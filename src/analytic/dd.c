@@ -22,6 +22,9 @@
 #define LOG_TINY (-700.0)
 #define LOG_HUGE 700.0
 
+/* |z|^2 (the clustering test compares squares: no hypot) */
+static double norm2(double complex z) { return creal(z) * creal(z) + cimag(z) * cimag(z); }
+
 static int find(int *parent, int i) {
   while (parent[i] != i) i = parent[i] = parent[parent[i]];
   return i;
@@ -119,7 +122,7 @@ int vbi__dd_expand_at(const vbi__dd *d, double T, double t0, int mode, vbi__seri
   for (int i = 0; i < nn; i++) parent[i] = i;
   for (int i = 0; i < nn; i++)
     for (int j = i + 1; j < nn; j++)
-      if (cabs(d->node[i] - d->node[j]) * T < VBI__CLUSTER_THETA)
+      if (norm2(d->node[i] - d->node[j]) * (T * T) < VBI__CLUSTER_THETA * VBI__CLUSTER_THETA)
         parent[find(parent, i)] = find(parent, j);
 
   for (int r = 0; r < nn; r++) {

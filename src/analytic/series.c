@@ -38,6 +38,31 @@ int vbi__series_push(vbi__series *s, const vbi__xterm *x) {
   return VBI_SUCCESS;
 }
 
+int vbi__series_reserve(vbi__series *s, size_t n) {
+  if (s->capx - s->nx >= n) return VBI_SUCCESS;
+  size_t cap = s->nx + n;
+  vbi__xterm *nx = vbi__realloc(s->x, cap * sizeof *nx);
+  if (!nx) return VBI_ENOMEM;
+  s->x = nx;
+  s->capx = cap;
+  return VBI_SUCCESS;
+}
+
+int vbi__series_shrink(vbi__series *s) {
+  if (s->nx == s->capx) return VBI_SUCCESS;
+  if (s->nx == 0) {
+    vbi__free(s->x);
+    s->x = NULL;
+    s->capx = 0;
+    return VBI_SUCCESS;
+  }
+  vbi__xterm *nx = vbi__realloc(s->x, s->nx * sizeof *nx);
+  if (!nx) return VBI_ENOMEM;
+  s->x = nx;
+  s->capx = s->nx;
+  return VBI_SUCCESS;
+}
+
 int vbi__series_push_c(vbi__series *s, const vbi__cterm *c) {
   if (s->nc == s->capc) {
     size_t cap = s->capc ? 2 * s->capc : 8;

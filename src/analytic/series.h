@@ -74,6 +74,9 @@ double complex vbi__pole(double omega, double xi);
 void vbi__series_free(vbi__series *s);
 int vbi__series_push(vbi__series *s, const vbi__xterm *x);
 int vbi__series_push_c(vbi__series *s, const vbi__cterm *c);
+/* Room for n more simple terms; and giving back what a merge freed. */
+int vbi__series_reserve(vbi__series *s, size_t n);
+int vbi__series_shrink(vbi__series *s);
 /* Folds every term into the upper half plane (Re[c e^{st}] =
  * Re[conj c e^{conj s t}]) and merges terms with equal exponent. */
 int vbi__series_merge(vbi__series *s);
