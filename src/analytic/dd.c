@@ -156,23 +156,6 @@ int vbi__dd_expand_at(const vbi__dd *d, double T, double t0, int mode, vbi__seri
   return VBI_SUCCESS;
 }
 
-void vbi__cterm_eval3(const vbi__cterm *c, double t, double out[3]) {
-  t -= c->t0;
-  double complex E = c->mu * (t - c->tau), sum[3] = {0, 0, 0};
-  if (creal(E) < LOG_TINY) {
-    out[0] = out[1] = out[2] = 0.0;
-    return;
-  }
-  for (int p = 0; p < c->m1; p++) {
-    double complex poly = 0;
-    for (int j = VBI__TAYLOR_TERMS - 1; j >= 0; j--) poly = poly * t + c->h[p][j];
-    for (int q = 0; q < p; q++) poly *= t;
-    for (int k = 0; k < 3; k++) sum[k] += poly * c->G[k][p];
-  }
-  double complex f = c->pref * cexp(E);
-  for (int k = 0; k < 3; k++) out[k] = creal(f * sum[k]);
-}
-
 void vbi__cterm_eval4(const vbi__cterm *c, double t, double out[4]) {
   t -= c->t0;
   double complex E = c->mu * (t - c->tau), sum[4] = {0, 0, 0, 0};
@@ -186,6 +169,12 @@ void vbi__cterm_eval4(const vbi__cterm *c, double t, double out[4]) {
   }
   double complex f = c->pref * cexp(E);
   for (int k = 0; k < 4; k++) out[k] = creal(f * sum[k]);
+}
+
+void vbi__cterm_eval3(const vbi__cterm *c, double t, double out[3]) {
+  double v[4];
+  vbi__cterm_eval4(c, t, v);
+  for (int k = 0; k < 3; k++) out[k] = v[k];
 }
 
 double vbi__cterm_eval(const vbi__cterm *c, double t, int k) {

@@ -69,18 +69,16 @@ int vbi_study_signal_name(const vbi_study_signal *sig, char *buf, size_t size) {
 int vbi_study_response(const vbi_analytic_params *p, vbi_solver solver, const vbi_ode_options *ode,
                        double dt, size_t n, vbi_signal *veh, size_t npts, const double *x,
                        vbi_signal *out) {
-  if (solver == VBI_SOLVER_COUPLED) {
-    vbi_ode_options o;
-    if (ode) o = *ode;
-    else vbi_ode_options_default(&o);
-    o.coupled = 1;
-    return vbi_ode_solve(p, &o, dt, n, veh, npts, x, out);
-  }
-  if (solver != VBI_SOLVER_EXACT) return VBI_EINVAL;
-  vbi_analytic *s = NULL;
-  int st = vbi_analytic_build(p, &s);
-  if (!st) st = vbi_analytic_grid(s, dt, n, veh, npts, x, out);
-  vbi_analytic_free(s);
+  vbi_analytic_info in;
+  int st = vbi_analytic_params_info(p, &in);
+  if (st) return st;
+  if (veh && in.vehicles == 0) return VBI_EINVAL;
+  /* vehicle 1 is the first of every vehicle's signals */
+  vbi_signal *all = veh ? vbi__calloc(in.vehicles, sizeof *all) : NULL;
+  if (veh && !all) return VBI_ENOMEM;
+  if (veh) all[0] = *veh;
+  st = vbi_study_response_vehicles(p, solver, ode, dt, n, all, npts, x, out);
+  vbi__free(all);
   return st;
 }
 
