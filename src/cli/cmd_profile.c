@@ -93,7 +93,7 @@ static int run(const cli_command *c, void *va) {
     rc = CLI_FAIL;
     goto done;
   }
-  if (psd && cli_out_open(c->name, a->psd, &q)) {
+  if (psd && cli_out_open_as(c->name, "--psd", a->psd, &q)) {
     cli_out_discard(&o);
     rc = CLI_FAIL;
     goto done;

@@ -83,8 +83,9 @@ static void permissions(int fd, const char *target) {
 }
 
 static int open_direct(const char *cmd, const char *path, cli_out *o) {
+  const char *opt = o->opt;
   o->f = fopen(path, "w");
-  if (!o->f) return cli_fail(cmd, "-o %s: cannot write: %s", path, strerror(errno));
+  if (!o->f) return cli_fail(cmd, "%s %s: cannot write: %s", opt, path, strerror(errno));
   o->owned = 1;
   return CLI_OK;
 }
@@ -107,7 +108,7 @@ static char *link_target(const char *path) {
 /* Where the temporary file goes and what it is renamed onto: path itself,
  * or the file a symbolic link points to (made when it does not exist yet).
  * *direct: write through (a device, a FIFO, a pipe behind /dev/fd/N). */
-static int target_of(const char *cmd, const char *path, char **target, int *direct) {
+static int target_of(const char *cmd, const char *opt, const char *path, char **target, int *direct) {
   struct stat ls, st;
   *target = NULL;
   *direct = 0;
@@ -133,7 +134,7 @@ static int target_of(const char *cmd, const char *path, char **target, int *dire
       }
       char *real = realpath(cur, NULL);
       free(cur);
-      if (!real) return cli_fail(cmd, "-o %s: %s", path, strerror(errno));
+      if (!real) return cli_fail(cmd, "%s %s: %s", opt, path, strerror(errno));
       if (strncmp(real, "/proc/", 6) == 0) {
         free(real);
         *direct = 1;
@@ -144,7 +145,7 @@ static int target_of(const char *cmd, const char *path, char **target, int *dire
     }
     if (S_ISDIR(ls.st_mode)) {
       free(cur);
-      return cli_fail(cmd, "-o %s: is a directory", path);
+      return cli_fail(cmd, "%s %s: is a directory", opt, path);
     }
     if (!S_ISREG(ls.st_mode)) { /* a device, a FIFO, a socket: written through, never replaced */
       free(cur);
@@ -156,7 +157,7 @@ static int target_of(const char *cmd, const char *path, char **target, int *dire
   }
   int e = cur ? errno : ENOMEM;
   free(cur);
-  return cli_fail(cmd, "-o %s: %s", path, e ? strerror(e) : "too many levels of symbolic links");
+  return cli_fail(cmd, "%s %s: %s", opt, path, e ? strerror(e) : "too many levels of symbolic links");
 }
 
 /* The temporary file's name: TARGET.tmpXXXXXX, or in the same folder
@@ -171,15 +172,18 @@ static char *temp_name(const char *target) {
   return t;
 }
 
-int cli_out_open(const char *cmd, const char *path, cli_out *o) {
+int cli_out_open(const char *cmd, const char *path, cli_out *o) { return cli_out_open_as(cmd, "-o", path, o); }
+
+int cli_out_open_as(const char *cmd, const char *opt, const char *path, cli_out *o) {
   memset(o, 0, sizeof *o);
   o->slot = -1;
+  o->opt = opt;
   if (!path || strcmp(path, "-") == 0 || strcmp(path, "/dev/stdout") == 0) {
     o->f = stdout;
     return CLI_OK;
   }
   char *target;
-  int direct, rc = target_of(cmd, path, &target, &direct);
+  int direct, rc = target_of(cmd, opt, path, &target, &direct);
   if (rc) return rc;
   if (direct) {
     if ((rc = open_direct(cmd, path, o))) return rc;
@@ -206,7 +210,7 @@ int cli_out_open(const char *cmd, const char *path, cli_out *o) {
     free(o->tmp);
     free(target);
     memset(o, 0, sizeof *o);
-    return cli_fail(cmd, "-o %s: cannot write: %s", path, strerror(e));
+    return cli_fail(cmd, "%s %s: cannot write: %s", opt, path, strerror(e));
   }
   o->path = target;
   o->owned = 1;
@@ -234,7 +238,7 @@ int cli_out_finish(const char *cmd, cli_out *o) {
   if (fclose(o->f) != 0) werr = 1;
   o->f = NULL;
   if (werr) {
-    int rc = cli_fail(cmd, "-o %s: write failed%s%s", o->shown ? o->shown : "-", errno ? ": " : "",
+    int rc = cli_fail(cmd, "%s %s: write failed%s%s", o->opt ? o->opt : "-o", o->shown ? o->shown : "-", errno ? ": " : "",
                       errno ? strerror(errno) : "");
     cli_out_discard(o);
     return rc;
@@ -245,7 +249,7 @@ int cli_out_finish(const char *cmd, cli_out *o) {
 int cli_out_commit(const char *cmd, cli_out *o) {
   int rc = CLI_OK;
   if (o->tmp && rename(o->tmp, o->path) != 0) {
-    rc = cli_fail(cmd, "-o %s: %s", o->path, strerror(errno));
+    rc = cli_fail(cmd, "%s %s: %s", o->opt ? o->opt : "-o", o->path, strerror(errno));
     unlink(o->tmp);
   }
   slot_free(o->slot);

@@ -17,10 +17,13 @@ typedef struct {
   int slot;   /* its cleanup slot, -1 for none */
   int owned;  /* f is ours to close (not stdout) */
   const char *shown; /* the name the user gave (messages) */
+  const char *opt;   /* the option that gave it (messages): "-o", "--psd" */
 } cli_out;
 
 /* CLI_OK, or CLI_FAIL after printing the reason ("-o PATH: ..."). */
 int cli_out_open(const char *cmd, const char *path, cli_out *o);
+/* The same for a file given by another option (opt: "--psd"). */
+int cli_out_open_as(const char *cmd, const char *opt, const char *path, cli_out *o);
 /* ok != 0: flush and move into place; else discard.  CLI_OK or CLI_FAIL
  * (after printing the error). */
 int cli_out_close(const char *cmd, cli_out *o, int ok);

@@ -95,4 +95,7 @@ usage_error "--axles" terms --axles "$TMP/forces.csv"
 run response --axles "$TMP/unsorted.csv" -o "$TMP/never.csv"
 check "refused: no output file" [ ! -e "$TMP/never.csv" ]
 
+run profile --profile iso:A --psd /nonexistent/psd.csv -o "$TMP/road_never.csv"
+check "an unwritable --psd file is named as --psd, nothing written" bash -c "[ $RC -ne 0 ] && grep -q -- '--psd /nonexistent/psd.csv' '$ERR' && [ ! -e '$TMP/road_never.csv' ]"
+
 summary cli-train
