@@ -128,6 +128,57 @@ static int cmp_double(const void *a, const void *b) {
   return x < y ? -1 : (x > y);
 }
 
+/* A bridge piece away from resonance: the particular solution
+ * sum_k C_k G_k e^{k_k (t - anchor_k)}, G_k = 1/((k_k - r1)(k_k - r2)), plus
+ * the free vibration that meets the state (y, yd) at t0, written straight
+ * into ser in merged form, and the state at t1 = t0 + len: the function the
+ * divided differences give, at a fraction of their cost.  The forcing is
+ * real: the -i a v piece is the conjugate of the +i a v one (pc[0], pc[1])
+ * and folds into it; the real pieces (pc[2], pc[3]) have real coefficients.
+ * *done = 0 (nothing written) when an exponent is within
+ * VBI__CLUSTER_THETA / len of a pole. */
+static int lean_piece(double complex r1, const piece *pc, int np, const double complex *G, const bpiece *b,
+                      double len, double t0, double *y, double *yd, int mode, vbi__series *ser, int *done) {
+  double complex r2 = conj(r1);
+  double th2 = VBI__CLUSTER_THETA * VBI__CLUSTER_THETA / (len * len);
+  *done = 0;
+  for (int k = 0; k < np; k++) {
+    double complex d1 = pc[k].kappa - r1, d2 = pc[k].kappa - r2;
+    if (creal(d1) * creal(d1) + cimag(d1) * cimag(d1) < th2 || creal(d2) * creal(d2) + cimag(d2) * cimag(d2) < th2)
+      return VBI_SUCCESS;
+  }
+  int status = vbi__series_reserve(ser, (size_t)np);
+  if (status) return status;
+  /* the oscillating pair: Re[2 P e^{i a v (t - t0)}] */
+  double complex P = 2.0 * b->f[0].c * G[0], kap = pc[0].kappa, e = cexp(kap * len);
+  double p0 = creal(P), p0d = creal(kap * P), p1 = creal(P * e), p1d = creal(kap * P * e);
+  if (P != 0) {
+    vbi__xterm x = {P, kap, t0, mode, pc[0].tag};
+    if ((status = vbi__series_push(ser, &x))) return status;
+  }
+  if (np == 4) { /* the real pair: P+ e^{a v (t - t1)} and P- e^{-a v (t - t0)} */
+    double av = creal(pc[2].kappa), ed = exp(-av * len);
+    double Pp = creal(b->f[2].c * G[2]), Pm = creal(b->f[3].c * G[3]);
+    p0 += Pp * ed + Pm;
+    p0d += av * (Pp * ed - Pm);
+    p1 += Pp + Pm * ed;
+    p1d += av * (Pp - Pm * ed);
+    vbi__xterm xm = {Pm, pc[3].kappa, t0, mode, pc[3].tag}, xp = {Pp, pc[2].kappa, t0 + len, mode, pc[2].tag};
+    if (Pm != 0 && (status = vbi__series_push(ser, &xm))) return status;
+    if (Pp != 0 && (status = vbi__series_push(ser, &xp))) return status;
+  }
+  double hy = *y - p0, hyd = *yd - p0d;
+  double complex A2 = 2.0 * (hyd - r2 * hy) / (r1 - r2), e1 = A2 * cexp(r1 * len);
+  if (A2 != 0) {
+    vbi__xterm x = {A2, r1, t0, mode, TPOLE};
+    if ((status = vbi__series_push(ser, &x))) return status;
+  }
+  *y = p1 + creal(e1);
+  *yd = p1d + creal(r1 * e1);
+  *done = 1;
+  return (isfinite(*y) && isfinite(*yd)) ? VBI_SUCCESS : VBI_ERANGE;
+}
+
 /* Bridge mode n: its track and the forcing of every interval (bp[i] for
  * (tb[i], tb[i+1]]). */
 static int build_bridge(vbi_analytic *S, int n, const size_t *ent, const size_t *ext, bpiece *bp,
@@ -142,6 +193,8 @@ static int build_bridge(vbi_analytic *S, int n, const size_t *ent, const size_t 
   if ((status = track_alloc(tr, S->nb + 1))) return status;
   for (size_t i = 0; i < S->nb; i++) tr->start[i + 1] = S->tb[i];
   for (size_t j = 0; j < S->J; j++) ph[j] = cexp(-I * m->a * v * S->ax[j].t_entry);
+  double complex G[4];
+  for (int k = 0; k < np; k++) G[k] = 1.0 / ((pc[k].kappa - r1) * (pc[k].kappa - r2));
   double y = 0, yd = 0;
   /* the axles on the bridge during interval i are [lo, hi): they enter and
    * leave in index order */
@@ -156,19 +209,29 @@ static int build_bridge(vbi_analytic *S, int n, const size_t *ent, const size_t 
       int grow = creal(pc[k].kappa) > 0;
       double anchor = grow ? S->tb[i + 1] : t0;
       double complex C = 0;
-      if (creal(pc[k].kappa) == 0) { /* e^{i a v (t0 - t_j)}: phasors, |.| = 1 */
+      if (k == 1) { /* -i a v: the conjugate of +i a v (phi too) */
+        C = conj(b->f[0].c);
+      } else if (k == 0) { /* e^{i a v (t0 - t_j)}: phasors, |.| = 1 */
         double complex rot = cexp(pc[k].kappa * t0);
-        for (size_t j = *lo; j < *hi; j++) C += S->ax[j].load * (cimag(pc[k].kappa) > 0 ? ph[j] : conj(ph[j]));
+        for (size_t j = *lo; j < *hi; j++) C += S->ax[j].load * ph[j];
         C *= inv * pc[k].phi * rot;
       } else {
         for (size_t j = *lo; j < *hi; j++)
           C += S->ax[j].load * exp(creal(pc[k].kappa) * (anchor - S->ax[j].t_entry - pc[k].tau));
         C *= inv * pc[k].phi;
       }
-      b->f[k] = (vbi__dd){C, grow ? -pc[k].kappa * len : 0.0, 1, {pc[k].kappa}, {pc[k].tag}};
+      vbi__dd *f = &b->f[k]; /* fields set one by one: a compound literal would clear the whole array */
+      f->c = C;
+      f->ell = grow ? -pc[k].kappa * len : 0.0;
+      f->nn = 1;
+      f->node[0] = pc[k].kappa;
+      f->tag[0] = pc[k].tag;
     }
     double complex A = (yd - r2 * y) / (r1 - r2);
     b->A2 = 2.0 * A;
+    int done = 0;
+    if ((status = lean_piece(r1, pc, np, G, b, len, t0, &y, &yd, n, &tr->ser[i + 1], &done))) return status;
+    if (done) continue;
     vbi__dd f[4];
     memcpy(f, b->f, sizeof f);
     if ((status = osc_piece(r1, TPOLE, f, (size_t)np, len, t0, y, yd, n, &tr->ser[i + 1]))) return status;

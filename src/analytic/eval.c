@@ -92,8 +92,11 @@ static size_t count_through(double t, double dt, size_t n) {
 
 /* Adds a track, on every sample of [0, n), to the outputs (weights
  * theirs). */
-static int grid_track(const vbi__track *tr, double dt, size_t n, vbi__grid_out *outs, size_t nouts,
-                      kernel_fn kern) {
+/* Adds a track, on every sample of [0, n), to the outputs (weights
+ * theirs).  With scratch z (3 n doubles; NULL: never), a piece of several
+ * terms is evaluated once into z and spread over the outputs. */
+static int grid_track_spread(const vbi__track *tr, double dt, size_t n, vbi__grid_out *outs, size_t nouts,
+                             kernel_fn kern, double *z) {
   /* the pieces share their exponents: their powers are computed once */
   vbi__powers *pw = NULL;
   int status = kern == vbi__series_grid ? vbi__powers_make(tr->ser, tr->n, dt, 64, &pw) : VBI_SUCCESS;
@@ -101,13 +104,37 @@ static int grid_track(const vbi__track *tr, double dt, size_t n, vbi__grid_out *
   for (size_t p = 0; !status && p < tr->n && ka < n; p++) {
     size_t kb = p + 1 < tr->n ? count_through(tr->start[p + 1], dt, n) : n;
     if (kb <= ka) continue;
-    for (size_t o = 0; o < nouts; o++) outs[o].ser = &tr->ser[p];
-    status = pw ? vbi__series_grid_pw(&tr->ser[p], dt, ka, kb, outs, nouts, pw)
-                : kern(&tr->ser[p], dt, ka, kb, outs, nouts);
+    const vbi__series *ser = &tr->ser[p];
+    if (z && nouts > 1 && ser->nx + ser->nc > 1) {
+      size_t len = kb - ka;
+      double *zy = z + ka, *zv = z + n + ka, *za = z + 2 * n + ka;
+      memset(zy, 0, len * sizeof *zy);
+      memset(zv, 0, len * sizeof *zv);
+      memset(za, 0, len * sizeof *za);
+      vbi__grid_out zo = {ser, 1.0, z, z + n, z + 2 * n};
+      status = pw ? vbi__series_grid_pw(ser, dt, ka, kb, &zo, 1, pw) : kern(ser, dt, ka, kb, &zo, 1);
+      for (size_t o = 0; !status && o < nouts; o++) {
+        double w = outs[o].weight;
+        if (outs[o].y)
+          for (size_t i = 0; i < len; i++) outs[o].y[ka + i] += w * zy[i];
+        if (outs[o].v)
+          for (size_t i = 0; i < len; i++) outs[o].v[ka + i] += w * zv[i];
+        if (outs[o].a)
+          for (size_t i = 0; i < len; i++) outs[o].a[ka + i] += w * za[i];
+      }
+    } else {
+      for (size_t o = 0; o < nouts; o++) outs[o].ser = ser;
+      status = pw ? vbi__series_grid_pw(ser, dt, ka, kb, outs, nouts, pw) : kern(ser, dt, ka, kb, outs, nouts);
+    }
     ka = kb;
   }
   vbi__powers_free(pw);
   return status;
+}
+
+static int grid_track(const vbi__track *tr, double dt, size_t n, vbi__grid_out *outs, size_t nouts,
+                      kernel_fn kern) {
+  return grid_track_spread(tr, dt, n, outs, nouts, kern, NULL);
 }
 
 static void zero(double *a, size_t n) {
@@ -152,14 +179,21 @@ static int grid(const vbi_analytic *s, int m, double dt, size_t n, vbi_signal *v
     zero(out[p].v, n);
     zero(out[p].a, n);
   }
+  /* With several points, a piece of several terms makes z, z', z'' once
+   * and spreads them (Phi_n(x_p) times them) over the points, piece by
+   * piece while they are in cache: its terms are walked once, not once per
+   * point. */
+  double *z = npts > 1 && n ? vbi__malloc(3 * n * sizeof *z) : NULL;
+  if (npts > 1 && n && !z) status = VBI_ENOMEM;
   for (int q = n0; !status && npts && q < n1; q++) {
     for (size_t p = 0; p < npts && !status; p++) {
       double phi = 0;
       status = vbi_roots_phi_deriv(&s->modes[q].shape, s->p.bridge.L, x[p], 0, &phi);
       outs[p] = (vbi__grid_out){NULL, phi, out[p].y, out[p].v, out[p].a};
     }
-    if (!status) status = grid_track(&s->bridge[q], dt, n, outs, npts, kern);
+    if (!status) status = grid_track_spread(&s->bridge[q], dt, n, outs, npts, kern, z);
   }
+  vbi__free(z);
   vbi__free(outs);
   if (status) return status;
   for (size_t k = 0; veh && k < s->V; k++)
