@@ -131,14 +131,16 @@ static int cmp_double(const void *a, const void *b) {
 /* A bridge piece away from resonance: the particular solution
  * sum_k C_k G_k e^{k_k (t - anchor_k)}, G_k = 1/((k_k - r1)(k_k - r2)), plus
  * the free vibration that meets the state (y, yd) at t0, written straight
- * into ser in merged form, and the state at t1 = t0 + len: the function the
+ * into ser in merged form, and the state at t1 = t0 + len (eosc = e^{i a v
+ * len}, ed = e^{-a v len} given): the function the
  * divided differences give, at a fraction of their cost.  The forcing is
  * real: the -i a v piece is the conjugate of the +i a v one (pc[0], pc[1])
  * and folds into it; the real pieces (pc[2], pc[3]) have real coefficients.
  * *done = 0 (nothing written) when an exponent is within
  * VBI__CLUSTER_THETA / len of a pole. */
 static int lean_piece(double complex r1, const piece *pc, int np, const double complex *G, const bpiece *b,
-                      double len, double t0, double *y, double *yd, int mode, vbi__series *ser, int *done) {
+                      double len, double t0, double complex eosc, double ed, double *y, double *yd, int mode,
+                      vbi__series *ser, int *done) {
   double complex r2 = conj(r1);
   double th2 = VBI__CLUSTER_THETA * VBI__CLUSTER_THETA / (len * len);
   *done = 0;
@@ -150,14 +152,14 @@ static int lean_piece(double complex r1, const piece *pc, int np, const double c
   int status = vbi__series_reserve(ser, (size_t)np);
   if (status) return status;
   /* the oscillating pair: Re[2 P e^{i a v (t - t0)}] */
-  double complex P = 2.0 * b->f[0].c * G[0], kap = pc[0].kappa, e = cexp(kap * len);
+  double complex P = 2.0 * b->f[0].c * G[0], kap = pc[0].kappa, e = eosc;
   double p0 = creal(P), p0d = creal(kap * P), p1 = creal(P * e), p1d = creal(kap * P * e);
   if (P != 0) {
     vbi__xterm x = {P, kap, t0, mode, pc[0].tag};
     if ((status = vbi__series_push(ser, &x))) return status;
   }
   if (np == 4) { /* the real pair: P+ e^{a v (t - t1)} and P- e^{-a v (t - t0)} */
-    double av = creal(pc[2].kappa), ed = exp(-av * len);
+    double av = creal(pc[2].kappa);
     double Pp = creal(b->f[2].c * G[2]), Pm = creal(b->f[3].c * G[3]);
     p0 += Pp * ed + Pm;
     p0d += av * (Pp * ed - Pm);
@@ -182,7 +184,7 @@ static int lean_piece(double complex r1, const piece *pc, int np, const double c
 /* Bridge mode n: its track and the forcing of every interval (bp[i] for
  * (tb[i], tb[i+1]]). */
 static int build_bridge(vbi_analytic *S, int n, const size_t *ent, const size_t *ext, bpiece *bp,
-                        double complex *ph) {
+                        double complex *ph, double *fd, double *fg) {
   const vbi_roots_mode *m = &S->modes[n - 1];
   double T = S->info.T, v = S->p.v;
   double complex r1 = -m->xi * m->omega + I * m->omega_d, r2 = conj(r1);
@@ -192,34 +194,52 @@ static int build_bridge(vbi_analytic *S, int n, const size_t *ent, const size_t 
   vbi__track *tr = &S->bridge[n - 1];
   if ((status = track_alloc(tr, S->nb + 1))) return status;
   for (size_t i = 0; i < S->nb; i++) tr->start[i + 1] = S->tb[i];
-  for (size_t j = 0; j < S->J; j++) ph[j] = cexp(-I * m->a * v * S->ax[j].t_entry);
+  double av = m->a * v;
+  for (size_t j = 0; j < S->J; j++) ph[j] = cexp(-I * av * S->ax[j].t_entry);
   double complex G[4];
   for (int k = 0; k < np; k++) G[k] = 1.0 / ((pc[k].kappa - r1) * (pc[k].kappa - r2));
   double y = 0, yd = 0;
   /* the axles on the bridge during interval i are [lo, hi): they enter and
-   * leave in index order */
+   * leave in index order.  Their real shape factors e^{-a v (t0 - t_j)} and
+   * e^{a v (t1 - t_j - T)} (both <= 1) are carried from piece to piece by
+   * the interval's e^{-+a v len} (a few ulps each), and made afresh where
+   * they would underflow. */
   size_t range[2] = {0, 0}, *lo = &range[0], *hi = &range[1];
+  double complex rot0 = 1.0, rot1 = S->nb ? cexp(I * av * S->tb[0]) : 1.0;
+  double ed_prev = 1.0;
   for (size_t i = 0; i + 1 < S->nb; i++) {
-    double t0 = S->tb[i], len = S->tb[i + 1] - t0;
+    double t0 = S->tb[i], t1 = S->tb[i + 1], len = t1 - t0;
     bpiece *b = &bp[i];
+    rot0 = rot1;
+    rot1 = cexp(I * av * t1);
+    double ed = np == 4 ? exp(-av * len) : 0.0;
+    size_t hi0 = *hi;
     while (*hi < S->J && ent[*hi] <= i) ++*hi;
     while (*lo < *hi && ext[*lo] <= i) ++*lo;
     b->nf = np;
+    double complex C0 = 0;
+    double Cg = 0, Cd = 0;
+    for (size_t j = *lo; j < *hi; j++) {
+      double P = S->ax[j].load;
+      C0 += P * ph[j];
+      if (np < 4) continue;
+      if (j >= hi0) { /* entered at t0 */
+        fd[j] = 1.0;
+        fg[j] = exp(av * (t1 - S->ax[j].t_entry - T));
+      } else {
+        fd[j] *= ed_prev;
+        fg[j] = (fg[j] > 1e-250 && ed > 1e-250) ? fg[j] / ed : exp(av * (t1 - S->ax[j].t_entry - T));
+      }
+      Cg += P * fg[j];
+      Cd += P * fd[j];
+    }
+    ed_prev = ed;
     for (int k = 0; k < np; k++) {
       int grow = creal(pc[k].kappa) > 0;
-      double anchor = grow ? S->tb[i + 1] : t0;
-      double complex C = 0;
-      if (k == 1) { /* -i a v: the conjugate of +i a v (phi too) */
-        C = conj(b->f[0].c);
-      } else if (k == 0) { /* e^{i a v (t0 - t_j)}: phasors, |.| = 1 */
-        double complex rot = cexp(pc[k].kappa * t0);
-        for (size_t j = *lo; j < *hi; j++) C += S->ax[j].load * ph[j];
-        C *= inv * pc[k].phi * rot;
-      } else {
-        for (size_t j = *lo; j < *hi; j++)
-          C += S->ax[j].load * exp(creal(pc[k].kappa) * (anchor - S->ax[j].t_entry - pc[k].tau));
-        C *= inv * pc[k].phi;
-      }
+      double complex C;
+      if (k == 0) C = C0 * inv * pc[0].phi * rot0; /* e^{i a v (t0 - t_j)}: phasors, |.| = 1 */
+      else if (k == 1) C = conj(b->f[0].c);      /* -i a v: the conjugate of +i a v (phi too) */
+      else C = (k == 2 ? Cg : Cd) * inv * pc[k].phi;
       vbi__dd *f = &b->f[k]; /* fields set one by one: a compound literal would clear the whole array */
       f->c = C;
       f->ell = grow ? -pc[k].kappa * len : 0.0;
@@ -230,7 +250,8 @@ static int build_bridge(vbi_analytic *S, int n, const size_t *ent, const size_t 
     double complex A = (yd - r2 * y) / (r1 - r2);
     b->A2 = 2.0 * A;
     int done = 0;
-    if ((status = lean_piece(r1, pc, np, G, b, len, t0, &y, &yd, n, &tr->ser[i + 1], &done))) return status;
+    if ((status = lean_piece(r1, pc, np, G, b, len, t0, rot1 * conj(rot0), ed, &y, &yd, n, &tr->ser[i + 1], &done)))
+      return status;
     if (done) continue;
     vbi__dd f[4];
     memcpy(f, b->f, sizeof f);
@@ -397,13 +418,15 @@ int vbi_analytic_build(const vbi_analytic_params *p, vbi_analytic **out) {
   size_t *ent = NULL, *ext = NULL;
   bpiece *bp = NULL;
   double complex *ph = NULL;
+  double *fdg = NULL;
   status = setup(S, p);
   if (!status) {
     ent = vbi__malloc(S->J * sizeof *ent);
     ext = vbi__malloc(S->J * sizeof *ext);
     bp = vbi__calloc(S->nb, sizeof *bp);
     ph = vbi__malloc(S->J * sizeof *ph);
-    if (!ent || !ext || !bp || !ph) status = VBI_ENOMEM;
+    fdg = vbi__malloc(2 * S->J * sizeof *fdg);
+    if (!ent || !ext || !bp || !ph || !fdg) status = VBI_ENOMEM;
   }
   for (size_t j = 0; !status && j < S->J; j++) {
     ent[j] = index_of(S->tb, S->nb, S->ax[j].t_entry);
@@ -420,7 +443,7 @@ int vbi_analytic_build(const vbi_analytic_params *p, vbi_analytic **out) {
     if (bytes > (double)VBI_ANALYTIC_MAX_BYTES) status = VBI_ENOMEM;
   }
   for (int n = 1; !status && n <= S->N; n++) {
-    status = build_bridge(S, n, ent, ext, bp, ph);
+    status = build_bridge(S, n, ent, ext, bp, ph, fdg, fdg + S->J);
     for (size_t k = 0; !status && k < S->V; k++) status = build_vehicle_mode(S, k, n, ent, ext, bp);
   }
   for (size_t k = 0; !status && k < S->V; k++) status = build_road(S, k);
@@ -428,6 +451,7 @@ int vbi_analytic_build(const vbi_analytic_params *p, vbi_analytic **out) {
   vbi__free(ext);
   vbi__free(bp);
   vbi__free(ph);
+  vbi__free(fdg);
   if (status) {
     vbi_analytic_free(S);
     return status;
