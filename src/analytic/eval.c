@@ -107,21 +107,14 @@ static int grid_track_spread(const vbi__track *tr, double dt, size_t n, vbi__gri
     const vbi__series *ser = &tr->ser[p];
     if (z && nouts > 1 && ser->nx + ser->nc > 1) {
       size_t len = kb - ka;
+      /* z is zero between uses: cleared right after its spread, while in cache */
       double *zy = z + ka, *zv = z + n + ka, *za = z + 2 * n + ka;
+      vbi__grid_out zo = {ser, 1.0, z, z + n, z + 2 * n};
+      status = pw ? vbi__series_grid_pw(ser, dt, ka, kb, &zo, 1, pw) : kern(ser, dt, ka, kb, &zo, 1);
+      if (!status) vbi__spread(zy, zv, za, ka, len, outs, nouts);
       memset(zy, 0, len * sizeof *zy);
       memset(zv, 0, len * sizeof *zv);
       memset(za, 0, len * sizeof *za);
-      vbi__grid_out zo = {ser, 1.0, z, z + n, z + 2 * n};
-      status = pw ? vbi__series_grid_pw(ser, dt, ka, kb, &zo, 1, pw) : kern(ser, dt, ka, kb, &zo, 1);
-      for (size_t o = 0; !status && o < nouts; o++) {
-        double w = outs[o].weight;
-        if (outs[o].y)
-          for (size_t i = 0; i < len; i++) outs[o].y[ka + i] += w * zy[i];
-        if (outs[o].v)
-          for (size_t i = 0; i < len; i++) outs[o].v[ka + i] += w * zv[i];
-        if (outs[o].a)
-          for (size_t i = 0; i < len; i++) outs[o].a[ka + i] += w * za[i];
-      }
     } else {
       for (size_t o = 0; o < nouts; o++) outs[o].ser = ser;
       status = pw ? vbi__series_grid_pw(ser, dt, ka, kb, outs, nouts, pw) : kern(ser, dt, ka, kb, outs, nouts);
@@ -183,7 +176,7 @@ static int grid(const vbi_analytic *s, int m, double dt, size_t n, vbi_signal *v
    * and spreads them (Phi_n(x_p) times them) over the points, piece by
    * piece while they are in cache: its terms are walked once, not once per
    * point. */
-  double *z = npts > 1 && n ? vbi__malloc(3 * n * sizeof *z) : NULL;
+  double *z = npts > 1 && n ? vbi__calloc(3 * n, sizeof *z) : NULL;
   if (npts > 1 && n && !z) status = VBI_ENOMEM;
   for (int q = n0; !status && npts && q < n1; q++) {
     for (size_t p = 0; p < npts && !status; p++) {

@@ -358,6 +358,19 @@ int vbi__series_grid_pw(const vbi__series *ser, double dt, size_t k0, size_t k1,
   return VBI_SUCCESS;
 }
 
+static void axw(double *restrict dst, double w, const double *restrict src, size_t n) {
+  for (size_t i = 0; i < n; i++) dst[i] += w * src[i];
+}
+
+void vbi__spread(const double *zy, const double *zv, const double *za, size_t k0, size_t n,
+                 const vbi__grid_out *outs, size_t nouts) {
+  for (size_t o = 0; o < nouts; o++) {
+    if (outs[o].y) axw(outs[o].y + k0, outs[o].weight, zy, n);
+    if (outs[o].v) axw(outs[o].v + k0, outs[o].weight, zv, n);
+    if (outs[o].a) axw(outs[o].a + k0, outs[o].weight, za, n);
+  }
+}
+
 int vbi__series_grid(const vbi__series *ser, double dt, size_t k0, size_t k1, const vbi__grid_out *outs,
                      size_t nouts) {
   return vbi__series_grid_pw(ser, dt, k0, k1, outs, nouts, NULL);

@@ -131,6 +131,11 @@ void vbi__powers_free(vbi__powers *pw);
 int vbi__series_grid_pw(const vbi__series *ser, double dt, size_t k0, size_t k1, const vbi__grid_out *outs,
                         size_t nouts, const vbi__powers *pw);
 
+/* dst[i] += w src[i], i < n, for y, v, a of every output (any NULL):
+ * spreading one modal evaluation z, z', z'' (src) over bridge points. */
+void vbi__spread(const double *zy, const double *zv, const double *za, size_t k0, size_t n,
+                 const vbi__grid_out *outs, size_t nouts);
+
 /* The same by direct evaluation at every sample. */
 int vbi__series_grid_direct(const vbi__series *ser, double dt, size_t k0,
                            size_t k1, const vbi__grid_out *outs, size_t nouts);
