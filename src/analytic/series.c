@@ -329,7 +329,7 @@ int vbi__series_grid_pw(const vbi__series *ser, double dt, size_t k0, size_t k1,
         double complex E = x->s * (tb - x->tau);
         double re = creal(E), G = creal(x->s) * (double)nb * dt;
         if (re + fmax(G, 0) < LOG_DROP || re + fmin(G, 0) < LOG_DENORMAL) continue;
-        double complex an = cexp(E);
+        double complex an = cimag(E) == 0 ? exp(creal(E)) : cexp(E); /* real exponents: no sincos */
         for (size_t o = 0; o < nouts; o++) {
           double A[6];
           int want = 0;
