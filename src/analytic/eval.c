@@ -232,6 +232,20 @@ int vbi_analytic_grid_mode(const vbi_analytic *s, int m, double dt, size_t n, vb
   return grid(s, m, dt, n, veh, npts, x, out, vbi__series_grid);
 }
 
+int vbi__output_grid(const vbi_analytic *s, const vbi_analytic_output *o, double dt, size_t n, double *x) {
+  vbi_signal one = {NULL, NULL, NULL};
+  if (o->quantity == VBI_QUANTITY_Y) one.y = x;
+  else if (o->quantity == VBI_QUANTITY_V) one.v = x;
+  else one.a = x;
+  if (o->bridge) return grid(s, -1, dt, n, NULL, 1, &o->x, &one, vbi__series_grid);
+  vbi_signal *all = vbi__calloc(s->V, sizeof *all);
+  if (!all) return VBI_ENOMEM;
+  all[o->vehicle] = one;
+  int st = grid(s, -1, dt, n, all, 0, NULL, NULL, vbi__series_grid);
+  vbi__free(all);
+  return st;
+}
+
 int vbi__output_check(const vbi_analytic *s, const vbi_analytic_output *o) {
   if (!s || !o || !vbi__enum_valid(vbi_quantity_enum(), (int)o->quantity)) return VBI_EINVAL;
   if (o->bridge) return (o->bridge == 1 && isfinite(o->x) && o->x >= 0 && o->x <= s->p.bridge.L) ? VBI_SUCCESS

@@ -46,6 +46,8 @@ void vbi__track_eval4_add(const vbi__track *tr, double t, double w, double out[4
 /* Output checks and evaluation (eval.c): orders 0..3 of its displacement
  * at t from the pieces holding tp. */
 int vbi__output_check(const vbi_analytic *s, const vbi_analytic_output *o);
+/* The output's quantity on the grid k dt, k < n (x: n doubles). */
+int vbi__output_grid(const vbi_analytic *s, const vbi_analytic_output *o, double dt, size_t n, double *x);
 int vbi__output_eval(const vbi_analytic *s, const vbi_analytic_output *o, double t, double tp, double out[4]);
 
 #endif

@@ -72,62 +72,110 @@ static int breakpoints(const vbi_analytic *s, const vbi_analytic_output *o, doub
   return VBI_SUCCESS;
 }
 
+/* Roots of the output's derivative on [a, b] cut at the breakpoints in
+ * it: on each smooth segment whose ends differ in sign, Brent's root and
+ * its value are candidates. */
+static int refine(const vbi_analytic *s, const vbi_analytic_output *o, int q, double a, double b, const double *bp,
+                  size_t nbp, gsl_root_fsolver *sv, vbi_peaks *pk) {
+  size_t lo = 0, hi = nbp;
+  while (lo < hi) { /* first breakpoint > a */
+    size_t mid = lo + (hi - lo) / 2;
+    if (bp[mid] <= a) lo = mid + 1;
+    else hi = mid;
+  }
+  double u = a;
+  for (size_t i = lo; u < b; i++) {
+    double w = (i < nbp && bp[i] < b) ? bp[i] : b, tp = 0.5 * (u + w), vu[4], vw[4];
+    int st = vbi__output_eval(s, o, u, tp, vu);
+    if (!st) st = vbi__output_eval(s, o, w, tp, vw);
+    if (st) return st;
+    double du = vu[q + 1], dw = vw[q + 1];
+    if ((du > 0 && dw < 0) || (du < 0 && dw > 0)) {
+      fn_t f = {s, o, q + 1, tp, VBI_SUCCESS};
+      gsl_function F = {deriv, &f};
+      if (gsl_root_fsolver_set(sv, &F, u, w) != GSL_SUCCESS) return VBI_ENOCONV;
+      int it = 0, gs = GSL_CONTINUE;
+      while (gs == GSL_CONTINUE && it++ < ROOT_ITER) {
+        if (gsl_root_fsolver_iterate(sv) != GSL_SUCCESS) break;
+        gs = gsl_root_test_interval(gsl_root_fsolver_x_lower(sv), gsl_root_fsolver_x_upper(sv), ROOT_TOL, 0);
+      }
+      if (f.status) return f.status;
+      if (gs != GSL_SUCCESS) return VBI_ENOCONV;
+      double tr = gsl_root_fsolver_root(sv), vr[4];
+      if ((st = vbi__output_eval(s, o, tr, tp, vr))) return st;
+      consider(pk, tr, vr[q]);
+    }
+    u = w;
+  }
+  return VBI_SUCCESS;
+}
+
 int vbi_analytic_peaks(const vbi_analytic *s, const vbi_analytic_output *o, double t0, double t1, double dt,
                        vbi_peaks *out) {
   if (vbi__output_check(s, o) || !out || !isfinite(t0) || !isfinite(t1) || !(t0 >= 0) || !(t1 > t0) ||
-      !(dt > 0) || !isfinite(dt) || (t1 - t0) / dt > MAX_SCAN)
+      !(dt > 0) || !isfinite(dt) || t1 / dt > MAX_SCAN)
     return VBI_EINVAL;
   int q = o->quantity == VBI_QUANTITY_Y ? 0 : (o->quantity == VBI_QUANTITY_V ? 1 : 2);
   double *bp = NULL;
   size_t nbp = 0;
   int status = breakpoints(s, o, t0, t1, &bp, &nbp);
   if (status) return status;
+  /* the samples k dt in [t0, t1] from the grid, with t0 and t1 themselves */
+  size_t n = (size_t)floor(t1 / dt) + 1, k0 = (size_t)ceil(t0 / dt);
+  while ((double)(n - 1) * dt > t1) n--;
+  while (k0 > 0 && (double)(k0 - 1) * dt >= t0) k0--;
+  while ((double)k0 * dt < t0) k0++;
+  double *x = vbi__malloc((n + 2) * sizeof *x), *ts = vbi__malloc((n + 2) * sizeof *ts),
+         *xs = vbi__malloc((n + 2) * sizeof *xs);
   gsl_root_fsolver *sv = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
-  if (!sv) {
-    vbi__free(bp);
-    return VBI_ENOMEM;
-  }
+  if (!x || !ts || !xs || !sv) status = VBI_ENOMEM;
+  if (!status) status = vbi__output_grid(s, o, dt, n, x);
   vbi_peaks pk = {-INFINITY, t0, INFINITY, t0};
-  size_t ns = (size_t)ceil((t1 - t0) / dt), ib = 0;
-  double a = t0, va[4];
-  status = vbi__output_eval(s, o, a, a, va); /* t0 itself: the piece that ends there */
-  if (!status) consider(&pk, a, va[q]);
-  if (!status && t0 == 0) status = vbi__output_eval(s, o, a, nextafter(a, INFINITY), va);
-  for (size_t i = 1; !status && i <= ns + nbp; i++) {
-    /* the next segment end: a sample or a breakpoint */
-    double ts = i - ib <= ns ? fmin(t0 + (double)(i - ib) * dt, t1) : t1;
-    int isbp = ib < nbp && bp[ib] <= ts;
-    double b = isbp ? bp[ib] : ts;
-    if (isbp) ib++;
-    if (!(b > a)) continue;
-    double tp = 0.5 * (a + b), vb[4];
-    if ((status = vbi__output_eval(s, o, b, tp, vb))) break;
-    consider(&pk, b, vb[q]);
-    /* va holds the output at a, from this segment's side */
-    if ((status = vbi__output_eval(s, o, a, tp, va))) break;
-    consider(&pk, a, va[q]);
-    double da = va[q + 1], db = vb[q + 1];
-    if ((da > 0 && db < 0) || (da < 0 && db > 0)) {
-      fn_t f = {s, o, q + 1, tp, VBI_SUCCESS};
-      gsl_function F = {deriv, &f};
-      if (gsl_root_fsolver_set(sv, &F, a, b) != GSL_SUCCESS) status = VBI_ENOCONV;
-      int it = 0, gs = GSL_CONTINUE;
-      while (!status && gs == GSL_CONTINUE && it++ < ROOT_ITER) {
-        if (gsl_root_fsolver_iterate(sv) != GSL_SUCCESS) break;
-        gs = gsl_root_test_interval(gsl_root_fsolver_x_lower(sv), gsl_root_fsolver_x_upper(sv), ROOT_TOL, 0);
-      }
-      if (!status && f.status) status = f.status;
-      if (!status && gs != GSL_SUCCESS) status = VBI_ENOCONV;
-      if (!status) {
-        double tr = gsl_root_fsolver_root(sv), vr[4];
-        if ((status = vbi__output_eval(s, o, tr, tp, vr))) break;
-        consider(&pk, tr, vr[q]);
-      }
-    }
-    a = b;
+  size_t m = 0;
+  double v[4];
+  if (!status && !(k0 < n && (double)k0 * dt == t0)) { /* t0 between samples */
+    status = vbi__output_eval(s, o, t0, t0, v);
+    ts[m] = t0;
+    xs[m++] = v[q];
   }
-  gsl_root_fsolver_free(sv);
+  for (size_t k = k0; !status && k < n; k++) {
+    ts[m] = (double)k * dt;
+    xs[m++] = x[k];
+  }
+  if (!status && !(ts[m - 1] == t1)) {
+    status = vbi__output_eval(s, o, t1, t1, v);
+    ts[m] = t1;
+    xs[m++] = v[q];
+  }
+  for (size_t i = 0; !status && i < m; i++) consider(&pk, ts[i], xs[i]);
+  /* both sides of every breakpoint (accelerations jump there) */
+  for (size_t i = 0; !status && i < nbp; i++) {
+    double vl[4], vr[4];
+    status = vbi__output_eval(s, o, bp[i], bp[i], vl);
+    if (!status) status = vbi__output_eval(s, o, bp[i], nextafter(bp[i], INFINITY), vr);
+    if (!status) {
+      consider(&pk, bp[i], vl[q]);
+      consider(&pk, bp[i], vr[q]);
+    }
+  }
+  /* around every discrete extremum of the samples */
+  for (size_t i = 0; !status && i < m; i++) {
+    int up = (i == 0 || xs[i - 1] <= xs[i]) && (i + 1 == m || xs[i + 1] <= xs[i]);
+    int down = (i == 0 || xs[i - 1] >= xs[i]) && (i + 1 == m || xs[i + 1] >= xs[i]);
+    if (!up && !down) continue;
+    if (i > 0) status = refine(s, o, q, ts[i - 1], ts[i], bp, nbp, sv, &pk);
+    if (!status && i + 1 < m) status = refine(s, o, q, ts[i], ts[i + 1], bp, nbp, sv, &pk);
+  }
+  /* a breakpoint between samples can hold an extremum the samples miss */
+  for (size_t i = 0; !status && i < nbp; i++) {
+    double h = 0.5 * dt;
+    status = refine(s, o, q, fmax(t0, bp[i] - h), fmin(t1, bp[i] + h), bp, nbp, sv, &pk);
+  }
+  if (sv) gsl_root_fsolver_free(sv);
   vbi__free(bp);
+  vbi__free(x);
+  vbi__free(ts);
+  vbi__free(xs);
   if (status) return status;
   *out = pk;
   return VBI_SUCCESS;
