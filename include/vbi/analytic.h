@@ -107,9 +107,10 @@ typedef struct {
    * sampled profile must cover [-approach, L]. */
   const vbi_profile *profile;
   double approach; /* m of profile before the bridge (>= 0; 0: the paper) */
-  /* s past the last exit the record is meant to run (>= 0): sets the time
-   * scale resonances on the road are resolved over.  Evaluation at any
-   * t >= 0 is exact (a sampled profile repeats beyond its samples). */
+  /* s past the last exit the record runs (>= 0).  With a profile the
+   * vehicles are evaluated up to the last exit + max(after, T) (the road's
+   * last piece is made for that record; later times: VBI_EINVAL); the
+   * bridge at any t >= 0. */
   double after;
 } vbi_analytic_params;
 
@@ -278,8 +279,10 @@ typedef struct {
 /* The exact extrema of an output on [t0, t1] (0 <= t0 < t1): samples dt
  * apart (dt > 0) bracket every local extremum wider than about 2 dt, whose
  * time is then found by Brent's method (GSL) on the output's derivative
- * to 1e-12 s; entries, exits and the ends of the record are candidates
- * too (accelerations jump there).  The result is never below the largest
+ * to 1e-13 s (or 4e-16 t, past 250 s); entries, exits, road corners and
+ * the ends of the record are candidates too (accelerations jump there:
+ * the value just after a breakpoint is reported at the next double, where
+ * vbi_analytic_output_at gives it).  The result is never below the largest
  * sample.  VBI_EINVAL for a bad output or times, VBI_ERANGE, VBI_ENOCONV
  * if a root search fails. */
 int vbi_analytic_peaks(const vbi_analytic *s, const vbi_analytic_output *o, double t0, double t1,

@@ -161,6 +161,11 @@ int vbi_study_response(const vbi_analytic_params *p, vbi_solver solver, const vb
                        double dt, size_t n, vbi_signal *veh, size_t npts, const double *x,
                        vbi_signal *out);
 
+/* p with after raised so that a solution built from it covers t_end (a
+ * solution on a rough road evaluates its vehicles up to the last exit
+ * plus after). */
+int vbi_study_params_for(const vbi_analytic_params *p, double t_end, vbi_analytic_params *q);
+
 /* The same for every vehicle: veh is NULL or an array of one signal per
  * vehicle (info.vehicles of them; NULL pointers inside are skipped). */
 int vbi_study_response_vehicles(const vbi_analytic_params *p, vbi_solver solver, const vbi_ode_options *ode,

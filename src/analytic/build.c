@@ -16,6 +16,7 @@
  * road part of every vehicle (harmonics, a constant, a ramp or a step)
  * runs on its own pieces from the vehicle's start at rest.
  */
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -113,11 +114,12 @@ typedef struct {
   vbi__dd f[4];       /* C e^{ell} e[kappa](t'), one per exponent */
 } bpiece;
 
-static size_t index_of(const double *tb, size_t nb, double t) {
+/* The breakpoint t was merged into: the first within tol below it. */
+static size_t index_of(const double *tb, size_t nb, double t, double tol) {
   size_t lo = 0, hi = nb;
   while (lo < hi) {
     size_t mid = lo + (hi - lo) / 2;
-    if (tb[mid] < t) lo = mid + 1;
+    if (tb[mid] < t - tol) lo = mid + 1;
     else hi = mid;
   }
   return lo;
@@ -401,10 +403,17 @@ static int setup(vbi_analytic *S, const vbi_analytic_params *p) {
     S->tb[2 * j + 1] = S->ax[j].t_entry + S->info.T;
   }
   qsort(S->tb, 2 * S->J, sizeof *S->tb, cmp_double);
+  /* Entries and exits a few ulps apart are one breakpoint (d + L over v
+   * and d/v + L/v differ in the last bit): an interval of 1e-16 s would
+   * only carry rounding.  Each merged group spans at most tol. */
+  S->tb_tol = 16 * DBL_EPSILON * fmax(fabs(S->tb[0]), fabs(S->tb[2 * S->J - 1]));
   size_t w = 0;
   for (size_t i = 0; i < 2 * S->J; i++)
-    if (w == 0 || S->tb[i] != S->tb[w - 1]) S->tb[w++] = S->tb[i];
+    if (w == 0 || S->tb[i] - S->tb[w - 1] > S->tb_tol) S->tb[w++] = S->tb[i];
   S->nb = w;
+  /* the road's last piece is made for the record (its resonant groups are
+   * Taylor series in units of its length): vehicles are not evaluated past it */
+  S->t_valid = S->prof ? S->info.t_exit + fmax(p->after, S->info.T) : INFINITY;
   return vbi_roots_bridge_modes(p->bc, &p->bridge, S->N, S->modes);
 }
 
@@ -429,8 +438,8 @@ int vbi_analytic_build(const vbi_analytic_params *p, vbi_analytic **out) {
     if (!ent || !ext || !bp || !ph || !fdg) status = VBI_ENOMEM;
   }
   for (size_t j = 0; !status && j < S->J; j++) {
-    ent[j] = index_of(S->tb, S->nb, S->ax[j].t_entry);
-    ext[j] = index_of(S->tb, S->nb, S->ax[j].t_entry + S->info.T);
+    ent[j] = index_of(S->tb, S->nb, S->ax[j].t_entry, S->tb_tol);
+    ext[j] = index_of(S->tb, S->nb, S->ax[j].t_entry + S->info.T, S->tb_tol);
   }
   if (!status) { /* terms: ~6 per bridge piece, ~20 per vehicle piece and mode, the road's harmonics */
     double pieces = (double)S->nb, vpieces = 0, H = 0;

@@ -70,12 +70,14 @@ static int make_cterm(const vbi__dd *d, const int *mem, int m1,
   ct.mode = mode;
   ct.tag = d->tag[mem[0]];
 
-  /* h_j(u_0..u_p) / (j+p)!  by H[p][j] = H[p-1][j] + u_p H[p][j-1]. */
+  /* h_j(T u_0..T u_p) / (j+p)!  by H[p][j] = H[p-1][j] + T u_p H[p][j-1]: in units
+   * of the interval, |T u| stays O(1) however short it is, so u^j cannot overflow */
+  ct.scale = T;
   double complex H[VBI__TAYLOR_TERMS];
-  for (int j = 0; j < VBI__TAYLOR_TERMS; j++) H[j] = (j == 0) ? 1 : H[j - 1] * u[0];
+  for (int j = 0; j < VBI__TAYLOR_TERMS; j++) H[j] = (j == 0) ? 1 : H[j - 1] * (u[0] * T);
   for (int p = 0; p < m1; p++) {
     if (p > 0)
-      for (int j = 1; j < VBI__TAYLOR_TERMS; j++) H[j] += u[p] * H[j - 1];
+      for (int j = 1; j < VBI__TAYLOR_TERMS; j++) H[j] += (u[p] * T) * H[j - 1];
     double inv_fact = 1.0; /* 1/(j+p)! built up from 1/p! */
     for (int q = 2; q <= p; q++) inv_fact /= q;
     for (int j = 0; j < VBI__TAYLOR_TERMS; j++) {
@@ -161,9 +163,10 @@ void vbi__cterm_eval4(const vbi__cterm *c, double t, double out[4]) {
   double complex E = c->mu * (t - c->tau), sum[4] = {0, 0, 0, 0};
   for (int k = 0; k < 4; k++) out[k] = 0.0;
   if (creal(E) < LOG_TINY) return;
+  double ts = t / c->scale;
   for (int p = 0; p < c->m1; p++) {
     double complex poly = 0;
-    for (int j = VBI__TAYLOR_TERMS - 1; j >= 0; j--) poly = poly * t + c->h[p][j];
+    for (int j = VBI__TAYLOR_TERMS - 1; j >= 0; j--) poly = poly * ts + c->h[p][j];
     for (int q = 0; q < p; q++) poly *= t;
     for (int k = 0; k < 4; k++) sum[k] += poly * c->G[k][p];
   }

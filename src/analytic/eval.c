@@ -52,7 +52,7 @@ static int check_state(const vbi_state *st) {
 }
 
 int vbi_analytic_vehicle_k_at(const vbi_analytic *s, size_t k, double t, vbi_state *out) {
-  if (!s || !out || !isfinite(t) || t < 0 || k >= s->V) return VBI_EINVAL;
+  if (!s || !out || !isfinite(t) || t < 0 || k >= s->V || t > s->t_valid) return VBI_EINVAL;
   vbi_state st = {0, 0, 0};
   for (int n = 0; n < s->N; n++) eval3(&s->vmode[k * (size_t)s->N + (size_t)n], t, 1.0, &st);
   eval3(&s->road[k], t, 1.0, &st);
@@ -153,6 +153,7 @@ static int grid(const vbi_analytic *s, int m, double dt, size_t n, vbi_signal *v
   for (size_t p = 0; p < npts; p++)
     if (!isfinite(x[p]) || x[p] < 0 || x[p] > s->p.bridge.L) return VBI_EINVAL;
   if (n > VBI_SAMPLES_MAX) return VBI_ENOMEM;
+  if (veh && s->V && n > 0 && (double)(n - 1) * dt > s->t_valid) return VBI_EINVAL;
   int status = VBI_SUCCESS;
   int n0 = m > 0 ? m - 1 : 0, n1 = m > 0 ? m : (m == 0 ? 0 : s->N);
   for (size_t k = 0; veh && k < s->V; k++) {
@@ -280,6 +281,7 @@ int vbi__output_eval(const vbi_analytic *s, const vbi_analytic_output *o, double
 
 int vbi_analytic_output_at(const vbi_analytic *s, const vbi_analytic_output *o, double t, int k, double *value) {
   if (vbi__output_check(s, o) || !value || !isfinite(t) || t < 0 || k < 0 || k > 3) return VBI_EINVAL;
+  if (!o->bridge && t > s->t_valid) return VBI_EINVAL;
   double v[4];
   int status = vbi__output_eval(s, o, t, t, v);
   if (status) return status;

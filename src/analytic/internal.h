@@ -29,6 +29,8 @@ struct vbi_analytic {
   vbi_profile *prof;     /* own copy, or NULL */
   size_t nb;             /* bridge breakpoints: every entry and exit, sorted */
   double *tb;            /* nb */
+  double tb_tol;         /* entries and exits closer than this (s) share a breakpoint */
+  double t_valid;        /* vehicles are evaluated up to this time (s): the road's last piece */
   vbi__track *bridge;    /* N: z_n(t) */
   vbi__track *vmode;     /* V N: vehicle k's response to mode n at [k N + n - 1] */
   vbi__track *road;      /* V: vehicle k's response to the road (its rest height before it starts) */

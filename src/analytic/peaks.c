@@ -16,7 +16,8 @@
 #include "internal.h"
 
 #define MAX_SCAN 10000000.0 /* samples a search may scan */
-#define ROOT_TOL 1e-13      /* s */
+#define ROOT_TOL 1e-13      /* s, or ROOT_REL of t: past 512 s one ulp of t exceeds 1e-13 s */
+#define ROOT_REL 4e-16
 #define ROOT_ITER 200
 
 typedef struct {
@@ -97,7 +98,7 @@ static int refine(const vbi_analytic *s, const vbi_analytic_output *o, int q, do
       int it = 0, gs = GSL_CONTINUE;
       while (gs == GSL_CONTINUE && it++ < ROOT_ITER) {
         if (gsl_root_fsolver_iterate(sv) != GSL_SUCCESS) break;
-        gs = gsl_root_test_interval(gsl_root_fsolver_x_lower(sv), gsl_root_fsolver_x_upper(sv), ROOT_TOL, 0);
+        gs = gsl_root_test_interval(gsl_root_fsolver_x_lower(sv), gsl_root_fsolver_x_upper(sv), ROOT_TOL, ROOT_REL);
       }
       if (f.status) return f.status;
       if (gs != GSL_SUCCESS) return VBI_ENOCONV;
@@ -113,7 +114,7 @@ static int refine(const vbi_analytic *s, const vbi_analytic_output *o, int q, do
 int vbi_analytic_peaks(const vbi_analytic *s, const vbi_analytic_output *o, double t0, double t1, double dt,
                        vbi_peaks *out) {
   if (vbi__output_check(s, o) || !out || !isfinite(t0) || !isfinite(t1) || !(t0 >= 0) || !(t1 > t0) ||
-      !(dt > 0) || !isfinite(dt) || t1 / dt > MAX_SCAN)
+      !(dt > 0) || !isfinite(dt) || t1 / dt > MAX_SCAN || (!o->bridge && t1 > s->t_valid))
     return VBI_EINVAL;
   int q = o->quantity == VBI_QUANTITY_Y ? 0 : (o->quantity == VBI_QUANTITY_V ? 1 : 2);
   double *bp = NULL;
@@ -150,12 +151,14 @@ int vbi_analytic_peaks(const vbi_analytic *s, const vbi_analytic_output *o, doub
   for (size_t i = 0; !status && i < m; i++) consider(&pk, ts[i], xs[i]);
   /* both sides of every breakpoint (accelerations jump there) */
   for (size_t i = 0; !status && i < nbp; i++) {
-    double vl[4], vr[4];
+    /* the right-hand limit is reported at the next double, where
+     * vbi_analytic_output_at gives it (at bp it gives the piece ending there) */
+    double vl[4], vr[4], br = nextafter(bp[i], INFINITY);
     status = vbi__output_eval(s, o, bp[i], bp[i], vl);
-    if (!status) status = vbi__output_eval(s, o, bp[i], nextafter(bp[i], INFINITY), vr);
+    if (!status && br <= t1) status = vbi__output_eval(s, o, br, br, vr);
     if (!status) {
       consider(&pk, bp[i], vl[q]);
-      consider(&pk, bp[i], vr[q]);
+      if (br <= t1) consider(&pk, br, vr[q]);
     }
   }
   /* around every discrete extremum of the samples */

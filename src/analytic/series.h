@@ -42,13 +42,15 @@ typedef struct {
 } vbi__xterm;
 
 /* Re[pref sum_p F_p(t) G_k[p]],  F_p(t) = e^{mu (t - tau)} (e^{u t})[u_0..u_p],
- * u_i = x_i - mu the cluster nodes about their centre. */
+ * u_i = x_i - mu the cluster nodes about their centre; h holds
+ * h_j(u scale) / (j+p)!, the series then summed in powers of t / scale. */
 typedef struct {
   int m1;                      /* cluster size, 2..VBI__DD_MAXNODES */
   double complex mu, pref;
   double t0;                   /* origin of the local time t - t0 it is written in */
   double tau;                  /* local */
-  double complex h[VBI__DD_MAXNODES][VBI__TAYLOR_TERMS]; /* h_j(u_0..u_p) / (j+p)! */
+  double scale;                /* the Taylor tables are in (t - t0) / scale (no overflow of u^j) */
+  double complex h[VBI__DD_MAXNODES][VBI__TAYLOR_TERMS]; /* h_j(scale u_0..u_p) / (j+p)! */
   double complex G[4][VBI__DD_MAXNODES];                /* (z^k w)[x_p..x_m], k = 0..3 */
   int mode;
   vbi__tag tag;

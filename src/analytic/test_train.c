@@ -99,14 +99,14 @@ static double oracle_gap(const vbi_analytic_params *p, double dt, size_t n, doub
     sbo[k] = sig(&bo[k]);
   }
   double x[2] = {0.37 * p->bridge.L, 0.81 * p->bridge.L};
-  st = vbi_analytic_grid_vehicles(s, dt, n, se, 2, x, sbe);
+  st = vbi_analytic_grid_vehicles(s, dt, n, V ? se : NULL, 2, x, sbe);
   th_check(st == 0, "grid: status %d", st);
   vbi_ode_options opt;
   vbi_ode_options_default(&opt);
   opt.coupled = 0;
   opt.tol = tol;
   opt.max_steps = 50000000;
-  st = vbi_ode_solve_vehicles(p, &opt, dt, n, so, 2, x, sbo);
+  st = vbi_ode_solve_vehicles(p, &opt, dt, n, V ? so : NULL, 2, x, sbo);
   th_check(st == 0, "ode: status %d", st);
   double worst = 0;
   for (size_t k = 0; k < V && k < 2; k++) {
@@ -172,6 +172,7 @@ static void test_oracle_ramp_step(void) {
     p.naxles = 2;
     p.profile = pr[i];
     p.approach = 4;
+    p.after = 1.5;
     double dt = 2e-3;
     size_t n = (size_t)((30.0 / 20 + 1.0 + 1.5) / dt);
     double g = oracle_gap(&p, dt, n, 1e-12);
@@ -415,6 +416,79 @@ static void test_too_big(void) {
   free(set);
 }
 
+/* 8. Found by review: entries and exits a rounding apart (axles exactly L
+ * apart: (d + L)/v and d/v + L/v differ in the last bit) or a micrometre
+ * apart, with 1000 modes; peaks past 512 s (one ulp of t above 1e-13 s);
+ * a road evaluated past the record it was made for; the value of a peak
+ * just after a jump. */
+static void test_review(void) {
+  vbi_analytic_params p;
+  train_params(&p, VBI_BC_SS, VBI_DAMPING_MASS);
+  vbi_axle close[2] = {{2, 60e3, 0, 0, 0, 0, 0}, {2 + 20, 50e3, 0, 0, 0, 0, 0}};
+  for (int c = 0; c < 2; c++) {
+    close[1].offset = c == 0 ? 2 + p.bridge.L : 2 + 1e-6;
+    p.axles = close;
+    p.naxles = 2;
+    p.modes = 1000;
+    vbi_analytic *s = NULL;
+    int st = vbi_analytic_build(&p, &s);
+    double y[200], x = 7.3;
+    vbi_signal o = {y, NULL, NULL};
+    if (!st) st = vbi_analytic_grid(s, 1e-2, 200, NULL, 1, &x, &o);
+    th_check(st == 0 && isfinite(max_abs(y, 200)) && max_abs(y, 200) > 0,
+             "axles %s apart, 1000 modes: builds and evaluates (status %d)", c ? "1 um" : "exactly L", st);
+    vbi_analytic_free(s);
+    /* and the tiny interval is exact against the ODE at 6 modes */
+    p.modes = 6;
+    double g = oracle_gap(&p, 2e-3, 2500, 3e-13);
+    th_small(g, 1e-8, "axles %s apart: ODE gap %.3g", c ? "1 um" : "exactly L", g);
+  }
+  /* a slow crossing: roots past 512 s */
+  vbi_analytic_params q;
+  vbi_analytic_params_default(&q);
+  q.bc = VBI_BC_SS;
+  q.modes = 3;
+  q.v = 0.05;
+  vbi_analytic *s = NULL;
+  int st = vbi_analytic_build(&q, &s);
+  vbi_analytic_output outs[2] = {{0, 0, 0, VBI_QUANTITY_A}, {1, 0, 0.5 * q.bridge.L, VBI_QUANTITY_Y}};
+  for (int i = 0; !st && i < 2; i++) {
+    vbi_peaks pk;
+    int ps = vbi_analytic_peaks(s, &outs[i], 0, q.bridge.L / q.v, 1e-2, &pk);
+    th_check(ps == 0 && pk.max >= pk.min, "slow crossing (610 s): peaks of %s found (status %d)", i ? "yb" : "av", ps);
+  }
+  vbi_analytic_free(s);
+  /* a rough road: the vehicles up to the last exit + max(after, T), the bridge at any time */
+  vbi_profile *prof = NULL;
+  st = vbi_profile_iso('C', 5, 0.05, 1, 10, &prof, NULL, 0);
+  train_params(&p, VBI_BC_FF, VBI_DAMPING_CONSTANT);
+  p.profile = prof;
+  p.after = 0.5;
+  vbi_analytic_info in;
+  vbi_analytic_params_info(&p, &in);
+  if (!st) st = vbi_analytic_build(&p, &s);
+  double tv = in.t_exit + fmax(p.after, in.T);
+  vbi_state vs;
+  th_check(!st && vbi_analytic_vehicle_k_at(s, 1, tv, &vs) == 0 && vbi_analytic_vehicle_k_at(s, 1, tv * 1.01, &vs) == VBI_EINVAL &&
+               vbi_analytic_bridge_at(s, 3.0, 10 * tv, &vs) == 0,
+           "rough road: vehicles refused past the record made for, the bridge not");
+  double buf[3];
+  vbi_signal sv[2] = {{buf, NULL, NULL}, {NULL, NULL, NULL}};
+  th_check(!st && vbi_analytic_grid_vehicles(s, tv, 3, sv, 0, NULL, NULL) == VBI_EINVAL, "rough road: a grid past it refused");
+  vbi_analytic_free(s);
+  vbi_profile_free(prof);
+  /* a cantilever's exit: the vehicle's acceleration jumps; the peak's time gives its value */
+  train_params(&p, VBI_BC_CF, VBI_DAMPING_MASS);
+  st = vbi_analytic_build(&p, &s);
+  vbi_analytic_output av = {0, 0, 0, VBI_QUANTITY_A};
+  vbi_peaks pk;
+  if (!st) st = vbi_analytic_peaks(s, &av, 0, in.t_exit + 0.5, 1e-3, &pk);
+  double vmax = NAN, vmin = NAN;
+  if (!st) st = vbi_analytic_output_at(s, &av, pk.t_max, 2, &vmax) | vbi_analytic_output_at(s, &av, pk.t_min, 2, &vmin);
+  th_check(!st && vmax == pk.max && vmin == pk.min, "peaks at a jump: output_at(t_max) = max, output_at(t_min) = min");
+  vbi_analytic_free(s);
+}
+
 int main(void) {
   gsl_set_error_handler_off();
   test_one_axle();
@@ -422,6 +496,7 @@ int main(void) {
   test_consistency();
   test_peaks();
   test_too_big();
+  test_review();
   test_oracle_ramp_step();
   test_oracle_train();
   return th_summary("train");

@@ -60,7 +60,9 @@ int vbi_study_peaks(const vbi_analytic_params *p, const vbi_study_signal *sig, d
   if (!st && dt == 0) st = vbi_study_peak_step(p, &dt);
   if (st) return st;
   vbi_analytic *s = NULL;
-  if ((st = vbi_analytic_build(p, &s))) return st;
+  vbi_analytic_params q;
+  if ((st = vbi_study_params_for(p, t1, &q))) return st;
+  if ((st = vbi_analytic_build(&q, &s))) return st;
   st = vbi_analytic_peaks(s, &o, t0, t1, dt, out);
   vbi_analytic_free(s);
   return st;
@@ -77,10 +79,12 @@ int vbi_study_converge(const vbi_analytic_params *p, int modes_ref, double tol, 
   if (!p || !count || (cap && !out) || modes_ref < 1 || modes_ref > VBI_MODES_MAX || !(tol > 0) || !isfinite(tol) ||
       !(P >= 0 && P <= 1) || !(dt > 0) || !isfinite(dt) || !(t_end >= 0) || !isfinite(t_end))
     return VBI_EINVAL;
-  vbi_analytic_params q = *p;
+  vbi_analytic_params q;
+  int st = vbi_study_params_for(p, t_end, &q);
+  if (st) return st;
   q.modes = modes_ref;
   vbi_analytic_info in;
-  int st = vbi_analytic_params_info(&q, &in);
+  st = vbi_analytic_params_info(&q, &in);
   if (st) return st;
   size_t n, V = in.vehicles, K = 2 + 2 * V;
   if ((st = vbi_sample_count(t_end, dt, VBI_SAMPLES_THROUGH, &n))) return st;

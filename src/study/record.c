@@ -82,6 +82,16 @@ int vbi_study_response(const vbi_analytic_params *p, vbi_solver solver, const vb
   return st;
 }
 
+int vbi_study_params_for(const vbi_analytic_params *p, double t_end, vbi_analytic_params *q) {
+  vbi_analytic_info in;
+  if (!q || !isfinite(t_end)) return VBI_EINVAL;
+  int st = vbi_analytic_params_info(p, &in);
+  if (st) return st;
+  *q = *p;
+  if (t_end - in.t_exit > q->after) q->after = t_end - in.t_exit;
+  return VBI_SUCCESS;
+}
+
 int vbi_study_response_vehicles(const vbi_analytic_params *p, vbi_solver solver, const vbi_ode_options *ode,
                                 double dt, size_t n, vbi_signal *veh, size_t npts, const double *x,
                                 vbi_signal *out) {
@@ -94,7 +104,9 @@ int vbi_study_response_vehicles(const vbi_analytic_params *p, vbi_solver solver,
   }
   if (solver != VBI_SOLVER_EXACT) return VBI_EINVAL;
   vbi_analytic *s = NULL;
-  int st = vbi_analytic_build(p, &s);
+  vbi_analytic_params q;
+  int st = vbi_study_params_for(p, n ? (double)(n - 1) * dt : 0, &q);
+  if (!st) st = vbi_analytic_build(&q, &s);
   if (!st) st = vbi_analytic_grid_vehicles(s, dt, n, veh, npts, x, out);
   vbi_analytic_free(s);
   return st;
