@@ -41,8 +41,6 @@ static void init(void *va) {
 static int check(const cli_command *c, void *va) {
   args_t *a = va;
   const vbi_analytic_params *p = &a->m.p;
-  if (!a->m.road.spec)
-    return cli_error(c->name, "--profile: required (the profile to write: " CLI_PROFILE_SPECS ")");
   if (!(p->approach >= 0)) return cli_error(c->name, "--approach: must be >= 0 (got %g)", p->approach);
   if (a->psd && a->out && strcmp(a->psd, a->out) == 0) return cli_error(c->name, "--psd: the same file as -o");
   double span = p->bridge.L + p->approach;
@@ -52,6 +50,7 @@ static int check(const cli_command *c, void *va) {
                      a->dx, 0.0 - p->approach, p->bridge.L, VBI_PROFILE_MAX_SAMPLES);
   if (a->psd && a->n < 16)
     return cli_error(c->name, "--psd: %zu samples, at least 16 needed (take a smaller --dx)", a->n);
+  if (!a->m.road.spec) return CLI_OK; /* the smooth road, r = 0 */
   double x1 = (double)(a->n - 1) * a->dx - p->approach;
   int rc = cli_model_road(c, &a->m, 0.0 - p->approach, x1);
   if (rc) return rc;
@@ -66,7 +65,8 @@ static int check(const cli_command *c, void *va) {
 /* The lines both files start with. */
 static void meta(FILE *f, const args_t *a) {
   const vbi_analytic_params *p = &a->m.p;
-  cli_road_meta(f, &a->m.road);
+  if (a->m.road.p) cli_road_meta(f, &a->m.road);
+  else fputs("# profile: none (a smooth road, r = 0)\n", f);
   fprintf(f, "# approach_m: %.17g\n# L_m: %.17g\n# dx_m: %.17g\n# samples: %zu\n# x0_m: %.17g\n", p->approach,
           p->bridge.L, a->dx, a->n, 0.0 - p->approach);
 }
@@ -82,8 +82,14 @@ static int run(const cli_command *c, void *va) {
     rc = cli_fail(c->name, "--dx: %zu samples do not fit in memory", n);
     goto done;
   }
-  int st = vbi_profile_grid(prof, x0, a->dx, n, r);
-  if (!st && psd) st = vbi_profile_psd(prof, x0, a->dx, n, psd);
+  int st = VBI_SUCCESS;
+  if (!prof) { /* the smooth road */
+    memset(r, 0, n * sizeof *r);
+    if (psd) memset(psd, 0, bins * sizeof *psd);
+  } else {
+    st = vbi_profile_grid(prof, x0, a->dx, n, r);
+    if (!st && psd) st = vbi_profile_psd(prof, x0, a->dx, n, psd);
+  }
   if (st) {
     rc = cli_status(c->name, st, "the profile");
     goto done;
@@ -113,7 +119,7 @@ static int run(const cli_command *c, void *va) {
     fputs("n_cyc_m,psd_m3,target_m3\n", q.f);
     for (size_t m = 0; m < bins; m++) {
       double nu = (double)m * dn;
-      fprintf(q.f, "%.17g,%.17g,%.17g\n", nu, psd[m], vbi_profile_target(prof, nu));
+      fprintf(q.f, "%.17g,%.17g,%.17g\n", nu, psd[m], prof ? vbi_profile_target(prof, nu) : 0.0);
     }
   }
   /* both files or neither */
@@ -134,7 +140,7 @@ done:
 }
 
 const cli_command cli_cmd_profile = {
-    CLI_ABOUT("profile", "--profile SPEC [options]", "a road profile r(x) and its PSD against the ISO 8608 target"),
+    CLI_ABOUT("profile", "[--profile SPEC] [options]", "a road profile r(x) and its PSD against the ISO 8608 target"),
     .description =
         "The road profile of --profile (as the model options take it) sampled at\n"
         "x = -approach + k dx up to x = L, as CSV:\n"
@@ -146,6 +152,6 @@ const cli_command cli_cmd_profile = {
         "cycles/m, as CSV:\n"
         "  n_cyc_m,psd_m3,target_m3\n"
         "A file of the samples reads back as --profile samples:FILE, whose interpolant\n"
-        "passes through every sample.  --profile is required: a smooth road is r = 0.",
+        "passes through every sample.  Without --profile: the smooth road, r = 0.",
     CLI_HANDLERS(args_t, options, init, check, run),
 };

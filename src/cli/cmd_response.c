@@ -136,7 +136,7 @@ static int run(const cli_command *c, void *va) {
   }
   /* contact forces P + m a_v and the road under each wheel */
   for (size_t k = 0; ext && k < V; k++) {
-    double *fc = buf + (3 * V + 2 * k) * n, *r = fc + n;
+    double *fc = buf + (3 * V + k) * n, *r = buf + (4 * V + k) * n;
     for (size_t i = 0; i < n; i++) {
       fc[i] = ax[k].load + ax[k].mv * veh[k].a[i];
       r[i] = 0;
@@ -190,12 +190,9 @@ static int run(const cli_command *c, void *va) {
       vehicle_label(lab, sizeof lab, vq[q], k, V);
       fprintf(o.f, ",%s", lab);
     }
-  for (size_t k = 0; ext && k < V; k++)
-    for (int q = 3; q < 5; q++) {
-      char lab[48];
-      vehicle_label(lab, sizeof lab, vq[q], k, V);
-      fprintf(o.f, ",%s", lab);
-    }
+  /* fc1..fck, then r1..rk: numbered even for one vehicle (the interface) */
+  for (int q = 3; ext && q < 5; q++)
+    for (size_t k = 0; k < V; k++) fprintf(o.f, ",%s%zu", vq[q], k + 1);
   for (size_t i = 0; i < np; i++) {
     char lab[48];
     vbi_study_signal s = {VBI_SIGNAL_BRIDGE, a->at.v[i], VBI_QUANTITY_Y, 0};
@@ -237,9 +234,10 @@ const cli_command cli_cmd_response = {
         "parameter, omega_v, T and the decoupling check max|a_v|/g.\n"
         "With --axles or --profile: x is the first axle's position, the record runs\n"
         "to the last exit plus --after, and each vehicle k (sprung axle) has\n"
-        "yvk,vvk,avk (yv,vv,av when there is one), its contact force fck = P + m a_v\n"
-        "(N, what the decoupling leaves out of the bridge load) and the road rk\n"
-        "under its wheel (m).  A set of moving forces alone has no vehicle columns.",
+        "yvk,vvk,avk (yv,vv,av when there is one); then fc1..fck, the contact forces\n"
+        "P + m a_v (N, what the decoupling leaves out of the bridge load), and r1..rk,\n"
+        "the road under each wheel (m).  A set of moving forces alone has no vehicle\n"
+        "columns.",
     CLI_HANDLERS(args_t, response_options, init, check, run),
 };
 

@@ -87,8 +87,11 @@ check "psd: the realised variance near the target's over the band (within 30 %)"
 run profile --profile ramp:0.01,1,2 --psd "$TMP/psd2.csv"
 check "psd of a ramp: target 0" [ "$RC" -eq 0 ] && bash -c "grep -v '^#' '$TMP/psd2.csv' | tail -n +2 | cut -d, -f3 | sort -u | grep -qx 0"
 
+# without --profile: the smooth road (the interface: vbi profile [--profile ...])
+run profile --L 10 --dx 0.5 --psd "$TMP/psd0.csv"
+check "no --profile: exit 0, the smooth road r = 0 from 0 to L" bash -c "[ $RC -eq 0 ] && [ \"\$(grep -v '^#' '$OUT' | tail -n +2 | cut -d, -f2 | sort -u)\" = 0 ] && [ \"\$(grep -v '^#' '$OUT' | tail -n +2 | wc -l)\" -eq 21 ] && grep -q '^# profile: none' '$OUT'"
+
 # ---- bad input: one line, exit 2, no output file ----
-refused "--profile: required" profile
 refused "--profile" profile --profile iso:J
 refused "--profile" profile --profile iso:c
 refused "--profile" profile --profile iso:CC

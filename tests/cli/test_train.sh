@@ -24,7 +24,7 @@ run response --damping mass; check "explicit defaults: byte-identical output" cm
 printf 'offset_m,load_N,mv_kg,fv_hz,xi_v\n0,222264.00000000003,22680,300,0.2\n' > "$TMP/one.csv"
 run response --axles "$TMP/one.csv" --at 0.5
 check "one-axle set: exit 0" [ "$RC" -eq 0 ]
-check "one-axle set: columns" [ "$(header "$OUT")" = "t,x,yv,vv,av,fc,r,yb@0.5,vb@0.5,ab@0.5" ]
+check "one-axle set: columns" [ "$(header "$OUT")" = "t,x,yv,vv,av,fc1,r1,yb@0.5,vb@0.5,ab@0.5" ]
 "$VBI" response --at 0.5 > "$TMP/paper.csv"
 check "one-axle set = the paper's vehicle (yv, av, yb bit for bit)" awk -F, '
   /^#/ || $1 == "t" { next }
@@ -38,19 +38,19 @@ check "one-axle set = the paper's vehicle (yv, av, yb bit for bit)" awk -F, '
 # wheel's samples on vbi profile's grid below)
 run response --axles "$TMP/train.csv" --profile iso:C,seed=3 --approach 20.88 --after 1 --at 0.5
 check "train: exit 0" [ "$RC" -eq 0 ]
-check "train: per-vehicle columns" [ "$(header "$OUT")" = "t,x,yv1,vv1,av1,yv2,vv2,av2,fc1,r1,fc2,r2,yb@0.5,vb@0.5,ab@0.5" ]
+check "train: per-vehicle columns" [ "$(header "$OUT")" = "t,x,yv1,vv1,av1,yv2,vv2,av2,fc1,fc2,r1,r2,yb@0.5,vb@0.5,ab@0.5" ]
 cp "$OUT" "$TMP/train_out.csv"
 texit=$(meta "$OUT" t_exit_s)
 check "train: record to the last exit + 1 s" awk -v n="$(rows "$OUT")" -v te="$texit" 'BEGIN { exit !(n == int((te + 1) / 1e-3) + 1 || n == int((te + 1) / 1e-3)) }'
 check "train: fc = P + m a_v for both vehicles" awk -F, '/^#/ || $1 == "t" { next }
-  { d1 = $9 - (50000 + 5000 * $5); d2 = $11 - (40000 + 4000 * $8); if (d1 < 0) d1 = -d1; if (d2 < 0) d2 = -d2;
+  { d1 = $9 - (50000 + 5000 * $5); d2 = $10 - (40000 + 4000 * $8); if (d1 < 0) d1 = -d1; if (d2 < 0) d2 = -d2;
     if (d1 > 1e-9 * 50000 || d2 > 1e-9 * 40000) bad++ } END { exit bad > 0 }' "$OUT"
 # the road under vehicle 1 (axle 2, 3 m behind) is vbi profile at x = v t - 3
 "$VBI" profile --profile iso:C,seed=3 --approach 20.88 --dx 0.00894 > "$TMP/road.csv"
 check "train: r1 is the profile under the wheel" awk -F, '
   FNR == NR { if ($0 !~ /^#/ && $1 != "x_m") r[sprintf("%.6f", $1)] = $2; next }
   /^#/ || $1 == "t" { next }
-  { x = sprintf("%.6f", 8.94 * $1 - 3); if (x in r) { n++; d = $10 - r[x]; if (d < 0) d = -d; if (d > 1e-12) bad++ } }
+  { x = sprintf("%.6f", 8.94 * $1 - 3); if (x in r) { n++; d = $11 - r[x]; if (d < 0) d = -d; if (d > 1e-12) bad++ } }
   END { exit !(n > 1000 && bad == 0) }' "$TMP/road.csv" "$OUT"
 check "train: metadata names both vehicles" bash -c "grep -q '^# vehicle_2: axle 4' '$OUT'"
 
