@@ -53,6 +53,11 @@ static vbi__tag tag_add(vbi__tag a, vbi__tag b) {
 
 static const vbi__tag TPOLE = {0, 0, 1, 0}, TVEH = {0, 0, 0, 1}, TNONE = {0, 0, 0, 0};
 
+/* 2A of the free vibration Re[2A e^{r (t - t0)}] that has the state (y, yd) at t0. */
+static double complex free_coef(double complex r, double y, double yd) {
+  return 2.0 * (yd - conj(r) * y) / (r - conj(r));
+}
+
 /* The response on (t0, t0 + len] of (D - r)(D - conj r) y = sum of the nf
  * forcing terms f (in the local time t - t0; each gets the poles appended)
  * from the state (y, yd) at t0, appended to ser and merged. */
@@ -74,8 +79,7 @@ static int osc_piece(double complex r, vbi__tag rtag, vbi__dd *f, size_t nf, dou
     if (status) return status;
   }
   if (y != 0 || yd != 0) {
-    double complex r2 = conj(r), A = (yd - r2 * y) / (r - r2);
-    vbi__xterm x = {2.0 * A, r, t0, mode, rtag};
+    vbi__xterm x = {free_coef(r, y, yd), r, t0, mode, rtag};
     if ((status = vbi__series_push(ser, &x))) return status;
   }
   if ((status = vbi__series_merge(ser))) return status;
@@ -116,18 +120,7 @@ typedef struct {
 
 /* The breakpoint t was merged into: the first within tol below it. */
 static size_t index_of(const double *tb, size_t nb, double t, double tol) {
-  size_t lo = 0, hi = nb;
-  while (lo < hi) {
-    size_t mid = lo + (hi - lo) / 2;
-    if (tb[mid] < t - tol) lo = mid + 1;
-    else hi = mid;
-  }
-  return lo;
-}
-
-static int cmp_double(const void *a, const void *b) {
-  double x = *(const double *)a, y = *(const double *)b;
-  return x < y ? -1 : (x > y);
+  return vbi__first_at_least(tb, nb, t - tol);
 }
 
 /* A bridge piece away from resonance: the particular solution
@@ -172,7 +165,7 @@ static int lean_piece(double complex r1, const piece *pc, int np, const double c
     if (Pp != 0 && (status = vbi__series_push(ser, &xp))) return status;
   }
   double hy = *y - p0, hyd = *yd - p0d;
-  double complex A2 = 2.0 * (hyd - r2 * hy) / (r1 - r2), e1 = A2 * cexp(r1 * len);
+  double complex A2 = free_coef(r1, hy, hyd), e1 = A2 * cexp(r1 * len);
   if (A2 != 0) {
     vbi__xterm x = {A2, r1, t0, mode, TPOLE};
     if ((status = vbi__series_push(ser, &x))) return status;
@@ -249,8 +242,7 @@ static int build_bridge(vbi_analytic *S, int n, const size_t *ent, const size_t 
       f->node[0] = pc[k].kappa;
       f->tag[0] = pc[k].tag;
     }
-    double complex A = (yd - r2 * y) / (r1 - r2);
-    b->A2 = 2.0 * A;
+    b->A2 = free_coef(r1, y, yd);
     int done = 0;
     if ((status = lean_piece(r1, pc, np, G, b, len, t0, rot1 * conj(rot0), ed, &y, &yd, n, &tr->ser[i + 1], &done)))
       return status;
@@ -402,7 +394,7 @@ static int setup(vbi_analytic *S, const vbi_analytic_params *p) {
     S->tb[2 * j] = S->ax[j].t_entry;
     S->tb[2 * j + 1] = S->ax[j].t_entry + S->info.T;
   }
-  qsort(S->tb, 2 * S->J, sizeof *S->tb, cmp_double);
+  qsort(S->tb, 2 * S->J, sizeof *S->tb, vbi__cmp_double);
   /* Entries and exits a few ulps apart are one breakpoint (d + L over v
    * and d/v + L/v differ in the last bit): an interval of 1e-16 s would
    * only carry rounding.  Each merged group spans at most tol. */

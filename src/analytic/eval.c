@@ -6,17 +6,8 @@
 #include "internal.h"
 
 size_t vbi__track_piece(const vbi__track *tr, double t) {
-  size_t lo = 1, hi = tr->n; /* first start >= t */
-  while (lo < hi) {
-    size_t mid = lo + (hi - lo) / 2;
-    if (tr->start[mid] < t) lo = mid + 1;
-    else hi = mid;
-  }
-  return lo - 1;
-}
-
-void vbi__track_eval4_add(const vbi__track *tr, double t, double w, double out[4]) {
-  vbi__series_eval4_add(&tr->ser[vbi__track_piece(tr, t)], t, w, out);
+  /* piece p holds (start[p], start[p+1]]: the first start >= t past start[0] ends it */
+  return vbi__first_at_least(tr->start + 1, tr->n - 1, t);
 }
 
 int vbi_analytic_get_info(const vbi_analytic *s, vbi_analytic_info *info) {

@@ -42,8 +42,6 @@ void vbi__params_axle(const vbi_analytic_params *p, size_t j, vbi_axle_info *a);
 
 /* The piece of a track holding t. */
 size_t vbi__track_piece(const vbi__track *tr, double t);
-/* Derivative orders 0..3 of a track at t, times w, added to out. */
-void vbi__track_eval4_add(const vbi__track *tr, double t, double w, double out[4]);
 
 /* Output checks and evaluation (eval.c): orders 0..3 of its displacement
  * at t from the pieces holding tp. */

@@ -47,11 +47,6 @@ static void consider(vbi_peaks *pk, double t, double val) {
   }
 }
 
-static int cmp_double(const void *a, const void *b) {
-  double x = *(const double *)a, y = *(const double *)b;
-  return x < y ? -1 : (x > y);
-}
-
 /* The breakpoints of the output's tracks inside (t0, t1), sorted. */
 static int breakpoints(const vbi_analytic *s, const vbi_analytic_output *o, double t0, double t1, double **out,
                        size_t *nout) {
@@ -67,7 +62,7 @@ static int breakpoints(const vbi_analytic *s, const vbi_analytic_output *o, doub
   for (int i = 0; i < 2; i++)
     for (size_t p = 1; tr[i] && p < tr[i]->n; p++)
       if (tr[i]->start[p] > t0 && tr[i]->start[p] < t1) b[n++] = tr[i]->start[p];
-  qsort(b, n, sizeof *b, cmp_double);
+  qsort(b, n, sizeof *b, vbi__cmp_double);
   *out = b;
   *nout = n;
   return VBI_SUCCESS;
@@ -78,14 +73,8 @@ static int breakpoints(const vbi_analytic *s, const vbi_analytic_output *o, doub
  * its value are candidates. */
 static int refine(const vbi_analytic *s, const vbi_analytic_output *o, int q, double a, double b, const double *bp,
                   size_t nbp, gsl_root_fsolver *sv, vbi_peaks *pk) {
-  size_t lo = 0, hi = nbp;
-  while (lo < hi) { /* first breakpoint > a */
-    size_t mid = lo + (hi - lo) / 2;
-    if (bp[mid] <= a) lo = mid + 1;
-    else hi = mid;
-  }
   double u = a;
-  for (size_t i = lo; u < b; i++) {
+  for (size_t i = vbi__first_at_least(bp, nbp, nextafter(a, INFINITY)); u < b; i++) {
     double w = (i < nbp && bp[i] < b) ? bp[i] : b, tp = 0.5 * (u + w), vu[4], vw[4];
     int st = vbi__output_eval(s, o, u, tp, vu);
     if (!st) st = vbi__output_eval(s, o, w, tp, vw);

@@ -19,6 +19,21 @@
 #define LOG_DROP (-600.0)
 #define LOG_DENORMAL (-700.0)
 
+size_t vbi__first_at_least(const double *a, size_t n, double t) {
+  size_t lo = 0, hi = n;
+  while (lo < hi) {
+    size_t mid = lo + (hi - lo) / 2;
+    if (a[mid] < t) lo = mid + 1;
+    else hi = mid;
+  }
+  return lo;
+}
+
+int vbi__cmp_double(const void *a, const void *b) {
+  double x = *(const double *)a, y = *(const double *)b;
+  return x < y ? -1 : (x > y);
+}
+
 void vbi__series_free(vbi__series *s) {
   if (!s) return;
   vbi__free(s->x);
@@ -162,12 +177,6 @@ void vbi__series_eval4_add(const vbi__series *s, double t, double w, double out[
     vbi__cterm_eval4(&s->c[j], t, v);
     for (int k = 0; k < 4; k++) out[k] += w * v[k];
   }
-}
-
-double vbi__series_eval(const vbi__series *s, double t, int k) {
-  double v[3];
-  vbi__series_eval3(s, t, v);
-  return v[k];
 }
 
 static double *slot(const vbi__grid_out *o, int k) {

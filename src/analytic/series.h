@@ -73,6 +73,11 @@ typedef struct {
 /* Poles r, conj r of a damped oscillator (omega rad/s, ratio xi < 1). */
 double complex vbi__pole(double omega, double xi);
 
+/* The first i < n with a[i] >= t (n when none): a sorted array's lower
+ * bound; and the qsort comparator of doubles. */
+size_t vbi__first_at_least(const double *a, size_t n, double t);
+int vbi__cmp_double(const void *a, const void *b);
+
 void vbi__series_free(vbi__series *s);
 int vbi__series_push(vbi__series *s, const vbi__xterm *x);
 int vbi__series_push_c(vbi__series *s, const vbi__cterm *c);
@@ -99,8 +104,6 @@ void vbi__cterm_eval4(const vbi__cterm *c, double t, double out[4]);
 /* Direct evaluation of derivative orders 0, 1, 2 of the series at t, one
  * exp per term. */
 void vbi__series_eval3(const vbi__series *s, double t, double out[3]);
-/* Derivative order k (0..2) of the series at t. */
-double vbi__series_eval(const vbi__series *s, double t, int k);
 /* Derivative orders 0..3 of the series at t (added to out). */
 void vbi__series_eval4_add(const vbi__series *s, double t, double w, double out[4]);
 
