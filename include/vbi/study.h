@@ -184,11 +184,11 @@ int vbi_study_record_end(const vbi_analytic_params *p, double after, double *t_e
  * frequency a_N v, the stiffest vehicle), s. */
 int vbi_study_peak_step(const vbi_analytic_params *p, double *dt);
 
-/* The exact extrema of a signal over [t0, t1] (vbi_analytic_peaks): the
- * bridge at sig->P (NaN is refused) or vehicle sig->vehicle; dt as
- * vbi_study_peak_step when 0. */
-int vbi_study_peaks(const vbi_analytic_params *p, const vbi_study_signal *sig, double t0, double t1, double dt,
-                    vbi_peaks *out);
+/* The exact extrema of nsig signals over [t0, t1] (vbi_analytic_peaks,
+ * from one solution): the bridge at sig[i].P (NaN is refused) or vehicle
+ * sig[i].vehicle; dt as vbi_study_peak_step when 0.  out: nsig results. */
+int vbi_study_peaks(const vbi_analytic_params *p, const vbi_study_signal *sig, size_t nsig, double t0, double t1,
+                    double dt, vbi_peaks *out);
 
 /* How many modes an output needs. */
 typedef struct {
@@ -211,6 +211,17 @@ int vbi_study_converge(const vbi_analytic_params *p, int modes_ref, double tol, 
  * record (either output may be NULL); VBI_ENOTFINITE for NaN or infinity. */
 int vbi_study_max_abs(const double *x, size_t n, double dt, double T, double *on_bridge,
                       double *all);
+/* The same over the samples with t0 <= k dt <= t1 (a vehicle's time on the bridge). */
+int vbi_study_max_abs_between(const double *x, size_t n, double dt, double t0, double t1, double *within,
+                              double *all);
+
+/* Vehicle k's wheel on t = i dt, i < n: the contact force it would exert,
+ * P + m a_v (N, from its acceleration a; what the decoupling leaves out
+ * of the bridge load), into fc, and the road under it, r(x) with
+ * x = v (t - t_entry) held at -approach before the approach, into r
+ * (0 without a profile).  fc or r may be NULL. */
+int vbi_study_wheel(const vbi_analytic_params *p, size_t k, double dt, size_t n, const double *a, double *fc,
+                    double *r);
 
 /* max |a_v| of the exact vehicle over the crossing (samples 0 <= k dt <= T):
  * the decoupling check max|a_v| / g is *max / p->g. */

@@ -136,10 +136,8 @@ static int check_converge(const cli_command *c, void *va) {
 static int run_peaks(const cli_command *c, void *va) {
   args_t *a = va;
   vbi_peaks pk[SIGNALS_MAX];
-  for (size_t i = 0; i < a->nsig; i++) {
-    int st = vbi_study_peaks(&a->m.p, &a->sig[i], 0, a->t_end, a->dt, &pk[i]);
-    if (st) return cli_status(c->name, st, "the peak search");
-  }
+  int st = vbi_study_peaks(&a->m.p, a->sig, a->nsig, 0, a->t_end, a->dt, pk);
+  if (st) return cli_status(c->name, st, "the peak search");
   cli_out o;
   if (cli_out_open(c->name, a->out, &o)) return CLI_FAIL;
   fprintf(o.f, "# vbi %s peaks: exact extrema of the closed form (root of the derivative, GSL Brent)\n",

@@ -136,17 +136,7 @@ static int run(const cli_command *c, void *va) {
   }
   /* contact forces P + m a_v and the road under each wheel */
   for (size_t k = 0; ext && k < V; k++) {
-    double *fc = buf + (3 * V + k) * n, *r = buf + (4 * V + k) * n;
-    for (size_t i = 0; i < n; i++) {
-      fc[i] = ax[k].load + ax[k].mv * veh[k].a[i];
-      r[i] = 0;
-      if (p->profile) {
-        double xr = fmax(p->v * ((double)i * a->dt - ax[k].t_entry), -p->approach), rr[3];
-        if ((st = vbi_profile_eval(p->profile, xr, rr))) break;
-        r[i] = rr[0];
-      }
-    }
-    if (st) {
+    if ((st = vbi_study_wheel(p, k, a->dt, n, veh[k].a, buf + (3 * V + k) * n, buf + (4 * V + k) * n))) {
       rc = cli_status(c->name, st, "the road profile");
       goto done;
     }
@@ -172,11 +162,7 @@ static int run(const cli_command *c, void *va) {
     fprintf(o.f, "# t_exit_s: %.17g\n", in.t_exit);
     for (size_t k = 0; k < V; k++) {
       double on = 0, all = 0;
-      for (size_t i = 0; i < n; i++) {
-        double t = (double)i * a->dt, v = fabs(veh[k].a[i]);
-        if (t >= ax[k].t_entry && t <= ax[k].t_entry + in.T) on = fmax(on, v);
-        all = fmax(all, v);
-      }
+      vbi_study_max_abs_between(veh[k].a, n, a->dt, ax[k].t_entry, ax[k].t_entry + in.T, &on, &all);
       fprintf(o.f, "# vehicle_%zu: axle %zu, offset_m %.17g, max_abs_av_on_bridge_m_s2 %.17g, "
                    "max_abs_av_record_m_s2 %.17g, decoupling_max_abs_av_over_g %.17g\n",
               k + 1, aj[k] + 1, ax[k].offset, on, all, on / p->g);

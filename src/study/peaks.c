@@ -52,18 +52,23 @@ static int output_of(const vbi_analytic_params *p, const vbi_study_signal *sig, 
   return VBI_SUCCESS;
 }
 
-int vbi_study_peaks(const vbi_analytic_params *p, const vbi_study_signal *sig, double t0, double t1, double dt,
-                    vbi_peaks *out) {
-  vbi_analytic_output o;
+int vbi_study_peaks(const vbi_analytic_params *p, const vbi_study_signal *sig, size_t nsig, double t0, double t1,
+                    double dt, vbi_peaks *out) {
+  if (!sig || !out || !nsig) return VBI_EINVAL;
   int st = vbi_analytic_params_check(p);
-  if (!st) st = output_of(p, sig, &o);
+  vbi_analytic_output o;
+  for (size_t i = 0; !st && i < nsig; i++) st = output_of(p, &sig[i], &o);
   if (!st && dt == 0) st = vbi_study_peak_step(p, &dt);
   if (st) return st;
+  /* one solution for every signal */
   vbi_analytic *s = NULL;
   vbi_analytic_params q;
   if ((st = vbi_study_params_for(p, t1, &q))) return st;
   if ((st = vbi_analytic_build(&q, &s))) return st;
-  st = vbi_analytic_peaks(s, &o, t0, t1, dt, out);
+  for (size_t i = 0; !st && i < nsig; i++) {
+    output_of(p, &sig[i], &o);
+    st = vbi_analytic_peaks(s, &o, t0, t1, dt, &out[i]);
+  }
   vbi_analytic_free(s);
   return st;
 }

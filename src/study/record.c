@@ -137,18 +137,43 @@ int vbi_study_signal_record(const vbi_analytic_params *p, const vbi_study_signal
   return vbi_study_response(p, VBI_SOLVER_EXACT, NULL, dt, n, NULL, 1, &xp, &s);
 }
 
-int vbi_study_max_abs(const double *x, size_t n, double dt, double T, double *on_bridge, double *all) {
+int vbi_study_max_abs_between(const double *x, size_t n, double dt, double t0, double t1, double *within,
+                              double *all) {
   if ((n && !x) || !(dt > 0)) return VBI_EINVAL;
   double a = 0, b = 0;
   for (size_t k = 0; k < n; k++) {
-    double v = fabs(x[k]);
+    double v = fabs(x[k]), t = (double)k * dt;
     if (!isfinite(v)) return VBI_ENOTFINITE;
-    if ((double)k * dt <= T) b = fmax(b, v);
+    if (t >= t0 && t <= t1) b = fmax(b, v);
     a = fmax(a, v);
   }
-  if (on_bridge) *on_bridge = b;
+  if (within) *within = b;
   if (all) *all = a;
   return VBI_SUCCESS;
+}
+
+int vbi_study_max_abs(const double *x, size_t n, double dt, double T, double *on_bridge, double *all) {
+  return vbi_study_max_abs_between(x, n, dt, -INFINITY, T, on_bridge, all);
+}
+
+int vbi_study_wheel(const vbi_analytic_params *p, size_t k, double dt, size_t n, const double *a, double *fc,
+                    double *r) {
+  size_t j;
+  vbi_axle_info ax;
+  if (!(dt > 0) || (n && fc && !a)) return VBI_EINVAL;
+  int st = vbi_analytic_params_vehicle_axle(p, k, &j);
+  if (!st) st = vbi_analytic_params_axle(p, j, &ax);
+  for (size_t i = 0; !st && i < n; i++) {
+    if (fc) fc[i] = ax.load + ax.mv * a[i];
+    if (!r) continue;
+    r[i] = 0;
+    if (p->profile) { /* flat at r(-approach) before the approach */
+      double rr[3];
+      st = vbi_profile_eval(p->profile, fmax(p->v * ((double)i * dt - ax.t_entry), -p->approach), rr);
+      r[i] = rr[0];
+    }
+  }
+  return st;
 }
 
 int vbi_study_crossing_max_av(const vbi_analytic_params *p, double dt, double *max) {

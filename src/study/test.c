@@ -239,6 +239,20 @@ static void test_records(void) {
            "yv1 is vehicle 1; av01, av1x refused");
   double x[5] = {1, -3, 2, -7, 4}, on, all;
   th_check(vbi_study_max_abs(x, 5, 1.0, 2.5, &on, &all) == 0 && on == 3 && all == 7, "max |x| on the bridge and overall");
+  th_check(vbi_study_max_abs_between(x, 5, 1.0, 1.0, 3.0, &on, &all) == 0 && on == 7 && all == 7 &&
+               vbi_study_max_abs_between(x, 5, 1.0, 3.5, 9.0, &on, &all) == 0 && on == 4,
+           "max |x| between two times (1..3 s: 7; 3.5..9 s: 4)");
+  {
+    vbi_analytic_params wp;
+    vbi_analytic_params_default(&wp);
+    vbi_axle set[2] = {{0, 5e4, 0, 0, 0, 0, 0}, {4, 6e4, 2e3, 2.0, 0, 0.1, 0}};
+    wp.axles = set;
+    wp.naxles = 2;
+    double acc[3] = {0, 1.5, -2}, fc[3], r[3];
+    th_check(vbi_study_wheel(&wp, 0, 1e-3, 3, acc, fc, r) == 0 && fc[0] == 6e4 && fc[1] == 6e4 + 3e3 &&
+                 fc[2] == 6e4 - 4e3 && r[0] == 0 && r[2] == 0 && vbi_study_wheel(&wp, 1, 1e-3, 3, acc, fc, r) == VBI_EINVAL,
+             "the wheel of vehicle 1 (axle 2): P + m a, a smooth road; no vehicle 2");
+  }
   x[2] = NAN;
   th_check(vbi_study_max_abs(x, 5, 1.0, 2.5, &on, &all) == VBI_ENOTFINITE, "a NaN sample: ENOTFINITE, not a silent skip");
   vbi_study_signal odd = {(vbi_signal_kind)7, 0.5, (vbi_quantity)9, 0}, nanp = {VBI_SIGNAL_BRIDGE, NAN, VBI_QUANTITY_A, 0};
