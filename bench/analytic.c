@@ -9,23 +9,8 @@
 
 #include <gsl/gsl_errno.h>
 
+#include "bench.h"
 #include "vbi.h"
-
-static double now(void) {
-  struct timespec t;
-  clock_gettime(CLOCK_MONOTONIC, &t);
-  return t.tv_sec + 1e-9 * t.tv_nsec;
-}
-
-static int cmp(const void *a, const void *b) {
-  double x = *(const double *)a, y = *(const double *)b;
-  return (x > y) - (x < y);
-}
-
-static double median(double *v, int n) {
-  qsort(v, n, sizeof *v, cmp);
-  return v[n / 2];
-}
 
 typedef struct {
   double buf[12][3410];
@@ -46,14 +31,14 @@ typedef int (*grid_fn)(const vbi_analytic *, double, size_t, vbi_signal *, size_
                        const double *, vbi_signal *);
 
 static double run_closed(const vbi_analytic_params *p, io_t *io, grid_fn g) {
-  double t0 = now();
+  double t0 = bench_now();
   vbi_analytic *s;
   if (vbi_analytic_build(p, &s) || g(s, 1e-3, 3410, &io->veh, 3, io->x, io->br)) {
     fprintf(stderr, "closed form failed\n");
     exit(1);
   }
   vbi_analytic_free(s);
-  return now() - t0;
+  return bench_now() - t0;
 }
 
 int main(void) {
@@ -70,17 +55,17 @@ int main(void) {
     tc[r] = run_closed(&p, &A, vbi_analytic_grid);
     td[r] = run_closed(&p, &B, vbi_analytic_grid_direct);
   }
-  double c = median(tc, R), d = median(td, R);
+  double c = bench_median(tc, R), d = bench_median(td, R);
 
   double to[3];
   vbi_ode_options o = {.tol = 1e-10, .coupled = 0, .z = NULL, .zdot = NULL};
   for (int r = 0; r < 3; r++) {
-    double t0 = now();
+    double t0 = bench_now();
     if (vbi_ode_solve(&p, &o, 1e-3, 3410, &B.veh, 3, B.x, B.br)) return 1;
-    to[r] = now() - t0;
+    to[r] = bench_now() - t0;
     tc[r] = run_closed(&p, &A, vbi_analytic_grid);
   }
-  double ode = median(to, 3), c2 = median(tc, 3);
+  double ode = bench_median(to, 3), c2 = bench_median(tc, 3);
   double err = 0, m = 0;
   for (int k = 0; k < 3410; k++) {
     m = fmax(m, fabs(B.buf[5 + 3][k]));

@@ -10,38 +10,23 @@
 
 #include <gsl/gsl_errno.h>
 
+#include "bench.h"
 #include "vbi.h"
 
 #define AXLES 50
-
-static double now(void) {
-  struct timespec t;
-  clock_gettime(CLOCK_MONOTONIC, &t);
-  return t.tv_sec + 1e-9 * t.tv_nsec;
-}
-
-static int cmp(const void *a, const void *b) {
-  double x = *(const double *)a, y = *(const double *)b;
-  return (x > y) - (x < y);
-}
-
-static double median(double *v, int n) {
-  qsort(v, n, sizeof *v, cmp);
-  return v[n / 2];
-}
 
 /* build + grid of the bridge at 3 points; the build's free is outside the
  * timed region like the caller's own arrays */
 static double run_closed(const vbi_analytic_params *p, size_t n, double *buf, const double *x) {
   vbi_signal br[3];
   for (int k = 0; k < 3; k++) br[k] = (vbi_signal){buf + 3 * k * n, buf + (3 * k + 1) * n, buf + (3 * k + 2) * n};
-  double t0 = now();
+  double t0 = bench_now();
   vbi_analytic *s;
   if (vbi_analytic_build(p, &s) || vbi_analytic_grid(s, 1e-3, n, NULL, 3, x, br)) {
     fprintf(stderr, "closed form failed\n");
     exit(1);
   }
-  double t = now() - t0;
+  double t = bench_now() - t0;
   vbi_analytic_free(s);
   return t;
 }
@@ -71,16 +56,16 @@ int main(void) {
     tt[r] = run_closed(&p, n, A, x);
     t1[r] = run_closed(&q, n, B, x);
   }
-  double ct = median(tt, R), c1 = median(t1, R);
+  double ct = bench_median(tt, R), c1 = bench_median(t1, R);
   vbi_ode_options o;
   vbi_ode_options_default(&o);
   o.coupled = 0;
   o.tol = 1e-10;
   vbi_signal br[3];
   for (int k = 0; k < 3; k++) br[k] = (vbi_signal){C + 3 * k * n, C + (3 * k + 1) * n, C + (3 * k + 2) * n};
-  double t0 = now();
+  double t0 = bench_now();
   int st = vbi_ode_solve_vehicles(&p, &o, 1e-3, n, NULL, 3, x, br);
-  double ode = now() - t0;
+  double ode = bench_now() - t0;
   if (st) {
     fprintf(stderr, "ODE failed: %s\n", vbi_strerror(st));
     return 1;

@@ -63,3 +63,15 @@ int th_summary(const char *suite) {
   printf("%s: %d passed, %d failed\n", suite, n_pass, n_fail);
   return n_fail ? 1 : 0;
 }
+
+double th_max_abs(const double *a, size_t n) {
+  double m = 0;
+  for (size_t i = 0; i < n; i++) m = fmax(m, fabs(a[i]));
+  return m;
+}
+
+double th_max_diff(const double *a, const double *b, size_t n) {
+  double m = 0;
+  for (size_t i = 0; i < n; i++) m = fmax(m, fabs(a[i] - b[i]));
+  return m;
+}

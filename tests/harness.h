@@ -5,6 +5,7 @@
 #define VBI_TEST_HARNESS_H
 
 #include <stdarg.h>
+#include <stddef.h>
 
 /* Records one check; prints the formatted label when it fails. */
 int th_check(int ok, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
@@ -16,6 +17,10 @@ int th_close(double observed, double expected, double rtol, double atol,
 /* |observed| <= bound and finite. */
 int th_small(double observed, double bound, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
+
+/* max |a_i| and max |a_i - b_i| over n values (the gaps the tests bound). */
+double th_max_abs(const double *a, size_t n);
+double th_max_diff(const double *a, const double *b, size_t n);
 
 /* Prints the summary and returns the process exit code (0 if all passed). */
 int th_summary(const char *suite);

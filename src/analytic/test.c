@@ -21,17 +21,6 @@ static const vbi_bc all_bc[4] = {VBI_BC_SS, VBI_BC_FF, VBI_BC_FS, VBI_BC_CF};
 #define ORACLE_TOL 3e-15
 #define AGREE 1e-8
 
-static double max_abs(const double *a, size_t n) {
-  double m = 0;
-  for (size_t i = 0; i < n; i++) m = fmax(m, fabs(a[i]));
-  return m;
-}
-
-static double max_diff(const double *a, const double *b, size_t n) {
-  double m = 0;
-  for (size_t i = 0; i < n; i++) m = fmax(m, fabs(a[i] - b[i]));
-  return m;
-}
 
 /* 12 arrays: vehicle y v a, then y v a at two bridge points. */
 typedef struct {
@@ -71,8 +60,8 @@ static void against_oracle(const char *label, const vbi_analytic_params *p,
   static const int which[6] = {0, 2, 3, 5, 6, 8};
   for (int w = 0; w < 6; w++) {
     int i = which[w];
-    double m = max_abs(B.d[i], n);
-    th_small(max_diff(A.d[i], B.d[i], n) / m, AGREE, "%s: %s closed form vs ODE (rel. to max %.3g)",
+    double m = th_max_abs(B.d[i], n);
+    th_small(th_max_diff(A.d[i], B.d[i], n) / m, AGREE, "%s: %s closed form vs ODE (rel. to max %.3g)",
              label, names[i], m);
   }
 out:
@@ -304,7 +293,7 @@ static void test_linearity_and_convergence(void) {
    * times the result (the vehicle's homogeneous terms), so 1e-11 there. */
   for (int i = 0; i < 9; i++) {
     for (size_t k = 0; k < n; k++) A.d[i][k] *= 2.5;
-    th_small(max_diff(A.d[i], B.d[i], n) / max_abs(B.d[i], n), (i % 3 == 2) ? 1e-11 : 1e-13,
+    th_small(th_max_diff(A.d[i], B.d[i], n) / th_max_abs(B.d[i], n), (i % 3 == 2) ? 1e-11 : 1e-13,
              "response scales exactly with mv (signal %d)", i);
   }
   vbi_analytic_free(s1);
@@ -327,8 +316,8 @@ static void test_linearity_and_convergence(void) {
   vbi_analytic_grid(s1, 1e-3, n, &A.veh, 2, x, A.br);
   vbi_analytic_grid(s2, 1e-3, n, &B.veh, 2, x, B.br);
   for (int i = 0; i <= 3; i += 3) {
-    double d200 = max_diff(A.d[i], B.d[i], n) / max_abs(B.d[i], n);
-    double d100 = max_diff(C.d[i], B.d[i], n) / max_abs(B.d[i], n);
+    double d200 = th_max_diff(A.d[i], B.d[i], n) / th_max_abs(B.d[i], n);
+    double d100 = th_max_diff(C.d[i], B.d[i], n) / th_max_abs(B.d[i], n);
     th_small(d200, 1e-6, "%s: N=200 vs N=400 (rel. to max)", i ? "yb" : "yv");
     th_check(d200 < d100 / 4, "%s: N=200 gap %.3g < 1/4 of N=100 gap %.3g (N^-3 convergence)",
              i ? "yb" : "yv", d200, d100);
@@ -374,8 +363,8 @@ static void test_grid_paths(void) {
     vbi_analytic_grid_direct(s, 1e-3, n, &B.veh, 2, x, B.br);
     double worst = 0;
     for (int j = 0; j < 9; j++) {
-      double m = max_abs(B.d[j], n);
-      if (m > 0) worst = fmax(worst, max_diff(A.d[j], B.d[j], n) / m);
+      double m = th_max_abs(B.d[j], n);
+      if (m > 0) worst = fmax(worst, th_max_diff(A.d[j], B.d[j], n) / m);
     }
     th_small(worst, 1e-12, "%s: recurrence grid vs direct", vbi_bc_name(p.bc));
     int ok = 1;
@@ -383,9 +372,9 @@ static void test_grid_paths(void) {
       vbi_state v, b;
       vbi_analytic_vehicle_at(s, k * 1e-3, &v);
       vbi_analytic_bridge_at(s, x[0], k * 1e-3, &b);
-      ok &= fabs(v.y - B.d[0][k]) <= 1e-12 * max_abs(B.d[0], n);
-      ok &= fabs(v.a - B.d[2][k]) <= 1e-12 * max_abs(B.d[2], n);
-      ok &= fabs(b.a - B.d[5][k]) <= 1e-12 * max_abs(B.d[5], n);
+      ok &= fabs(v.y - B.d[0][k]) <= 1e-12 * th_max_abs(B.d[0], n);
+      ok &= fabs(v.a - B.d[2][k]) <= 1e-12 * th_max_abs(B.d[2], n);
+      ok &= fabs(b.a - B.d[5][k]) <= 1e-12 * th_max_abs(B.d[5], n);
     }
     th_check(ok, "%s: single-time evaluation equals the grid", vbi_bc_name(p.bc));
     /* continuity of displacement and velocity at exit */
@@ -400,8 +389,8 @@ static void test_grid_paths(void) {
      * vehicle's base drops to rigid ground and its acceleration jumps to
      * ~1e5 m/s^2.  Tolerances are relative to the record's scale. */
     double e = nextafter(info.T, 10) - info.T;
-    double sy = max_abs(B.d[0], n), sv = max_abs(B.d[1], n);
-    double by = max_abs(B.d[3], n), bv = max_abs(B.d[4], n);
+    double sy = th_max_abs(B.d[0], n), sv = th_max_abs(B.d[1], n);
+    double by = th_max_abs(B.d[3], n), bv = th_max_abs(B.d[4], n);
     th_close(v1.y, v0.y + v0.v * e, 0, 1e-12 * sy, "%s: vehicle y continuous at exit", vbi_bc_name(p.bc));
     th_close(v1.v, v0.v + v1.a * e, 0, 1e-12 * sv, "%s: vehicle v continuous at exit", vbi_bc_name(p.bc));
     th_close(b1.y, b0.y + b0.v * e, 0, 1e-12 * by, "%s: bridge y continuous at exit", vbi_bc_name(p.bc));

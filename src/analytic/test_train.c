@@ -16,17 +16,10 @@
 
 static double *dalloc(size_t n) { return calloc(n ? n : 1, sizeof(double)); }
 
-static double max_abs(const double *a, size_t n) {
-  double m = 0;
-  for (size_t i = 0; i < n; i++) m = fmax(m, fabs(a[i]));
-  return m;
-}
 
 /* max |a - b| / max |b| */
 static double rel_gap(const double *a, const double *b, size_t n) {
-  double d = 0;
-  for (size_t i = 0; i < n; i++) d = fmax(d, fabs(a[i] - b[i]));
-  double m = max_abs(b, n);
+  double m = th_max_abs(b, n), d = th_max_diff(a, b, n);
   return m > 0 ? d / m : d;
 }
 
@@ -295,15 +288,15 @@ static void test_consistency(void) {
     vbi_state sk, sbr;
     for (size_t k = 0; k < 2; k++) {
       st |= vbi_analytic_vehicle_k_at(s, k, (double)i * dt, &sk);
-      worst = fmax(worst, fabs(sk.a - v[k].a[i]) / max_abs(v[k].a, n));
-      worst = fmax(worst, fabs(sk.y - v[k].y[i]) / max_abs(v[k].y, n));
+      worst = fmax(worst, fabs(sk.a - v[k].a[i]) / th_max_abs(v[k].a, n));
+      worst = fmax(worst, fabs(sk.y - v[k].y[i]) / th_max_abs(v[k].y, n));
       vbi_analytic_output o = {0, k, 0, VBI_QUANTITY_A};
       double val;
       st |= vbi_analytic_output_at(s, &o, (double)i * dt, 2, &val);
-      worst = fmax(worst, fabs(val - v[k].a[i]) / max_abs(v[k].a, n));
+      worst = fmax(worst, fabs(val - v[k].a[i]) / th_max_abs(v[k].a, n));
     }
     st |= vbi_analytic_bridge_at(s, x, (double)i * dt, &sbr);
-    worst = fmax(worst, fabs(sbr.a - b.a[i]) / max_abs(b.a, n));
+    worst = fmax(worst, fabs(sbr.a - b.a[i]) / th_max_abs(b.a, n));
   }
   th_check(st == 0, "consistency: evaluations");
   th_small(worst, 1e-12, "grid = one-time evaluation (worst %.3g)", worst);
@@ -364,7 +357,7 @@ static void test_peaks(void) {
     st = vbi_analytic_peaks(s, &outs[i], 0, t1, dt, &pk);
     if (!th_check(st == 0, "peaks %d: status %d", i, st)) continue;
     int k = outs[i].quantity == VBI_QUANTITY_Y ? 0 : 2;
-    double smax = -INFINITY, smin = INFINITY, dmax = -INFINITY, dmin = INFINITY, scale = max_abs(dense[i], nd);
+    double smax = -INFINITY, smin = INFINITY, dmax = -INFINITY, dmin = INFINITY, scale = th_max_abs(dense[i], nd);
     for (size_t j = 0; j < nd; j++) {
       double val = dense[i][j];
       dmax = fmax(dmax, val);
@@ -435,7 +428,7 @@ static void test_review(void) {
     double y[200], x = 7.3;
     vbi_signal o = {y, NULL, NULL};
     if (!st) st = vbi_analytic_grid(s, 1e-2, 200, NULL, 1, &x, &o);
-    th_check(st == 0 && isfinite(max_abs(y, 200)) && max_abs(y, 200) > 0,
+    th_check(st == 0 && isfinite(th_max_abs(y, 200)) && th_max_abs(y, 200) > 0,
              "axles %s apart, 1000 modes: builds and evaluates (status %d)", c ? "1 um" : "exactly L", st);
     vbi_analytic_free(s);
     /* and the tiny interval is exact against the ODE at 6 modes */
