@@ -422,19 +422,35 @@ static void test_review(void) {
     close[1].offset = c == 0 ? 2 + p.bridge.L : 2 + 1e-6;
     p.axles = close;
     p.naxles = 2;
+    /* the first 6 modes of the 1000-mode solution (the modes are independent)
+     * against the ODE with 6 modes */
+    enum { NS = 2500 };
+    double dt = 2e-3, x = 7.3, *part = dalloc(NS), *sum = dalloc(NS), *ode = dalloc(NS);
     p.modes = 1000;
     vbi_analytic *s = NULL;
     int st = vbi_analytic_build(&p, &s);
-    double y[200], x = 7.3;
-    vbi_signal o = {y, NULL, NULL};
-    if (!st) st = vbi_analytic_grid(s, 1e-2, 200, NULL, 1, &x, &o);
-    th_check(st == 0 && isfinite(th_max_abs(y, 200)) && th_max_abs(y, 200) > 0,
-             "axles %s apart, 1000 modes: builds and evaluates (status %d)", c ? "1 um" : "exactly L", st);
+    vbi_signal o = {part, NULL, NULL}, oo = {ode, NULL, NULL};
+    for (int m = 1; !st && m <= 6; m++) {
+      st = vbi_analytic_grid_mode(s, m, dt, NS, NULL, 1, &x, &o);
+      for (size_t i = 0; i < NS; i++) sum[i] += part[i];
+    }
     vbi_analytic_free(s);
-    /* and the tiny interval is exact against the ODE at 6 modes */
     p.modes = 6;
-    double g = oracle_gap(&p, 2e-3, 2500, 3e-13);
+    vbi_ode_options opt;
+    vbi_ode_options_default(&opt);
+    opt.coupled = 0;
+    opt.tol = 3e-13;
+    if (!st) st = vbi_ode_solve_vehicles(&p, &opt, dt, NS, NULL, 1, &x, &oo);
+    double g = rel_gap(sum, ode, NS);
+    th_check(st == 0, "axles %s apart, 1000 modes: builds and evaluates (status %d)", c ? "1 um" : "exactly L", st);
+    th_small(g, 1e-8, "axles %s apart: modes 1-6 of the 1000-mode solution vs the 6-mode ODE, gap %.3g",
+             c ? "1 um" : "exactly L", g);
+    /* and the whole 6-mode solution, vehicles' and bridge's y, v, a */
+    g = oracle_gap(&p, dt, NS, 3e-13);
     th_small(g, 1e-8, "axles %s apart: ODE gap %.3g", c ? "1 um" : "exactly L", g);
+    free(part);
+    free(sum);
+    free(ode);
   }
   /* a slow crossing: roots past 512 s */
   vbi_analytic_params q;
