@@ -245,17 +245,28 @@ int vbi__output_check(const vbi_analytic *s, const vbi_analytic_output *o) {
   return o->vehicle < s->V ? VBI_SUCCESS : VBI_EINVAL;
 }
 
+int vbi__output_phi(const vbi_analytic *s, const vbi_analytic_output *o, double *phi) {
+  for (int n = 0; o->bridge && n < s->N; n++) {
+    int status = vbi_roots_phi_deriv(&s->modes[n].shape, s->p.bridge.L, o->x, 0, &phi[n]);
+    if (status) return status;
+  }
+  return VBI_SUCCESS;
+}
+
 /* Derivative orders 0..3 of an output's displacement at t, from the
- * pieces that hold tp (t itself, or a time inside the same pieces). */
-int vbi__output_eval(const vbi_analytic *s, const vbi_analytic_output *o, double t, double tp, double out[4]) {
+ * pieces that hold tp (t itself, or a time inside the same pieces); phi:
+ * the modes' shapes at a bridge output's point (vbi__output_phi), or NULL
+ * to compute them. */
+int vbi__output_eval(const vbi_analytic *s, const vbi_analytic_output *o, const double *phi, double t, double tp,
+                     double out[4]) {
   for (int k = 0; k < 4; k++) out[k] = 0;
   if (o->bridge) {
     for (int n = 0; n < s->N; n++) {
-      double phi;
-      int status = vbi_roots_phi_deriv(&s->modes[n].shape, s->p.bridge.L, o->x, 0, &phi);
+      double w = phi ? phi[n] : 0;
+      int status = phi ? VBI_SUCCESS : vbi_roots_phi_deriv(&s->modes[n].shape, s->p.bridge.L, o->x, 0, &w);
       if (status) return status;
       const vbi__track *tr = &s->bridge[n];
-      vbi__series_eval4_add(&tr->ser[vbi__track_piece(tr, tp)], t, phi, out);
+      vbi__series_eval4_add(&tr->ser[vbi__track_piece(tr, tp)], t, w, out);
     }
   } else {
     for (int n = 0; n < s->N; n++) {
@@ -274,7 +285,7 @@ int vbi_analytic_output_at(const vbi_analytic *s, const vbi_analytic_output *o, 
   if (vbi__output_check(s, o) || !value || !isfinite(t) || t < 0 || k < 0 || k > 3) return VBI_EINVAL;
   if (!o->bridge && t > s->t_valid) return VBI_EINVAL;
   double v[4];
-  int status = vbi__output_eval(s, o, t, t, v);
+  int status = vbi__output_eval(s, o, NULL, t, t, v);
   if (status) return status;
   *value = v[k];
   return VBI_SUCCESS;

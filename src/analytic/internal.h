@@ -48,6 +48,8 @@ size_t vbi__track_piece(const vbi__track *tr, double t);
 int vbi__output_check(const vbi_analytic *s, const vbi_analytic_output *o);
 /* The output's quantity on the grid k dt, k < n (x: n doubles). */
 int vbi__output_grid(const vbi_analytic *s, const vbi_analytic_output *o, double dt, size_t n, double *x);
-int vbi__output_eval(const vbi_analytic *s, const vbi_analytic_output *o, double t, double tp, double out[4]);
+int vbi__output_phi(const vbi_analytic *s, const vbi_analytic_output *o, double *phi); /* N values */
+int vbi__output_eval(const vbi_analytic *s, const vbi_analytic_output *o, const double *phi, double t, double tp,
+                     double out[4]);
 
 #endif

@@ -23,7 +23,8 @@
 typedef struct {
   const vbi_analytic *s;
   const vbi_analytic_output *o;
-  int k;     /* the derivative order searched */
+  const double *phi; /* the modes' shapes at a bridge output's point */
+  int k;             /* the derivative order searched */
   double tp; /* a time inside the segment: its pieces */
   int status;
 } fn_t;
@@ -31,7 +32,7 @@ typedef struct {
 static double deriv(double t, void *data) {
   fn_t *f = data;
   double v[4];
-  int st = vbi__output_eval(f->s, f->o, t, f->tp, v);
+  int st = vbi__output_eval(f->s, f->o, f->phi, t, f->tp, v);
   if (st && !f->status) f->status = st;
   return st ? 0.0 : v[f->k];
 }
@@ -71,17 +72,18 @@ static int breakpoints(const vbi_analytic *s, const vbi_analytic_output *o, doub
 /* Roots of the output's derivative on [a, b] cut at the breakpoints in
  * it: on each smooth segment whose ends differ in sign, Brent's root and
  * its value are candidates. */
-static int refine(const vbi_analytic *s, const vbi_analytic_output *o, int q, double a, double b, const double *bp,
+static int refine(const vbi_analytic *s, const vbi_analytic_output *o, const double *phi, int q, double a, double b,
+                  const double *bp,
                   size_t nbp, gsl_root_fsolver *sv, vbi_peaks *pk) {
   double u = a;
   for (size_t i = vbi__first_at_least(bp, nbp, nextafter(a, INFINITY)); u < b; i++) {
     double w = (i < nbp && bp[i] < b) ? bp[i] : b, tp = 0.5 * (u + w), vu[4], vw[4];
-    int st = vbi__output_eval(s, o, u, tp, vu);
-    if (!st) st = vbi__output_eval(s, o, w, tp, vw);
+    int st = vbi__output_eval(s, o, phi, u, tp, vu);
+    if (!st) st = vbi__output_eval(s, o, phi, w, tp, vw);
     if (st) return st;
     double du = vu[q + 1], dw = vw[q + 1];
     if ((du > 0 && dw < 0) || (du < 0 && dw > 0)) {
-      fn_t f = {s, o, q + 1, tp, VBI_SUCCESS};
+      fn_t f = {s, o, phi, q + 1, tp, VBI_SUCCESS};
       gsl_function F = {deriv, &f};
       if (gsl_root_fsolver_set(sv, &F, u, w) != GSL_SUCCESS) return VBI_ENOCONV;
       int it = 0, gs = GSL_CONTINUE;
@@ -92,7 +94,7 @@ static int refine(const vbi_analytic *s, const vbi_analytic_output *o, int q, do
       if (f.status) return f.status;
       if (gs != GSL_SUCCESS) return VBI_ENOCONV;
       double tr = gsl_root_fsolver_root(sv), vr[4];
-      if ((st = vbi__output_eval(s, o, tr, tp, vr))) return st;
+      if ((st = vbi__output_eval(s, o, phi, tr, tp, vr))) return st;
       consider(pk, tr, vr[q]);
     }
     u = w;
@@ -117,14 +119,16 @@ int vbi_analytic_peaks(const vbi_analytic *s, const vbi_analytic_output *o, doub
   while ((double)k0 * dt < t0) k0++;
   double *x = vbi__malloc((n + 2) * sizeof *x), *ts = vbi__malloc((n + 2) * sizeof *ts),
          *xs = vbi__malloc((n + 2) * sizeof *xs);
+  double *phi = vbi__malloc((size_t)s->N * sizeof *phi);
   gsl_root_fsolver *sv = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
-  if (!x || !ts || !xs || !sv) status = VBI_ENOMEM;
+  if (!x || !ts || !xs || !phi || !sv) status = VBI_ENOMEM;
+  if (!status) status = vbi__output_phi(s, o, phi);
   if (!status) status = vbi__output_grid(s, o, dt, n, x);
   vbi_peaks pk = {-INFINITY, t0, INFINITY, t0};
   size_t m = 0;
   double v[4];
   if (!status && !(k0 < n && (double)k0 * dt == t0)) { /* t0 between samples */
-    status = vbi__output_eval(s, o, t0, t0, v);
+    status = vbi__output_eval(s, o, phi, t0, t0, v);
     ts[m] = t0;
     xs[m++] = v[q];
   }
@@ -133,7 +137,7 @@ int vbi_analytic_peaks(const vbi_analytic *s, const vbi_analytic_output *o, doub
     xs[m++] = x[k];
   }
   if (!status && !(ts[m - 1] == t1)) {
-    status = vbi__output_eval(s, o, t1, t1, v);
+    status = vbi__output_eval(s, o, phi, t1, t1, v);
     ts[m] = t1;
     xs[m++] = v[q];
   }
@@ -143,8 +147,8 @@ int vbi_analytic_peaks(const vbi_analytic *s, const vbi_analytic_output *o, doub
     /* the right-hand limit is reported at the next double, where
      * vbi_analytic_output_at gives it (at bp it gives the piece ending there) */
     double vl[4], vr[4], br = nextafter(bp[i], INFINITY);
-    status = vbi__output_eval(s, o, bp[i], bp[i], vl);
-    if (!status && br <= t1) status = vbi__output_eval(s, o, br, br, vr);
+    status = vbi__output_eval(s, o, phi, bp[i], bp[i], vl);
+    if (!status && br <= t1) status = vbi__output_eval(s, o, phi, br, br, vr);
     if (!status) {
       consider(&pk, bp[i], vl[q]);
       if (br <= t1) consider(&pk, br, vr[q]);
@@ -155,19 +159,20 @@ int vbi_analytic_peaks(const vbi_analytic *s, const vbi_analytic_output *o, doub
     int up = (i == 0 || xs[i - 1] <= xs[i]) && (i + 1 == m || xs[i + 1] <= xs[i]);
     int down = (i == 0 || xs[i - 1] >= xs[i]) && (i + 1 == m || xs[i + 1] >= xs[i]);
     if (!up && !down) continue;
-    if (i > 0) status = refine(s, o, q, ts[i - 1], ts[i], bp, nbp, sv, &pk);
-    if (!status && i + 1 < m) status = refine(s, o, q, ts[i], ts[i + 1], bp, nbp, sv, &pk);
+    if (i > 0) status = refine(s, o, phi, q, ts[i - 1], ts[i], bp, nbp, sv, &pk);
+    if (!status && i + 1 < m) status = refine(s, o, phi, q, ts[i], ts[i + 1], bp, nbp, sv, &pk);
   }
   /* a breakpoint between samples can hold an extremum the samples miss */
   for (size_t i = 0; !status && i < nbp; i++) {
     double h = 0.5 * dt;
-    status = refine(s, o, q, fmax(t0, bp[i] - h), fmin(t1, bp[i] + h), bp, nbp, sv, &pk);
+    status = refine(s, o, phi, q, fmax(t0, bp[i] - h), fmin(t1, bp[i] + h), bp, nbp, sv, &pk);
   }
   if (sv) gsl_root_fsolver_free(sv);
   vbi__free(bp);
   vbi__free(x);
   vbi__free(ts);
   vbi__free(xs);
+  vbi__free(phi);
   if (status) return status;
   *out = pk;
   return VBI_SUCCESS;
