@@ -8,6 +8,7 @@
 #include "vbi/profile.h"
 #include "vbi/roots.h"
 #include "vbi/analytic.h"
+#include "vbi/groups.h"
 #include "vbi/train.h"
 #include "vbi/ode.h"
 #include "vbi/fft.h"

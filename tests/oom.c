@@ -192,6 +192,23 @@ static int e_train_outputs(fixture *f) {
   return st;
 }
 
+/* The groups and a similar model of the same set and road (vbi/groups.h). */
+static int e_groups(fixture *f) {
+  (void)f;
+  vbi_analytic_params p;
+  vbi_profile *prof = NULL;
+  vbi_group *g = NULL;
+  vbi_groups_similar *b = NULL;
+  size_t n = 0;
+  int st = train_params(&p, &prof);
+  if (!st && (st = vbi_groups_list(&p, &g, &n)) && (g || n)) st = VBI_EINVAL; /* half filled */
+  if (!st && (st = vbi_groups_similar_make(&p, 1.5, 2.0, &b, NULL, 0)) && b) st = VBI_EINVAL;
+  vbi_groups_free(g);
+  vbi_groups_similar_free(b);
+  vbi_profile_free(prof);
+  return st;
+}
+
 static int e_grid(fixture *f) {
   double x[2] = {0.3 * f->p.bridge.L, 0.7 * f->p.bridge.L};
   vbi_signal veh = {f->x, NULL, f->x + f->n}, out[2] = {{f->x + 2 * f->n, NULL, NULL}, {NULL, NULL, f->x + 3 * f->n}};
@@ -335,6 +352,7 @@ int main(void) {
   oom_loop("vbi_analytic_build (axle set, ISO road)", &f, e_build_train, c_build, r_build);
   oom_loop("vbi_analytic_grid_vehicles, _peaks, _vehicle_terms (axle set)", &f, e_train_outputs, NULL, NULL);
   oom_loop("vbi_analytic_vehicle_terms", &f, e_terms, NULL, NULL);
+  oom_loop("vbi_groups_list, vbi_groups_similar_make (axle set, ISO road)", &f, e_groups, NULL, NULL);
   oom_loop("vbi_ode_solve", &f, e_ode, NULL, NULL);
   oom_loop("vbi_fft_plan_create", &f, e_plan, c_plan, r_plan);
   oom_loop("vbi_study_spectrum", &f, e_spectrum, c_spectrum, r_spectrum);

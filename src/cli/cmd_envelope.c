@@ -3,16 +3,19 @@
 #include <stdlib.h>
 
 #include "envelope.h"
+#include "nd.h"
 #include "out.h"
 #include "vbi/train.h"
 
 typedef struct {
   cli_envelope e;
+  int dimensionless;
   const char *out;
 } args_t;
 
 static const cli_option options[] = {
     CLI_OPT_INCLUDE(args_t, e, cli_envelope_options),
+    CLI_OPT_DIMENSIONLESS(args_t, dimensionless),
     CLI_OPT_OUTPUT(args_t, out),
     CLI_OPT_END,
 };
@@ -26,6 +29,8 @@ static int run(const cli_command *c, void *va) {
   const cli_envelope *e = &a->e;
   vbi_study_envelope_row *rows = malloc(e->nv * sizeof *rows);
   int rc = rows ? cli_envelope_run(c, e, rows) : cli_fail(c->name, "out of memory (%zu speeds)", e->nv);
+  cli_nd nd;
+  if (!rc) rc = cli_nd_make(c, &e->m.p, a->dimensionless, &nd);
   cli_out o;
   if (!rc) rc = cli_out_open(c->name, a->out, &o);
   if (!rc) {
@@ -34,11 +39,23 @@ static int run(const cli_command *c, void *va) {
     fprintf(o.f, "# vbi %s envelope: exact extrema per speed (closed form, peaks by GSL Brent)\n", VBI_VERSION);
     cli_model_meta(o.f, &e->m, 1);
     cli_envelope_meta(o.f, e, k);
-    fputs("speed_m_s,speed_km_h,max_yb_m,max_ab_m_s2,static_yb_m,daf,t_yb_s,x_yb_m,t_ab_s,x_ab_m,x_static_m,"
+    cli_nd_meta(o.f, &nd);
+    if (nd.on)
+      fputs("speed_nd,max_yb_nd,max_ab_nd,static_yb_nd,daf,t_yb_nd,x_yb_nd,t_ab_nd,x_ab_nd,x_static_nd,exceeds_3_5,"
+            "exceeds_5_0\n",
+            o.f);
+    else
+      fputs("speed_m_s,speed_km_h,max_yb_m,max_ab_m_s2,static_yb_m,daf,t_yb_s,x_yb_m,t_ab_s,x_ab_m,x_static_m,"
           "exceeds_3_5,exceeds_5_0\n",
           o.f);
     for (size_t i = 0; i < e->nv; i++) {
       const vbi_study_envelope_row *r = &rows[i];
+      if (nd.on) {
+        fprintf(o.f, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%d\n", r->v / nd.speed,
+                r->max_yb / nd.x, r->max_ab / nd.a, r->static_yb / nd.x, r->daf, r->t_yb / nd.t, r->x_yb / nd.x,
+                r->t_ab / nd.t, r->x_ab / nd.x, r->x_static / nd.x, r->max_ab > 3.5, r->max_ab > 5.0);
+        continue;
+      }
       fprintf(o.f, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%d\n", r->v,
               cli_envelope_kmh(e, i), r->max_yb, r->max_ab, r->static_yb, r->daf, r->t_yb, r->x_yb, r->t_ab, r->x_ab,
               r->x_static, r->max_ab > 3.5, r->max_ab > 5.0);
@@ -64,7 +81,9 @@ const cli_command cli_cmd_envelope = {
         "acceleration is above EN 1990 A2's limits for ballasted track (3.5 m/s^2) and direct\n"
         "fastening (5 m/s^2).  Without --modes the mode count follows EN 1990 A2 (every mode up to\n"
         "max(30 Hz, 1.5 f1, f3)).  # lines carry the model, the single-load critical speeds and,\n"
-        "for HSLM trains, the resonance speeds f_n D / i.",
+        "for HSLM trains, the resonance speeds f_n D / i.  --dimensionless: the columns over the\n"
+        "bridge's references (vbi groups), speed_nd = S_v = v / (omega_B L_B), then max_yb_nd, ...,\n"
+        "x_static_nd (daf and the limit flags unchanged; set --modes, as the mode rule is in Hz).",
     CLI_HANDLERS(args_t, options, init, check, run),
     .cleanup = cleanup,
 };

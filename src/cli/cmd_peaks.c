@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "model.h"
+#include "nd.h"
 #include "options.h"
 #include "out.h"
 #include "vbi/paper.h"
@@ -16,7 +17,7 @@ typedef struct {
   cli_model m;
   const char *signals;
   double dt, after, tol, at;
-  int modes_ref;
+  int modes_ref, dimensionless;
   const char *out;
   vbi_study_signal sig[SIGNALS_MAX];
   size_t nsig;
@@ -34,6 +35,7 @@ static const cli_option peaks_options[] = {
                    "search step: samples that bracket every extremum (0: a tenth of the fastest period in the model)",
                    CLI_ATLEAST(0)),
     CLI_OPT_AFTER(args_t, after, "record after the last exit"),
+    CLI_OPT_DIMENSIONLESS(args_t, dimensionless),
     CLI_OPT_OUTPUT(args_t, out),
     CLI_OPT_END,
 };
@@ -138,19 +140,25 @@ static int run_peaks(const cli_command *c, void *va) {
   vbi_peaks pk[SIGNALS_MAX];
   int st = vbi_study_peaks(&a->m.p, a->sig, a->nsig, 0, a->t_end, a->dt, pk);
   if (st) return cli_status(c->name, st, "the peak search");
+  cli_nd nd;
+  if (cli_nd_make(c, &a->m.p, a->dimensionless, &nd)) return CLI_FAIL;
   cli_out o;
   if (cli_out_open(c->name, a->out, &o)) return CLI_FAIL;
   fprintf(o.f, "# vbi %s peaks: exact extrema of the closed form (root of the derivative, GSL Brent)\n",
           VBI_VERSION);
   cli_model_meta(o.f, &a->m, 1);
   fprintf(o.f, "# record_s: 0 to %.17g\n# search_dt_s: %.17g\n", a->t_end, a->dt);
-  fputs("signal,max,t_max_s,min,t_min_s\n", o.f);
+  cli_nd_meta(o.f, &nd);
+  fputs(nd.on ? "signal,max_nd,t_max_nd,min_nd,t_min_nd\n" : "signal,max,t_max_s,min,t_min_s\n", o.f);
   vbi_analytic_info in;
   vbi_analytic_params_info(&a->m.p, &in);
   for (size_t i = 0; i < a->nsig; i++) {
     char name[48];
     signal_label(&a->sig[i], in.vehicles, name, sizeof name);
-    fprintf(o.f, "%s,%.17g,%.17g,%.17g,%.17g\n", name, pk[i].max, pk[i].t_max, pk[i].min, pk[i].t_min);
+    vbi_quantity q = a->sig[i].quantity;
+    double by = q == VBI_QUANTITY_Y ? nd.x : q == VBI_QUANTITY_V ? nd.v : nd.a;
+    fprintf(o.f, "%s,%.17g,%.17g,%.17g,%.17g\n", name, pk[i].max / by, pk[i].t_max / nd.t, pk[i].min / by,
+            pk[i].t_min / nd.t);
   }
   return cli_out_close(c->name, &o, 1);
 }
@@ -194,7 +202,9 @@ const cli_command cli_cmd_peaks = {
         "  signal,max,t_max_s,min,t_min_s\n"
         "Samples --dt apart bracket every extremum; its time is the root of the\n"
         "output's derivative (GSL Brent, to 1e-13 s); entries, exits and road corners,\n"
-        "where accelerations jump, are candidates too.  Never below the largest sample.",
+        "where accelerations jump, are candidates too.  Never below the largest sample.\n"
+        "--dimensionless: the values over the bridge's references (vbi groups), as\n"
+        "  signal,max_nd,t_max_nd,min_nd,t_min_nd",
     CLI_HANDLERS(args_t, peaks_options, init, check_peaks, run_peaks),
 };
 

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "model.h"
+#include "nd.h"
 #include "options.h"
 #include "out.h"
 #include "progress.h"
@@ -21,13 +22,15 @@ typedef struct {
   cli_list at;
   double at_default[1];
   const char *out;
+  int dimensionless;
   size_t n; /* samples, set by check */
 } args_t;
 
 #define RECORD_OPTIONS                                                                            \
   CLI_OPT_GROUP("Sampling and output"), CLI_OPT_DT(args_t, dt, "time step"),                    \
       CLI_OPT_LIST(args_t, at, "at", "P1,P2,...", "bridge points as fractions of L", CLI_RANGE(0, 1)), \
-      CLI_OPT_AFTER(args_t, after, "free vibration after the vehicle leaves"), CLI_OPT_OUTPUT(args_t, out)
+      CLI_OPT_AFTER(args_t, after, "free vibration after the vehicle leaves"),                             \
+      CLI_OPT_DIMENSIONLESS(args_t, dimensionless), CLI_OPT_OUTPUT(args_t, out)
 
 static const cli_option response_options[] = {
     CLI_OPT_INCLUDE(args_t, m, cli_model_options),
@@ -192,6 +195,8 @@ static int run(const cli_command *c, void *va) {
       goto done;
     }
   }
+  cli_nd nd;
+  if ((rc = cli_nd_make(c, p, a->dimensionless, &nd))) goto done;
   cli_out o;
   if (cli_out_open(c->name, a->out, &o)) {
     rc = CLI_FAIL;
@@ -207,6 +212,7 @@ static int run(const cli_command *c, void *va) {
     fprintf(o.f, "# vbi %s response: exact closed form, decoupled model\n", VBI_VERSION);
   cli_model_meta(o.f, &a->m, 1);
   fprintf(o.f, "# dt_s: %.17g\n# samples: %zu\n# after_s: %.17g\n", a->dt, n, a->after);
+  cli_nd_meta(o.f, &nd);
   if (!ext) {
     double amax, amax_all;
     vbi_study_max_abs(veh[0].a, n, a->dt, in.T, &amax, &amax_all);
@@ -223,41 +229,61 @@ static int run(const cli_command *c, void *va) {
               k + 1, aj[k] + 1, ax[k].offset, on, all, on / p->g);
     }
   }
-  fputs("t,x", o.f);
+  if (nd.on) { /* after the metadata, which stays in SI units */
+    /* each column over its reference: vehicles' y v a, contact forces,
+     * roads, then the bridge's y v a (twice with rolling masses) */
+    for (size_t col = 0; col < ncol; col++) {
+      double by;
+      if (col < 3 * V) by = col % 3 == 0 ? nd.x : col % 3 == 1 ? nd.v : nd.a;
+      else if (col < b0) by = col < 4 * V ? nd.f : nd.x;
+      else by = (col - b0) % 3 == 0 ? nd.x : (col - b0) % 3 == 1 ? nd.v : nd.a;
+      for (size_t k = 0; k < n; k++) buf[col * n + k] /= by;
+    }
+  }
+  char lab[64], name[80];
+  cli_nd_name(&nd, "t", name, sizeof name);
+  fputs(name, o.f);
+  cli_nd_name(&nd, "x", name, sizeof name);
+  fprintf(o.f, ",%s", name);
   static const char *vq[5] = {"yv", "vv", "av", "fc", "r"};
   for (size_t k = 0; k < V; k++)
     for (int q = 0; q < 3; q++) {
-      char lab[48];
       vehicle_label(lab, sizeof lab, vq[q], k, V);
-      fprintf(o.f, ",%s", lab);
+      cli_nd_name(&nd, lab, name, sizeof name);
+      fprintf(o.f, ",%s", name);
     }
   /* fc1..fck, then r1..rk: numbered even for one vehicle (the interface) */
   for (int q = 3; ext && q < 5; q++)
-    for (size_t k = 0; k < V; k++) fprintf(o.f, ",%s%zu", vq[q], k + 1);
+    for (size_t k = 0; k < V; k++) {
+      snprintf(lab, sizeof lab, "%s%zu", vq[q], k + 1);
+      cli_nd_name(&nd, lab, name, sizeof name);
+      fprintf(o.f, ",%s", name);
+    }
   for (size_t i = 0; i < np; i++) {
-    char lab[48];
     vbi_study_signal s = {VBI_SIGNAL_BRIDGE, a->at.v[i], VBI_QUANTITY_Y, 0};
     for (int q = 0; q < 3; q++) {
       s.quantity = (vbi_quantity)q;
       vbi_study_signal_name(&s, lab, sizeof lab);
-      fprintf(o.f, ",%s", lab);
+      cli_nd_name(&nd, lab, name, sizeof name);
+      fprintf(o.f, ",%s", name);
     }
   }
   for (size_t i = 0; a->rolling && i < np; i++) {
-    char lab[48];
     vbi_study_signal s = {VBI_SIGNAL_BRIDGE, a->at.v[i], VBI_QUANTITY_Y, 0};
     for (int q = 0; q < 3; q++) {
       s.quantity = (vbi_quantity)q;
       vbi_study_signal_name(&s, lab, sizeof lab);
       char *at = strchr(lab, '@');
-      fprintf(o.f, ",%.*s_force%s", (int)(at - lab), lab, at);
+      snprintf(name, sizeof name, "%.*s_force%s", (int)(at - lab), lab, at);
+      cli_nd_name(&nd, name, lab, sizeof lab);
+      fprintf(o.f, ",%s", lab);
     }
   }
   fputc('\n', o.f);
   double d0 = p->axles ? p->axles[0].offset : 0.0;
   for (size_t k = 0; k < n; k++) {
     double t = (double)k * a->dt;
-    fprintf(o.f, "%.17g,%.17g", t, p->v * t - d0 + 0.0);
+    fprintf(o.f, "%.17g,%.17g", t / nd.t, (p->v * t - d0 + 0.0) / nd.x);
     for (size_t col = 0; col < ncol; col++) fprintf(o.f, ",%.17g", buf[col * n + k]);
     fputc('\n', o.f);
   }
@@ -288,7 +314,8 @@ const cli_command cli_cmd_response = {
         "yvk,vvk,avk (yv,vv,av when there is one); then fc1..fck, the contact forces\n"
         "P + m a_v (N, what the decoupling leaves out of the bridge load), and r1..rk,\n"
         "the road under each wheel (m).  A set of moving forces alone has no vehicle\n"
-        "columns.",
+        "columns.  --dimensionless divides every column by the bridge's reference\n"
+        "(vbi groups) and names it with _nd: t_nd,x_nd,yv_nd,...,yb_nd@P,...",
     CLI_HANDLERS(args_t, response_options, init, check, run),
 };
 
