@@ -231,7 +231,8 @@ const cli_command cli_cmd_groups = {
         "frequency_ratio (one row when every axle has the same value, else one per\n"
         "axle: name_j), then the road's scaled amplitude.  Two models with the same\n"
         "groups, support, modes and damping law give the same dimensionless response\n"
-        "(--dimensionless on response, peaks, envelope); vbi similar makes one.",
+        "(the dimensionless option of response, peaks and envelope); vbi similar\n"
+        "makes one.",
     CLI_HANDLERS(args_t, groups_options, init, check_groups, run_groups),
 };
 
@@ -244,8 +245,8 @@ const cli_command cli_cmd_similar = {
         "velocities times sqrt(L), accelerations unchanged, forces times M, stiffnesses\n"
         "times M / L, damping coefficients times M / sqrt(L), EI times M L^2, mbar times\n"
         "M / L, frequencies over sqrt(L).  Every dimensionless group (vbi groups) is\n"
-        "the same, so the two give the same --dimensionless response; sample the\n"
-        "copy with --dt and --after times sqrt(L).  An axle set is written scaled to\n"
+        "the same, so the two give the same dimensionless response; sample the copy\n"
+        "with time steps and records sqrt(L) times longer.  An axle set is written to\n"
         "--axles-out, an iso or harmonics road as harmonics (n / L, amplitude x L) and\n"
         "a sampled one as samples to --profile-out; all files or none are written.",
     CLI_HANDLERS(args_t, similar_options, init, check_similar, run_similar),
