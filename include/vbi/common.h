@@ -23,7 +23,7 @@ extern "C" {
 #define VBI_VERSION_MAJOR 0
 #define VBI_VERSION_MINOR 2
 #define VBI_VERSION_PATCH 0
-#define VBI_VERSION "0.2.0"
+#define VBI_VERSION "0.3.0"
 #define VBI_VERSION_HEX ((VBI_VERSION_MAJOR << 16) | (VBI_VERSION_MINOR << 8) | VBI_VERSION_PATCH)
 
 /* The version of the library linked (VBI_VERSION is the headers'). */
