@@ -202,14 +202,16 @@ static int run(const cli_command *c, void *va) {
     rc = CLI_FAIL;
     goto done;
   }
-  if (coupled)
+  if (coupled) {
     fprintf(o.f, "# vbi %s coupled: coupled model%s, GSL odeiv2 rk8pd, tol %.3g\n", VBI_VERSION,
             a->rolling ? " with rolling masses (yb_force@P: the exact moving-force response)"
                        : (a->wheel ? " with two-mass vehicles (yv, vv, av: the body)" : ""),
             a->tol);
-  if (a->wheel) fprintf(o.f, "# wheel_mw_kg: %.17g\n# wheel_kw_N_m: %.17g\n# wheel_cw_N_s_m: %.17g\n", a->w.mw, a->w.kw, a->w.cw);
-  else
+    if (a->wheel)
+      fprintf(o.f, "# wheel_mw_kg: %.17g\n# wheel_kw_N_m: %.17g\n# wheel_cw_N_s_m: %.17g\n", a->w.mw, a->w.kw, a->w.cw);
+  } else {
     fprintf(o.f, "# vbi %s response: exact closed form, decoupled model\n", VBI_VERSION);
+  }
   cli_model_meta(o.f, &a->m, 1);
   fprintf(o.f, "# dt_s: %.17g\n# samples: %zu\n# after_s: %.17g\n", a->dt, n, a->after);
   cli_nd_meta(o.f, &nd);

@@ -7,6 +7,7 @@ check "coupled exit 0" [ "$RC" -eq 0 ]
 check "coupled: the columns of vbi response" [ "$(header "$OUT")" = "$(header "$TMP/exact.csv")" ]
 check "coupled: same samples" [ "$(rows "$OUT")" -eq "$(rows "$TMP/exact.csv")" ]
 check "coupled: solver in the metadata" grep -q '^# vbi .* coupled: coupled model, GSL odeiv2 rk8pd' "$OUT"
+check "coupled: one solver line, not the closed form's too" [ "$(grep -c '^# vbi ' "$OUT")" -eq 1 ]
 cp "$OUT" "$TMP/coupled.csv"
 run coupled --after 0.2 --modes 4 --dt 0.002
 _c() { [ "$RC" -eq 0 ] && [ "$(rows "$OUT")" -eq 1805 ]; }; check "coupled --after" _c
