@@ -243,7 +243,8 @@ typedef struct {
 } vbi_study_comparison;
 
 /* Compares samples x at strictly increasing times t (n >= 2) with the
- * exact signal sig of p at the same times, on 0 <= t <= T + after.  When
+ * exact signal sig of p at the same times, on the record: 0 <= t <= the
+ * last exit plus after (T + after for one vehicle).  When
  * the times are uniform, also the first K bridge frequencies read from
  * both (the refined reading).  VBI_EINVAL (bad_index set, or SIZE_MAX for
  * a bad argument) when a time lies outside the record or does not

@@ -36,7 +36,12 @@ int vbi_study_compare(const vbi_analytic_params *p, const vbi_study_signal *sig,
     return VBI_EINVAL;
   int st = vbi_analytic_params_check(p);
   if (st) return st;
-  double tend = p->bridge.L / p->v + after, slack = 1e-9 * tend;
+  /* the record: to the last exit plus after, which the solution must cover
+   * (on a rough road its vehicles are made for that long) */
+  double tend;
+  vbi_analytic_params q;
+  if ((st = vbi_study_record_end(p, after, &tend)) || (st = vbi_study_params_for(p, tend, &q))) return st;
+  double slack = 1e-9 * tend;
   for (size_t k = 0; k < n; k++)
     if (!(t[k] >= -slack && t[k] <= tend + slack) || !isfinite(x[k]) || (k && !(t[k] > t[k - 1]))) {
       r->bad_index = k;
@@ -45,7 +50,7 @@ int vbi_study_compare(const vbi_analytic_params *p, const vbi_study_signal *sig,
   double *e = vbi__malloc(n * sizeof *e);
   if (!e) return VBI_ENOMEM;
   vbi_analytic *s = NULL;
-  st = vbi_analytic_build(p, &s);
+  st = vbi_analytic_build(&q, &s);
   double xp = sig->P * p->bridge.L;
   for (size_t k = 0; !st && k < n; k++) {
     vbi_state v;

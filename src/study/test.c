@@ -283,6 +283,28 @@ static void test_records(void) {
            "a time that does not increase: refused, with its index");
   free(a);
   free(t);
+  {
+    /* on a rough road, past the crossing by more than T: the record the
+     * solution is made for must reach the end of the comparison */
+    vbi_analytic_params q = p;
+    vbi_profile *road = NULL;
+    double nh = 0.2, A = 0.005, ph = 0.3;
+    vbi_profile_harmonics(&nh, &A, &ph, 1, &road, NULL, 0);
+    q.profile = road;
+    double T = q.bridge.L / q.v, after = 2.5 * T, t_end;
+    vbi_study_record_end(&q, after, &t_end);
+    size_t m;
+    vbi_sample_count(t_end, 1e-2, VBI_SAMPLES_THROUGH, &m);
+    double *y = malloc(m * sizeof *y), *tt = malloc(m * sizeof *tt);
+    vbi_study_signal yv = {VBI_SIGNAL_VEHICLE, 0, VBI_QUANTITY_Y, 0};
+    int st = vbi_study_signal_record(&q, &yv, 1e-2, m, y);
+    for (size_t k = 0; k < m; k++) tt[k] = fmin((double)k * 1e-2, t_end);
+    th_check(!st && vbi_study_compare(&q, &yv, tt, y, m, after, 5, &cmp) == 0 && cmp.max_rel_error <= 1e-12,
+             "a rough road compared to 2.5 T after the exit: the record's own values (%.3g)", cmp.max_rel_error);
+    free(y);
+    free(tt);
+    vbi_profile_free(road);
+  }
   char why[300];
   vbi_study_config c;
   vbi_study_config_default(&c);
