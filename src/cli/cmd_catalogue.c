@@ -171,9 +171,12 @@ static int coupled_rows(const cli_command *c, const args_t *a, FILE *f) {
   return CLI_OK;
 }
 
+/* The speed parameters of a DAF case (its values and its history). */
+static const double alphas[] = {0.25, 0.5, 0.62, 1.0};
+enum { ALPHAS = sizeof alphas / sizeof alphas[0] };
+
 static int daf_rows(const cli_command *c, const args_t *a, FILE *f) {
-  static const double alphas[] = {0.25, 0.5, 0.62, 1.0};
-  for (size_t i = 0; i < sizeof alphas / sizeof alphas[0]; i++) {
+  for (size_t i = 0; i < ALPHAS; i++) {
     vbi_study_daf_row r;
     int st = vbi_study_daf(&a->m.p, a->cs->at, alphas[i], &r);
     if (st) return cli_status(c->name, st, "the DAF");
@@ -200,7 +203,9 @@ static int envelope_rows(const cli_command *c, const args_t *a, FILE *f) {
 /* The command that prints the case's history, for vbi compare. */
 static void history(FILE *f, const cat_case *cs) {
   if (cs->what == CASE_DAF) {
-    fprintf(f, "# history: vbi daf %s --at %g --alpha 0.25:1:0.25\n", cs->args, cs->at);
+    fprintf(f, "# history: vbi daf %s --at %g --alpha ", cs->args, cs->at);
+    for (size_t i = 0; i < ALPHAS; i++) fprintf(f, "%s%g", i ? "," : "", alphas[i]);
+    fputc('\n', f);
     return;
   }
   fprintf(f, "# history: vbi %s%s%s --at %g --after %g --dt %s\n", cs->what == CASE_COUPLED ? "coupled" : "response",

@@ -24,7 +24,8 @@ typedef struct {
 static const cli_option options[] = {
     CLI_OPT_INCLUDE(args_t, m, cli_bridge_options),
     CLI_OPT_GROUP("DAF"),
-    CLI_OPT_STRING(args_t, alpha, "alpha", "A:B:STEP", "speed parameters alpha = v / (2 f1 L) from A to B by STEP"),
+    CLI_OPT_STRING(args_t, alpha, "alpha", "A:B:STEP|a,b,c",
+                   "speed parameters alpha = v / (2 f1 L) from A to B by STEP, or a list"),
     CLI_OPT_DOUBLE(args_t, at, "at", "P", "the deck point as a fraction of L, in (0, 1)", CLI_RANGE(0, 1)),
     CLI_OPT_FLAG(args_t, abacus, "abacus",
                  "seed 002's design abacus instead: for each v/L = 0.2..1 1/s by 0.01, the largest one-mode DAF on "

@@ -13,7 +13,8 @@
 const cli_option cli_envelope_options[] = {
     CLI_OPT_INCLUDE(cli_envelope, m, cli_model_options),
     CLI_OPT_GROUP("Envelope"),
-    CLI_OPT_STRING(cli_envelope, speeds, "speeds", "A:B:STEP", "speeds from A to B by STEP, in --unit (required)", .def = ""),
+    CLI_OPT_STRING(cli_envelope, speeds, "speeds", "A:B:STEP|a,b,c",
+                   "speeds from A to B by STEP, or a list, in --unit (required)", .def = ""),
     CLI_OPT_STRING(cli_envelope, unit, "unit", "kmh|ms", "the unit of --speeds: km/h or m/s"),
     CLI_OPT_LIST(cli_envelope, at, "at", "P1,P2,...", "deck points as fractions of L (the extrema over them)",
                  CLI_RANGE(0, 1)),

@@ -14,7 +14,38 @@ void cli_paper_sensors(char *buf, size_t size) {
     k += (size_t)snprintf(buf + k, size - k, "%s %s %g", i ? "," : "", e->items[i].name, vbi_paper_sensor((vbi_bc)i));
 }
 
+/* a,b,c: a list of numbers (no ':' in s). */
+static int range_list(const char *cmd, const char *opt, const char *s, int positive, size_t max, double **v,
+                      size_t *n) {
+  size_t cap = 1;
+  for (const char *p = s; *p; p++) cap += *p == ',';
+  if (cap > max) return cli_error(cmd, "%s: '%.40s...' gives %zu values (at most %zu)", opt, s, cap, max);
+  double *x = malloc(cap * sizeof *x);
+  if (!x) return cli_fail(cmd, "out of memory (%zu values)", cap);
+  size_t k = 0;
+  for (const char *p = s;; k++) {
+    size_t len = strcspn(p, ",");
+    char item[128];
+    if (len == 0 || len >= sizeof item || (memcpy(item, p, len), item[len] = '\0', vbi_parse_double(item, &x[k])) ||
+        !isfinite(x[k])) {
+      free(x);
+      return cli_error(cmd, "%s: '%s' is not A:B:STEP or a comma-separated list of numbers", opt, s);
+    }
+    if (positive && !(x[k] > 0)) {
+      double bad = x[k];
+      free(x);
+      return cli_error(cmd, "%s: the values must be > 0 (got %g)", opt, bad);
+    }
+    if (!p[len]) break;
+    p += len + 1;
+  }
+  *v = x;
+  *n = k + 1;
+  return CLI_OK;
+}
+
 int cli_range(const char *cmd, const char *opt, const char *s, int positive, size_t max, double **v, size_t *n) {
+  if (!strchr(s, ':')) return range_list(cmd, opt, s, positive, max, v, n);
   double x[3];
   const char *p = s;
   for (int i = 0; i < 3; i++) {

@@ -33,7 +33,8 @@ void cli_paper_sensors(char *buf, size_t size);
               .def = CLI_STR(VBI_ODE_MAX_WORK_DEFAULT) " / modes (about a minute)")
 
 /* "A:B:STEP" given to option opt: A to B inclusive by STEP > 0 (B >= A; with
- * positive, A > 0), at most max values, into a malloc'd *v of *n.  CLI_OK,
+ * positive, A > 0), or a list "a,b,c" (with positive, each > 0), at most max
+ * values, into a malloc'd *v of *n.  CLI_OK,
  * or CLI_USAGE / CLI_FAIL after one line naming opt. */
 int cli_range(const char *cmd, const char *opt, const char *s, int positive, size_t max, double **v, size_t *n);
 

@@ -49,33 +49,6 @@ void cli_sweep_free(cli_sweep *w) {
   w->res = NULL;
 }
 
-/* A:B:STEP or a,b,c into a malloc'd list. */
-static int parse_values(const char *cmd, const char *s, double **out, size_t *n) {
-  const char *c1 = strchr(s, ':');
-  if (!c1) {
-    size_t cap = 1;
-    for (const char *p = s; *p; p++) cap += *p == ',';
-    if (cap > MAX_SCENARIOS) return cli_error(cmd, "--values: %zu scenarios (at most %d)", cap, MAX_SCENARIOS);
-    double *v = malloc(cap * sizeof *v);
-    if (!v) return cli_fail(cmd, "out of memory");
-    size_t k = 0;
-    for (const char *p = s;; k++) {
-      const char *c = strchr(p, ',');
-      size_t len = c ? (size_t)(c - p) : strlen(p);
-      char item[128];
-      if (len >= sizeof item || (memcpy(item, p, len), item[len] = '\0', vbi_parse_double(item, &v[k]))) {
-        free(v);
-        return cli_error(cmd, "--values: '%s' is not A:B:STEP or a comma-separated list of numbers", s);
-      }
-      if (!c) break;
-      p = c + 1;
-    }
-    *out = v;
-    *n = k + 1;
-    return CLI_OK;
-  }
-  return cli_range(cmd, "--values", s, 0, MAX_SCENARIOS, out, n);
-}
 
 int cli_sweep_check(const cli_command *c, cli_sweep *w) {
   int rc = cli_model_check(c, &w->m, 1);
@@ -105,7 +78,7 @@ int cli_sweep_check(const cli_command *c, cli_sweep *w) {
   if (w->use_bridge) w->cfg.sensor = sig.P; /* NaN for "bridge": the paper's */
   char why[600], mapped[700];
   if (vbi_study_config_why(&w->cfg, why, sizeof why)) return cli_why(c, why);
-  if ((rc = parse_values(c->name, w->values, &w->val, &w->n))) return rc;
+  if ((rc = cli_range(c->name, "--values", w->values, 0, MAX_SCENARIOS, &w->val, &w->n))) return rc;
   w->ps = malloc(w->n * sizeof *w->ps);
   w->res = malloc(w->n * sizeof *w->res);
   if (!w->ps || !w->res) return cli_fail(c->name, "--values: %zu scenarios do not fit in memory", w->n);

@@ -46,6 +46,14 @@ check "yang-yau-1997: the deck's peak between 1 and 1.5 times the static deflect
 # the DAF case: the published one-mode maximum
 _c() { awk -v d="$(value daf_one_mode_alpha_0.62 "$TMP/daf-ss.csv")" 'BEGIN { exit !(d > 1.7425 && d < 1.7435) }'; }
 check "daf-ss: one mode at alpha 0.62 = 1.743" _c
+# its history prints the case's values, at every alpha the case gives
+hist=$(sed -n 's/^# history: vbi //p' "$TMP/daf-ss.csv")
+# shellcheck disable=SC2086
+"$VBI" $hist > "$TMP/daf_hist.csv"
+_c() { awk -F, 'FNR == NR { if ($1 ~ /^daf_alpha_/) { want[substr($1, 11)] = $2; n++ } next }
+  !/^#/ && $1 != "alpha" { if ($1 in want) { m++; d = $4 - want[$1]; if (d * d > (1e-12 * want[$1])^2) bad = 1 } }
+  END { exit bad || n != 4 || m != n }' "$TMP/daf-ss.csv" "$TMP/daf_hist.csv"; }
+check "daf-ss: its history gives the case's DAF at each of its four alphas" _c
 
 usage_error "--case: unknown case 'nope'" catalogue --case nope
 summary cli-catalogue

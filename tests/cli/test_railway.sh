@@ -34,6 +34,8 @@ run envelope --train unit $B --speeds 100:300:100; grep -v '^#' "$OUT" > "$TMP/e
 _c() { [ "$RC" -eq 0 ] && [ "$(rows "$OUT")" -eq 3 ]; }; check "envelope: exit 0, 3 speeds" _c
 check "envelope: columns" [ "$(header "$OUT")" = "speed_m_s,speed_km_h,max_yb_m,max_ab_m_s2,static_yb_m,daf,t_yb_s,x_yb_m,t_ab_s,x_ab_m,x_static_m,exceeds_3_5,exceeds_5_0" ]
 run envelope --axles "$TMP/one.csv" $B --speeds 100:300:100; grep -v '^#' "$OUT" > "$TMP/e2"
+run envelope --train unit $B --speeds 100,200,300; grep -v '^#' "$OUT" > "$TMP/e3"
+_c() { [ "$RC" -eq 0 ] && [ -s "$TMP/e3" ] && cmp -s "$TMP/e1" "$TMP/e3"; }; check "envelope: --speeds as a list = as A:B:STEP" _c
 check "envelope: --train unit = a one-axle file" cmp -s "$TMP/e1" "$TMP/e2"
 # the static maximum of a unit load at midspan: L^3 / 48 EI
 check "envelope: static = L^3 / 48 EI" awk -F, 'NR == 2 { exit !(($5 - 8000 / 48e10) ^ 2 < (1e-15 * $5) ^ 2) }' "$TMP/e1"
