@@ -84,7 +84,12 @@ static int check_similar(const cli_command *c, void *va) {
                      vbi_profile_kind_name(pi.kind));
   if (!file && a->profile_out)
     return cli_error(c->name, "--profile-out: only with an iso, harmonics or samples --profile");
-  return CLI_OK;
+  const char *opt[3], *path[3];
+  size_t n = 0;
+  if (a->axles_out) opt[n] = "--axles-out", path[n++] = a->axles_out;
+  if (a->profile_out) opt[n] = "--profile-out", path[n++] = a->profile_out;
+  opt[n] = "-o", path[n++] = a->out;
+  return cli_out_distinct(c->name, n, opt, path);
 }
 
 /* A path as one shell word. */

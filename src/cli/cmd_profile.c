@@ -42,7 +42,11 @@ static int check(const cli_command *c, void *va) {
   args_t *a = va;
   const vbi_analytic_params *p = &a->m.p;
   if (!(p->approach >= 0)) return cli_error(c->name, "--approach: must be >= 0 (got %g)", p->approach);
-  if (a->psd && a->out && strcmp(a->psd, a->out) == 0) return cli_error(c->name, "--psd: the same file as -o");
+  if (a->psd) {
+    const char *opt[2] = {"-o", "--psd"}, *path[2] = {a->out, a->psd};
+    int rc = cli_out_distinct(c->name, 2, opt, path);
+    if (rc) return rc;
+  }
   double span = p->bridge.L + p->approach;
   int st = vbi_sample_count(span, a->dx, VBI_SAMPLES_THROUGH, &a->n);
   if (st || a->n > VBI_PROFILE_MAX_SAMPLES)
@@ -104,10 +108,8 @@ static int run(const cli_command *c, void *va) {
     rc = CLI_FAIL;
     goto done;
   }
-  fprintf(o.f, "# vbi %s profile: road profile r(x), m, positive up, x = 0 at the bridge's entry\n", VBI_VERSION);
-  meta(o.f, a);
-  fputs("x_m,r_m\n", o.f);
-  for (size_t k = 0; k < n; k++) fprintf(o.f, "%.17g,%.17g\n", (double)k * a->dx - a->m.p.approach, r[k]);
+  /* both files or neither: the PSD file is written and closed first, so
+   * that nothing reaches standard output unless it is good */
   if (psd) {
     double dn = 1.0 / ((double)n * a->dx);
     fprintf(q.f,
@@ -121,14 +123,20 @@ static int run(const cli_command *c, void *va) {
       double nu = (double)m * dn;
       fprintf(q.f, "%.17g,%.17g,%.17g\n", nu, psd[m], prof ? vbi_profile_target(prof, nu) : 0.0);
     }
+    if ((rc = cli_out_finish(c->name, &q))) { /* finish discarded it */
+      cli_out_discard(&o);
+      goto done;
+    }
   }
-  /* both files or neither */
-  rc = cli_out_finish(c->name, &o);
-  if (psd) {
-    if (rc) cli_out_discard(&q);
-    else if ((rc = cli_out_finish(c->name, &q))) cli_out_discard(&o);
+  fprintf(o.f, "# vbi %s profile: road profile r(x), m, positive up, x = 0 at the bridge's entry\n", VBI_VERSION);
+  meta(o.f, a);
+  fputs("x_m,r_m\n", o.f);
+  for (size_t k = 0; k < n; k++) fprintf(o.f, "%.17g,%.17g\n", (double)k * a->dx - a->m.p.approach, r[k]);
+  if ((rc = cli_out_finish(c->name, &o))) {
+    if (psd) cli_out_discard(&q);
+    goto done;
   }
-  if (!rc) rc = cli_out_commit(c->name, &o);
+  rc = cli_out_commit(c->name, &o);
   if (psd) {
     if (!rc) rc = cli_out_commit(c->name, &q);
     else cli_out_discard(&q);

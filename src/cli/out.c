@@ -174,6 +174,48 @@ static char *temp_name(const char *target) {
 
 int cli_out_open(const char *cmd, const char *path, cli_out *o) { return cli_out_open_as(cmd, "-o", path, o); }
 
+/* The file a path names, for comparing two outputs: the path's directory
+ * resolved and its base name (NULL when the directory does not resolve:
+ * the open reports that).  Standard output is "-". */
+static char *canonical(const char *path) {
+  if (!path || !strcmp(path, "-") || !strcmp(path, "/dev/stdout")) return strdup("-");
+  char *real = realpath(path, NULL);
+  if (real) return real;
+  const char *slash = strrchr(path, '/');
+  char *dir = slash ? strndup(path, (size_t)(slash - path) + (slash == path)) : strdup(".");
+  char *rdir = dir ? realpath(dir, NULL) : NULL;
+  free(dir);
+  if (!rdir) return NULL;
+  const char *base = slash ? slash + 1 : path;
+  size_t len = strlen(rdir) + strlen(base) + 2;
+  char *out = malloc(len);
+  if (out) snprintf(out, len, "%s/%s", rdir, base);
+  free(rdir);
+  return out;
+}
+
+int cli_out_distinct(const char *cmd, size_t n, const char *const opt[], const char *const path[]) {
+  int rc = CLI_OK;
+  char **c = calloc(n ? n : 1, sizeof *c);
+  if (!c) return cli_fail(cmd, "out of memory");
+  for (size_t i = 0; i < n; i++) {
+    c[i] = canonical(path[i]);
+    struct stat st;
+    /* a device (/dev/null) may take several outputs */
+    if (c[i] && strcmp(c[i], "-") && stat(c[i], &st) == 0 && !S_ISREG(st.st_mode)) {
+      free(c[i]);
+      c[i] = NULL;
+    }
+    for (size_t j = 0; !rc && c[i] && j < i; j++)
+      if (c[j] && !strcmp(c[i], c[j]))
+        rc = strcmp(c[i], "-") ? cli_error(cmd, "%s: the same file as %s (%s)", opt[i], opt[j], path[i])
+                               : cli_error(cmd, "%s: standard output already takes %s", opt[i], opt[j]);
+  }
+  for (size_t i = 0; i < n; i++) free(c[i]);
+  free(c);
+  return rc;
+}
+
 int cli_out_open_as(const char *cmd, const char *opt, const char *path, cli_out *o) {
   memset(o, 0, sizeof *o);
   o->slot = -1;

@@ -28,6 +28,11 @@ int cli_out_open_as(const char *cmd, const char *opt, const char *path, cli_out 
  * (after printing the error). */
 int cli_out_close(const char *cmd, cli_out *o, int ok);
 
+/* CLI_OK, or CLI_USAGE after one line naming opt[i], when the outputs
+ * path[i] given by options opt[i] (NULL or "-": standard output) would
+ * land in one file, or two on standard output; devices are exempt. */
+int cli_out_distinct(const char *cmd, size_t n, const char *const opt[], const char *const path[]);
+
 /* For sets of files written all or none (vbi tables): close keeping the
  * temporary file, then commit (rename) or discard each. */
 int cli_out_finish(const char *cmd, cli_out *o);

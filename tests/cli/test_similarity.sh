@@ -157,6 +157,9 @@ usage_error "--axles-out: required with --train" similar --scale-length 2 --trai
 usage_error "--axles-out: only with --axles or --train" similar --scale-length 2 --axles-out "$TMP/x.csv"
 usage_error "--profile-out: required with a iso profile" similar --scale-length 2 --profile iso:A
 usage_error "--profile-out: only with" similar --scale-length 2 --profile-out "$TMP/x.csv"
+usage_error "-o: the same file as --axles-out" similar --scale-length 2 --train A1 --axles-out "$TMP/x.csv" -o "$TMP/x.csv"
+usage_error "--profile-out: the same file as --axles-out" similar --scale-length 2 --train A1 --axles-out "$TMP/x.csv" --profile iso:A --profile-out "$TMP/./x.csv"
+usage_error "-o: standard output already takes --axles-out" similar --scale-length 2 --train A1 --axles-out -
 check "refusals: no file written" [ ! -e "$TMP/x.csv" ]
 run similar --scale-length 2 --train A1 --axles-out "$TMP/nodir/x.csv"
 _c() { [ "$RC" -ne 0 ] && [ ! -s "$OUT" ] && [ "$(wc -l <"$ERR")" -eq 1 ] && grep -q -- "--axles-out" "$ERR"; }
