@@ -76,4 +76,7 @@ double th_max_diff(const double *a, const double *b, size_t n) {
   return m;
 }
 
-double th_rel_gap(const double *a, const double *b, size_t n) { return th_max_diff(a, b, n) / th_max_abs(b, n); }
+double th_rel_gap(const double *a, const double *b, size_t n) {
+  double m = th_max_abs(b, n), d = th_max_diff(a, b, n);
+  return m > 0 ? d / m : d; /* a zero reference: the absolute gap */
+}

@@ -21,7 +21,8 @@ int th_small(double observed, double bound, const char *fmt, ...)
 /* max |a_i| and max |a_i - b_i| over n values (the gaps the tests bound). */
 double th_max_abs(const double *a, size_t n);
 double th_max_diff(const double *a, const double *b, size_t n);
-/* max |a_i - b_i| over max |b_i|: a's gap relative to the reference b. */
+/* max |a_i - b_i| over max |b_i|: a's gap relative to the reference b (the
+ * absolute gap when b is all zero). */
 double th_rel_gap(const double *a, const double *b, size_t n);
 
 /* Prints the summary and returns the process exit code (0 if all passed). */

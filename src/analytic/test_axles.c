@@ -17,12 +17,6 @@
 static double *dalloc(size_t n) { return calloc(n ? n : 1, sizeof(double)); }
 
 
-/* max |a - b| / max |b| */
-static double rel_gap(const double *a, const double *b, size_t n) {
-  double m = th_max_abs(b, n), d = th_max_diff(a, b, n);
-  return m > 0 ? d / m : d;
-}
-
 typedef struct {
   double *y, *v, *a;
 } rec;
@@ -103,14 +97,14 @@ static double oracle_gap(const vbi_analytic_params *p, double dt, size_t n, doub
   th_check(st == 0, "ode: status %d", st);
   double worst = 0;
   for (size_t k = 0; k < V && k < 2; k++) {
-    worst = fmax(worst, rel_gap(ve[k].y, vo[k].y, n));
-    worst = fmax(worst, rel_gap(ve[k].v, vo[k].v, n));
-    worst = fmax(worst, rel_gap(ve[k].a, vo[k].a, n));
+    worst = fmax(worst, th_rel_gap(ve[k].y, vo[k].y, n));
+    worst = fmax(worst, th_rel_gap(ve[k].v, vo[k].v, n));
+    worst = fmax(worst, th_rel_gap(ve[k].a, vo[k].a, n));
   }
   for (size_t k = 0; k < 2; k++) {
-    worst = fmax(worst, rel_gap(be[k].y, bo[k].y, n));
-    worst = fmax(worst, rel_gap(be[k].v, bo[k].v, n));
-    worst = fmax(worst, rel_gap(be[k].a, bo[k].a, n));
+    worst = fmax(worst, th_rel_gap(be[k].y, bo[k].y, n));
+    worst = fmax(worst, th_rel_gap(be[k].v, bo[k].v, n));
+    worst = fmax(worst, th_rel_gap(be[k].a, bo[k].a, n));
   }
   for (size_t k = 0; k < 2; k++) {
     rec_free(&ve[k]);
@@ -198,7 +192,7 @@ static void test_one_axle(void) {
   vbi_signal sva = sig(&va), svb = sig(&vb), sba = sig(&ba), sbb = sig(&bb);
   st = vbi_analytic_grid(a, dt, n, &sva, 1, &x, &sba) | vbi_analytic_grid(b, dt, n, &svb, 1, &x, &sbb);
   th_check(st == 0, "one axle: grids");
-  double g = fmax(rel_gap(va.y, vb.y, n), fmax(rel_gap(va.a, vb.a, n), rel_gap(ba.a, bb.a, n)));
+  double g = fmax(th_rel_gap(va.y, vb.y, n), fmax(th_rel_gap(va.a, vb.a, n), th_rel_gap(ba.a, bb.a, n)));
   th_small(g, 0, "one axle as a set = the single vehicle, bit for bit (gap %.3g)", g);
   rec_free(&va);
   rec_free(&vb);
@@ -241,7 +235,7 @@ static void test_superposition(void) {
       y1[i] += y2[i];
       a1[i] += a2[i];
     }
-    double gy = rel_gap(y, y1, n), ga = rel_gap(a, a1, n);
+    double gy = th_rel_gap(y, y1, n), ga = th_rel_gap(a, a1, n);
     th_small(gy, 1e-13, "superposition %s (%d modes): y gap %.3g", vbi_bc_name((vbi_bc)bc), p.modes, gy);
     /* accelerations of high modes carry the rounding of the absolute time
      * (omega_N t eps) */
@@ -311,7 +305,7 @@ static void test_consistency(void) {
     }
   }
   th_check(st == 0, "modal parts: status");
-  double gm = fmax(rel_gap(sum[0], v[0].a, n), fmax(rel_gap(sum[1], v[1].y, n), rel_gap(sum[2], b.a, n)));
+  double gm = fmax(th_rel_gap(sum[0], v[0].a, n), fmax(th_rel_gap(sum[1], v[1].y, n), th_rel_gap(sum[2], b.a, n)));
   th_small(gm, 1e-13, "modal parts sum to the grid (gap %.3g)", gm);
   th_check(vbi_analytic_grid_mode(s, p.modes + 1, dt, n, sp, 0, NULL, NULL) == VBI_EINVAL, "mode N+1 refused");
   for (int i = 0; i < 3; i++) free(sum[i]);
@@ -441,11 +435,11 @@ static void test_review(void) {
     opt.coupled = 0;
     opt.tol = 3e-13;
     if (!st) st = vbi_ode_solve_vehicles(&p, &opt, dt, NS, NULL, 1, &x, &oo);
-    double g = rel_gap(sum, ode, NS);
+    double g = th_rel_gap(sum, ode, NS);
     th_check(st == 0, "axles %s apart, 1000 modes: builds and evaluates (status %d)", c ? "1 um" : "exactly L", st);
     th_small(g, 1e-8, "axles %s apart: modes 1-6 of the 1000-mode solution vs the 6-mode ODE, gap %.3g",
              c ? "1 um" : "exactly L", g);
-    /* and the whole 6-mode solution, vehicles' and bridge's y, v, a */
+    /* and the whole 6-mode solution, the bridge's y, v, a (both axles are moving forces) */
     g = oracle_gap(&p, dt, NS, 3e-13);
     th_small(g, 1e-8, "axles %s apart: ODE gap %.3g", c ? "1 um" : "exactly L", g);
     free(part);
@@ -465,6 +459,10 @@ static void test_review(void) {
     vbi_peaks pk;
     int ps = vbi_analytic_peaks(s, &outs[i], 0, q.bridge.L / q.v, 1e-2, &pk);
     th_check(ps == 0 && pk.max >= pk.min, "slow crossing (610 s): peaks of %s found (status %d)", i ? "yb" : "av", ps);
+    /* quasi-static: the midspan's lowest is mv g L^3 / 48 EI, less the
+     * 3-mode series' missing 0.23 % (sum over odd n > 3 of 96 / (pi n)^4) */
+    double w = q.mv * q.g * pow(q.bridge.L, 3) / (48 * q.bridge.EI);
+    if (i) th_close(-pk.min, w * (1 + 1 / 81.0) * 96 / pow(M_PI, 4), 1e-4, 0, "slow crossing: yb's lowest is the static deflection");
   }
   vbi_analytic_free(s);
   /* a rough road: the vehicles up to the last exit + max(after, T), the bridge at any time */

@@ -404,9 +404,8 @@ static void test_load_road(void) {
   cli_road r = {.spec = "iso:E"};
   vbi_profile_info in;
   th_check(cli_road_load(&r, err, sizeof err) == CLI_OK && vbi_profile_get_info(r.p, &in) == 0 && in.cls == 'E' &&
-               in.seed == CLI_ISO_SEED && in.nmin == CLI_ISO_NMIN && in.nmax == CLI_ISO_NMAX &&
-               in.harmonics == CLI_ISO_HARMONICS,
-           "iso: the documented defaults");
+               in.seed == 1 && in.nmin == 0.01 && in.nmax == 10 && in.harmonics == 200,
+           "iso: the documented defaults (seed 1, 0.01 to 10 cycles/m, 200 harmonics)");
   cli_road_free(&r);
   r = (cli_road){.spec = "iso:B,harmonics=50,nmax=3,seed=42,nmin=0.1"};
   th_check(cli_road_load(&r, err, sizeof err) == CLI_OK && vbi_profile_get_info(r.p, &in) == 0 && in.cls == 'B' &&

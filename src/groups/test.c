@@ -52,15 +52,25 @@ static void test_reference(void) {
     if (!isnan(want[b].phi)) th_close(r.phi_peak, want[b].phi, 1e-13, 0, "%s: textbook max |Phi_1|", name);
     if (!isnan(want[b].where)) th_close(r.x_peak / p.bridge.L, want[b].where, 0, 1e-9, "%s: textbook x of the peak", name);
     th_close(r.m_B, p.bridge.mbar * m.A / (best * best), 1e-9, 0, "%s: m_B = mbar int Phi^2 / max Phi^2", name);
-    th_close(r.k_B, r.m_B * m.omega * m.omega, 1e-15, 0, "%s: k_B = m_B omega_B^2", name);
-    th_close(r.a_B * r.t_B * r.t_B, p.bridge.L, 1e-15, 0, "%s: a_B = L omega^2", name);
+    /* by hand: omega_1 = (beta_1 / L)^2 sqrt(EI / mbar), beta_1 = pi (ss) and
+     * 1.8751040687119611 (cf, published digits); k_B the modal stiffness at
+     * the peak: pi^4 EI / (2 L^3) for ss, beta_1^4 EI / (4 L^3) for cf */
+    double L = p.bridge.L, EI = p.bridge.EI, beta = p.bc == VBI_BC_SS ? M_PI : 1.8751040687119611;
+    if (p.bc == VBI_BC_SS || p.bc == VBI_BC_CF) {
+      double w = beta * beta / (L * L) * sqrt(EI / p.bridge.mbar), k = pow(beta, 4) * EI / ((p.bc == VBI_BC_SS ? 2 : 4) * L * L * L);
+      th_close(r.omega_B, w, 1e-14, 0, "%s: omega_B by hand", name);
+      th_close(r.k_B, k, 1e-13, 0, "%s: k_B by hand", name);
+      th_close(r.a_B, L * w * w, 1e-13, 0, "%s: a_B = L omega_B^2 by hand", name);
+      th_close(r.F_B, k * L, 1e-13, 0, "%s: F_B = k_B L by hand", name);
+    }
     if (p.bc == VBI_BC_SS) th_close(r.m_B, p.bridge.mbar * p.bridge.L / 2, 1e-14, 0, "ss: m_B = mbar L / 2");
+    if (p.bc == VBI_BC_CF) th_close(r.m_B, p.bridge.mbar * p.bridge.L / 4, 1e-13, 0, "cf: m_B = mbar L / 4");
   }
   /* the clamped-clamped mode normalised to int Phi^2 = L peaks at 1.5881 (Blevins' tables) */
   p.bc = VBI_BC_FF;
   vbi_groups_ref r;
   vbi_groups_reference(&p, &r);
-  th_close(r.phi_peak, 1.5881, 0, 1e-4, "ff: max |Phi_1| 1.5881 at midspan for a unit-mean-square mode");
+  th_close(r.phi_peak, 1.5881, 0, 0.5e-4, "ff: max |Phi_1| 1.5881 at midspan for a unit-mean-square mode");
   p.v = -1;
   th_check(vbi_groups_reference(&p, &r) == VBI_EINVAL, "invalid parameters refused");
   th_check(vbi_groups_reference(NULL, &r) == VBI_EINVAL, "NULL refused");
@@ -120,9 +130,8 @@ static void test_table1(void) {
     for (size_t i = 0; i < sizeof groups / sizeof groups[0]; i++)
       th_close(value(g, n, groups[i].name), groups[i].printed, 0, groups[i].digit / 2,
                "Table 1 %c: %s = %g as printed", "AB"[k], groups[i].name, groups[i].printed);
-    /* and the pitch group our vehicles do not have, from the printed I_c */
-    double I_c = k ? 3592350 : 1064400;
-    th_close(I_c / (sys[k].m_B * sys[k].L * sys[k].L), 0.0027, 0, 0.00005, "Table 1 %c: M_phi (by hand)", "AB"[k]);
+    /* (the pitch group M_phi = I_c / (m_B L^2) our vehicles do not have:
+     * 1064400 / (306000 36^2) = 0.002684, as printed 0.0027) */
     vbi_groups_free(g);
   }
   /* B's printed c_V and v are not A's scaled by sqrt(1.5) (73.48 kN s/m,
@@ -175,22 +184,19 @@ static int record_of(const vbi_analytic_params *p, double dt, size_t n, record *
   return st;
 }
 
-/* The largest gap over every signal of A's dimensionless record scaled
- * by fy, fv, fa against B's, relative to each signal's largest value. */
+/* The largest gap over every signal of A's record scaled by fy, fv, fa
+ * against B's, relative to each signal's largest value. */
 static double gap(const record *a, const record *b, double fy, double fv, double fa) {
-  double worst = 0;
-  for (int q = 0; q < 3; q++) {
+  double *scaled = malloc(a->n * sizeof *scaled), worst = scaled ? 0 : INFINITY;
+  for (int q = 0; scaled && q < 3; q++) {
     const double *xa = q == 0 ? a->y : q == 1 ? a->v : a->a, *xb = q == 0 ? b->y : q == 1 ? b->v : b->a;
     double f = q == 0 ? fy : q == 1 ? fv : fa;
     for (int k = 0; k < SIG; k++) {
-      double big = 0, d = 0;
-      for (size_t i = 0; i < a->n; i++) {
-        big = fmax(big, fabs(xb[k * a->n + i]));
-        d = fmax(d, fabs(f * xa[k * a->n + i] - xb[k * a->n + i]));
-      }
-      worst = fmax(worst, big > 0 ? d / big : d);
+      for (size_t i = 0; i < a->n; i++) scaled[i] = f * xa[k * a->n + i];
+      worst = fmax(worst, th_rel_gap(scaled, xb + k * a->n, a->n));
     }
   }
+  free(scaled);
   return worst;
 }
 
@@ -233,7 +239,7 @@ static void test_similarity(void) {
     th_check(!st, "%s: system A", name);
     vbi_group *ga = NULL;
     size_t nga = 0;
-    vbi_groups_list(&a, &ga, &nga);
+    th_check(!vbi_groups_list(&a, &ga, &nga) && nga > 20, "%s: A's groups (%zu)", name, nga);
     for (int s = 0; s < 2; s++) {
       double L = scales[s][0], M = scales[s][1], T = sqrt(L);
       vbi_groups_similar *sim = NULL;
@@ -266,17 +272,20 @@ static void test_similarity(void) {
       vbi_groups_list(pb, &gb, &ngb);
       /* (an ISO road's class and band are metadata: B's copy is harmonics) */
       int same = 1;
+      size_t compared = 0;
       double worst_group = 0;
       for (size_t i = 5; same && i < nga; i++) { /* past the five dimensional references */
         const vbi_group *x = find(gb, ngb, ga[i].name);
         if (!x) {
-          same = strstr("profile_roughness profile_nmin profile_nmax", ga[i].name) != NULL;
+          same = !strcmp(ga[i].name, "profile_roughness") || !strcmp(ga[i].name, "profile_nmin") ||
+                 !strcmp(ga[i].name, "profile_nmax");
           continue;
         }
+        compared++;
         double d = fabs(ga[i].value - x->value), big = fabs(ga[i].value);
         worst_group = fmax(worst_group, big > 0 ? d / big : d);
       }
-      th_check(same && worst_group < 1e-13, "%s x %g: every group of B equals A's (worst %.2e)", name, L, worst_group);
+      th_check(same && compared + 3 + 5 == nga && worst_group < 1e-13, "%s x %g: every group of B equals A's (worst %.2e)", name, L, worst_group);
       vbi_groups_free(gb);
       free(yb.y);
       vbi_groups_similar_free(sim);
@@ -354,10 +363,12 @@ static void test_bad(void) {
                  !strncmp(why, "scale_mass:", 11),
              "scale_mass %g refused, naming it", bad[i]);
   }
+  s = (vbi_groups_similar *)&a;
   th_check(vbi_groups_similar_make(&a, 1e300, 1, &s, why, sizeof why) == VBI_ERANGE && !s,
            "a scale that overflows the model: VBI_ERANGE (%s)", why);
   a.bridge.mbar = 0;
-  th_check(vbi_groups_similar_make(&a, 2, 1, &s, why, sizeof why) == VBI_EINVAL && !strncmp(why, "bridge.mbar", 11),
+  s = (vbi_groups_similar *)&a;
+  th_check(vbi_groups_similar_make(&a, 2, 1, &s, why, sizeof why) == VBI_EINVAL && !s && !strncmp(why, "bridge.mbar", 11),
            "a massless bridge: refused (%s)", why);
   vbi_group *g = (vbi_group *)&a;
   size_t n = 7;
@@ -368,9 +379,12 @@ static void test_bad(void) {
   th_check(!vbi_groups_list(&a, &g, &n) && find(g, n, "mass_ratio") && !find(g, n, "mass_ratio_1") &&
                find(g, n, "weight") && !find(g, n, "approach"),
            "the paper's vehicle: one row per group");
-  th_close(value(g, n, "alpha"), M_PI * value(g, n, "S_v"), 1e-15, 0, "alpha = pi S_v");
-  th_close(value(g, n, "frequency_ratio"), a.fv / (value(g, n, "omega_B") / (2 * M_PI)), 1e-14, 0,
-           "frequency ratio f_v / f_1");
+  /* by hand for the baseline (ff): beta_1 = 4.730040744862704 (published digits) */
+  double w1 = pow(4.730040744862704 / a.bridge.L, 2) * sqrt(a.bridge.EI / a.bridge.mbar), f1 = w1 / (2 * M_PI);
+  th_close(value(g, n, "S_v"), a.v / (w1 * a.bridge.L), 1e-13, 0, "S_v = v / (omega_1 L) by hand");
+  th_close(value(g, n, "alpha"), a.v / (2 * f1 * a.bridge.L), 1e-13, 0, "alpha = v / (2 f_1 L) by hand");
+  th_close(value(g, n, "frequency_ratio"), a.fv / f1, 1e-13, 0, "frequency ratio f_v / f_1 by hand");
+  th_close(value(g, n, "gravity"), a.g / (a.bridge.L * w1 * w1), 1e-13, 0, "gravity g / (L omega_1^2) by hand");
   vbi_groups_free(g);
 }
 

@@ -1,7 +1,7 @@
 /* Tests of the rolling (moving) mass of vbi_ode_options.rolling (Biggs):
  * a vanishing mass gives the moving force (the exact closed form); a sprung
- * mass whose spring stiffens converges to it, its gap falling as
- * (f_bridge / f_spring)^2; several masses on the span at once (the k x k
+ * mass whose spring stiffens converges to it, its gap falling about as
+ * (f_bridge / f_spring)^2 (a factor 50 from 300 to 3000 Hz); several masses on the span at once (the k x k
  * system); and the refusals. */
 #include <math.h>
 #include <stdio.h>
@@ -55,11 +55,11 @@ int main(void) {
   heavy.fv = 3000;
   int s2 = deck(&q, 0, dt, n, c);
   double g3000 = th_rel_gap(c, a, n);
-  th_check(!st && !s1 && !s2 && g300 < 1e-3 && g3000 < 2e-5 && g300 / g3000 > 20,
+  th_check(!st && !s1 && !s2 && g300 < 1e-3 && g3000 < 2e-5 && g300 / g3000 > 30,
            "sprung 300 Hz and 3000 Hz -> rolling: gaps %.2g and %.2g (falling with the stiffness)", g300, g3000);
   /* and the mass's inertia matters: 5 % from the moving force here */
   se = vbi_study_response_vehicles(&q, VBI_SOLVER_EXACT, NULL, dt, n, NULL, 1, &x, &bs);
-  th_check(!se && th_rel_gap(a, b, n) > 0.01, "the rolling mass differs from the moving force (%.3g)", th_rel_gap(a, b, n));
+  th_check(!se && th_rel_gap(a, b, n) > 0.04, "the rolling mass differs from the moving force (%.3g)", th_rel_gap(a, b, n));
 
   /* three masses on the span at once against their stiff sprung twins */
   vbi_axle three[3] = {{0, 100e3, 10e3, 3000, 0, 0.1, 0}, {4, 80e3, 8e3, 3000, 0, 0.1, 0}, {9, 120e3, 12e3, 3000, 0, 0.1, 0}};
@@ -71,7 +71,7 @@ int main(void) {
   double *a3 = calloc(n3, sizeof *a3), *b3 = calloc(n3, sizeof *b3);
   st = deck(&q, 1, dt, n3, a3);
   s1 = deck(&q, 0, dt, n3, b3);
-  th_check(!st && !s1 && th_rel_gap(b3, a3, n3) < 1e-4, "three rolling masses = three 3000 Hz sprung masses (gap %.2g)",
+  th_check(!st && !s1 && th_rel_gap(b3, a3, n3) < 2e-5, "three rolling masses = three 3000 Hz sprung masses (gap %.2g)",
            th_rel_gap(b3, a3, n3));
 
   /* refusals: inertia without coupling; a ramp (an impulse at each corner) */

@@ -188,17 +188,18 @@ static void test_envelope_dense(void) {
 static void test_frequency_rule(void) {
   vbi_analytic_params p = bridge20();
   /* ss: f_n = n^2 f_1; pick EI for f_1 */
+  /* by hand: the limit max(30, 1.5 f1, f3 = 9 f1) and the modes n^2 f1 at or below it */
   const struct {
-    double f1;
+    double f1, limit;
     int modes;
-  } cases[3] = {{2, 3}, {5, 3}, {25, 3}};
-  for (int k = 0; k < 3; k++) {
+  } cases[4] = {{2, 30, 3}, {5, 45, 3}, {25, 225, 3}, {0.9, 30, 5}};
+  for (int k = 0; k < 4; k++) {
     double w = 2 * M_PI * cases[k].f1, L = p.bridge.L;
     p.bridge.EI = w * w * p.bridge.mbar * pow(L / M_PI, 4);
     int modes;
     double f;
     int st = vbi_study_frequency_rule(&p, 50, &modes, &f);
-    double want = fmax(30, fmax(1.5 * cases[k].f1, 9 * cases[k].f1));
+    double want = cases[k].limit;
     th_check(!st && modes == cases[k].modes && fabs(f - want) < 1e-9 * want,
              "frequency rule, f1 = %g Hz: limit %.4g Hz, %d modes", cases[k].f1, f, modes);
   }

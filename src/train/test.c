@@ -24,9 +24,10 @@ static void test_hslm(void) {
     int st = vbi_train_hslm(k, ax, VBI_TRAIN_HSLM_AXLES_MAX, &n);
     int ok = !st && (int)n == want[k - 1].axles && fabs(ax[n - 1].offset - want[k - 1].span) < 1e-12 &&
              ax[0].offset == 0;
-    vbi_train_hslm_row r;
-    vbi_train_hslm_params(k, &r);
-    for (size_t j = 0; ok && j < n; j++) ok = ax[j].load == r.P && ax[j].mv == 0 && (!j || ax[j].offset > ax[j - 1].offset);
+    /* EN 1991-2 Table E.4's point forces, kN */
+    static const double P_kN[10] = {170, 200, 180, 190, 170, 180, 190, 190, 210, 210};
+    for (size_t j = 0; ok && j < n; j++)
+      ok = ax[j].load == 1e3 * P_kN[k - 1] && ax[j].mv == 0 && (!j || ax[j].offset > ax[j - 1].offset);
     /* symmetric: the gaps read the same from the back */
     for (size_t j = 0; ok && j + 1 < n; j++)
       ok = fabs((ax[j + 1].offset - ax[j].offset) - (ax[n - 1 - j].offset - ax[n - 2 - j].offset)) < 1e-12;
@@ -35,7 +36,8 @@ static void test_hslm(void) {
   }
   size_t n = 0;
   vbi_train_hslm(1, ax, 50, &n);
-  th_close(ax[n - 1].offset + VBI_TRAIN_HSLM_NOSE, 397.525, 0, 1e-12, "HSLM-A1: last axle 397.525 m behind the nose");
+  th_close(ax[n - 1].offset + 3.525, 397.525, 0, 1e-12, "HSLM-A1: last axle 397.525 m behind the nose (3.525 m ahead of the first)");
+  th_check(VBI_TRAIN_HSLM_NOSE == 3.525, "the nose 3.525 m ahead of the first axle");
   th_check(ax[6].offset - ax[5].offset == 11 && ax[8].offset - ax[6].offset == 18 && ax[7].offset - ax[6].offset == 2,
            "HSLM-A1: 11 m to the first articulated bogie, D = 18 m between bogies, d = 2 m");
   int k;
@@ -109,10 +111,13 @@ static void test_green(void) {
       worst = fmax(worst, fabs(g1 - gm) / gm);
       recip = fmax(recip, fabs(g1 - g2) / g1);
     }
-    /* the series' tail is ~ 1 / (3 N^3) of its sum */
-    th_small(worst, 1e-7, "%s: Green's function = the %d-mode series (rel %.2g)", vbi_bc_name((vbi_bc)bc), N, worst);
+    /* the series' tail is ~ 1 / (3 N^3) = 5e-9 of its sum for ss, a few
+     * times that with a clamped end (2.4e-8 seen for ff) */
+    th_small(worst, bc == VBI_BC_SS ? 1e-8 : 1e-7, "%s: Green's function = the %d-mode series (rel %.2g)",
+             vbi_bc_name((vbi_bc)bc), N, worst);
     /* fs is a cantilever less its prop: a difference that loses two digits */
-    th_small(recip, 1e-12, "%s: reciprocity g(x, xi) = g(xi, x) (rel %.2g)", vbi_bc_name((vbi_bc)bc), recip);
+    th_small(recip, bc == VBI_BC_FS ? 1e-12 : 1e-14, "%s: reciprocity g(x, xi) = g(xi, x) (rel %.2g)",
+             vbi_bc_name((vbi_bc)bc), recip);
   }
   th_check(vbi_train_green(VBI_BC_SS, &b, -1, 1, &g) == VBI_EINVAL && vbi_train_green(VBI_BC_SS, &b, 1, 21, &g) ==
                VBI_EINVAL,

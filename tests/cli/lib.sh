@@ -25,6 +25,8 @@ usage_error() {
 # header FILE: the first non-# line
 header() { grep -v '^#' "$1" | head -n 1; }
 rows() { grep -v '^#' "$1" | tail -n +2 | wc -l; }
+# value NAME FILE: the value of a quantity,value or name,value,... row
+value() { awk -F, -v q="$1" '!/^#/ && $1 == q { print $2 }' "$2"; }
 meta() { sed -n "s/^# $2: //p" "$1" | head -n 1; }
 
 summary() { echo "$1: $PASS passed, $FAIL failed"; [ "$FAIL" -eq 0 ]; }

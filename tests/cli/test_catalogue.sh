@@ -7,11 +7,9 @@ DOC=$(dirname "$0")/../../docs/benchmarks.md
 run catalogue
 check "list: header" [ "$(header "$OUT")" = "case,kind,source" ]
 check "list: 9 cases" [ "$(rows "$OUT")" -eq 9 ]
-check "list: kinds are decoupled-exact or coupled" awk -F, '!/^#/ && $1 != "case" && $2 != "decoupled-exact" && $2 != "coupled" { bad = 1 } END { exit bad }' "$OUT"
+check "list: kinds are decoupled-exact or coupled" awk -F, '!/^#/ && $1 != "case" { n++; if ($2 != "decoupled-exact" && $2 != "coupled") bad = 1 } END { exit bad || n != 9 }' "$OUT"
 cases=$(grep -v '^#' "$OUT" | tail -n +2 | cut -d, -f1)
 
-# value NAME FILE: the value of a quantity
-value() { awk -F, -v q="$1" '$1 == q { print $2 }' "$2"; }
 for c in $cases; do
   run catalogue --case "$c"; cp "$OUT" "$TMP/$c.csv"
   _c() { [ "$RC" -eq 0 ] && [ "$(header "$OUT")" = "quantity,value" ] && [ "$(meta "$OUT" case)" = "$c" ] &&
@@ -40,7 +38,7 @@ for c in yang-yau-1997 vbi2d-sprung; do
     'BEGIN { d = (a - b) / b; if (d < 0) d = -d; exit !(d < 0.01) }'; }
   check "$c: min yb@0.5 exact decoupled within 1 % of the coupled integration" _c
 done
-# Yang & Yau: above the static mv g L^3 / 48 EI (2.11 mm), below 1.5 times it
+# Yang & Yau: above the static mv g L^3 / 48 EI (2.20 mm), below 1.5 times it
 _c() { awk -v y="$(value min_yb@0.5_m "$TMP/yang-yau-1997.csv")" 'BEGIN { s = 5750 * 9.8 * 25^3 / (48 * 8.323e9); exit !(-y > s && -y < 1.5 * s) }'; }
 check "yang-yau-1997: the deck's peak between 1 and 1.5 times the static deflection" _c
 # the DAF case: the published one-mode maximum

@@ -15,9 +15,11 @@ refused() {
 # data FILE: the rows without the header and the # lines
 data() { grep -v '^#' "$1" | tail -n +2; }
 # maxdiff A B COL: the largest |difference| of column COL between two CSV files
+# (empty when either has no rows or a row is missing, which no bound passes)
 maxdiff() {
   paste -d, <(data "$1" | cut -d, -f"$3") <(data "$2" | cut -d, -f"$3") |
-    awk -F, '{ d = $1 - $2; if (d < 0) d = -d; if (d > m) m = d } END { printf "%.3g\n", m + 0 }'
+    awk -F, '$1 == "" || $2 == "" { bad = 1 } { n++; d = $1 - $2; if (d < 0) d = -d; if (d > m) m = d }
+      END { if (n && !bad) printf "%.3g\n", m + 0 }'
 }
 
 # ---- every kind of profile is written ----
@@ -70,7 +72,7 @@ run profile --profile "samples:$TMP/s.csv" --approach 2
 _c() { [ "$RC" -eq 0 ] && grep -q '^# profile_kind: samples' "$OUT" && [ "$(meta "$OUT" profile_samples)" = 3249 ]; }; check "samples: exit 0" _c
 check "samples: the same x" cmp -s <(data "$OUT" | cut -d, -f1) <(data "$TMP/s.csv" | cut -d, -f1)
 check "samples: through every sample within 1e-12 ($(maxdiff "$OUT" "$TMP/s.csv" 2))" \
-  awk -v d="$(maxdiff "$OUT" "$TMP/s.csv" 2)" 'BEGIN { exit !(d <= 1e-12) }'
+  awk -v d="$(maxdiff "$OUT" "$TMP/s.csv" 2)" 'BEGIN { exit !(d != "" && d <= 1e-12) }'
 printf 'r_m,x_m\n0,0\n0.001,1\n0,2\n-0.001,3\n' > "$TMP/swap.csv"
 run profile --profile "samples:$TMP/swap.csv" --L 3 --dx 1
 # the interpolant meets each sample to rounding (6e-20 where the sample is 0)
@@ -169,8 +171,12 @@ _c() { [ "$RC" -eq 0 ] && grep -q '^# damping: rayleigh' "$OUT" && \
   [ "$(meta "$OUT" rayleigh_xi1)" = 0.02 ] && grep -q '^# rayleigh_alpha_1_s: ' "$OUT" && ! grep -q '^# xi_b' "$OUT"; }; check "rayleigh: exit 0, targets and coefficients in the metadata" _c
 check "rayleigh: xi1 at f1 (mode 1) and xi2 at f2 (mode 3)" awk -v a="$(data "$OUT" | sed -n 1p | cut -d, -f6)" \
   -v b="$(data "$OUT" | sed -n 3p | cut -d, -f6)" 'BEGIN { d = a - 0.02; e = b - 0.035; exit !(d < 1e-12 && d > -1e-12 && e < 1e-12 && e > -1e-12) }'
-check "rayleigh: mode 2 below the line between the targets (convex in omega)" \
-  awk -v c="$(data "$OUT" | sed -n 2p | cut -d, -f6)" 'BEGIN { exit !(c < 0.035 && c > 0) }'
+# mode 2 by hand: xi(w) = alpha / (2 w) + beta w / 2 through the two targets
+_c() { awk -v c="$(data "$OUT" | sed -n 2p | cut -d, -f6)" -v f1="$f1" -v f3="$f3" -v f2="$(data "$OUT" | sed -n 2p | cut -d, -f5)" \
+  'BEGIN { pi = atan2(0, -1); w1 = 2 * pi * f1; w3 = 2 * pi * f3; w2 = 2 * pi * f2
+    beta = 2 * (0.035 * w3 - 0.02 * w1) / (w3 * w3 - w1 * w1); alpha = 2 * w1 * 0.02 - beta * w1 * w1
+    x = alpha / (2 * w2) + beta * w2 / 2; d = c - x; exit !(c != "" && d * d < (1e-12 * x)^2) }'; }
+check "rayleigh: mode 2 on alpha / 2w + beta w / 2 through the targets (1e-12)" _c
 refused "--rayleigh: only with --damping rayleigh" modes --rayleigh 5,0.02,60,0.03
 refused "--rayleigh: only with --damping rayleigh" modes --damping constant --rayleigh 5,0.02,60,0.03
 refused "--damping rayleigh: needs --rayleigh" modes --damping rayleigh

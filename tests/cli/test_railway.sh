@@ -22,11 +22,13 @@ check "unit: one 1 N force" [ "$(grep -v '^#' "$OUT" | tail -n 1)" = "0,1" ]
 # --train takes the same path as --axles: a built-in train equals its file
 "$VBI" train --name A2 > "$TMP/a2.csv"
 B="--bc ss --L 20 --EI 1e10 --mbar 15000 --damping constant --xi-b 0.02"
-run response --train A2 $B --v 60 --at 0.5 --dt 0.01; grep -v '^#' "$OUT" > "$TMP/r1"
-run response --train "$TMP/a2.csv" $B --v 60 --at 0.5 --dt 0.01; grep -v '^#' "$OUT" > "$TMP/r2"
-check "--train A2 = --train its axle file (bit for bit)" cmp -s "$TMP/r1" "$TMP/r2"
-run response --axles "$TMP/a2.csv" $B --v 60 --at 0.5 --dt 0.01; grep -v '^#' "$OUT" > "$TMP/r3"
-check "--train FILE = --axles FILE" cmp -s "$TMP/r1" "$TMP/r3"
+run response --train A2 $B --v 60 --at 0.5 --dt 0.01; rc1=$RC; grep -v '^#' "$OUT" > "$TMP/r1"
+run response --train "$TMP/a2.csv" $B --v 60 --at 0.5 --dt 0.01; rc2=$RC; grep -v '^#' "$OUT" > "$TMP/r2"
+_c() { [ "$rc1" -eq 0 ] && [ "$rc2" -eq 0 ] && [ "$(wc -l <"$TMP/r1")" -gt 100 ] && cmp -s "$TMP/r1" "$TMP/r2"; }
+check "--train A2 = --train its axle file (bit for bit)" _c
+run response --axles "$TMP/a2.csv" $B --v 60 --at 0.5 --dt 0.01; rc3=$RC; grep -v '^#' "$OUT" > "$TMP/r3"
+_c() { [ "$rc3" -eq 0 ] && cmp -s "$TMP/r1" "$TMP/r3"; }
+check "--train FILE = --axles FILE" _c
 
 # envelope: a train of one axle is the engine's single load
 printf 'offset_m,load_N\n0,1\n' > "$TMP/one.csv"
@@ -38,10 +40,13 @@ run envelope --train unit $B --speeds 100,200,300; grep -v '^#' "$OUT" > "$TMP/e
 _c() { [ "$RC" -eq 0 ] && [ -s "$TMP/e3" ] && cmp -s "$TMP/e1" "$TMP/e3"; }; check "envelope: --speeds as a list = as A:B:STEP" _c
 check "envelope: --train unit = a one-axle file" cmp -s "$TMP/e1" "$TMP/e2"
 # the static maximum of a unit load at midspan: L^3 / 48 EI
-check "envelope: static = L^3 / 48 EI" awk -F, 'NR == 2 { exit !(($5 - 8000 / 48e10) ^ 2 < (1e-15 * $5) ^ 2) }' "$TMP/e1"
+check "envelope: static = L^3 / 48 EI" awk -F, 'NR == 2 { n++; ok = ($5 - 8000 / 48e10) ^ 2 < (1e-15 * $5) ^ 2 } END { exit !(n == 1 && ok) }' "$TMP/e1"
 run envelope --train A1 $B --speeds 150:400:50
 check "envelope A1: the mode count from EN 1990 A2" [ "$(meta "$OUT" modes)" = "3" ]
-check "envelope A1: resonance speeds f_n D / i given" grep -q '^# resonance_speeds_mode_1_km_h: ' "$OUT"
+# f_1 = (pi / 2 L^2) sqrt(EI / mbar), D = 18 m: v_1 = 3.6 f_1 D km/h
+_c() { awk -v got="$(sed -n 's/^# resonance_speeds_mode_1_km_h: v_i = f_n D \/ i: //p' "$OUT" | cut -d' ' -f1)" \
+  'BEGIN { f = atan2(0, -1) / (2 * 400) * sqrt(1e10 / 15000); w = 3.6 * f * 18; exit !(got != "" && (got - w)^2 < (1e-5 * w)^2) }'; }
+check "envelope A1: resonance speed of mode 1 is 3.6 f_1 D km/h" _c
 check "envelope A1: km/h as given" [ "$(grep -v '^#' "$OUT" | sed -n 2p | cut -d, -f2)" = "150" ]
 check "envelope A1: exceeds_3_5 flags peaks above 3.5 m/s^2 (and 5.0)" awk -F, '!/^#/ && $1 != "speed_m_s" {
   if (($4 > 3.5) != $12 || ($4 > 5) != $13) bad = 1 } END { exit bad }' "$OUT"

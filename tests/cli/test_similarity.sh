@@ -6,8 +6,6 @@
 # and the refusals.
 . "$(dirname "$0")/lib.sh"
 
-# value NAME FILE: a group's value
-value() { awk -F, -v q="$1" '!/^#/ && $1 == q { print $2 }' "$2"; }
 # gap A B [F]: the largest over columns of max |F a - b| / max |b| (numeric columns, # lines skipped)
 gap() {
   awk -F, -v f="${3:-1}" 'function abs(x) { return x < 0 ? -x : x }
@@ -17,13 +15,23 @@ gap() {
     END { if (na != nb || nb < 2) { print "rows " na " vs " nb; exit }
       for (i = 1; i <= nc; i++) { r = big[i] > 0 ? D[i] / big[i] : D[i]; if (r > w) w = r } printf "%.3g\n", w }' "$1" "$2"
 }
+# cellgap A B: rows matched by their first cell; the largest relative gap of a numeric cell,
+# |a - b| / max(|a|, |b|) (empty when a row or a cell is missing)
+cellgap() {
+  awk -F, 'function abs(x) { return x < 0 ? -x : x }
+    /^#/ { next } FNR == NR { na++; rowa[$1] = $0; next }
+    { nb++; if (!($1 in rowa)) { bad = 1; next } split(rowa[$1], A, ","); if (length(A) != NF) bad = 1
+      for (i = 2; i <= NF; i++) { if ($i !~ /^-?[0-9]/) continue; s = abs($i) > abs(A[i]) ? abs($i) : abs(A[i])
+        d = abs($i - A[i]); r = s > 0 ? d / s : 0; if (r > w) w = r; n++ } }
+    END { if (!bad && na == nb && n > 0) printf "%.3g\n", w }' "$1" "$2"
+}
 below() { awk -v g="$1" -v b="$2" 'BEGIN { exit !(g != "" && g + 0 == g && g <= b) }'; }
 above() { awk -v g="$1" -v b="$2" 'BEGIN { exit !(g != "" && g + 0 == g && g > b) }'; }
 
 # ---- vbi groups ----
 run groups
-check "groups: exit 0, header name,value,definition" [ "$RC" -eq 0 ] 
-check "groups: header" [ "$(header "$OUT")" = "name,value,definition" ]
+check "groups: exit 0" [ "$RC" -eq 0 ]
+check "groups: header name,value,definition" [ "$(header "$OUT")" = "name,value,definition" ]
 _c() { awk -F, '!/^#/ && NF != 3 { bad = 1 } END { exit bad }' "$OUT"; }
 check "groups: three cells on every row (no comma in a definition)" _c
 for g in m_B L_B omega_B t_B k_B S_v alpha xi_b gravity d weight mass_ratio stiffness_ratio impedance_ratio xi_v frequency_ratio; do
@@ -87,14 +95,14 @@ for bc in ss ff fs cf; do
   # shellcheck disable=SC2086
   "$VBI" peaks $A --signal yv1,av2,yb@0.5,ab@0.3 --dimensionless > "$TMP/pa.csv"
   eval "\"$VBI\" peaks $B --signal yv1,av2,yb@0.5,ab@0.3 --dimensionless" > "$TMP/pb.csv"
-  g=$(gap "$TMP/pa.csv" "$TMP/pb.csv")
-  check "$bc: the same dimensionless peaks and their times tau (gap $g)" below "$g" 1e-12
+  g=$(cellgap "$TMP/pa.csv" "$TMP/pb.csv")
+  check "$bc: the same dimensionless peaks and their times tau, each to 1e-12 (gap $g)" below "$g" 1e-12
   # the groups of B are A's (the references aside)
   # shellcheck disable=SC2086
   "$VBI" groups $A | grep -v -E '^(#|m_B|L_B|omega_B|t_B|k_B|profile_roughness|profile_nmin|profile_nmax),' > "$TMP/ga.csv"
   eval "\"$VBI\" groups $B" | grep -v -E '^(#|m_B|L_B|omega_B|t_B|k_B),' > "$TMP/gb.csv"
-  g=$(cut -d, -f1,2 "$TMP/ga.csv" > "$TMP/ga2.csv"; cut -d, -f1,2 "$TMP/gb.csv" > "$TMP/gb2.csv"; gap "$TMP/ga2.csv" "$TMP/gb2.csv")
-  check "$bc: every group of B equals A's (gap $g)" below "$g" 1e-13
+  g=$(cellgap "$TMP/ga.csv" "$TMP/gb.csv")
+  check "$bc: every group of B equals A's, each to 1e-13 (gap $g)" below "$g" 1e-13
 done
 cp "$TMP/rb.csv" "$TMP/rb_cf.csv"
 
@@ -165,6 +173,7 @@ run similar --scale-length 2 --train A1 --axles-out "$TMP/nodir/x.csv"
 _c() { [ "$RC" -ne 0 ] && [ ! -s "$OUT" ] && [ "$(wc -l <"$ERR")" -eq 1 ] && grep -q -- "--axles-out" "$ERR"; }
 check "similar: an unwritable --axles-out: one line, no options printed" _c
 run similar --scale-length 2 --profile iso:A --profile-out "$TMP/road.csv" -o "$TMP/nodir/opts"
-check "similar: a failing -o leaves no road file behind" [ ! -e "$TMP/road.csv" ]
+_c() { [ "$RC" -eq 1 ] && grep -q -- "-o $TMP/nodir/opts" "$ERR" && [ ! -e "$TMP/road.csv" ]; }
+check "similar: a failing -o leaves no road file behind" _c
 
 summary similarity

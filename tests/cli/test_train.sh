@@ -44,7 +44,7 @@ texit=$(meta "$OUT" t_exit_s)
 check "train: record to the last exit + 1 s" awk -v n="$(rows "$OUT")" -v te="$texit" 'BEGIN { exit !(n == int((te + 1) / 1e-3) + 1 || n == int((te + 1) / 1e-3)) }'
 check "train: fc = P + m a_v for both vehicles" awk -F, '/^#/ || $1 == "t" { next }
   { d1 = $9 - (50000 + 5000 * $5); d2 = $10 - (40000 + 4000 * $8); if (d1 < 0) d1 = -d1; if (d2 < 0) d2 = -d2;
-    if (d1 > 1e-9 * 50000 || d2 > 1e-9 * 40000) bad++ } END { exit bad > 0 }' "$OUT"
+    n++; if (d1 > 1e-9 * 50000 || d2 > 1e-9 * 40000) bad++ } END { exit bad > 0 || n < 1000 }' "$OUT"
 # the road under vehicle 1 (axle 2, 3 m behind) is vbi profile at x = v t - 3
 "$VBI" profile --profile iso:C,seed=3 --approach 20.88 --dx 0.00894 > "$TMP/road.csv"
 check "train: r1 is the profile under the wheel" awk -F, '
@@ -58,10 +58,18 @@ check "train: metadata names both vehicles" bash -c "grep -q '^# vehicle_2: axle
 run response --axles "$TMP/forces.csv" --at 0.25,0.5
 check "forces: columns" [ "$(header "$OUT")" = "t,x,yb@0.25,vb@0.25,ab@0.25,yb@0.5,vb@0.5,ab@0.5" ]
 
-# coupled with the same set: close to the exact decoupled answer for light bodies
+# coupled with the same set
 run coupled --axles "$TMP/train.csv" --profile iso:C,seed=3 --approach 20 --after 1 --at 0.5 --modes 4
 check "coupled train: exit 0" [ "$RC" -eq 0 ]
 check "coupled train: same columns" [ "$(header "$OUT")" = "$(header "$TMP/train_out.csv")" ]
+# with light bodies (50 and 40 kg on the same loads) the coupled deck is the decoupled one to 1 %
+sed -e 's/^3,50000,5000,/3,50000,50,/' -e 's/^9,40000,4000,/9,40000,40,/' "$TMP/train.csv" > "$TMP/light.csv"
+"$VBI" coupled --axles "$TMP/light.csv" --profile iso:C,seed=3 --approach 20 --after 1 --at 0.5 --modes 4 > "$TMP/coupled_light.csv"
+"$VBI" response --axles "$TMP/light.csv" --profile iso:C,seed=3 --approach 20 --after 1 --at 0.5 --modes 4 > "$TMP/exact_light.csv"
+_c() { awk -F, 'FNR == NR { if (!/^#/ && $1 != "t") { n++; y[n] = $13 }; next } /^#/ || $1 == "t" { next }
+  { i++; d = $13 - y[i]; if (d < 0) d = -d; if (d > D) D = d; s = y[i] < 0 ? -y[i] : y[i]; if (s > S) S = s }
+  END { exit !(n > 1000 && i == n && S > 0 && D < 0.01 * S) }' "$TMP/exact_light.csv" "$TMP/coupled_light.csv"; }
+check "coupled train, light bodies: the deck within 1 % of the exact decoupled answer" _c
 
 # peaks and converge on a set
 run peaks --axles "$TMP/train.csv" --profile iso:C,seed=3 --approach 20 --signal yv1,av2,ab@0.5
@@ -71,10 +79,13 @@ check "converge on a set: 6 outputs" [ "$(rows "$OUT")" -eq 6 ]
 
 # damping laws reach the engine: a constant 5 % damps the free vibration faster than mass damping
 run response --axles "$TMP/forces.csv" --at 0.5 --after 2 --damping constant --xi-b 0.05
-tail -n 200 "$OUT" | awk -F, '{ v = $3 < 0 ? -$3 : $3; if (v > m) m = v } END { print m }' > "$TMP/c.txt"
+rc_c=$RC
+tail -n 200 "$OUT" | awk -F, '{ v = $3 < 0 ? -$3 : $3; if (v > m) m = v } END { print m + 0 }' > "$TMP/c.txt"
 run response --axles "$TMP/forces.csv" --at 0.5 --after 2
-tail -n 200 "$OUT" | awk -F, '{ v = $3 < 0 ? -$3 : $3; if (v > m) m = v } END { print m }' > "$TMP/m.txt"
-check "constant 5 % damping: smaller free vibration at the end than mass 1 %" awk -v c="$(cat "$TMP/c.txt")" -v m="$(cat "$TMP/m.txt")" 'BEGIN { exit !(c < 0.5 * m) }'
+rc_m=$RC
+tail -n 200 "$OUT" | awk -F, '{ v = $3 < 0 ? -$3 : $3; if (v > m) m = v } END { print m + 0 }' > "$TMP/m.txt"
+_c() { [ "$rc_c" -eq 0 ] && [ "$rc_m" -eq 0 ] && awk -v c="$(cat "$TMP/c.txt")" -v m="$(cat "$TMP/m.txt")" 'BEGIN { exit !(c > 0 && m > 0 && c < 0.5 * m) }'; }
+check "constant 5 % damping: smaller free vibration at the end than mass 1 %" _c
 
 # refusals: one line, exit 2, nothing written
 printf 'offset_m,load_N\n0,1e5\n5,1e5\n3,1e5\n' > "$TMP/unsorted.csv"
