@@ -333,7 +333,7 @@ static int build_road(vbi_analytic *S, size_t k) {
   size_t H = pi.harmonics;
   vbi__dd *f = vbi__malloc((H + 2) * sizeof *f);
   if (!f) return VBI_ENOMEM;
-  double t_end = S->info.t_exit + fmax(S->p.after, S->info.T);
+  double t_end = S->t_valid; /* the record this road is made for */
   for (int b = 0; b < nxb && !status; b++) {
     double t0 = tr->start[b + 1], xs = xb[b];
     double len = b + 1 < nxb ? tr->start[b + 2] - t0 : fmax(t_end - t0, S->info.T);

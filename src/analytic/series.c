@@ -19,21 +19,6 @@
 #define LOG_DROP (-600.0)
 #define LOG_DENORMAL (-700.0)
 
-size_t vbi__first_at_least(const double *a, size_t n, double t) {
-  size_t lo = 0, hi = n;
-  while (lo < hi) {
-    size_t mid = lo + (hi - lo) / 2;
-    if (a[mid] < t) lo = mid + 1;
-    else hi = mid;
-  }
-  return lo;
-}
-
-int vbi__cmp_double(const void *a, const void *b) {
-  double x = *(const double *)a, y = *(const double *)b;
-  return x < y ? -1 : (x > y);
-}
-
 void vbi__series_free(vbi__series *s) {
   if (!s) return;
   vbi__free(s->x);

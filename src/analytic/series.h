@@ -73,11 +73,6 @@ typedef struct {
 /* Poles r, conj r of a damped oscillator (omega rad/s, ratio xi < 1). */
 double complex vbi__pole(double omega, double xi);
 
-/* The first i < n with a[i] >= t (n when none): a sorted array's lower
- * bound; and the qsort comparator of doubles. */
-size_t vbi__first_at_least(const double *a, size_t n, double t);
-int vbi__cmp_double(const void *a, const void *b);
-
 void vbi__series_free(vbi__series *s);
 int vbi__series_push(vbi__series *s, const vbi__xterm *x);
 int vbi__series_push_c(vbi__series *s, const vbi__cterm *c);

@@ -50,15 +50,13 @@ static int run(const cli_command *c, void *va) {
           o.f);
     for (size_t i = 0; i < e->nv; i++) {
       const vbi_study_envelope_row *r = &rows[i];
-      if (nd.on) {
-        fprintf(o.f, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%d\n", r->v / nd.speed,
-                r->max_yb / nd.x, r->max_ab / nd.a, r->static_yb / nd.x, r->daf, r->t_yb / nd.t, r->x_yb / nd.x,
-                r->t_ab / nd.t, r->x_ab / nd.x, r->x_static / nd.x, r->max_ab > 3.5, r->max_ab > 5.0);
-        continue;
-      }
-      fprintf(o.f, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%d\n", r->v,
-              cli_envelope_kmh(e, i), r->max_yb, r->max_ab, r->static_yb, r->daf, r->t_yb, r->x_yb, r->t_ab, r->x_ab,
-              r->x_static, r->max_ab > 3.5, r->max_ab > 5.0);
+      /* one speed column when dimensionless (S_v), m/s and km/h otherwise;
+       * the divisors are 1 then */
+      if (nd.on) fprintf(o.f, "%.17g", r->v / nd.speed);
+      else fprintf(o.f, "%.17g,%.17g", r->v, cli_envelope_kmh(e, i));
+      fprintf(o.f, ",%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%d\n", r->max_yb / nd.x,
+              r->max_ab / nd.a, r->static_yb / nd.x, r->daf, r->t_yb / nd.t, r->x_yb / nd.x, r->t_ab / nd.t,
+              r->x_ab / nd.x, r->x_static / nd.x, r->max_ab > 3.5, r->max_ab > 5.0);
     }
     rc = cli_out_close(c->name, &o, 1);
   }

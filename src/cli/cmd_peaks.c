@@ -155,8 +155,7 @@ static int run_peaks(const cli_command *c, void *va) {
   for (size_t i = 0; i < a->nsig; i++) {
     char name[48];
     signal_label(&a->sig[i], in.vehicles, name, sizeof name);
-    vbi_quantity q = a->sig[i].quantity;
-    double by = q == VBI_QUANTITY_Y ? nd.x : q == VBI_QUANTITY_V ? nd.v : nd.a;
+    double by = cli_nd_of(&nd, a->sig[i].quantity);
     fprintf(o.f, "%s,%.17g,%.17g,%.17g,%.17g\n", name, pk[i].max / by, pk[i].t_max / nd.t, pk[i].min / by,
             pk[i].t_min / nd.t);
   }

@@ -100,17 +100,11 @@ static int check(const cli_command *c, void *va) {
     if (!vbi_profile_get_info(a->m.p.profile, &pi) && pi.h != 0)
       return cli_error(c->name, "--vehicle mass: not over a ramp or a step (a rigid mass takes an impulse at each corner)");
   }
-  vbi_analytic_info vi;
-  vbi_analytic_params_info(&a->m.p, &vi);
-  if (a->rolling && vi.vehicles == 0)
-    return cli_error(c->name, "--vehicle mass: the axle set has no masses (give an axle an mv_kg)");
-  for (size_t i = 0; i < a->at.n; i++) {
-    a->at.v[i] += 0.0; /* -0 is the point 0 */
-    for (size_t j = 0; j < i; j++)
-      if (a->at.v[j] == a->at.v[i]) return cli_error(c->name, "--at: the point %g is given twice", a->at.v[i]);
-  }
   vbi_analytic_info in;
   vbi_analytic_params_info(&a->m.p, &in);
+  if (a->rolling && in.vehicles == 0)
+    return cli_error(c->name, "--vehicle mass: the axle set has no masses (give an axle an mv_kg)");
+  if ((rc = cli_points_distinct(c->name, "--at", &a->at))) return rc;
   char why[400];
   if (vbi_study_record_why(in.t_exit + a->after, a->dt, ncols(a, &in), 0, &a->n, why, sizeof why)) {
     /* the record runs to the last exit plus --after */
@@ -236,9 +230,9 @@ static int run(const cli_command *c, void *va) {
      * roads, then the bridge's y v a (twice with rolling masses) */
     for (size_t col = 0; col < ncol; col++) {
       double by;
-      if (col < 3 * V) by = col % 3 == 0 ? nd.x : col % 3 == 1 ? nd.v : nd.a;
+      if (col < 3 * V) by = cli_nd_of(&nd, (vbi_quantity)(col % 3));
       else if (col < b0) by = col < 4 * V ? nd.f : nd.x;
-      else by = (col - b0) % 3 == 0 ? nd.x : (col - b0) % 3 == 1 ? nd.v : nd.a;
+      else by = cli_nd_of(&nd, (vbi_quantity)((col - b0) % 3));
       for (size_t k = 0; k < n; k++) buf[col * n + k] /= by;
     }
   }

@@ -40,7 +40,7 @@ static int run(const cli_command *c, void *va) {
   if (!rc && a->distributed) rc = cli_axles_distribute(&ax, why, sizeof why);
   if (rc) {
     cli_axles_free(&ax);
-    return rc == CLI_FAIL ? cli_fail(c->name, "%s", why) : cli_error(c->name, "%s", why);
+    return cli_loaded(c->name, rc, why);
   }
   cli_out o;
   rc = cli_out_open(c->name, a->out, &o);

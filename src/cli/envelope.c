@@ -56,9 +56,7 @@ int cli_envelope_check(const cli_command *c, cli_envelope *a) {
   int rc = cli_model_check(c, &a->m, 1);
   if (rc) return rc;
   if (a->span && a->at.v != a->at_default) return cli_error(c->name, "--span: not with --at (one or the other)");
-  for (size_t i = 0; i < a->at.n; i++)
-    for (size_t j = 0; j < i; j++)
-      if (a->at.v[j] == a->at.v[i]) return cli_error(c->name, "--at: the point %g is given twice", a->at.v[i]);
+  if ((rc = cli_points_distinct(c->name, "--at", &a->at))) return rc;
   vbi_analytic_params *p = &a->m.p;
   int st = vbi_study_frequency_rule(p, a->cap, &a->rule_modes, &a->f_lim);
   if (st == VBI_ERANGE)

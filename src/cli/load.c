@@ -67,6 +67,12 @@ static int columns(const char *opt, const char *path, const vbi_table *t, const 
   return CLI_OK;
 }
 
+int cli_loaded(const char *cmd, int rc, const char *msg) {
+  if (rc == CLI_FAIL) return cli_fail(cmd, "%s", msg);
+  if (rc) return cli_error(cmd, "%s", msg);
+  return CLI_OK;
+}
+
 /* ---- axle sets ---- */
 
 /* The columns of an axle file and the vbi_axle fields they fill (the

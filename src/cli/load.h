@@ -18,6 +18,10 @@
 #include "vbi/profile.h"
 #include "vbi/train.h"
 
+/* A load's status as the command's exit: CLI_OK, or msg printed as a usage
+ * error (CLI_USAGE) or a failure (CLI_FAIL, out of memory). */
+int cli_loaded(const char *cmd, int rc, const char *msg);
+
 /* ---- axle sets ---- */
 
 /* The columns of an axle file, in the order the help names them:

@@ -142,11 +142,7 @@ void cli_model_free(cli_model *m) {
 }
 
 /* A load's status: the message printed when it failed. */
-static int loaded(const cli_command *c, int rc, const char *msg) {
-  if (rc == CLI_FAIL) return cli_fail(c->name, "%s", msg);
-  if (rc) return cli_error(c->name, "%s", msg);
-  return CLI_OK;
-}
+static int loaded(const cli_command *c, int rc, const char *msg) { return cli_loaded(c->name, rc, msg); }
 
 int cli_model_road(const cli_command *c, cli_model *m, double lo, double hi) {
   char why[600];

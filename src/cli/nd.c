@@ -30,6 +30,10 @@ int cli_nd_make(const cli_command *c, const vbi_analytic_params *p, int on, cli_
   return CLI_OK;
 }
 
+double cli_nd_of(const cli_nd *nd, vbi_quantity q) {
+  return q == VBI_QUANTITY_Y ? nd->x : q == VBI_QUANTITY_V ? nd->v : nd->a;
+}
+
 void cli_nd_meta(FILE *f, const cli_nd *nd) {
   if (!nd->on) return;
   const vbi_groups_ref *r = &nd->ref;

@@ -25,6 +25,8 @@ typedef struct {
 
 /* Fills nd for valid parameters p; CLI_OK, or CLI_FAIL after the message. */
 int cli_nd_make(const cli_command *c, const vbi_analytic_params *p, int on, cli_nd *nd);
+/* The divisor of a displacement, velocity or acceleration. */
+double cli_nd_of(const cli_nd *nd, vbi_quantity q);
 /* "# ..." lines of the references (nothing when off). */
 void cli_nd_meta(FILE *f, const cli_nd *nd);
 /* A column name made dimensionless: _nd before an '@' ("yb@0.5" ->

@@ -14,6 +14,15 @@ void cli_paper_sensors(char *buf, size_t size) {
     k += (size_t)snprintf(buf + k, size - k, "%s %s %g", i ? "," : "", e->items[i].name, vbi_paper_sensor((vbi_bc)i));
 }
 
+int cli_points_distinct(const char *cmd, const char *opt, cli_list *l) {
+  for (size_t i = 0; i < l->n; i++) {
+    l->v[i] += 0.0; /* -0 is the point 0 */
+    for (size_t j = 0; j < i; j++)
+      if (l->v[j] == l->v[i]) return cli_error(cmd, "%s: the point %g is given twice", opt, l->v[i]);
+  }
+  return CLI_OK;
+}
+
 /* a,b,c: a list of numbers (no ':' in s). */
 static int range_list(const char *cmd, const char *opt, const char *s, int positive, size_t max, double **v,
                       size_t *n) {

@@ -32,6 +32,10 @@ void cli_paper_sensors(char *buf, size_t size);
   CLI_OPT_INT(T, m, "max-steps", "N", "step limit of the integrator over the record", CLI_ATLEAST(1), \
               .def = CLI_STR(VBI_ODE_MAX_WORK_DEFAULT) " / modes (about a minute)")
 
+/* Points of a list option opt (fractions of L): -0 made 0, a point given
+ * twice refused.  CLI_OK, or CLI_USAGE after one line naming opt. */
+int cli_points_distinct(const char *cmd, const char *opt, cli_list *l);
+
 /* "A:B:STEP" given to option opt: A to B inclusive by STEP > 0 (B >= A; with
  * positive, A > 0), or a list "a,b,c" (with positive, each > 0), at most max
  * values, into a malloc'd *v of *n.  CLI_OK,

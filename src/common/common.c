@@ -67,6 +67,21 @@ int vbi__why(char *buf, size_t size, int status, const char *fmt, ...) {
 
 int vbi__positive(double x) { return isfinite(x) && x > 0.0; }
 
+size_t vbi__first_at_least(const double *a, size_t n, double t) {
+  size_t lo = 0, hi = n;
+  while (lo < hi) {
+    size_t mid = lo + (hi - lo) / 2;
+    if (a[mid] < t) lo = mid + 1;
+    else hi = mid;
+  }
+  return lo;
+}
+
+int vbi__cmp_double(const void *a, const void *b) {
+  double x = *(const double *)a, y = *(const double *)b;
+  return x < y ? -1 : (x > y);
+}
+
 size_t vbi__mul(size_t n, size_t size) {
   if (size && n > (size_t)-1 / size) return 0;
   return n * size;

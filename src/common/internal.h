@@ -54,4 +54,9 @@ int vbi__why(char *buf, size_t size, int status, const char *fmt, ...)
 /* Finite and > 0. */
 int vbi__positive(double x);
 
+/* The first index i of a sorted array a[0..n-1] with a[i] >= t (n if none). */
+size_t vbi__first_at_least(const double *a, size_t n, double t);
+/* qsort's comparison of doubles, ascending. */
+int vbi__cmp_double(const void *a, const void *b);
+
 #endif

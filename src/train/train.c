@@ -74,11 +74,6 @@ int vbi_train_hslm(int k, vbi_axle *axles, size_t cap, size_t *n) {
   return VBI_SUCCESS;
 }
 
-static int cmp_d(const void *a, const void *b) {
-  double x = *(const double *)a, y = *(const double *)b;
-  return x < y ? -1 : (x > y);
-}
-
 static int cmp_offset(const void *a, const void *b) {
   double x = ((const vbi_axle *)a)->offset, y = ((const vbi_axle *)b)->offset;
   return x < y ? -1 : (x > y);
@@ -106,7 +101,7 @@ int vbi_train_spread(const vbi_axle *in, size_t n, double a, vbi_axle *out, size
 }
 
 static int bridge_ok(vbi_bc bc, const vbi_bridge *b) {
-  return b && (unsigned)bc < VBI_BC_COUNT && isfinite(b->L) && b->L > 0 && isfinite(b->EI) && b->EI > 0;
+  return b && vbi__enum_valid(vbi_bc_enum(), (int)bc) && vbi__positive(b->L) && vbi__positive(b->EI);
 }
 
 /* Cantilever fixed at 0, free at L: a unit load at xi. */
@@ -180,7 +175,7 @@ int vbi_train_static_max(vbi_bc bc, const vbi_bridge *b, const vbi_axle *axles, 
     bp[3 * j + 1] = axles[j].offset + x;
     bp[3 * j + 2] = axles[j].offset + L;
   }
-  qsort(bp, 3 * n, sizeof *bp, cmp_d);
+  qsort(bp, 3 * n, sizeof *bp, vbi__cmp_double);
   double best = 0, at = 0;
   /* the four interior samples u = -3/4, -1/4, 1/4, 3/4 of each interval fix
    * its cubic c0 + c1 u + c2 u^2 + c3 u^3; its stationary points and both
