@@ -158,27 +158,27 @@ int vbi__dd_expand_at(const vbi__dd *d, double T, double t0, int mode, vbi__seri
   return VBI_SUCCESS;
 }
 
-void vbi__cterm_eval4(const vbi__cterm *c, double t, double out[4]) {
+/* Derivative orders 0..K-1 (K <= 4) of a confluent term at t: the grid
+ * wants three, the peak bound four. */
+static void cterm_orders(const vbi__cterm *c, double t, int K, double *out) {
   t -= c->t0;
   double complex E = c->mu * (t - c->tau), sum[4] = {0, 0, 0, 0};
-  for (int k = 0; k < 4; k++) out[k] = 0.0;
+  for (int k = 0; k < K; k++) out[k] = 0.0;
   if (creal(E) < LOG_TINY) return;
   double ts = t / c->scale;
   for (int p = 0; p < c->m1; p++) {
     double complex poly = 0;
     for (int j = VBI__TAYLOR_TERMS - 1; j >= 0; j--) poly = poly * ts + c->h[p][j];
     for (int q = 0; q < p; q++) poly *= t;
-    for (int k = 0; k < 4; k++) sum[k] += poly * c->G[k][p];
+    for (int k = 0; k < K; k++) sum[k] += poly * c->G[k][p];
   }
   double complex f = c->pref * cexp(E);
-  for (int k = 0; k < 4; k++) out[k] = creal(f * sum[k]);
+  for (int k = 0; k < K; k++) out[k] = creal(f * sum[k]);
 }
 
-void vbi__cterm_eval3(const vbi__cterm *c, double t, double out[3]) {
-  double v[4];
-  vbi__cterm_eval4(c, t, v);
-  for (int k = 0; k < 3; k++) out[k] = v[k];
-}
+void vbi__cterm_eval4(const vbi__cterm *c, double t, double out[4]) { cterm_orders(c, t, 4, out); }
+
+void vbi__cterm_eval3(const vbi__cterm *c, double t, double out[3]) { cterm_orders(c, t, 3, out); }
 
 double vbi__cterm_eval(const vbi__cterm *c, double t, int k) {
   double v[3];

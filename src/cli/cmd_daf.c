@@ -34,10 +34,12 @@ static const cli_option options[] = {
     CLI_OPT_END,
 };
 
+static const char alpha_default[] = "0.05:2:0.05";
+
 static void init(void *va) {
   args_t *a = va;
   cli_model_init(&a->m);
-  a->alpha = "0.05:2:0.05";
+  a->alpha = alpha_default;
   a->at = 0.5;
 }
 
@@ -53,6 +55,8 @@ static int check(const cli_command *c, void *va) {
   int rc = cli_model_check(c, &a->m, 0);
   if (rc) return rc;
   if (!(a->at > 0 && a->at < 1)) return cli_error(c->name, "--at: the point must be inside the span, in (0, 1) (got %g)", a->at);
+  if (a->abacus && a->alpha != alpha_default) return cli_error(c->name, "--alpha: not with --abacus (it has its own grid)");
+  if (a->abacus && a->m.seen[VBI_FIELD_MODES]) return cli_error(c->name, "--modes: not with --abacus (mode 1 alone)");
   return cli_range(c->name, "--alpha", a->alpha, 1, ALPHAS_MAX, &a->alphas, &a->n);
 }
 

@@ -87,8 +87,10 @@ static int check(const cli_command *c, void *va) {
     return cli_error(c->name, "--vehicle: '%.40s' is not sprung or mass", a->vehicle);
   a->rolling = !strcmp(a->vehicle, "mass");
   if (a->wheel) {
-    char extra;
-    if (sscanf(a->wheel, "%lf,%lf,%lf%c", &a->w.mw, &a->w.kw, &a->w.cw, &extra) != 3 || !(a->w.mw > 0) ||
+    double w[3] = {0, 0, 0};
+    int ok = cli_numbers(a->wheel, 3, w);
+    a->w = (vbi_ode_wheel){w[0], w[1], w[2]};
+    if (!ok || !(a->w.mw > 0) ||
         !(a->w.kw > 0) || !(a->w.cw >= 0) || !isfinite(a->w.mw) || !isfinite(a->w.kw) || !isfinite(a->w.cw))
       return cli_error(c->name, "--wheel: '%.60s' is not MW,KW,CW (kg > 0, N/m > 0, N*s/m >= 0)", a->wheel);
     if (a->rolling) return cli_error(c->name, "--wheel: not with --vehicle mass (a rolling mass has no tyre)");

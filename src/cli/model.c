@@ -11,16 +11,9 @@
 /* --rayleigh f1,xi1,f2,xi2: four numbers (the library checks them). */
 static int parse_rayleigh(const char *v, void *dest, char *err, size_t size) {
   double x[4];
-  const char *p = v;
-  for (int i = 0; i < 4; i++) {
-    size_t len = strcspn(p, ",");
-    char item[128];
-    int last = p[len] == '\0';
-    if (len >= sizeof item || last != (i == 3) || (memcpy(item, p, len), item[len] = '\0', vbi_parse_double(item, &x[i]))) {
-      snprintf(err, size, "'%s' is not f1,xi1,f2,xi2 (four numbers: Hz, ratio, Hz, ratio)", v);
-      return CLI_USAGE;
-    }
-    p += len + 1;
+  if (!cli_numbers(v, 4, x)) {
+    snprintf(err, size, "'%s' is not f1,xi1,f2,xi2 (four numbers: Hz, ratio, Hz, ratio)", v);
+    return CLI_USAGE;
   }
   vbi_bridge *b = dest;
   b->f1 = x[0];

@@ -14,6 +14,21 @@ void cli_paper_sensors(char *buf, size_t size) {
     k += (size_t)snprintf(buf + k, size - k, "%s %s %g", i ? "," : "", e->items[i].name, vbi_paper_sensor((vbi_bc)i));
 }
 
+int cli_numbers(const char *s, size_t n, double *v) {
+  const char *p = s;
+  for (size_t i = 0; i < n; i++) {
+    size_t len = strcspn(p, ",");
+    char item[128];
+    int last = p[len] == '\0';
+    if (len == 0 || len >= sizeof item || last != (i + 1 == n)) return 0;
+    memcpy(item, p, len);
+    item[len] = '\0';
+    if (vbi_parse_double(item, &v[i])) return 0;
+    p += len + 1;
+  }
+  return 1;
+}
+
 int cli_points_distinct(const char *cmd, const char *opt, cli_list *l) {
   for (size_t i = 0; i < l->n; i++) {
     l->v[i] += 0.0; /* -0 is the point 0 */

@@ -32,6 +32,10 @@ void cli_paper_sensors(char *buf, size_t size);
   CLI_OPT_INT(T, m, "max-steps", "N", "step limit of the integrator over the record", CLI_ATLEAST(1), \
               .def = CLI_STR(VBI_ODE_MAX_WORK_DEFAULT) " / modes (about a minute)")
 
+/* s is exactly n comma-separated numbers of the number grammar
+ * (vbi_parse_double), into v: 1, else 0 (v then unspecified). */
+int cli_numbers(const char *s, size_t n, double *v);
+
 /* Points of a list option opt (fractions of L): -0 made 0, a point given
  * twice refused.  CLI_OK, or CLI_USAGE after one line naming opt. */
 int cli_points_distinct(const char *cmd, const char *opt, cli_list *l);

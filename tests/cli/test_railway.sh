@@ -87,6 +87,8 @@ _c() { paste -d, <(grep -v '^#' "$TMP/two.csv") <(grep -v '^#' "$OUT") | awk -F,
   { d = $6 - $14; if (d < 0) d = -d; if (d > dm) dm = d; m = $14 < 0 ? -$14 : $14; if (m > mm) mm = m } END { exit !(dm < 1e-4 * mm) }'; }
 check "coupled --wheel 0.1,8e6,0 = the body on kb kw / (kb + kw) (yb@0.5 to 1e-4)" _c
 usage_error "--wheel: 'x' is not MW,KW,CW" coupled --wheel x
+usage_error "--wheel: '0x10,1e5,0' is not MW,KW,CW" coupled --wheel 0x10,1e5,0
+usage_error "--wheel" coupled --wheel 100,1e6,0,5
 usage_error "--wheel: not with --vehicle mass" coupled --wheel 1,1e6,0 --vehicle mass
 
 # plot envelope: HSLM-A1..A10 by default, a PNG
@@ -122,6 +124,8 @@ printf 'offset_m,load_N\n0,1\n5,1\n3,1\n' > "$TMP/unsorted.csv"
 usage_error "--train $TMP/unsorted.csv:4:" envelope --train "$TMP/unsorted.csv" --speeds 100:200:10
 usage_error "--at: the point must be inside the span" daf --at 0
 usage_error "--alpha: the step must be > 0" daf --alpha 0.1:1:0
+usage_error "--alpha: not with --abacus" daf --abacus --alpha 0.5
+usage_error "--modes: not with --abacus" daf --abacus --modes 3
 usage_error "--speeds: the step must be > 0" plot envelope --speeds 100:200:0 -o "$TMP/x.png"
 check "plot envelope refused: no image" [ ! -e "$TMP/x.png" ]
 
