@@ -106,24 +106,7 @@ static void shell_word(FILE *f, const char *s) {
 static void axle_file(FILE *f, const vbi_analytic_params *b, double length, double mass) {
   fprintf(f, "# vbi %s similar: the axle set scaled by %.17g in length and %.17g in mass\n", VBI_VERSION, length,
           mass);
-  fputs("offset_m,load_N,mv_kg,fv_hz,kv_N_m,xi_v,cv_N_s_m\n", f);
-  for (size_t j = 0; j < b->naxles; j++) {
-    const vbi_axle *x = &b->axles[j];
-    fprintf(f, "%.17g,%.17g,", x->offset, x->load);
-    if (!(x->mv > 0)) {
-      fputs(",,,,\n", f);
-      continue;
-    }
-    fprintf(f, "%.17g,", x->mv);
-    if (x->fv != 0) fprintf(f, "%.17g", x->fv);
-    fputc(',', f);
-    if (x->kv != 0) fprintf(f, "%.17g", x->kv);
-    fputc(',', f);
-    if (x->xi_v != 0 || x->cv == 0) fprintf(f, "%.17g", x->xi_v);
-    fputc(',', f);
-    if (x->cv != 0) fprintf(f, "%.17g", x->cv);
-    fputc('\n', f);
-  }
+  cli_axles_write(f, b->axles, b->naxles);
 }
 
 /* B's road: its harmonics, or its samples (CLI_FAIL on out of memory). */

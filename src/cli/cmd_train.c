@@ -15,8 +15,7 @@ typedef struct {
 static const cli_option options[] = {
     CLI_OPT_STRING(args_t, name, "name", "A1..A10|unit",
                    "HSLM-A1..A10 (EN 1991-2 Annex E) or unit (one 1 N force) (required)", .def = ""),
-    CLI_OPT_FLAG(args_t, distributed, "distributed",
-                 "every load spread over three sleepers: 25/50/25 % at -0.6, 0, +0.6 m"),
+    CLI_OPT_DISTRIBUTED(args_t, distributed),
     CLI_OPT_OUTPUT(args_t, out),
     CLI_OPT_END,
 };
@@ -58,8 +57,7 @@ static int run(const cli_command *c, void *va) {
     }
     cli_axles_spread_meta(o.f, &ax);
     fprintf(o.f, "# axles: %zu\n# length_m: %.17g (first to last axle)\n", ax.n, ax.v[ax.n - 1].offset);
-    fputs("offset_m,load_N\n", o.f);
-    for (size_t j = 0; j < ax.n; j++) fprintf(o.f, "%.17g,%.17g\n", ax.v[j].offset, ax.v[j].load);
+    cli_axles_write(o.f, ax.v, ax.n);
     rc = cli_out_close(c->name, &o, 1);
   }
   cli_axles_free(&ax);

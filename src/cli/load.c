@@ -67,6 +67,33 @@ static int columns(const char *opt, const char *path, const vbi_table *t, const 
   return CLI_OK;
 }
 
+void cli_axles_write(FILE *f, const vbi_axle *v, size_t n) {
+  int sprung = 0;
+  for (size_t j = 0; j < n; j++) sprung |= v[j].mv > 0;
+  fputs(sprung ? "offset_m,load_N,mv_kg,fv_hz,kv_N_m,xi_v,cv_N_s_m\n" : "offset_m,load_N\n", f);
+  for (size_t j = 0; j < n; j++) {
+    const vbi_axle *x = &v[j];
+    fprintf(f, "%.17g,%.17g", x->offset, x->load);
+    if (!sprung) {
+      fputc('\n', f);
+      continue;
+    }
+    if (!(x->mv > 0)) {
+      fputs(",,,,,\n", f);
+      continue;
+    }
+    fprintf(f, ",%.17g,", x->mv);
+    if (x->fv != 0) fprintf(f, "%.17g", x->fv);
+    fputc(',', f);
+    if (x->kv != 0) fprintf(f, "%.17g", x->kv);
+    fputc(',', f);
+    if (x->xi_v != 0 || x->cv == 0) fprintf(f, "%.17g", x->xi_v);
+    fputc(',', f);
+    if (x->cv != 0) fprintf(f, "%.17g", x->cv);
+    fputc('\n', f);
+  }
+}
+
 int cli_loaded(const char *cmd, int rc, const char *msg) {
   if (rc == CLI_FAIL) return cli_fail(cmd, "%s", msg);
   if (rc) return cli_error(cmd, "%s", msg);

@@ -51,6 +51,16 @@ void cli_axles_free(cli_axles *a);
 /* --train SPEC: A1..A10 (HSLM-A of EN 1991-2) or unit (one 1 N force)
  * built in, anything else an axle file read as --axles reads it. */
 int cli_axles_train(cli_axles *a, const char *spec, char *err, size_t size);
+/* An axle set as an axle file reads it: offset_m,load_N, and the vehicle
+ * columns mv_kg,fv_hz,kv_N_m,xi_v,cv_N_s_m when an axle is sprung (empty
+ * cells where a value is not given). */
+void cli_axles_write(FILE *f, const vbi_axle *v, size_t n);
+
+/* --distributed, for the model options and vbi train alike. */
+#define CLI_OPT_DISTRIBUTED(T, m)                                                                          \
+  CLI_OPT_FLAG(T, m, "distributed",                                                                       \
+               "spread every moving force of the train over three sleepers: 25/50/25 % at -0.6, 0, +0.6 m")
+
 /* --distributed: every moving force spread over three sleepers (25/50/25 %
  * at -a, 0, +a, a = 0.6 m); refused for sprung axles. */
 int cli_axles_distribute(cli_axles *a, char *err, size_t size);

@@ -85,9 +85,7 @@ static const cli_option vehicle_options[] = {
                    "a train instead of the vehicle above: HSLM-A1..A10 of EN 1991-2 Annex E (moving forces), "
                    "unit (one 1 N force), or an axle file as --axles reads it",
                    .def = ""),
-    CLI_OPT_FLAG(M, distributed, "distributed",
-                 "spread every moving force of --train or --axles over three sleepers: 25/50/25 % at -0.6, 0, "
-                 "+0.6 m"),
+    CLI_OPT_DISTRIBUTED(M, distributed),
     CLI_OPT_DOUBLE(M, p.v, "v", "m/s", "speed", .field = "v", .seen = CLI_SEEN(M, seen[VBI_FIELD_V])),
     CLI_OPT_DOUBLE(M, p.g, "g", "m/s^2", "gravitational acceleration", .field = "g"),
     CLI_OPT_ENUM(M, p.contact, "contact-velocity", vbi_contact_enum,
