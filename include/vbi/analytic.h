@@ -86,6 +86,29 @@ typedef struct {
   double xi_v, cv; /* damping ratio in [0, 1) or damping (N s/m): at most one nonzero */
 } vbi_axle;
 
+/* Most tuned mass dampers on one deck. */
+#define VBI_TMDS_MAX 64
+
+/* A tuned mass damper (seed 002 eq. 75): a mass m_t on a spring k_t and a
+ * dashpot c_t hung from the deck at x_t.  With z its displacement (up,
+ * from its static equilibrium) and s = z - y_b(x_t) its stroke,
+ *   m_t z'' = -(k_t s + c_t s'),
+ * and the deck takes the force k_t s + c_t s' (up) at x_t.  Bridge modes
+ * and dampers together are a linear time-invariant system that is not
+ * classically damped: the build solves it by the eigenvectors of its
+ * first-order form (complex modes), exactly as before otherwise. */
+typedef struct {
+  double m;     /* m_t, kg (> 0) */
+  double f, k;  /* frequency sqrt(k_t / m_t) / 2 pi (Hz) or stiffness (N/m): one of them > 0 */
+  double xi, c; /* damping ratio c_t / (2 m_t w_t) in [0, 1) or damping (N s/m): at most one nonzero */
+  double x;     /* x_t, m from the left support, in [0, L] */
+} vbi_tmd;
+
+/* A damper resolved: k_t, c_t, w_t = sqrt(k_t / m_t) and xi_t. */
+typedef struct {
+  double m, k, c, omega, f, xi, x;
+} vbi_tmd_info;
+
 typedef struct {
   vbi_bc bc;
   int modes;         /* N, 1..VBI_MODES_MAX */
@@ -112,6 +135,10 @@ typedef struct {
    * last piece is made for that record; later times: VBI_EINVAL); the
    * bridge at any t >= 0. */
   double after;
+  /* Tuned mass dampers on the deck (ntmds of them, 0..VBI_TMDS_MAX), or
+   * NULL; read by vbi_analytic_build, which keeps a copy. */
+  const vbi_tmd *tmds;
+  size_t ntmds;
 } vbi_analytic_params;
 
 /* Derived quantities of a valid parameter set. */
@@ -124,6 +151,7 @@ typedef struct {
   size_t axles;    /* axles in the set (1 without one) */
   size_t vehicles; /* sprung axles */
   double t_exit;   /* the last axle's exit, d_last / v + T, s */
+  size_t tmds;     /* tuned mass dampers */
 } vbi_analytic_info;
 
 /* An axle of a valid parameter set, resolved. */
@@ -159,6 +187,29 @@ int vbi_analytic_params_info(const vbi_analytic_params *p, vbi_analytic_info *in
 int vbi_analytic_params_axle(const vbi_analytic_params *p, size_t j, vbi_axle_info *out);
 /* The axle index of vehicle k (0-based, < info.vehicles). */
 int vbi_analytic_params_vehicle_axle(const vbi_analytic_params *p, size_t k, size_t *axle);
+/* Damper j (0-based, < ntmds) of valid parameters, resolved. */
+int vbi_analytic_params_tmd(const vbi_analytic_params *p, size_t j, vbi_tmd_info *out);
+
+/* A mode of the bridge with its dampers: an eigenvalue lambda of the
+ * first-order system x' = A x of bridge modes 1..N and every damper (one
+ * of each complex pair, the one with Im lambda > 0; an overdamped pair
+ * gives two real eigenvalues, listed one by one). */
+typedef struct {
+  double re, im; /* lambda, 1/s */
+  double f;      /* |lambda| / 2 pi, Hz */
+  double xi;     /* -Re lambda / |lambda| (1 for a real eigenvalue) */
+} vbi_analytic_cmode;
+
+/* The system's modes of valid parameters, sorted by f: without dampers
+ * the bridge's own (lambda = -xi_n w_n + i w_dn), with them the
+ * eigenvalues of the first-order system (GSL's nonsymmetric eigensolver).
+ * Writes up to cap of them; *count receives the total (N + ntmds complex
+ * pairs, more when a pair is overdamped).  VBI_EINVAL for invalid
+ * parameters, VBI_ENOMEM, VBI_ENOCONV when the eigensolver fails or the
+ * eigenvectors are too close to parallel to separate the modes (a
+ * defective system: a damper tuned exactly onto a mode at its node with
+ * the mode's damping, for instance). */
+int vbi_analytic_system_modes(const vbi_analytic_params *p, vbi_analytic_cmode *out, size_t cap, size_t *count);
 
 /* The parameters a study may vary one at a time (vbi sweep, scenario
  * files), with the name users give them and the C field they set. */
@@ -223,6 +274,12 @@ int vbi_analytic_bridge_at(const vbi_analytic *s, double x, double t,
                            vbi_state *out);
 /* Axle j of s, resolved (as vbi_analytic_params_axle). */
 int vbi_analytic_get_axle(const vbi_analytic *s, size_t j, vbi_axle_info *out);
+/* Damper j of s, resolved (as vbi_analytic_params_tmd). */
+int vbi_analytic_get_tmd(const vbi_analytic *s, size_t j, vbi_tmd_info *out);
+/* Damper j (0-based, < info.tmds) at t >= 0: its displacement z (y, v, a:
+ * m, m/s, m/s^2) and its stroke s = z - y_b(x_t) (either may be NULL).
+ * The force it exerts on the deck is k_t s.y + c_t s.v. */
+int vbi_analytic_tmd_at(const vbi_analytic *s, size_t j, double t, vbi_state *z, vbi_state *stroke);
 /* The profile s was built with (its own copy), or NULL. */
 const vbi_profile *vbi_analytic_get_profile(const vbi_analytic *s);
 
@@ -255,6 +312,10 @@ int vbi_analytic_grid_vehicles(const vbi_analytic *s, double dt, size_t n, vbi_s
  * vehicles (zero on the bridge): the sum over m = 0..N is the grid. */
 int vbi_analytic_grid_mode(const vbi_analytic *s, int m, double dt, size_t n, vbi_signal *veh,
                            size_t npts, const double *x, vbi_signal *out);
+
+/* The grid of every damper, samples t_k = k dt, k < n: z and stroke are
+ * NULL or arrays of info.tmds signals (NULL pointers inside skipped). */
+int vbi_analytic_grid_tmds(const vbi_analytic *s, double dt, size_t n, vbi_signal *z, vbi_signal *stroke);
 
 /* An output of a solution: vehicle k, or the bridge at x, and a quantity. */
 typedef struct {

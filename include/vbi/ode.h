@@ -53,6 +53,9 @@ typedef struct {
   /* Optional modal coordinates at every sample (caller arrays of n * modes,
    * row k holding z_1..z_N at t_k; NULL when not wanted). */
   double *z, *zdot;
+  /* Optional histories of the parameters' tuned mass dampers: NULL or an
+   * array of ntmds signals (z_t, z_t', z_t''; NULL pointers skipped). */
+  vbi_signal *tmds;
   /* Step limit over the record (0: VBI_ODE_MAX_STEPS_DEFAULT(modes)); past
    * it the solve stops with VBI_EMAXITER.  Stiff sets (many modes, a light
    * bridge) need many steps: raise it, or loosen tol. */

@@ -23,13 +23,10 @@
 
 #include "internal.h"
 
-typedef struct {
-  double complex phi, kappa; /* coefficient, exponent (1/s) */
-  double tau;                /* origin after the entry, s */
-  vbi__tag tag;
-} piece;
+typedef vbi__piece piece;
+typedef vbi__bpiece bpiece;
 
-static int shape_pieces(const vbi_roots_mode *m, double v, double T, piece *pc) {
+int vbi__shape_pieces(const vbi_roots_mode *m, double v, double T, piece *pc) {
   double av = m->a * v;
   const vbi__tag ti = {1, 0, 0, 0}, tmi = {-1, 0, 0, 0}, tr = {0, 1, 0, 0}, tmr = {0, -1, 0, 0};
   if (m->shape.bc == VBI_BC_SS) {
@@ -45,7 +42,7 @@ static int shape_pieces(const vbi_roots_mode *m, double v, double T, piece *pc) 
   return 4;
 }
 
-static vbi__tag tag_add(vbi__tag a, vbi__tag b) {
+vbi__tag vbi__tag_add(vbi__tag a, vbi__tag b) {
   vbi__tag t = {(signed char)(a.ni + b.ni), (signed char)(a.nr + b.nr),
                 (unsigned char)(a.pole | b.pole), (unsigned char)(a.veh | b.veh)};
   return t;
@@ -61,7 +58,7 @@ static double complex free_coef(double complex r, double y, double yd) {
 /* The response on (t0, t0 + len] of (D - r)(D - conj r) y = sum of the nf
  * forcing terms f (in the local time t - t0; each gets the poles appended)
  * from the state (y, yd) at t0, appended to ser and merged. */
-static int osc_piece(double complex r, vbi__tag rtag, vbi__dd *f, size_t nf, double len, double t0,
+int vbi__osc_piece(double complex r, vbi__tag rtag, vbi__dd *f, size_t nf, double len, double t0,
                      double y, double yd, int mode, vbi__series *ser) {
   size_t need = 1;
   for (size_t i = 0; i < nf; i++) need += (size_t)f[i].nn + 2;
@@ -86,7 +83,7 @@ static int osc_piece(double complex r, vbi__tag rtag, vbi__dd *f, size_t nf, dou
   return vbi__series_shrink(ser); /* merged: most terms are gone */
 }
 
-static int state_at(const vbi__series *s, double t, double *y, double *yd) {
+int vbi__state_at(const vbi__series *s, double t, double *y, double *yd) {
   double v[3];
   vbi__series_eval3(s, t, v);
   *y = v[0];
@@ -94,7 +91,7 @@ static int state_at(const vbi__series *s, double t, double *y, double *yd) {
   return (isfinite(v[0]) && isfinite(v[1])) ? VBI_SUCCESS : VBI_ERANGE;
 }
 
-static int track_alloc(vbi__track *tr, size_t n) {
+int vbi__track_alloc(vbi__track *tr, size_t n) {
   tr->start = vbi__calloc(n, sizeof *tr->start);
   tr->ser = vbi__calloc(n, sizeof *tr->ser);
   if (!tr->start || !tr->ser) return VBI_ENOMEM;
@@ -103,20 +100,13 @@ static int track_alloc(vbi__track *tr, size_t n) {
   return VBI_SUCCESS;
 }
 
-static void track_free(vbi__track *tr) {
+void vbi__track_free(vbi__track *tr) {
   if (!tr) return;
   for (size_t p = 0; tr->ser && p < tr->n; p++) vbi__series_free(&tr->ser[p]);
   vbi__free(tr->ser);
   vbi__free(tr->start);
   memset(tr, 0, sizeof *tr);
 }
-
-/* The bridge forcing of one interval and mode, kept for the vehicles. */
-typedef struct {
-  double complex A2;  /* free vibration Re[A2 e^{r1 t'}] */
-  int nf;
-  vbi__dd f[4];       /* C e^{ell} e[kappa](t'), one per exponent */
-} bpiece;
 
 /* The breakpoint t was merged into: the first within tol below it. */
 static size_t index_of(const double *tb, size_t nb, double t, double tol) {
@@ -178,17 +168,17 @@ static int lean_piece(double complex r1, const piece *pc, int np, const double c
 
 /* Bridge mode n: its track and the forcing of every interval (bp[i] for
  * (tb[i], tb[i+1]]). */
-static int build_bridge(vbi_analytic *S, int n, const size_t *ent, const size_t *ext, bpiece *bp,
-                        double complex *ph, double *fd, double *fg) {
+int vbi__build_bridge(vbi_analytic *S, int n, const size_t *ent, const size_t *ext, bpiece *bp,
+                      double complex *ph, double *fd, double *fg, int track) {
   const vbi_roots_mode *m = &S->modes[n - 1];
   double T = S->info.T, v = S->p.v;
   double complex r1 = -m->xi * m->omega + I * m->omega_d, r2 = conj(r1);
   piece pc[4];
-  int np = shape_pieces(m, v, T, pc), status;
+  int np = vbi__shape_pieces(m, v, T, pc), status;
   double inv = -1.0 / (S->p.bridge.mbar * m->A);
   vbi__track *tr = &S->bridge[n - 1];
-  if ((status = track_alloc(tr, S->nb + 1))) return status;
-  for (size_t i = 0; i < S->nb; i++) tr->start[i + 1] = S->tb[i];
+  if (track && (status = vbi__track_alloc(tr, S->nb + 1))) return status;
+  for (size_t i = 0; track && i < S->nb; i++) tr->start[i + 1] = S->tb[i];
   double av = m->a * v;
   for (size_t j = 0; j < S->J; j++) ph[j] = cexp(-I * av * S->ax[j].t_entry);
   double complex G[4];
@@ -243,16 +233,18 @@ static int build_bridge(vbi_analytic *S, int n, const size_t *ent, const size_t 
       f->tag[0] = pc[k].tag;
     }
     b->A2 = free_coef(r1, y, yd);
+    if (!track) continue; /* the dampers' system solves it (tmd.c) */
     int done = 0;
     if ((status = lean_piece(r1, pc, np, G, b, len, t0, rot1 * conj(rot0), ed, &y, &yd, n, &tr->ser[i + 1], &done)))
       return status;
     if (done) continue;
     vbi__dd f[4];
     memcpy(f, b->f, sizeof f);
-    if ((status = osc_piece(r1, TPOLE, f, (size_t)np, len, t0, y, yd, n, &tr->ser[i + 1]))) return status;
-    if ((status = state_at(&tr->ser[i + 1], S->tb[i + 1], &y, &yd))) return status;
+    if ((status = vbi__osc_piece(r1, TPOLE, f, (size_t)np, len, t0, y, yd, n, &tr->ser[i + 1]))) return status;
+    if ((status = vbi__state_at(&tr->ser[i + 1], S->tb[i + 1], &y, &yd))) return status;
   }
-  return osc_piece(r1, TPOLE, NULL, 0, 0, S->tb[S->nb - 1], y, yd, n, &tr->ser[S->nb]);
+  if (!track) return VBI_SUCCESS;
+  return vbi__osc_piece(r1, TPOLE, NULL, 0, 0, S->tb[S->nb - 1], y, yd, n, &tr->ser[S->nb]);
 }
 
 /* Vehicle k's response to mode n, from the bridge forcing bp. */
@@ -267,10 +259,10 @@ static int build_vehicle_mode(vbi_analytic *S, size_t k, int n, const size_t *en
   double wv2 = a->omega_v * a->omega_v, damp = 2.0 * a->xi_v * a->omega_v;
   int total = S->p.contact == VBI_CONTACT_TOTAL, status;
   piece pc[4];
-  int np = shape_pieces(m, S->p.v, T, pc);
+  int np = vbi__shape_pieces(m, S->p.v, T, pc);
   vbi__track *tr = &S->vmode[k * (size_t)S->N + (size_t)(n - 1)];
   size_t e = ent[j], x = ext[j];
-  if ((status = track_alloc(tr, x - e + 2))) return status;
+  if ((status = vbi__track_alloc(tr, x - e + 2))) return status;
   for (size_t i = e; i <= x; i++) tr->start[i - e + 1] = S->tb[i];
   double y = 0, yd = 0;
   vbi__dd f[4 + 2 * 4 * 4];
@@ -283,21 +275,21 @@ static int build_vehicle_mode(vbi_analytic *S, size_t k, int n, const size_t *en
       double complex ellq = kq * (t0 - a->t_entry - pc[q].tau);
       /* free vibration of the bridge times the shape piece */
       f[nf++] = (vbi__dd){b->A2 * pc[q].phi * (wv2 + damp * (r1 + kt)), ellq, 1, {r1 + kq},
-                          {tag_add(TPOLE, pc[q].tag)}};
+                          {vbi__tag_add(TPOLE, pc[q].tag)}};
       for (int c = 0; c < b->nf; c++) {
         const vbi__dd *bf = &b->f[c];
         double complex c0 = bf->c * pc[q].phi, ell = bf->ell + ellq;
-        vbi__tag tk = tag_add(bf->tag[0], pc[q].tag), tp = tag_add(TPOLE, pc[q].tag);
+        vbi__tag tk = vbi__tag_add(bf->tag[0], pc[q].tag), tp = vbi__tag_add(TPOLE, pc[q].tag);
         /* w^2 u + damp (Phi z' [+ v Phi' z]), D e[k, r1, r2] = r2 e[k, r1, r2] + e[k, r1] */
         f[nf++] = (vbi__dd){c0 * (wv2 + damp * (r2 + kt)), ell, 3, {bf->node[0] + kq, r1 + kq, r2 + kq},
                             {tk, tp, tp}};
         f[nf++] = (vbi__dd){c0 * damp, ell, 2, {bf->node[0] + kq, r1 + kq}, {tk, tp}};
       }
     }
-    if ((status = osc_piece(rv, TVEH, f, nf, len, t0, y, yd, n, &tr->ser[i - e + 1]))) return status;
-    if ((status = state_at(&tr->ser[i - e + 1], S->tb[i + 1], &y, &yd))) return status;
+    if ((status = vbi__osc_piece(rv, TVEH, f, nf, len, t0, y, yd, n, &tr->ser[i - e + 1]))) return status;
+    if ((status = vbi__state_at(&tr->ser[i - e + 1], S->tb[i + 1], &y, &yd))) return status;
   }
-  return osc_piece(rv, TVEH, NULL, 0, 0, S->tb[x], y, yd, n, &tr->ser[x - e + 1]);
+  return vbi__osc_piece(rv, TVEH, NULL, 0, 0, S->tb[x], y, yd, n, &tr->ser[x - e + 1]);
 }
 
 /* Vehicle k's response to the road: at rest at r(-approach) until its
@@ -305,7 +297,7 @@ static int build_vehicle_mode(vbi_analytic *S, size_t k, int n, const size_t *en
 static int build_road(vbi_analytic *S, size_t k) {
   vbi__track *tr = &S->road[k];
   int status;
-  if (!S->prof) return track_alloc(tr, 1);
+  if (!S->prof) return vbi__track_alloc(tr, 1);
   const vbi_axle_info *a = &S->ax[S->veh_axle[k]];
   vbi_profile_info pi;
   if ((status = vbi_profile_get_info(S->prof, &pi))) return status;
@@ -321,7 +313,7 @@ static int build_road(vbi_analytic *S, size_t k) {
     if (pi.x1 > x0) xb[nxb++] = pi.x1;
     if (!step && pi.x2 > x0) xb[nxb++] = pi.x2;
   }
-  if ((status = track_alloc(tr, (size_t)nxb + 1))) return status;
+  if ((status = vbi__track_alloc(tr, (size_t)nxb + 1))) return status;
   for (int b = 0; b < nxb; b++) tr->start[b + 1] = a->t_start + (xb[b] - x0) / v;
   double r[3];
   if ((status = vbi_profile_eval(S->prof, x0, r))) return status;
@@ -356,8 +348,8 @@ static int build_road(vbi_analytic *S, size_t k) {
     f[nf++] = (vbi__dd){wv2 * alpha + damp * v * slope, 0, 1, {0}, {TNONE}};
     f[nf++] = (vbi__dd){wv2 * v * slope, 0, 2, {0, 0}, {TNONE, TNONE}};
     if (b > 0 && step && xs == pi.x1) yd += damp * pi.h; /* the damper's delta */
-    status = osc_piece(rv, TVEH, f, nf, len, t0, y, yd, 0, &tr->ser[b + 1]);
-    if (!status && b + 1 < nxb) status = state_at(&tr->ser[b + 1], tr->start[b + 2], &y, &yd);
+    status = vbi__osc_piece(rv, TVEH, f, nf, len, t0, y, yd, 0, &tr->ser[b + 1]);
+    if (!status && b + 1 < nxb) status = vbi__state_at(&tr->ser[b + 1], tr->start[b + 2], &y, &yd);
   }
   vbi__free(f);
   return status;
@@ -379,6 +371,19 @@ static int setup(vbi_analytic *S, const vbi_analytic_params *p) {
     int status = vbi_profile_copy(p->profile, &S->prof);
     if (status) return status;
     S->p.profile = S->prof;
+  }
+  S->NT = p->tmds ? p->ntmds : 0;
+  if (S->NT) {
+    S->tmds = vbi__malloc(S->NT * sizeof *S->tmds);
+    S->ti = vbi__malloc(S->NT * sizeof *S->ti);
+    S->tmd = vbi__calloc(S->NT, sizeof *S->tmd);
+    if (!S->tmds || !S->ti || !S->tmd) return VBI_ENOMEM;
+    memcpy(S->tmds, p->tmds, S->NT * sizeof *S->tmds);
+    S->p.tmds = S->tmds;
+    for (size_t j = 0; j < S->NT; j++) vbi__tmd_resolve(&S->tmds[j], &S->ti[j]);
+  } else {
+    S->p.tmds = NULL;
+    S->p.ntmds = 0;
   }
   S->modes = vbi__calloc((size_t)S->N, sizeof *S->modes);
   S->ax = vbi__calloc(S->J, sizeof *S->ax);
@@ -424,7 +429,7 @@ int vbi_analytic_build(const vbi_analytic_params *p, vbi_analytic **out) {
   if (!status) {
     ent = vbi__malloc(S->J * sizeof *ent);
     ext = vbi__malloc(S->J * sizeof *ext);
-    bp = vbi__calloc(S->nb, sizeof *bp);
+    bp = vbi__calloc(S->nb * (S->NT ? (size_t)S->N : 1), sizeof *bp);
     ph = vbi__malloc(S->J * sizeof *ph);
     fdg = vbi__malloc(2 * S->J * sizeof *fdg);
     if (!ent || !ext || !bp || !ph || !fdg) status = VBI_ENOMEM;
@@ -441,12 +446,20 @@ int vbi_analytic_build(const vbi_analytic_params *p, vbi_analytic **out) {
       if (!vbi_profile_get_info(S->prof, &pi)) H = (double)pi.harmonics;
     }
     double bytes = sizeof(vbi__xterm) * (S->N * (6.0 * pieces + 20.0 * vpieces) + 4.0 * (H + 2) * (double)S->V);
+    if (S->NT) { /* every coordinate's piece holds every mode's exponents; the forcing of all modes is kept */
+      double Nd = (double)S->N + (double)S->NT;
+      bytes += sizeof(vbi__xterm) * Nd * pieces * (4.0 * S->N + 2.0 * Nd) + sizeof(vbi__bpiece) * S->N * pieces;
+      bytes += sizeof(vbi__xterm) * S->N * vpieces * 8.0 * (4.0 * S->N + 2.0 * Nd);
+    }
     if (bytes > (double)VBI_ANALYTIC_MAX_BYTES) status = VBI_ENOMEM;
   }
-  for (int n = 1; !status && n <= S->N; n++) {
-    status = build_bridge(S, n, ent, ext, bp, ph, fdg, fdg + S->J);
+  for (int n = 1; !status && !S->NT && n <= S->N; n++) {
+    status = vbi__build_bridge(S, n, ent, ext, bp, ph, fdg, fdg + S->J, 1);
     for (size_t k = 0; !status && k < S->V; k++) status = build_vehicle_mode(S, k, n, ent, ext, bp);
   }
+  for (int n = 1; !status && S->NT && n <= S->N; n++) /* the forcing of every mode, then the system */
+    status = vbi__build_bridge(S, n, ent, ext, bp + (size_t)(n - 1) * S->nb, ph, fdg, fdg + S->J, 0);
+  if (!status && S->NT) status = vbi__tmd_build(S, ent, ext, bp);
   for (size_t k = 0; !status && k < S->V; k++) status = build_road(S, k);
   vbi__free(ent);
   vbi__free(ext);
@@ -463,9 +476,13 @@ int vbi_analytic_build(const vbi_analytic_params *p, vbi_analytic **out) {
 
 void vbi_analytic_free(vbi_analytic *S) {
   if (!S) return;
-  for (int n = 0; S->bridge && n < S->N; n++) track_free(&S->bridge[n]);
-  for (size_t i = 0; S->vmode && i < S->V * (size_t)S->N; i++) track_free(&S->vmode[i]);
-  for (size_t k = 0; S->road && k < S->V; k++) track_free(&S->road[k]);
+  for (int n = 0; S->bridge && n < S->N; n++) vbi__track_free(&S->bridge[n]);
+  for (size_t i = 0; S->vmode && i < S->V * (size_t)S->N; i++) vbi__track_free(&S->vmode[i]);
+  for (size_t k = 0; S->road && k < S->V; k++) vbi__track_free(&S->road[k]);
+  for (size_t j = 0; S->tmd && j < S->NT; j++) vbi__track_free(&S->tmd[j]);
+  vbi__free(S->tmd);
+  vbi__free(S->tmds);
+  vbi__free(S->ti);
   vbi__free(S->bridge);
   vbi__free(S->vmode);
   vbi__free(S->road);

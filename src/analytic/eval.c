@@ -205,6 +205,37 @@ int vbi_analytic_grid_mode(const vbi_analytic *s, int m, double dt, size_t n, vb
   return grid(s, m, dt, n, veh, npts, x, out, vbi__series_grid);
 }
 
+int vbi_analytic_grid_tmds(const vbi_analytic *s, double dt, size_t n, vbi_signal *z, vbi_signal *stroke) {
+  if (!s || !(dt > 0) || !isfinite(dt)) return VBI_EINVAL;
+  if (n > VBI_SAMPLES_MAX) return VBI_ENOMEM;
+  int status = VBI_SUCCESS;
+  size_t bytes = 3 * n * sizeof(double);
+  double *buf = stroke && n ? vbi__malloc(bytes ? bytes : 1) : NULL;
+  if (stroke && n && !buf) return VBI_ENOMEM;
+  for (size_t j = 0; !status && j < s->NT; j++) {
+    vbi_signal *zj = z ? &z[j] : NULL, *sj = stroke ? &stroke[j] : NULL;
+    double *zy[3] = {zj ? zj->y : NULL, zj ? zj->v : NULL, zj ? zj->a : NULL};
+    double *sy[3] = {sj ? sj->y : NULL, sj ? sj->v : NULL, sj ? sj->a : NULL};
+    /* the stroke's arrays take z first, then lose the deck under the damper */
+    vbi__grid_out o[2] = {{NULL, 1.0, zy[0], zy[1], zy[2]}, {NULL, 1.0, sy[0], sy[1], sy[2]}};
+    for (int q = 0; q < 3; q++) {
+      zero(zy[q], n);
+      zero(sy[q], n);
+    }
+    status = grid_track(&s->tmd[j], dt, n, o, 2, vbi__series_grid);
+    if (status || !sj) continue;
+    vbi_signal b = {sy[0] ? buf : NULL, sy[1] ? buf + n : NULL, sy[2] ? buf + 2 * n : NULL};
+    if ((status = grid(s, -1, dt, n, NULL, 1, &s->ti[j].x, &b, vbi__series_grid))) break;
+    for (int q = 0; q < 3; q++)
+      for (size_t k = 0; sy[q] && k < n; k++) sy[q][k] -= buf[q * n + k];
+  }
+  vbi__free(buf);
+  if (status) return status;
+  for (size_t j = 0; j < s->NT; j++)
+    if ((z && !finite_signal(&z[j], n)) || (stroke && !finite_signal(&stroke[j], n))) return VBI_ERANGE;
+  return VBI_SUCCESS;
+}
+
 int vbi__output_grid(const vbi_analytic *s, const vbi_analytic_output *o, double dt, size_t n, double *x) {
   vbi_signal one = {NULL, NULL, NULL};
   if (o->quantity == VBI_QUANTITY_Y) one.y = x;

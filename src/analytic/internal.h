@@ -34,7 +34,67 @@ struct vbi_analytic {
   vbi__track *bridge;    /* N: z_n(t) */
   vbi__track *vmode;     /* V N: vehicle k's response to mode n at [k N + n - 1] */
   vbi__track *road;      /* V: vehicle k's response to the road (its rest height before it starts) */
+  size_t NT;             /* tuned mass dampers (tmd.c) */
+  vbi_tmd *tmds;         /* NT, own copy */
+  vbi_tmd_info *ti;      /* NT, resolved */
+  vbi__track *tmd;       /* NT: the dampers' displacements z_t(t) */
 };
+
+/* A damper's k, c, omega, xi of checked fields (params.c). */
+void vbi__tmd_resolve(const vbi_tmd *t, vbi_tmd_info *o);
+
+/* Shared by build.c and tmd.c. */
+typedef struct {
+  double complex phi, kappa; /* coefficient, exponent (1/s) */
+  double tau;                /* origin after the entry, s */
+  vbi__tag tag;
+} vbi__piece;
+
+/* The mode shape under an axle as exponentials in its time on the bridge
+ * (2 pieces for ss, 4 otherwise). */
+int vbi__shape_pieces(const vbi_roots_mode *m, double v, double T, vbi__piece *pc);
+vbi__tag vbi__tag_add(vbi__tag a, vbi__tag b);
+
+/* The bridge forcing of one interval and mode: f_n(t) = sum of the nf
+ * dd terms (a modal acceleration, N/kg), and the free vibration
+ * Re[A2 e^{r1 t'}] of the classically damped mode. */
+typedef struct {
+  double complex A2;
+  int nf;
+  vbi__dd f[4];
+} vbi__bpiece;
+
+/* Mode n's forcing on every interval into bp (nb of them); with track = 1
+ * also its track S->bridge[n - 1] (the classically damped response). */
+int vbi__build_bridge(vbi_analytic *S, int n, const size_t *ent, const size_t *ext, vbi__bpiece *bp,
+                      double complex *ph, double *fd, double *fg, int track);
+/* The response on (t0, t0 + len] of (D - r)(D - conj r) y = the nf dd
+ * terms f (local time t - t0), from the state (y, yd) at t0, into ser. */
+int vbi__osc_piece(double complex r, vbi__tag rtag, vbi__dd *f, size_t nf, double len, double t0, double y,
+                   double yd, int mode, vbi__series *ser);
+int vbi__state_at(const vbi__series *s, double t, double *y, double *yd);
+int vbi__track_alloc(vbi__track *tr, size_t n);
+void vbi__track_free(vbi__track *tr);
+
+/* The solution of a deck with dampers (tmd.c): every bridge track, the
+ * dampers' and every vehicle's, from the forcing bp (N nb of them, mode n
+ * at [(n - 1) nb + i]). */
+int vbi__tmd_build(vbi_analytic *S, const size_t *ent, const size_t *ext, const vbi__bpiece *bp);
+
+/* The first-order system of bridge modes and dampers, diagonalised:
+ * lam[k] (k < nk: one of each complex pair, weight w[k] = 2, or a real
+ * eigenvalue, w[k] = 1), out[p nk + k] = w_k V_pk / sqrt(mass_p) (the
+ * coordinate p < Nd = N + NT from the mode), ux, uv[k Nd + p] = U_kp
+ * sqrt(mass_p) and U_k,Nd+p sqrt(mass_p) (U = V^-1: the mode from the
+ * coordinates' displacements and velocities). */
+typedef struct {
+  size_t N, NT, Nd, nk;
+  double complex *lam, *out, *ux, *uv;
+  double *w;
+} vbi__tmd_sys;
+
+int vbi__tmd_sys_make(const vbi_analytic_params *p, const vbi_roots_mode *modes, vbi__tmd_sys **out);
+void vbi__tmd_sys_free(vbi__tmd_sys *sys);
 
 /* Axle count and axle j of parameters, unchecked (params.c). */
 size_t vbi__params_naxles(const vbi_analytic_params *p);

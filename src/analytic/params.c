@@ -77,8 +77,30 @@ void vbi__params_axle(const vbi_analytic_params *p, size_t j, vbi_axle_info *a) 
   a->t_start = a->t_entry - p->approach / p->v;
 }
 
+void vbi__tmd_resolve(const vbi_tmd *t, vbi_tmd_info *o) {
+  memset(o, 0, sizeof *o);
+  o->m = t->m;
+  o->x = t->x;
+  if (t->f > 0) {
+    o->omega = 2.0 * M_PI * t->f;
+    o->k = t->m * o->omega * o->omega;
+  } else {
+    o->k = t->k;
+    o->omega = sqrt(t->k / t->m);
+  }
+  o->f = o->omega / (2.0 * M_PI);
+  if (t->c > 0) {
+    o->c = t->c;
+    o->xi = t->c / (2.0 * t->m * o->omega);
+  } else {
+    o->xi = t->xi;
+    o->c = 2.0 * t->m * o->omega * t->xi;
+  }
+}
+
 static void info_of(const vbi_analytic_params *p, vbi_analytic_info *in) {
   memset(in, 0, sizeof *in);
+  in->tmds = p->tmds ? p->ntmds : 0;
   in->T = p->bridge.L / p->v;
   in->axles = vbi__params_naxles(p);
   int first = 1;
@@ -152,6 +174,42 @@ static int axles_why(const vbi_analytic_params *p, char *buf, size_t size) {
   return VBI_SUCCESS;
 }
 
+static int tmds_why(const vbi_analytic_params *p, char *buf, size_t size) {
+  if (!p->tmds) return VBI_SUCCESS;
+  if (p->ntmds > VBI_TMDS_MAX)
+    return vbi__why(buf, size, VBI_EINVAL, "ntmds: must be in 0..%d (got %zu)", VBI_TMDS_MAX, p->ntmds);
+  for (size_t j = 0; j < p->ntmds; j++) {
+    const vbi_tmd *t = &p->tmds[j];
+    if (!vbi__positive(t->m))
+      return vbi__why(buf, size, VBI_EINVAL, "tmds[%zu].m: must be a finite number > 0 (got %g)", j, t->m);
+    if (!isfinite(t->f) || t->f < 0)
+      return vbi__why(buf, size, VBI_EINVAL, "tmds[%zu].f: must be a finite number > 0 (got %g)", j, t->f);
+    if (!isfinite(t->k) || t->k < 0)
+      return vbi__why(buf, size, VBI_EINVAL, "tmds[%zu].k: must be a finite number > 0 (got %g)", j, t->k);
+    if (t->f > 0 && t->k > 0)
+      return vbi__why(buf, size, VBI_EINVAL, "tmds[%zu].f and tmds[%zu].k: give one, not both", j, j);
+    if (!(t->f > 0) && !(t->k > 0))
+      return vbi__why(buf, size, VBI_EINVAL, "tmds[%zu].f: must be a finite number > 0 (got 0)", j);
+    if (!isfinite(t->xi) || t->xi < 0 || t->xi >= 1)
+      return vbi__why(buf, size, VBI_EINVAL, "tmds[%zu].xi: must be in [0, 1) (got %g)", j, t->xi);
+    if (!isfinite(t->c) || t->c < 0)
+      return vbi__why(buf, size, VBI_EINVAL, "tmds[%zu].c: must be a finite number >= 0 (got %g)", j, t->c);
+    if (t->xi != 0 && t->c != 0)
+      return vbi__why(buf, size, VBI_EINVAL, "tmds[%zu].xi and tmds[%zu].c: give one, not both", j, j);
+    if (!isfinite(t->x) || t->x < 0 || t->x > p->bridge.L)
+      return vbi__why(buf, size, VBI_EINVAL, "tmds[%zu].x: must be in [0, L] = [0, %g] m (got %g)", j, p->bridge.L,
+                      t->x);
+    vbi_tmd_info o;
+    vbi__tmd_resolve(t, &o);
+    if (!vbi__positive(o.omega) || !vbi__positive(o.k))
+      return vbi__why(buf, size, VBI_EINVAL, "tmds[%zu].%s: gives a damper stiffness or frequency out of range", j,
+                      t->f > 0 ? "f" : "k");
+    if (!isfinite(o.c) || !(o.xi < 1))
+      return vbi__why(buf, size, VBI_EINVAL, "tmds[%zu].c: gives a damping ratio %g, not in [0, 1)", j, o.xi);
+  }
+  return VBI_SUCCESS;
+}
+
 int vbi_analytic_params_why(const vbi_analytic_params *p, char *buf, size_t size) {
   if (buf && size) buf[0] = '\0';
   if (!p) return vbi__why(buf, size, VBI_EINVAL, "params: none given");
@@ -172,6 +230,7 @@ int vbi_analytic_params_why(const vbi_analytic_params *p, char *buf, size_t size
     return vbi__why(buf, size, VBI_EINVAL, "approach: must be a finite number >= 0 (got %g)", p->approach);
   if (!isfinite(p->after) || p->after < 0)
     return vbi__why(buf, size, VBI_EINVAL, "after: must be a finite number >= 0 (got %g)", p->after);
+  if ((st = tmds_why(p, buf, size))) return st;
   vbi_analytic_info in;
   info_of(p, &in);
   if (!vbi__positive(in.T))
@@ -219,6 +278,12 @@ int vbi_analytic_params_vehicle_axle(const vbi_analytic_params *p, size_t k, siz
     }
   }
   return VBI_EINVAL;
+}
+
+int vbi_analytic_params_tmd(const vbi_analytic_params *p, size_t j, vbi_tmd_info *out) {
+  if (!p || !out || vbi_analytic_params_check(p) || !p->tmds || j >= p->ntmds) return VBI_EINVAL;
+  vbi__tmd_resolve(&p->tmds[j], out);
+  return VBI_SUCCESS;
 }
 
 const char *vbi_field_path(vbi_field f) {

@@ -95,6 +95,10 @@ typedef struct {
   int nbreak;                 /* 0, 1 (a step) or 2 (a ramp's corners) */
   int piece0;                 /* breakpoints at or before -approach */
   double rest;                /* r(-approach): every vehicle's height before it starts */
+  /* Tuned mass dampers: z_t, z_t' from tmd0 on; phi at x_t (NT N) */
+  size_t NT, tmd0;
+  vbi_tmd_info *ti;
+  double *tphi;
 } sys_t;
 
 void vbi_ode_options_default(vbi_ode_options *o) {
@@ -250,6 +254,18 @@ static int rhs(double t, const double *y, double *f, void *params) {
     }
     for (int n = 0; n < N; n++) S->g[n] -= F * ph[3 * n] * S->inv_mA[n];
   }
+  for (size_t t = 0; t < S->NT; t++) { /* each damper pulls the deck at x_t by k s + c s' */
+    const double *ph = S->tphi + t * (size_t)N, *z = y + S->tmd0 + 2 * t;
+    double st = z[0], sd = z[1];
+    for (int n = 0; n < N; n++) {
+      st -= ph[n] * y[2 * n];
+      sd -= ph[n] * y[2 * n + 1];
+    }
+    double F = S->ti[t].k * st + S->ti[t].c * sd;
+    for (int n = 0; n < N; n++) S->g[n] += F * ph[n] * S->inv_mA[n];
+    f[S->tmd0 + 2 * t] = z[1];
+    f[S->tmd0 + 2 * t + 1] = -F / S->ti[t].m;
+  }
   for (int n = 0; n < N; n++) {
     const vbi_roots_mode *m = &S->m[n];
     f[2 * n] = y[2 * n + 1];
@@ -378,9 +394,16 @@ static int apply(sys_t *S, const event_t *e, double *y) {
 /* Writes sample k from the state at t_k (f: scratch of dim; phix: the mode
  * shapes at the output points, npts x N). */
 static int record(sys_t *S, const double *y, double t, size_t k, double *f, vbi_signal *veh, size_t nveh,
-                  size_t npts, const double *phix, vbi_signal *out) {
+                  size_t npts, const double *phix, vbi_signal *out, vbi_signal *tmds) {
   int N = S->N;
   if (rhs(t, y, f, S) != GSL_SUCCESS) return VBI_ERANGE;
+  for (size_t j = 0; tmds && j < S->NT; j++) {
+    double zz[3] = {y[S->tmd0 + 2 * j], y[S->tmd0 + 2 * j + 1], f[S->tmd0 + 2 * j + 1]};
+    if (!isfinite(zz[0]) || !isfinite(zz[1]) || !isfinite(zz[2])) return VBI_ERANGE;
+    if (tmds[j].y) tmds[j].y[k] = zz[0];
+    if (tmds[j].v) tmds[j].v[k] = zz[1];
+    if (tmds[j].a) tmds[j].a[k] = zz[2];
+  }
   for (size_t i = 0; i < nveh; i++) {
     if (!veh[i].y && !veh[i].v && !veh[i].a) continue;
     double yv = S->rest, vv = 0, a = 0;
@@ -491,7 +514,8 @@ static int solve(const vbi_analytic_params *p, const vbi_ode_options *opt, doubl
                  size_t nveh, size_t npts, const double *x, vbi_signal *out) {
   vbi_analytic_info info;
   if (vbi_analytic_params_info(p, &info)) return VBI_EINVAL;
-  size_t J = info.axles, V = info.vehicles, N_ = (size_t)p->modes, dim = 2 * N_ + 2 * V + (opt->wheels ? 2 * V : 0);
+  size_t J = info.axles, V = info.vehicles, N_ = (size_t)p->modes, NT = info.tmds;
+  size_t dim = 2 * N_ + 2 * V + (opt->wheels ? 2 * V : 0) + 2 * NT;
   int N = p->modes;
   for (size_t i = 0; i < nveh; i++) {
     zero(veh[i].y, n);
@@ -526,7 +550,17 @@ static int solve(const vbi_analytic_params *p, const vbi_ode_options *opt, doubl
   double *phix = alloc_array(npts ? npts : 1, N_ * sizeof *phix);
   double *work = vbi__malloc((2 * N_ + 2 * V) * sizeof *work);
   int *flags = vbi__calloc(2 * (V ? V : 1), sizeof *flags);
-  if (!m || !ax || !vh || !ev || !y || !scale || !f || !phix || !work || !flags) {
+  S.NT = NT;
+  S.tmd0 = 2 * N_ + 2 * V + (opt->wheels ? 2 * V : 0);
+  S.ti = vbi__malloc((NT ? NT : 1) * sizeof *S.ti);
+  S.tphi = vbi__malloc((NT ? NT : 1) * N_ * sizeof *S.tphi);
+  for (size_t t = 0; t < NT && S.ti; t++) vbi_analytic_params_tmd(p, t, &S.ti[t]);
+  for (size_t q = 0; q < NT; q++) {
+    zero(opt->tmds ? opt->tmds[q].y : NULL, n);
+    zero(opt->tmds ? opt->tmds[q].v : NULL, n);
+    zero(opt->tmds ? opt->tmds[q].a : NULL, n);
+  }
+  if (!m || !ax || !vh || !ev || !y || !scale || !f || !phix || !work || !flags || !S.ti || !S.tphi) {
     status = VBI_ENOMEM;
     goto done;
   }
@@ -543,6 +577,9 @@ static int solve(const vbi_analytic_params *p, const vbi_ode_options *opt, doubl
   for (size_t q = 0; q < npts && !status; q++)
     for (int k = 0; k < N && !status; k++)
       status = vbi_roots_phi_deriv(&m[k].shape, S.L, x[q], 0, &phix[q * N_ + k]);
+  for (size_t q = 0; q < NT && !status; q++)
+    for (int k = 0; k < N && !status; k++)
+      status = vbi_roots_phi_deriv(&m[k].shape, S.L, S.ti[q].x, 0, &S.tphi[q * N_ + k]);
   if (status) goto done;
 
   /* Axles, vehicles and the road's breakpoints. */
@@ -628,6 +665,13 @@ static int solve(const vbi_analytic_params *p, const vbi_ode_options *opt, doubl
       scale[S.wheel0 + 2 * k + 1] = ws * fmax(wv, ww);
     }
   }
+  for (size_t t = 0; t < NT; t++) { /* a damper moves about as much as the deck under it, at its own rate */
+    double zs = 0;
+    for (int k = 0; k < N; k++) zs += fabs(S.tphi[t * N_ + k]) * scale[2 * k];
+    zs = fmax(zs, scale[0]);
+    scale[S.tmd0 + 2 * t] = zs;
+    scale[S.tmd0 + 2 * t + 1] = zs * fmax(S.ti[t].omega, m[0].omega);
+  }
   for (size_t k = 0; k < dim; k++)
     if (!vbi__positive(scale[k])) {
       status = VBI_ERANGE;
@@ -662,7 +706,7 @@ static int solve(const vbi_analytic_params *p, const vbi_ode_options *opt, doubl
       continue;
     }
     if (tk > t && (status = advance(d, &t, tk, y, &left))) break;
-    if ((status = record(&S, y, tk, k, f, veh, nveh, npts, phix, out))) break;
+    if ((status = record(&S, y, tk, k, f, veh, nveh, npts, phix, out, opt->tmds))) break;
     for (int q = 0; q < N; q++) {
       if (opt->z) opt->z[k * N_ + q] = y[2 * q];
       if (opt->zdot) opt->zdot[k * N_ + q] = y[2 * q + 1];
@@ -688,6 +732,8 @@ done:
   vbi__free(S.sysm);
   vbi__free(S.sysr);
   vbi__free(S.conv);
+  vbi__free(S.ti);
+  vbi__free(S.tphi);
   return status;
 }
 

@@ -1,0 +1,387 @@
+/* Tuned mass dampers on the deck: the system of bridge modes and dampers,
+ * diagonalised, and its exact response (docs/tmd.md).
+ *
+ * In mass-normalised coordinates (q_n sqrt(M_n), M_n = mbar A_n, and
+ * z_t sqrt(m_t)) the N modes and NT dampers obey X'' + C X' + K X = b(t)
+ * with K = diag(w_n^2, 0) + sum_t k_t w_t w_t^T, C likewise (2 xi_n w_n,
+ * c_t), w_t = (-Phi_n(x_t) / sqrt(M_n); e_t / sqrt(m_t)), and b the
+ * moving loads' modal forces over sqrt(M_n).  Its first-order form
+ * Y' = A Y + (0; b), A = [0 I; -K -C], is diagonalised, A = V diag(lam) U
+ * with U = V^-1 (GSL's nonsymmetric eigensolver, then an LU inverse): each
+ * eta_k = U_k Y obeys eta_k' = lam_k eta_k + U_k (0; b), a first-order
+ * equation whose forcing, on every interval between entries and exits, is
+ * the same sum of exponentials as a classical mode's.  So eta_k is the
+ * divided difference e[kappa, lam_k] of every forcing exponent kappa plus
+ * its free motion from eta_k(t0), resonant or not, and every coordinate
+ * Re sum_k w_k V_pk eta_k / sqrt(mass_p) a sum of exponentials: the
+ * tracks evaluation already reads.  A vehicle is driven by the deck under
+ * it as in build.c: each dd term of q_n times a shape piece is a dd of the
+ * shifted nodes, and its zero-state response adds the vehicle's poles.
+ */
+#include <float.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <gsl/gsl_complex_math.h>
+#include <gsl/gsl_eigen.h>
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_linalg.h>
+
+#include "internal.h"
+
+static const vbi__tag TPOLE = {0, 0, 1, 0}, TVEH = {0, 0, 0, 1};
+
+/* Eigenvectors closer to parallel than this (the 1-norm condition number
+ * of V) cannot separate the modes in double precision. */
+#define COND_MAX 1e11
+
+void vbi__tmd_sys_free(vbi__tmd_sys *sys) {
+  if (!sys) return;
+  vbi__free(sys->lam);
+  vbi__free(sys->out);
+  vbi__free(sys->ux);
+  vbi__free(sys->uv);
+  vbi__free(sys->w);
+  vbi__free(sys);
+}
+
+static double norm1(const gsl_matrix_complex *m) {
+  double best = 0;
+  for (size_t j = 0; j < m->size2; j++) {
+    double s = 0;
+    for (size_t i = 0; i < m->size1; i++) s += gsl_complex_abs(gsl_matrix_complex_get(m, i, j));
+    if (s > best) best = s;
+  }
+  return best;
+}
+
+int vbi__tmd_sys_make(const vbi_analytic_params *p, const vbi_roots_mode *modes, vbi__tmd_sys **out) {
+  *out = NULL;
+  size_t N = (size_t)p->modes, NT = p->tmds ? p->ntmds : 0, Nd = N + NT, D = 2 * Nd;
+  vbi__tmd_sys *sys = vbi__calloc(1, sizeof *sys);
+  double *sc = NULL;
+  double *mass = vbi__malloc(Nd * sizeof *mass), *phi = vbi__malloc((NT ? NT : 1) * N * sizeof *phi);
+  gsl_matrix *A = gsl_matrix_calloc(D, D);
+  gsl_vector_complex *eval = gsl_vector_complex_alloc(D);
+  gsl_matrix_complex *V = gsl_matrix_complex_alloc(D, D), *Vi = gsl_matrix_complex_alloc(D, D),
+                     *LU = gsl_matrix_complex_alloc(D, D);
+  gsl_permutation *perm = gsl_permutation_alloc(D);
+  gsl_eigen_nonsymmv_workspace *ws = gsl_eigen_nonsymmv_alloc(D);
+  int status = VBI_SUCCESS;
+  if (!sys || !mass || !phi || !A || !eval || !V || !Vi || !LU || !perm || !ws) {
+    status = VBI_ENOMEM;
+    goto done;
+  }
+  sys->N = N;
+  sys->NT = NT;
+  sys->Nd = Nd;
+  for (size_t n = 0; n < N; n++) mass[n] = p->bridge.mbar * modes[n].A;
+  for (size_t t = 0; t < NT; t++) {
+    vbi_tmd_info o;
+    vbi__tmd_resolve(&p->tmds[t], &o);
+    mass[N + t] = o.m;
+    for (size_t n = 0; n < N && !status; n++)
+      status = vbi_roots_phi_deriv(&modes[n].shape, p->bridge.L, o.x, 0, &phi[t * N + n]);
+  }
+  if (status) goto done;
+  /* A = [0 S; -K S^-1 -C] for the state (S X; X'), S = diag(s_p) the
+   * coordinates' own frequencies: the eigensolver's absolute error is
+   * eps ||A||, and this A's norm is the highest frequency, not its square
+   * (a phase error eps w_N t instead of eps w_N^2 t). */
+  double *wt = vbi__malloc(Nd * sizeof *wt);
+  sc = vbi__malloc(Nd * sizeof *sc);
+  if (!wt || !sc) {
+    vbi__free(wt);
+    status = VBI_ENOMEM;
+    goto done;
+  }
+  for (size_t n = 0; n < N; n++) sc[n] = modes[n].omega;
+  for (size_t t = 0; t < NT; t++) {
+    vbi_tmd_info o;
+    vbi__tmd_resolve(&p->tmds[t], &o);
+    sc[N + t] = o.omega;
+  }
+  for (size_t i = 0; i < Nd; i++) gsl_matrix_set(A, i, Nd + i, sc[i]);
+  for (size_t n = 0; n < N; n++) {
+    double w = modes[n].omega;
+    gsl_matrix_set(A, Nd + n, n, -w * w / sc[n]);
+    gsl_matrix_set(A, Nd + n, Nd + n, -2.0 * modes[n].xi * w);
+  }
+  for (size_t t = 0; t < NT; t++) {
+    vbi_tmd_info o;
+    vbi__tmd_resolve(&p->tmds[t], &o);
+    for (size_t n = 0; n < N; n++) wt[n] = -phi[t * N + n] / sqrt(mass[n]);
+    for (size_t u = 0; u < NT; u++) wt[N + u] = u == t ? 1.0 / sqrt(o.m) : 0.0;
+    for (size_t i = 0; i < Nd; i++)
+      for (size_t j = 0; j < Nd; j++) {
+        double ww = wt[i] * wt[j];
+        if (ww == 0) continue;
+        gsl_matrix_set(A, Nd + i, j, gsl_matrix_get(A, Nd + i, j) - o.k * ww / sc[j]);
+        gsl_matrix_set(A, Nd + i, Nd + j, gsl_matrix_get(A, Nd + i, Nd + j) - o.c * ww);
+      }
+  }
+  vbi__free(wt);
+  gsl_error_handler_t *old = gsl_set_error_handler_off();
+  gsl_eigen_nonsymmv_params(1, ws);
+  int gs = gsl_eigen_nonsymmv(A, eval, V, ws);
+  if (!gs) {
+    gsl_matrix_complex_memcpy(LU, V);
+    int sgn;
+    gs = gsl_linalg_complex_LU_decomp(LU, perm, &sgn);
+    if (!gs) gs = gsl_linalg_complex_LU_invert(LU, perm, Vi);
+  }
+  gsl_set_error_handler(old);
+  if (gs) {
+    status = VBI_ENOCONV;
+    goto done;
+  }
+  double cond = norm1(V) * norm1(Vi);
+  if (!(cond < COND_MAX)) {
+    status = VBI_ENOCONV;
+    goto done;
+  }
+  size_t nk = 0;
+  for (size_t k = 0; k < D; k++)
+    if (GSL_IMAG(gsl_vector_complex_get(eval, k)) >= 0) nk++;
+  sys->nk = nk;
+  sys->lam = vbi__malloc(nk * sizeof *sys->lam);
+  sys->w = vbi__malloc(nk * sizeof *sys->w);
+  sys->out = vbi__malloc(Nd * nk * sizeof *sys->out);
+  sys->ux = vbi__malloc(nk * Nd * sizeof *sys->ux);
+  sys->uv = vbi__malloc(nk * Nd * sizeof *sys->uv);
+  if (!sys->lam || !sys->w || !sys->out || !sys->ux || !sys->uv) {
+    status = VBI_ENOMEM;
+    goto done;
+  }
+  for (size_t k = 0, q = 0; k < D; k++) {
+    gsl_complex e = gsl_vector_complex_get(eval, k);
+    if (GSL_IMAG(e) < 0) continue;
+    sys->lam[q] = GSL_REAL(e) + I * GSL_IMAG(e);
+    sys->w[q] = GSL_IMAG(e) > 0 ? 2.0 : 1.0; /* the conjugate pair's half, or a real mode */
+    for (size_t i = 0; i < Nd; i++) {
+      gsl_complex v = gsl_matrix_complex_get(V, i, k), ux = gsl_matrix_complex_get(Vi, k, i),
+                  uv = gsl_matrix_complex_get(Vi, k, Nd + i);
+      double sm = sqrt(mass[i]);
+      sys->out[i * nk + q] = sys->w[q] * (GSL_REAL(v) + I * GSL_IMAG(v)) / (sm * sc[i]);
+      sys->ux[q * Nd + i] = (GSL_REAL(ux) + I * GSL_IMAG(ux)) * sm * sc[i];
+      sys->uv[q * Nd + i] = (GSL_REAL(uv) + I * GSL_IMAG(uv)) * sm;
+    }
+    q++;
+  }
+done:
+  vbi__free(sc);
+  vbi__free(mass);
+  vbi__free(phi);
+  gsl_matrix_free(A);
+  gsl_vector_complex_free(eval);
+  gsl_matrix_complex_free(V);
+  gsl_matrix_complex_free(Vi);
+  gsl_matrix_complex_free(LU);
+  gsl_permutation_free(perm);
+  gsl_eigen_nonsymmv_free(ws);
+  if (status) {
+    vbi__tmd_sys_free(sys);
+    return status;
+  }
+  *out = sys;
+  return VBI_SUCCESS;
+}
+
+static int cmode_cmp(const void *pa, const void *pb) {
+  const vbi_analytic_cmode *a = pa, *b = pb;
+  if (a->f != b->f) return a->f < b->f ? -1 : 1;
+  return (a->xi > b->xi) - (a->xi < b->xi);
+}
+
+int vbi_analytic_system_modes(const vbi_analytic_params *p, vbi_analytic_cmode *out, size_t cap, size_t *count) {
+  if (!count || (cap && !out) || vbi_analytic_params_check(p)) return VBI_EINVAL;
+  size_t N = (size_t)p->modes;
+  vbi_roots_mode *m = vbi__malloc(N * sizeof *m);
+  if (!m) return VBI_ENOMEM;
+  int status = vbi_roots_bridge_modes(p->bc, &p->bridge, p->modes, m);
+  vbi__tmd_sys *sys = NULL;
+  vbi_analytic_cmode *all = NULL;
+  size_t n = 0;
+  if (!status && p->tmds && p->ntmds) status = vbi__tmd_sys_make(p, m, &sys);
+  if (!status) {
+    n = sys ? sys->nk : N;
+    all = vbi__malloc(n * sizeof *all);
+    if (!all) status = VBI_ENOMEM;
+  }
+  for (size_t k = 0; !status && k < n; k++) {
+    double complex l = sys ? sys->lam[k] : -m[k].xi * m[k].omega + I * m[k].omega_d;
+    double a = cabs(l);
+    all[k] = (vbi_analytic_cmode){creal(l), cimag(l), a / (2.0 * M_PI), a > 0 ? -creal(l) / a : 1.0};
+  }
+  if (!status) {
+    qsort(all, n, sizeof *all, cmode_cmp);
+    for (size_t k = 0; k < n && k < cap; k++) out[k] = all[k];
+    *count = n;
+  }
+  vbi__free(all);
+  vbi__tmd_sys_free(sys);
+  vbi__free(m);
+  return status;
+}
+
+/* The dd terms of coordinate p (< Nd) on interval i: eta_k's free motion
+ * and every mode's forcing through e[kappa, lam_k]; returns the count. */
+static size_t coord_terms(const vbi__tmd_sys *sys, const vbi_analytic *S, size_t p, size_t i,
+                          const vbi__bpiece *bp, const double complex *eta, vbi__dd *d) {
+  size_t nd = 0, nk = sys->nk, Nd = sys->Nd;
+  for (size_t k = 0; k < nk; k++) {
+    double complex o = sys->out[p * nk + k], lam = sys->lam[k];
+    if (eta[k] != 0) d[nd++] = (vbi__dd){o * eta[k], 0, 1, {lam}, {TPOLE}};
+    for (size_t n = 0; n < sys->N; n++) {
+      const vbi__bpiece *b = &bp[n * S->nb + i];
+      double complex g = o * sys->uv[k * Nd + n];
+      for (int c = 0; c < b->nf; c++) {
+        const vbi__dd *f = &b->f[c];
+        if (f->c == 0) continue;
+        d[nd++] = (vbi__dd){g * f->c, f->ell, 2, {f->node[0], lam}, {f->tag[0], TPOLE}};
+      }
+    }
+  }
+  return nd;
+}
+
+/* Vehicle k's forcing from mode n on interval i (dd terms of q_n in d, nd
+ * of them) into f: w^2 u + damp u' with u = Phi_n(x_j) q_n. */
+static size_t vehicle_terms(const vbi_analytic *S, size_t k, int n, size_t i, const vbi__dd *d, size_t nd,
+                            vbi__dd *f) {
+  const vbi_roots_mode *m = &S->modes[n - 1];
+  const vbi_axle_info *a = &S->ax[S->veh_axle[k]];
+  double wv2 = a->omega_v * a->omega_v, damp = 2.0 * a->xi_v * a->omega_v, t0 = S->tb[i];
+  int total = S->p.contact == VBI_CONTACT_TOTAL;
+  vbi__piece pc[4];
+  int np = vbi__shape_pieces(m, S->p.v, S->info.T, pc);
+  size_t nf = 0;
+  for (int q = 0; q < np; q++) {
+    double complex kq = pc[q].kappa, kt = total ? kq : 0.0, ellq = kq * (t0 - a->t_entry - pc[q].tau);
+    for (size_t e = 0; e < nd; e++) {
+      const vbi__dd *b = &d[e];
+      double complex c0 = b->c * pc[q].phi, last = b->node[b->nn - 1];
+      vbi__dd g = {c0 * (wv2 + damp * (last + kt)), b->ell + ellq, b->nn, {0}, {{0}}};
+      for (int r = 0; r < b->nn; r++) {
+        g.node[r] = b->node[r] + kq;
+        g.tag[r] = vbi__tag_add(b->tag[r], pc[q].tag);
+      }
+      f[nf++] = g;
+      if (b->nn > 1) { /* D e[l_0..l_m] = l_m e[l_0..l_m] + e[l_0..l_m-1] */
+        g.c = c0 * damp;
+        g.nn = b->nn - 1;
+        f[nf++] = g;
+      }
+    }
+  }
+  return nf;
+}
+
+int vbi__tmd_build(vbi_analytic *S, const size_t *ent, const size_t *ext, const vbi__bpiece *bp) {
+  vbi__tmd_sys *sys = NULL;
+  int status = vbi__tmd_sys_make(&S->p, S->modes, &sys);
+  if (status) return status;
+  size_t Nd = sys->Nd, nk = sys->nk, N = sys->N, nb = S->nb;
+  size_t per = nk * (1 + 4 * N); /* dd terms of one coordinate on one interval */
+  vbi__dd *d = vbi__malloc(per * sizeof *d);
+  vbi__dd *dq = S->V ? vbi__malloc(per * N * sizeof *dq) : NULL; /* every q_n's, for the vehicles */
+  size_t *ndq = S->V ? vbi__malloc(N * sizeof *ndq) : NULL;
+  vbi__dd *fv = S->V ? vbi__malloc(2 * 4 * per * sizeof *fv) : NULL;
+  double complex *eta = vbi__calloc(nk, sizeof *eta);
+  double *st = vbi__calloc(2 * Nd, sizeof *st), *vst = vbi__calloc(2 * S->V * N + 1, sizeof *vst);
+  vbi__track **tr = vbi__malloc(Nd * sizeof *tr);
+  if (!d || !eta || !st || !vst || !tr || (S->V && (!dq || !ndq || !fv))) status = VBI_ENOMEM;
+  for (size_t p = 0; !status && p < Nd; p++) {
+    tr[p] = p < N ? &S->bridge[p] : &S->tmd[p - N];
+    status = vbi__track_alloc(tr[p], nb + 1);
+    for (size_t i = 0; !status && i < nb; i++) tr[p]->start[i + 1] = S->tb[i];
+  }
+  for (size_t k = 0; !status && k < S->V; k++)
+    for (size_t n = 0; !status && n < N; n++) {
+      size_t j = S->veh_axle[k];
+      vbi__track *vt = &S->vmode[k * N + n];
+      if ((status = vbi__track_alloc(vt, ext[j] - ent[j] + 2))) break;
+      for (size_t i = ent[j]; i <= ext[j]; i++) vt->start[i - ent[j] + 1] = S->tb[i];
+    }
+  for (size_t i = 0; !status && i < nb; i++) {
+    int last = i + 1 == nb;
+    double t0 = S->tb[i], len = last ? 0.0 : S->tb[i + 1] - t0;
+    for (size_t k = 0; k < nk; k++) { /* eta at t0 from the coordinates' state */
+      double complex e = 0;
+      for (size_t p = 0; p < Nd; p++) e += sys->ux[k * Nd + p] * st[p] + sys->uv[k * Nd + p] * st[Nd + p];
+      eta[k] = e;
+    }
+    int vehicles_on = 0;
+    for (size_t k = 0; k < S->V; k++) {
+      size_t j = S->veh_axle[k];
+      if (ent[j] <= i && i < ext[j]) vehicles_on = 1;
+    }
+    for (size_t p = 0; !status && p < Nd; p++) {
+      vbi__series *ser = &tr[p]->ser[i + 1];
+      size_t nd = last ? 0 : coord_terms(sys, S, p, i, bp, eta, d);
+      if (p < N && vehicles_on) {
+        memcpy(dq + p * per, d, nd * sizeof *d);
+        ndq[p] = nd;
+      }
+      if ((status = vbi__series_reserve(ser, 2 * nd + nk))) break;
+      for (size_t e = 0; !status && e < nd; e++) status = vbi__dd_expand_at(&d[e], len, t0, (int)(p < N ? p + 1 : 0), ser);
+      for (size_t k = 0; !status && last && k < nk; k++) {
+        vbi__xterm x = {sys->out[p * nk + k] * eta[k], sys->lam[k], t0, (int)(p < N ? p + 1 : 0), TPOLE};
+        if (x.c != 0) status = vbi__series_push(ser, &x);
+      }
+      if (!status) status = vbi__series_merge(ser);
+      if (!status) status = vbi__series_shrink(ser);
+      if (!status && !last) status = vbi__state_at(ser, S->tb[i + 1], &st[p], &st[Nd + p]);
+    }
+    /* the vehicles on the bridge during (t0, t1], and those that left at t0 */
+    for (size_t k = 0; !status && k < S->V; k++) {
+      size_t j = S->veh_axle[k], e = ent[j], x = ext[j];
+      if (i < e || i > x) continue;
+      for (size_t n = 0; !status && n < N; n++) {
+        vbi__track *vt = &S->vmode[k * N + n];
+        double *y = &vst[2 * (k * N + n)], *yd = y + 1;
+        const vbi_axle_info *a = &S->ax[j];
+        double complex rv = vbi__pole(a->omega_v, a->xi_v);
+        if (i == x) { /* free on rigid ground from its state at the exit */
+          status = vbi__osc_piece(rv, TVEH, NULL, 0, 0, t0, *y, *yd, (int)n + 1, &vt->ser[x - e + 1]);
+          continue;
+        }
+        size_t nf = vehicle_terms(S, k, (int)n + 1, i, dq + n * per, ndq[n], fv);
+        vbi__series *ser = &vt->ser[i - e + 1];
+        status = vbi__osc_piece(rv, TVEH, fv, nf, len, t0, *y, *yd, (int)n + 1, ser);
+        if (!status) status = vbi__state_at(ser, S->tb[i + 1], y, yd);
+      }
+    }
+  }
+  vbi__free(d);
+  vbi__free(dq);
+  vbi__free(ndq);
+  vbi__free(fv);
+  vbi__free(eta);
+  vbi__free(st);
+  vbi__free(vst);
+  vbi__free(tr);
+  vbi__tmd_sys_free(sys);
+  return status;
+}
+
+int vbi_analytic_get_tmd(const vbi_analytic *s, size_t j, vbi_tmd_info *out) {
+  if (!s || !out || j >= s->NT) return VBI_EINVAL;
+  *out = s->ti[j];
+  return VBI_SUCCESS;
+}
+
+int vbi_analytic_tmd_at(const vbi_analytic *s, size_t j, double t, vbi_state *z, vbi_state *stroke) {
+  if (!s || j >= s->NT || !isfinite(t) || t < 0) return VBI_EINVAL;
+  const vbi__track *tr = &s->tmd[j];
+  double v[3];
+  vbi__series_eval3(&tr->ser[vbi__track_piece(tr, t)], t, v);
+  vbi_state zz = {v[0], v[1], v[2]}, b;
+  int status = vbi_analytic_bridge_at(s, s->ti[j].x, t, &b);
+  if (status) return status;
+  if (!isfinite(zz.y) || !isfinite(zz.v) || !isfinite(zz.a)) return VBI_ERANGE;
+  if (z) *z = zz;
+  if (stroke) *stroke = (vbi_state){zz.y - b.y, zz.v - b.v, zz.a - b.a};
+  return VBI_SUCCESS;
+}
