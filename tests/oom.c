@@ -12,7 +12,10 @@
 #include <unistd.h>
 
 #include <fftw3.h>
+#include <gsl/gsl_eigen.h>
 #include <gsl/gsl_errno.h>
+#include <gsl/gsl_matrix.h>
+#include <gsl/gsl_permutation.h>
 #include <gsl/gsl_min.h>
 #include <gsl/gsl_odeiv2.h>
 #include <gsl/gsl_roots.h>
@@ -80,6 +83,23 @@ fftw_plan __wrap_fftw_plan_guru64_dft_r2c(int rank, const fftw_iodim64 *dims, in
                                           const fftw_iodim64 *howmany_dims, double *in, fftw_complex *out,
                                           unsigned flags) {
   return fails() ? NULL : __real_fftw_plan_guru64_dft_r2c(rank, dims, howmany_rank, howmany_dims, in, out, flags);
+}
+
+gsl_matrix *__real_gsl_matrix_calloc(size_t n1, size_t n2);
+gsl_matrix *__wrap_gsl_matrix_calloc(size_t n1, size_t n2) { return fails() ? NULL : __real_gsl_matrix_calloc(n1, n2); }
+gsl_matrix_complex *__real_gsl_matrix_complex_alloc(size_t n1, size_t n2);
+gsl_matrix_complex *__wrap_gsl_matrix_complex_alloc(size_t n1, size_t n2) {
+  return fails() ? NULL : __real_gsl_matrix_complex_alloc(n1, n2);
+}
+gsl_vector_complex *__real_gsl_vector_complex_alloc(size_t n);
+gsl_vector_complex *__wrap_gsl_vector_complex_alloc(size_t n) {
+  return fails() ? NULL : __real_gsl_vector_complex_alloc(n);
+}
+gsl_permutation *__real_gsl_permutation_alloc(size_t n);
+gsl_permutation *__wrap_gsl_permutation_alloc(size_t n) { return fails() ? NULL : __real_gsl_permutation_alloc(n); }
+gsl_eigen_nonsymmv_workspace *__real_gsl_eigen_nonsymmv_alloc(size_t n);
+gsl_eigen_nonsymmv_workspace *__wrap_gsl_eigen_nonsymmv_alloc(size_t n) {
+  return fails() ? NULL : __real_gsl_eigen_nonsymmv_alloc(n);
 }
 
 /* ---- the loop ---- */
@@ -188,6 +208,35 @@ static int e_train_outputs(fixture *f) {
   size_t n;
   if (!st) st = vbi_analytic_vehicle_terms(s, NULL, 0, &n);
   vbi_analytic_free(s);
+  vbi_profile_free(prof);
+  return st;
+}
+
+/* The same set and road with two dampers: the system's modes, its
+ * solution, the dampers' grid and the ODE with them. */
+static const vbi_tmd oom_tmds[2] = {{900, 3.5, 0, 0.06, 0, 15}, {200, 0, 5e5, 0, 300, 8}};
+static int e_tmds(fixture *f) {
+  vbi_analytic_params p;
+  vbi_profile *prof = NULL;
+  vbi_analytic *s = NULL;
+  int st = train_params(&p, &prof);
+  p.tmds = oom_tmds;
+  p.ntmds = 2;
+  vbi_analytic_cmode cm[8];
+  size_t n = 0;
+  if (!st) st = vbi_analytic_system_modes(&p, cm, 8, &n);
+  if (!st) st = vbi_analytic_build(&p, &s);
+  vbi_signal z[2] = {{f->x, NULL, NULL}, {NULL, NULL, f->x + 100}}, sk[2] = {{f->x + 200, NULL, NULL}, {0, 0, 0}};
+  if (!st) st = vbi_analytic_grid_tmds(s, 1e-3, 100, z, sk);
+  vbi_analytic_free(s);
+  p.modes = 2;
+  vbi_ode_options o;
+  vbi_ode_options_default(&o);
+  o.tol = 1e-8;
+  o.tmds = z;
+  double x = 10;
+  vbi_signal out = {f->x + 300, NULL, NULL};
+  if (!st) st = vbi_ode_solve_vehicles(&p, &o, 1e-3, 100, NULL, 1, &x, &out);
   vbi_profile_free(prof);
   return st;
 }
@@ -352,6 +401,8 @@ int main(void) {
   oom_loop("vbi_analytic_build (axle set, ISO road)", &f, e_build_train, c_build, r_build);
   oom_loop("vbi_analytic_grid_vehicles, _peaks, _vehicle_terms (axle set)", &f, e_train_outputs, NULL, NULL);
   oom_loop("vbi_analytic_vehicle_terms", &f, e_terms, NULL, NULL);
+  oom_loop("vbi_analytic_system_modes, _build, _grid_tmds, vbi_ode_solve_vehicles (dampers)", &f, e_tmds, NULL,
+           NULL);
   oom_loop("vbi_groups_list, vbi_groups_similar_make (axle set, ISO road)", &f, e_groups, NULL, NULL);
   oom_loop("vbi_ode_solve", &f, e_ode, NULL, NULL);
   oom_loop("vbi_fft_plan_create", &f, e_plan, c_plan, r_plan);
