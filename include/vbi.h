@@ -14,5 +14,6 @@
 #include "vbi/fft.h"
 #include "vbi/paper.h"
 #include "vbi/study.h"
+#include "vbi/tmd.h"
 
 #endif

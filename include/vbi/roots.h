@@ -126,6 +126,11 @@ int vbi_roots_bridge_check(const vbi_bridge *bridge);
  * give at mode 1 or N). */
 int vbi_roots_bridge_why(vbi_bc bc, const vbi_bridge *bridge, int N, char *buf, size_t size);
 
+/* 1 when x (m) is a support of a span L with supports bc (x = 0 for every
+ * bc, x = L but for the cantilever's free tip): every mode shape is 0
+ * there.  0 otherwise, and for an invalid bc. */
+int vbi_roots_support_at(vbi_bc bc, double L, double x);
+
 /* Modes 1..N (N <= VBI_MODES_MAX) of a bridge into out[0..N-1]; VBI_ERANGE
  * when a frequency is not finite. */
 int vbi_roots_bridge_modes(vbi_bc bc, const vbi_bridge *bridge, int N,

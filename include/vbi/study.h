@@ -172,6 +172,14 @@ int vbi_study_response_vehicles(const vbi_analytic_params *p, vbi_solver solver,
                                 double dt, size_t n, vbi_signal *veh, size_t npts, const double *x,
                                 vbi_signal *out);
 
+/* The same with the histories of the model's tuned mass dampers: z and
+ * stroke NULL or arrays of ntmds signals (z_t and s_t = z_t - y_b(x_t);
+ * NULL pointers inside are skipped), from the same solution or the same
+ * integration. */
+int vbi_study_response_tmds(const vbi_analytic_params *p, vbi_solver solver, const vbi_ode_options *ode, double dt,
+                            size_t n, vbi_signal *veh, size_t npts, const double *x, vbi_signal *out, vbi_signal *z,
+                            vbi_signal *stroke);
+
 /* One signal of the exact record into x[0..n-1]. */
 int vbi_study_signal_record(const vbi_analytic_params *p, const vbi_study_signal *sig, double dt,
                             size_t n, double *x);

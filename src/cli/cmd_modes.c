@@ -9,15 +9,47 @@ typedef struct {
   const char *out;
 } args_t;
 
-static const cli_option options[] = {CLI_OPT_WITH_OUTPUT(args_t, m, cli_bridge_options, out)};
+static const cli_option options[] = {
+    CLI_OPT_INCLUDE(args_t, m, cli_bridge_options),
+    CLI_OPT_INCLUDE(args_t, m, cli_tmd_options),
+    CLI_OPT_GROUP("Output"),
+    CLI_OPT_OUTPUT(args_t, out),
+    CLI_OPT_END,
+};
 
 static void init(void *a) { cli_model_init(&((args_t *)a)->m); }
 
 static int check(const cli_command *c, void *a) { return cli_model_check(c, &((args_t *)a)->m, 0); }
 
+/* With dampers: the system's complex modes. */
+static int run_system(const cli_command *c, args_t *a) {
+  const vbi_analytic_params *p = &a->m.p;
+  size_t n = 0;
+  int st = vbi_analytic_system_modes(p, NULL, 0, &n);
+  vbi_analytic_cmode *cm = st ? NULL : malloc((n ? n : 1) * sizeof *cm);
+  if (!st && !cm) return cli_fail(c->name, "out of memory");
+  if (!st) st = vbi_analytic_system_modes(p, cm, n, &n);
+  cli_out o;
+  int rc = st ? cli_status(c->name, st, "the modes of the bridge with its dampers") : cli_out_open(c->name, a->out, &o);
+  if (!rc) {
+    fprintf(o.f, "# vbi %s modes: the bridge's %d modes with %zu tuned mass dampers, the eigenvalues lambda of "
+                 "the first-order system (one of each complex pair)\n",
+            VBI_VERSION, p->modes, p->ntmds);
+    cli_model_meta(o.f, &a->m, 0);
+    fputs("# f_hz = |lambda| / 2 pi, xi = -Re(lambda) / |lambda|\n", o.f);
+    fputs("n,f_hz,xi,re_lambda_1_s,im_lambda_1_s\n", o.f);
+    for (size_t k = 0; k < n; k++)
+      fprintf(o.f, "%zu,%.17g,%.17g,%.17g,%.17g\n", k + 1, cm[k].f, cm[k].xi, cm[k].re, cm[k].im);
+    rc = cli_out_close(c->name, &o, 1);
+  }
+  free(cm);
+  return rc;
+}
+
 static int run(const cli_command *c, void *va) {
   args_t *a = va;
   const vbi_analytic_params *p = &a->m.p;
+  if (p->ntmds) return run_system(c, a);
   int N = p->modes;
   vbi_roots_mode *md = malloc((size_t)N * sizeof *md);
   if (!md) return cli_fail(c->name, "out of memory");
@@ -44,6 +76,11 @@ const cli_command cli_cmd_modes = {
     .description = "Roots, sigma, frequencies and damping of the first N modes, as CSV:\n"
                    "  n,beta,sigma,omega_rad_s,f_hz,xi\n"
                    "beta = a_n L (dimensionless, %.17g), sigma empty for ss, xi = xi_b omega_1/omega_n.\n"
-                   "Lines starting with # carry the parameters.",
+                   "Lines starting with # carry the parameters.\n"
+                   "With --tmd, the modes of the bridge and its dampers together (complex modes of\n"
+                   "the first-order system, one of each conjugate pair), sorted by frequency:\n"
+                   "  n,f_hz,xi,re_lambda_1_s,im_lambda_1_s\n"
+                   "f = |lambda|/2 pi, xi = -Re(lambda)/|lambda|; N + (number of dampers) rows\n"
+                   "(an overdamped pair gives two real eigenvalues).",
     CLI_HANDLERS(args_t, options, init, check, run),
 };

@@ -26,6 +26,7 @@ typedef struct {
 
 static const cli_option peaks_options[] = {
     CLI_OPT_INCLUDE(args_t, m, cli_model_options),
+    CLI_OPT_INCLUDE(args_t, m, cli_tmd_options),
     CLI_OPT_GROUP("Peaks"),
     CLI_OPT_STRING(args_t, signals, "signal", "S1,S2,...",
                    "outputs: yv, vv, av (vehicle 1), yvK, vvK, avK (vehicle K), yb@P, vb@P, ab@P (the bridge at "

@@ -34,12 +34,14 @@ typedef struct {
 
 static const cli_option response_options[] = {
     CLI_OPT_INCLUDE(args_t, m, cli_model_options),
+    CLI_OPT_INCLUDE(args_t, m, cli_tmd_options),
     RECORD_OPTIONS,
     CLI_OPT_END,
 };
 
 static const cli_option coupled_options[] = {
     CLI_OPT_INCLUDE(args_t, m, cli_model_options),
+    CLI_OPT_INCLUDE(args_t, m, cli_tmd_options),
     RECORD_OPTIONS,
     CLI_OPT_GROUP("Integrator"),
     CLI_OPT_STRING(args_t, vehicle, "vehicle", "sprung|mass",
@@ -71,9 +73,10 @@ static void init(void *va) {
 static int extended(const args_t *a) { return a->m.p.axles != NULL || a->m.p.profile != NULL; }
 
 /* Columns after t, x: y, v, a (+ fc, r) per vehicle, y, v, a per point
- * (twice with rolling masses: the moving force's beside them). */
+ * (twice with rolling masses: the moving force's beside them), then z,
+ * stroke, its rate and the force per damper. */
 static size_t ncols(const args_t *a, const vbi_analytic_info *in) {
-  return (extended(a) ? 5 : 3) * in->vehicles + (a->rolling ? 6 : 3) * a->at.n;
+  return (extended(a) ? 5 : 3) * in->vehicles + (a->rolling ? 6 : 3) * a->at.n + 4 * in->tmds;
 }
 
 static void vehicle_label(char *buf, size_t size, const char *what, size_t k, size_t V) {
@@ -164,8 +167,29 @@ static int run(const cli_command *c, void *va) {
     for (size_t k = 0; k < V; k++) wheels[k] = a->w;
     oo.wheels = wheels;
   }
-  int st = vbi_study_response_vehicles(p, coupled ? VBI_SOLVER_COUPLED : VBI_SOLVER_EXACT, &oo, a->dt, n,
-                                       V ? veh : NULL, np, x, br);
+  size_t NT = in.tmds, t0c = b0 + (a->rolling ? 6 : 3) * np; /* the dampers' first column */
+  vbi_signal *zt = calloc(NT ? NT : 1, sizeof *zt), *stk = calloc(NT ? NT : 1, sizeof *stk);
+  if (!zt || !stk) {
+    free(zt);
+    free(stk);
+    free(wheels);
+    rc = cli_fail(c->name, "out of memory");
+    goto done;
+  }
+  for (size_t j = 0; j < NT; j++) {
+    zt[j] = (vbi_signal){buf + (t0c + j) * n, NULL, NULL};
+    stk[j] = (vbi_signal){buf + (t0c + NT + j) * n, buf + (t0c + 2 * NT + j) * n, NULL};
+  }
+  int st = vbi_study_response_tmds(p, coupled ? VBI_SOLVER_COUPLED : VBI_SOLVER_EXACT, &oo, a->dt, n,
+                                   V ? veh : NULL, np, x, br, NT ? zt : NULL, NT ? stk : NULL);
+  for (size_t j = 0; !st && j < NT; j++) { /* the force each damper exerts on the deck, k s + c s' */
+    vbi_tmd_info ti;
+    vbi_analytic_params_tmd(p, j, &ti);
+    double *ft = buf + (t0c + 3 * NT + j) * n;
+    for (size_t k = 0; k < n; k++) ft[k] = ti.k * stk[j].y[k] + ti.c * stk[j].v[k];
+  }
+  free(zt);
+  free(stk);
   free(wheels);
   cli_bar_end(&bar);
   if (st == VBI_EMAXITER) {
@@ -234,7 +258,9 @@ static int run(const cli_command *c, void *va) {
       double by;
       if (col < 3 * V) by = cli_nd_of(&nd, (vbi_quantity)(col % 3));
       else if (col < b0) by = col < 4 * V ? nd.f : nd.x;
-      else by = cli_nd_of(&nd, (vbi_quantity)((col - b0) % 3));
+      else if (col < t0c) by = cli_nd_of(&nd, (vbi_quantity)((col - b0) % 3));
+      else if (col < t0c + 2 * NT) by = cli_nd_of(&nd, VBI_QUANTITY_Y);
+      else by = col < t0c + 3 * NT ? cli_nd_of(&nd, VBI_QUANTITY_V) : nd.f;
       for (size_t k = 0; k < n; k++) buf[col * n + k] /= by;
     }
   }
@@ -277,6 +303,13 @@ static int run(const cli_command *c, void *va) {
       fprintf(o.f, ",%s", lab);
     }
   }
+  static const char *tq[4] = {"zt", "st", "sdt", "ft"};
+  for (int q = 0; q < 4; q++)
+    for (size_t j = 0; j < NT; j++) {
+      snprintf(lab, sizeof lab, "%s%zu", tq[q], j + 1);
+      cli_nd_name(&nd, lab, name, sizeof name);
+      fprintf(o.f, ",%s", name);
+    }
   fputc('\n', o.f);
   double d0 = p->axles ? p->axles[0].offset : 0.0;
   for (size_t k = 0; k < n; k++) {
@@ -312,7 +345,10 @@ const cli_command cli_cmd_response = {
         "yvk,vvk,avk (yv,vv,av when there is one); then fc1..fck, the contact forces\n"
         "P + m a_v (N, what the decoupling leaves out of the bridge load), and r1..rk,\n"
         "the road under each wheel (m).  A set of moving forces alone has no vehicle\n"
-        "columns.  --dimensionless divides every column by the bridge's reference\n"
+        "columns.  With --tmd, each damper j adds ztj (its displacement, m), then\n"
+        "stj (its stroke z - y_b(x_t), m), sdtj (the stroke's rate, m/s) and ftj (the\n"
+        "force it exerts on the deck, k s + c s', N; up), in groups zt1..ztk,st1..,\n"
+        "sdt1..,ft1..  --dimensionless divides every column by the bridge's reference\n"
         "(vbi groups) and names it with _nd: t_nd,x_nd,yv_nd,...,yb_nd@P,...",
     CLI_HANDLERS(args_t, response_options, init, check, run),
 };

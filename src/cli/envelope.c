@@ -12,6 +12,7 @@
 
 const cli_option cli_envelope_options[] = {
     CLI_OPT_INCLUDE(cli_envelope, m, cli_model_options),
+    CLI_OPT_INCLUDE(cli_envelope, m, cli_tmd_options),
     CLI_OPT_GROUP("Envelope"),
     CLI_OPT_STRING(cli_envelope, speeds, "speeds", "A:B:STEP|a,b,c",
                    "speeds from A to B by STEP, or a list, in --unit (required)", .def = ""),

@@ -34,6 +34,22 @@ static int parse_profile(const char *v, void *dest, char *err, size_t size) {
   ((cli_road *)dest)->spec = v;
   return CLI_OK;
 }
+/* --tmd M_KG,F_HZ,XI,X: X is the CLI's (a fraction of L, checked here);
+ * the rest the library checks, named by cli_model_check. */
+static int parse_tmd(const char *v, void *dest, char *err, size_t size) {
+  cli_tmds *t = dest;
+  double x[4];
+  if (!cli_numbers(v, 4, x))
+    return snprintf(err, size, "'%.60s' is not M_KG,F_HZ,XI,X (four numbers: kg, Hz, ratio, fraction of L)", v),
+           CLI_USAGE;
+  if (t->n >= VBI_TMDS_MAX) return snprintf(err, size, "at most %d dampers", VBI_TMDS_MAX), CLI_USAGE;
+  if (!(x[3] >= 0 && x[3] <= 1))
+    return snprintf(err, size, "X must be a fraction of L in [0, 1] (got %g in '%.60s')", x[3], v), CLI_USAGE;
+  t->v[t->n] = (vbi_tmd){x[0], x[1], 0, x[2], 0, 0};
+  t->frac[t->n++] = x[3];
+  return CLI_OK;
+}
+
 static void release_axles(void *d) { cli_axles_free(d); }
 static void release_road(void *d) { cli_road_free(d); }
 
@@ -111,6 +127,16 @@ const cli_option cli_road_options[] = {
     CLI_OPT_END,
 };
 
+const cli_option cli_tmd_options[] = {
+    CLI_OPT_GROUP("Tuned mass dampers"),
+    CLI_OPT_CALLBACK(M, tmds, cli_tmds, "tmd", "M_KG,F_HZ,XI,X",
+                     "a tuned mass damper of mass M_KG kg, frequency F_HZ Hz and damping ratio XI in [0, 1) hung "
+                     "from the deck at x = X L (X in [0, 1]); give it again for each further damper (up to "
+                     CLI_STR(VBI_TMDS_MAX) "): the bridge with them is solved exactly by its complex modes",
+                     parse_tmd, .field = "tmds", .repeat = 1, .def = "none"),
+    CLI_OPT_END,
+};
+
 const cli_option cli_model_options[] = {
     CLI_OPT_ALSO(cli_bridge_options),
     CLI_OPT_ALSO(vehicle_options),
@@ -143,6 +169,31 @@ int cli_model_road(const cli_command *c, cli_model *m, double lo, double hi) {
   return rc;
 }
 
+/* "tmds[j].m: must be ..." as "--tmd 1: M_KG must be ..." (the fields the
+ * option's four numbers fill). */
+static int tmd_why(const cli_command *c, const char *why) {
+  static const struct {
+    const char *field, *arg;
+  } name[] = {{"m", "M_KG"}, {"f", "F_HZ"}, {"xi", "XI"}, {"x", "X"}};
+  unsigned long j = 0;
+  int len = 0;
+  if (sscanf(why, "tmds[%lu].%n", &j, &len) == 1 && len > 0) {
+    const char *f = why + len, *colon = strstr(f, ": ");
+    for (size_t i = 0; colon && i < sizeof name / sizeof *name; i++)
+      if ((size_t)(colon - f) == strlen(name[i].field) && !strncmp(f, name[i].field, (size_t)(colon - f)))
+        return cli_error(c->name, "--tmd %lu: %s %s", j + 1, name[i].arg, colon + 2);
+  }
+  return cli_why(c, why);
+}
+
+/* A damper on a support moves nothing: said, and the run goes on. */
+static void tmd_warn(const cli_command *c, const cli_model *m) {
+  for (size_t j = 0; j < m->tmds.n; j++)
+    if (vbi_roots_support_at(m->p.bc, m->p.bridge.L, m->tmds.v[j].x))
+      fprintf(stderr, "vbi %s: warning: --tmd %zu: x = %g m is a support of the %s bridge: the damper does nothing\n",
+              c->name, j + 1, m->tmds.v[j].x, vbi_bc_name(m->p.bc));
+}
+
 int cli_model_check(const cli_command *c, cli_model *m, int vehicle) {
   vbi_analytic_params *p = &m->p;
   char why[600], mapped[800];
@@ -160,8 +211,15 @@ int cli_model_check(const cli_command *c, cli_model *m, int vehicle) {
       return cli_error(c->name, "--lower-damping: needs a span --L > 0 (got %g)", p->bridge.L);
     p->bridge.damping = VBI_DAMPING_CONSTANT;
   }
+  if (m->tmds.n) {
+    for (size_t j = 0; j < m->tmds.n; j++) m->tmds.v[j].x = m->tmds.frac[j] * p->bridge.L;
+    p->tmds = m->tmds.v;
+    p->ntmds = m->tmds.n;
+  }
   if (!vehicle) {
     if (vbi_roots_bridge_why(p->bc, &p->bridge, p->modes, why, sizeof why)) return cli_why(c, why);
+    if (m->tmds.n && vbi_analytic_params_why(p, why, sizeof why)) return tmd_why(c, why);
+    tmd_warn(c, m);
     return CLI_OK;
   }
   if (m->train && m->axles.path && !m->axles.opt)
@@ -200,8 +258,10 @@ int cli_model_check(const cli_command *c, cli_model *m, int vehicle) {
     return cli_error(c->name, "%s", why);
   if (vbi_analytic_params_why(p, why, sizeof why)) {
     if (cli_axles_why(&m->axles, why, mapped, sizeof mapped)) return cli_error(c->name, "%s", mapped);
+    if (!strncmp(why, "tmds[", 5)) return tmd_why(c, why);
     return cli_why(c, why);
   }
+  tmd_warn(c, m);
   return CLI_OK;
 }
 
@@ -249,6 +309,12 @@ void cli_model_meta(FILE *f, const cli_model *m, int vehicle) {
     fprintf(f, "# rayleigh_f1_hz: %.17g\n# rayleigh_xi1: %.17g\n# rayleigh_f2_hz: %.17g\n# rayleigh_xi2: %.17g\n",
             b->f1, b->xi1, b->f2, b->xi2);
     fprintf(f, "# rayleigh_alpha_1_s: %.17g\n# rayleigh_beta_s: %.17g\n", alpha, beta);
+  }
+  for (size_t j = 0; j < m->tmds.n; j++) {
+    vbi_tmd_info ti;
+    if (vbi_analytic_params_tmd(p, j, &ti)) continue;
+    fprintf(f, "# tmd_%zu: m_kg %.17g, f_hz %.17g, xi %.17g, x_m %.17g, k_N_m %.17g, c_N_s_m %.17g\n", j + 1,
+            ti.m, ti.f, ti.xi, ti.x, ti.k, ti.c);
   }
   if (!vehicle) return;
   vbi_analytic_info in;

@@ -15,6 +15,14 @@
 #include "load.h"
 #include "vbi/analytic.h"
 
+/* --tmd M_KG,F_HZ,XI,X, repeatable: the dampers as given (X a fraction
+ * of L, made a position by cli_model_check). */
+typedef struct {
+  vbi_tmd v[VBI_TMDS_MAX];
+  double frac[VBI_TMDS_MAX];
+  size_t n;
+} cli_tmds;
+
 typedef struct {
   vbi_analytic_params p;
   int seen[VBI_FIELD_COUNT]; /* which study fields were given (vbi_field) */
@@ -24,11 +32,13 @@ typedef struct {
   const char *train; /* --train SPEC */
   int distributed;   /* --distributed */
   cli_road road;   /* --profile: loaded by cli_model_check into p.profile */
+  cli_tmds tmds;   /* --tmd: into p.tmds by cli_model_check */
 } cli_model;
 
 extern const cli_option cli_bridge_options[];  /* bc, modes, L, EI, mbar, xi-b, damping, rayleigh */
 extern const cli_option cli_road_options[];    /* profile, approach */
 extern const cli_option cli_model_options[];   /* the bridge's, the vehicle's (or axles) and the road's */
+extern const cli_option cli_tmd_options[];     /* --tmd (repeatable), into a cli_model */
 
 /* The model options, then -o, closing a command's table. */
 #define CLI_OPT_MODEL_AND_OUTPUT(T, m, out) CLI_OPT_WITH_OUTPUT(T, m, cli_model_options, out)

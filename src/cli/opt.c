@@ -258,7 +258,7 @@ int cli_parse(const cli_option *opts, void *base, int argc, char **argv, char *e
     }
     const cli_option *o = f[k].o;
     char fl[64];
-    if (seen[k]) {
+    if (seen[k] && !(o->repeat && o->kind == CLI_OPT_CALLBACK_)) {
       snprintf(err, size, "%s: given twice", cli_flag(o, fl));
       rc = CLI_USAGE;
       break;

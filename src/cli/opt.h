@@ -10,7 +10,8 @@
  * options in every command that evaluates the model).
  *
  * Values are "--name value", "--name=value" or "-o FILE".  Numbers follow
- * the library's grammar (vbi/common.h).  An option given twice is refused.
+ * the library's grammar (vbi/common.h).  An option given twice is refused,
+ * unless its entry says .repeat (a callback that collects its values).
  * Ranges are checked here only for what the CLI alone knows (an output
  * size, a time after the crossing); fields of library structs are checked
  * by the library, whose messages name the field, and cli_map_fields turns
@@ -55,6 +56,7 @@ typedef struct cli_option {
   void (*defgen)(char *buf, size_t size); /* or the default written from data */
   size_t seen;       /* 1 + offset of an int set to 1 when given; 0: none */
   unsigned flags;    /* GROUP: CLI_G_* */
+  int repeat;        /* CALLBACK: may be given more than once, parsed in order (else "given twice") */
   const struct cli_option *sub; /* INCLUDE */
   /* CALLBACK: parses value into dest; CLI_OK, or CLI_USAGE with the
    * reason in err (without the option's name). */

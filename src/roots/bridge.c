@@ -137,3 +137,8 @@ int vbi_roots_bridge_modes(vbi_bc bc, const vbi_bridge *br, int N, vbi_roots_mod
   }
   return VBI_SUCCESS;
 }
+
+int vbi_roots_support_at(vbi_bc bc, double L, double x) {
+  if (!vbi__enum_valid(vbi_bc_enum(), (int)bc)) return 0;
+  return x == 0 || (x == L && bc != VBI_BC_CF);
+}

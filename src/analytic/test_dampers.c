@@ -359,5 +359,5 @@ int main(void) {
   test_two_dof();
   test_stroke();
   test_refusals();
-  return th_summary("analytic-tmd");
+  return th_summary("analytic-dampers");
 }
