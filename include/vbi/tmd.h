@@ -75,6 +75,10 @@ int vbi_tmd_tune(const vbi_analytic_params *p, int n, double mu, double x, vbi_t
 int vbi_tmd_frf_peaks(double M, double k, double c, double m, double kt, double ct, double *peak, double *w,
                       size_t *count);
 
+/* The primary's |receptance| |X / F| k at w rad/s (>= 0) of the same
+ * 2-DOF system (without a damper: m = 0, kt = ct = 0). */
+int vbi_tmd_receptance(double M, double k, double c, double m, double kt, double ct, double w, double *out);
+
 /* Splits a damper into n (1..VBI_TMDS_MAX) of mass m_t / n each, at the
  * same x_t and xi_t, with frequencies spread evenly over f_t (1 +- band /
  * 2) (band in [0, 1); n = 1: the damper itself): a multiple TMD. */

@@ -118,13 +118,17 @@ int vbi__dd_expand(const vbi__dd *d, double T, int mode, vbi__series *s) {
 }
 
 int vbi__dd_expand_at(const vbi__dd *d, double T, double t0, int mode, vbi__series *s) {
+  return vbi__dd_expand_theta(d, T, t0, mode, VBI__CLUSTER_THETA, s);
+}
+
+int vbi__dd_expand_theta(const vbi__dd *d, double T, double t0, int mode, double theta, vbi__series *s) {
   int nn = d->nn, parent[VBI__DD_MAXNODES];
-  if (nn < 1 || nn > VBI__DD_MAXNODES || !(T > 0)) return VBI_EINVAL;
+  if (nn < 1 || nn > VBI__DD_MAXNODES || !(T > 0) || !(theta > 0)) return VBI_EINVAL;
   if (d->c == 0) return VBI_SUCCESS;
   for (int i = 0; i < nn; i++) parent[i] = i;
   for (int i = 0; i < nn; i++)
     for (int j = i + 1; j < nn; j++)
-      if (norm2(d->node[i] - d->node[j]) * (T * T) < VBI__CLUSTER_THETA * VBI__CLUSTER_THETA)
+      if (norm2(d->node[i] - d->node[j]) * (T * T) < theta * theta)
         parent[find(parent, i)] = find(parent, j);
 
   for (int r = 0; r < nn; r++) {

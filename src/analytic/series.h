@@ -88,6 +88,11 @@ int vbi__dd_expand(const vbi__dd *d, double T, int mode, vbi__series *s);
 /* The same for a term written in the local time t - t0 on [t0, t0 + T]:
  * the terms pushed are functions of the absolute time t. */
 int vbi__dd_expand_at(const vbi__dd *d, double T, double t0, int mode, vbi__series *s);
+/* The same with nodes clustered closer than theta / T (VBI__CLUSTER_THETA
+ * above): a partial fraction loses about a factor 1 / theta to
+ * cancellation at worst, a cluster costs a Taylor series at every
+ * evaluation. */
+int vbi__dd_expand_theta(const vbi__dd *d, double T, double t0, int mode, double theta, vbi__series *s);
 
 /* Derivative orders 0, 1, 2 of a confluent term at t (one Taylor pass). */
 void vbi__cterm_eval3(const vbi__cterm *c, double t, double out[3]);

@@ -111,6 +111,65 @@ static void test_oracle(void) {
   }
 }
 
+/* HSLM-A1 (50 axles 2 to 11 m apart: intervals of a few ms to 0.2 s)
+ * over a 20 m ss deck with a damper at midspan, against the ODE: at an
+ * ordinary speed and where mode 1's forcing meets the first system mode
+ * (a_1 v = Im lambda_1, the exponents e[kappa, lam] confluent but for the
+ * damping). */
+static void test_oracle_hslm(void) {
+  static const vbi_axle a1[] = {
+      {0, 170e3, 0, 0, 0, 0, 0},     {3, 170e3, 0, 0, 0, 0, 0},     {14, 170e3, 0, 0, 0, 0, 0},
+      {17, 170e3, 0, 0, 0, 0, 0},    {20, 170e3, 0, 0, 0, 0, 0},    {23, 170e3, 0, 0, 0, 0, 0},
+      {34, 170e3, 0, 0, 0, 0, 0},    {36, 170e3, 0, 0, 0, 0, 0},    {52, 170e3, 0, 0, 0, 0, 0},
+      {54, 170e3, 0, 0, 0, 0, 0},    {70, 170e3, 0, 0, 0, 0, 0},    {72, 170e3, 0, 0, 0, 0, 0},
+  }; /* the head of an HSLM-like train: power car, end coach, two coaches (18 m, d = 2 m) */
+  vbi_analytic_params p;
+  vbi_analytic_params_default(&p);
+  p.bc = VBI_BC_SS;
+  p.modes = 3;
+  p.bridge.L = 20;
+  p.bridge.EI = 7e9;
+  p.bridge.mbar = 12000;
+  p.bridge.xi_b = 0.015;
+  p.axles = a1;
+  p.naxles = sizeof a1 / sizeof *a1;
+  p.after = 1.0;
+  double f1 = f1_of(&p);
+  vbi_tmd t = {2400, 0.98 * f1, 0, 0.086, 0, 10};
+  p.tmds = &t;
+  p.ntmds = 1;
+  vbi_analytic_cmode cm[4];
+  size_t cnt = 0;
+  vbi_analytic_system_modes(&p, cm, 4, &cnt);
+  double speeds[2] = {250 / 3.6, cm[0].im / (M_PI / p.bridge.L)};
+  for (int u = 0; u < 2; u++) {
+    p.v = speeds[u];
+    double dt = 1e-3, x = 0.5 * p.bridge.L;
+    size_t n = samples(&p, dt);
+    double *b = dalloc(12 * n);
+    vbi_signal e = {b, NULL, b + n}, ez = {b + 2 * n, NULL, b + 3 * n}, es = {b + 4 * n, NULL, NULL};
+    vbi_signal o = {b + 6 * n, NULL, b + 7 * n}, oz = {b + 8 * n, NULL, b + 9 * n};
+    vbi_analytic *s = NULL;
+    int s1 = vbi_analytic_build(&p, &s);
+    int s2 = s1 ? s1 : vbi_analytic_grid_vehicles(s, dt, n, NULL, 1, &x, &e);
+    int s3 = s1 ? s1 : vbi_analytic_grid_tmds(s, dt, n, &ez, &es);
+    vbi_ode_options opt;
+    vbi_ode_options_default(&opt);
+    opt.coupled = 0;
+    opt.tol = 1e-13;
+    opt.tmds = &oz;
+    int s4 = vbi_ode_solve_vehicles(&p, &opt, dt, n, NULL, 1, &x, &o);
+    th_check(!s1 && !s2 && !s3 && !s4, "HSLM head at %.4g m/s: built, grids, oracle (%d %d %d %d)", p.v, s1, s2, s3, s4);
+    double gy = th_rel_gap(e.y, o.y, n), ga = th_rel_gap(e.a, o.a, n), gz = th_rel_gap(ez.y, oz.y, n),
+           gza = th_rel_gap(ez.a, oz.a, n);
+    th_check(gy < 1e-8 && ga < 1e-8 && gz < 1e-8 && gza < 1e-8,
+             "HSLM head at %.4g m/s: deck y, a and damper z, z'' against the ODE: %.3g %.3g %.3g %.3g", p.v, gy, ga,
+             gz, gza);
+    free(b);
+    vbi_analytic_free(s);
+  }
+}
+
 /* m_t -> 0: the bare bridge, deck and vehicles, on a rough road. */
 static void test_light(void) {
   vbi_profile *road = NULL;
@@ -354,6 +413,7 @@ static void test_refusals(void) {
 int main(void) {
   gsl_set_error_handler_off();
   test_oracle();
+  test_oracle_hslm();
   test_light();
   test_node();
   test_two_dof();

@@ -36,6 +36,14 @@ static const vbi__tag TPOLE = {0, 0, 1, 0}, TVEH = {0, 0, 0, 1};
  * of V) cannot separate the modes in double precision. */
 #define COND_MAX 1e11
 
+/* The clustering of the coordinates' two-node terms e[kappa, lam_k]: on
+ * a short interval (axles 2 m apart at 300 km/h: 24 ms) THETA = 1 would
+ * make most of them confluent, each a Taylor series evaluated at every
+ * sample (and there are Nd nk N of them per interval), while their partial
+ * fractions lose at most a factor 1 / THETA_TMD = 100 (2e-14) to
+ * cancellation. */
+#define THETA_TMD 1e-2
+
 void vbi__tmd_sys_free(vbi__tmd_sys *sys) {
   if (!sys) return;
   vbi__free(sys->lam);
@@ -325,7 +333,7 @@ int vbi__tmd_build(vbi_analytic *S, const size_t *ent, const size_t *ext, const 
         ndq[p] = nd;
       }
       if ((status = vbi__series_reserve(ser, 2 * nd + nk))) break;
-      for (size_t e = 0; !status && e < nd; e++) status = vbi__dd_expand_at(&d[e], len, t0, (int)(p < N ? p + 1 : 0), ser);
+      for (size_t e = 0; !status && e < nd; e++) status = vbi__dd_expand_theta(&d[e], len, t0, (int)(p < N ? p + 1 : 0), THETA_TMD, ser);
       for (size_t k = 0; !status && last && k < nk; k++) {
         vbi__xterm x = {sys->out[p * nk + k] * eta[k], sys->lam[k], t0, (int)(p < N ? p + 1 : 0), TPOLE};
         if (x.c != 0) status = vbi__series_push(ser, &x);

@@ -34,9 +34,21 @@ int vbi_tmd_modal_mass(vbi_bc bc, const vbi_bridge *b, int n, double x, double *
 /* |X / F| k of the primary, w in rad/s. */
 static double receptance(const double *s, double w) {
   double M = s[0], k = s[1], c = s[2], m = s[3], kt = s[4], ct = s[5];
+  if (m == 0 && kt == 0 && ct == 0) return k / cabs(k - M * w * w + I * w * c); /* no damper */
   double complex d = kt - m * w * w + I * w * ct, ts = kt + I * w * ct;
   double complex den = (k + kt - M * w * w + I * w * (c + ct)) * d - ts * ts;
   return k * cabs(d / den);
+}
+
+int vbi_tmd_receptance(double M, double k, double c, double m, double kt, double ct, double w, double *out) {
+  if (!out || !vbi__positive(M) || !vbi__positive(k) || !(c >= 0) || !isfinite(c) || !(m >= 0) || !isfinite(m) ||
+      !(kt >= 0) || !isfinite(kt) || !(ct >= 0) || !isfinite(ct) || !(w >= 0) || !isfinite(w))
+    return VBI_EINVAL;
+  double s[6] = {M, k, c, m, kt, ct};
+  double r = receptance(s, w);
+  if (!isfinite(r)) return VBI_ERANGE; /* at resonance of an undamped system */
+  *out = r;
+  return VBI_SUCCESS;
 }
 
 static double neg_receptance(double w, void *s) { return -receptance(s, w); }
