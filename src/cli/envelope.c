@@ -15,7 +15,7 @@ const cli_option cli_envelope_options[] = {
     CLI_OPT_INCLUDE(cli_envelope, m, cli_tmd_options),
     CLI_OPT_GROUP("Envelope"),
     CLI_OPT_STRING(cli_envelope, speeds, "speeds", "A:B:STEP|a,b,c",
-                   "speeds from A to B by STEP, or a list, in --unit (required)", .def = ""),
+                   "speeds from A to B by STEP, or a list, in --unit (vbi envelope and the plots need them)", .def = ""),
     CLI_OPT_STRING(cli_envelope, unit, "unit", "kmh|ms", "the unit of --speeds: km/h or m/s"),
     CLI_OPT_LIST(cli_envelope, at, "at", "P1,P2,...", "deck points as fractions of L (the extrema over them)",
                  CLI_RANGE(0, 1)),

@@ -25,13 +25,13 @@ const cli_option cli_tmd_design_options[] = {
     CLI_OPT_ENUM(T, objective, "objective", vbi_quantity_enum,
                  "the deck response minimised and compared: a (acceleration) or y (displacement)"),
     CLI_OPT_INT(T, max_evals, "max-evals", "N", "with --optimise: objective evaluations at most (each one envelope)",
-                CLI_RANGE(1, 100000)),
+                CLI_RANGE(1, 100000), .seen = CLI_SEEN(T, seen_evals)),
     CLI_OPT_INT(T, mtmd, "mtmd", "N",
                 "also split the damper into N of the same total mass (2..64) with frequencies spread over --band, "
                 "and compare",
                 CLI_RANGE(2, VBI_TMDS_MAX), .def = ""),
     CLI_OPT_DOUBLE(T, band, "band", "ratio", "with --mtmd: the frequencies span f_t (1 -+ band / 2), band in [0, 1)",
-                   .min = 0, .max = 1, .range = CLI_R_MIN | CLI_R_MAX | CLI_R_MAX_OPEN),
+                   .min = 0, .max = 1, .range = CLI_R_MIN | CLI_R_MAX | CLI_R_MAX_OPEN, .seen = CLI_SEEN(T, seen_band)),
     CLI_OPT_STRING(T, reduction, "reduction", "FILE",
                    "with --speeds: the peak per speed without and with each damper, as CSV, to FILE", .def = ""),
     CLI_OPT_END,
@@ -65,6 +65,8 @@ int cli_tmd_check(const cli_command *c, cli_tmd *t) {
   if (t->objective != VBI_QUANTITY_A && t->objective != VBI_QUANTITY_Y)
     return cli_error(c->name, "--objective: a or y (the deck's acceleration or displacement), not v");
   if (t->optimise_x && !t->optimise) return cli_error(c->name, "--optimise-x: only with --optimise");
+  if (t->seen_evals && !t->optimise) return cli_error(c->name, "--max-evals: only with --optimise");
+  if (t->seen_band && !t->mtmd) return cli_error(c->name, "--band: only with --mtmd");
   if (t->optimise && !t->speeds) return cli_error(c->name, "--optimise: needs --speeds (and a --train to run over them)");
   if (t->reduction && !t->speeds) return cli_error(c->name, "--reduction: needs --speeds");
   if (t->mtmd && !t->speeds) return cli_error(c->name, "--mtmd: needs --speeds (the comparison runs over them)");

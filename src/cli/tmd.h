@@ -16,6 +16,7 @@ typedef struct {
   int objective; /* vbi_quantity: a or y */
   int mtmd;
   double band;
+  int seen_band, seen_evals;
   const char *reduction;
   /* set by cli_tmd_check / cli_tmd_run */
   int speeds;             /* --speeds given */
