@@ -286,6 +286,55 @@ static size_t vehicle_terms(const vbi_analytic *S, size_t k, int n, size_t i, co
   return nf;
 }
 
+/* Coordinate p on interval i in merged form, straight from the partial
+ * fractions of e[kappa, lam_k] = (e^{kappa t'} - e^{lam_k t'}) / (kappa -
+ * lam_k) (what vbi__dd_expand gives for a pair that does not cluster, at a
+ * fraction of its cost): one term per shape exponent (the -i a v piece
+ * folded into the +i a v one, Re[c e^{st}] = Re[conj c e^{conj s t}]) and
+ * one per system mode, its free motion from eta included.  A growing
+ * piece is anchored at the interval's end (its ell = -kappa len), so its
+ * own term has the factor 1 and the mode's term e^{ell}. */
+static int lean_coord(const vbi__tmd_sys *sys, const vbi_analytic *S, size_t p, size_t i, const vbi__bpiece *bp,
+                      const double complex *eta, const double complex *G, int last, int mode, vbi__series *ser) {
+  size_t nk = sys->nk, N = sys->N, nb = S->nb;
+  double t0 = S->tb[i], len = last ? 0.0 : S->tb[i + 1] - t0;
+  int status = VBI_SUCCESS;
+  for (size_t n = 0; !last && !status && n < N; n++) {
+    const vbi__bpiece *b = &bp[n * nb + i];
+    double complex acc[4] = {0, 0, 0, 0};
+    for (size_t k = 0; k < nk; k++) {
+      double complex o = sys->out[p * nk + k];
+      for (int c = 0; c < b->nf; c++) acc[c] += o * G[(k * N + n) * 4 + (size_t)c];
+    }
+    double complex c0 = acc[0] + conj(acc[1]);
+    if (c0 != 0) {
+      vbi__xterm x = {c0, b->f[0].node[0], t0, mode, b->f[0].tag[0]};
+      status = vbi__series_push(ser, &x);
+    }
+    for (int c = 2; !status && c < b->nf; c++) { /* the real pair: e^{+a v (t - t1)}, e^{-a v (t - t0)} */
+      if (creal(acc[c]) == 0) continue;
+      double complex kap = b->f[c].node[0];
+      vbi__xterm x = {creal(acc[c]), kap, creal(kap) > 0 ? t0 + len : t0, mode, b->f[c].tag[0]};
+      status = vbi__series_push(ser, &x);
+    }
+  }
+  for (size_t k = 0; !status && k < nk; k++) {
+    double complex o = sys->out[p * nk + k], c = o * eta[k];
+    for (size_t n = 0; !last && n < N; n++) {
+      const vbi__bpiece *b = &bp[n * nb + i];
+      for (int q = 0; q < b->nf; q++) {
+        double complex g = G[(k * N + n) * 4 + (size_t)q];
+        if (g != 0) c -= o * g * (b->f[q].ell == 0 ? 1.0 : cexp(b->f[q].ell));
+      }
+    }
+    if (cimag(sys->lam[k]) == 0) c = creal(c);
+    if (c == 0) continue;
+    vbi__xterm x = {c, sys->lam[k], t0, mode, TPOLE};
+    status = vbi__series_push(ser, &x);
+  }
+  return status;
+}
+
 int vbi__tmd_build(vbi_analytic *S, const size_t *ent, const size_t *ext, const vbi__bpiece *bp) {
   vbi__tmd_sys *sys = NULL;
   int status = vbi__tmd_sys_make(&S->p, S->modes, &sys);
@@ -299,7 +348,21 @@ int vbi__tmd_build(vbi_analytic *S, const size_t *ent, const size_t *ext, const 
   double complex *eta = vbi__calloc(nk, sizeof *eta);
   double *st = vbi__calloc(2 * Nd, sizeof *st), *vst = vbi__calloc(2 * S->V * N + 1, sizeof *vst);
   vbi__track **tr = vbi__malloc(Nd * sizeof *tr);
-  if (!d || !eta || !st || !vst || !tr || (S->V && (!dq || !ndq || !fv))) status = VBI_ENOMEM;
+  size_t nq = nk * N * 4, nslow = 0;
+  double complex *inv = vbi__malloc(nq * sizeof *inv), *G = vbi__malloc(nq * sizeof *G);
+  double *dist = vbi__malloc(nq * sizeof *dist);
+  unsigned char *slow = vbi__malloc(nq);
+  if (!d || !eta || !st || !vst || !tr || !inv || !G || !dist || !slow || (S->V && (!dq || !ndq || !fv)))
+    status = VBI_ENOMEM;
+  /* 1 / (kappa - lam_k) of every shape exponent and system mode: the same on every interval */
+  for (size_t q = 0; !status && q < nq; q++) {
+    size_t k = q / (4 * N), n = (q / 4) % N;
+    int c = (int)(q % 4);
+    const vbi__bpiece *b = &bp[n * nb];
+    double complex dk = c < b->nf ? b->f[c].node[0] - sys->lam[k] : 1.0;
+    dist[q] = cabs(dk);
+    inv[q] = dist[q] > 0 ? 1.0 / dk : 0.0;
+  }
   for (size_t p = 0; !status && p < Nd; p++) {
     tr[p] = p < N ? &S->bridge[p] : &S->tmd[p - N];
     status = vbi__track_alloc(tr[p], nb + 1);
@@ -325,23 +388,40 @@ int vbi__tmd_build(vbi_analytic *S, const size_t *ent, const size_t *ext, const 
       size_t j = S->veh_axle[k];
       if (ent[j] <= i && i < ext[j]) vehicles_on = 1;
     }
+    /* the forcing through every mode: G = U_k,n f.c / (kappa - lam_k), the
+     * pairs that cluster on this interval left to the divided differences */
+    for (size_t k = 0; !last && k < nk; k++)
+      for (size_t n = 0; n < N; n++)
+        for (int c = 0; c < 4; c++) {
+          size_t q = (k * N + n) * 4 + (size_t)c;
+          const vbi__bpiece *b = &bp[n * nb + i];
+          slow[q] = 0;
+          G[q] = 0;
+          if (c >= b->nf || b->f[c].c == 0) continue;
+          if (dist[q] * len < THETA_TMD) slow[q] = 1, nslow++;
+          else G[q] = sys->uv[k * Nd + n] * b->f[c].c * inv[q];
+        }
     for (size_t p = 0; !status && p < Nd; p++) {
       vbi__series *ser = &tr[p]->ser[i + 1];
-      size_t nd = last ? 0 : coord_terms(sys, S, p, i, bp, eta, d);
-      if (p < N && vehicles_on) {
-        memcpy(dq + p * per, d, nd * sizeof *d);
-        ndq[p] = nd;
-      }
-      if ((status = vbi__series_reserve(ser, 2 * nd + nk))) break;
-      for (size_t e = 0; !status && e < nd; e++) status = vbi__dd_expand_theta(&d[e], len, t0, (int)(p < N ? p + 1 : 0), THETA_TMD, ser);
-      for (size_t k = 0; !status && last && k < nk; k++) {
-        vbi__xterm x = {sys->out[p * nk + k] * eta[k], sys->lam[k], t0, (int)(p < N ? p + 1 : 0), TPOLE};
-        if (x.c != 0) status = vbi__series_push(ser, &x);
-      }
-      if (!status) status = vbi__series_merge(ser);
+      int mode = (int)(p < N ? p + 1 : 0);
+      if (p < N && vehicles_on) ndq[p] = coord_terms(sys, S, p, i, bp, eta, dq + p * per);
+      if ((status = vbi__series_reserve(ser, 4 * N + nk))) break;
+      status = lean_coord(sys, S, p, i, bp, eta, G, last, mode, ser);
+      for (size_t k = 0; !status && nslow && k < nk; k++) /* the confluent pairs */
+        for (size_t n = 0; !status && n < N; n++)
+          for (int c = 0; !status && c < 4; c++) {
+            size_t q = (k * N + n) * 4 + (size_t)c;
+            if (!slow[q]) continue;
+            const vbi__dd *f = &bp[n * nb + i].f[c];
+            vbi__dd dd = {sys->out[p * nk + k] * sys->uv[k * Nd + n] * f->c, f->ell, 2, {f->node[0], sys->lam[k]},
+                          {f->tag[0], TPOLE}};
+            status = vbi__dd_expand_theta(&dd, len, t0, mode, THETA_TMD, ser);
+          }
+      if (!status && nslow) status = vbi__series_merge(ser);
       if (!status) status = vbi__series_shrink(ser);
       if (!status && !last) status = vbi__state_at(ser, S->tb[i + 1], &st[p], &st[Nd + p]);
     }
+    nslow = 0;
     /* the vehicles on the bridge during (t0, t1], and those that left at t0 */
     for (size_t k = 0; !status && k < S->V; k++) {
       size_t j = S->veh_axle[k], e = ent[j], x = ext[j];
@@ -370,6 +450,10 @@ int vbi__tmd_build(vbi_analytic *S, const size_t *ent, const size_t *ext, const 
   vbi__free(st);
   vbi__free(vst);
   vbi__free(tr);
+  vbi__free(inv);
+  vbi__free(G);
+  vbi__free(dist);
+  vbi__free(slow);
   vbi__tmd_sys_free(sys);
   return status;
 }
