@@ -78,11 +78,12 @@ int cli_tmd_check(const cli_command *c, cli_tmd *t) {
   size_t own = p->tmds ? p->ntmds : 0, more = t->mtmd ? (size_t)t->mtmd : 1;
   if (own + more > VBI_TMDS_MAX)
     return cli_error(c->name, "--tmd: %zu dampers given and %zu designed: at most %d in all", own, more, VBI_TMDS_MAX);
+  /* the damped rule's optimum is a search (about a second): the check
+   * validates with Den Hartog's, which refuses the same inputs, and the
+   * run tunes */
   char why[400];
-  if (vbi_tmd_tune(p, t->mode, t->mu, t->x * p->bridge.L, (vbi_tmd_rule)t->rule, &t->d, why, sizeof why)) {
-    if (*why) return cli_why(c, why);
-    return cli_status(c->name, VBI_ENOCONV, "the damped optimum");
-  }
+  vbi_tmd_rule rule = t->rule == VBI_TMD_RULE_DAMPED ? VBI_TMD_RULE_DENHARTOG : (vbi_tmd_rule)t->rule;
+  if (vbi_tmd_tune(p, t->mode, t->mu, t->x * p->bridge.L, rule, &t->d, why, sizeof why)) return cli_why(c, why);
   return CLI_OK;
 }
 
@@ -110,6 +111,11 @@ static int eval_with(const cli_tmd *t, const vbi_tmd_objective *obj, const vbi_t
 }
 
 int cli_tmd_run(const cli_command *c, cli_tmd *t) {
+  const vbi_analytic_params *p = &t->e.m.p;
+  if (t->rule == VBI_TMD_RULE_DAMPED) {
+    int st = vbi_tmd_tune(p, t->mode, t->mu, t->x * p->bridge.L, VBI_TMD_RULE_DAMPED, &t->d, NULL, 0);
+    if (st) return cli_status(c->name, st, "the damped rule's optimum");
+  }
   if (!t->speeds) return CLI_OK;
   const cli_envelope *e = &t->e;
   size_t nv = e->nv;
