@@ -127,7 +127,7 @@ static int lean_piece(double complex r1, const piece *pc, int np, const double c
                       double len, double t0, double complex eosc, double ed, double *y, double *yd, int mode,
                       vbi__series *ser, int *done) {
   double complex r2 = conj(r1);
-  double th2 = VBI__CLUSTER_THETA * VBI__CLUSTER_THETA / (len * len);
+  double th2 = VBI__LEAN_THETA * VBI__LEAN_THETA / (len * len);
   *done = 0;
   for (int k = 0; k < np; k++) {
     double complex d1 = pc[k].kappa - r1, d2 = pc[k].kappa - r2;
@@ -393,9 +393,9 @@ static int setup(vbi_analytic *S, const vbi_analytic_params *p) {
   S->vmode = vbi__calloc(S->V * (size_t)S->N + 1, sizeof *S->vmode);
   S->road = vbi__calloc(S->V + 1, sizeof *S->road);
   if (!S->modes || !S->ax || !S->veh_axle || !S->tb || !S->bridge || !S->vmode || !S->road) return VBI_ENOMEM;
-  for (size_t j = 0; j < S->J; j++) {
-    vbi__params_axle(&S->p, j, &S->ax[j]);
-    if (S->ax[j].vehicle >= 0) S->veh_axle[S->ax[j].vehicle] = j;
+  for (size_t j = 0, k = 0; j < S->J; j++) {
+    vbi__axle_resolve(&S->p, j, (long)k, &S->ax[j]);
+    if (S->ax[j].vehicle >= 0) S->veh_axle[k++] = j;
     S->tb[2 * j] = S->ax[j].t_entry;
     S->tb[2 * j + 1] = S->ax[j].t_entry + S->info.T;
   }

@@ -99,6 +99,9 @@ void vbi__tmd_sys_free(vbi__tmd_sys *sys);
 /* Axle count and axle j of parameters, unchecked (params.c). */
 size_t vbi__params_naxles(const vbi_analytic_params *p);
 void vbi__params_axle(const vbi_analytic_params *p, size_t j, vbi_axle_info *a);
+/* The same with axle j's vehicle index k given (a pass over the axles
+ * counts them; vbi__params_axle counts the ones before j). */
+void vbi__axle_resolve(const vbi_analytic_params *p, size_t j, long k, vbi_axle_info *a);
 
 /* The piece of a track holding t. */
 size_t vbi__track_piece(const vbi__track *tr, double t);

@@ -51,9 +51,9 @@ static void sprung_of(double mv, double fv, double kv, double xi_v, double cv, v
 
 size_t vbi__params_naxles(const vbi_analytic_params *p) { return p->axles ? p->naxles : 1; }
 
-/* Axle j, unchecked: the formulas only (params_why calls it on checked
- * fields). */
-void vbi__params_axle(const vbi_analytic_params *p, size_t j, vbi_axle_info *a) {
+/* Axle j with its vehicle index k given (when it is sprung), unchecked:
+ * the formulas only (params_why calls it on checked fields). */
+void vbi__axle_resolve(const vbi_analytic_params *p, size_t j, long k, vbi_axle_info *a) {
   memset(a, 0, sizeof *a);
   if (!p->axles) {
     a->load = p->mv * p->g;
@@ -68,13 +68,17 @@ void vbi__params_axle(const vbi_analytic_params *p, size_t j, vbi_axle_info *a) 
     if (x->mv > 0) {
       a->mv = x->mv;
       sprung_of(x->mv, x->fv, x->kv, x->xi_v, x->cv, a);
-      long k = 0;
-      for (size_t i = 0; i < j; i++) k += p->axles[i].mv > 0;
       a->vehicle = k;
     }
   }
   a->t_entry = a->offset / p->v;
   a->t_start = a->t_entry - p->approach / p->v;
+}
+
+void vbi__params_axle(const vbi_analytic_params *p, size_t j, vbi_axle_info *a) {
+  long k = 0;
+  for (size_t i = 0; p->axles && i < j; i++) k += p->axles[i].mv > 0;
+  vbi__axle_resolve(p, j, k, a);
 }
 
 void vbi__tmd_resolve(const vbi_tmd *t, vbi_tmd_info *o) {
@@ -98,24 +102,23 @@ void vbi__tmd_resolve(const vbi_tmd *t, vbi_tmd_info *o) {
   }
 }
 
+/* One pass over the axles (vbi__params_axle counts the vehicles before
+ * each: calling it per axle would make this quadratic in the axles). */
 static void info_of(const vbi_analytic_params *p, vbi_analytic_info *in) {
   memset(in, 0, sizeof *in);
   in->tmds = p->tmds ? p->ntmds : 0;
   in->T = p->bridge.L / p->v;
   in->axles = vbi__params_naxles(p);
-  int first = 1;
   for (size_t j = 0; j < in->axles; j++) {
     vbi_axle_info a;
-    vbi__params_axle(p, j, &a);
-    if (a.vehicle < 0) continue;
-    in->vehicles++;
-    if (first) {
+    if (p->axles && !(p->axles[j].mv > 0)) continue;
+    if (in->vehicles++ == 0) {
+      vbi__axle_resolve(p, j, 0, &a);
       in->kv = a.kv;
       in->cv = a.cv;
       in->omega_v = a.omega_v;
       in->fv = a.fv;
       in->xi_v = a.xi_v;
-      first = 0;
     }
   }
   in->t_exit = (p->axles ? p->axles[in->axles - 1].offset : 0.0) / p->v + in->T;

@@ -23,6 +23,7 @@
 
 #define VBI__DD_MAXNODES 5
 #define VBI__CLUSTER_THETA 1.0
+#define VBI__LEAN_THETA 1e-2
 #define VBI__TAYLOR_TERMS 48
 
 /* Node tags: which physics an exponent comes from (for the categories). */

@@ -25,6 +25,17 @@ cellgap() {
         d = abs($i - A[i]); r = s > 0 ? d / s : 0; if (r > w) w = r; n++ } }
     END { if (!bad && na == nb && n > 0) printf "%.3g\n", w }' "$1" "$2"
 }
+# peakgap A B: vbi peaks tables, rows matched by signal: each extremum's gap over the signal's
+# amplitude max(|max|, |min|) (a maximum near 0 beside a large minimum is only as exact as the
+# signal), each time's over the time; the largest (empty when a row is missing)
+peakgap() {
+  awk -F, 'function abs(x) { return x < 0 ? -x : x } function r(d, s) { return s > 0 ? d / s : d }
+    /^#/ || $1 == "signal" { next } FNR == NR { na++; row[$1] = $0; next }
+    { nb++; if (!($1 in row)) { bad = 1; next } split(row[$1], A, ","); amp = abs(A[2]) > abs(A[4]) ? abs(A[2]) : abs(A[4])
+      g[1] = r(abs($2 - A[2]), amp); g[2] = r(abs($4 - A[4]), amp); g[3] = r(abs($3 - A[3]), abs(A[3])); g[4] = r(abs($5 - A[5]), abs(A[5]))
+      for (i = 1; i <= 4; i++) if (g[i] > w) w = g[i] }
+    END { if (!bad && na == nb && nb > 0) printf "%.3g\n", w }' "$1" "$2"
+}
 below() { awk -v g="$1" -v b="$2" 'BEGIN { exit !(g != "" && g + 0 == g && g <= b) }'; }
 above() { awk -v g="$1" -v b="$2" 'BEGIN { exit !(g != "" && g + 0 == g && g > b) }'; }
 
@@ -95,8 +106,8 @@ for bc in ss ff fs cf; do
   # shellcheck disable=SC2086
   "$VBI" peaks $A --signal yv1,av2,yb@0.5,ab@0.3 --dimensionless > "$TMP/pa.csv"
   eval "\"$VBI\" peaks $B --signal yv1,av2,yb@0.5,ab@0.3 --dimensionless" > "$TMP/pb.csv"
-  g=$(cellgap "$TMP/pa.csv" "$TMP/pb.csv")
-  check "$bc: the same dimensionless peaks and their times tau, each to 1e-12 (gap $g)" below "$g" 1e-12
+  g=$(peakgap "$TMP/pa.csv" "$TMP/pb.csv")
+  check "$bc: the same dimensionless peaks (over each signal's amplitude) and their times tau to 1e-12 (gap $g)" below "$g" 1e-12
   # the groups of B are A's (the references aside)
   # shellcheck disable=SC2086
   "$VBI" groups $A | grep -v -E '^(#|m_B|L_B|omega_B|t_B|k_B|profile_roughness|profile_nmin|profile_nmax),' > "$TMP/ga.csv"
