@@ -12,6 +12,7 @@
 #include "vbi/train.h"
 #include "vbi/ode.h"
 #include "vbi/fft.h"
+#include "vbi/ssi.h"
 #include "vbi/paper.h"
 #include "vbi/study.h"
 #include "vbi/tmd.h"

@@ -1,0 +1,226 @@
+/* Tests of SSI-COV and ST-SSI against signals whose modes are known:
+ * sums of damped sinusoids written here (2 to 6 modes, one or three
+ * channels) without and with seeded white noise, pure noise, and the exact
+ * bridge acceleration of the paper baseline against its f_dn. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_randist.h>
+#include <gsl/gsl_rng.h>
+
+#include "../../tests/harness.h"
+#include "vbi/analytic.h"
+#include "vbi/ssi.h"
+
+typedef struct {
+  double f, xi, amp, phase;
+} sig_mode;
+
+/* channel c of a free decay: sum A_m s_cm e^{-xi w t} cos(w_d t + phase) */
+static void decay(const sig_mode *m, int nm, double dt, size_t n, int c, double *y) {
+  for (size_t k = 0; k < n; k++) {
+    double t = (double)k * dt, s = 0;
+    for (int j = 0; j < nm; j++) {
+      double w = 2 * M_PI * m[j].f, shape = cos((c + 1) * (j + 1) * 0.7);
+      s += m[j].amp * shape * exp(-m[j].xi * w * t) * cos(w * sqrt(1 - m[j].xi * m[j].xi) * t + m[j].phase);
+    }
+    y[k] = s;
+  }
+}
+
+static void noise(double *y, size_t n, double snr_db, unsigned long seed) {
+  double p = 0;
+  for (size_t k = 0; k < n; k++) p += y[k] * y[k];
+  double sigma = sqrt(p / (double)n / pow(10, snr_db / 10));
+  gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
+  gsl_rng_set(r, seed);
+  for (size_t k = 0; k < n; k++) y[k] += gsl_ran_gaussian(r, sigma);
+  gsl_rng_free(r);
+}
+
+/* The identified mode nearest f, or NULL. */
+static const vbi_ssi_mode *nearest(const vbi_ssi_result *r, double f) {
+  const vbi_ssi_mode *b = NULL;
+  for (size_t i = 0; i < r->nmodes; i++)
+    if (!b || fabs(r->modes[i].f - f) < fabs(b->f - f)) b = &r->modes[i];
+  return b;
+}
+
+static void test_synthetic(void) {
+  /* decay rates xi w of 0.1 to 0.25 1/s: the 20 s record keeps ringing */
+  const sig_mode all[6] = {{1.2, 0.02, 1, 0}, {3.7, 0.008, 0.6, 1}, {8.1, 0.004, 0.3, 2},
+                           {12.5, 0.002, 0.25, 0.5}, {17.3, 0.002, 0.4, 2.5}, {22.9, 0.0012, 0.15, 1.5}};
+  const int counts[3] = {2, 4, 6};
+  size_t n = 4000;
+  double dt = 0.005, *y = malloc(3 * n * sizeof *y);
+  struct {
+    double snr, tf, txi;
+  } level[3] = {{INFINITY, 1e-12, 1e-9}, {60, 1e-4, 0.02}, {20, 2e-3, 0.3}}; /* seen: 7e-15, 2e-12; 1e-5, 1.2e-3; 9e-4, 0.15 */
+  for (int ci = 0; ci < 3; ci++)
+    for (int li = 0; li < 3; li++)
+      for (int nch = 1; nch <= 3; nch += 2) {
+        int nm = counts[ci];
+        const double *ys[3];
+        for (int c = 0; c < nch; c++) {
+          decay(all, nm, dt, n, c, y + (size_t)c * n);
+          if (isfinite(level[li].snr)) noise(y + (size_t)c * n, n, level[li].snr, 11 + (unsigned long)c);
+          ys[c] = y + (size_t)c * n;
+        }
+        vbi_ssi_config cfg;
+        vbi_ssi_config_default(&cfg);
+        vbi_ssi_result r;
+        int st = vbi_ssi_run(ys, (size_t)nch, n, dt, &cfg, &r);
+        th_check(st == 0, "%d modes, %d channel(s), SNR %g dB: runs (%d)", nm, nch, level[li].snr, st);
+        if (st) continue;
+        double ef = 0, ex = 0;
+        for (int j = 0; j < nm; j++) {
+          const vbi_ssi_mode *m = nearest(&r, all[j].f);
+          if (!m) {
+            ef = ex = INFINITY;
+            break;
+          }
+          ef = fmax(ef, fabs(m->f - all[j].f) / all[j].f);
+          ex = fmax(ex, fabs(m->xi - all[j].xi) / all[j].xi);
+        }
+        th_check(r.nmodes == (size_t)nm, "%d modes, %d channel(s), SNR %g dB: %zu identified", nm, nch, level[li].snr,
+                 r.nmodes);
+        th_check(ef <= level[li].tf && ex <= level[li].txi,
+                 "%d modes, %d channel(s), SNR %g dB: f within %g (%.2g), xi within %g (%.2g)", nm, nch,
+                 level[li].snr, level[li].tf, ef, level[li].txi, ex);
+        vbi_ssi_result_free(&r);
+      }
+  free(y);
+}
+
+static void test_pure_noise(void) {
+  size_t n = 4000;
+  double *y = malloc(n * sizeof *y);
+  int spurious = 0;
+  for (unsigned long seed = 1; seed <= 20; seed++) {
+    gsl_rng *g = gsl_rng_alloc(gsl_rng_mt19937);
+    gsl_rng_set(g, seed);
+    for (size_t k = 0; k < n; k++) y[k] = gsl_ran_gaussian(g, 1.0);
+    gsl_rng_free(g);
+    const double *ys[1] = {y};
+    vbi_ssi_config cfg;
+    vbi_ssi_config_default(&cfg);
+    vbi_ssi_result r;
+    if (vbi_ssi_run(ys, 1, n, 0.01, &cfg, &r)) spurious += 100;
+    spurious += (int)r.nmodes;
+    vbi_ssi_result_free(&r);
+  }
+  th_check(spurious == 0, "white noise, 20 seeds: no mode identified (%d)", spurious);
+  free(y);
+}
+
+/* The paper baseline's exact bridge acceleration at 0.45 L over the
+ * crossing: f_d1..f_d3 within 0.05 %. */
+static void test_baseline(void) {
+  vbi_analytic_params p;
+  vbi_analytic_params_default(&p);
+  vbi_analytic *s = NULL;
+  int st = vbi_analytic_build(&p, &s);
+  vbi_analytic_info in;
+  vbi_analytic_get_info(s, &in);
+  double dt = 1e-3, x = 0.45 * p.bridge.L;
+  size_t n = (size_t)(in.T / dt);
+  double *a = malloc(n * sizeof *a);
+  vbi_signal o = {NULL, NULL, a};
+  if (!st) st = vbi_analytic_grid(s, dt, n, NULL, 1, &x, &o);
+  const double *ys[1] = {a};
+  vbi_ssi_config cfg;
+  vbi_ssi_config_default(&cfg);
+  vbi_ssi_result r;
+  if (!st) st = vbi_ssi_run(ys, 1, n, dt, &cfg, &r);
+  th_check(st == 0, "paper baseline: SSI runs (%d)", st);
+  for (int m = 1; m <= 3 && !st; m++) {
+    vbi_roots_mode md;
+    vbi_analytic_get_mode(s, m, &md);
+    const vbi_ssi_mode *id = nearest(&r, md.f_d);
+    double e = id ? fabs(id->f - md.f_d) / md.f_d : INFINITY;
+    th_check(e < 5e-4, "paper baseline: f_d%d = %.6f Hz identified within 0.05 %% (%.3g)", m, md.f_d, e);
+    th_check(id && fabs(id->xi - md.xi) < 0.05 * md.xi, "paper baseline: xi_%d = %.5f (%.5f)", m, md.xi,
+             id ? id->xi : NAN);
+  }
+  if (!st) vbi_ssi_result_free(&r);
+  free(a);
+  vbi_analytic_free(s);
+}
+
+/* ST-SSI: a record whose first half rings at 2 Hz and second at 5 Hz. */
+static void test_windows(void) {
+  size_t n = 6000;
+  double dt = 0.01, *y = malloc(n * sizeof *y);
+  const sig_mode a = {2, 0.002, 1, 0}, b = {5, 0.002, 1, 0}; /* lightly damped: each rings to the end of its half */
+  decay(&a, 1, dt, n / 2, 0, y);
+  decay(&b, 1, dt, n / 2, 0, y + n / 2);
+  const double *ys[1] = {y};
+  vbi_ssi_config cfg;
+  vbi_ssi_config_default(&cfg);
+  cfg.order_max = 20;
+  vbi_ssi_window *w = NULL;
+  size_t nw = 0;
+  int st = vbi_ssi_windows(ys, 1, n, dt, &cfg, 20.0, 10.0, &w, &nw);
+  th_check(st == 0 && nw == 5, "ST-SSI: 20 s windows every 10 s over 60 s: 5 (%d, %zu)", st, nw);
+  for (size_t i = 0; !st && i < nw; i++) {
+    const vbi_ssi_mode *m2 = nearest(&w[i].r, 2), *m5 = nearest(&w[i].r, 5);
+    int has2 = m2 && fabs(m2->f - 2) < 1e-3, has5 = m5 && fabs(m5->f - 5) < 1e-3;
+    int want2 = w[i].t0 < 30, want5 = w[i].t1 > 30;
+    th_check(has2 == want2 && has5 == want5, "ST-SSI window [%g, %g] s: 2 Hz %s, 5 Hz %s", w[i].t0, w[i].t1,
+             has2 ? "found" : "absent", has5 ? "found" : "absent");
+  }
+  vbi_ssi_windows_free(w, nw);
+  th_check(vbi_ssi_windows(ys, 1, n, dt, &cfg, 70.0, 10.0, &w, &nw) == VBI_EINVAL && !w && nw == 0,
+           "ST-SSI: a window longer than the record refused");
+  free(y);
+}
+
+static void test_refusals(void) {
+  vbi_ssi_config c;
+  char why[200];
+  struct {
+    int omin, omax, lags;
+    double tf;
+    size_t nch, n;
+    const char *msg;
+  } bad[] = {{3, 40, 0, 0.01, 1, 4000, "order_min: must be an even number >= 2 (got 3)"},
+             {10, 8, 0, 0.01, 1, 4000, "order_max: must be an even number >= order_min 10 (got 8)"},
+             {2, 40, 10, 0.01, 1, 4000, "order_max: 40 is beyond what 10 block rows of 1 channels give (9)"},
+             {2, 40, 1, 0.01, 1, 4000, "lags: must be 0 (auto) or >= 2 (got 1)"},
+             {2, 40, 0, 0, 1, 4000, "tol_f: must be in (0, 1) (got 0)"},
+             {2, 40, 0, 0.01, 0, 4000, "channels: must be in 1..64 (got 0)"},
+             {2, 40, 0, 0.01, 1, 100, "samples: 100 are too few for 84 lags (at least 168)"},
+             {2, 40, 5000, 0.01, 1, 100000, "lags: 5000 block rows of 1 channels exceed the 4096-row Toeplitz"}};
+  for (size_t i = 0; i < sizeof bad / sizeof *bad; i++) {
+    vbi_ssi_config_default(&c);
+    c.order_min = bad[i].omin;
+    c.order_max = bad[i].omax;
+    c.lags = bad[i].lags;
+    c.tol_f = bad[i].tf;
+    int st = vbi_ssi_why(&c, bad[i].nch, bad[i].n, 0.01, why, sizeof why);
+    th_check(st == VBI_EINVAL && !strncmp(why, bad[i].msg, strlen(bad[i].msg)), "refused \"%s\" (%s)", bad[i].msg,
+             why);
+  }
+  double y[400];
+  for (int k = 0; k < 400; k++) y[k] = sin(0.3 * k);
+  y[7] = NAN;
+  const double *ys[1] = {y};
+  vbi_ssi_config_default(&c);
+  c.order_max = 10;
+  vbi_ssi_result r;
+  th_check(vbi_ssi_run(ys, 1, 400, 0.01, &c, &r) == VBI_EINVAL && r.poles == NULL && r.nmodes == 0,
+           "a non-finite sample refused, nothing returned");
+}
+
+int main(void) {
+  gsl_set_error_handler_off();
+  test_synthetic();
+  test_pure_noise();
+  test_baseline();
+  test_windows();
+  test_refusals();
+  return th_summary("ssi");
+}
