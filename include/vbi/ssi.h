@@ -28,6 +28,17 @@
 extern "C" {
 #endif
 
+/* The two readings. */
+#define VBI_SSI_KIND_MAP(X)                                                   \
+  X(VBI_SSI_COV, "ssi", "covariance-driven SSI over the whole record")      \
+  X(VBI_SSI_SHORT_TIME, "st-ssi", "SSI on sliding windows of the record (ST-SSI)")
+
+typedef enum { VBI_SSI_KIND_MAP(VBI_ENUM_ID) } vbi_ssi_kind;
+enum { VBI_SSI_KIND_COUNT = 0 VBI_SSI_KIND_MAP(VBI_ENUM_ONE) };
+const vbi_enum *vbi_ssi_kind_enum(void);
+int vbi_ssi_kind_parse(const char *name, vbi_ssi_kind *k);
+const char *vbi_ssi_kind_name(vbi_ssi_kind k);
+
 /* Most channels and block rows (the Toeplitz is at most 4096 square). */
 #define VBI_SSI_CHANNELS_MAX 64
 #define VBI_SSI_SIZE_MAX 4096

@@ -180,6 +180,12 @@ int vbi_study_response_tmds(const vbi_analytic_params *p, vbi_solver solver, con
                             size_t n, vbi_signal *veh, size_t npts, const double *x, vbi_signal *out, vbi_signal *z,
                             vbi_signal *stroke);
 
+/* Adds white Gaussian noise to x[0..n-1] at snr_db = 10 log10(mean x^2 /
+ * sigma^2) dB, from GSL's mt19937 seeded with seed (the same seed, the
+ * same noise).  VBI_EINVAL for a non-finite snr_db, a non-finite sample
+ * or an all-zero signal (no level to measure against); VBI_ENOMEM. */
+int vbi_study_add_noise(double *x, size_t n, double snr_db, unsigned long seed);
+
 /* One signal of the exact record into x[0..n-1]. */
 int vbi_study_signal_record(const vbi_analytic_params *p, const vbi_study_signal *sig, double dt,
                             size_t n, double *x);

@@ -6,11 +6,14 @@
 #include "options.h"
 #include "out.h"
 #include "signal.h"
+#include "ssi.h"
 
 typedef struct {
   cli_reading r;
   int method, blind, seen_minprom, seen_peaks;
   double minprom;
+  cli_ssi ssi;
+  int kind; /* the SSI reading (vbi_ssi_kind), -1 for the spectrum's */
 } args_t;
 
 static const cli_option options[] = {
@@ -18,8 +21,9 @@ static const cli_option options[] = {
     CLI_OPT_INCLUDE(args_t, r.cfg, cli_spectrum_options),
     CLI_OPT_GROUP("Identification"),
     CLI_OPT_PEAKS(args_t, r.cfg.K, "number of modes", .seen = CLI_SEEN(args_t, seen_peaks)),
-    CLI_OPT_ENUM(args_t, method, "method", vbi_fft_method_enum, "how f_id is read",
-                 .def = "vehicle: midpoint, bridge: peak"),
+    CLI_OPT_ENUM(args_t, method, "method", vbi_fft_method_enum,
+                 "how f_id is read from the spectrum, or by stochastic subspace identification (the SSI options)",
+                 .more = vbi_ssi_kind_enum, .def = "vehicle: midpoint, bridge: peak"),
     CLI_OPT_ENUM(args_t, r.cfg.interp, "interp", vbi_fft_interp_enum,
                  "sub-bin interpolation of peaks (parabolic: log-parabola through 3 bins of the padded "
                  "spectrum; dtft: maximise the DTFT between bins, slower)",
@@ -29,6 +33,7 @@ static const cli_option options[] = {
     CLI_OPT_DOUBLE(args_t, minprom, "min-prominence", "R", "blind: prominence >= R times the largest amplitude",
                    .min = 0, .max = 1, .range = CLI_R_MIN | CLI_R_MAX | CLI_R_MAX_OPEN,
                    .seen = CLI_SEEN(args_t, seen_minprom)),
+    CLI_OPT_INCLUDE(args_t, ssi, cli_ssi_options),
     CLI_OPT_MODEL_AND_OUTPUT(args_t, r.m, r.out),
 };
 
@@ -37,6 +42,8 @@ static void init(void *va) {
   cli_reading_init(&a->r);
   a->method = -1;
   a->minprom = 0.01;
+  cli_ssi_init(&a->ssi);
+  a->kind = -1;
 }
 
 static int check(const cli_command *c, void *va) {
@@ -46,10 +53,63 @@ static int check(const cli_command *c, void *va) {
   if (a->seen_minprom && !a->blind) return cli_error(c->name, "--min-prominence: only with --blind");
   if (a->blind && (a->method >= 0 || a->seen_peaks))
     return cli_error(c->name, "--%s: not with --blind (it lists every prominent peak)", a->method >= 0 ? "method" : "peaks");
+  if (a->method >= VBI_ID_METHOD_COUNT) { /* an SSI reading */
+    a->kind = a->method - VBI_ID_METHOD_COUNT;
+    if (a->blind) return cli_error(c->name, "--blind: not with --method %s", vbi_ssi_kind_name((vbi_ssi_kind)a->kind));
+    if (a->seen_peaks) return cli_error(c->name, "--peaks: not with --method %s (it lists every mode it finds)",
+                                        vbi_ssi_kind_name((vbi_ssi_kind)a->kind));
+    if (a->ssi.poles) {
+      const char *opt[2] = {"--poles", "-o"}, *path[2] = {a->ssi.poles, a->r.out};
+      if ((rc = cli_out_distinct(c->name, 2, opt, path))) return rc;
+    }
+    return CLI_OK; /* the rest needs the signal's length: the run checks it before writing */
+  }
+  if ((rc = cli_ssi_check(c, &a->ssi, -1, 0, 0))) return rc;
   if (a->method >= 0) a->r.cfg.bridge_method = a->r.cfg.vehicle_method = (vbi_id_method)a->method;
   char why[400];
   if (vbi_study_config_why(&a->r.cfg, why, sizeof why)) return cli_why(c, why);
   return CLI_OK;
+}
+
+/* --method ssi|st-ssi: the modes the reading finds, and the theory's f_dn
+ * in the metadata when the signal is the model's. */
+static int run_ssi(const cli_command *c, args_t *ia, double *x, size_t n, double dt) {
+  cli_reading *a = &ia->r;
+  int rc = cli_ssi_check(c, &ia->ssi, ia->kind, n, dt);
+  vbi_ssi_window *w = NULL;
+  size_t nw = 0;
+  if (!rc) rc = cli_ssi_run(c, &ia->ssi, ia->kind, x, n, dt, &w, &nw);
+  free(x);
+  if (rc) return rc;
+  if (ia->ssi.poles && (rc = cli_ssi_write_poles(c, &ia->ssi, ia->kind, w, nw))) {
+    vbi_ssi_windows_free(w, nw);
+    return rc;
+  }
+  cli_out o;
+  if (cli_out_open(c->name, a->out, &o)) {
+    if (ia->ssi.poles) remove(ia->ssi.poles); /* all or nothing */
+    vbi_ssi_windows_free(w, nw);
+    return CLI_FAIL;
+  }
+  fprintf(o.f, "# vbi %s identify: stochastic subspace identification (SSI-COV)\n", VBI_VERSION);
+  cli_signal_meta(o.f, &a->s, &a->cfg, n, dt);
+  if (!a->s.input) {
+    cli_model_meta(o.f, &a->m, 1);
+    enum { SHOWN = 5 };
+    vbi_roots_mode md[SHOWN];
+    int nm = a->m.p.modes < SHOWN ? a->m.p.modes : SHOWN;
+    if (!vbi_roots_bridge_modes(a->m.p.bc, &a->m.p.bridge, nm, md)) {
+      fputs("# theory_f_damped_hz:", o.f);
+      for (int k = 0; k < nm; k++) fprintf(o.f, " %.17g", md[k].f_d);
+      fputc('\n', o.f);
+    }
+  }
+  cli_ssi_meta(o.f, &ia->ssi, ia->kind, w, nw);
+  cli_ssi_write(&ia->ssi, ia->kind, w, nw, o.f);
+  vbi_ssi_windows_free(w, nw);
+  rc = cli_out_close(c->name, &o, 1);
+  if (rc && ia->ssi.poles) remove(ia->ssi.poles);
+  return rc;
 }
 
 static int run(const cli_command *c, void *va) {
@@ -60,6 +120,10 @@ static int run(const cli_command *c, void *va) {
   vbi_study *study;
   int rc = cli_signal_get(c, &a->s, &a->m, &a->cfg, &x, &n, &dt, &study);
   if (rc) return rc;
+  if (ia->kind >= 0) {
+    vbi_study_free(study);
+    return run_ssi(c, ia, x, n, dt);
+  }
   int K = a->cfg.K;
   vbi_id_result res[VBI_STUDY_MAX_K];
   vbi_blind_peak *bp = NULL;
@@ -129,6 +193,13 @@ const cli_command cli_cmd_identify = {
         "trough the lowest bin between them (the paper's reading), split their\n"
         "distance (theory: 2 a_n v / 2pi); resolved 0 marks a single peak.  Empty\n"
         "cells: not applicable or not found.  The theory comes from the model options.\n"
-        "The paper's own reading: --window rect --pad 1 --detrend none --method trough --interp none",
+        "The paper's own reading: --window rect --pad 1 --detrend none --method trough --interp none\n"
+        "--method ssi reads the modes by covariance-driven stochastic subspace identification\n"
+        "instead (no theory needed), as CSV:\n"
+        "  f_hz,xi,order_first,order_count\n"
+        "f = |lambda| / 2 pi, xi = -Re(lambda) / |lambda| of the pole, the medians along a chain of\n"
+        "poles stable through order_count orders in a row from order_first; --method st-ssi does\n"
+        "it on sliding windows (--window, --step), t0_s,t1_s first.  --poles FILE writes every\n"
+        "pole (order,f_hz,xi,stable) for a stabilization diagram (vbi plot stabilization).",
     CLI_HANDLERS(args_t, options, init, check, run),
 };

@@ -40,12 +40,12 @@ static void option(FILE *f, const cli_option *o, const void *base, size_t off) {
   }
   fputc('\n', f);
   if (o->kind == CLI_OPT_ENUM_) {
-    const vbi_enum *e = o->choices();
-    for (int i = 0; i < e->count; i++) {
+    for (int i = 0; i < cli_enum_count(o); i++) {
+      const char *help = "", *name = cli_enum_choice(o, i, &help);
       fputs(".br\n\\fB", f);
-      roff(f, e->items[i].name);
+      roff(f, name);
       fputs("\\fR: ", f);
-      roff(f, e->items[i].help);
+      roff(f, help);
       fputc('\n', f);
     }
   }

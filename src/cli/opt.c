@@ -37,16 +37,28 @@ const char *cli_flag(const cli_option *o, char buf[64]) {
   return buf;
 }
 
+int cli_enum_count(const cli_option *o) { return o->choices()->count + (o->more ? o->more()->count : 0); }
+
+const char *cli_enum_choice(const cli_option *o, int i, const char **help) {
+  const vbi_enum *e = o->choices();
+  if (i >= e->count && o->more) {
+    i -= e->count;
+    e = o->more();
+  }
+  if (i < 0 || i >= e->count) return NULL;
+  if (help) *help = e->items[i].help;
+  return e->items[i].name;
+}
+
 const char *cli_argname(const cli_option *o, char *buf, size_t size) {
   if (o->arg || o->kind != CLI_OPT_ENUM_) {
     snprintf(buf, size, "%s", o->arg ? o->arg : "");
     return buf;
   }
-  const vbi_enum *e = o->choices();
   size_t k = 0;
   buf[0] = '\0';
-  for (int i = 0; i < e->count && k + 1 < size; i++)
-    k += (size_t)snprintf(buf + k, size - k, "%s%s", i ? "|" : "", e->items[i].name);
+  for (int i = 0; i < cli_enum_count(o) && k + 1 < size; i++)
+    k += (size_t)snprintf(buf + k, size - k, "%s%s", i ? "|" : "", cli_enum_choice(o, i, NULL));
   return buf;
 }
 
@@ -74,7 +86,7 @@ const char *cli_default(const cli_option *o, const void *base, size_t off, char 
   case CLI_OPT_INT_: snprintf(buf, size, "%d", *(const int *)d); break;
   case CLI_OPT_STRING_: snprintf(buf, size, "%s", *(const char *const *)d ? *(const char *const *)d : ""); break;
   case CLI_OPT_ENUM_: {
-    const char *nm = vbi_enum_name(o->choices(), *(const int *)d);
+    const char *nm = cli_enum_choice(o, *(const int *)d, NULL);
     snprintf(buf, size, "%s", nm ? nm : "");
     break;
   }
@@ -201,10 +213,14 @@ static int set_value(const cli_option *o, void *d, const char *value, char *err,
     return CLI_OK;
   case CLI_OPT_ENUM_:
     if (vbi_enum_parse(o->choices(), value, &i)) {
-      char ch[200], text[400];
-      cli_argname(o, ch, sizeof ch);
-      snprintf(text, sizeof text, "must be one of %s (got '%s')", ch, value);
-      return bad(err, size, o, "%s", text, 0);
+      int ok = o->more && !vbi_enum_parse(o->more(), value, &i);
+      if (ok) i += o->choices()->count; /* the second table's values follow the first's */
+      else {
+        char ch[200], text[400];
+        cli_argname(o, ch, sizeof ch);
+        snprintf(text, sizeof text, "must be one of %s (got '%s')", ch, value);
+        return bad(err, size, o, "%s", text, 0);
+      }
     }
     memcpy(d, &i, sizeof i);
     return CLI_OK;

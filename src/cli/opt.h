@@ -51,6 +51,7 @@ typedef struct cli_option {
   double min, max;   /* range, for DOUBLE, INT and LIST items */
   unsigned range;
   const vbi_enum *(*choices)(void); /* ENUM */
+  const vbi_enum *(*more)(void);    /* ENUM: a second table after the first (value count + index), or NULL */
   const char *field; /* the library field it fills: messages naming it name the option */
   const char *def;   /* the default as help shows it; NULL: from the initial value, "": none */
   void (*defgen)(char *buf, size_t size); /* or the default written from data */
@@ -134,6 +135,10 @@ int cli_parse(const cli_option *opts, void *base, int argc, char **argv, char *e
 /* Frees what cli_parse allocated in base (list values) and what the
  * options' release functions own. */
 void cli_args_free(const cli_option *opts, void *base);
+
+/* An ENUM option's choice i (from choices, then more) and their count. */
+const char *cli_enum_choice(const cli_option *o, int i, const char **help);
+int cli_enum_count(const cli_option *o);
 
 /* "--name" for an option ("-o" for o). */
 const char *cli_flag(const cli_option *o, char buf[64]);

@@ -16,6 +16,8 @@ typedef struct {
   double dt;
   int seen_dt, seen_time_column;
   const char *input, *column, *time_column;
+  double noise_db;      /* --noise-snr-db (seen_noise) */
+  int noise_seed, seen_noise, seen_seed;
   vbi_study_signal sig; /* resolved by cli_signal_check */
   char column_used[64];
 } cli_signal;

@@ -12,6 +12,8 @@
 
 #include "../common/internal.h"
 
+VBI__ENUM_DEFINE(vbi_ssi_kind, vbi_ssi_kind, "SSI reading", VBI_SSI_KIND_MAP)
+
 void vbi_ssi_config_default(vbi_ssi_config *c) {
   if (!c) return;
   memset(c, 0, sizeof *c);

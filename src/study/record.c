@@ -4,6 +4,9 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include <gsl/gsl_randist.h>
+#include <gsl/gsl_rng.h>
+
 #include "../common/internal.h"
 #include "vbi/study.h"
 
@@ -166,6 +169,24 @@ int vbi_study_response_vehicles(const vbi_analytic_params *p, vbi_solver solver,
                                 double dt, size_t n, vbi_signal *veh, size_t npts, const double *x,
                                 vbi_signal *out) {
   return vbi_study_response_tmds(p, solver, ode, dt, n, veh, npts, x, out, NULL, NULL);
+}
+
+int vbi_study_add_noise(double *x, size_t n, double snr_db, unsigned long seed) {
+  if ((n && !x) || !isfinite(snr_db)) return VBI_EINVAL;
+  double p = 0;
+  for (size_t k = 0; k < n; k++) {
+    if (!isfinite(x[k])) return VBI_EINVAL;
+    p += x[k] * x[k];
+  }
+  if (!(p > 0)) return VBI_EINVAL;
+  double sigma = sqrt(p / (double)n / pow(10.0, snr_db / 10.0));
+  if (!isfinite(sigma)) return VBI_EINVAL;
+  gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
+  if (!r) return VBI_ENOMEM;
+  gsl_rng_set(r, seed);
+  for (size_t k = 0; k < n; k++) x[k] += gsl_ran_gaussian(r, sigma);
+  gsl_rng_free(r);
+  return VBI_SUCCESS;
 }
 
 int vbi_study_signal_record(const vbi_analytic_params *p, const vbi_study_signal *sig, double dt,

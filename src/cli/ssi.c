@@ -1,0 +1,145 @@
+/* The SSI readings (see ssi.h). */
+#include "ssi.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "options.h"
+#include "out.h"
+
+enum { SEEN_ORDERS, SEEN_LAGS, SEEN_WINDOW, SEEN_STEP, SEEN_POLES, SEEN_TOL, SEEN_COUNT, SEEN_F, SEEN_XI };
+
+#define S cli_ssi
+const cli_option cli_ssi_options[] = {
+    CLI_OPT_GROUP("SSI (--method ssi|st-ssi)"),
+    CLI_OPT_STRING(S, orders, "orders", "A:B", "model orders from A to B, even, 2 <= A <= B",
+                   .seen = CLI_SEEN(S, seen[SEEN_ORDERS]), .def = "2:40"),
+    CLI_OPT_INT(S, cfg.lags, "lags", "S",
+                "block rows of the correlations' Toeplitz matrix (0: a twentieth of the record, up to 240 rows, "
+                "and enough for the orders)",
+                .field = "lags", .seen = CLI_SEEN(S, seen[SEEN_LAGS])),
+    CLI_OPT_DOUBLE(S, window, "window", "s", "st-ssi: the sliding window's length", CLI_ABOVE(0),
+                   .seen = CLI_SEEN(S, seen[SEEN_WINDOW]), .def = ""),
+    CLI_OPT_DOUBLE(S, step, "step", "s", "st-ssi: the window's step", CLI_ABOVE(0), .seen = CLI_SEEN(S, seen[SEEN_STEP]),
+                   .def = ""),
+    CLI_OPT_DOUBLE(S, cfg.tol_f, "stab-f", "ratio", "stable: frequency within this of the previous order's pole",
+                   .field = "tol_f", .seen = CLI_SEEN(S, seen[SEEN_TOL])),
+    CLI_OPT_DOUBLE(S, cfg.tol_xi, "stab-xi", "ratio", "stable: damping ratio within this (relative)",
+                   .field = "tol_xi", .seen = CLI_SEEN(S, seen[SEEN_TOL])),
+    CLI_OPT_DOUBLE(S, cfg.tol_mac, "stab-mac", "ratio", "stable: 1 - MAC of the mode shapes within this",
+                   .field = "tol_mac", .seen = CLI_SEEN(S, seen[SEEN_TOL])),
+    CLI_OPT_INT(S, cfg.count_min, "count-min", "N", "a mode: stable through N orders in a row", .field = "count_min",
+                .seen = CLI_SEEN(S, seen[SEEN_COUNT])),
+    CLI_OPT_DOUBLE(S, cfg.f_min, "f-min", "Hz", "poles below this are dropped", .field = "f_min",
+                   .seen = CLI_SEEN(S, seen[SEEN_F])),
+    CLI_OPT_DOUBLE(S, cfg.f_max, "f-max", "Hz", "poles above this are dropped (0: Nyquist)", .field = "f_max",
+                   .seen = CLI_SEEN(S, seen[SEEN_F])),
+    CLI_OPT_DOUBLE(S, cfg.xi_max, "xi-max", "ratio", "poles damped more are not modes", .field = "xi_max",
+                   .seen = CLI_SEEN(S, seen[SEEN_XI])),
+    CLI_OPT_STRING(S, poles, "poles", "FILE", "every pole of every order to FILE: order,f_hz,xi,stable",
+                   .seen = CLI_SEEN(S, seen[SEEN_POLES]), .def = ""),
+    CLI_OPT_END,
+};
+#undef S
+
+void cli_ssi_init(cli_ssi *s) {
+  memset(s, 0, sizeof *s);
+  vbi_ssi_config_default(&s->cfg);
+}
+
+static const char *const flag_of[] = {"--orders", "--lags", "--window", "--step", "--poles",
+                                      "--stab-f/--stab-xi/--stab-mac", "--count-min", "--f-min/--f-max", "--xi-max"};
+
+int cli_ssi_check(const cli_command *c, cli_ssi *s, int kind, size_t n, double dt) {
+  if (kind < 0) {
+    for (int i = 0; i <= SEEN_XI; i++)
+      if (s->seen[i]) return cli_error(c->name, "%s: only with --method ssi or st-ssi", flag_of[i]);
+    return CLI_OK;
+  }
+  if (s->orders) {
+    int a = 0, b = 0, k = 0;
+    if (sscanf(s->orders, "%d:%d%n", &a, &b, &k) != 2 || s->orders[k])
+      return cli_error(c->name, "--orders: '%.40s' is not A:B (two integers)", s->orders);
+    s->cfg.order_min = a;
+    s->cfg.order_max = b;
+  }
+  if (kind == VBI_SSI_SHORT_TIME) {
+    if (!s->seen[SEEN_WINDOW] || !s->seen[SEEN_STEP]) return cli_error(c->name, "--method st-ssi: needs --window and --step");
+    double T = (double)(n ? n - 1 : 0) * dt;
+    if (s->window > T) return cli_error(c->name, "--window: %g s is longer than the record (%g s)", s->window, T);
+    n = (size_t)floor(s->window / dt + 0.5);
+  } else if (s->seen[SEEN_WINDOW] || s->seen[SEEN_STEP]) {
+    return cli_error(c->name, "--%s: only with --method st-ssi", s->seen[SEEN_WINDOW] ? "window" : "step");
+  }
+  char why[400];
+  if (vbi_ssi_why(&s->cfg, 1, n, dt, why, sizeof why)) {
+    if (!strncmp(why, "order_min", 9) || !strncmp(why, "order_max", 9))
+      return cli_error(c->name, "--orders: %s", strchr(why, ':') + 2);
+    if (!strncmp(why, "samples", 7))
+      return cli_error(c->name, "--%s: %s", kind == VBI_SSI_SHORT_TIME ? "window" : "lags", why);
+    return cli_why(c, why);
+  }
+  return CLI_OK;
+}
+
+int cli_ssi_run(const cli_command *c, const cli_ssi *s, int kind, const double *x, size_t n, double dt,
+                vbi_ssi_window **w, size_t *nw) {
+  const double *ys[1] = {x};
+  int st;
+  if (kind == VBI_SSI_SHORT_TIME) {
+    st = vbi_ssi_windows(ys, 1, n, dt, &s->cfg, s->window, s->step, w, nw);
+  } else {
+    *w = calloc(1, sizeof **w);
+    *nw = 1;
+    st = *w ? vbi_ssi_run(ys, 1, n, dt, &s->cfg, &(*w)->r) : VBI_ENOMEM;
+    if (*w) (*w)->t1 = (double)(n - 1) * dt;
+    if (st) {
+      free(*w);
+      *w = NULL;
+      *nw = 0;
+    }
+  }
+  if (st == VBI_EINVAL) return cli_error(c->name, "the signal holds samples that are not finite");
+  if (st) return cli_status(c->name, st, "the SSI");
+  return CLI_OK;
+}
+
+void cli_ssi_meta(FILE *f, const cli_ssi *s, int kind, const vbi_ssi_window *w, size_t nw) {
+  const vbi_ssi_config *g = &s->cfg;
+  fprintf(f, "# method: %s (%s)\n# orders: %d:%d\n# lags: %d\n", vbi_ssi_kind_name((vbi_ssi_kind)kind),
+          vbi_ssi_kind_enum()->items[kind].help, g->order_min, g->order_max, nw ? w[0].r.lags : 0);
+  fprintf(f, "# stable: |df|/f <= %.17g, |dxi|/xi <= %.17g, 1 - MAC <= %.17g, through %d orders in a row\n",
+          g->tol_f, g->tol_xi, g->tol_mac, g->count_min);
+  fprintf(f, "# poles kept: 0 < xi < %.17g, %.17g <= f <= %s\n", g->xi_max, g->f_min,
+          g->f_max > 0 ? "f_max" : "Nyquist");
+  if (kind == VBI_SSI_SHORT_TIME) fprintf(f, "# window_s: %.17g\n# step_s: %.17g\n# windows: %zu\n", s->window, s->step, nw);
+}
+
+void cli_ssi_write(const cli_ssi *s, int kind, const vbi_ssi_window *w, size_t nw, FILE *f) {
+  (void)s;
+  int st_t = kind == VBI_SSI_SHORT_TIME;
+  fputs(st_t ? "t0_s,t1_s,f_hz,xi,order_first,order_count\n" : "f_hz,xi,order_first,order_count\n", f);
+  for (size_t i = 0; i < nw; i++)
+    for (size_t k = 0; k < w[i].r.nmodes; k++) {
+      const vbi_ssi_mode *m = &w[i].r.modes[k];
+      if (st_t) fprintf(f, "%.17g,%.17g,", w[i].t0, w[i].t1);
+      fprintf(f, "%.17g,%.17g,%d,%d\n", m->f, m->xi, m->order_first, m->order_count);
+    }
+}
+
+int cli_ssi_write_poles(const cli_command *c, const cli_ssi *s, int kind, const vbi_ssi_window *w, size_t nw) {
+  int st_t = kind == VBI_SSI_SHORT_TIME;
+  cli_out o;
+  if (cli_out_open(c->name, s->poles, &o)) return CLI_FAIL;
+  fprintf(o.f, "# vbi %s identify: every pole of the %s reading\n", VBI_VERSION, vbi_ssi_kind_name((vbi_ssi_kind)kind));
+  cli_ssi_meta(o.f, s, kind, w, nw);
+  fputs(st_t ? "t0_s,order,f_hz,xi,stable\n" : "order,f_hz,xi,stable\n", o.f);
+  for (size_t i = 0; i < nw; i++)
+    for (size_t k = 0; k < w[i].r.npoles; k++) {
+      const vbi_ssi_pole *p = &w[i].r.poles[k];
+      if (st_t) fprintf(o.f, "%.17g,", w[i].t0);
+      fprintf(o.f, "%d,%.17g,%.17g,%d\n", p->order, p->f, p->xi, p->stable);
+    }
+  return cli_out_close(c->name, &o, 1);
+}
