@@ -199,7 +199,7 @@ const cli_command cli_cmd_identify = {
         "  f_hz,xi,order_first,order_count\n"
         "f = |lambda| / 2 pi, xi = -Re(lambda) / |lambda| of the pole, the medians along a chain of\n"
         "poles stable through order_count orders in a row from order_first; --method st-ssi does\n"
-        "it on sliding windows (--window, --step), t0_s,t1_s first.  --poles FILE writes every\n"
+        "it on sliding windows (--st-window, --st-step), t0_s,t1_s first.  --poles FILE writes every\n"
         "pole (order,f_hz,xi,stable) for a stabilization diagram (vbi plot stabilization).",
     CLI_HANDLERS(args_t, options, init, check, run),
 };

@@ -12,16 +12,16 @@ enum { SEEN_ORDERS, SEEN_LAGS, SEEN_WINDOW, SEEN_STEP, SEEN_POLES, SEEN_TOL, SEE
 
 #define S cli_ssi
 const cli_option cli_ssi_options[] = {
-    CLI_OPT_GROUP("SSI (--method ssi|st-ssi)"),
+    CLI_OPT_GROUP("Stochastic subspace identification"),
     CLI_OPT_STRING(S, orders, "orders", "A:B", "model orders from A to B, even, 2 <= A <= B",
                    .seen = CLI_SEEN(S, seen[SEEN_ORDERS]), .def = "2:40"),
     CLI_OPT_INT(S, cfg.lags, "lags", "S",
                 "block rows of the correlations' Toeplitz matrix (0: a twentieth of the record, up to 240 rows, "
                 "and enough for the orders)",
                 .field = "lags", .seen = CLI_SEEN(S, seen[SEEN_LAGS])),
-    CLI_OPT_DOUBLE(S, window, "window", "s", "st-ssi: the sliding window's length", CLI_ABOVE(0),
+    CLI_OPT_DOUBLE(S, window, "st-window", "s", "st-ssi: the sliding window's length", CLI_ABOVE(0),
                    .seen = CLI_SEEN(S, seen[SEEN_WINDOW]), .def = ""),
-    CLI_OPT_DOUBLE(S, step, "step", "s", "st-ssi: the window's step", CLI_ABOVE(0), .seen = CLI_SEEN(S, seen[SEEN_STEP]),
+    CLI_OPT_DOUBLE(S, step, "st-step", "s", "st-ssi: the window's step", CLI_ABOVE(0), .seen = CLI_SEEN(S, seen[SEEN_STEP]),
                    .def = ""),
     CLI_OPT_DOUBLE(S, cfg.tol_f, "stab-f", "ratio", "stable: frequency within this of the previous order's pole",
                    .field = "tol_f", .seen = CLI_SEEN(S, seen[SEEN_TOL])),
@@ -48,7 +48,7 @@ void cli_ssi_init(cli_ssi *s) {
   vbi_ssi_config_default(&s->cfg);
 }
 
-static const char *const flag_of[] = {"--orders", "--lags", "--window", "--step", "--poles",
+static const char *const flag_of[] = {"--orders", "--lags", "--st-window", "--st-step", "--poles",
                                       "--stab-f/--stab-xi/--stab-mac", "--count-min", "--f-min/--f-max", "--xi-max"};
 
 int cli_ssi_check(const cli_command *c, cli_ssi *s, int kind, size_t n, double dt) {
@@ -65,19 +65,20 @@ int cli_ssi_check(const cli_command *c, cli_ssi *s, int kind, size_t n, double d
     s->cfg.order_max = b;
   }
   if (kind == VBI_SSI_SHORT_TIME) {
-    if (!s->seen[SEEN_WINDOW] || !s->seen[SEEN_STEP]) return cli_error(c->name, "--method st-ssi: needs --window and --step");
+    if (!s->seen[SEEN_WINDOW] || !s->seen[SEEN_STEP])
+      return cli_error(c->name, "--method st-ssi: needs --st-window and --st-step");
     double T = (double)(n ? n - 1 : 0) * dt;
-    if (s->window > T) return cli_error(c->name, "--window: %g s is longer than the record (%g s)", s->window, T);
+    if (s->window > T) return cli_error(c->name, "--st-window: %g s is longer than the record (%g s)", s->window, T);
     n = (size_t)floor(s->window / dt + 0.5);
   } else if (s->seen[SEEN_WINDOW] || s->seen[SEEN_STEP]) {
-    return cli_error(c->name, "--%s: only with --method st-ssi", s->seen[SEEN_WINDOW] ? "window" : "step");
+    return cli_error(c->name, "--%s: only with --method st-ssi", s->seen[SEEN_WINDOW] ? "st-window" : "st-step");
   }
   char why[400];
   if (vbi_ssi_why(&s->cfg, 1, n, dt, why, sizeof why)) {
     if (!strncmp(why, "order_min", 9) || !strncmp(why, "order_max", 9))
       return cli_error(c->name, "--orders: %s", strchr(why, ':') + 2);
     if (!strncmp(why, "samples", 7))
-      return cli_error(c->name, "--%s: %s", kind == VBI_SSI_SHORT_TIME ? "window" : "lags", why);
+      return cli_error(c->name, "--%s: %s", kind == VBI_SSI_SHORT_TIME ? "st-window" : "lags", why);
     return cli_why(c, why);
   }
   return CLI_OK;

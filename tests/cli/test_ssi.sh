@@ -1,0 +1,91 @@
+# vbi identify --method ssi|st-ssi, --noise-snr-db and vbi plot
+# stabilization: the paper baseline's f_d1..f_d3 from the exact bridge
+# acceleration (0.05 %), the same from its written history, noise that a
+# seed reproduces, sliding windows, every pole to --poles, white noise
+# with no mode, and the refusals.
+. "$(dirname "$0")/lib.sh"
+
+# near F FILE REL: a mode within REL of F in an f_hz first column (st-ssi: third)
+near() { awk -F, -v f="$1" -v r="$3" -v c="${4:-1}" '!/^#/ && NR > 1 && $c + 0 == $c { d = $c - f; if (d < 0) d = -d; if (d <= r * f) hit = 1 }
+  END { exit !hit }' "$2"; }
+
+run identify --signal bridge --method ssi --poles "$TMP/poles.csv"
+check "ssi: exit 0, header f_hz,xi,order_first,order_count" [ "$RC" -eq 0 ] && [ "$(header "$OUT")" = "f_hz,xi,order_first,order_count" ]
+cp "$OUT" "$TMP/ssi.csv"
+fd=$(meta "$OUT" theory_f_damped_hz)
+set -- $fd
+for k in 1 2 3; do
+  eval "f=\${$k}"
+  check "ssi on the paper baseline's bridge: f_d$k = $f within 0.05 %" near "$f" "$TMP/ssi.csv" 5e-4
+done
+_c() { awk -F, '!/^#/ && h++ { if ($3 < 2 || $4 < 8 || $2 <= 0 || $2 >= 0.2) bad = 1; n++ } END { exit bad || n < 3 }' "$TMP/ssi.csv"; }
+check "ssi: every mode stable through at least 8 orders, 0 < xi < 0.2" _c
+check "ssi --poles: header order,f_hz,xi,stable" [ "$(header "$TMP/poles.csv")" = "order,f_hz,xi,stable" ]
+_c() { awk -F, '!/^#/ && h++ { if ($1 % 2 || $1 < 2 || $1 > 40 || ($4 != 0 && $4 != 1)) bad = 1; s += $4; n++ } END { exit bad || s < 10 || n <= s }' "$TMP/poles.csv"; }
+check "ssi --poles: even orders 2..40, stable and unstable poles" _c
+
+# the same samples from a file: the same modes, digit for digit
+run response --dt 0.001 --at 0.45
+cp "$OUT" "$TMP/resp.csv"
+run identify --signal bridge --method ssi --input "$TMP/resp.csv" --column ab@0.45
+_c() { [ "$RC" -eq 0 ] && [ "$(grep -v '^#' "$OUT")" = "$(grep -v '^#' "$TMP/ssi.csv")" ]; }
+check "ssi on the written history (--input): the same modes" _c
+
+# noise: reproducible by its seed, different with another, f_d1 still found at 30 dB
+run identify --signal bridge --method ssi --noise-snr-db 30 --noise-seed 4
+cp "$OUT" "$TMP/n1.csv"
+run identify --signal bridge --method ssi --noise-snr-db 30 --noise-seed 4
+_c() { [ "$(grep -v '^#' "$OUT")" = "$(grep -v '^#' "$TMP/n1.csv")" ] && grep -q "^# noise: white Gaussian at snr_db 30, seed 4" "$OUT"; }
+check "noise: the same seed, the same result (and said in the metadata)" _c
+run identify --signal bridge --method ssi --noise-snr-db 30 --noise-seed 5
+check "noise: another seed, another result" [ "$(grep -v '^#' "$OUT")" != "$(grep -v '^#' "$TMP/n1.csv")" ]
+set -- $fd
+check "ssi at 30 dB: f_d1 within 0.1 %" near "$1" "$TMP/n1.csv" 1e-3
+run identify --signal bridge --noise-snr-db 30
+check "noise on the FFT reading too: exit 0" [ "$RC" -eq 0 ]
+
+# sliding windows over the crossing
+run identify --signal bridge --method st-ssi --st-window 1.5 --st-step 0.5 --orders 2:20 --lags 60 --dt 0.002
+_c() { [ "$RC" -eq 0 ] && [ "$(header "$OUT")" = "t0_s,t1_s,f_hz,xi,order_first,order_count" ] &&
+  [ "$(meta "$OUT" windows)" = "4" ]; }
+check "st-ssi: header, 4 windows of 1.5 s every 0.5 s over the 3.4 s record" _c
+set -- $fd
+fd1=$1
+_c() { awk -F, -v f="$fd1" '!/^#/ && h++ { d = $3 - f; if (d < 0) d = -d; if (d < 1e-3 * f) w[$1] = 1 } END { n = 0; for (k in w) n++; exit n != 4 }' "$OUT"; }
+check "st-ssi: f_d1 in every window" _c
+
+# white noise alone: no mode
+awk 'BEGIN { srand(7); print "t,x"; for (k = 0; k < 4000; k++) { u = rand(); v = rand(); if (u < 1e-12) u = 1e-12
+  printf "%.3f,%.17g\n", k * 0.01, sqrt(-2 * log(u)) * cos(6.283185307179586 * v) } }' > "$TMP/white.csv"
+run identify --signal vehicle --method ssi --input "$TMP/white.csv" --column x
+check "white noise: exit 0 and no mode" [ "$RC" -eq 0 ] && [ "$(rows "$OUT")" -eq 0 ]
+
+# ---- plot ----
+run plot stabilization --signal bridge -o "$TMP/stab.png"
+_c() { [ "$RC" -eq 0 ] && [ "$(head -c 4 "$TMP/stab.png" | tail -c 3)" = "PNG" ]; }
+check "plot stabilization: a PNG" _c
+
+# ---- refusals ----
+usage_error "--orders: must be an even number >= 2 (got 3)" identify --signal bridge --method ssi --orders 3:40
+usage_error "--orders: must be an even number >= order_min 10 (got 8)" identify --signal bridge --method ssi --orders 10:8
+usage_error "--orders: 'a:b' is not A:B" identify --signal bridge --method ssi --orders a:b
+usage_error "--orders: 60 is beyond what 20 block rows" identify --signal bridge --method ssi --orders 2:60 --lags 20
+usage_error "--lags: must be 0 (auto) or >= 2 (got 1)" identify --signal bridge --method ssi --lags 1
+usage_error "--lags: samples: 3410 are too few for 3000 lags" identify --signal bridge --method ssi --lags 1500
+usage_error "--st-window: 10 s is longer than the record" identify --signal bridge --method st-ssi --st-window 10 --st-step 1
+usage_error "--method st-ssi: needs --st-window and --st-step" identify --signal bridge --method st-ssi --st-window 1
+usage_error "--st-window: only with --method st-ssi" identify --signal bridge --method ssi --st-window 1 --st-step 1
+usage_error "--orders: only with --method ssi or st-ssi" identify --signal bridge --orders 2:20
+usage_error "--peaks: not with --method ssi" identify --signal bridge --method ssi --peaks 3
+usage_error "-o: the same file as --poles" identify --signal bridge --method ssi --poles "$TMP/p.csv" -o "$TMP/p.csv"
+usage_error "--method: must be one of peak|trough|midpoint|ssi|st-ssi (got 'prony')" identify --signal bridge --method prony
+usage_error "--noise-snr-db: 'nan' is not a number" identify --signal bridge --noise-snr-db nan
+usage_error "--noise-seed: only with --noise-snr-db" identify --signal bridge --noise-seed 3
+usage_error "--noise-seed: must be in" spectrum --signal bridge --noise-snr-db 20 --noise-seed -1
+awk 'BEGIN { print "t,x"; for (k = 0; k < 40; k++) printf "%.2f,0\n", k * 0.01 }' > "$TMP/zero.csv"
+usage_error "--noise-snr-db: the signal is all zero" identify --signal vehicle --input "$TMP/zero.csv" --column x --noise-snr-db 10
+awk 'BEGIN { print "t,x"; for (k = 0; k < 400; k++) printf "%.2f,%s\n", k * 0.01, k == 7 ? "nan" : sin(0.3 * k) }' > "$TMP/nan.csv"
+run identify --signal vehicle --method ssi --input "$TMP/nan.csv" --column x
+check "a non-finite sample: exit 2, one line, nothing written" [ "$RC" -eq 2 ] && [ ! -s "$OUT" ] && [ "$(wc -l <"$ERR")" -eq 1 ]
+
+summary ssi
