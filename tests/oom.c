@@ -15,6 +15,8 @@
 #include <gsl/gsl_eigen.h>
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_matrix.h>
+#include <gsl/gsl_multimin.h>
+#include <gsl/gsl_rng.h>
 #include <gsl/gsl_permutation.h>
 #include <gsl/gsl_min.h>
 #include <gsl/gsl_odeiv2.h>
@@ -100,6 +102,17 @@ gsl_permutation *__wrap_gsl_permutation_alloc(size_t n) { return fails() ? NULL 
 gsl_eigen_nonsymmv_workspace *__real_gsl_eigen_nonsymmv_alloc(size_t n);
 gsl_eigen_nonsymmv_workspace *__wrap_gsl_eigen_nonsymmv_alloc(size_t n) {
   return fails() ? NULL : __real_gsl_eigen_nonsymmv_alloc(n);
+}
+
+gsl_matrix *__real_gsl_matrix_alloc(size_t n1, size_t n2);
+gsl_matrix *__wrap_gsl_matrix_alloc(size_t n1, size_t n2) { return fails() ? NULL : __real_gsl_matrix_alloc(n1, n2); }
+gsl_vector *__real_gsl_vector_alloc(size_t n);
+gsl_vector *__wrap_gsl_vector_alloc(size_t n) { return fails() ? NULL : __real_gsl_vector_alloc(n); }
+gsl_rng *__real_gsl_rng_alloc(const gsl_rng_type *T);
+gsl_rng *__wrap_gsl_rng_alloc(const gsl_rng_type *T) { return fails() ? NULL : __real_gsl_rng_alloc(T); }
+gsl_multimin_fminimizer *__real_gsl_multimin_fminimizer_alloc(const gsl_multimin_fminimizer_type *T, size_t n);
+gsl_multimin_fminimizer *__wrap_gsl_multimin_fminimizer_alloc(const gsl_multimin_fminimizer_type *T, size_t n) {
+  return fails() ? NULL : __real_gsl_multimin_fminimizer_alloc(T, n);
 }
 
 /* ---- the loop ---- */
@@ -238,6 +251,62 @@ static int e_tmds(fixture *f) {
   vbi_signal out = {f->x + 300, NULL, NULL};
   if (!st) st = vbi_ode_solve_vehicles(&p, &o, 1e-3, 100, NULL, 1, &x, &out);
   vbi_profile_free(prof);
+  return st;
+}
+
+/* SSI-COV and ST-SSI of a two-mode decay, and the noise added to it. */
+static int e_ssi(fixture *f) {
+  (void)f;
+  static double y[1200];
+  for (int k = 0; k < 1200; k++) y[k] = exp(-0.01 * k) * cos(0.3 * k) + 0.5 * exp(-0.005 * k) * cos(0.9 * k + 1);
+  const double *ys[1] = {y};
+  vbi_ssi_config c;
+  vbi_ssi_config_default(&c);
+  c.order_max = 12;
+  c.count_min = 3;
+  vbi_ssi_result r;
+  int st = vbi_ssi_run(ys, 1, 1200, 0.01, &c, &r);
+  if (st && (r.poles || r.modes)) return VBI_EINVAL; /* half filled */
+  if (!st) vbi_ssi_result_free(&r);
+  vbi_ssi_window *w = NULL;
+  size_t nw = 0;
+  if (!st) st = vbi_ssi_windows(ys, 1, 1200, 0.01, &c, 6.0, 3.0, &w, &nw);
+  if (st && (w || nw)) return VBI_EINVAL;
+  vbi_ssi_windows_free(w, nw);
+  static double z[300];
+  for (int k = 0; k < 300; k++) z[k] = sin(0.1 * k);
+  if (!st) st = vbi_study_add_noise(z, 300, 20, 1);
+  return st;
+}
+
+/* Tuning: the damped rule's optimum (a search of a second: its own
+ * entry), and the optimiser over two speeds from Den Hartog's damper. */
+static void tmd_deck(vbi_analytic_params *p) {
+  static const vbi_axle ax[2] = {{0, 1e5, 0, 0, 0, 0, 0}, {5, 1e5, 0, 0, 0, 0, 0}};
+  vbi_analytic_params_default(p);
+  p->bc = VBI_BC_SS;
+  p->modes = 2;
+  p->axles = ax;
+  p->naxles = 2;
+}
+static int e_tmd_damped(fixture *f) {
+  (void)f;
+  vbi_analytic_params p;
+  tmd_deck(&p);
+  vbi_tmd_design d;
+  return vbi_tmd_tune(&p, 1, 0.02, 10, VBI_TMD_RULE_DAMPED, &d, NULL, 0);
+}
+static int e_tmd_optimise(fixture *f) {
+  (void)f;
+  vbi_analytic_params p;
+  tmd_deck(&p);
+  vbi_tmd_design d;
+  int st = vbi_tmd_tune(&p, 1, 0.02, 10, VBI_TMD_RULE_DENHARTOG, &d, NULL, 0);
+  double v[2] = {20, 25}, P = 0.5;
+  vbi_tmd_objective obj = {v, 2, &P, 1, 0.2, 0, VBI_QUANTITY_A};
+  vbi_tmd_optimise_config cfg = {0, 4, 1e-3};
+  vbi_tmd_optimise_result r;
+  if (!st) st = vbi_tmd_optimise(&p, &obj, &d.tmd, &cfg, &r);
   return st;
 }
 
@@ -404,6 +473,9 @@ int main(void) {
   oom_loop("vbi_analytic_system_modes, _build, _grid_tmds, vbi_ode_solve_vehicles (dampers)", &f, e_tmds, NULL,
            NULL);
   oom_loop("vbi_groups_list, vbi_groups_similar_make (axle set, ISO road)", &f, e_groups, NULL, NULL);
+  oom_loop("vbi_ssi_run, vbi_ssi_windows, vbi_study_add_noise", &f, e_ssi, NULL, NULL);
+  oom_loop("vbi_tmd_tune (damped)", &f, e_tmd_damped, NULL, NULL);
+  oom_loop("vbi_tmd_optimise", &f, e_tmd_optimise, NULL, NULL);
   oom_loop("vbi_ode_solve", &f, e_ode, NULL, NULL);
   oom_loop("vbi_fft_plan_create", &f, e_plan, c_plan, r_plan);
   oom_loop("vbi_study_spectrum", &f, e_spectrum, c_spectrum, r_spectrum);

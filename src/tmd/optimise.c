@@ -116,10 +116,12 @@ int vbi_tmd_optimise(const vbi_analytic_params *p, const vbi_tmd_objective *obj,
   }
   if (!st) {
     gsl_multimin_function fn = {objective, dim, &s};
-    if (gsl_multimin_fminimizer_set(mz, &fn, u, step)) st = VBI_ENOCONV;
+    /* a failed evaluation (out of memory) is its status, not the simplex's */
+    if (gsl_multimin_fminimizer_set(mz, &fn, u, step)) st = s.status ? s.status : VBI_ENOCONV;
     while (!st && s.evals < cfg->max_evals) {
-      if (gsl_multimin_fminimizer_iterate(mz)) break; /* no further progress possible */
+      int it = gsl_multimin_fminimizer_iterate(mz);
       if (s.status) st = s.status;
+      if (st || it) break; /* no further progress possible */
       if (gsl_multimin_test_size(gsl_multimin_fminimizer_size(mz), cfg->tol) == GSL_SUCCESS) {
         r.converged = 1;
         break;

@@ -55,14 +55,11 @@ static double neg_receptance(double w, void *s) { return -receptance(s, w); }
 
 #define FRF_SAMPLES 20000
 
-int vbi_tmd_frf_peaks(double M, double k, double c, double m, double kt, double ct, double *peak, double *w,
-                      size_t *count) {
-  if (!peak || !w || !count || !vbi__positive(M) || !vbi__positive(k) || !(c >= 0) || !isfinite(c) ||
-      !vbi__positive(m) || !vbi__positive(kt) || !(ct >= 0) || !isfinite(ct))
-    return VBI_EINVAL;
+/* The peaks with a given Brent minimiser (the damped optimum evaluates
+ * thousands of receptances: one minimiser for all of them). */
+static int frf_peaks(gsl_min_fminimizer *mz, double M, double k, double c, double m, double kt, double ct, double *peak,
+                     double *w, size_t *count) {
   double s[6] = {M, k, c, m, kt, ct}, wmax = 3.0 * sqrt(k / M), h = wmax / FRF_SAMPLES;
-  gsl_min_fminimizer *mz = gsl_min_fminimizer_alloc(gsl_min_fminimizer_brent);
-  if (!mz) return VBI_ENOMEM;
   gsl_function fn = {neg_receptance, s};
   size_t n = 0;
   int st = VBI_SUCCESS;
@@ -94,10 +91,21 @@ int vbi_tmd_frf_peaks(double M, double k, double c, double m, double kt, double 
     prev = cur;
     cur = next;
   }
-  gsl_min_fminimizer_free(mz);
   if (st) return st;
   *count = n;
   return VBI_SUCCESS;
+}
+
+int vbi_tmd_frf_peaks(double M, double k, double c, double m, double kt, double ct, double *peak, double *w,
+                      size_t *count) {
+  if (!peak || !w || !count || !vbi__positive(M) || !vbi__positive(k) || !(c >= 0) || !isfinite(c) ||
+      !vbi__positive(m) || !vbi__positive(kt) || !(ct >= 0) || !isfinite(ct))
+    return VBI_EINVAL;
+  gsl_min_fminimizer *mz = gsl_min_fminimizer_alloc(gsl_min_fminimizer_brent);
+  if (!mz) return VBI_ENOMEM;
+  int st = frf_peaks(mz, M, k, c, m, kt, ct, peak, w, count);
+  gsl_min_fminimizer_free(mz);
+  return st;
 }
 
 /* The damped optimum: the largest peak of the unit primary (M = k = 1,
@@ -105,6 +113,7 @@ int vbi_tmd_frf_peaks(double M, double k, double c, double m, double kt, double 
 typedef struct {
   double mu, xi_n;
   int failed;
+  gsl_min_fminimizer *mz;
 } hinf_t;
 
 static double hinf_peak(const gsl_vector *u, void *vp) {
@@ -112,7 +121,7 @@ static double hinf_peak(const gsl_vector *u, void *vp) {
   double r = exp(gsl_vector_get(u, 0)), xi = 1.0 / (1.0 + exp(-gsl_vector_get(u, 1)));
   double peak[4], w[4], best = 0;
   size_t n = 0;
-  if (vbi_tmd_frf_peaks(1, 1, 2 * h->xi_n, h->mu, h->mu * r * r, 2 * xi * h->mu * r, peak, w, &n) || n == 0) {
+  if (frf_peaks(h->mz, 1, 1, 2 * h->xi_n, h->mu, h->mu * r * r, 2 * xi * h->mu * r, peak, w, &n) || n == 0) {
     h->failed = 1;
     return INFINITY;
   }
@@ -124,10 +133,10 @@ static double hinf_peak(const gsl_vector *u, void *vp) {
  * equal: it is restarted from its best point until a restart gains
  * nothing (the usual remedy). */
 static int damped_optimum(double mu, double xi_n, double *ratio, double *xi) {
-  hinf_t h = {mu, xi_n, 0};
+  hinf_t h = {mu, xi_n, 0, gsl_min_fminimizer_alloc(gsl_min_fminimizer_brent)};
   gsl_multimin_fminimizer *mz = gsl_multimin_fminimizer_alloc(gsl_multimin_fminimizer_nmsimplex2, 2);
   gsl_vector *x = gsl_vector_alloc(2), *step = gsl_vector_alloc(2);
-  int st = (mz && x && step) ? VBI_SUCCESS : VBI_ENOMEM;
+  int st = (mz && x && step && h.mz) ? VBI_SUCCESS : VBI_ENOMEM;
   if (!st) {
     double r0 = 1.0 / (1.0 + mu), x0 = sqrt(3 * mu / (8 * (1 + mu)));
     gsl_vector_set(x, 0, log(r0));
@@ -155,6 +164,7 @@ static int damped_optimum(double mu, double xi_n, double *ratio, double *xi) {
     *xi = 1.0 / (1.0 + exp(-gsl_vector_get(x, 1)));
   }
   gsl_multimin_fminimizer_free(mz);
+  gsl_min_fminimizer_free(h.mz);
   gsl_vector_free(x);
   gsl_vector_free(step);
   return st;
