@@ -23,4 +23,24 @@ static inline double bench_median(double *v, int n) {
   return v[n / 2];
 }
 
+/* The railway benchmarks' deck (bench/railway.c, bench/tmd.c): 20 m,
+ * simply supported, f1 5 Hz, 2 % on every mode, EN 1990 A2's modes (into
+ * *modes, the rule's limit into *flim).  0, or 1 when the rule fails. */
+#ifdef VBI_H
+#include <math.h>
+static inline int bench_railway_deck(vbi_analytic_params *p, int *modes, double *flim) {
+  vbi_analytic_params_default(p);
+  p->bc = VBI_BC_SS;
+  p->bridge.L = 20;
+  p->bridge.mbar = 15000;
+  double w1 = 2 * M_PI * 5.0;
+  p->bridge.EI = w1 * w1 * p->bridge.mbar * pow(p->bridge.L / M_PI, 4);
+  p->bridge.damping = VBI_DAMPING_CONSTANT;
+  p->bridge.xi_b = 0.02;
+  if (vbi_study_frequency_rule(p, 50, modes, flim)) return 1;
+  p->modes = *modes;
+  return 0;
+}
+#endif
+
 #endif

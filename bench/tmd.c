@@ -13,8 +13,8 @@
 
 #include <gsl/gsl_errno.h>
 
-#include "bench.h"
 #include "vbi.h"
+#include "bench.h"
 
 #define SPEEDS 321
 
@@ -22,18 +22,9 @@ int main(void) {
   gsl_set_error_handler_off();
   omp_set_num_threads(2);
   vbi_analytic_params p;
-  vbi_analytic_params_default(&p);
-  p.bc = VBI_BC_SS;
-  p.bridge.L = 20;
-  p.bridge.mbar = 15000;
-  double w1 = 2 * M_PI * 5.0;
-  p.bridge.EI = w1 * w1 * p.bridge.mbar * pow(p.bridge.L / M_PI, 4);
-  p.bridge.damping = VBI_DAMPING_CONSTANT;
-  p.bridge.xi_b = 0.02;
   int modes;
   double flim;
-  if (vbi_study_frequency_rule(&p, 50, &modes, &flim)) return 1;
-  p.modes = modes;
+  if (bench_railway_deck(&p, &modes, &flim)) return 1;
   static vbi_axle ax[VBI_TRAIN_HSLM_AXLES_MAX];
   size_t na = 0;
   vbi_train_hslm(1, ax, VBI_TRAIN_HSLM_AXLES_MAX, &na);
