@@ -310,6 +310,18 @@ static int e_tmd_optimise(fixture *f) {
   return st;
 }
 
+/* Two traverses over an ISO road. */
+static int e_residual(fixture *f) {
+  (void)f;
+  vbi_analytic_params p;
+  vbi_profile *prof = NULL;
+  int st = train_params(&p, &prof);
+  double x[3] = {0, 0.5, 1}, dP[3], road[3], alpha;
+  if (!st) st = vbi_study_residual(&p, 8, 9, x, 3, dP, road, &alpha);
+  vbi_profile_free(prof);
+  return st;
+}
+
 /* The groups and a similar model of the same set and road (vbi/groups.h). */
 static int e_groups(fixture *f) {
   (void)f;
@@ -474,6 +486,7 @@ int main(void) {
            NULL);
   oom_loop("vbi_groups_list, vbi_groups_similar_make (axle set, ISO road)", &f, e_groups, NULL, NULL);
   oom_loop("vbi_ssi_run, vbi_ssi_windows, vbi_study_add_noise", &f, e_ssi, NULL, NULL);
+  oom_loop("vbi_study_residual (axle set, ISO road)", &f, e_residual, NULL, NULL);
   oom_loop("vbi_tmd_tune (damped)", &f, e_tmd_damped, NULL, NULL);
   oom_loop("vbi_tmd_optimise", &f, e_tmd_optimise, NULL, NULL);
   oom_loop("vbi_ode_solve", &f, e_ode, NULL, NULL);

@@ -186,6 +186,19 @@ int vbi_study_response_tmds(const vbi_analytic_params *p, vbi_solver solver, con
  * or an all-zero signal (no level to measure against); VBI_ENOMEM. */
 int vbi_study_add_noise(double *x, size_t n, double snr_db, unsigned long seed);
 
+/* Two traverses at speeds v1 and v2 over the same road (seed 003 section
+ * 2.3): vehicle 1's contact excitation at the same place in both,
+ *   P(x) = (y + 2 xi_v y' / w_v + y'' / w_v^2) / L = (u + 2 xi_v u' / w_v) / L
+ * (u: the contact point's height, from the vehicle's equation of motion),
+ * and the residual dP = P_1 - P_2 at the dimensionless positions x_frac[i]
+ * of the vehicle on the span (in [0, 1]), each run evaluated exactly at the
+ * time it is there.  The road's part that is left, alpha r'(x) with
+ * alpha = 2 xi_v (v1 - v2) / (w_v L) (eq. 10), into road[i] (may be NULL);
+ * alpha into *alpha.  VBI_EINVAL for invalid parameters (at either
+ * speed), no sprung vehicle, v1 == v2, or a position outside [0, 1]. */
+int vbi_study_residual(const vbi_analytic_params *p, double v1, double v2, const double *x_frac, size_t n,
+                       double *dP, double *road, double *alpha);
+
 /* One signal of the exact record into x[0..n-1]. */
 int vbi_study_signal_record(const vbi_analytic_params *p, const vbi_study_signal *sig, double dt,
                             size_t n, double *x);

@@ -65,7 +65,27 @@ run plot stabilization --signal bridge -o "$TMP/stab.png"
 _c() { [ "$RC" -eq 0 ] && [ "$(head -c 4 "$TMP/stab.png" | tail -c 3)" = "PNG" ]; }
 check "plot stabilization: a PNG" _c
 
+# ---- two traverses: vbi residual ----
+V1="--bc ss --L 30 --EI 2e10 --mbar 6000 --modes 5 --mv 5000 --kv 2.84e5 --cv 3.77e4 --points 101"
+run residual $V1 --v1 9 --v2 10
+cp "$OUT" "$TMP/res0.csv"
+check "residual: exit 0, header x_frac,dP,alpha,road_dP, 101 rows" [ "$RC" -eq 0 ] && [ "$(header "$OUT")" = "x_frac,dP,alpha,road_dP" ] && [ "$(rows "$OUT")" -eq 101 ]
+_c() { awk -F, '!/^#/ && h++ { a = $3 } END { w = sqrt(2.84e5 / 5000); xi = 3.77e4 / (2 * 5000 * w); e = 2 * xi * (9 - 10) / (w * 30)
+  d = a - e; exit !(d * d < (1e-14 * e)^2) }' "$OUT"; }
+check "residual: alpha = 2 xi_v (v1 - v2) / (w_v L)" _c
+_c() { awk -F, '!/^#/ && h++ { if ($4 != 0) bad = 1 } END { exit bad }' "$OUT"; }
+check "residual on a smooth road: no road part" _c
+run residual $V1 --v1 9 --v2 10 --profile iso:C,seed=2 --approach 10
+_c() { awk -F, 'function abs(x) { return x < 0 ? -x : x } /^#/ { next } FNR == NR { if (n0++) d0[n0] = $2; next }
+  { if (n1++ == 0) next; g = abs($2 - d0[n1] - $4); if (g > G) G = g; if (abs($2) > B) B = abs($2) } END { exit !(n0 == n1 && B > 0 && G < 1e-10 * B) }' "$TMP/res0.csv" "$OUT"; }
+check "residual: rough-road dP - smooth-road dP = road_dP (alpha r')" _c
+
 # ---- refusals ----
+usage_error "--v2: equal to --v1" residual --v1 10 --v2 10
+usage_error "--v2: required" residual --v1 10
+usage_error "--v: not used" residual --v1 9 --v2 10 --v 8
+printf 'offset_m,load_N\n0,100000\n' > "$TMP/force.csv"
+usage_error "--axles: the set has no vehicle" residual --v1 9 --v2 10 --axles "$TMP/force.csv"
 usage_error "--orders: must be an even number >= 2 (got 3)" identify --signal bridge --method ssi --orders 3:40
 usage_error "--orders: must be an even number >= order_min 10 (got 8)" identify --signal bridge --method ssi --orders 10:8
 usage_error "--orders: 'a:b' is not A:B" identify --signal bridge --method ssi --orders a:b
