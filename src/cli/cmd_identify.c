@@ -92,7 +92,7 @@ static int run_ssi(const cli_command *c, args_t *ia, double *x, size_t n, double
     return CLI_FAIL;
   }
   fprintf(o.f, "# vbi %s identify: stochastic subspace identification (SSI-COV)\n", VBI_VERSION);
-  cli_signal_meta(o.f, &a->s, &a->cfg, n, dt);
+  cli_signal_meta(o.f, &a->s, NULL, n, dt);
   if (!a->s.input) {
     cli_model_meta(o.f, &a->m, 1);
     enum { SHOWN = 5 };

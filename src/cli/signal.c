@@ -200,6 +200,7 @@ void cli_signal_meta(FILE *f, const cli_signal *s, const vbi_study_config *cfg, 
   fprintf(f, "# quantity: %s\n# samples: %zu\n# dt_s: %.17g\n", vbi_quantity_name(s->quantity), n, dt);
   if (s->seen_noise)
     fprintf(f, "# noise: white Gaussian at snr_db %.17g, seed %d (GSL mt19937)\n", s->noise_db, s->noise_seed);
-  fprintf(f, "# window: %s\n# pad: %d\n# detrend: %s\n", vbi_fft_window_name(cfg->window), cfg->pad,
-          vbi_fft_detrend_name(cfg->detrend));
+  if (cfg) /* the spectrum's reading (none for SSI) */
+    fprintf(f, "# window: %s\n# pad: %d\n# detrend: %s\n", vbi_fft_window_name(cfg->window), cfg->pad,
+            vbi_fft_detrend_name(cfg->detrend));
 }

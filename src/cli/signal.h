@@ -59,6 +59,7 @@ int cli_study_make(const cli_command *c, const vbi_study_config *cfg, size_t n, 
 /* A file read by vbi_io: the message of a failure. */
 int cli_io_error(const cli_command *c, const char *path, int status, const vbi_io_error *e);
 
+/* cfg: the spectrum's reading, or NULL when none is taken (SSI). */
 void cli_signal_meta(FILE *f, const cli_signal *s, const vbi_study_config *cfg, size_t n, double dt);
 
 #endif

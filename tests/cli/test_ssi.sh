@@ -10,7 +10,9 @@ near() { awk -F, -v f="$1" -v r="$3" -v c="${4:-1}" '!/^#/ && NR > 1 && $c + 0 =
   END { exit !hit }' "$2"; }
 
 run identify --signal bridge --method ssi --poles "$TMP/poles.csv"
-check "ssi: exit 0, header f_hz,xi,order_first,order_count" [ "$RC" -eq 0 ] && [ "$(header "$OUT")" = "f_hz,xi,order_first,order_count" ]
+_c() { [ "$RC" -eq 0 ] && [ "$(header "$OUT")" = "f_hz,xi,order_first,order_count" ]; }
+check "ssi: exit 0, header f_hz,xi,order_first,order_count" _c
+check "ssi: no spectrum settings in its metadata (it takes no spectrum)" [ -z "$(meta "$OUT" window)" ]
 cp "$OUT" "$TMP/ssi.csv"
 fd=$(meta "$OUT" theory_f_damped_hz)
 set -- $fd
@@ -58,7 +60,8 @@ check "st-ssi: f_d1 in every window" _c
 awk 'BEGIN { srand(7); print "t,x"; for (k = 0; k < 4000; k++) { u = rand(); v = rand(); if (u < 1e-12) u = 1e-12
   printf "%.3f,%.17g\n", k * 0.01, sqrt(-2 * log(u)) * cos(6.283185307179586 * v) } }' > "$TMP/white.csv"
 run identify --signal vehicle --method ssi --input "$TMP/white.csv" --column x
-check "white noise: exit 0 and no mode" [ "$RC" -eq 0 ] && [ "$(rows "$OUT")" -eq 0 ]
+_c() { [ "$RC" -eq 0 ] && [ "$(rows "$OUT")" -eq 0 ]; }
+check "white noise: exit 0 and no mode" _c
 
 # ---- plot ----
 run plot stabilization --signal bridge -o "$TMP/stab.png"
@@ -69,7 +72,8 @@ check "plot stabilization: a PNG" _c
 V1="--bc ss --L 30 --EI 2e10 --mbar 6000 --modes 5 --mv 5000 --kv 2.84e5 --cv 3.77e4 --points 101"
 run residual $V1 --v1 9 --v2 10
 cp "$OUT" "$TMP/res0.csv"
-check "residual: exit 0, header x_frac,dP,alpha,road_dP, 101 rows" [ "$RC" -eq 0 ] && [ "$(header "$OUT")" = "x_frac,dP,alpha,road_dP" ] && [ "$(rows "$OUT")" -eq 101 ]
+_c() { [ "$RC" -eq 0 ] && [ "$(header "$OUT")" = "x_frac,dP,alpha,road_dP" ] && [ "$(rows "$OUT")" -eq 101 ]; }
+check "residual: exit 0, header x_frac,dP,alpha,road_dP, 101 rows" _c
 _c() { awk -F, '!/^#/ && h++ { a = $3 } END { w = sqrt(2.84e5 / 5000); xi = 3.77e4 / (2 * 5000 * w); e = 2 * xi * (9 - 10) / (w * 30)
   d = a - e; exit !(d * d < (1e-14 * e)^2) }' "$OUT"; }
 check "residual: alpha = 2 xi_v (v1 - v2) / (w_v L)" _c
@@ -106,6 +110,7 @@ awk 'BEGIN { print "t,x"; for (k = 0; k < 40; k++) printf "%.2f,0\n", k * 0.01 }
 usage_error "--noise-snr-db: the signal is all zero" identify --signal vehicle --input "$TMP/zero.csv" --column x --noise-snr-db 10
 awk 'BEGIN { print "t,x"; for (k = 0; k < 400; k++) printf "%.2f,%s\n", k * 0.01, k == 7 ? "nan" : sin(0.3 * k) }' > "$TMP/nan.csv"
 run identify --signal vehicle --method ssi --input "$TMP/nan.csv" --column x
-check "a non-finite sample: exit 2, one line, nothing written" [ "$RC" -eq 2 ] && [ ! -s "$OUT" ] && [ "$(wc -l <"$ERR")" -eq 1 ]
+_c() { [ "$RC" -eq 2 ] && [ ! -s "$OUT" ] && [ "$(wc -l <"$ERR")" -eq 1 ]; }
+check "a non-finite sample: exit 2, one line, nothing written" _c
 
 summary ssi

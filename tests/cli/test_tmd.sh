@@ -43,7 +43,8 @@ check "response --tmd: the tuned damper's stroke is not negligible" _c
 
 # the coupled command integrates the same dampers (GSL odeiv2): moving forces, so the same model
 run coupled $SS --axles "$TMP/car.csv" --v 40 --at 0.5,0.3 --after 1 --tmd 2400,2.94,0.086,0.5 --tmd 300,7,0.05,0.3 --tol 1e-12
-check "coupled --tmd: exit 0, the same columns" [ "$RC" -eq 0 ] && [ "$(header "$OUT")" = "$(header "$TMP/r2.csv")" ]
+_c() { [ "$RC" -eq 0 ] && [ "$(header "$OUT")" = "$(header "$TMP/r2.csv")" ]; }
+check "coupled --tmd: exit 0, the same columns" _c
 for c in yb@0.5 ab@0.5 zt1 zt2 st1 ft2; do
   g=$(maxgap "$TMP/r2.csv" "$(col $c "$TMP/r2.csv")" "$OUT" "$(col $c "$OUT")")
   check "coupled --tmd against the exact response: $c within 1e-8 of its peak ($g)" below "$g" 1e-8
@@ -62,7 +63,8 @@ done
 run modes $SS
 f2=$(awk -F, '!/^#/ && $1 == 2 { print $5 }' "$OUT")
 run modes $SS --tmd 2400,2.94,0.086,0.5
-check "modes --tmd: exit 0, header n,f_hz,xi,..." [ "$RC" -eq 0 ] && [ "$(header "$OUT")" = "n,f_hz,xi,re_lambda_1_s,im_lambda_1_s" ]
+_c() { [ "$RC" -eq 0 ] && [ "$(header "$OUT")" = "n,f_hz,xi,re_lambda_1_s,im_lambda_1_s" ]; }
+check "modes --tmd: exit 0, header n,f_hz,xi,..." _c
 check "modes --tmd: 3 modes and the damper: 4 rows" [ "$(rows "$OUT")" -eq 4 ]
 _c() { awk -F, -v f="$f2" '!/^#/ && NR > 1 { d = $2 - f; if (d < 0) d = -d; if (d < 1e-12 * f) hit = 1 } END { exit !hit }' "$OUT"; }
 check "modes --tmd at midspan: ss mode 2 (a node there) keeps its frequency $f2" _c
@@ -74,7 +76,8 @@ check "modes --tmd: sorted by frequency" _c
 
 # ---- envelope and peaks ----
 run envelope $SS --axles "$TMP/car.csv" --speeds 140:150:5 --tmd 2400,2.94,0.086,0.5
-check "envelope --tmd: exit 0, 3 speeds" [ "$RC" -eq 0 ] && [ "$(rows "$OUT")" -eq 3 ]
+_c() { [ "$RC" -eq 0 ] && [ "$(rows "$OUT")" -eq 3 ]; }
+check "envelope --tmd: exit 0, 3 speeds" _c
 ab=$(awk -F, '!/^#/ && $2 == 145 { print $4 }' "$OUT")
 run response $SS --axles "$TMP/car.csv" --v 40.277777777777779 --at 0.5 --after 1 --dt 1e-4 --tmd 2400,2.94,0.086,0.5
 smax=$(awk -F, '!/^#/ && ++r > 1 { a = $5 < 0 ? -$5 : $5; if (a > m) m = a } END { printf "%.17g", m }' "$OUT")
@@ -87,7 +90,8 @@ check "peaks --tmd: the same exact peak as the envelope ($pk, $ab)" _c
 
 # ---- vbi tmd ----
 run tmd $SS --mode 1 --mu 0.02 --x 0.4
-check "tmd: exit 0, quantity,value" [ "$RC" -eq 0 ] && [ "$(header "$OUT")" = "quantity,value" ]
+_c() { [ "$RC" -eq 0 ] && [ "$(header "$OUT")" = "quantity,value" ]; }
+check "tmd: exit 0, quantity,value" _c
 _c() { awk -F, '!/^#/ { v[$1] = $2 } END { pi = atan2(0, -1); s = sin(0.4 * pi); M = 12000 * 20 / 2 / (s * s); mu = 0.02
         r[1] = v["modal_mass_kg"] / M - 1; r[2] = v["m_t_kg"] / (mu * M) - 1; r[3] = v["f_t_hz"] * (1 + mu) / v["f_n_hz"] - 1
         r[4] = v["xi_t"] / sqrt(3 * mu / (8 * (1 + mu))) - 1; r[5] = v["x_m"] / 8 - 1
@@ -106,8 +110,9 @@ cp "$OUT" "$TMP/tmd.csv"
 _c() { awk -F, '!/^#/ { v[$1] = $2 } END { exit !(v["peak_after"] <= v["peak_formula"] && v["peak_formula"] < v["peak_before"] &&
         v["evaluations"] >= 3 && v["peak_mtmd"] > 0) }' "$OUT"; }
 check "tmd --optimise: the optimum no worse than the formula, which beats no damper" _c
-check "tmd --reduction: one row per speed, every variant's column" \
-  [ "$(rows "$TMP/red.csv")" -eq 7 ] && [ "$(header "$TMP/red.csv")" = "speed_m_s,speed_km_h,peak_none,peak_formula,peak_optimised,peak_mtmd" ]
+_c() { [ "$(rows "$TMP/red.csv")" -eq 7 ] &&
+  [ "$(header "$TMP/red.csv")" = "speed_m_s,speed_km_h,peak_none,peak_formula,peak_optimised,peak_mtmd" ]; }
+check "tmd --reduction: one row per speed, every variant's column" _c
 _c() { awk -F, -v b="$(value peak_before "$TMP/tmd.csv")" -v a="$(value peak_after "$TMP/tmd.csv")" \
   '!/^#/ && ++r > 1 { if ($3 > n) n = $3; if ($5 > o) o = $5 } END { exit !(n == b && o == a) }' "$TMP/red.csv"; }
 check "tmd --reduction: its largest values are the peaks reported" _c
