@@ -36,13 +36,12 @@ static const vbi__tag TPOLE = {0, 0, 1, 0}, TVEH = {0, 0, 0, 1};
  * of V) cannot separate the modes in double precision. */
 #define COND_MAX 1e11
 
-/* The clustering of the coordinates' two-node terms e[kappa, lam_k]: on
- * a short interval (axles 2 m apart at 300 km/h: 24 ms) THETA = 1 would
- * make most of them confluent, each a Taylor series evaluated at every
- * sample (and there are Nd nk N of them per interval), while their partial
- * fractions lose at most a factor 1 / THETA_TMD = 100 (2e-14) to
- * cancellation. */
-#define THETA_TMD 1e-2
+/* The coordinates' two-node terms e[kappa, lam_k] cluster at
+ * VBI__LEAN_THETA, as the bridge's lean pieces do: on a short interval
+ * (axles 2 m apart at 300 km/h: 24 ms) VBI__CLUSTER_THETA would make most
+ * of them confluent, each a Taylor series evaluated at every sample (and
+ * there are Nd nk N of them per interval), while their partial fractions
+ * lose at most a factor 1 / VBI__LEAN_THETA = 100 (2e-14) to cancellation. */
 
 void vbi__tmd_sys_free(vbi__tmd_sys *sys) {
   if (!sys) return;
@@ -68,8 +67,9 @@ int vbi__tmd_sys_make(const vbi_analytic_params *p, const vbi_roots_mode *modes,
   *out = NULL;
   size_t N = (size_t)p->modes, NT = p->tmds ? p->ntmds : 0, Nd = N + NT, D = 2 * Nd;
   vbi__tmd_sys *sys = vbi__calloc(1, sizeof *sys);
-  double *sc = NULL;
   double *mass = vbi__malloc(Nd * sizeof *mass), *phi = vbi__malloc((NT ? NT : 1) * N * sizeof *phi);
+  double *sc = vbi__malloc(Nd * sizeof *sc), *wt = vbi__malloc(Nd * sizeof *wt);
+  vbi_tmd_info *ti = vbi__malloc((NT ? NT : 1) * sizeof *ti);
   gsl_matrix *A = gsl_matrix_calloc(D, D);
   gsl_vector_complex *eval = gsl_vector_complex_alloc(D);
   gsl_matrix_complex *V = gsl_matrix_complex_alloc(D, D), *Vi = gsl_matrix_complex_alloc(D, D),
@@ -77,39 +77,30 @@ int vbi__tmd_sys_make(const vbi_analytic_params *p, const vbi_roots_mode *modes,
   gsl_permutation *perm = gsl_permutation_alloc(D);
   gsl_eigen_nonsymmv_workspace *ws = gsl_eigen_nonsymmv_alloc(D);
   int status = VBI_SUCCESS;
-  if (!sys || !mass || !phi || !A || !eval || !V || !Vi || !LU || !perm || !ws) {
+  if (!sys || !mass || !phi || !sc || !wt || !ti || !A || !eval || !V || !Vi || !LU || !perm || !ws) {
     status = VBI_ENOMEM;
     goto done;
   }
   sys->N = N;
   sys->NT = NT;
   sys->Nd = Nd;
-  for (size_t n = 0; n < N; n++) mass[n] = p->bridge.mbar * modes[n].A;
+  /* masses and own frequencies of the coordinates, the shapes at the dampers */
+  for (size_t n = 0; n < N; n++) {
+    mass[n] = p->bridge.mbar * modes[n].A;
+    sc[n] = modes[n].omega;
+  }
   for (size_t t = 0; t < NT; t++) {
-    vbi_tmd_info o;
-    vbi__tmd_resolve(&p->tmds[t], &o);
-    mass[N + t] = o.m;
+    vbi__tmd_resolve(&p->tmds[t], &ti[t]);
+    mass[N + t] = ti[t].m;
+    sc[N + t] = ti[t].omega;
     for (size_t n = 0; n < N && !status; n++)
-      status = vbi_roots_phi_deriv(&modes[n].shape, p->bridge.L, o.x, 0, &phi[t * N + n]);
+      status = vbi_roots_phi_deriv(&modes[n].shape, p->bridge.L, ti[t].x, 0, &phi[t * N + n]);
   }
   if (status) goto done;
   /* A = [0 S; -K S^-1 -C] for the state (S X; X'), S = diag(s_p) the
    * coordinates' own frequencies: the eigensolver's absolute error is
    * eps ||A||, and this A's norm is the highest frequency, not its square
    * (a phase error eps w_N t instead of eps w_N^2 t). */
-  double *wt = vbi__malloc(Nd * sizeof *wt);
-  sc = vbi__malloc(Nd * sizeof *sc);
-  if (!wt || !sc) {
-    vbi__free(wt);
-    status = VBI_ENOMEM;
-    goto done;
-  }
-  for (size_t n = 0; n < N; n++) sc[n] = modes[n].omega;
-  for (size_t t = 0; t < NT; t++) {
-    vbi_tmd_info o;
-    vbi__tmd_resolve(&p->tmds[t], &o);
-    sc[N + t] = o.omega;
-  }
   for (size_t i = 0; i < Nd; i++) gsl_matrix_set(A, i, Nd + i, sc[i]);
   for (size_t n = 0; n < N; n++) {
     double w = modes[n].omega;
@@ -117,20 +108,18 @@ int vbi__tmd_sys_make(const vbi_analytic_params *p, const vbi_roots_mode *modes,
     gsl_matrix_set(A, Nd + n, Nd + n, -2.0 * modes[n].xi * w);
   }
   for (size_t t = 0; t < NT; t++) {
-    vbi_tmd_info o;
-    vbi__tmd_resolve(&p->tmds[t], &o);
     for (size_t n = 0; n < N; n++) wt[n] = -phi[t * N + n] / sqrt(mass[n]);
-    for (size_t u = 0; u < NT; u++) wt[N + u] = u == t ? 1.0 / sqrt(o.m) : 0.0;
+    for (size_t u = 0; u < NT; u++) wt[N + u] = u == t ? 1.0 / sqrt(ti[t].m) : 0.0;
     for (size_t i = 0; i < Nd; i++)
       for (size_t j = 0; j < Nd; j++) {
         double ww = wt[i] * wt[j];
         if (ww == 0) continue;
-        gsl_matrix_set(A, Nd + i, j, gsl_matrix_get(A, Nd + i, j) - o.k * ww / sc[j]);
-        gsl_matrix_set(A, Nd + i, Nd + j, gsl_matrix_get(A, Nd + i, Nd + j) - o.c * ww);
+        gsl_matrix_set(A, Nd + i, j, gsl_matrix_get(A, Nd + i, j) - ti[t].k * ww / sc[j]);
+        gsl_matrix_set(A, Nd + i, Nd + j, gsl_matrix_get(A, Nd + i, Nd + j) - ti[t].c * ww);
       }
   }
-  vbi__free(wt);
-  gsl_error_handler_t *old = gsl_set_error_handler_off();
+  /* GSL's statuses are checked here; its handler is the caller's to set
+   * (off, as the CLI and the tests do, or nothing of GSL's aborts) */
   gsl_eigen_nonsymmv_params(1, ws);
   int gs = gsl_eigen_nonsymmv(A, eval, V, ws);
   if (!gs) {
@@ -139,7 +128,6 @@ int vbi__tmd_sys_make(const vbi_analytic_params *p, const vbi_roots_mode *modes,
     gs = gsl_linalg_complex_LU_decomp(LU, perm, &sgn);
     if (!gs) gs = gsl_linalg_complex_LU_invert(LU, perm, Vi);
   }
-  gsl_set_error_handler(old);
   if (gs) {
     status = VBI_ENOCONV;
     goto done;
@@ -179,6 +167,8 @@ int vbi__tmd_sys_make(const vbi_analytic_params *p, const vbi_roots_mode *modes,
   }
 done:
   vbi__free(sc);
+  vbi__free(wt);
+  vbi__free(ti);
   vbi__free(mass);
   vbi__free(phi);
   gsl_matrix_free(A);
@@ -291,11 +281,12 @@ static size_t vehicle_terms(const vbi_analytic *S, size_t k, int n, size_t i, co
  * lam_k) (what vbi__dd_expand gives for a pair that does not cluster, at a
  * fraction of its cost): one term per shape exponent (the -i a v piece
  * folded into the +i a v one, Re[c e^{st}] = Re[conj c e^{conj s t}]) and
- * one per system mode, its free motion from eta included.  A growing
- * piece is anchored at the interval's end (its ell = -kappa len), so its
- * own term has the factor 1 and the mode's term e^{ell}. */
+ * one per system mode, of coefficient out_pk mfree[k] (the same for every
+ * coordinate: eta_k less the forcing's share, below).  A growing piece is
+ * anchored at the interval's end (its ell = -kappa len), so its own term
+ * has the factor 1 and the mode's term e^{ell}. */
 static int lean_coord(const vbi__tmd_sys *sys, const vbi_analytic *S, size_t p, size_t i, const vbi__bpiece *bp,
-                      const double complex *eta, const double complex *G, int last, int mode, vbi__series *ser) {
+                      const double complex *mfree, const double complex *G, int last, int mode, vbi__series *ser) {
   size_t nk = sys->nk, N = sys->N, nb = S->nb;
   double t0 = S->tb[i], len = last ? 0.0 : S->tb[i + 1] - t0;
   int status = VBI_SUCCESS;
@@ -319,14 +310,7 @@ static int lean_coord(const vbi__tmd_sys *sys, const vbi_analytic *S, size_t p, 
     }
   }
   for (size_t k = 0; !status && k < nk; k++) {
-    double complex o = sys->out[p * nk + k], c = o * eta[k];
-    for (size_t n = 0; !last && n < N; n++) {
-      const vbi__bpiece *b = &bp[n * nb + i];
-      for (int q = 0; q < b->nf; q++) {
-        double complex g = G[(k * N + n) * 4 + (size_t)q];
-        if (g != 0) c -= o * g * (b->f[q].ell == 0 ? 1.0 : cexp(b->f[q].ell));
-      }
-    }
+    double complex c = sys->out[p * nk + k] * mfree[k];
     if (cimag(sys->lam[k]) == 0) c = creal(c);
     if (c == 0) continue;
     vbi__xterm x = {c, sys->lam[k], t0, mode, TPOLE};
@@ -341,18 +325,17 @@ int vbi__tmd_build(vbi_analytic *S, const size_t *ent, const size_t *ext, const 
   if (status) return status;
   size_t Nd = sys->Nd, nk = sys->nk, N = sys->N, nb = S->nb;
   size_t per = nk * (1 + 4 * N); /* dd terms of one coordinate on one interval */
-  vbi__dd *d = vbi__malloc(per * sizeof *d);
   vbi__dd *dq = S->V ? vbi__malloc(per * N * sizeof *dq) : NULL; /* every q_n's, for the vehicles */
   size_t *ndq = S->V ? vbi__malloc(N * sizeof *ndq) : NULL;
   vbi__dd *fv = S->V ? vbi__malloc(2 * 4 * per * sizeof *fv) : NULL;
-  double complex *eta = vbi__calloc(nk, sizeof *eta);
+  double complex *eta = vbi__calloc(nk, sizeof *eta), *mfree = vbi__calloc(nk, sizeof *mfree);
   double *st = vbi__calloc(2 * Nd, sizeof *st), *vst = vbi__calloc(2 * S->V * N + 1, sizeof *vst);
   vbi__track **tr = vbi__malloc(Nd * sizeof *tr);
   size_t nq = nk * N * 4, nslow = 0;
   double complex *inv = vbi__malloc(nq * sizeof *inv), *G = vbi__malloc(nq * sizeof *G);
   double *dist = vbi__malloc(nq * sizeof *dist);
   unsigned char *slow = vbi__malloc(nq);
-  if (!d || !eta || !st || !vst || !tr || !inv || !G || !dist || !slow || (S->V && (!dq || !ndq || !fv)))
+  if (!eta || !mfree || !st || !vst || !tr || !inv || !G || !dist || !slow || (S->V && (!dq || !ndq || !fv)))
     status = VBI_ENOMEM;
   /* 1 / (kappa - lam_k) of every shape exponent and system mode: the same on every interval */
   for (size_t q = 0; !status && q < nq; q++) {
@@ -398,15 +381,27 @@ int vbi__tmd_build(vbi_analytic *S, const size_t *ent, const size_t *ext, const 
           slow[q] = 0;
           G[q] = 0;
           if (c >= b->nf || b->f[c].c == 0) continue;
-          if (dist[q] * len < THETA_TMD) slow[q] = 1, nslow++;
+          if (dist[q] * len < VBI__LEAN_THETA) slow[q] = 1, nslow++;
           else G[q] = sys->uv[k * Nd + n] * b->f[c].c * inv[q];
         }
+    /* each mode's term: its free motion less the forcing's e^{lam t'} parts,
+     * sum G e^{ell} (ell != 0 only for a growing piece), for every coordinate */
+    for (size_t k = 0; k < nk; k++) {
+      double complex m = eta[k];
+      for (size_t n = 0; !last && n < N; n++)
+        for (int c = 0; c < bp[n * nb + i].nf; c++) {
+          double complex g = G[(k * N + n) * 4 + (size_t)c];
+          double ell = creal(bp[n * nb + i].f[c].ell);
+          if (g != 0) m -= g * (ell == 0 ? 1.0 : exp(ell));
+        }
+      mfree[k] = m;
+    }
     for (size_t p = 0; !status && p < Nd; p++) {
       vbi__series *ser = &tr[p]->ser[i + 1];
       int mode = (int)(p < N ? p + 1 : 0);
       if (p < N && vehicles_on) ndq[p] = coord_terms(sys, S, p, i, bp, eta, dq + p * per);
       if ((status = vbi__series_reserve(ser, 4 * N + nk))) break;
-      status = lean_coord(sys, S, p, i, bp, eta, G, last, mode, ser);
+      status = lean_coord(sys, S, p, i, bp, mfree, G, last, mode, ser);
       for (size_t k = 0; !status && nslow && k < nk; k++) /* the confluent pairs */
         for (size_t n = 0; !status && n < N; n++)
           for (int c = 0; !status && c < 4; c++) {
@@ -415,7 +410,7 @@ int vbi__tmd_build(vbi_analytic *S, const size_t *ent, const size_t *ext, const 
             const vbi__dd *f = &bp[n * nb + i].f[c];
             vbi__dd dd = {sys->out[p * nk + k] * sys->uv[k * Nd + n] * f->c, f->ell, 2, {f->node[0], sys->lam[k]},
                           {f->tag[0], TPOLE}};
-            status = vbi__dd_expand_theta(&dd, len, t0, mode, THETA_TMD, ser);
+            status = vbi__dd_expand_theta(&dd, len, t0, mode, VBI__LEAN_THETA, ser);
           }
       if (!status && nslow) status = vbi__series_merge(ser);
       if (!status) status = vbi__series_shrink(ser);
@@ -442,11 +437,11 @@ int vbi__tmd_build(vbi_analytic *S, const size_t *ent, const size_t *ext, const 
       }
     }
   }
-  vbi__free(d);
   vbi__free(dq);
   vbi__free(ndq);
   vbi__free(fv);
   vbi__free(eta);
+  vbi__free(mfree);
   vbi__free(st);
   vbi__free(vst);
   vbi__free(tr);
