@@ -105,7 +105,7 @@ static int run_ssi(const cli_command *c, args_t *ia, double *x, size_t n, double
     }
   }
   cli_ssi_meta(o.f, &ia->ssi, ia->kind, w, nw);
-  cli_ssi_write(&ia->ssi, ia->kind, w, nw, o.f);
+  cli_ssi_write(ia->kind, w, nw, o.f);
   vbi_ssi_windows_free(w, nw);
   rc = cli_out_close(c->name, &o, 1);
   if (rc && ia->ssi.poles) remove(ia->ssi.poles);
@@ -118,12 +118,9 @@ static int run(const cli_command *c, void *va) {
   double *x, dt;
   size_t n, nb = 0;
   vbi_study *study;
-  int rc = cli_signal_get(c, &a->s, &a->m, &a->cfg, &x, &n, &dt, &study);
+  int rc = cli_signal_get(c, &a->s, &a->m, &a->cfg, &x, &n, &dt, ia->kind >= 0 ? NULL : &study);
   if (rc) return rc;
-  if (ia->kind >= 0) {
-    vbi_study_free(study);
-    return run_ssi(c, ia, x, n, dt);
-  }
+  if (ia->kind >= 0) return run_ssi(c, ia, x, n, dt); /* no spectrum: no study */
   int K = a->cfg.K;
   vbi_id_result res[VBI_STUDY_MAX_K];
   vbi_blind_peak *bp = NULL;

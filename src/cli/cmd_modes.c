@@ -37,9 +37,8 @@ static int run_system(const cli_command *c, args_t *a) {
             VBI_VERSION, p->modes, p->ntmds);
     cli_model_meta(o.f, &a->m, 0);
     fputs("# f_hz = |lambda| / 2 pi, xi = -Re(lambda) / |lambda|\n", o.f);
-    fputs("n,f_hz,xi,re_lambda_1_s,im_lambda_1_s\n", o.f);
-    for (size_t k = 0; k < n; k++)
-      fprintf(o.f, "%zu,%.17g,%.17g,%.17g,%.17g\n", k + 1, cm[k].f, cm[k].xi, cm[k].re, cm[k].im);
+    fputs("n,f_hz,xi\n", o.f); /* lambda = 2 pi f (-xi + i sqrt(1 - xi^2)) */
+    for (size_t k = 0; k < n; k++) fprintf(o.f, "%zu,%.17g,%.17g\n", k + 1, cm[k].f, cm[k].xi);
     rc = cli_out_close(c->name, &o, 1);
   }
   free(cm);
@@ -79,7 +78,7 @@ const cli_command cli_cmd_modes = {
                    "Lines starting with # carry the parameters.\n"
                    "With --tmd, the modes of the bridge and its dampers together (complex modes of\n"
                    "the first-order system, one of each conjugate pair), sorted by frequency:\n"
-                   "  n,f_hz,xi,re_lambda_1_s,im_lambda_1_s\n"
+                   "  n,f_hz,xi\n"
                    "f = |lambda|/2 pi, xi = -Re(lambda)/|lambda|; N + (number of dampers) rows\n"
                    "(an overdamped pair gives two real eigenvalues).",
     CLI_HANDLERS(args_t, options, init, check, run),

@@ -527,10 +527,8 @@ static int stab_run(const cli_command *c, void *va) {
   stab_t *a = va;
   double *x, dt;
   size_t n;
-  vbi_study *study;
-  int rc = cli_signal_get(c, &a->r.s, &a->r.m, &a->r.cfg, &x, &n, &dt, &study);
+  int rc = cli_signal_get(c, &a->r.s, &a->r.m, &a->r.cfg, &x, &n, &dt, NULL);
   if (rc) return rc;
-  vbi_study_free(study);
   rc = cli_ssi_check(c, &a->ssi, VBI_SSI_COV, n, dt);
   vbi_ssi_window *w = NULL;
   size_t nw = 0;

@@ -173,14 +173,14 @@ static int computed(const cli_command *c, cli_signal *s, const cli_model *m, dou
 int cli_signal_get(const cli_command *c, cli_signal *s, const cli_model *m, const vbi_study_config *cfg,
                    double **x, size_t *n, double *dt, vbi_study **study) {
   *x = NULL;
-  *study = NULL;
+  if (study) *study = NULL;
   int rc = s->input ? from_file(c, s, x, n, dt) : computed(c, s, m, x, n, dt);
   if (!rc && s->seen_noise) {
     int st = vbi_study_add_noise(*x, *n, s->noise_db, (unsigned long)s->noise_seed);
     if (st == VBI_EINVAL) rc = cli_error(c->name, "--noise-snr-db: the signal is all zero: no level to set the noise by");
     else if (st) rc = cli_status(c->name, st, "the noise");
   }
-  if (!rc) rc = study_make(c, cfg, *n, s->input != NULL, study);
+  if (!rc && study) rc = study_make(c, cfg, *n, s->input != NULL, study);
   if (rc) {
     free(*x);
     *x = NULL;

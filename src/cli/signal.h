@@ -45,7 +45,8 @@ int cli_signal_check(const cli_command *c, cli_signal *s, const cli_model *m);
  * the single vehicle's crossing (CLI_USAGE after the message). */
 int cli_model_single(const cli_command *c, const cli_model *m);
 /* The samples into a malloc'd *x, their count and step; the study for
- * them (cfg's reading) in *study.  CLI_OK or the status after the message. */
+ * them (cfg's reading) in *study (NULL: none is made, for a reading that
+ * takes no spectrum).  CLI_OK or the status after the message. */
 int cli_signal_get(const cli_command *c, cli_signal *s, const cli_model *m, const vbi_study_config *cfg,
                    double **x, size_t *n, double *dt, vbi_study **study);
 /* The model, then a scenario of it under cfg (vbi_study_scenario_why). */

@@ -117,8 +117,7 @@ void cli_ssi_meta(FILE *f, const cli_ssi *s, int kind, const vbi_ssi_window *w, 
   if (kind == VBI_SSI_SHORT_TIME) fprintf(f, "# window_s: %.17g\n# step_s: %.17g\n# windows: %zu\n", s->window, s->step, nw);
 }
 
-void cli_ssi_write(const cli_ssi *s, int kind, const vbi_ssi_window *w, size_t nw, FILE *f) {
-  (void)s;
+void cli_ssi_write(int kind, const vbi_ssi_window *w, size_t nw, FILE *f) {
   int st_t = kind == VBI_SSI_SHORT_TIME;
   fputs(st_t ? "t0_s,t1_s,f_hz,xi,order_first,order_count\n" : "f_hz,xi,order_first,order_count\n", f);
   for (size_t i = 0; i < nw; i++)

@@ -28,7 +28,7 @@ int cli_ssi_run(const cli_command *c, const cli_ssi *s, int kind, const double *
                 vbi_ssi_window **w, size_t *nw);
 void cli_ssi_meta(FILE *f, const cli_ssi *s, int kind, const vbi_ssi_window *w, size_t nw);
 /* The identified modes (st-ssi: per window) into f. */
-void cli_ssi_write(const cli_ssi *s, int kind, const vbi_ssi_window *w, size_t nw, FILE *f);
+void cli_ssi_write(int kind, const vbi_ssi_window *w, size_t nw, FILE *f);
 /* Every pole to --poles FILE. */
 int cli_ssi_write_poles(const cli_command *c, const cli_ssi *s, int kind, const vbi_ssi_window *w, size_t nw);
 

@@ -90,8 +90,7 @@ typedef struct {
   int order;
   double f, xi;
   double complex *shape;
-  int stable;
-  long match;   /* the pole of the previous order it is stable against (its closest in f), -1: none */
+  long match;   /* the pole of the previous order it is stable against (its closest in f), -1: none (not stable) */
   int chain;    /* orders in a row it is stable through: 1 + its match's */
   int used;     /* 1: a later pole of a chain matches it */
 } pole_t;
@@ -162,7 +161,6 @@ static int order_poles(const gsl_matrix *U, const gsl_matrix *G, const gsl_matri
     p->order = N;
     p->f = f;
     p->xi = xi;
-    p->stable = 0;
     p->shape = shapes + *np * l;
     for (size_t r = 0; r < l; r++) {
       double complex v = 0;
@@ -276,10 +274,7 @@ int vbi_ssi_run(const double *const *y, size_t nch, size_t n, double dt, const v
           p->match = (long)j;
         }
       }
-      if (p->match >= 0) {
-        p->stable = 1;
-        p->chain = poles[p->match].chain + 1;
-      }
+      if (p->match >= 0) p->chain = poles[p->match].chain + 1;
     }
   }
   /* modes: chains of stable poles through count_min orders in a row or
@@ -322,7 +317,7 @@ int vbi_ssi_run(const double *const *y, size_t nch, size_t n, double dt, const v
     qsort(out->modes, nm, sizeof *out->modes, cmp_mode_f);
     out->nmodes = nm;
     qsort(poles, np, sizeof *poles, cmp_pole); /* matches are indices: sorted only now */
-    for (size_t i = 0; i < np; i++) out->poles[i] = (vbi_ssi_pole){poles[i].order, poles[i].f, poles[i].xi, poles[i].stable};
+    for (size_t i = 0; i < np; i++) out->poles[i] = (vbi_ssi_pole){poles[i].order, poles[i].f, poles[i].xi, poles[i].match >= 0};
     out->npoles = np;
     out->lags = (int)s;
   }

@@ -63,14 +63,21 @@ done
 run modes $SS
 f2=$(awk -F, '!/^#/ && $1 == 2 { print $5 }' "$OUT")
 run modes $SS --tmd 2400,2.94,0.086,0.5
-_c() { [ "$RC" -eq 0 ] && [ "$(header "$OUT")" = "n,f_hz,xi,re_lambda_1_s,im_lambda_1_s" ]; }
-check "modes --tmd: exit 0, header n,f_hz,xi,..." _c
+_c() { [ "$RC" -eq 0 ] && [ "$(header "$OUT")" = "n,f_hz,xi" ]; }
+check "modes --tmd: exit 0, header n,f_hz,xi" _c
 check "modes --tmd: 3 modes and the damper: 4 rows" [ "$(rows "$OUT")" -eq 4 ]
 _c() { awk -F, -v f="$f2" '!/^#/ && NR > 1 { d = $2 - f; if (d < 0) d = -d; if (d < 1e-12 * f) hit = 1 } END { exit !hit }' "$OUT"; }
 check "modes --tmd at midspan: ss mode 2 (a node there) keeps its frequency $f2" _c
-_c() { awk -F, '!/^#/ && ++r > 1 { m = sqrt($4 * $4 + $5 * $5); pi = atan2(0, -1); a = $2 - m / (2 * pi); b = $3 + $4 / m
-        if (a < 0) a = -a; if (b < 0) b = -b; if (a > 1e-14 * $2 || b > 1e-14) bad = 1 } END { exit bad || r < 5 }' "$OUT"; }
-check "modes --tmd: f = |lambda| / 2 pi, xi = -Re lambda / |lambda|" _c
+# a 1e-9 kg damper: the bare bridge's f_n and xi_n (vbi modes) and the damper's own 4.1 Hz, 5 %
+run modes $SS
+cp "$OUT" "$TMP/bare_modes.csv"
+run modes $SS --tmd 1e-9,4.1,0.05,0.37
+_c() { awk -F, 'function abs(x) { return x < 0 ? -x : x } /^#/ { next } FNR == NR { if (h0++) { f[++n] = $5; x[n] = $6 }; next }
+        h1++ { m++; if (abs($2 - 4.1) < 1e-9 && abs($3 - 0.05) < 1e-9) { own++; next }
+               k++; if (abs($2 - f[k]) > 1e-12 * f[k] || abs($3 - x[k]) > 1e-9) bad = 1 }
+        END { exit bad || own != 1 || k != n || m != 4 }' "$TMP/bare_modes.csv" "$OUT"; }
+check "modes --tmd, a 1e-9 kg damper: the bare modes (f_hz, xi) and the damper's own" _c
+run modes $SS --tmd 2400,2.94,0.086,0.5
 _c() { awk -F, '!/^#/ && ++r > 2 { if ($2 < prev) bad = 1 } !/^#/ && r > 1 { prev = $2 } END { exit bad }' "$OUT"; }
 check "modes --tmd: sorted by frequency" _c
 
