@@ -19,8 +19,6 @@
 
 static double *dalloc(size_t n) { return calloc(n ? n : 1, sizeof(double)); }
 
-static const char *bc_name(vbi_bc bc) { return vbi_bc_name(bc); }
-
 /* 4 axles over a 20 m deck: two moving forces and two sprung masses (a
  * 2.2 Hz and a 3.08 Hz body). */
 static const vbi_axle train4[4] = {
@@ -73,7 +71,7 @@ static void test_oracle(void) {
     size_t n = samples(&p, dt);
     vbi_analytic *s = NULL;
     int st = vbi_analytic_build(&p, &s);
-    th_check(st == 0, "%s: build with dampers (%d)", bc_name(bcs[b]), st);
+    th_check(st == 0, "%s: build with dampers (%d)", vbi_bc_name(bcs[b]), st);
     if (st) continue;
     double *buf = dalloc(2 * 22 * n);
     double *q[22];
@@ -94,18 +92,18 @@ static void test_oracle(void) {
     opt.tol = 1e-13; /* its accelerations need it: at 1e-12 they drift by 1e-8 of their peak, dampers or not */
     opt.tmds = oz;
     int s3 = vbi_ode_solve_vehicles(&p, &opt, dt, n, ov, 2, x, od);
-    th_check(s1 == 0 && s2 == 0 && s3 == 0, "%s: grids and the oracle run (%d %d %d)", bc_name(bcs[b]), s1, s2, s3);
+    th_check(s1 == 0 && s2 == 0 && s3 == 0, "%s: grids and the oracle run (%d %d %d)", vbi_bc_name(bcs[b]), s1, s2, s3);
     const char *what[14] = {"deck y@0.37", "deck a@0.37", "deck y@0.81", "deck a@0.81", "vehicle 1 y",
                             "vehicle 1 a", "vehicle 2 y", "vehicle 2 a", "damper 1 z", "damper 1 z'",
                             "damper 1 z''", "damper 2 z", "damper 2 z'", "damper 2 z''"};
     for (int i = 0; i < 14; i++) {
       double g = th_rel_gap(q[i], o[i], n);
       th_check(g < 1e-8 && th_max_abs(o[i], n) > 0, "%s: %s against the ODE oracle: gap %.3g of its peak",
-               bc_name(bcs[b]), what[i], g);
+               vbi_bc_name(bcs[b]), what[i], g);
     }
     /* the damper did something: its stroke is not the deck's motion */
     double zmax = th_max_abs(q[8], n);
-    th_check(zmax > 1e-4, "%s: damper 1 moves (%.3g m)", bc_name(bcs[b]), zmax);
+    th_check(zmax > 1e-4, "%s: damper 1 moves (%.3g m)", vbi_bc_name(bcs[b]), zmax);
     free(buf);
     vbi_analytic_free(s);
   }
@@ -193,7 +191,7 @@ static void test_light(void) {
       int c = vbi_analytic_build(&p, &s1);
       p.tmds = NULL;
       p.ntmds = 0;
-      th_check(a == 0 && c == 0, "%s: bare and light builds (%d %d)", bc_name((vbi_bc)bc), a, c);
+      th_check(a == 0 && c == 0, "%s: bare and light builds (%d %d)", vbi_bc_name((vbi_bc)bc), a, c);
       if (a || c) {
         vbi_analytic_free(s0);
         vbi_analytic_free(s1);
@@ -205,15 +203,15 @@ static void test_light(void) {
       vbi_signal v1[2] = {{buf + 10 * n, NULL, buf + 11 * n}, {buf + 12 * n, NULL, buf + 13 * n}};
       int g0 = vbi_analytic_grid_vehicles(s0, dt, n, v0, 1, &x, &d0);
       int g1 = vbi_analytic_grid_vehicles(s1, dt, n, v1, 1, &x, &d1);
-      th_check(g0 == 0 && g1 == 0, "%s: grids (%d %d)", bc_name((vbi_bc)bc), g0, g1);
+      th_check(g0 == 0 && g1 == 0, "%s: grids (%d %d)", vbi_bc_name((vbi_bc)bc), g0, g1);
       double gy = th_rel_gap(d1.y, d0.y, n), gv = th_rel_gap(d1.v, d0.v, n), ga = th_rel_gap(d1.a, d0.a, n);
       th_check(gy < 1e-12 && gv < 1e-12 && ga < 1e-12,
                "%s, damper tuned x%g, 1e-12 kg: deck y, v, a against the bare bridge: %.3g %.3g %.3g",
-               bc_name((vbi_bc)bc), tune[u], gy, gv, ga);
+               vbi_bc_name((vbi_bc)bc), tune[u], gy, gv, ga);
       for (int k = 0; k < 2; k++) {
         double vy = th_rel_gap(v1[k].y, v0[k].y, n), va = th_rel_gap(v1[k].a, v0[k].a, n);
         th_check(vy < 1e-12 && va < 1e-12, "%s, damper tuned x%g: vehicle %d y, a against the bare bridge: %.3g %.3g",
-                 bc_name((vbi_bc)bc), tune[u], k + 1, vy, va);
+                 vbi_bc_name((vbi_bc)bc), tune[u], k + 1, vy, va);
       }
       free(buf);
       vbi_analytic_free(s0);
@@ -298,13 +296,13 @@ static void test_two_dof(void) {
     size_t cnt = 0;
     int st = vbi_analytic_system_modes(&p, cm, 4, &cnt);
     th_check(ps == 0 && st == 0 && cnt == 2, "%s: 2-DOF quartic solved and 2 system modes (%d %d %zu)",
-             bc_name((vbi_bc)bc), ps, st, cnt);
+             vbi_bc_name((vbi_bc)bc), ps, st, cnt);
     for (size_t k = 0; k < cnt && k < 4; k++) {
       double best = INFINITY;
       for (int r = 0; r < 4; r++) best = fmin(best, hypot(z[2 * r] - cm[k].re, z[2 * r + 1] - cm[k].im));
       double lam = hypot(cm[k].re, cm[k].im);
       th_check(best < 1e-13 * lam, "%s: system mode %zu (f %.6g Hz, xi %.4g) is a root of the quartic: %.3g",
-               bc_name((vbi_bc)bc), k + 1, cm[k].f, cm[k].xi, best / lam);
+               vbi_bc_name((vbi_bc)bc), k + 1, cm[k].f, cm[k].xi, best / lam);
       th_close(cm[k].f, lam / (2 * M_PI), 1e-15, 0, "f = |lambda| / 2 pi");
       th_close(cm[k].xi, -cm[k].re / lam, 1e-15, 0, "xi = -Re lambda / |lambda|");
     }
@@ -353,7 +351,8 @@ static void test_stroke(void) {
       worst = INFINITY;
       break;
     }
-    worst = fmax(worst, fabs(ss.y - (zz.y - deckx.y)) + fabs(sk.y[k] - ss.y) + fabs(z.y[k] - zz.y));
+    /* the grid's stroke against the point's z less the deck there, and the point's own stroke */
+    worst = fmax(worst, fabs(sk.y[k] - (zz.y - deckx.y)) + fabs(sk.y[k] - ss.y) + fabs(z.y[k] - zz.y));
     wb = fmax(wb, fabs(ti.m * zz.a + ti.k * ss.y + ti.c * ss.v));
   }
   th_check(worst < 1e-15, "stroke = z - y_b(x_t), grid and point agree: %.3g m", worst);
