@@ -13,10 +13,15 @@
 # demo, test, test-asan, fuzz and bench run scripts/deps first: it installs
 # the Debian packages the toolkit needs and is quick when they are present.
 # WERROR=1 turns warnings into errors (CI does; a user's build does not).
+# MPI=1 builds build/vbi with Open MPI (mpicc): mpirun -np K build/vbi sweep
+# spreads a study over K ranks.  The default build is MPI-free; the tests
+# build build/vbi-mpi beside it to check the MPI run.
 
 BUILD   ?= build
 SAN     ?=
 WERROR  ?=
+MPI     ?=
+MPICC   ?= mpicc
 PREFIX  ?= /usr/local
 CC      ?= cc
 PKGS    := gsl fftw3
@@ -29,14 +34,16 @@ ifeq ($(SAN),1)
 CFLAGS_BASE += -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined -g
 LDSAN := -fsanitize=address,undefined
 endif
-PKG_CFLAGS = $(shell pkg-config --cflags $(PKGS))
+# HDF5 for the CLI's study output (src/cli/h5.c): the library does not use it.
+PKG_CFLAGS = $(shell pkg-config --cflags $(PKGS) hdf5)
+CLI_LIBS   = $(shell pkg-config --libs hdf5)
 PKG_LIBS   = $(shell pkg-config --libs $(PKGS))
 ALL_CFLAGS = $(CFLAGS_BASE) -fopenmp $(PKG_CFLAGS) $(CFLAGS)
 ALL_LIBS   = $(PKG_LIBS) -lm -fopenmp $(LDSAN)
 
 # Library modules, lowest layer first (docs/architecture.md).
 TEST_SUB := $(wildcard src/*/test_*.c)
-MODULES  := common io profile roots analytic groups train ode fe fft ssi paper study tmd driveby
+MODULES  := common io profile roots analytic groups train ode fe fft ssi paper scenario study tmd driveby
 LIB_SRC  := $(filter-out %/test.c $(TEST_SUB),$(foreach m,$(MODULES),$(wildcard src/$(m)/*.c)))
 CLI_SRC  := $(filter-out src/cli/main.c src/cli/test.c,$(wildcard src/cli/*.c))
 TEST_MOD := $(foreach m,$(MODULES),$(if $(wildcard src/$(m)/test.c),$(m)))
@@ -52,7 +59,7 @@ TEST_BIN := $(TEST_MOD:%=$(BUILD)/test-%) $(foreach f,$(TEST_SUB),$(BUILD)/test-
 BENCH_BIN := $(patsubst bench/%.c,$(BUILD)/bench-%,$(wildcard bench/*.c))
 
 .SECONDARY:
-.PHONY: all deps demo test check test-asan fuzz bench install clean tables
+.PHONY: all deps demo test check test-asan fuzz bench install clean tables .FORCE
 all: $(BUILD)/vbi $(BUILD)/libvbi.a $(BUILD)/libvbi.so $(BUILD)/vbi.1
 
 $(BUILD)/obj/%.o: %.c
@@ -64,7 +71,7 @@ $(BUILD)/pic/%.o: %.c
 	@mkdir -p $(dir $@)
 	$(CC) $(ALL_CFLAGS) -fPIC -c $< -o $@
 
--include $(shell find $(BUILD)/obj $(BUILD)/pic -name '*.d' 2>/dev/null)
+-include $(shell find $(BUILD)/obj $(BUILD)/obj-mpi $(BUILD)/pic -name '*.d' 2>/dev/null)
 
 # The grid kernel is the hot loop: -O3 lets GCC vectorise it.
 $(BUILD)/obj/src/analytic/series.o: CFLAGS += -O3
@@ -89,15 +96,36 @@ $(BUILD)/libvbicli.a: $(CLI_OBJ)
 	@mkdir -p $(dir $@)
 	rm -f $@ && ar rcs $@ $^
 
-$(BUILD)/vbi: $(BUILD)/obj/src/cli/main.o $(BUILD)/libvbicli.a $(BUILD)/libvbi.a
-	$(CC) $(ALL_CFLAGS) -o $@ $^ $(ALL_LIBS)
+# src/cli/mpi.c is a stub in libvbicli.a; compiled with VBI_MPI by mpicc it
+# comes first on the link line, so the stub is never taken.
+MPI_OBJ := $(BUILD)/obj-mpi/src/cli/mpi.o
+$(MPI_OBJ): src/cli/mpi.c
+	@mkdir -p $(dir $@)
+	$(MPICC) $(ALL_CFLAGS) -DVBI_MPI -c $< -o $@
+ifeq ($(MPI),1)
+VBI_LD  := $(MPICC)
+VBI_MPI_OBJ := $(MPI_OBJ)
+else
+VBI_LD  := $(CC)
+VBI_MPI_OBJ :=
+endif
+# build/vbi is relinked when MPI= changes.
+$(BUILD)/mpi.flag: .FORCE
+	@mkdir -p $(BUILD); echo '$(MPI)' | cmp -s - $@ 2>/dev/null || echo '$(MPI)' > $@
+.FORCE:
+
+$(BUILD)/vbi: $(BUILD)/obj/src/cli/main.o $(VBI_MPI_OBJ) $(BUILD)/libvbicli.a $(BUILD)/libvbi.a $(BUILD)/mpi.flag
+	$(VBI_LD) $(ALL_CFLAGS) -o $@ $(filter-out %.flag,$^) $(ALL_LIBS) $(CLI_LIBS)
+
+$(BUILD)/vbi-mpi: $(BUILD)/obj/src/cli/main.o $(MPI_OBJ) $(BUILD)/libvbicli.a $(BUILD)/libvbi.a
+	$(MPICC) $(ALL_CFLAGS) -o $@ $^ $(ALL_LIBS) $(CLI_LIBS)
 
 # The man page is generated from the CLI's option tables.
 $(BUILD)/vbi.1: $(BUILD)/vbi
 	$(BUILD)/vbi --man > $@.tmp && mv $@.tmp $@
 
 $(BUILD)/test-cli: $(BUILD)/obj/src/cli/test.o $(HARNESS) $(BUILD)/libvbicli.a $(BUILD)/libvbi.a
-	$(CC) $(ALL_CFLAGS) -o $@ $^ $(ALL_LIBS)
+	$(CC) $(ALL_CFLAGS) -o $@ $^ $(ALL_LIBS) $(CLI_LIBS)
 
 $(BUILD)/test-%: $(BUILD)/obj/src/%/test.o $(HARNESS) $(BUILD)/libvbi.a
 	$(CC) $(ALL_CFLAGS) -o $@ $^ $(ALL_LIBS)
@@ -130,8 +158,15 @@ demo: deps
 test: deps
 	@$(MAKE) --no-print-directory check
 
-check: all $(TEST_BIN)
-	@VBI=$(BUILD)/vbi BUILD=$(BUILD) SAN="$(SAN)" SANFLAGS="$(LDSAN)" tests/run $(TEST_BIN)
+# The MPI run is tested with build/vbi-mpi, outside the sanitizer build
+# (Open MPI's own allocations would read as leaks there).
+ifeq ($(SAN),1)
+CHECK_MPI :=
+else
+CHECK_MPI := $(BUILD)/vbi-mpi
+endif
+check: all $(TEST_BIN) $(CHECK_MPI)
+	@VBI=$(BUILD)/vbi VBI_MPI="$(CHECK_MPI)" BUILD=$(BUILD) SAN="$(SAN)" SANFLAGS="$(LDSAN)" tests/run $(TEST_BIN)
 
 test-asan: deps
 	@$(MAKE) --no-print-directory BUILD=build/asan SAN=1 check
@@ -152,7 +187,7 @@ $(FUZZ_DIR)/obj/%.o: %.c
 	clang $(FUZZ_CFLAGS) -fsanitize=fuzzer-no-link -MMD -MP -c $< -o $@
 
 $(FUZZ_DIR)/%: tests/fuzz/%.c $(FUZZ_LIB_OBJ)
-	clang $(FUZZ_CFLAGS) -fsanitize=fuzzer -o $@ $^ $(PKG_LIBS) -lm
+	clang $(FUZZ_CFLAGS) -fsanitize=fuzzer -o $@ $^ $(PKG_LIBS) $(CLI_LIBS) -lm
 
 fuzz: deps
 	@$(MAKE) --no-print-directory $(FUZZ_TARGETS)
@@ -164,8 +199,9 @@ tables: deps
 	$(BUILD)/vbi tables -o tables
 
 bench: deps
-	@$(MAKE) --no-print-directory $(BENCH_BIN) all
+	@$(MAKE) --no-print-directory $(BENCH_BIN) all $(BUILD)/vbi-mpi
 	@for b in $(BENCH_BIN); do $$b || exit 1; done
+	@bench/scale.sh $(BUILD)
 
 # make install PREFIX=/usr/local [DESTDIR=...]: the library, headers, CLI,
 # man page and pkg-config file.

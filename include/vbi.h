@@ -15,6 +15,7 @@
 #include "vbi/fft.h"
 #include "vbi/ssi.h"
 #include "vbi/paper.h"
+#include "vbi/scenario.h"
 #include "vbi/study.h"
 #include "vbi/tmd.h"
 #include "vbi/driveby.h"

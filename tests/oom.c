@@ -515,6 +515,20 @@ static int e_table_read(fixture *f) {
   vbi_io_error e;
   return vbi_io_table_read(f->path, &f->out_table, &e);
 }
+static const char plan_text[] = "v = 5:9:1\nmv = 1000, 2000\nxi_b ~ normal(0.02, 0.004) in [0.01, 0.03]\ndraws = 3\n";
+static int e_scenarios(fixture *f) {
+  (void)f;
+  vbi_io_error e;
+  vbi_scenarios *s = NULL, *t = NULL;
+  int st = vbi_scenarios_parse(plan_text, sizeof plan_text - 1, &s, &e);
+  static const char table[] = "v,mv\n8,1000\n9,2000\n";
+  if (!st) st = vbi_scenarios_parse(table, sizeof table - 1, &t, &e);
+  vbi_analytic_params p;
+  if (!st) st = vbi_scenarios_get(s, 29, &f->p, NULL, &p);
+  vbi_scenarios_free(s);
+  vbi_scenarios_free(t);
+  return st;
+}
 static int c_table(const fixture *f) { return f->out_table.data == NULL && f->out_table.ncol == 0; }
 static void r_table(fixture *f) { vbi_io_table_free(&f->out_table); }
 static int e_series(fixture *f) {
@@ -580,6 +594,7 @@ int main(void) {
   oom_loop("vbi_study_compare", &f, e_compare, NULL, NULL);
   oom_loop("vbi_study_crossing_max_av", &f, e_crossing, NULL, NULL);
   oom_loop("vbi_io_table_parse", &f, e_table_parse, c_table, r_table);
+  oom_loop("vbi_scenarios_parse (a plan, a table), vbi_scenarios_get", &f, e_scenarios, NULL, NULL);
   oom_loop("vbi_io_table_read", &f, e_table_read, c_table, r_table);
   oom_loop("vbi_io_series_read", &f, e_series, c_series, r_series);
 

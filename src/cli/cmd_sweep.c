@@ -1,60 +1,158 @@
-/* vbi sweep: parameter studies, one CSV row per scenario, run in parallel
- * (the library's batch runner) with results in input order. */
+/* vbi sweep: large studies, one row per scenario, streamed in index order
+ * (stream.c) to CSV or HDF5 (rows.c), across MPI ranks under mpirun. */
 #include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
 
 #include "doc.h"
 #include "options.h"
-#include "out.h"
+#include "rows.h"
+#include "stream.h"
 #include "sweep.h"
 
 typedef struct {
   cli_sweep w;
-  const char *out;
+  const char *out, *subset;
+  int resume, envelope, histories;
 } args_t;
 
-static const cli_option options[] = {CLI_OPT_WITH_OUTPUT(args_t, w, cli_sweep_options, out)};
+#define A args_t
+static const cli_option options[] = {
+    CLI_OPT_INCLUDE(A, w, cli_sweep_options),
+    CLI_OPT_GROUP("Large studies"),
+    CLI_OPT_STRING(A, subset, "subset", "I:J",
+                   "run scenarios I..J only (1-based, as the scenario column numbers them): each gives the same "
+                   "row as in the whole run",
+                   .def = ""),
+    CLI_OPT_FLAG(A, envelope, "envelope",
+                 "also the exact extrema of the deck at the sensor: peak_yb_m,t_peak_yb_s,peak_ab_m_s2,t_peak_ab_s "
+                 "(over the crossing and 1 s after), static_yb_m, daf"),
+    CLI_OPT_FLAG(A, histories, "histories",
+                 "also every scenario's record (t_s,av_m_s2,yb_m,ab_m_s2) as a dataset /histories/NNNNNNNNN "
+                 "(HDF5 output only)"),
+    CLI_OPT_FLAG(A, w.yes, "yes", "run more than " CLI_STR(CLI_SWEEP_CONFIRM) " scenarios"),
+    CLI_OPT_GROUP("Output"),
+    CLI_OPT_STRING(A, out, "o", "FILE",
+                   "write to FILE (CSV, or HDF5 when it ends in .h5 or .hdf5): rows go to FILE.part as they "
+                   "complete, renamed onto FILE at the end",
+                   .def = ""),
+    CLI_OPT_FLAG(A, resume, "resume", "continue an interrupted run from the rows in FILE.part (-o FILE)"),
+    CLI_OPT_END,
+};
+#undef A
 
 static void init(void *a) { cli_sweep_init(&((args_t *)a)->w); }
-
-static int check(const cli_command *c, void *a) { return cli_sweep_check(c, &((args_t *)a)->w); }
 static void cleanup(void *a) { cli_sweep_free(&((args_t *)a)->w); }
+
+static int check(const cli_command *c, void *va) {
+  args_t *a = va;
+  int rc = cli_sweep_check(c, &a->w);
+  if (rc) return rc;
+  if (a->histories && !cli_rows_is_h5(a->out)) return cli_error(c->name, "--histories: needs -o FILE.h5 (an HDF5 output)");
+  if (a->resume && (!a->out || !strcmp(a->out, "-")))
+    return cli_error(c->name, "--resume: needs -o FILE (the rows written so far are in FILE.part)");
+  return CLI_OK;
+}
+
+/* --subset I:J of n scenarios: [first, first + count). */
+static int subset_of(const cli_command *c, const char *s, size_t n, size_t *first, size_t *count) {
+  *first = 0;
+  *count = n;
+  if (!s) return CLI_OK;
+  unsigned long long i, j;
+  char tail;
+  if (sscanf(s, "%llu:%llu%c", &i, &j, &tail) != 2 || strchr(s, '-') || strchr(s, '+'))
+    return cli_error(c->name, "--subset: '%s' is not I:J (two scenario numbers)", s);
+  if (i < 1 || j < i || j > n)
+    return cli_error(c->name, "--subset: %s is not a range within 1..%zu (I <= J)", s, n);
+  *first = (size_t)i - 1;
+  *count = (size_t)(j - i + 1);
+  return CLI_OK;
+}
+
+/* The metadata lines, as every output carries them. */
+static char *metadata(const args_t *a, size_t first, size_t count) {
+  const cli_sweep *w = &a->w;
+  char *text = NULL;
+  size_t len = 0;
+  FILE *f = open_memstream(&text, &len);
+  if (!f) return NULL;
+  char sensors[200];
+  cli_paper_sensors(sensors, sizeof sensors);
+  if (w->set)
+    fprintf(f, "# vbi %s sweep of %zu scenarios from %s\n", VBI_VERSION, w->n, w->scenarios);
+  else
+    fprintf(f, "# vbi %s sweep of %s over %zu values\n", VBI_VERSION, vbi_field_name((vbi_field)w->param), w->n);
+  if (count != w->n) fprintf(f, "# subset: scenarios %zu to %zu\n", first + 1, first + count);
+  if (w->set) fprintf(f, "# seed: %llu\n", (unsigned long long)vbi_scenarios_set_seed(w->set));
+  cli_model_meta(f, &w->m, 1);
+  fprintf(f, "# reading: %s\n# signal: %s\n# dt_s: %.17g\n# sensor: %s\n", vbi_reading_name(w->reading), w->signal,
+          w->dt, w->use_bridge && !isnan(w->cfg.sensor) ? w->signal + 7 : sensors);
+  if (fclose(f)) {
+    free(text);
+    return NULL;
+  }
+  return text;
+}
+
+static const char *param_unit(vbi_field f) {
+  static const char *const u[VBI_FIELD_COUNT] = {[VBI_FIELD_V] = "m/s",     [VBI_FIELD_MV] = "kg",
+                                                 [VBI_FIELD_FV] = "Hz",     [VBI_FIELD_KV] = "N/m",
+                                                 [VBI_FIELD_XI_V] = "1",    [VBI_FIELD_CV] = "N*s/m",
+                                                 [VBI_FIELD_XI_B] = "1",    [VBI_FIELD_L] = "m",
+                                                 [VBI_FIELD_EI] = "N*m^2",  [VBI_FIELD_MBAR] = "kg/m",
+                                                 [VBI_FIELD_MODES] = "1"};
+  return (int)f >= 0 && (int)f < VBI_FIELD_COUNT && u[f] ? u[f] : "1";
+}
 
 static int run(const cli_command *c, void *va) {
   args_t *a = va;
   cli_sweep *w = &a->w;
-  int rc = cli_sweep_run(c, w);
-  cli_out o;
-  if (!rc) rc = cli_out_open(c->name, a->out, &o);
-  if (rc) return rc;
-  char sensors[200];
-  cli_paper_sensors(sensors, sizeof sensors);
-  if (w->ncol) fprintf(o.f, "# vbi %s sweep of %zu scenarios from %s\n", VBI_VERSION, w->n, w->scenarios);
-  else fprintf(o.f, "# vbi %s sweep of %s over %zu values\n", VBI_VERSION, vbi_field_name((vbi_field)w->param), w->n);
-  cli_model_meta(o.f, &w->m, 1);
-  fprintf(o.f, "# reading: %s\n# signal: %s\n# dt_s: %.17g\n# sensor: %s\n", vbi_reading_name(w->reading),
-          w->signal, w->dt, w->use_bridge && !isnan(w->cfg.sensor) ? w->signal + 7 : sensors);
-  /* the scenario's columns first, in the file's order */
-  size_t nc = w->ncol ? w->ncol : 1;
-  for (size_t j = 0; j < nc; j++)
-    fprintf(o.f, "%s%s", j ? "," : "", vbi_field_name((vbi_field)(w->ncol ? w->fields[j] : w->param)));
-  fputs(",max_av_m_s2,max_av_pct_g,max_yb_m,bridge_max_err_pct,vehicle_max_err_pct,psd_drop_pct,"
-        "decoupling_av_over_g", o.f);
-  for (int k = 1; k <= w->K; k++) fprintf(o.f, ",f_id_%d_hz,err_%d_pct", k, k);
-  fputc('\n', o.f);
-  for (size_t i = 0; i < w->n; i++) {
-    const vbi_study_result *r = &w->res[i];
-    char c0[32], c1[32], c2[32];
-    for (size_t j = 0; j < nc; j++) fprintf(o.f, "%.17g,", w->val[i * nc + j]);
-    fprintf(o.f, "%.17g,%.17g,%.17g,%s,%s,%s,%.17g", r->max_av, 100 * r->max_av_over_g, r->max_yb,
-            cli_num(c0, 32, r->max_err_bridge_pct), cli_num(c1, 32, r->max_err_vehicle_pct),
-            cli_num(c2, 32, r->psd_drop_pct), r->max_av_over_g);
-    const vbi_id_result *id = w->use_bridge ? r->bridge : r->vehicle;
-    for (int k = 0; k < w->K; k++)
-      fprintf(o.f, ",%s,%s", cli_num(c0, 32, id[k].found ? id[k].f_id : NAN),
-              cli_num(c1, 32, id[k].found ? id[k].err_pct : NAN));
-    fputc('\n', o.f);
+  size_t first, count;
+  int rc = subset_of(c, a->subset, w->n, &first, &count);
+  if (rc) return cli_mpi_start(rc);
+  cli_stream s = {c->name, cli_sweep_get, w, w->set ? w->ncol : 1, first, count, &w->cfg, w->use_bridge,
+                  a->envelope, a->histories, w->progress};
+  /* the columns: the scenario's, then the results (scenario,seed,status added by the rows) */
+  size_t np = s.nparam, cap = np + 7 + 2 * (size_t)w->K + 6;
+  const char **names = malloc(cap * sizeof *names), **units = malloc(cap * sizeof *units);
+  char *store = malloc(32 * (size_t)(w->K + 1) * 2);
+  char *meta = metadata(a, first, count);
+  if (!names || !units || !store || !meta) rc = cli_fail(c->name, "out of memory");
+  for (size_t j = 0; !rc && j < np; j++) {
+    vbi_field f = (vbi_field)w->param;
+    if (w->set) {
+      vbi_scenario_column col;
+      vbi_scenarios_column(w->set, j, &col);
+      f = col.field;
+    }
+    names[j] = vbi_field_name(f);
+    units[j] = param_unit(f);
   }
-  return cli_out_close(c->name, &o, 1);
+  size_t nc = rc ? 0 : np + cli_stream_columns(&s, names + np, units + np, store, 32 * (size_t)(w->K + 1) * 2);
+  cli_rows *out = NULL;
+  size_t done = 0, failed = 0;
+  if (!rc && cli_mpi_rank() == 0) {
+    cli_rows_spec spec = {c->name, a->out, a->resume, nc, names, units, meta,
+                          a->histories ? CLI_STREAM_HIST_COLUMNS : NULL, CLI_STREAM_HIST_WIDTH};
+    rc = cli_rows_open(&spec, &out, &done);
+    if (!rc && done > count) rc = cli_error(c->name, "--resume: %s.part holds %zu rows, more than the run's %zu", a->out, done, count);
+  }
+  rc = cli_mpi_start(rc);
+  if (!rc) rc = cli_mpi_run(&s, out, done, &failed);
+  if (out) {
+    int rc2 = cli_rows_close(out, !rc);
+    if (!rc) rc = rc2;
+  }
+  if (!rc && failed)
+    rc = cli_fail(c->name, "%zu of %zu scenarios failed (their status is in the rows; vbi_strerror's codes)", failed,
+                  count);
+  free(names);
+  free(units);
+  free(store);
+  free(meta);
+  return rc;
 }
 
 const cli_command cli_cmd_sweep = {
@@ -64,14 +162,21 @@ const cli_command cli_cmd_sweep = {
         "Runs one scenario per value (every other parameter from the model options) and\n"
         "prints one CSV row each:\n"
         "  <param>,max_av_m_s2,max_av_pct_g,max_yb_m,bridge_max_err_pct,vehicle_max_err_pct,\n"
-        "  psd_drop_pct,decoupling_av_over_g,f_id_1_hz,err_1_pct,...,f_id_K_hz,err_K_pct\n"
+        "  psd_drop_pct,decoupling_av_over_g,f_id_1_hz,err_1_pct,...,f_id_K_hz,err_K_pct,\n"
+        "  [envelope columns,]scenario,seed,status\n"
         "max_yb at the bridge sensor; the errors are the largest |error| over the K modes\n"
         "read from the bridge (at the sensor) and from the vehicle; f_id/err per mode are\n"
-        "from --signal.  Scenarios run in parallel (OpenMP; OMP_NUM_THREADS, no more at\n"
-        "once than 1 GiB of working memory allows), rows in input order.  Every value is\n"
-        "checked before any work starts.  --scenarios FILE runs the parameter sets of a CSV\n"
-        "instead (its header names them as --param does); the rows then begin with its\n"
-        "columns, in its order (docs/scenarios.md).",
+        "from --signal.  scenario numbers the scenarios from 1 (stable: --subset reruns any\n"
+        "of them alone); seed is the scenario's own (its draws); status is 0, or the\n"
+        "library's code when the scenario failed (its cells empty, the run goes on, the exit\n"
+        "status 1).  Scenarios run in parallel (OpenMP; OMP_NUM_THREADS, no more at once\n"
+        "than 1 GiB of working memory allows), in chunks whose rows are written in order\n"
+        "as they complete: memory does not grow with the scenarios.  Every scenario is\n"
+        "checked before any work starts.  --scenarios FILE runs a plan (a Cartesian\n"
+        "product of ranges and lists, with Monte-Carlo draws) or a CSV of parameter sets;\n"
+        "the rows then begin with its columns, in its order (docs/scenarios.md).  In a\n"
+        "build with MPI (make MPI=1), mpirun -np K vbi sweep ... spreads the chunks over\n"
+        "the ranks as they ask for work; rank 0 writes the rows, the same as one process.",
     CLI_HANDLERS(args_t, options, init, check, run),
     .cleanup = cleanup,
 };

@@ -6,6 +6,7 @@
 #include <gsl/gsl_errno.h>
 
 #include "cmd.h"
+#include "stream.h"
 
 static void usage(FILE *f) {
   fputs("Usage: vbi <command> [options]\n"
@@ -30,8 +31,21 @@ static const cli_command *find(const cli_command *const *list, const char *name,
   return NULL;
 }
 
+static int dispatch(int argc, char **argv);
+
 int main(int argc, char **argv) {
   gsl_set_error_handler_off(); /* the library checks every GSL status itself */
+  if (!cli_mpi_active(&argc, &argv)) return dispatch(argc, argv);
+  /* one of several MPI ranks: rank 0 alone speaks */
+  if (cli_mpi_rank() != 0 && !freopen("/dev/null", "w", stderr)) return CLI_FAIL;
+  int rc = argc >= 2 && !strcmp(argv[1], "sweep")
+               ? dispatch(argc, argv)
+               : cli_error("", "under mpirun only vbi sweep runs (its scenarios spread over the ranks)");
+  cli_mpi_finish();
+  return rc;
+}
+
+static int dispatch(int argc, char **argv) {
   if (argc < 2) return cli_error("", "no command (see vbi --help)");
   const char *c = argv[1];
   int global = strcmp(c, "--help") == 0 || strcmp(c, "-h") == 0 || strcmp(c, "help") == 0 ||

@@ -20,8 +20,10 @@ const cli_option cli_sweep_options[] = {
     CLI_OPT_STRING(W, values, "values", "A:B:STEP|a,b,c", "its values: A to B inclusive by STEP, or a list (required)",
                    .def = ""),
     CLI_OPT_STRING(W, scenarios, "scenarios", "FILE",
-                   "instead of --param/--values: a CSV whose header names parameters as --param does (v,mv,fv,"
-                   "xi_v,xi_b,L,modes,...), one scenario a row (docs/scenarios.md)",
+                   "instead of --param/--values: a plan (lines NAME = A:B:STEP or a,b,c, NAME ~ uniform(a,b), "
+                   "normal(mu,sigma) or lognormal(mu,sigma) [in [lo,hi]], draws = N, seed = S: a Cartesian product "
+                   "drawn N times) or a CSV whose header names parameters as --param does (v,mv,fv,xi_v,xi_b,L,"
+                   "modes,...), one scenario a row (docs/scenarios.md)",
                    .def = ""),
     CLI_OPT_STRING(W, signal, "signal", "vehicle|bridge[@P]",
                    "per-mode columns from the vehicle, or the bridge at P L (P also sets the sensor; bridge "
@@ -46,6 +48,8 @@ void cli_sweep_init(cli_sweep *w) {
 }
 
 void cli_sweep_free(cli_sweep *w) {
+  vbi_scenarios_free(w->set);
+  w->set = NULL;
   free(w->val);
   free(w->ps);
   free(w->res);
@@ -62,61 +66,67 @@ static int given(const cli_sweep *w, int f) {
   return w->m.seen[f] ? f : (alt[f] && w->m.seen[alt[f] - 1] ? alt[f] - 1 : -1);
 }
 
-/* --scenarios FILE: its columns as fields, every cell a number, every
- * scenario checked (the file's line named in a refusal). */
+/* --scenarios FILE: a plan or a table; its columns as fields, none also
+ * given as an option, every scenario checked (a table's line, or a
+ * plan's scenario, named in a refusal). */
 static int scenarios_load(const cli_command *c, cli_sweep *w) {
-  vbi_table t;
   vbi_io_error e;
-  int st = vbi_io_table_read(w->scenarios, &t, &e);
-  if (st == VBI_ENOMEM && !e.line) return cli_fail(c->name, "--scenarios %s: %s", w->scenarios, e.msg);
+  int st = vbi_scenarios_read(w->scenarios, &w->set, &e);
+  if (st == VBI_ENOMEM) return cli_fail(c->name, "--scenarios %s: %s", w->scenarios, e.msg);
   if (st && e.line) return cli_error(c->name, "%s:%zu: %s", w->scenarios, e.line, e.msg);
   if (st) return cli_error(c->name, "--scenarios %s: %s", w->scenarios, e.msg);
-  int rc = CLI_OK;
-  if (!t.header) rc = cli_error(c->name, "--scenarios %s: needs a header naming the parameters (v,mv,...)", w->scenarios);
-  if (!rc && (t.nrow == 0 || t.nrow > MAX_SCENARIOS))
-    rc = cli_error(c->name, "--scenarios %s: %zu scenarios (1..%d)", w->scenarios, t.nrow, MAX_SCENARIOS);
-  int seen[VBI_FIELD_COUNT] = {0};
-  for (size_t j = 0; !rc && j < t.ncol; j++) {
-    vbi_field f;
-    if (vbi_field_parse(t.names[j], &f)) {
-      rc = cli_error(c->name, "%s:%zu: column '%.40s' is not a parameter (v, mv, fv, kv, xi_v, cv, xi_b, L, EI, mbar, modes)",
-                     w->scenarios, t.header_line, t.names[j]);
-    } else if (seen[f]++) {
-      rc = cli_error(c->name, "%s:%zu: column '%s' twice", w->scenarios, t.header_line, t.names[j]);
-    } else if (given(w, (int)f) >= 0) {
-      rc = cli_error(c->name, "--%s: not with --scenarios %s (its column %s sets it)",
-                     vbi_field_name((vbi_field)given(w, (int)f)), w->scenarios, t.names[j]);
-    } else if (t.bad_line[j]) {
-      rc = cli_error(c->name, "%s:%zu: '%.40s' is not a number (column %s)", w->scenarios, t.bad_line[j],
-                     t.bad_text[j], t.names[j]);
-    }
-    w->fields[j] = (int)f;
+  w->n = vbi_scenarios_count(w->set);
+  w->ncol = vbi_scenarios_columns(w->set);
+  for (size_t j = 0; j < w->ncol; j++) {
+    vbi_scenario_column col;
+    vbi_scenarios_column(w->set, j, &col);
+    if (given(w, (int)col.field) >= 0)
+      return cli_error(c->name, "--%s: not with --scenarios %s (its %s sets it)",
+                       vbi_field_name((vbi_field)given(w, (int)col.field)), w->scenarios, vbi_field_name(col.field));
   }
-  if (!rc) {
-    w->n = t.nrow;
-    w->ncol = t.ncol;
-    w->val = malloc(t.nrow * t.ncol * sizeof *w->val);
-    w->ps = malloc(w->n * sizeof *w->ps);
-    w->res = malloc(w->n * sizeof *w->res);
-    if (!w->val || !w->ps || !w->res) rc = cli_fail(c->name, "--scenarios: %zu scenarios do not fit in memory", w->n);
-  }
+  if (w->n > CLI_SWEEP_CONFIRM && !w->yes)
+    return cli_error(c->name, "--scenarios %s: %zu scenarios (more than %d need --yes)", w->scenarios, w->n,
+                     CLI_SWEEP_CONFIRM);
   char why[600], mapped[700];
+  double *v = malloc((w->ncol ? w->ncol : 1) * sizeof *v);
+  if (!v) return cli_fail(c->name, "out of memory");
+  int rc = CLI_OK;
   for (size_t i = 0; !rc && i < w->n; i++) {
-    w->ps[i] = w->m.p;
-    for (size_t j = 0; !rc && j < t.ncol; j++) {
-      double v = t.data[i * t.ncol + j];
-      w->val[i * t.ncol + j] = v;
-      if (vbi_analytic_params_set(&w->ps[i], (vbi_field)w->fields[j], v))
-        rc = cli_error(c->name, "%s:%zu: %s = %g: must be an integer in 1..%d", w->scenarios, t.line[i], t.names[j],
-                       v, VBI_MODES_MAX);
-    }
-    if (!rc && vbi_study_scenario_why(&w->ps[i], &w->cfg, NULL, why, sizeof why)) {
+    vbi_analytic_params p;
+    st = vbi_scenarios_get(w->set, i, &w->m.p, v, &p);
+    if (st == VBI_ENOMEM) rc = cli_fail(c->name, "out of memory");
+    else if (!st) st = vbi_study_scenario_why(&p, &w->cfg, NULL, why, sizeof why);
+    if (!rc && st) {
       cli_map_fields(c->options, why, mapped, sizeof mapped);
-      rc = cli_error(c->name, "%s:%zu: %s", w->scenarios, t.line[i], mapped);
+      size_t line = vbi_scenarios_line(w->set, i);
+      if (line) rc = cli_error(c->name, "%s:%zu: %s", w->scenarios, line, mapped);
+      else {
+        char at[300];
+        size_t k = 0;
+        for (size_t j = 0; j < w->ncol && k < sizeof at; j++) {
+          vbi_scenario_column col;
+          vbi_scenarios_column(w->set, j, &col);
+          k += (size_t)snprintf(at + k, sizeof at - k, "%s%s = %g", j ? ", " : "", vbi_field_name(col.field), v[j]);
+        }
+        rc = cli_error(c->name, "%s: scenario %zu (%s): %s", w->scenarios, i + 1, at, mapped);
+      }
     }
   }
-  vbi_io_table_free(&t);
+  free(v);
   return rc;
+}
+
+int cli_sweep_get(const void *vw, size_t i, vbi_analytic_params *p, double *values, uint64_t *seed) {
+  const cli_sweep *w = vw;
+  if (w->set) {
+    *seed = vbi_scenarios_seed(w->set, i);
+    return vbi_scenarios_get(w->set, i, &w->m.p, values, p);
+  }
+  if (i >= w->n) return VBI_EINVAL;
+  *p = w->ps[i];
+  if (values) values[0] = w->val[i];
+  *seed = vbi_scenarios_mix(vbi_scenarios_mix(1) ^ (uint64_t)i); /* as a set of seed 1 */
+  return VBI_SUCCESS;
 }
 
 int cli_sweep_check(const cli_command *c, cli_sweep *w) {
@@ -149,6 +159,8 @@ int cli_sweep_check(const cli_command *c, cli_sweep *w) {
   if (vbi_study_config_why(&w->cfg, why, sizeof why)) return cli_why(c, why);
   if (w->scenarios) return scenarios_load(c, w);
   if ((rc = cli_range(c->name, "--values", w->values, 0, MAX_SCENARIOS, &w->val, &w->n))) return rc;
+  if (w->n > CLI_SWEEP_CONFIRM && !w->yes)
+    return cli_error(c->name, "--values: %zu scenarios (more than %d need --yes)", w->n, CLI_SWEEP_CONFIRM);
   w->ps = malloc(w->n * sizeof *w->ps);
   w->res = malloc(w->n * sizeof *w->res);
   if (!w->ps || !w->res) return cli_fail(c->name, "--values: %zu scenarios do not fit in memory", w->n);

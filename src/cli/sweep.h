@@ -4,24 +4,29 @@
 #define VBI_CLI_SWEEP_H
 
 #include "model.h"
+#include "vbi/scenario.h"
 #include "vbi/study.h"
+
+/* More scenarios than this need --yes (a typo in a range should not start
+ * a week of work). */
+#define CLI_SWEEP_CONFIRM 100000
 
 typedef struct {
   cli_model m;
   int param; /* a vbi_field */
   const char *values, *signal;
-  const char *scenarios; /* --scenarios FILE: a CSV of parameter sets */
-  int K, progress;
+  const char *scenarios; /* --scenarios FILE: a plan or a table (vbi/scenario.h) */
+  int K, progress, yes;
+  vbi_scenarios *set;    /* --scenarios: the set (its scenarios made from their index) */
   vbi_reading reading;
   double dt;
   /* set by cli_sweep_check and cli_sweep_run */
   vbi_study_config cfg;
   int use_bridge;
-  double *val;         /* the swept values (--param), or the scenarios' cells, n x ncol row-major */
-  size_t n;
-  size_t ncol;         /* --scenarios: its columns (fields in fields[]), else 0 */
-  int fields[VBI_FIELD_COUNT];
-  vbi_analytic_params *ps;
+  double *val;         /* the swept values (--param) */
+  size_t n;            /* scenarios */
+  size_t ncol;         /* --scenarios: its columns, else 0 */
+  vbi_analytic_params *ps; /* --param: every scenario */
   vbi_study_result *res;
 } cli_sweep;
 
@@ -30,6 +35,9 @@ extern const cli_option cli_sweep_options[];
 void cli_sweep_init(cli_sweep *w);
 int cli_sweep_check(const cli_command *c, cli_sweep *w);
 int cli_sweep_run(const cli_command *c, cli_sweep *w);
+/* Scenario i of a checked sweep: its parameters, column values (the
+ * swept value, or the set's columns) and seed (a cli_stream_get). */
+int cli_sweep_get(const void *w, size_t i, vbi_analytic_params *p, double *values, uint64_t *seed);
 void cli_sweep_free(cli_sweep *w);
 
 #endif

@@ -3,8 +3,9 @@
 # the refusals (with the file's line).
 . "$(dirname "$0")/lib.sh"
 
-# results ROW_FILE: the columns after the scenario's (its first NCOL)
-tail_cols() { grep -v '^#' "$1" | tail -n +2 | cut -d, -f"$(($2 + 1))"-; }
+# tail_cols FILE NCOL: the results, after the scenario's first NCOL columns and
+# before scenario,seed,status (the index and seed differ when run alone)
+tail_cols() { grep -v '^#' "$1" | tail -n +2 | cut -d, -f"$(($2 + 1))"- | rev | cut -d, -f4- | rev; }
 
 printf 'v\n8\n9.5\n' >"$TMP/one.csv"
 run sweep --scenarios "$TMP/one.csv"
@@ -22,6 +23,8 @@ cp "$OUT" "$TMP/c.csv"
 run sweep --param v --values 9 --mv 25000 --xi-b 0.01 --bc ss
 _c() { [ "$(tail_cols "$TMP/c.csv" 3 | tail -n 1)" = "$(tail_cols "$OUT" 1)" ]; }
 check "row 2 equals the same scenario run alone" _c
+_c() { [ "$(tail_cols "$OUT" 1 | tr -cd , | wc -c)" -gt 10 ]; }
+check "(the compared results are the row's result cells)" _c
 check "the metadata name the file" grep -q "^# vbi .* sweep of 2 scenarios from $TMP/two.csv" "$TMP/c.csv"
 
 printf 'v,colour\n8,1\n' >"$TMP/bad1.csv"

@@ -1,0 +1,157 @@
+# Large studies with vbi sweep: plans (products and Monte-Carlo draws),
+# stable scenario indices and seeds (--subset), streamed rows and --resume
+# after a real interruption, HDF5 output read back with h5dump, failed
+# scenarios recorded, and the refusals.
+. "$(dirname "$0")/lib.sh"
+
+body() { grep -v '^#' "$1"; }
+# col NAME FILE: a column of a CSV by its header name
+col() { body "$2" | awk -F, -v n="$1" 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == n) c = i; next } { print $c }'; }
+# h5col FILE DATASET: a dataset's values, one a line, as %.17g
+h5col() { h5dump -A 0 -m %.17g -d "$2" -y -O /dev/null "$1" | tr ',' '\n' | tr -d ' ' | sed '/^$/d'; }
+
+# ---- a plan: a product, then draws ----
+printf '# speeds and damping\nv = 8, 9.5   # two\nmv = 20000:30000:10000\n' >"$TMP/prod.plan"
+run sweep --scenarios "$TMP/prod.plan" --bc ss
+cp "$OUT" "$TMP/prod.csv"
+_c() { [ "$RC" -eq 0 ] && [ "$(rows "$OUT")" -eq 4 ] && [ "$(header "$OUT" | cut -d, -f1-3)" = "v,mv,max_av_m_s2" ] &&
+  [ "$(header "$OUT" | rev | cut -d, -f1-3 | rev)" = "scenario,seed,status" ]; }
+check "a product of 2 x 2: 4 rows, its columns first and scenario,seed,status last" _c
+_c() { [ "$(col v "$OUT" | tr '\n' ' ')" = "8 8 9.5 9.5 " ] && [ "$(col mv "$OUT" | tr '\n' ' ')" = "20000 30000 20000 30000 " ] &&
+  [ "$(col scenario "$OUT" | tr '\n' ' ')" = "1 2 3 4 " ] && [ "$(col status "$OUT" | sort -u)" = 0 ]; }
+check "the first line varies slowest; scenarios numbered from 1; all ok" _c
+run sweep --param mv --values 20000,30000 --v 9.5 --bc ss
+_c() { [ "$(body "$TMP/prod.csv" | sed -n 4,5p | cut -d, -f3- | rev | cut -d, -f4- | rev)" = "$(body "$OUT" | tail -n 2 | cut -d, -f2- | rev | cut -d, -f4- | rev)" ]; }
+check "scenarios 3 and 4 equal the same runs of --param mv" _c
+printf 'v = 8, 9.5\n' >"$TMP/v.plan"
+run sweep --scenarios "$TMP/v.plan"
+cp "$OUT" "$TMP/v.csv"
+run sweep --param v --values 8,9.5
+_c() { [ "$(body "$TMP/v.csv")" = "$(body "$OUT")" ]; }
+check "a plan of one list: the rows of --param --values, seeds included" _c
+
+cat >"$TMP/mc.plan" <<'EOF'
+v = 8, 12
+xi_b ~ normal(0.02, 0.005) in [0.01, 0.03]
+fv ~ uniform(200, 400)
+mv ~ lognormal(10, 0.2)
+draws = 30
+seed = 2026
+EOF
+run sweep --scenarios "$TMP/mc.plan"
+cp "$OUT" "$TMP/mc.csv"
+_c() { [ "$RC" -eq 0 ] && [ "$(rows "$OUT")" -eq 60 ] && [ "$(meta "$OUT" seed)" = 2026 ]; }
+check "Monte Carlo: 2 points x 30 draws, the set's seed in the metadata" _c
+_c() { body "$OUT" | awk -F, 'NR > 1 { n++; if ($2 < 0.01 || $2 > 0.03 || $3 < 200 || $3 > 400 || $4 <= 0) bad++ }
+  END { exit !(n == 60 && !bad) }'; }
+check "every draw within its bounds" _c
+_c() { [ "$(col seed "$OUT" | sort -u | wc -l)" -eq 60 ] && [ "$(col xi_b "$OUT" | sort -u | wc -l)" -eq 60 ]; }
+check "every scenario its own seed and draw" _c
+_c() { [ "$(col v "$OUT" | head -n 30 | sort -u)" = 8 ] && [ "$(col v "$OUT" | tail -n 30 | sort -u)" = 12 ]; }
+check "draws vary fastest" _c
+
+# ---- stable: a subset, threads ----
+run sweep --scenarios "$TMP/mc.plan" --subset 29:33
+_c() { [ "$RC" -eq 0 ] && [ "$(body "$OUT" | tail -n +2)" = "$(body "$TMP/mc.csv" | sed -n 30,34p)" ] &&
+  [ "$(meta "$OUT" subset)" = "scenarios 29 to 33" ]; }
+check "--subset 29:33: the same five rows as in the whole run" _c
+OMP_NUM_THREADS=1 "$VBI" sweep --scenarios "$TMP/mc.plan" >"$TMP/t1.csv"
+OMP_NUM_THREADS=2 "$VBI" sweep --scenarios "$TMP/mc.plan" >"$TMP/t2.csv"
+_c() { cmp -s "$TMP/t1.csv" "$TMP/t2.csv" && cmp -s "$TMP/t1.csv" "$TMP/mc.csv"; }
+check "the same rows with 1 and 2 threads" _c
+
+# ---- -o: FILE.part while running, moved onto FILE at the end ----
+run sweep --scenarios "$TMP/mc.plan" -o "$TMP/o.csv"
+_c() { [ "$RC" -eq 0 ] && [ ! -s "$OUT" ] && cmp -s "$TMP/o.csv" "$TMP/mc.csv" && [ ! -e "$TMP/o.csv.part" ]; }
+check "-o FILE: the rows, and no FILE.part left" _c
+
+# ---- an interrupted run, resumed ----
+cat >"$TMP/big.plan" <<'EOF'
+v = 6:30:0.25
+xi_b ~ uniform(0.005, 0.03)
+draws = 8
+EOF
+OMP_NUM_THREADS=1 "$VBI" sweep --scenarios "$TMP/big.plan" -o "$TMP/full.csv" 2>/dev/null
+for fmt in csv h5; do
+  rm -f "$TMP/cut.$fmt" "$TMP/cut.$fmt.part"
+  OMP_NUM_THREADS=1 "$VBI" sweep --scenarios "$TMP/big.plan" -o "$TMP/cut.$fmt" 2>/dev/null &
+  pid=$!
+  # kill it once a chunk (64 rows) is written
+  for _ in $(seq 400); do
+    if [ "$fmt" = csv ]; then n=$( (grep -v '^#' "$TMP/cut.csv.part" 2>/dev/null || true) | wc -l)
+    else n=$(HDF5_USE_FILE_LOCKING=FALSE h5dump -H -d /sweep/status "$TMP/cut.h5.part" 2>/dev/null | sed -n 's/.*SIMPLE { ( \([0-9]*\) .*/\1/p'); fi
+    [ "${n:-0}" -gt 60 ] && break
+    sleep 0.02
+  done
+  kill -TERM $pid 2>/dev/null; wait $pid; krc=$?
+  _c() { [ "$krc" -ne 0 ] && [ -s "$TMP/cut.$fmt.part" ] && [ ! -e "$TMP/cut.$fmt" ]; }
+  check "$fmt: killed mid-run: FILE.part kept, FILE not made" _c
+  run sweep --scenarios "$TMP/big.plan" -o "$TMP/cut.$fmt" --resume
+  _c() { [ "$RC" -eq 0 ] && [ -s "$TMP/cut.$fmt" ] && [ ! -e "$TMP/cut.$fmt.part" ]; }
+  check "$fmt: --resume completes it" _c
+done
+_c() { cmp -s "$TMP/cut.csv" "$TMP/full.csv"; }
+check "csv: the resumed file equals the uninterrupted run, byte for byte" _c
+_c() { [ "$(h5col "$TMP/cut.h5" /sweep/max_av_m_s2)" = "$(col max_av_m_s2 "$TMP/full.csv")" ] &&
+  [ "$(h5col "$TMP/cut.h5" /sweep/scenario)" = "$(seq 1 776)" ]; }
+check "h5: the resumed file holds every row once, in order, as the CSV" _c
+cp "$TMP/mc.csv" "$TMP/other.csv.part"
+usage_error "not this study's" sweep --scenarios "$TMP/big.plan" -o "$TMP/other.csv" --resume
+usage_error "nothing to resume" sweep --scenarios "$TMP/big.plan" -o "$TMP/never.csv" --resume
+usage_error "--resume: needs -o" sweep --scenarios "$TMP/big.plan" --resume
+
+# ---- HDF5: the table, units, metadata and histories ----
+run sweep --scenarios "$TMP/mc.plan" --envelope --histories -o "$TMP/mc.h5"
+_c() { [ "$RC" -eq 0 ] && [ -s "$TMP/mc.h5" ]; }
+check "HDF5 with the envelope and histories" _c
+_c() { [ "$(h5col "$TMP/mc.h5" /sweep/max_av_m_s2)" = "$(col max_av_m_s2 "$TMP/mc.csv")" ] &&
+  [ "$(h5col "$TMP/mc.h5" /sweep/xi_b)" = "$(col xi_b "$TMP/mc.csv")" ] &&
+  [ "$(h5col "$TMP/mc.h5" /sweep/seed)" = "$(col seed "$TMP/mc.csv")" ] && [ "$(h5col "$TMP/mc.h5" /sweep/status | sort -u)" = 0 ]; }
+check "HDF5 columns equal the CSV's, to the last digit (uint64 seeds too)" _c
+_c() { h5dump -a /sweep/max_av_m_s2/unit "$TMP/mc.h5" | grep -q '"m/s^2"' && h5dump -a /sweep/xi_b/unit "$TMP/mc.h5" | grep -q '"1"' &&
+  h5dump -a /reading "$TMP/mc.h5" | grep -q '"refined"' && h5dump -a /bc "$TMP/mc.h5" | grep -q '"ff (fixed-fixed)"' &&
+  h5dump -a /sweep/columns "$TMP/mc.h5" | grep -q '"daf", "scenario"'; }
+check "HDF5 attributes: units, the model options, the column order" _c
+# scenario 31's record against vbi response of the same parameters
+read -r v xi fv mv <<<"$(body "$TMP/mc.csv" | sed -n 32p | cut -d, -f1-4 | tr , ' ')"
+run response --v "$v" --xi-b "$xi" --fv "$fv" --mv "$mv" --at 0.45
+_c() { h5col "$TMP/mc.h5" /histories/000000031 | paste -d, - - - - >"$TMP/h31.csv"
+  body "$OUT" | awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next } { print $c["t"] "," $c["av"] "," $c["yb@0.45"] }' \
+    | head -n "$(wc -l <"$TMP/h31.csv")" >"$TMP/r31.csv"
+  paste -d, "$TMP/h31.csv" "$TMP/r31.csv" | awk -F, '{ n++; for (k = 1; k <= 3; k++) { d = $k - $(k + 4); if (d < 0) d = -d; s = $(k + 4); if (s < 0) s = -s
+    if (d > 1e-12 * (s + 1e-6)) bad++ } } END { exit !(n > 2000 && !bad) }'; }
+check "HDF5 history of scenario 31 equals vbi response of its parameters (t, av, yb)" _c
+_c() { [ "$(h5dump -H -d /histories/000000060 "$TMP/mc.h5" | grep -c 'DATASPACE  SIMPLE { ( [0-9]*, 4 )')" -eq 1 ] &&
+  h5dump -a /histories/columns "$TMP/mc.h5" | grep -q 't_s,av_m_s2,yb_m,ab_m_s2'; }
+check "HDF5 histories: samples x 4 columns, named" _c
+_c() { ! header "$TMP/mc.csv" | grep -q peak_yb_m && [ "$(h5col "$TMP/mc.h5" /sweep/daf | awk '$1 > 0.5 && $1 < 2' | wc -l)" -eq 60 ]; }
+check "--envelope: a DAF between 0.5 and 2 for every scenario" _c
+
+# ---- a failing scenario is recorded, the run goes on ----
+run sweep --param v --values 8,9 --signal bridge@0 --envelope -o "$TMP/fail.csv"
+_c() { [ "$RC" -eq 1 ] && [ "$(rows "$TMP/fail.csv")" -eq 2 ] && [ "$(col status "$TMP/fail.csv" | sort -u)" != 0 ] &&
+  [ -z "$(col max_av_m_s2 "$TMP/fail.csv" | tr -d '\n')" ] && [ "$(wc -l <"$ERR")" -eq 1 ] && grep -q "2 of 2 scenarios failed" "$ERR"; }
+check "failed scenarios: their rows with empty cells and a status, exit 1, one line" _c
+
+# ---- refusals ----
+printf 'v = 8\nspeed = 3\n' >"$TMP/b1.plan"
+usage_error "b1.plan:2: 'speed' is not a parameter" sweep --scenarios "$TMP/b1.plan"
+printf 'v = 9:5:1\n' >"$TMP/b2.plan"
+usage_error "b2.plan:1: v: the range 9:5 is empty" sweep --scenarios "$TMP/b2.plan"
+printf 'v = 8\nxi_b ~ normal(0.02, -1)\n' >"$TMP/b3.plan"
+usage_error "b3.plan:2: xi_b: normal(mu, sigma) needs sigma > 0" sweep --scenarios "$TMP/b3.plan"
+printf 'xi_b ~ uniform(0.01, 0.02) in [0.5, 0.6]\n' >"$TMP/b4.plan"
+usage_error "b4.plan:1: xi_b: the bounds \[0.5, 0.6\] exclude all" sweep --scenarios "$TMP/b4.plan"
+printf 'v = -5, 8\n' >"$TMP/b5.plan"
+usage_error "b5.plan: scenario 1 (v = -5): " sweep --scenarios "$TMP/b5.plan"
+printf 'v = 1:200001:1\n' >"$TMP/b6.plan"
+usage_error "200001 scenarios (more than 100000 need --yes)" sweep --scenarios "$TMP/b6.plan"
+usage_error "need --yes" sweep --param mv --values 1:200000:1
+usage_error "-o $TMP/no/dir/x.csv: cannot write" sweep --scenarios "$TMP/v.plan" -o "$TMP/no/dir/x.csv"
+usage_error "--histories: needs -o FILE.h5" sweep --scenarios "$TMP/v.plan" --histories -o "$TMP/h.csv"
+usage_error "--subset: 2:9 is not a range within 1..2" sweep --scenarios "$TMP/v.plan" --subset 2:9
+usage_error "--subset: 'x' is not I:J" sweep --scenarios "$TMP/v.plan" --subset x
+_c() { [ ! -e "$TMP/h.csv" ] && [ ! -e "$TMP/h.csv.part" ] && [ ! -e "$TMP/no" ]; }
+check "nothing written by a refusal" _c
+
+summary cli-studies
