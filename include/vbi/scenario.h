@@ -53,11 +53,24 @@ const char *vbi_draw_name(vbi_draw d);
 
 typedef struct vbi_scenarios vbi_scenarios;
 
-/* A parameter of the set: its field, the source line that gave it, and
- * how it varies (values: the list's or range's count; draw: its law with
- * args and the truncation bounds, -inf/inf when none). */
+/* What a column sets: a parameter (a vbi_field), the seed of the road's
+ * ISO 8608 profile (integers in 1..4294967295; the caller makes the road),
+ * or an axle set from a list of files (a plan's  axles = a.csv, b.csv;
+ * the value is the file's number in the list, from 1). */
+#define VBI_SCENARIO_KIND_MAP(X)                                 \
+  X(VBI_SCENARIO_FIELD, "field", "a parameter")                  \
+  X(VBI_SCENARIO_PROFILE_SEED, "profile_seed", "a road's seed")  \
+  X(VBI_SCENARIO_AXLES, "axles", "an axle file of a list")
+typedef enum { VBI_SCENARIO_KIND_MAP(VBI_ENUM_ID) } vbi_scenario_kind;
+#define VBI_SCENARIO_PROFILE_SEED_MAX 4294967295.0
+
+/* A column of the set: what it sets, its name, the source line that gave
+ * it, and how it varies (values: the list's or range's count; draw: its
+ * law with args and the truncation bounds, -inf/inf when none). */
 typedef struct {
-  vbi_field field;
+  vbi_scenario_kind kind;
+  const char *name;
+  vbi_field field; /* a parameter's */
   size_t line;
   vbi_draw draw;
   size_t values;
@@ -80,6 +93,8 @@ size_t vbi_scenarios_columns(const vbi_scenarios *s);
 int vbi_scenarios_is_table(const vbi_scenarios *s);
 /* Column j (< vbi_scenarios_columns): VBI_EINVAL past the last. */
 int vbi_scenarios_column(const vbi_scenarios *s, size_t j, vbi_scenario_column *out);
+/* File k (1-based) of an axles column j; NULL when there is none. */
+const char *vbi_scenarios_file(const vbi_scenarios *s, size_t j, size_t k);
 /* The set's seed, and scenario i's own (i < count). */
 uint64_t vbi_scenarios_set_seed(const vbi_scenarios *s);
 uint64_t vbi_scenarios_seed(const vbi_scenarios *s, size_t i);
@@ -87,7 +102,8 @@ uint64_t vbi_scenarios_seed(const vbi_scenarios *s, size_t i);
 size_t vbi_scenarios_line(const vbi_scenarios *s, size_t i);
 
 /* Scenario i: its columns' values into values (vbi_scenarios_columns of
- * them; may be NULL), and *p = *base with them set (p may be NULL).
+ * them; may be NULL), and *p = *base with its parameters set (p may be
+ * NULL; a profile_seed or axles column is the caller's to apply).
  * VBI_EINVAL for i past the count or a modes value that is not an
  * integer in 1..VBI_MODES_MAX; VBI_ENOMEM.  Nothing else is checked
  * (vbi_study_scenario_why does). */

@@ -86,6 +86,12 @@ static char *metadata(const args_t *a, size_t first, size_t count) {
     fprintf(f, "# vbi %s sweep of %s over %zu values\n", VBI_VERSION, vbi_field_name((vbi_field)w->param), w->n);
   if (count != w->n) fprintf(f, "# subset: scenarios %zu to %zu\n", first + 1, first + count);
   if (w->set) fprintf(f, "# seed: %llu\n", (unsigned long long)vbi_scenarios_set_seed(w->set));
+  for (size_t k = 0; k < w->naxsets; k++) {
+    char path[1200];
+    cli_escape(w->axsets[k].path, path, sizeof path);
+    fprintf(f, "# axles_%zu: %s (%zu axles, %zu vehicles)\n", k + 1, path, w->axsets[k].n, w->axsets[k].vehicles);
+  }
+  if (w->seedcol != (size_t)-1) fputs("# profile_seed: each scenario's road is --profile's with its profile_seed\n", f);
   cli_model_meta(f, &w->m, 1);
   fprintf(f, "# reading: %s\n# signal: %s\n# dt_s: %.17g\n# sensor: %s\n", vbi_reading_name(w->reading), w->signal,
           w->dt, w->use_bridge && !isnan(w->cfg.sensor) ? w->signal + 7 : sensors);
@@ -112,8 +118,8 @@ static int run(const cli_command *c, void *va) {
   size_t first, count;
   int rc = subset_of(c, a->subset, w->n, &first, &count);
   if (rc) return cli_mpi_start(rc);
-  cli_stream s = {c->name, cli_sweep_get, w, w->set ? w->ncol : 1, first, count, &w->cfg, w->use_bridge,
-                  a->envelope, a->histories, w->progress};
+  cli_stream s = {c->name, cli_sweep_get, cli_sweep_release, w, w->set ? w->ncol : 1, first, count, &w->cfg,
+                  w->use_bridge, a->envelope, a->histories, w->progress};
   /* the columns: the scenario's, then the results (scenario,seed,status added by the rows) */
   size_t np = s.nparam, cap = np + 7 + 2 * (size_t)w->K + 6;
   const char **names = malloc(cap * sizeof *names), **units = malloc(cap * sizeof *units);
@@ -122,13 +128,14 @@ static int run(const cli_command *c, void *va) {
   if (!names || !units || !store || !meta) rc = cli_fail(c->name, "out of memory");
   for (size_t j = 0; !rc && j < np; j++) {
     vbi_field f = (vbi_field)w->param;
+    names[j] = vbi_field_name(f);
+    units[j] = param_unit(f);
     if (w->set) {
       vbi_scenario_column col;
       vbi_scenarios_column(w->set, j, &col);
-      f = col.field;
+      names[j] = col.name;
+      units[j] = col.kind == VBI_SCENARIO_FIELD ? param_unit(col.field) : "1";
     }
-    names[j] = vbi_field_name(f);
-    units[j] = param_unit(f);
   }
   size_t nc = rc ? 0 : np + cli_stream_columns(&s, names + np, units + np, store, 32 * (size_t)(w->K + 1) * 2);
   cli_rows *out = NULL;

@@ -65,7 +65,7 @@ int cli_model_single(const cli_command *c, const cli_model *m) {
   const char *set = m->train ? "--train" : "--axles";
   const char *opt = m->p.axles ? set : (m->p.profile ? "--profile" : (m->p.approach != 0 ? "--approach" : NULL));
   if (opt)
-    return cli_error(c->name, "%s: not taken by this command yet (vbi response, coupled, peaks, identify, spectrum and fe take it)",
+    return cli_error(c->name, "%s: not taken by this command yet (vbi response, coupled, peaks, identify, spectrum, sweep and fe take it)",
                      opt);
   return CLI_OK;
 }

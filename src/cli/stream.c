@@ -117,13 +117,14 @@ static void values_of(const cli_stream *s, const vbi_study_result *r, const vbi_
 int cli_stream_compute(const cli_stream *s, size_t i0, size_t m, double **buf, size_t *len) {
   size_t nr = nresults(s);
   vbi_analytic_params *ps = malloc((m ? m : 1) * sizeof *ps);
+  void **owned = calloc(m ? m : 1, sizeof *owned);
   int *status = malloc((m ? m : 1) * sizeof *status);
   chunk_t c = {s, calloc(m ? m : 1, sizeof *c.res), calloc(m ? m : 1, sizeof *c.env),
                calloc(m ? m : 1, sizeof *c.hist), calloc(m ? m : 1, sizeof *c.nhist)};
-  int rc = ps && status && c.res && c.env && c.hist && c.nhist ? VBI_SUCCESS : VBI_ENOMEM;
+  int rc = ps && owned && status && c.res && c.env && c.hist && c.nhist ? VBI_SUCCESS : VBI_ENOMEM;
   for (size_t k = 0; !rc && k < m; k++) {
     uint64_t seed;
-    rc = s->get(s->src, i0 + k, &ps[k], NULL, &seed);
+    rc = s->get(s->src, i0 + k, &ps[k], NULL, &seed, &owned[k]);
   }
   if (!rc) {
     vbi_study_batch_job bj = {job, &c, 1, NULL, NULL};
@@ -148,6 +149,8 @@ int cli_stream_compute(const cli_stream *s, size_t i0, size_t m, double **buf, s
     at += nh * CLI_STREAM_HIST_WIDTH;
   }
   for (size_t k = 0; c.hist && k < m; k++) free(c.hist[k]);
+  for (size_t k = 0; owned && s->release && k < m; k++) s->release(owned[k]);
+  free(owned);
   free(ps);
   free(status);
   free(c.res);
@@ -177,7 +180,7 @@ int cli_stream_write(const cli_stream *s, cli_rows *out, size_t i0, size_t m, co
   for (size_t k = 0; k < m && !rc; k++) {
     vbi_analytic_params p;
     uint64_t seed = 0;
-    if (at + 2 + nr > len || s->get(s->src, i0 + k, &p, v + k * nc, &seed)) {
+    if (at + 2 + nr > len || s->get(s->src, i0 + k, &p, v + k * nc, &seed, NULL)) {
       rc = cli_fail(s->cmd, "scenario %zu: its results were lost (internal error)", i0 + k + 1);
       break;
     }

@@ -13,12 +13,16 @@
 #include "vbi/study.h"
 
 /* Scenario i of the study (0-based): its parameters, its nparam column
- * values and its seed; a status. */
-typedef int (*cli_stream_get)(const void *src, size_t i, vbi_analytic_params *p, double *values, uint64_t *seed);
+ * values and its seed; a status.  When owned is not NULL the parameters
+ * are for a run, and what was made for them (a road) is put in *owned for
+ * release after it; with NULL only the values and seed are wanted. */
+typedef int (*cli_stream_get)(const void *src, size_t i, vbi_analytic_params *p, double *values, uint64_t *seed,
+                              void **owned);
 
 typedef struct {
   const char *cmd;
   cli_stream_get get;
+  void (*release)(void *owned);
   const void *src;
   size_t nparam;
   size_t first, count;    /* the scenarios run: first .. first + count - 1 */

@@ -39,6 +39,7 @@ const cli_option cli_sweep_options[] = {
 
 void cli_sweep_init(cli_sweep *w) {
   memset(w, 0, sizeof *w);
+  w->seedcol = w->axcol = (size_t)-1;
   cli_model_init(&w->m);
   w->param = -1;
   w->signal = "vehicle";
@@ -50,6 +51,10 @@ void cli_sweep_init(cli_sweep *w) {
 void cli_sweep_free(cli_sweep *w) {
   vbi_scenarios_free(w->set);
   w->set = NULL;
+  for (size_t k = 0; k < w->naxsets; k++) cli_axles_free(&w->axsets[k]);
+  free(w->axsets);
+  w->axsets = NULL;
+  w->naxsets = 0;
   free(w->val);
   free(w->ps);
   free(w->res);
@@ -66,6 +71,36 @@ static int given(const cli_sweep *w, int f) {
   return w->m.seen[f] ? f : (alt[f] && w->m.seen[alt[f] - 1] ? alt[f] - 1 : -1);
 }
 
+void cli_sweep_release(void *owned) { vbi_profile_free(owned); }
+
+/* A plan's axles = a.csv, b.csv: every file loaded as --axles loads it
+ * (its refusals name the file and line), none with --axles or --train. */
+static int axle_files(const cli_command *c, cli_sweep *w, size_t j, const vbi_scenario_column *col) {
+  if (w->m.axles.v)
+    return cli_error(c->name, "%s: not with --scenarios %s (its axles sets the axle set)", w->m.train ? "--train" : "--axles",
+                     w->scenarios);
+  w->axsets = calloc(col->values, sizeof *w->axsets);
+  if (!w->axsets) return cli_fail(c->name, "out of memory");
+  w->axcol = j;
+  char why[600], mapped[700];
+  for (size_t k = 0; k < col->values; k++) {
+    cli_axles *a = &w->axsets[k];
+    a->path = vbi_scenarios_file(w->set, j, k + 1);
+    w->naxsets = k + 1;
+    int rc = cli_loaded(c->name, cli_axles_load(a, why, sizeof why), why);
+    if (!rc && w->m.distributed) rc = cli_loaded(c->name, cli_axles_distribute(a, why, sizeof why), why);
+    if (rc) return rc;
+    vbi_analytic_params p = w->m.p;
+    p.axles = a->v;
+    p.naxles = a->n;
+    if (vbi_analytic_params_why(&p, why, sizeof why)) {
+      if (cli_axles_why(a, why, mapped, sizeof mapped)) return cli_error(c->name, "%s", mapped);
+      return cli_error(c->name, "--scenarios %s: axles %s: %s", w->scenarios, a->path, why);
+    }
+  }
+  return CLI_OK;
+}
+
 /* --scenarios FILE: a plan or a table; its columns as fields, none also
  * given as an option, every scenario checked (a table's line, or a
  * plan's scenario, named in a refusal). */
@@ -80,9 +115,20 @@ static int scenarios_load(const cli_command *c, cli_sweep *w) {
   for (size_t j = 0; j < w->ncol; j++) {
     vbi_scenario_column col;
     vbi_scenarios_column(w->set, j, &col);
-    if (given(w, (int)col.field) >= 0)
+    if (col.kind == VBI_SCENARIO_FIELD && given(w, (int)col.field) >= 0)
       return cli_error(c->name, "--%s: not with --scenarios %s (its %s sets it)",
                        vbi_field_name((vbi_field)given(w, (int)col.field)), w->scenarios, vbi_field_name(col.field));
+    if (col.kind == VBI_SCENARIO_PROFILE_SEED) {
+      vbi_profile_info in;
+      if (!w->m.road.p || vbi_profile_get_info(w->m.road.p, &in) || in.kind != VBI_PROFILE_ISO)
+        return cli_error(c->name, "%s:%zu: profile_seed: needs --profile iso:C (the seed draws the road's phases)",
+                         w->scenarios, col.line);
+      w->seedcol = j;
+    }
+    if (col.kind == VBI_SCENARIO_AXLES) {
+      int rc = axle_files(c, w, j, &col);
+      if (rc) return rc;
+    }
   }
   if (w->n > CLI_SWEEP_CONFIRM && !w->yes)
     return cli_error(c->name, "--scenarios %s: %zu scenarios (more than %d need --yes)", w->scenarios, w->n,
@@ -93,7 +139,10 @@ static int scenarios_load(const cli_command *c, cli_sweep *w) {
   int rc = CLI_OK;
   for (size_t i = 0; !rc && i < w->n; i++) {
     vbi_analytic_params p;
-    st = vbi_scenarios_get(w->set, i, &w->m.p, v, &p);
+    uint64_t seed;
+    /* a profile_seed's road is not made here: an ISO road is defined on
+     * every span, so the command line's checks it */
+    st = cli_sweep_get(w, i, &p, v, &seed, NULL);
     if (st == VBI_ENOMEM) rc = cli_fail(c->name, "out of memory");
     else if (!st) st = vbi_study_scenario_why(&p, &w->cfg, NULL, why, sizeof why);
     if (!rc && st) {
@@ -116,11 +165,32 @@ static int scenarios_load(const cli_command *c, cli_sweep *w) {
   return rc;
 }
 
-int cli_sweep_get(const void *vw, size_t i, vbi_analytic_params *p, double *values, uint64_t *seed) {
+int cli_sweep_get(const void *vw, size_t i, vbi_analytic_params *p, double *values, uint64_t *seed, void **owned) {
   const cli_sweep *w = vw;
+  if (owned) *owned = NULL;
   if (w->set) {
     *seed = vbi_scenarios_seed(w->set, i);
-    return vbi_scenarios_get(w->set, i, &w->m.p, values, p);
+    double one[64], *v = values;
+    if (!v && w->ncol > 64) return VBI_ENOMEM;
+    if (!v) v = one;
+    int st = vbi_scenarios_get(w->set, i, &w->m.p, v, p);
+    if (st) return st;
+    if (w->axcol != (size_t)-1) {
+      const cli_axles *a = &w->axsets[(size_t)v[w->axcol] - 1];
+      p->axles = a->v;
+      p->naxles = a->n;
+    }
+    if (w->seedcol != (size_t)-1 && owned) {
+      /* the command line's ISO road with this scenario's seed */
+      vbi_profile_info in;
+      vbi_profile *prof = NULL;
+      st = vbi_profile_get_info(w->m.road.p, &in);
+      if (!st) st = vbi_profile_iso(in.cls, (unsigned long)v[w->seedcol], in.nmin, in.nmax, (int)in.harmonics, &prof, NULL, 0);
+      if (st) return st;
+      p->profile = prof;
+      *owned = prof;
+    }
+    return VBI_SUCCESS;
   }
   if (i >= w->n) return VBI_EINVAL;
   *p = w->ps[i];
@@ -131,7 +201,7 @@ int cli_sweep_get(const void *vw, size_t i, vbi_analytic_params *p, double *valu
 
 int cli_sweep_check(const cli_command *c, cli_sweep *w) {
   int rc = cli_model_check(c, &w->m, 1);
-  if (!rc) rc = cli_model_single(c, &w->m);
+
   if (rc) return rc;
   if (w->scenarios && (w->param >= 0 || w->values))
     return cli_error(c->name, "--%s: not with --scenarios (the file gives the scenarios)", w->param >= 0 ? "param" : "values");

@@ -3,6 +3,7 @@
 #ifndef VBI_CLI_SWEEP_H
 #define VBI_CLI_SWEEP_H
 
+#include "load.h"
 #include "model.h"
 #include "vbi/scenario.h"
 #include "vbi/study.h"
@@ -18,6 +19,9 @@ typedef struct {
   const char *scenarios; /* --scenarios FILE: a plan or a table (vbi/scenario.h) */
   int K, progress, yes;
   vbi_scenarios *set;    /* --scenarios: the set (its scenarios made from their index) */
+  cli_axles *axsets;     /* an axles column's files, loaded */
+  size_t naxsets, axcol; /* how many; the column */
+  size_t seedcol;        /* a profile_seed column, or (size_t)-1 */
   vbi_reading reading;
   double dt;
   /* set by cli_sweep_check and cli_sweep_run */
@@ -36,8 +40,11 @@ void cli_sweep_init(cli_sweep *w);
 int cli_sweep_check(const cli_command *c, cli_sweep *w);
 int cli_sweep_run(const cli_command *c, cli_sweep *w);
 /* Scenario i of a checked sweep: its parameters, column values (the
- * swept value, or the set's columns) and seed (a cli_stream_get). */
-int cli_sweep_get(const void *w, size_t i, vbi_analytic_params *p, double *values, uint64_t *seed);
+ * swept value, or the set's columns) and seed (a cli_stream_get).  With
+ * a profile_seed column its road is made when owned is not NULL (*owned:
+ * the profile, for cli_sweep_release after the run). */
+int cli_sweep_get(const void *w, size_t i, vbi_analytic_params *p, double *values, uint64_t *seed, void **owned);
+void cli_sweep_release(void *owned);
 void cli_sweep_free(cli_sweep *w);
 
 #endif

@@ -90,10 +90,10 @@ int vbi_scenarios_get(const vbi_scenarios *s, size_t i, const vbi_analytic_param
       for (size_t jj = j + 1; jj < s->ncol; jj++)
         if (s->col[jj].c.draw == VBI_DRAW_NONE) stride *= s->col[jj].c.values;
       size_t at = (point / stride) % c->c.values;
-      v = c->list ? c->list[at] : c->a + (double)at * c->step;
+      v = c->files ? (double)(at + 1) : (c->list ? c->list[at] : c->a + (double)at * c->step);
     }
     if (values) values[j] = v;
-    if (vbi_analytic_params_set(&q, c->c.field, v)) return VBI_EINVAL;
+    if (c->c.kind == VBI_SCENARIO_FIELD && vbi_analytic_params_set(&q, c->c.field, v)) return VBI_EINVAL;
   }
   if (p) *p = q;
   return VBI_SUCCESS;

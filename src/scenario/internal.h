@@ -9,6 +9,7 @@ typedef struct {
   vbi_scenario_column c;
   double a, step; /* a range's first value and step (values > 1), or */
   double *list;   /* a list's values (NULL for a range) */
+  char **files;   /* an axles column's list (values of them) */
   /* a draw, standardised: z in [za, zb] (the truncation), upper: drawn in
    * the upper tail's coordinates (Q) for accuracy past the median */
   double za, zb, ma, mb;

@@ -25,7 +25,11 @@ static int fail(vbi_io_error *err, size_t line, int status, const char *fmt, ...
 
 void vbi_scenarios_free(vbi_scenarios *s) {
   if (!s) return;
-  for (size_t j = 0; j < s->ncol; j++) vbi__free(s->col[j].list);
+  for (size_t j = 0; j < s->ncol; j++) {
+    vbi__free(s->col[j].list);
+    for (size_t k = 0; s->col[j].files && k < s->col[j].c.values; k++) vbi__free(s->col[j].files[k]);
+    vbi__free(s->col[j].files);
+  }
   vbi__free(s->col);
   vbi__free(s->data);
   vbi__free(s->lines);
@@ -37,6 +41,11 @@ size_t vbi_scenarios_columns(const vbi_scenarios *s) { return s ? s->ncol : 0; }
 int vbi_scenarios_is_table(const vbi_scenarios *s) { return s ? s->table : 0; }
 size_t vbi_scenarios_line(const vbi_scenarios *s, size_t i) {
   return s && s->table && i < s->nrow ? s->lines[i] : 0;
+}
+
+const char *vbi_scenarios_file(const vbi_scenarios *s, size_t j, size_t k) {
+  if (!s || j >= s->ncol || !s->col[j].files || k < 1 || k > s->col[j].c.values) return NULL;
+  return s->col[j].files[k - 1];
 }
 
 int vbi_scenarios_column(const vbi_scenarios *s, size_t j, vbi_scenario_column *out) {
@@ -78,9 +87,11 @@ static int add_column(vbi_scenarios *s, size_t *cap, vbi__scol **out) {
   return VBI_SUCCESS;
 }
 
+static int integers(const vbi__scol *c, size_t line, vbi_io_error *err);
+
 /* NAME = A:B:STEP | a, b, c */
 static int values_of(vbi__scol *c, char *v, size_t line, vbi_io_error *err) {
-  const char *name = vbi_field_name(c->c.field);
+  const char *name = c->c.name;
   if (strchr(v, ':')) {
     double x[3];
     char *p = v;
@@ -117,19 +128,55 @@ static int values_of(vbi__scol *c, char *v, size_t line, vbi_io_error *err) {
   c->c.draw = VBI_DRAW_NONE;
   c->c.lo = -INFINITY;
   c->c.hi = INFINITY;
-  for (size_t k = 0; c->c.field == VBI_FIELD_MODES && k < c->c.values; k++) {
-    double m = c->list ? c->list[k] : c->a + (double)k * c->step;
-    if (!(m >= 1 && m <= VBI_MODES_MAX && m == floor(m)))
-      return fail(err, line, VBI_EFORMAT, "modes = %g: must be an integer in 1..%d", m, VBI_MODES_MAX);
+  return integers(c, line, err);
+}
+
+/* Whether v may be a value of column c: modes and profile_seed take
+ * integers (*hi: the largest). */
+static int integer_ok(const vbi_scenario_column *c, double v, double *hi) {
+  int modes = c->kind == VBI_SCENARIO_FIELD && c->field == VBI_FIELD_MODES;
+  *hi = modes ? VBI_MODES_MAX : VBI_SCENARIO_PROFILE_SEED_MAX;
+  if (!modes && c->kind != VBI_SCENARIO_PROFILE_SEED) return 1;
+  return v >= 1 && v <= *hi && v == floor(v);
+}
+
+static int integers(const vbi__scol *c, size_t line, vbi_io_error *err) {
+  for (size_t k = 0; k < c->c.values; k++) {
+    double m = c->list ? c->list[k] : c->a + (double)k * c->step, hi;
+    if (!integer_ok(&c->c, m, &hi))
+      return fail(err, line, VBI_EFORMAT, "%s = %g: must be an integer in 1..%.0f", c->c.name, m, hi);
   }
+  return VBI_SUCCESS;
+}
+
+/* axles = a.csv, b.csv: the files, numbered from 1 */
+static int files_of(vbi__scol *c, char *v, size_t line, vbi_io_error *err) {
+  size_t n = 1;
+  for (const char *q = v; *q; q++) n += *q == ',';
+  if (!(c->files = vbi__calloc(n, sizeof *c->files))) return VBI_ENOMEM;
+  c->c.values = n;
+  char *p = v;
+  for (size_t i = 0; i < n; i++) {
+    char *e = strchr(p, ',');
+    if (e) *e = '\0';
+    char *f = trim(p);
+    if (!*f) return fail(err, line, VBI_EFORMAT, "axles: an empty file name in the list");
+    if (!(c->files[i] = vbi__malloc(strlen(f) + 1))) return VBI_ENOMEM;
+    strcpy(c->files[i], f);
+    p = e ? e + 1 : p;
+  }
+  c->c.draw = VBI_DRAW_NONE;
+  c->c.lo = -INFINITY;
+  c->c.hi = INFINITY;
   return VBI_SUCCESS;
 }
 
 /* NAME ~ law(p1, p2) [in [lo, hi]] */
 static int draw_of(vbi__scol *c, char *v, size_t line, vbi_io_error *err) {
-  const char *name = vbi_field_name(c->c.field);
-  if (c->c.field == VBI_FIELD_MODES)
-    return fail(err, line, VBI_EFORMAT, "modes: takes a range or a list of integers, not a draw");
+  const char *name = c->c.name;
+  if (c->c.kind != VBI_SCENARIO_FIELD || c->c.field == VBI_FIELD_MODES)
+    return fail(err, line, VBI_EFORMAT, "%s: takes a %s, not a draw", name,
+                c->c.kind == VBI_SCENARIO_AXLES ? "list of files" : "range or a list of integers");
   char *open = strchr(v, '('), *close = open ? strchr(open, ')') : NULL;
   if (!open || !close)
     return fail(err, line, VBI_EFORMAT, "%s: '%.60s' is not uniform(a, b), normal(mu, sigma) or lognormal(mu, sigma)",
@@ -163,6 +210,21 @@ static int draw_of(vbi__scol *c, char *v, size_t line, vbi_io_error *err) {
   return VBI_SUCCESS;
 }
 
+#define PARAMS "v, mv, fv, kv, xi_v, cv, xi_b, L, EI, mbar, modes, profile_seed, axles"
+
+/* A column's name: a parameter, profile_seed or axles. */
+static int column_kind(const char *name, vbi_scenario_kind *kind, vbi_field *f) {
+  if (!strcmp(name, "profile_seed")) *kind = VBI_SCENARIO_PROFILE_SEED;
+  else if (!strcmp(name, "axles")) *kind = VBI_SCENARIO_AXLES;
+  else if (!vbi_field_parse(name, f)) *kind = VBI_SCENARIO_FIELD;
+  else return VBI_EINVAL;
+  return VBI_SUCCESS;
+}
+
+static const char *column_name(vbi_scenario_kind kind, vbi_field f) {
+  return kind == VBI_SCENARIO_PROFILE_SEED ? "profile_seed" : (kind == VBI_SCENARIO_AXLES ? "axles" : vbi_field_name(f));
+}
+
 static int plan_line(vbi_scenarios *s, char *text, size_t line, size_t *cap, int *seen_draws, int *seen_seed,
                      vbi_io_error *err) {
   char *eq = strpbrk(text, "=~");
@@ -182,18 +244,21 @@ static int plan_line(vbi_scenarios *s, char *text, size_t line, size_t *cap, int
     else s->seed = x;
     return VBI_SUCCESS;
   }
-  vbi_field f;
-  if (vbi_field_parse(name, &f))
-    return fail(err, line, VBI_EFORMAT,
-                "'%.40s' is not a parameter (v, mv, fv, kv, xi_v, cv, xi_b, L, EI, mbar, modes) or draws, seed", name);
+  vbi_field f = VBI_FIELD_V;
+  vbi_scenario_kind kind;
+  if (column_kind(name, &kind, &f))
+    return fail(err, line, VBI_EFORMAT, "'%.40s' is not a parameter (" PARAMS ") or draws, seed", name);
   for (size_t j = 0; j < s->ncol; j++)
-    if (s->col[j].c.field == f)
+    if (!strcmp(s->col[j].c.name, name))
       return fail(err, line, VBI_EFORMAT, "%s: given twice (line %zu and this)", name, s->col[j].c.line);
   vbi__scol *c;
   if (add_column(s, cap, &c)) return fail(err, line, VBI_ENOMEM, "out of memory");
+  c->c.kind = kind;
+  c->c.name = column_name(kind, f);
   c->c.field = f;
   c->c.line = line;
-  return draw ? draw_of(c, v, line, err) : values_of(c, v, line, err);
+  if (draw) return draw_of(c, v, line, err);
+  return kind == VBI_SCENARIO_AXLES ? files_of(c, v, line, err) : values_of(c, v, line, err);
 }
 
 static int plan_parse(char *text, vbi_scenarios *s, vbi_io_error *err) {
@@ -233,19 +298,23 @@ static int table_of(const vbi_table *t, vbi_scenarios *s, vbi_io_error *err) {
   if (!(s->col = vbi__calloc(t->ncol, sizeof *s->col))) return fail(err, 0, VBI_ENOMEM, "out of memory");
   s->ncol = t->ncol;
   for (size_t j = 0; j < t->ncol; j++) {
-    vbi_field f;
-    if (vbi_field_parse(t->names[j], &f))
-      return fail(err, t->header_line, VBI_EFORMAT,
-                  "column '%.40s' is not a parameter (v, mv, fv, kv, xi_v, cv, xi_b, L, EI, mbar, modes)", t->names[j]);
+    vbi_field f = VBI_FIELD_V;
+    vbi_scenario_kind kind;
+    if (column_kind(t->names[j], &kind, &f))
+      return fail(err, t->header_line, VBI_EFORMAT, "column '%.40s' is not a parameter (" PARAMS ")", t->names[j]);
+    if (kind == VBI_SCENARIO_AXLES)
+      return fail(err, t->header_line, VBI_EFORMAT, "column axles: only a plan takes axle files (axles = a.csv, b.csv)");
     for (size_t k = 0; k < j; k++)
-      if (s->col[k].c.field == f) return fail(err, t->header_line, VBI_EFORMAT, "column '%s' twice", t->names[j]);
+      if (!strcmp(s->col[k].c.name, t->names[j]))
+        return fail(err, t->header_line, VBI_EFORMAT, "column '%s' twice", t->names[j]);
     if (t->bad_line[j])
       return fail(err, t->bad_line[j], VBI_EFORMAT, "'%.40s' is not a number (column %s)", t->bad_text[j], t->names[j]);
-    s->col[j].c = (vbi_scenario_column){f, t->header_line, VBI_DRAW_NONE, t->nrow, {0, 0}, -INFINITY, INFINITY};
-    for (size_t i = 0; f == VBI_FIELD_MODES && i < t->nrow; i++) {
-      double m = t->data[i * t->ncol + j];
-      if (!(m >= 1 && m <= VBI_MODES_MAX && m == floor(m)))
-        return fail(err, t->line[i], VBI_EFORMAT, "modes = %g: must be an integer in 1..%d", m, VBI_MODES_MAX);
+    s->col[j].c = (vbi_scenario_column){kind, column_name(kind, f), f, t->header_line, VBI_DRAW_NONE, t->nrow, {0, 0},
+                                        -INFINITY, INFINITY};
+    for (size_t i = 0; i < t->nrow; i++) {
+      double v = t->data[i * t->ncol + j], hi;
+      if (!integer_ok(&s->col[j].c, v, &hi))
+        return fail(err, t->line[i], VBI_EFORMAT, "%s = %g: must be an integer in 1..%.0f", t->names[j], v, hi);
     }
   }
   if (t->nrow == 0) return fail(err, t->header_line, VBI_EFORMAT, "no scenario (a header and no rows)");

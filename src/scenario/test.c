@@ -162,6 +162,26 @@ static void test_seeds(void) {
   vbi_scenarios_free(a);
 }
 
+static void test_roads_and_axles(void) {
+  vbi_scenarios *s = plan("v = 8\nprofile_seed = 1:3:1\naxles = a.csv, dir/b.csv\n");
+  vbi_analytic_params base, p;
+  vbi_analytic_params_default(&base);
+  double v[3];
+  vbi_scenario_column c1, c2;
+  int ok = s && vbi_scenarios_count(s) == 6 && !vbi_scenarios_column(s, 1, &c1) && !vbi_scenarios_column(s, 2, &c2) &&
+           c1.kind == VBI_SCENARIO_PROFILE_SEED && !strcmp(c1.name, "profile_seed") && c2.kind == VBI_SCENARIO_AXLES &&
+           c2.values == 2 && !strcmp(vbi_scenarios_file(s, 2, 2), "dir/b.csv") && !vbi_scenarios_file(s, 2, 3) &&
+           !vbi_scenarios_file(s, 1, 1);
+  for (size_t i = 0; ok && i < 6; i++)
+    ok = !vbi_scenarios_get(s, i, &base, v, &p) && v[0] == 8 && v[1] == 1 + (double)(i / 2) && v[2] == 1 + (double)(i % 2) &&
+         p.v == 8 && p.profile == base.profile && p.axles == base.axles && p.bridge.xi_b == base.bridge.xi_b;
+  th_check(ok, "profile_seed and axles: product dimensions, the file's number as the value, the params untouched");
+  vbi_scenarios_free(s);
+  s = plan("profile_seed,v\n7,8\n4294967295,9\n");
+  th_check(s && !vbi_scenarios_get(s, 1, &base, v, NULL) && v[0] == 4294967295.0, "a table's profile_seed column");
+  vbi_scenarios_free(s);
+}
+
 static void test_table(void) {
   vbi_scenarios *s = plan("# cases\nv,mv,modes\n8,20000,4\n9,25000,6\n");
   vbi_analytic_params base, p;
@@ -208,6 +228,13 @@ static void test_refusals(void) {
   refused("too many scenarios", "v = 1:1e7:1\nmv = 1:1e6:1\n", VBI_ERANGE, 0, "scenarios (at most");
   refused("no parameter", "# nothing\nseed = 4\n", VBI_EFORMAT, 0, "no parameter");
   refused("a line without = or ~", "v = 5\nmv 2000\n", VBI_EFORMAT, 2, "NAME = VALUES");
+  refused("profile_seed = 0", "profile_seed = 0, 1\n", VBI_EFORMAT, 1, "profile_seed = 0: must be an integer");
+  refused("profile_seed past 32 bits", "profile_seed = 5e9\n", VBI_EFORMAT, 1, "1..4294967295");
+  refused("a drawn profile_seed", "profile_seed ~ uniform(1, 9)\n", VBI_EFORMAT, 1, "not a draw");
+  refused("drawn axles", "axles ~ normal(1, 2)\n", VBI_EFORMAT, 1, "list of files, not a draw");
+  refused("an empty axle file name", "axles = a.csv,,b.csv\n", VBI_EFORMAT, 1, "empty file name");
+  refused("axles in a table", "v,axles\n1,2\n", VBI_EFORMAT, 1, "only a plan takes axle files");
+  refused("a table's fractional profile_seed", "v,profile_seed\n1,2\n3,2.5\n", VBI_EFORMAT, 3, "profile_seed = 2.5");
   refused("a table's unknown column", "v,speed\n1,2\n", VBI_EFORMAT, 1, "'speed' is not a parameter");
   refused("a table's bad cell", "v,mv\n1,2\n3,x\n", VBI_EFORMAT, 3, "'x' is not a number");
   refused("a table without rows", "v,mv\n", VBI_EFORMAT, 1, "no scenario");
@@ -222,6 +249,7 @@ int main(void) {
   test_product();
   test_draws();
   test_seeds();
+  test_roads_and_axles();
   test_table();
   test_refusals();
   return th_summary("scenario");

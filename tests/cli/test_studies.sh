@@ -127,6 +127,32 @@ check "HDF5 histories: samples x 4 columns, named" _c
 _c() { ! header "$TMP/mc.csv" | grep -q peak_yb_m && [ "$(h5col "$TMP/mc.h5" /sweep/daf | awk '$1 > 0.5 && $1 < 2' | wc -l)" -eq 60 ]; }
 check "--envelope: a DAF between 0.5 and 2 for every scenario" _c
 
+# ---- roughness realisations and axle files per scenario ----
+printf 'v = 8, 10\nprofile_seed = 3:5:1\n' >"$TMP/road.plan"
+run sweep --scenarios "$TMP/road.plan" --profile iso:B --fv 3
+cp "$OUT" "$TMP/road.csv"
+_c() { [ "$RC" -eq 0 ] && [ "$(rows "$OUT")" -eq 6 ] && [ "$(col profile_seed "$OUT" | tr '\n' ' ')" = "3 4 5 3 4 5 " ] &&
+  [ "$(col max_av_m_s2 "$OUT" | sort -u | wc -l)" -eq 6 ]; }
+check "profile_seed = 3:5:1: a road of its own for each, every row different" _c
+run sweep --param v --values 10 --profile iso:B,seed=4 --fv 3
+_c() { [ "$(body "$TMP/road.csv" | sed -n 6p | cut -d, -f3- | rev | cut -d, -f4- | rev)" = "$(body "$OUT" | tail -n 1 | cut -d, -f2- | rev | cut -d, -f4- | rev)" ]; }
+check "the scenario of profile_seed 4 equals --profile iso:B,seed=4 run alone" _c
+printf 'offset_m,load_N,mv_kg,fv_hz,xi_v\n0,100000,10000,2,0.1\n4,100000,10000,2.2,0.1\n' >"$TMP/two.csv"
+printf 'offset_m,load_N,mv_kg,fv_hz,xi_v\n0,60000,6000,2.5,0.1\n' >"$TMP/one.csv"
+printf 'v = 8, 10\naxles = %s, %s\n' "$TMP/two.csv" "$TMP/one.csv" >"$TMP/ax.plan"
+run sweep --scenarios "$TMP/ax.plan"
+cp "$OUT" "$TMP/ax.csv"
+_c() { [ "$RC" -eq 0 ] && [ "$(col axles "$OUT" | tr '\n' ' ')" = "1 2 1 2 " ] && grep -q "^# axles_2: $TMP/one.csv (1 axles, 1 vehicles)" "$OUT"; }
+check "axles = two.csv, one.csv: the file's number as the column, the files in the metadata" _c
+run sweep --param v --values 10 --axles "$TMP/two.csv"
+_c() { [ "$(body "$TMP/ax.csv" | sed -n 4p | cut -d, -f3- | rev | cut -d, -f4- | rev)" = "$(body "$OUT" | tail -n 1 | cut -d, -f2- | rev | cut -d, -f4- | rev)" ]; }
+check "the scenario of axles 1 at 10 m/s equals --axles two.csv run alone" _c
+usage_error "road.plan:2: profile_seed: needs --profile iso:C" sweep --scenarios "$TMP/road.plan"
+usage_error "--axles: not with --scenarios" sweep --scenarios "$TMP/ax.plan" --axles "$TMP/one.csv"
+printf 'offset_m,load_N\n0,-5\n' >"$TMP/neg.csv"
+printf 'axles = %s\n' "$TMP/neg.csv" >"$TMP/neg.plan"
+usage_error "neg.csv:2:" sweep --scenarios "$TMP/neg.plan"
+
 # ---- a failing scenario is recorded, the run goes on ----
 run sweep --param v --values 8,9 --signal bridge@0 --envelope -o "$TMP/fail.csv"
 _c() { [ "$RC" -eq 1 ] && [ "$(rows "$TMP/fail.csv")" -eq 2 ] && [ "$(col status "$TMP/fail.csv" | sort -u)" != 0 ] &&

@@ -101,7 +101,9 @@ usage_error "--profile" response --profile iso:C,nmin=2,nmax=1
 usage_error "--profile" response --profile iso:C,harmonics=0
 usage_error "--profile" response --profile iso:C,harmonics=30000
 usage_error "--signal" identify --axles "$TMP/train.csv" --signal vehicle9
-usage_error "--profile" sweep --profile iso:A --param v --values 1,2
+run sweep --profile iso:A --param v --values 8,9
+_c() { [ "$RC" -eq 0 ] && [ "$(rows "$OUT")" -eq 2 ] && grep -q "^# profile" "$OUT"; }
+check "vbi sweep takes a road (and axle sets): its rows, the road in the metadata" _c
 usage_error "--axles" terms --axles "$TMP/forces.csv"
 run response --axles "$TMP/unsorted.csv" -o "$TMP/never.csv"
 check "refused: no output file" [ ! -e "$TMP/never.csv" ]
