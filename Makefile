@@ -24,6 +24,7 @@ MPI     ?=
 MPICC   ?= mpicc
 PREFIX  ?= /usr/local
 CC      ?= cc
+CXX     ?= c++
 PKGS    := gsl fftw3
 
 CFLAGS_BASE := -std=c11 -Wall -Wextra -O2 -D_DEFAULT_SOURCE -Iinclude -MMD -MP
@@ -39,7 +40,8 @@ PKG_CFLAGS = $(shell pkg-config --cflags $(PKGS) hdf5)
 CLI_LIBS   = $(shell pkg-config --libs hdf5)
 PKG_LIBS   = $(shell pkg-config --libs $(PKGS))
 ALL_CFLAGS = $(CFLAGS_BASE) -fopenmp $(PKG_CFLAGS) $(CFLAGS)
-ALL_LIBS   = $(PKG_LIBS) -lm -fopenmp $(LDSAN)
+ALL_LIBS   = $(PKG_LIBS) -ldouble-conversion -lstdc++ -lm -fopenmp $(LDSAN)
+ALL_CXXFLAGS = $(filter-out -std=c11,$(CFLAGS_BASE)) -std=c++17 -fno-exceptions -fno-rtti $(CXXFLAGS)
 
 # Library modules, lowest layer first (docs/architecture.md).
 TEST_SUB := $(wildcard src/*/test_*.c)
@@ -51,8 +53,10 @@ TEST_MOD := $(foreach m,$(MODULES),$(if $(wildcard src/$(m)/test.c),$(m)))
 TEST_SUB_NAME = $(patsubst test_%,%,$(basename $(notdir $(1))))
 TEST_EXTRA := $(filter-out tests/harness.c,$(wildcard tests/*.c))
 
-LIB_OBJ  := $(LIB_SRC:%.c=$(BUILD)/obj/%.o)
-PIC_OBJ  := $(LIB_SRC:%.c=$(BUILD)/pic/%.o)
+# C++ only where a C++ library is the component: the double-conversion shim.
+LIB_CXX  := $(foreach m,$(MODULES),$(wildcard src/$(m)/*.cc))
+LIB_OBJ  := $(LIB_SRC:%.c=$(BUILD)/obj/%.o) $(LIB_CXX:%.cc=$(BUILD)/obj/%.o)
+PIC_OBJ  := $(LIB_SRC:%.c=$(BUILD)/pic/%.o) $(LIB_CXX:%.cc=$(BUILD)/pic/%.o)
 CLI_OBJ  := $(CLI_SRC:%.c=$(BUILD)/obj/%.o)
 HARNESS  := $(BUILD)/obj/tests/harness.o
 TEST_BIN := $(TEST_MOD:%=$(BUILD)/test-%) $(foreach f,$(TEST_SUB),$(BUILD)/test-$(call TEST_SUB_NAME,$(f))) $(BUILD)/test-cli $(TEST_EXTRA:tests/%.c=$(BUILD)/test-%)
@@ -65,6 +69,14 @@ all: $(BUILD)/vbi $(BUILD)/libvbi.a $(BUILD)/libvbi.so $(BUILD)/vbi.1
 $(BUILD)/obj/%.o: %.c
 	@mkdir -p $(dir $@)
 	$(CC) $(ALL_CFLAGS) -c $< -o $@
+
+$(BUILD)/obj/%.o: %.cc
+	@mkdir -p $(dir $@)
+	$(CXX) $(ALL_CXXFLAGS) -c $< -o $@
+
+$(BUILD)/pic/%.o: %.cc
+	@mkdir -p $(dir $@)
+	$(CXX) $(ALL_CXXFLAGS) -fPIC -c $< -o $@
 
 # The shared library's objects: position independent.
 $(BUILD)/pic/%.o: %.c
@@ -179,15 +191,19 @@ FUZZ_CFLAGS := -std=c11 -g -O1 -D_DEFAULT_SOURCE -Iinclude -Wall -Wextra -Wno-un
   -fsanitize=address,undefined -fno-sanitize-recover=undefined $(PKG_CFLAGS)
 # header dependencies, as the main build's: a changed struct rebuilds its users
 -include $(shell find $(FUZZ_DIR)/obj -name '*.d' 2>/dev/null)
-FUZZ_LIB_OBJ := $(LIB_SRC:%.c=$(FUZZ_DIR)/obj/%.o) $(CLI_SRC:%.c=$(FUZZ_DIR)/obj/%.o)
+FUZZ_LIB_OBJ := $(LIB_SRC:%.c=$(FUZZ_DIR)/obj/%.o) $(LIB_CXX:%.cc=$(FUZZ_DIR)/obj/%.o) $(CLI_SRC:%.c=$(FUZZ_DIR)/obj/%.o)
 FUZZ_TARGETS := $(patsubst tests/fuzz/%.c,$(FUZZ_DIR)/%,$(wildcard tests/fuzz/*.c))
 
 $(FUZZ_DIR)/obj/%.o: %.c
 	@mkdir -p $(dir $@)
 	clang $(FUZZ_CFLAGS) -fsanitize=fuzzer-no-link -MMD -MP -c $< -o $@
 
+$(FUZZ_DIR)/obj/%.o: %.cc
+	@mkdir -p $(dir $@)
+	clang++ $(filter-out -std=c11,$(FUZZ_CFLAGS)) -std=c++17 -fno-exceptions -fsanitize=fuzzer-no-link -MMD -MP -c $< -o $@
+
 $(FUZZ_DIR)/%: tests/fuzz/%.c $(FUZZ_LIB_OBJ)
-	clang $(FUZZ_CFLAGS) -fsanitize=fuzzer -o $@ $^ $(PKG_LIBS) $(CLI_LIBS) -lm
+	clang $(FUZZ_CFLAGS) -fsanitize=fuzzer -o $@ $^ $(PKG_LIBS) $(CLI_LIBS) -ldouble-conversion -lstdc++ -lm
 
 fuzz: deps
 	@$(MAKE) --no-print-directory $(FUZZ_TARGETS)

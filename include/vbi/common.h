@@ -127,7 +127,10 @@ const char *vbi_bc_describe(vbi_bc bc);
 int vbi_parse_double(const char *s, double *out);
 /* [-]digits within int: VBI_EFORMAT or VBI_ERANGE as above. */
 int vbi_parse_int(const char *s, int *out);
-/* The shortest %g form of x that reads back as x ("0.45", "1e-05"). */
+/* The shortest decimal that reads back as x, bit for bit ("0.45", "1e-5",
+ * "-0", "5e-324", "1.7976931348623157e+308"; "inf", "-inf", "nan"), by
+ * Google's double-conversion: plain from 1e-4 up to 1e17, else with an
+ * exponent, as %g would.  size >= 32; VBI_EINVAL for a smaller buffer. */
 int vbi_format_shortest(double x, char *buf, size_t size);
 
 /* ---- sampling ----

@@ -33,9 +33,9 @@ void cli_escape(const char *s, char *out, size_t size) {
 
 static void line(const char *cmd, const char *fmt, va_list ap) {
   char msg[1200], esc[1200];
-  vsnprintf(msg, sizeof msg, fmt, ap);
+  cli_vsnprintf(msg, sizeof msg, fmt, ap);
   cli_escape(msg, esc, sizeof esc);
-  fprintf(stderr, "vbi%s%s: %s\n", *cmd ? " " : "", cmd, esc);
+  cli_fprintf(stderr, "vbi%s%s: %s\n", *cmd ? " " : "", cmd, esc);
 }
 
 int cli_error(const char *cmd, const char *fmt, ...) {
@@ -71,7 +71,7 @@ int cli_status(const char *cmd, int st, const char *what) {
 }
 
 void cli_enum_list(FILE *f, const vbi_enum *e) {
-  for (int i = 0; i < e->count; i++) fprintf(f, "  %-16s %s\n", e->items[i].name, e->items[i].help);
+  for (int i = 0; i < e->count; i++) cli_fprintf(f, "  %-16s %s\n", e->items[i].name, e->items[i].help);
 }
 
 /* Paragraphs of a description, as help shows them. */
@@ -81,7 +81,7 @@ static void paragraphs(FILE *f, const char *text) {
 }
 
 void cli_command_help(FILE *f, const cli_command *c) {
-  fprintf(f, "Usage: vbi %s %s\n\n", c->name, c->usage);
+  cli_fprintf(f, "Usage: vbi %s %s\n\n", c->name, c->usage);
   if (c->description) {
     paragraphs(f, c->description);
     if (c->more) c->more(f);
@@ -89,9 +89,9 @@ void cli_command_help(FILE *f, const cli_command *c) {
   }
   if (c->sub) {
     fputs("Subcommands (vbi ", f);
-    fprintf(f, "%s SUBCOMMAND --help for their options):\n", c->name);
+    cli_fprintf(f, "%s SUBCOMMAND --help for their options):\n", c->name);
     for (const cli_command *const *s = c->sub; *s; s++)
-      fprintf(f, "  %-10s %s\n", strrchr((*s)->name, ' ') + 1, (*s)->summary);
+      cli_fprintf(f, "  %-10s %s\n", strrchr((*s)->name, ' ') + 1, (*s)->summary);
     return;
   }
   void *args = calloc(1, c->args_size ? c->args_size : 1);

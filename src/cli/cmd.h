@@ -6,9 +6,11 @@
 #define VBI_CLI_CMD_H
 
 #include <stddef.h>
+#include <stdarg.h>
 #include <stdio.h>
 
 #include "opt.h"
+#include "print.h"
 
 typedef struct cli_command cli_command;
 struct cli_command {
@@ -54,6 +56,7 @@ void cli_man(FILE *f);
  * (a value with a newline cannot forge another line).  cli_error returns
  * CLI_USAGE, cli_fail CLI_FAIL. */
 int cli_error(const char *cmd, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+
 int cli_fail(const char *cmd, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 /* A library message naming fields ("bridge.L: ..."), printed with the
  * options of c that fill them; CLI_USAGE. */

@@ -89,7 +89,7 @@ static void cleanup(void *va) { cli_model_free(&((args_t *)va)->m); }
 static int load_case(const cli_command *c, args_t *a) {
   char *argv[64], err[300], *save = NULL;
   int argc = 0;
-  snprintf(a->argbuf, sizeof a->argbuf, "%s", a->cs->args);
+  cli_snprintf(a->argbuf, sizeof a->argbuf, "%s", a->cs->args);
   for (char *t = strtok_r(a->argbuf, " ", &save); t && argc < 64; t = strtok_r(NULL, " ", &save)) argv[argc++] = t;
   if (cli_parse(cli_model_options, &a->m, argc, argv, err, sizeof err))
     return cli_fail(c->name, "case %s: %s", a->cs->name, err); /* the table's own fault */
@@ -105,7 +105,7 @@ static int check(const cli_command *c, void *va) {
   return load_case(c, a);
 }
 
-static void row(FILE *f, const char *name, double v) { fprintf(f, "%s,%.17g\n", name, v); }
+static void row(FILE *f, const char *name, double v) { cli_fprintf(f, "%s,%.17g\n", name, v); }
 
 /* max, its time, min, its time of each signal */
 static int peaks_rows(const cli_command *c, const args_t *a, FILE *f) {
@@ -123,10 +123,10 @@ static int peaks_rows(const cli_command *c, const args_t *a, FILE *f) {
     char nm[48], q[80];
     vbi_study_signal_name(&sig[i], nm, sizeof nm);
     const char *u = sig[i].quantity == VBI_QUANTITY_Y ? "m" : "m_s2";
-    snprintf(q, sizeof q, "max_%s_%s", nm, u), row(f, q, pk[i].max);
-    snprintf(q, sizeof q, "t_max_%s_s", nm), row(f, q, pk[i].t_max);
-    snprintf(q, sizeof q, "min_%s_%s", nm, u), row(f, q, pk[i].min);
-    snprintf(q, sizeof q, "t_min_%s_s", nm), row(f, q, pk[i].t_min);
+    cli_snprintf(q, sizeof q, "max_%s_%s", nm, u), row(f, q, pk[i].max);
+    cli_snprintf(q, sizeof q, "t_max_%s_s", nm), row(f, q, pk[i].t_max);
+    cli_snprintf(q, sizeof q, "min_%s_%s", nm, u), row(f, q, pk[i].min);
+    cli_snprintf(q, sizeof q, "t_min_%s_s", nm), row(f, q, pk[i].t_min);
   }
   return CLI_OK;
 }
@@ -155,17 +155,17 @@ static int coupled_rows(const cli_command *c, const args_t *a, FILE *f) {
   vbi_study_signal b = {VBI_SIGNAL_BRIDGE, a->cs->at, VBI_QUANTITY_Y, 0, 0};
   vbi_study_signal_name(&b, nm, sizeof nm);
   const char *at = strchr(nm, '@'); /* "@0.5" */
-  snprintf(q[0], sizeof q[0], "yv_m");
-  snprintf(q[1], sizeof q[1], "av_m_s2");
-  snprintf(q[2], sizeof q[2], "yb%s_m", at);
-  snprintf(q[3], sizeof q[3], "ab%s_m_s2", at);
+  cli_snprintf(q[0], sizeof q[0], "yv_m");
+  cli_snprintf(q[1], sizeof q[1], "av_m_s2");
+  cli_snprintf(q[2], sizeof q[2], "yb%s_m", at);
+  cli_snprintf(q[3], sizeof q[3], "ab%s_m_s2", at);
   for (int k = 0; k < 4; k++) {
     const double *x = buf + (size_t)k * n;
     double mx = -INFINITY, mn = INFINITY;
     for (size_t i = 0; i < n; i++) mx = fmax(mx, x[i]), mn = fmin(mn, x[i]);
     char name[80];
-    snprintf(name, sizeof name, "max_%s", q[k]), row(f, name, mx);
-    snprintf(name, sizeof name, "min_%s", q[k]), row(f, name, mn);
+    cli_snprintf(name, sizeof name, "max_%s", q[k]), row(f, name, mx);
+    cli_snprintf(name, sizeof name, "min_%s", q[k]), row(f, name, mn);
   }
   free(buf);
   return CLI_OK;
@@ -181,8 +181,8 @@ static int daf_rows(const cli_command *c, const args_t *a, FILE *f) {
     int st = vbi_study_daf(&a->m.p, a->cs->at, alphas[i], &r);
     if (st) return cli_status(c->name, st, "the DAF");
     char q[64];
-    snprintf(q, sizeof q, "daf_alpha_%g", alphas[i]), row(f, q, r.daf);
-    snprintf(q, sizeof q, "daf_one_mode_alpha_%g", alphas[i]), row(f, q, r.daf_one_mode);
+    cli_snprintf(q, sizeof q, "daf_alpha_%g", alphas[i]), row(f, q, r.daf);
+    cli_snprintf(q, sizeof q, "daf_one_mode_alpha_%g", alphas[i]), row(f, q, r.daf_one_mode);
   }
   return CLI_OK;
 }
@@ -203,12 +203,12 @@ static int envelope_rows(const cli_command *c, const args_t *a, FILE *f) {
 /* The command that prints the case's history, for vbi compare. */
 static void history(FILE *f, const cat_case *cs) {
   if (cs->what == CASE_DAF) {
-    fprintf(f, "# history: vbi daf %s --at %g --alpha ", cs->args, cs->at);
-    for (size_t i = 0; i < ALPHAS; i++) fprintf(f, "%s%g", i ? "," : "", alphas[i]);
+    cli_fprintf(f, "# history: vbi daf %s --at %g --alpha ", cs->args, cs->at);
+    for (size_t i = 0; i < ALPHAS; i++) cli_fprintf(f, "%s%g", i ? "," : "", alphas[i]);
     fputc('\n', f);
     return;
   }
-  fprintf(f, "# history: vbi %s%s%s --at %g --after %g --dt %s\n", cs->what == CASE_COUPLED ? "coupled" : "response",
+  cli_fprintf(f, "# history: vbi %s%s%s --at %g --after %g --dt %s\n", cs->what == CASE_COUPLED ? "coupled" : "response",
           *cs->args ? " " : "", cs->args, cs->at, cs->after, cs->what == CASE_COUPLED ? "1e-4" : "1e-3");
 }
 
@@ -220,13 +220,13 @@ static int run(const cli_command *c, void *va) {
   FILE *f = open_memstream(&buf, &len); /* computed first: nothing written if a case fails */
   if (!f) return cli_fail(c->name, "out of memory");
   int rc = CLI_OK;
-  fprintf(f, "# vbi %s catalogue, version %d\n", VBI_VERSION, CATALOGUE_VERSION);
+  cli_fprintf(f, "# vbi %s catalogue, version %d\n", VBI_VERSION, CATALOGUE_VERSION);
   if (!a->cs) {
     fputs("case,kind,source\n", f);
-    for (int i = 0; i < NCASES; i++) fprintf(f, "%s,%s,\"%s\"\n", cases[i].name, cases[i].kind, cases[i].source);
+    for (int i = 0; i < NCASES; i++) cli_fprintf(f, "%s,%s,\"%s\"\n", cases[i].name, cases[i].kind, cases[i].source);
   } else {
     const cat_case *cs = a->cs;
-    fprintf(f, "# case: %s\n# kind: %s\n# source: %s\n# options: %s\n", cs->name, cs->kind, cs->source,
+    cli_fprintf(f, "# case: %s\n# kind: %s\n# source: %s\n# options: %s\n", cs->name, cs->kind, cs->source,
             *cs->args ? cs->args : "(the defaults)");
     history(f, cs);
     cli_model_meta(f, &a->m, cs->what != CASE_DAF);

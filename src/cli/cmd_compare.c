@@ -61,7 +61,7 @@ static int check(const cli_command *c, void *va) {
 
 static void row(FILE *f, const char *metric, double v, const char *unit) {
   char b[32];
-  fprintf(f, "%s,%s,%s\n", metric, cli_num(b, sizeof b, v), unit);
+  cli_fprintf(f, "%s,%s,%s\n", metric, cli_num(b, sizeof b, v), unit);
 }
 
 static int run(const cli_command *c, void *va) {
@@ -90,10 +90,10 @@ static int run(const cli_command *c, void *va) {
     return CLI_FAIL;
   }
   const char *unit = a->sig.quantity == VBI_QUANTITY_Y ? "m" : (a->sig.quantity == VBI_QUANTITY_V ? "m/s" : "m/s^2");
-  fprintf(o.f, "# vbi %s compare: %s column '%s' against the exact %s\n", VBI_VERSION, a->input, ser.column,
+  cli_fprintf(o.f, "# vbi %s compare: %s column '%s' against the exact %s\n", VBI_VERSION, a->input, ser.column,
           a->signal);
   cli_model_meta(o.f, &a->m, 1);
-  fprintf(o.f, "# samples: %zu\n# sampling: %s\n", ser.n, r.uniform ? "uniform" : "non-uniform (no frequency comparison)");
+  cli_fprintf(o.f, "# samples: %zu\n# sampling: %s\n", ser.n, r.uniform ? "uniform" : "non-uniform (no frequency comparison)");
   fputs("metric,value,unit\n", o.f);
   row(o.f, "samples", (double)r.samples, "");
   row(o.f, "max_abs_error", r.max_abs_error, unit);
@@ -108,14 +108,14 @@ static int run(const cli_command *c, void *va) {
   for (int k = 0; r.uniform && k < r.K; k++) {
     char name[48];
     const vbi_id_result *fe = &r.exact[k], *fx = &r.input[k];
-    snprintf(name, sizeof name, "f_exact_%d", k + 1);
+    cli_snprintf(name, sizeof name, "f_exact_%d", k + 1);
     row(o.f, name, fe->found ? fe->f_id : NAN, "Hz");
-    snprintf(name, sizeof name, "f_input_%d", k + 1);
+    cli_snprintf(name, sizeof name, "f_input_%d", k + 1);
     row(o.f, name, fx->found ? fx->f_id : NAN, "Hz");
-    snprintf(name, sizeof name, "f_diff_%d", k + 1);
+    cli_snprintf(name, sizeof name, "f_diff_%d", k + 1);
     row(o.f, name, fe->found && fx->found ? 100 * (fx->f_id - fe->f_id) / fe->f_id : NAN, "%");
   }
-  if (a->seen_tol) fprintf(o.f, "tol,%.17g,\nwithin_tol,%d,\n", a->tol, r.max_rel_error <= a->tol);
+  if (a->seen_tol) cli_fprintf(o.f, "tol,%.17g,\nwithin_tol,%d,\n", a->tol, r.max_rel_error <= a->tol);
   vbi_io_series_free(&ser);
   int rc = cli_out_close(c->name, &o, 1);
   if (rc) return rc;

@@ -81,13 +81,13 @@ static int run_abacus(const cli_command *c, args_t *a) {
   cli_out o;
   int rc = cli_out_open(c->name, a->out, &o);
   if (rc) return rc;
-  fprintf(o.f, "# vbi %s daf --abacus: seed 002's design abacus (mode 1, on the span)\n", VBI_VERSION);
+  cli_fprintf(o.f, "# vbi %s daf --abacus: seed 002's design abacus (mode 1, on the span)\n", VBI_VERSION);
   fputs("# the DAF over the exact static maximum (the one-mode static is pi^4/96 = 1.0147 times smaller)\n", o.f);
-  fprintf(o.f, "# at: %.17g (fraction of L)\n", a->at);
+  cli_fprintf(o.f, "# at: %.17g (fraction of L)\n", a->at);
   fputs("v_over_L_1_s,max_daf,c_1_s,alpha\n", o.f);
   for (int i = 0; i < NV; i++) {
     double vl = (20.0 + i) / 100;
-    fprintf(o.f, "%.17g,%.17g,%.17g,%.17g\n", vl, best[i], at_c[i], vl / (M_PI * at_c[i]));
+    cli_fprintf(o.f, "%.17g,%.17g,%.17g,%.17g\n", vl, best[i], at_c[i], vl / (M_PI * at_c[i]));
   }
   return cli_out_close(c->name, &o, 1);
 }
@@ -106,19 +106,19 @@ static int run(const cli_command *c, void *va) {
   if (!r) rc = cli_fail(c->name, "out of memory");
   else if (st) {
     char what[64];
-    snprintf(what, sizeof what, "the DAF at alpha %.6g", a->alphas[bad]);
+    cli_snprintf(what, sizeof what, "the DAF at alpha %.6g", a->alphas[bad]);
     rc = cli_status(c->name, st, what);
   }
   cli_out o;
   if (!rc) rc = cli_out_open(c->name, a->out, &o);
   if (!rc) {
-    fprintf(o.f, "# vbi %s daf: one moving force, exact in time, over the static maximum at the point\n", VBI_VERSION);
+    cli_fprintf(o.f, "# vbi %s daf: one moving force, exact in time, over the static maximum at the point\n", VBI_VERSION);
     cli_model_meta(o.f, &a->m, 0);
-    fprintf(o.f, "# at: %.17g (fraction of L)\n# static_yb_m_per_N: %.17g\n", a->at, r[0].static_yb);
+    cli_fprintf(o.f, "# at: %.17g (fraction of L)\n# static_yb_m_per_N: %.17g\n", a->at, r[0].static_yb);
     fputs("# daf_span: while the force is on the span; daf_free: one fundamental period after it leaves\n", o.f);
     fputs("alpha,daf_span,daf_free,daf,daf_one_mode\n", o.f);
     for (size_t i = 0; i < a->n; i++)
-      fprintf(o.f, "%.17g,%.17g,%.17g,%.17g,%.17g\n", r[i].alpha, r[i].daf_span, r[i].daf_free, r[i].daf,
+      cli_fprintf(o.f, "%.17g,%.17g,%.17g,%.17g,%.17g\n", r[i].alpha, r[i].daf_span, r[i].daf_free, r[i].daf,
               r[i].daf_one_mode);
     rc = cli_out_close(c->name, &o, 1);
   }

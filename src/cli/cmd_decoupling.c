@@ -55,14 +55,14 @@ static int run(const cli_command *c, void *va) {
   if (st) return cli_status(c->name, st, "the decoupling report");
   cli_out o;
   if (cli_out_open(c->name, a->out, &o)) return CLI_FAIL;
-  fprintf(o.f, "# vbi %s decoupling report: exact decoupled vs coupled (rk8pd, tol %.3g)\n", VBI_VERSION, a->tol);
+  cli_fprintf(o.f, "# vbi %s decoupling report: exact decoupled vs coupled (rk8pd, tol %.3g)\n", VBI_VERSION, a->tol);
   cli_model_meta(o.f, &a->m, 1);
-  fprintf(o.f, "# sensor: %.17g\n# samples: %zu\n# dt_s: %.17g\n", vbi_study_sensor(&a->m.p, &a->cfg), n,
+  cli_fprintf(o.f, "# sensor: %.17g\n# samples: %zu\n# dt_s: %.17g\n", vbi_study_sensor(&a->m.p, &a->cfg), n,
           a->cfg.dt);
   fputs("d_yv,d_av,d_yb,d_ab,df_bridge_pct,df_vehicle_pct,lost_bridge,lost_vehicle,"
         "max_av_decoupled_m_s2,max_av_coupled_m_s2,decoupling_av_over_g\n", o.f);
   char x[32], y[32];
-  fprintf(o.f, "%.17g,%.17g,%.17g,%.17g,%s,%s,%d,%d,%.17g,%.17g,%.17g\n", r.d_yv, r.d_av, r.d_yb, r.d_ab,
+  cli_fprintf(o.f, "%.17g,%.17g,%.17g,%.17g,%s,%s,%d,%d,%.17g,%.17g,%.17g\n", r.d_yv, r.d_av, r.d_yb, r.d_ab,
           cli_num(x, 32, r.df_bridge_pct), cli_num(y, 32, r.df_vehicle_pct), r.lost_bridge, r.lost_vehicle,
           r.decoupled.max_av, r.coupled.max_av, r.decoupled.max_av_over_g);
   return cli_out_close(c->name, &o, 1);

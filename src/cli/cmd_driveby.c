@@ -104,7 +104,7 @@ static int item(const char **s, char *buf, size_t size) {
   if (!**s) return 0;
   const char *e = strchr(*s, ',');
   size_t n = e ? (size_t)(e - *s) : strlen(*s);
-  snprintf(buf, size, "%.*s", (int)(n < size ? n : size - 1), *s);
+  cli_snprintf(buf, size, "%.*s", (int)(n < size ? n : size - 1), *s);
   *s += n + (e ? 1 : 0);
   return 1;
 }
@@ -228,27 +228,27 @@ static int run(const cli_command *c, void *va) {
   if (!rc) rc = cli_out_open(c->name, a->out, &o) ? CLI_FAIL : CLI_OK;
   if (!rc) {
     const vbi_analytic_params *p = &a->m.p;
-    fprintf(o.f, "# vbi %s driveby: seed 003's study, exact records of each case\n", VBI_VERSION);
-    fprintf(o.f, "# bc: %s\n# L_m: %.17g\n# EI_N_m2: %.17g\n# mbar_kg_m: %.17g\n# damping: %s\n# xi_b: %.17g\n# modes: %d\n",
+    cli_fprintf(o.f, "# vbi %s driveby: seed 003's study, exact records of each case\n", VBI_VERSION);
+    cli_fprintf(o.f, "# bc: %s\n# L_m: %.17g\n# EI_N_m2: %.17g\n# mbar_kg_m: %.17g\n# damping: %s\n# xi_b: %.17g\n# modes: %d\n",
             vbi_bc_name(p->bc), p->bridge.L, p->bridge.EI, p->bridge.mbar, vbi_damping_name(p->bridge.damping),
             p->bridge.xi_b, p->modes);
-    fprintf(o.f, "# contact_velocity: %s\n# dt_s: %.17g\n# road: ISO 8608, seed %d, %.17g..%.17g cycles/m, %d harmonics, "
+    cli_fprintf(o.f, "# contact_velocity: %s\n# dt_s: %.17g\n# road: ISO 8608, seed %d, %.17g..%.17g cycles/m, %d harmonics, "
                  "one road scaled per class; the vehicle starts at rest %.17g m before the bridge\n",
             vbi_contact_name(p->contact), a->dt, a->seed, a->nmin, a->nmax, a->harmonics, a->approach);
     if (a->noise.seen)
-      fprintf(o.f, "# noise: white Gaussian at snr_db %.17g on every signal read, each case's generators seeded from "
+      cli_fprintf(o.f, "# noise: white Gaussian at snr_db %.17g on every signal read, each case's generators seeded from "
                    "seed %d and the case (splitmix64), + 0 (vehicle), 1 (contact point), 2 (dP) (GSL mt19937)\n",
               a->noise.db, a->noise.seed);
     if (a->sequence > 1)
-      fprintf(o.f, "# sequence: %d vehicles %.17g m apart, the last read\n", a->sequence, a->spacing);
-    fprintf(o.f, "# recovered: |err_pct| < %.17g (ssi-residual: a stable mode); redundant: the reading's modes that "
+      cli_fprintf(o.f, "# sequence: %d vehicles %.17g m apart, the last read\n", a->sequence, a->spacing);
+    cli_fprintf(o.f, "# recovered: |err_pct| < %.17g (ssi-residual: a stable mode); redundant: the reading's modes that "
                  "are no bridge mode's (ssi-residual only)\n",
             a->tol);
     fputs("# fft-vehicle: FFT of run 1's vehicle acceleration; fft-contact: of its contact acceleration back-"
           "calculated from the vehicle; ssi-residual: SSI-COV of dP = P(v1) - P(v2) at x = i v2 dt, on run 2's clock\n",
           o.f);
     if (a->cfg.st_window > 0)
-      fprintf(o.f, "# st_ssi: windows of %.17g s every %.17g s; a mode recovered in at least half of them, at their "
+      cli_fprintf(o.f, "# st_ssi: windows of %.17g s every %.17g s; a mode recovered in at least half of them, at their "
                    "median\n",
               a->cfg.st_window, a->cfg.st_step);
     fputs("rrc,vehicle,m_kg,k_N_m,c_N_s_m,v1_m_s,v2_m_s,alpha,method,mode,f_damped_hz,f_id_hz,err_pct,recovered,"
@@ -257,11 +257,11 @@ static int run(const cli_command *c, void *va) {
     for (size_t i = 0; i < ncase; i++) {
       const case_t *k = &cs[i];
       char vn[8];
-      snprintf(vn, sizeof vn, "%d", a->veh[k->iv]);
+      cli_snprintf(vn, sizeof vn, "%d", a->veh[k->iv]);
       for (size_t r = 0; r < 3 * K; r++) {
         const vbi_driveby_row *w = &rows[i * 3 * K + r];
         char c1[32], c2[32];
-        fprintf(o.f, "%s,%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%s,%d,%.17g,%s,%s,%d,%d\n",
+        cli_fprintf(o.f, "%s,%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%s,%d,%.17g,%s,%s,%d,%d\n",
                 a->rrc[k->ic] ? (char[2]){a->rrc[k->ic], 0} : "smooth", a->veh[k->iv] ? vn : "model", k->p.mv,
                 k->in.kv, k->in.cv, k->v1, k->v2, k->alpha, vbi_driveby_method_name(w->method), w->mode, w->f_damped, cli_num(c1, 32, w->f_id),
                 cli_num(c2, 32, w->err_pct), w->recovered, w->redundant);

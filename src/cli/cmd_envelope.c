@@ -36,7 +36,7 @@ static int run(const cli_command *c, void *va) {
   if (!rc) {
     int k = 0;
     if (!e->m.axles.train || vbi_train_hslm_parse(e->m.axles.train, &k)) k = 0;
-    fprintf(o.f, "# vbi %s envelope: exact extrema per speed (closed form, peaks by GSL Brent)\n", VBI_VERSION);
+    cli_fprintf(o.f, "# vbi %s envelope: exact extrema per speed (closed form, peaks by GSL Brent)\n", VBI_VERSION);
     cli_model_meta(o.f, &e->m, 1);
     cli_envelope_meta(o.f, e, k);
     cli_nd_meta(o.f, &nd);
@@ -52,9 +52,9 @@ static int run(const cli_command *c, void *va) {
       const vbi_study_envelope_row *r = &rows[i];
       /* one speed column when dimensionless (S_v), m/s and km/h otherwise;
        * the divisors are 1 then */
-      if (nd.on) fprintf(o.f, "%.17g", r->v / nd.speed);
-      else fprintf(o.f, "%.17g,%.17g", r->v, cli_envelope_kmh(e, i));
-      fprintf(o.f, ",%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%d\n", r->max_yb / nd.x,
+      if (nd.on) cli_fprintf(o.f, "%.17g", r->v / nd.speed);
+      else cli_fprintf(o.f, "%.17g,%.17g", r->v, cli_envelope_kmh(e, i));
+      cli_fprintf(o.f, ",%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%d\n", r->max_yb / nd.x,
               r->max_ab / nd.a, r->static_yb / nd.x, r->daf, r->t_yb / nd.t, r->x_yb / nd.x, r->t_ab / nd.t,
               r->x_ab / nd.x, r->x_static / nd.x, r->max_ab > 3.5, r->max_ab > 5.0);
     }

@@ -226,10 +226,10 @@ static int run_convergence(const cli_command *c, args_t *a) {
     }
   cli_out o;
   if (cli_out_open(c->name, a->out, &o)) return CLI_FAIL;
-  fprintf(o.f, "# vbi %s fe --convergence: the decoupled FE against the exact closed form (%d modes)\n", VBI_VERSION,
+  cli_fprintf(o.f, "# vbi %s fe --convergence: the decoupled FE against the exact closed form (%d modes)\n", VBI_VERSION,
           a->m.p.modes);
   cli_model_meta(o.f, &a->m, 1);
-  fprintf(o.f, "# at: %.17g\n# err: max |fe - exact| / max |exact| over the crossing of the deck at --at (yb, ab) "
+  cli_fprintf(o.f, "# at: %.17g\n# err: max |fe - exact| / max |exact| over the crossing of the deck at --at (yb, ab) "
                "and the vehicle (yv, av)\n",
           a->at.v[0]);
   fputs("# rows: dt, dt/2, dt/4 at 8N elements, then N, 2N, 4N elements at dt/16\n", o.f);
@@ -237,12 +237,12 @@ static int run_convergence(const cli_command *c, args_t *a) {
   for (int r = 0; r < 2; r++)
     for (int i = 0; i < 3; i++) {
       int ne = r ? a->elements * mult[i] : a->elements * 8;
-      fprintf(o.f, "%d,%.17g,%.17g,%.17g,%.17g,%.17g\n", ne, r ? a->dt / 16 : a->dt / mult[i], err[r][i][0],
+      cli_fprintf(o.f, "%d,%.17g,%.17g,%.17g,%.17g,%.17g\n", ne, r ? a->dt / 16 : a->dt / mult[i], err[r][i][0],
               err[r][i][1], err[r][i][2], err[r][i][3]);
     }
   char b[4][32];
   for (int r = 0; r < 2; r++)
-    fprintf(o.f, "# order_%s: yb %s, ab %s, yv %s, av %s (fitted, log err on log %s)\n", r ? "h" : "dt",
+    cli_fprintf(o.f, "# order_%s: yb %s, ab %s, yv %s, av %s (fitted, log err on log %s)\n", r ? "h" : "dt",
             cli_num(b[0], 32, ord[r][0]), cli_num(b[1], 32, ord[r][1]), cli_num(b[2], 32, ord[r][2]),
             cli_num(b[3], 32, ord[r][3]), r ? "h" : "dt");
   return cli_out_close(c->name, &o, 1);
@@ -306,63 +306,63 @@ static int run(const cli_command *c, void *va) {
     goto done;
   }
   FILE *f = out.f;
-  fprintf(f, "# vbi %s fe: finite elements (Hermite beams, consistent mass), Newmark beta %.17g gamma %.17g, %s, %s "
+  cli_fprintf(f, "# vbi %s fe: finite elements (Hermite beams, consistent mass), Newmark beta %.17g gamma %.17g, %s, %s "
              "contact\n",
           VBI_VERSION, a->beta, a->gamma, a->decoupled ? "decoupled (static axle loads)" : "coupled (contact forces)",
           vbi_fe_contact_name(o.contact));
   if (car)
-    fprintf(f, "# car: %d of seed 004's 10-DOF cars %.17g m apart: Mv %.17g Iv %.17g ms %.17g Is %.17g mw %.17g k1 %.17g "
+    cli_fprintf(f, "# car: %d of seed 004's 10-DOF cars %.17g m apart: Mv %.17g Iv %.17g ms %.17g Is %.17g mw %.17g k1 %.17g "
                "c1 %.17g k2 %.17g c2 %.17g lv %.17g lw %.17g\n",
             a->cars, a->car_spacing, a->carp.Mv, a->carp.Iv, a->carp.ms, a->carp.Is, a->carp.mw, a->carp.k1, a->carp.c1,
             a->carp.k2, a->carp.c2, a->carp.lv, a->carp.lw);
   else
     cli_model_meta(f, &a->m, 1);
   if (car) /* the model's bridge and road (its vehicle is not used) */
-    fprintf(f, "# bc: %s\n# L_m: %.17g\n# EI_N_m2: %.17g\n# mbar_kg_m: %.17g\n# v_m_s: %.17g\n", vbi_bc_name(p->bc),
+    cli_fprintf(f, "# bc: %s\n# L_m: %.17g\n# EI_N_m2: %.17g\n# mbar_kg_m: %.17g\n# v_m_s: %.17g\n", vbi_bc_name(p->bc),
             p->bridge.L, p->bridge.EI, p->bridge.mbar, p->v);
-  if (o.contact == VBI_FE_LINEAR) fprintf(f, "# kc_N_m: %.17g\n# cc_N_s_m: %.17g\n", o.kc, o.cc);
+  if (o.contact == VBI_FE_LINEAR) cli_fprintf(f, "# kc_N_m: %.17g\n# cc_N_s_m: %.17g\n", o.kc, o.cc);
   if (o.contact == VBI_FE_HERTZ) {
-    fprintf(f, "# ch_N_m1.5: %.17g%s\n", o.ch, a->seen_radius ? " (from --wheel-radius: G^-3/2, G = 3.86e-8 R^-0.115)" : "");
+    cli_fprintf(f, "# ch_N_m1.5: %.17g%s\n", o.ch, a->seen_radius ? " (from --wheel-radius: G^-3/2, G = 3.86e-8 R^-0.115)" : "");
     if (info.losses)
-      fprintf(f, "# loss_of_contact: %zu times; the first at t %.17g s, x %.17g m, wheel %zu; the longest %.17g s%s\n",
+      cli_fprintf(f, "# loss_of_contact: %zu times; the first at t %.17g s, x %.17g m, wheel %zu; the longest %.17g s%s\n",
               info.losses, info.loss_t, info.loss_x, info.loss_wheel + 1, info.loss_longest,
               info.lost_at_end ? "; a wheel is still off the deck when the record ends (it separated for good)" : "");
     else
       fputs("# loss_of_contact: none\n", f);
   }
-  if (a->wheel_mass > 0) fprintf(f, "# wheel_mass_kg: %.17g\n", a->wheel_mass);
-  fprintf(f, "# elements_per_span: %d\n# spans: %zu\n# deck_length_m: %.17g\n# nodes: %zu\n# free_dofs: %zu\n",
+  if (a->wheel_mass > 0) cli_fprintf(f, "# wheel_mass_kg: %.17g\n", a->wheel_mass);
+  cli_fprintf(f, "# elements_per_span: %d\n# spans: %zu\n# deck_length_m: %.17g\n# nodes: %zu\n# free_dofs: %zu\n",
           a->elements, a->spans.n ? a->spans.n : 1, Ld, info.nodes, info.dofs);
-  fprintf(f, "# rayleigh_alpha_1_s: %.17g\n# rayleigh_beta_s: %.17g\n", info.alpha, info.beta);
+  cli_fprintf(f, "# rayleigh_alpha_1_s: %.17g\n# rayleigh_beta_s: %.17g\n", info.alpha, info.beta);
   if (info.modal_modes)
-    fprintf(f, "# damping: modal, xi_b on the FE's first %zu modes (the exact engine's), the higher undamped\n",
+    cli_fprintf(f, "# damping: modal, xi_b on the FE's first %zu modes (the exact engine's), the higher undamped\n",
             info.modal_modes);
-  fprintf(f, "# dt_s: %.17g\n# samples: %zu\n# after_s: %.17g\n# t_start_s: %.17g\n", a->dt, n, a->after, info.t_start);
-  if (!a->decoupled) fprintf(f, "# iterations_per_step_max: %d\n", info.max_iterations);
+  cli_fprintf(f, "# dt_s: %.17g\n# samples: %zu\n# after_s: %.17g\n# t_start_s: %.17g\n", a->dt, n, a->after, info.t_start);
+  if (!a->decoupled) cli_fprintf(f, "# iterations_per_step_max: %d\n", info.max_iterations);
   fputs("t,x", f);
   static const char *vq[6] = {"yv", "vv", "av", "pv", "vpv", "apv"};
   for (size_t k = 0; k < V; k++)
     for (int q = 0; q < (car ? 6 : 3); q++)
-      if (V == 1) fprintf(f, ",%s", vq[q]);
-      else fprintf(f, ",%s%zu", vq[q], k + 1);
+      if (V == 1) cli_fprintf(f, ",%s", vq[q]);
+      else cli_fprintf(f, ",%s%zu", vq[q], k + 1);
   for (int q = 0; ext && q < 2; q++)
-    for (size_t k = 0; k < V; k++) fprintf(f, ",%s%zu", q ? "r" : "fc", k + 1);
+    for (size_t k = 0; k < V; k++) cli_fprintf(f, ",%s%zu", q ? "r" : "fc", k + 1);
   for (size_t i = 0; i < np; i++) {
     char lab[64];
     vbi_study_signal sg = {VBI_SIGNAL_BRIDGE, a->at.v[i], VBI_QUANTITY_Y, 0, 0};
     for (int q = 0; q < 3; q++) {
       sg.quantity = (vbi_quantity)q;
       vbi_study_signal_name(&sg, lab, sizeof lab);
-      fprintf(f, ",%s", lab);
+      cli_fprintf(f, ",%s", lab);
     }
   }
-  for (size_t w = 0; w < W; w++) fprintf(f, ",fw%zu", w + 1);
+  for (size_t w = 0; w < W; w++) cli_fprintf(f, ",fw%zu", w + 1);
   fputc('\n', f);
   double d0 = p->axles ? p->axles[0].offset : 0.0;
   for (size_t k = 0; k < n; k++) {
     double t = (double)k * a->dt;
-    fprintf(f, "%.17g,%.17g", t, p->v * t - d0 + 0.0);
-    for (size_t col = 0; col < ncol; col++) fprintf(f, ",%.17g", buf[col * n + k]);
+    cli_fprintf(f, "%.17g,%.17g", t, p->v * t - d0 + 0.0);
+    for (size_t col = 0; col < ncol; col++) cli_fprintf(f, ",%.17g", buf[col * n + k]);
     fputc('\n', f);
   }
   rc = cli_out_close(c->name, &out, 1);

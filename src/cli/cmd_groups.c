@@ -51,11 +51,11 @@ static int run_groups(const cli_command *c, void *va) {
   cli_out o;
   int rc = cli_out_open(c->name, a->out, &o);
   if (!rc) {
-    fprintf(o.f, "# vbi %s groups: the dimensionless groups of the model (references m_B, L_B, 1/omega_B)\n",
+    cli_fprintf(o.f, "# vbi %s groups: the dimensionless groups of the model (references m_B, L_B, 1/omega_B)\n",
             VBI_VERSION);
     cli_model_meta(o.f, &a->m, 1);
     fputs("name,value,definition\n", o.f);
-    for (size_t i = 0; i < n; i++) fprintf(o.f, "%s,%.17g,%s\n", g[i].name, g[i].value, g[i].definition);
+    for (size_t i = 0; i < n; i++) cli_fprintf(o.f, "%s,%.17g,%s\n", g[i].name, g[i].value, g[i].definition);
     rc = cli_out_close(c->name, &o, 1);
   }
   vbi_groups_free(g);
@@ -104,7 +104,7 @@ static void shell_word(FILE *f, const char *s) {
 }
 
 static void axle_file(FILE *f, const vbi_analytic_params *b, double length, double mass) {
-  fprintf(f, "# vbi %s similar: the axle set scaled by %.17g in length and %.17g in mass\n", VBI_VERSION, length,
+  cli_fprintf(f, "# vbi %s similar: the axle set scaled by %.17g in length and %.17g in mass\n", VBI_VERSION, length,
           mass);
   cli_axles_write(f, b->axles, b->naxles);
 }
@@ -113,10 +113,10 @@ static void axle_file(FILE *f, const vbi_analytic_params *b, double length, doub
 static int profile_file(const cli_command *c, FILE *f, const vbi_profile *prof, double length) {
   vbi_profile_info pi;
   vbi_profile_get_info(prof, &pi);
-  fprintf(f, "# vbi %s similar: the road scaled by %.17g (heights and positions)\n", VBI_VERSION, length);
+  cli_fprintf(f, "# vbi %s similar: the road scaled by %.17g (heights and positions)\n", VBI_VERSION, length);
   if (pi.kind != VBI_PROFILE_SAMPLES) {
     fputs("n_cyc_m,amplitude_m,phase_rad\n", f);
-    for (size_t k = 0; k < pi.harmonics; k++) fprintf(f, "%.17g,%.17g,%.17g\n", pi.n[k], pi.amp[k], pi.phase[k]);
+    for (size_t k = 0; k < pi.harmonics; k++) cli_fprintf(f, "%.17g,%.17g,%.17g\n", pi.n[k], pi.amp[k], pi.phase[k]);
     return CLI_OK;
   }
   double *r = malloc(pi.samples * sizeof *r);
@@ -127,7 +127,7 @@ static int profile_file(const cli_command *c, FILE *f, const vbi_profile *prof, 
     return cli_status(c->name, st, "the scaled road");
   }
   fputs("x_m,r_m\n", f);
-  for (size_t i = 0; i < pi.samples; i++) fprintf(f, "%.17g,%.17g\n", pi.x0 + (double)i * pi.dx, r[i]);
+  for (size_t i = 0; i < pi.samples; i++) cli_fprintf(f, "%.17g,%.17g\n", pi.x0 + (double)i * pi.dx, r[i]);
   free(r);
   return CLI_OK;
 }
@@ -135,33 +135,33 @@ static int profile_file(const cli_command *c, FILE *f, const vbi_profile *prof, 
 /* B's model options on one line. */
 static void options_line(FILE *f, const args_t *a, const vbi_analytic_params *b) {
   const vbi_bridge *br = &b->bridge;
-  fprintf(f, "--bc %s --modes %d --L %.17g --EI %.17g --mbar %.17g --damping %s", vbi_bc_name(b->bc), b->modes, br->L,
+  cli_fprintf(f, "--bc %s --modes %d --L %.17g --EI %.17g --mbar %.17g --damping %s", vbi_bc_name(b->bc), b->modes, br->L,
           br->EI, br->mbar, vbi_damping_name(br->damping));
   if (br->damping == VBI_DAMPING_RAYLEIGH)
-    fprintf(f, " --rayleigh %.17g,%.17g,%.17g,%.17g", br->f1, br->xi1, br->f2, br->xi2);
-  else fprintf(f, " --xi-b %.17g", br->xi_b);
+    cli_fprintf(f, " --rayleigh %.17g,%.17g,%.17g,%.17g", br->f1, br->xi1, br->f2, br->xi2);
+  else cli_fprintf(f, " --xi-b %.17g", br->xi_b);
   if (b->axles) {
     fputs(" --axles ", f);
     shell_word(f, a->axles_out);
   } else {
-    fprintf(f, " --mv %.17g", b->mv);
-    if (b->fv != 0) fprintf(f, " --fv %.17g", b->fv);
-    else fprintf(f, " --kv %.17g", b->kv);
-    if (b->cv != 0) fprintf(f, " --cv %.17g", b->cv);
-    else fprintf(f, " --xi-v %.17g", b->xi_v);
+    cli_fprintf(f, " --mv %.17g", b->mv);
+    if (b->fv != 0) cli_fprintf(f, " --fv %.17g", b->fv);
+    else cli_fprintf(f, " --kv %.17g", b->kv);
+    if (b->cv != 0) cli_fprintf(f, " --cv %.17g", b->cv);
+    else cli_fprintf(f, " --xi-v %.17g", b->xi_v);
   }
-  fprintf(f, " --v %.17g --g %.17g --contact-velocity %s", b->v, b->g, vbi_contact_name(b->contact));
+  cli_fprintf(f, " --v %.17g --g %.17g --contact-velocity %s", b->v, b->g, vbi_contact_name(b->contact));
   vbi_profile_info pi;
   if (b->profile && !vbi_profile_get_info(b->profile, &pi)) {
-    if (pi.kind == VBI_PROFILE_RAMP) fprintf(f, " --profile ramp:%.17g,%.17g,%.17g", pi.h, pi.x1, pi.x2);
-    else if (pi.kind == VBI_PROFILE_STEP) fprintf(f, " --profile step:%.17g,%.17g", pi.h, pi.x1);
+    if (pi.kind == VBI_PROFILE_RAMP) cli_fprintf(f, " --profile ramp:%.17g,%.17g,%.17g", pi.h, pi.x1, pi.x2);
+    else if (pi.kind == VBI_PROFILE_STEP) cli_fprintf(f, " --profile step:%.17g,%.17g", pi.h, pi.x1);
     else {
-      fprintf(f, " --profile ");
+      cli_fprintf(f, " --profile ");
       char spec[1200];
-      snprintf(spec, sizeof spec, "%s:%s", pi.kind == VBI_PROFILE_SAMPLES ? "samples" : "harmonics", a->profile_out);
+      cli_snprintf(spec, sizeof spec, "%s:%s", pi.kind == VBI_PROFILE_SAMPLES ? "samples" : "harmonics", a->profile_out);
       shell_word(f, spec);
     }
-    fprintf(f, " --approach %.17g", b->approach);
+    cli_fprintf(f, " --approach %.17g", b->approach);
   }
   fputc('\n', f);
 }

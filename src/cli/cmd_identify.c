@@ -95,7 +95,7 @@ static int run_ssi(const cli_command *c, args_t *ia, double *x, size_t n, double
     vbi_ssi_windows_free(w, nw);
     return CLI_FAIL;
   }
-  fprintf(o.f, "# vbi %s identify: stochastic subspace identification (SSI-COV)\n", VBI_VERSION);
+  cli_fprintf(o.f, "# vbi %s identify: stochastic subspace identification (SSI-COV)\n", VBI_VERSION);
   cli_signal_meta(o.f, &a->s, NULL, n, dt);
   if (!a->s.input) {
     cli_model_meta(o.f, &a->m, 1);
@@ -104,7 +104,7 @@ static int run_ssi(const cli_command *c, args_t *ia, double *x, size_t n, double
     int nm = a->m.p.modes < SHOWN ? a->m.p.modes : SHOWN;
     if (!vbi_roots_bridge_modes(a->m.p.bc, &a->m.p.bridge, nm, md)) {
       fputs("# theory_f_damped_hz:", o.f);
-      for (int k = 0; k < nm; k++) fprintf(o.f, " %.17g", md[k].f_d);
+      for (int k = 0; k < nm; k++) cli_fprintf(o.f, " %.17g", md[k].f_d);
       fputc('\n', o.f);
     }
   }
@@ -153,25 +153,25 @@ static int run(const cli_command *c, void *va) {
     free(bp);
     return CLI_FAIL;
   }
-  fprintf(o.f, "# vbi %s identify%s\n", VBI_VERSION, ia->blind ? " (blind)" : "");
+  cli_fprintf(o.f, "# vbi %s identify%s\n", VBI_VERSION, ia->blind ? " (blind)" : "");
   cli_signal_meta(o.f, &a->s, &a->cfg, n, dt);
   if (!a->s.input || !ia->blind) cli_model_meta(o.f, &a->m, 1);
-  fprintf(o.f, "# df_hz: %.17g\n# interp: %s\n", s.df, vbi_fft_interp_name(a->cfg.interp));
+  cli_fprintf(o.f, "# df_hz: %.17g\n# interp: %s\n", s.df, vbi_fft_interp_name(a->cfg.interp));
   vbi_spectrum_free(&s);
   if (ia->blind) {
-    fprintf(o.f, "# min_prominence: %.17g\n", ia->minprom);
+    cli_fprintf(o.f, "# min_prominence: %.17g\n", ia->minprom);
     fputs("peak,f_hz,amplitude,prominence\n", o.f);
     for (size_t k = 0; k < nb; k++)
-      fprintf(o.f, "%zu,%.17g,%.17g,%.17g\n", k + 1, bp[k].f, bp[k].amplitude, bp[k].prominence);
+      cli_fprintf(o.f, "%zu,%.17g,%.17g,%.17g\n", k + 1, bp[k].f, bp[k].amplitude, bp[k].prominence);
   } else {
     int veh = a->s.sig.kind != VBI_SIGNAL_BRIDGE; /* a moving sensor: humps */
-    fprintf(o.f, "# method: %s\n", vbi_fft_method_name(veh ? a->cfg.vehicle_method : a->cfg.bridge_method));
+    cli_fprintf(o.f, "# method: %s\n", vbi_fft_method_name(veh ? a->cfg.vehicle_method : a->cfg.bridge_method));
     fputs("mode,f_theory_hz,f_damped_hz,f_id_hz,err_pct,hump_left_hz,hump_right_hz,trough_hz,"
           "split_hz,split_theory_hz,resolved\n", o.f);
     for (int k = 0; k < K; k++) {
       const vbi_id_result *r = &res[k];
       char c1[32], c2[32], c3[32], c4[32], c5[32], c6[32], c7[32];
-      fprintf(o.f, "%d,%.17g,%.17g,%s,%s,%s,%s,%s,%s,%s,%d\n", r->mode, r->f_theory, r->f_damped,
+      cli_fprintf(o.f, "%d,%.17g,%.17g,%s,%s,%s,%s,%s,%s,%s,%d\n", r->mode, r->f_theory, r->f_damped,
               cli_num(c1, 32, r->found ? r->f_id : NAN), cli_num(c2, 32, r->found ? r->err_pct : NAN),
               cli_num(c3, 32, r->left), cli_num(c4, 32, r->right), cli_num(c5, 32, r->trough),
               cli_num(c6, 32, r->split), cli_num(c7, 32, veh ? r->split_theory : NAN), r->resolved);

@@ -32,13 +32,13 @@ static int run_system(const cli_command *c, args_t *a) {
   cli_out o;
   int rc = st ? cli_status(c->name, st, "the modes of the bridge with its dampers") : cli_out_open(c->name, a->out, &o);
   if (!rc) {
-    fprintf(o.f, "# vbi %s modes: the bridge's %d modes with %zu tuned mass dampers, the eigenvalues lambda of "
+    cli_fprintf(o.f, "# vbi %s modes: the bridge's %d modes with %zu tuned mass dampers, the eigenvalues lambda of "
                  "the first-order system (one of each complex pair)\n",
             VBI_VERSION, p->modes, p->ntmds);
     cli_model_meta(o.f, &a->m, 0);
     fputs("# f_hz = |lambda| / 2 pi, xi = -Re(lambda) / |lambda|\n", o.f);
     fputs("n,f_hz,xi\n", o.f); /* lambda = 2 pi f (-xi + i sqrt(1 - xi^2)) */
-    for (size_t k = 0; k < n; k++) fprintf(o.f, "%zu,%.17g,%.17g\n", k + 1, cm[k].f, cm[k].xi);
+    for (size_t k = 0; k < n; k++) cli_fprintf(o.f, "%zu,%.17g,%.17g\n", k + 1, cm[k].f, cm[k].xi);
     rc = cli_out_close(c->name, &o, 1);
   }
   free(cm);
@@ -56,13 +56,13 @@ static int run(const cli_command *c, void *va) {
   cli_out o;
   int rc = st ? cli_status(c->name, st, "the modes") : cli_out_open(c->name, a->out, &o);
   if (!rc) {
-    fprintf(o.f, "# vbi %s modes\n", VBI_VERSION);
+    cli_fprintf(o.f, "# vbi %s modes\n", VBI_VERSION);
     cli_model_meta(o.f, &a->m, 0);
     fputs("n,beta,sigma,omega_rad_s,f_hz,xi\n", o.f);
     for (int k = 0; k < N; k++) {
-      fprintf(o.f, "%d,%.17g,", k + 1, md[k].shape.beta);
-      if (p->bc != VBI_BC_SS) fprintf(o.f, "%.17g", md[k].shape.sigma);
-      fprintf(o.f, ",%.17g,%.17g,%.17g\n", md[k].omega, md[k].f, md[k].xi);
+      cli_fprintf(o.f, "%d,%.17g,", k + 1, md[k].shape.beta);
+      if (p->bc != VBI_BC_SS) cli_fprintf(o.f, "%.17g", md[k].shape.sigma);
+      cli_fprintf(o.f, ",%.17g,%.17g,%.17g\n", md[k].omega, md[k].f, md[k].xi);
     }
     rc = cli_out_close(c->name, &o, 1);
   }

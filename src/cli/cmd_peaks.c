@@ -57,7 +57,7 @@ static const cli_option converge_options[] = {
 /* A signal's column name; vehicle 1 is yv1 when there are several. */
 static void signal_label(const vbi_study_signal *sg, size_t vehicles, char *name, size_t size) {
   if (sg->kind == VBI_SIGNAL_VEHICLE && vehicles > 1 && sg->vehicle == 0)
-    snprintf(name, size, "%sv1", vbi_quantity_name(sg->quantity));
+    cli_snprintf(name, size, "%sv1", vbi_quantity_name(sg->quantity));
   else
     vbi_study_signal_name(sg, name, size);
 }
@@ -145,10 +145,10 @@ static int run_peaks(const cli_command *c, void *va) {
   if (cli_nd_make(c, &a->m.p, a->dimensionless, &nd)) return CLI_FAIL;
   cli_out o;
   if (cli_out_open(c->name, a->out, &o)) return CLI_FAIL;
-  fprintf(o.f, "# vbi %s peaks: exact extrema of the closed form (root of the derivative, GSL Brent)\n",
+  cli_fprintf(o.f, "# vbi %s peaks: exact extrema of the closed form (root of the derivative, GSL Brent)\n",
           VBI_VERSION);
   cli_model_meta(o.f, &a->m, 1);
-  fprintf(o.f, "# record_s: 0 to %.17g\n# search_dt_s: %.17g\n", a->t_end, a->dt);
+  cli_fprintf(o.f, "# record_s: 0 to %.17g\n# search_dt_s: %.17g\n", a->t_end, a->dt);
   cli_nd_meta(o.f, &nd);
   fputs(nd.on ? "signal,max_nd,t_max_nd,min_nd,t_min_nd\n" : "signal,max,t_max_s,min,t_min_s\n", o.f);
   vbi_analytic_info in;
@@ -157,7 +157,7 @@ static int run_peaks(const cli_command *c, void *va) {
     char name[48];
     signal_label(&a->sig[i], in.vehicles, name, sizeof name);
     double by = cli_nd_of(&nd, a->sig[i].quantity);
-    fprintf(o.f, "%s,%.17g,%.17g,%.17g,%.17g\n", name, pk[i].max / by, pk[i].t_max / nd.t, pk[i].min / by,
+    cli_fprintf(o.f, "%s,%.17g,%.17g,%.17g,%.17g\n", name, pk[i].max / by, pk[i].t_max / nd.t, pk[i].min / by,
             pk[i].t_min / nd.t);
   }
   return cli_out_close(c->name, &o, 1);
@@ -180,15 +180,15 @@ static int run_converge(const cli_command *c, void *va) {
     free(r);
     return CLI_FAIL;
   }
-  fprintf(o.f, "# vbi %s converge: modes each output needs against %d modes\n", VBI_VERSION, a->modes_ref);
+  cli_fprintf(o.f, "# vbi %s converge: modes each output needs against %d modes\n", VBI_VERSION, a->modes_ref);
   cli_model_meta(o.f, &a->m, 1);
-  fprintf(o.f, "# tol: %.17g\n# reference_modes: %d\n# dt_s: %.17g\n# record_s: 0 to %.17g\n", a->tol, a->modes_ref,
+  cli_fprintf(o.f, "# tol: %.17g\n# reference_modes: %d\n# dt_s: %.17g\n# record_s: 0 to %.17g\n", a->tol, a->modes_ref,
           a->dt, a->t_end);
   fputs("output,modes_peak,modes_history\n", o.f);
   for (size_t i = 0; i < count; i++) {
     char name[48];
     signal_label(&r[i].signal, in.vehicles, name, sizeof name);
-    fprintf(o.f, "%s,%d,%d\n", name, r[i].modes_peak, r[i].modes_history);
+    cli_fprintf(o.f, "%s,%d,%d\n", name, r[i].modes_peak, r[i].modes_history);
   }
   free(r);
   return cli_out_close(c->name, &o, 1);

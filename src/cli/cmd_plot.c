@@ -15,7 +15,7 @@
 
 /* A number for a datablock; gnuplot skips NaN. */
 static void num(FILE *g, double v, int last) {
-  if (isfinite(v)) fprintf(g, "%.9g", v);
+  if (isfinite(v)) cli_fprintf(g, "%.9g", v);
   else fputs("NaN", g);
   fputc(last ? '\n' : ' ', g);
 }
@@ -99,13 +99,13 @@ static int resp_run(const cli_command *c, void *va) {
   FILE *g = pl.gp;
   fputs("$d << EOD\n", g);
   for (size_t k = 0; k < n; k++)
-    fprintf(g, "%.9g %.9g %.9g %.9g %.9g\n", (double)k * a->dt, b[2 * n + k] * 1e3, b[3 * n + k], b[k] * 1e3, b[n + k]);
+    cli_fprintf(g, "%.9g %.9g %.9g %.9g %.9g\n", (double)k * a->dt, b[2 * n + k] * 1e3, b[3 * n + k], b[k] * 1e3, b[n + k]);
   fputs("EOD\n", g);
-  fprintf(g, "set multiplot layout 2,2 title \"%s bridge, v = %g m/s, f_v = %.4g Hz, %d modes (exact)\"\n",
+  cli_fprintf(g, "set multiplot layout 2,2 title \"%s bridge, v = %g m/s, f_v = %.4g Hz, %d modes (exact)\"\n",
           vbi_bc_describe(a->m.p.bc), a->m.p.v, in.fv, a->m.p.modes);
-  fprintf(g, "set xlabel 't (s)'\nset arrow 1 from %.9g, graph 0 to %.9g, graph 1 nohead dt 3 lc rgb 'gray'\n", in.T, in.T);
-  fprintf(g, "set ylabel 'y_b (mm)'\nplot $d u 1:2 w l lw 1.5 lc rgb '#1f77b4' title 'bridge at %g L'\n", a->at);
-  fprintf(g, "set ylabel 'a_b (m/s^2)'\nplot $d u 1:3 w l lc rgb '#1f77b4' title 'bridge at %g L'\n", a->at);
+  cli_fprintf(g, "set xlabel 't (s)'\nset arrow 1 from %.9g, graph 0 to %.9g, graph 1 nohead dt 3 lc rgb 'gray'\n", in.T, in.T);
+  cli_fprintf(g, "set ylabel 'y_b (mm)'\nplot $d u 1:2 w l lw 1.5 lc rgb '#1f77b4' title 'bridge at %g L'\n", a->at);
+  cli_fprintf(g, "set ylabel 'a_b (m/s^2)'\nplot $d u 1:3 w l lc rgb '#1f77b4' title 'bridge at %g L'\n", a->at);
   fputs("set ylabel 'y_v (mm)'\nplot $d u 1:4 w l lw 1.5 lc rgb '#d62728' title 'vehicle'\n", g);
   fputs("set ylabel 'a_v (m/s^2)'\nplot $d u 1:5 w l lc rgb '#d62728' title 'vehicle'\nunset multiplot\n", g);
   free(b);
@@ -169,40 +169,40 @@ static int spec_run(const cli_command *c, void *va) {
   double P = vbi_study_sensor(&a->m.p, &a->cfg);
   FILE *g = pl.gp;
   for (int q = 0; q < 2; q++) {
-    fprintf(g, "$s%d << EOD\n", q);
+    cli_fprintf(g, "$s%d << EOD\n", q);
     for (size_t k = 0; k < sp[q]->bins && (double)k * sp[q]->df <= fmax; k++)
-      fprintf(g, "%.9g %.9g\n", (double)k * sp[q]->df, sp[q]->amp[k] > 0 ? sp[q]->amp[k] : 1e-300);
+      cli_fprintf(g, "%.9g %.9g\n", (double)k * sp[q]->df, sp[q]->amp[k] > 0 ? sp[q]->amp[k] : 1e-300);
     fputs("EOD\n", g);
     const vbi_id_result *id = q ? r.vehicle : r.bridge;
-    fprintf(g, "$e%d << EOD\n", q);
+    cli_fprintf(g, "$e%d << EOD\n", q);
     for (int k = 0; k < K; k++)
-      if (id[k].found) fprintf(g, "%.9g %.9g\n", id[k].f_id, id[k].amplitude);
+      if (id[k].found) cli_fprintf(g, "%.9g %.9g\n", id[k].f_id, id[k].amplitude);
     fputs("EOD\n$h << EOD\n", g);
     for (int k = 0; q && k < K; k++)
       if (r.vehicle[k].resolved) {
         double hl = 0, hr = 0;
         vbi_fft_amplitude_at(sp[1], r.vehicle[k].left, &hl);
         vbi_fft_amplitude_at(sp[1], r.vehicle[k].right, &hr);
-        fprintf(g, "%.9g %.9g\n%.9g %.9g\n", r.vehicle[k].left, hl, r.vehicle[k].right, hr);
+        cli_fprintf(g, "%.9g %.9g\n%.9g %.9g\n", r.vehicle[k].left, hl, r.vehicle[k].right, hr);
       }
     fputs("EOD\n", g);
   }
-  fprintf(g, "set multiplot layout 2,1 title \"%s bridge, v = %g m/s: spectra of the accelerations (%s window, pad %d)\"\n",
+  cli_fprintf(g, "set multiplot layout 2,1 title \"%s bridge, v = %g m/s: spectra of the accelerations (%s window, pad %d)\"\n",
           vbi_bc_describe(a->m.p.bc), a->m.p.v, vbi_fft_window_name(a->cfg.window), a->cfg.pad);
-  fprintf(g, "set logscale y\nset format y '10^{%%L}'\nset xrange [0:%.9g]\nset xlabel 'f (Hz)'\n", fmax);
+  cli_fprintf(g, "set logscale y\nset format y '10^{%%L}'\nset xrange [0:%.9g]\nset xlabel 'f (Hz)'\n", fmax);
   for (int q = 0; q < 2; q++) {
     fputs("unset arrow\n", g);
     for (int k = 0; k < K; k++) {
       double fd = r.vehicle[k].f_damped, d = r.vehicle[k].split_theory / 2;
-      fprintf(g, "set arrow from %.9g, graph 0 to %.9g, graph 1 nohead dt 2 lc rgb 'gray40'\n", fd, fd);
+      cli_fprintf(g, "set arrow from %.9g, graph 0 to %.9g, graph 1 nohead dt 2 lc rgb 'gray40'\n", fd, fd);
       if (q)
-        fprintf(g, "set arrow from %.9g, graph 0 to %.9g, graph 1 nohead dt 3 lc rgb 'gray70'\n"
+        cli_fprintf(g, "set arrow from %.9g, graph 0 to %.9g, graph 1 nohead dt 3 lc rgb 'gray70'\n"
                    "set arrow from %.9g, graph 0 to %.9g, graph 1 nohead dt 3 lc rgb 'gray70'\n",
                 fd - d, fd - d, fd + d, fd + d);
     }
-    if (!q) fprintf(g, "set title 'bridge at %g L; dashed: theoretical f_{dn}'\n", P);
+    if (!q) cli_fprintf(g, "set title 'bridge at %g L; dashed: theoretical f_{dn}'\n", P);
     else fputs("set title 'vehicle; dotted: f_{dn} -+ a_n v / 2{/Symbol p}'\n", g);
-    fprintf(g, "set ylabel '|A| (m/s^2)'\nplot $s%d u 1:2 w l lc rgb '%s' title '%s', "
+    cli_fprintf(g, "set ylabel '|A| (m/s^2)'\nplot $s%d u 1:2 w l lc rgb '%s' title '%s', "
                "$e%d u 1:2 w p pt 7 ps 1.2 lc rgb 'black' title 'estimate'%s\n",
             q, q ? "#d62728" : "#1f77b4", q ? "vehicle" : "bridge", q,
             q ? ", $h u 1:2 w p pt 9 ps 1.2 lc rgb '#2ca02c' title 'camel humps'" : "");
@@ -253,7 +253,7 @@ static void panel(FILE *g, const cli_sweep *w, const int *col, const char *const
       any = isfinite(v);
     }
     if (!any) continue;
-    fprintf(g, "%s$d u 1:%d %s", first ? "plot " : ", ", col[s], style[s]);
+    cli_fprintf(g, "%s$d u 1:%d %s", first ? "plot " : ", ", col[s], style[s]);
     first = 0;
   }
   if (first) fputs("set label 1 'no mode identified' at graph 0.5, graph 0.5 center\nset yrange [0:1]\nplot NaN notitle\n"
@@ -278,7 +278,7 @@ static int sweep_run(const cli_command *c, void *va) {
     num(g, w->res[i].max_err_vehicle_pct, 1);
   }
   fputs("EOD\n", g);
-  fprintf(g, "set multiplot layout 2,1 title \"sweep of %s (%s bridge, %s reading)\"\nset xlabel '%s'\n", param,
+  cli_fprintf(g, "set multiplot layout 2,1 title \"sweep of %s (%s bridge, %s reading)\"\nset xlabel '%s'\n", param,
           vbi_bc_describe(w->m.p.bc), vbi_reading_name(w->reading), param);
   static const int c1[1] = {2}, c2[2] = {3, 4};
   static const char *const s1[1] = {"w lp pt 7 lc rgb '#d62728' title 'decoupling check'"};
@@ -336,9 +336,9 @@ static int env_run(const cli_command *c, void *va) {
       vbi_train_hslm(k + 1, hslm[k], VBI_TRAIN_HSLM_AXLES_MAX, &nh[k]);
       one.m.p.axles = hslm[k];
       one.m.p.naxles = nh[k];
-      snprintf(label[k], sizeof label[k], "HSLM-A%d", k + 1);
+      cli_snprintf(label[k], sizeof label[k], "HSLM-A%d", k + 1);
     } else {
-      snprintf(label[k], sizeof label[k], "%s%.40s", e->m.axles.train && strcmp(e->m.axles.train, "unit") ? "HSLM-" : "",
+      cli_snprintf(label[k], sizeof label[k], "%s%.40s", e->m.axles.train && strcmp(e->m.axles.train, "unit") ? "HSLM-" : "",
                e->m.axles.train ? e->m.axles.train : "the axle set");
     }
     rc = cli_envelope_run(c, &one, rows + (size_t)k * e->nv);
@@ -384,20 +384,20 @@ static int env_run(const cli_command *c, void *va) {
     num(g, as[i], 1);
   }
   fputs("EOD\n", g);
-  fprintf(g, "set multiplot layout 3,1 title \"%s, L %g m, %d modes\"\nset key outside right\nset xlabel 'speed (km/h)'\n",
+  cli_fprintf(g, "set multiplot layout 3,1 title \"%s, L %g m, %d modes\"\nset key outside right\nset xlabel 'speed (km/h)'\n",
           vbi_bc_describe(e->m.p.bc), e->m.p.bridge.L, e->m.p.modes);
   /* ten distinguishable colours (gnuplot's default cycle has eight) */
   static const char *const colour[ENV_SETS] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd",
                                                "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
-  fprintf(g, "set xrange [%.9g:%.9g]\n", cli_envelope_kmh(e, 0), cli_envelope_kmh(e, e->nv - 1));
+  cli_fprintf(g, "set xrange [%.9g:%.9g]\n", cli_envelope_kmh(e, 0), cli_envelope_kmh(e, e->nv - 1));
   fputs("set ylabel 'peak deck acceleration (m/s^2)'\nplot ", g);
   for (int k = 0; k < nsets; k++)
-    fprintf(g, "$d u 1:%d w l lw 1.5 lc rgb '%s' title '%s', ", 2 + 2 * k, colour[k], label[k]);
+    cli_fprintf(g, "$d u 1:%d w l lw 1.5 lc rgb '%s' title '%s', ", 2 + 2 * k, colour[k], label[k]);
   fputs("3.5 w l dt 2 lc rgb 'black' title 'ballasted 3.5', 5 w l dt 3 lc rgb 'black' title 'direct fastening 5'\n", g);
   fputs("set ylabel 'DAF (displacement)'\nplot ", g);
   for (int k = 0; k < nsets; k++)
-    fprintf(g, "%s$d u 1:%d w l lw 1.5 lc rgb '%s' title '%s'", k ? ", " : "", 3 + 2 * k, colour[k], label[k]);
-  fprintf(g, "\nset autoscale x\nset xlabel 'x / L'\nset ylabel 'max |y_b| (mm)'\nset y2label 'max |a_b| (m/s^2)'\nset y2tics\n"
+    cli_fprintf(g, "%s$d u 1:%d w l lw 1.5 lc rgb '%s' title '%s'", k ? ", " : "", 3 + 2 * k, colour[k], label[k]);
+  cli_fprintf(g, "\nset autoscale x\nset xlabel 'x / L'\nset ylabel 'max |y_b| (mm)'\nset y2label 'max |a_b| (m/s^2)'\nset y2tics\n"
              "set title '%s at %.6g km/h: the envelope over the span'\n"
              "plot $s u 1:2 w lp pt 7 title 'displacement', $s u 1:3 axes x1y2 w lp pt 5 title 'acceleration'\n",
           label[worst_set], cli_envelope_kmh(e, worst_i));
@@ -474,16 +474,16 @@ static int tmd_run(const cli_command *c, void *va) {
   }
   fputs("EOD\n", g);
   int acc = t->objective == VBI_QUANTITY_A;
-  fprintf(g, "set multiplot layout 2,1 title \"%s, L %g m: a damper of %.3g kg (mu %.3g) for mode %d at x = %.3g L\"\n",
+  cli_fprintf(g, "set multiplot layout 2,1 title \"%s, L %g m: a damper of %.3g kg (mu %.3g) for mode %d at x = %.3g L\"\n",
           vbi_bc_describe(e->m.p.bc), e->m.p.bridge.L, d->tmd.m, d->mu, d->mode, d->x / e->m.p.bridge.L);
-  fprintf(g, "set key outside right\nset xlabel 'speed (km/h)'\nset ylabel 'peak deck %s (%s)'\n",
+  cli_fprintf(g, "set key outside right\nset xlabel 'speed (km/h)'\nset ylabel 'peak deck %s (%s)'\n",
           acc ? "acceleration" : "displacement", acc ? "m/s^2" : "mm");
   double sc = acc ? 1 : 1e3;
-  fprintf(g, "plot $d u 1:($2*%g) w l lw 2 lc rgb 'black' title 'no damper', "
+  cli_fprintf(g, "plot $d u 1:($2*%g) w l lw 2 lc rgb 'black' title 'no damper', "
              "$d u 1:($3*%g) w l lw 1.5 lc rgb '#1f77b4' title '%s'",
           sc, sc, vbi_tmd_rule_name((vbi_tmd_rule)t->rule));
-  if (t->optimise) fprintf(g, ", $d u 1:($4*%g) w l lw 1.5 lc rgb '#d62728' title 'optimised'", sc);
-  if (t->mtmd) fprintf(g, ", $d u 1:($5*%g) w l lw 1.5 dt 4 lc rgb '#2ca02c' title 'MTMD x %d'", sc, t->mtmd);
+  if (t->optimise) cli_fprintf(g, ", $d u 1:($4*%g) w l lw 1.5 lc rgb '#d62728' title 'optimised'", sc);
+  if (t->mtmd) cli_fprintf(g, ", $d u 1:($5*%g) w l lw 1.5 dt 4 lc rgb '#2ca02c' title 'MTMD x %d'", sc, t->mtmd);
   if (acc) fputs(", 3.5 w l dt 2 lc rgb 'gray' title 'ballasted 3.5', 5 w l dt 3 lc rgb 'gray' title 'direct fastening 5'",
                  g);
   fputs("\nset xlabel 'f / f_n'\nset ylabel '|X/F| k (mode as an oscillator)'\nset logscale y\n", g);
@@ -553,21 +553,21 @@ static int stab_run(const cli_command *c, void *va) {
   FILE *g = pl.gp;
   const vbi_ssi_result *r = &w[0].r;
   for (int q = 0; q < 2; q++) { /* $u: unstable poles, $s: stable ones */
-    fprintf(g, "$%c << EOD\n", q ? 's' : 'u');
+    cli_fprintf(g, "$%c << EOD\n", q ? 's' : 'u');
     for (size_t k = 0; k < r->npoles; k++)
-      if (r->poles[k].stable == q && r->poles[k].f <= fmax) fprintf(g, "%.9g %d\n", r->poles[k].f, r->poles[k].order);
+      if (r->poles[k].stable == q && r->poles[k].f <= fmax) cli_fprintf(g, "%.9g %d\n", r->poles[k].f, r->poles[k].order);
     fputs("EOD\n", g);
   }
   fputs("$m << EOD\n", g);
-  for (size_t k = 0; k < r->nmodes; k++) fprintf(g, "%.9g\n", r->modes[k].f);
+  for (size_t k = 0; k < r->nmodes; k++) cli_fprintf(g, "%.9g\n", r->modes[k].f);
   fputs("EOD\n", g);
-  fprintf(g, "set title \"stabilization diagram: %s, SSI-COV, %zu samples, %d block rows\"\n", a->r.s.signal, n, r->lags);
-  fprintf(g, "set xlabel 'frequency (Hz)'\nset ylabel 'model order'\nset xrange [0:%.9g]\nset yrange [0:%d]\n", fmax,
+  cli_fprintf(g, "set title \"stabilization diagram: %s, SSI-COV, %zu samples, %d block rows\"\n", a->r.s.signal, n, r->lags);
+  cli_fprintf(g, "set xlabel 'frequency (Hz)'\nset ylabel 'model order'\nset xrange [0:%.9g]\nset yrange [0:%d]\n", fmax,
           a->ssi.cfg.order_max + 2);
   fputs("set key outside right\n", g);
   for (int k = 0; theory && k < nm; k++)
-    fprintf(g, "set arrow from %.9g, graph 0 to %.9g, graph 1 nohead dt 2 lc rgb 'gray40'\n", md[k].f_d, md[k].f_d);
-  fprintf(g, "plot $m u 1:(0):(0):(%d) w vectors nohead lc rgb '#1f77b4' lw 1.5 title 'identified mode', "
+    cli_fprintf(g, "set arrow from %.9g, graph 0 to %.9g, graph 1 nohead dt 2 lc rgb 'gray40'\n", md[k].f_d, md[k].f_d);
+  cli_fprintf(g, "plot $m u 1:(0):(0):(%d) w vectors nohead lc rgb '#1f77b4' lw 1.5 title 'identified mode', "
              "$u u 1:2 w p pt 6 ps 0.6 lc rgb '#9a9a9a' title 'pole', "
              "$s u 1:2 w p pt 7 ps 0.8 lc rgb '#d62728' title 'stable pole'",
           a->ssi.cfg.order_max + 2);
@@ -690,20 +690,20 @@ static int fe_car_run(const cli_command *c, fe_t *a) {
   FILE *g = pl.gp;
   fputs("$d << EOD\n", g);
   for (size_t k = 0; k < n; k++) {
-    fprintf(g, "%.9g", (double)k * a->dt);
-    for (size_t i = 0; i < ns + 4; i++) fprintf(g, " %.9g", b[i * n + k] * (i < ns + 1 || i == ns + 2 ? 1e3 : 1));
+    cli_fprintf(g, "%.9g", (double)k * a->dt);
+    for (size_t i = 0; i < ns + 4; i++) cli_fprintf(g, " %.9g", b[i * n + k] * (i < ns + 1 || i == ns + 2 ? 1e3 : 1));
     fputc('\n', g);
   }
   fputs("EOD\n", g);
-  fprintf(g, "set multiplot layout 2,2 title \"seed 004's car at %g m/s over %zu span%s of %g m: %d elements a span, dt %g "
+  cli_fprintf(g, "set multiplot layout 2,2 title \"seed 004's car at %g m/s over %zu span%s of %g m: %d elements a span, dt %g "
              "s (FE, %s)\"\n",
           a->m.p.v, ns, ns == 1 ? "" : "s", a->m.p.bridge.L, a->elements, a->dt, a->decoupled ? "decoupled" : "coupled");
   fputs("set xlabel 't (s)'\nset key bottom right\nset ylabel 'deck deflection (mm)'\nplot ", g);
-  for (size_t i = 0; i < ns; i++) fprintf(g, "%s$d u 1:%zu w l lw 1.5 title 'middle of span %zu'", i ? ", " : "", i + 2, i + 1);
+  for (size_t i = 0; i < ns; i++) cli_fprintf(g, "%s$d u 1:%zu w l lw 1.5 title 'middle of span %zu'", i ? ", " : "", i + 2, i + 1);
   fputc('\n', g);
-  fprintf(g, "set ylabel 'carbody bounce (mm)'\nplot $d u 1:%zu w l lw 1.5 lc rgb '#d62728' notitle\n", ns + 2);
-  fprintf(g, "set ylabel 'carbody bounce acceleration (m/s^2)'\nplot $d u 1:%zu w l lc rgb '#d62728' notitle\n", ns + 3);
-  fprintf(g, "set ylabel 'carbody pitch (mrad)'\nplot $d u 1:%zu w l lw 1.5 lc rgb '#2ca02c' notitle\nunset multiplot\n",
+  cli_fprintf(g, "set ylabel 'carbody bounce (mm)'\nplot $d u 1:%zu w l lw 1.5 lc rgb '#d62728' notitle\n", ns + 2);
+  cli_fprintf(g, "set ylabel 'carbody bounce acceleration (m/s^2)'\nplot $d u 1:%zu w l lc rgb '#d62728' notitle\n", ns + 3);
+  cli_fprintf(g, "set ylabel 'carbody pitch (mrad)'\nplot $d u 1:%zu w l lw 1.5 lc rgb '#2ca02c' notitle\nunset multiplot\n",
           ns + 4);
   free(b);
   return cli_plot_end(c, &pl, a->out);
@@ -728,22 +728,22 @@ static int fe_conv_run(const cli_command *c, fe_t *a) {
   if (rc) return rc;
   FILE *g = pl.gp;
   for (int r = 0; r < 2; r++) {
-    fprintf(g, "$%c << EOD\n", r ? 'h' : 't');
+    cli_fprintf(g, "$%c << EOD\n", r ? 'h' : 't');
     for (int i = 0; i < 4; i++)
-      fprintf(g, "%.9g %.9g %.9g %.9g %.9g\n", h[r][i], err[r][i][0], err[r][i][1], err[r][i][2], err[r][i][3]);
+      cli_fprintf(g, "%.9g %.9g %.9g %.9g %.9g\n", h[r][i], err[r][i][0], err[r][i][1], err[r][i][2], err[r][i][3]);
     fputs("EOD\n", g);
   }
-  fprintf(g, "set multiplot layout 1,2 title \"%s bridge, v = %g m/s: the decoupled FE against the exact closed form "
+  cli_fprintf(g, "set multiplot layout 1,2 title \"%s bridge, v = %g m/s: the decoupled FE against the exact closed form "
              "(%d modes)\"\n",
           vbi_bc_describe(a->m.p.bc), a->m.p.v, a->m.p.modes);
   fputs("set logscale xy\nset format y '10^{%L}'\nset ylabel 'max |FE - exact| / max |exact|'\nset key bottom right\n", g);
   const char *st[4] = {"y_b", "a_b", "y_v", "a_v"}, *col[4] = {"#1f77b4", "#9467bd", "#d62728", "#ff7f0e"};
   for (int r = 0; r < 2; r++) {
-    fprintf(g, "set xlabel '%s'\nplot ", r ? "element size h (m), dt/32" : "dt (s), 16 N elements");
+    cli_fprintf(g, "set xlabel '%s'\nplot ", r ? "element size h (m), dt/32" : "dt (s), 16 N elements");
     for (int q = 0; q < 4; q++)
-      fprintf(g, "$%c u 1:%d w lp pt 7 lw 1.5 lc rgb '%s' title '%s', ", r ? 'h' : 't', q + 2, col[q], st[q]);
+      cli_fprintf(g, "$%c u 1:%d w lp pt 7 lw 1.5 lc rgb '%s' title '%s', ", r ? 'h' : 't', q + 2, col[q], st[q]);
     /* slopes 2 (dt) and 3 (h) through the vehicle's last point */
-    fprintf(g, "%.9g * (x / %.9g)**%d w l dt 2 lc rgb 'gray' title 'order %d'\n", err[r][3][2], h[r][3], r ? 3 : 2, r ? 3 : 2);
+    cli_fprintf(g, "%.9g * (x / %.9g)**%d w l dt 2 lc rgb 'gray' title 'order %d'\n", err[r][3][2], h[r][3], r ? 3 : 2, r ? 3 : 2);
   }
   fputs("unset multiplot\n", g);
   return cli_plot_end(c, &pl, a->out);
@@ -773,19 +773,19 @@ static int fe_run(const cli_command *c, void *va) {
   FILE *g = pl.gp;
   fputs("$d << EOD\n", g);
   for (size_t k = 0; k < n; k++)
-    fprintf(g, "%.9g %.9g %.9g %.9g %.9g %.9g %.9g %.9g %.9g\n", (double)k * a->dt, b[2 * n + k] * 1e3, b[6 * n + k] * 1e3,
+    cli_fprintf(g, "%.9g %.9g %.9g %.9g %.9g %.9g %.9g %.9g %.9g\n", (double)k * a->dt, b[2 * n + k] * 1e3, b[6 * n + k] * 1e3,
             b[3 * n + k], b[7 * n + k], b[k] * 1e3, b[4 * n + k] * 1e3, b[n + k], b[5 * n + k]);
   fputs("EOD\n", g);
-  fprintf(g, "set multiplot layout 2,2 title \"%s bridge, v = %g m/s: %d elements, dt %g s (%s) against the exact "
+  cli_fprintf(g, "set multiplot layout 2,2 title \"%s bridge, v = %g m/s: %d elements, dt %g s (%s) against the exact "
              "closed form (%d modes)\"\n",
           vbi_bc_describe(a->m.p.bc), a->m.p.v, a->elements, a->dt, a->decoupled ? "decoupled" : "coupled",
           a->m.p.modes);
   fputs("set xlabel 't (s)'\nset key bottom right\n", g);
   const char *ex = "w l lw 2 lc rgb '#1f77b4' title 'exact'", *fe = "w p pt 7 ps 0.4 lc rgb '#d62728' title 'FE'";
-  fprintf(g, "set ylabel 'y_b at %g L (mm)'\nplot $d u 1:2 %s, $d u 1:3 %s\n", a->at, ex, fe);
-  fprintf(g, "set ylabel 'a_b at %g L (m/s^2)'\nplot $d u 1:4 %s, $d u 1:5 %s\n", a->at, ex, fe);
-  fprintf(g, "set ylabel 'y_v (mm)'\nplot $d u 1:6 %s, $d u 1:7 %s\n", ex, fe);
-  fprintf(g, "set ylabel 'a_v (m/s^2)'\nplot $d u 1:8 %s, $d u 1:9 %s\nunset multiplot\n", ex, fe);
+  cli_fprintf(g, "set ylabel 'y_b at %g L (mm)'\nplot $d u 1:2 %s, $d u 1:3 %s\n", a->at, ex, fe);
+  cli_fprintf(g, "set ylabel 'a_b at %g L (m/s^2)'\nplot $d u 1:4 %s, $d u 1:5 %s\n", a->at, ex, fe);
+  cli_fprintf(g, "set ylabel 'y_v (mm)'\nplot $d u 1:6 %s, $d u 1:7 %s\n", ex, fe);
+  cli_fprintf(g, "set ylabel 'a_v (m/s^2)'\nplot $d u 1:8 %s, $d u 1:9 %s\nunset multiplot\n", ex, fe);
   free(b);
   return cli_plot_end(c, &pl, a->out);
 }

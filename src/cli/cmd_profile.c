@@ -71,7 +71,7 @@ static void meta(FILE *f, const args_t *a) {
   const vbi_analytic_params *p = &a->m.p;
   if (a->m.road.p) cli_road_meta(f, &a->m.road);
   else fputs("# profile: none (a smooth road, r = 0)\n", f);
-  fprintf(f, "# approach_m: %.17g\n# L_m: %.17g\n# dx_m: %.17g\n# samples: %zu\n# x0_m: %.17g\n", p->approach,
+  cli_fprintf(f, "# approach_m: %.17g\n# L_m: %.17g\n# dx_m: %.17g\n# samples: %zu\n# x0_m: %.17g\n", p->approach,
           p->bridge.L, a->dx, a->n, 0.0 - p->approach);
 }
 
@@ -112,26 +112,26 @@ static int run(const cli_command *c, void *va) {
    * that nothing reaches standard output unless it is good */
   if (psd) {
     double dn = 1.0 / ((double)n * a->dx);
-    fprintf(q.f,
+    cli_fprintf(q.f,
             "# vbi %s profile psd: one-sided periodogram of the samples (rectangular window, sum psd dn = mean "
             "square) against the ISO 8608 target G_d(n) (0 for other kinds)\n",
             VBI_VERSION);
     meta(q.f, a);
-    fprintf(q.f, "# dn_cyc_m: %.17g\n", dn);
+    cli_fprintf(q.f, "# dn_cyc_m: %.17g\n", dn);
     fputs("n_cyc_m,psd_m3,target_m3\n", q.f);
     for (size_t m = 0; m < bins; m++) {
       double nu = (double)m * dn;
-      fprintf(q.f, "%.17g,%.17g,%.17g\n", nu, psd[m], prof ? vbi_profile_target(prof, nu) : 0.0);
+      cli_fprintf(q.f, "%.17g,%.17g,%.17g\n", nu, psd[m], prof ? vbi_profile_target(prof, nu) : 0.0);
     }
     if ((rc = cli_out_finish(c->name, &q))) { /* finish discarded it */
       cli_out_discard(&o);
       goto done;
     }
   }
-  fprintf(o.f, "# vbi %s profile: road profile r(x), m, positive up, x = 0 at the bridge's entry\n", VBI_VERSION);
+  cli_fprintf(o.f, "# vbi %s profile: road profile r(x), m, positive up, x = 0 at the bridge's entry\n", VBI_VERSION);
   meta(o.f, a);
   fputs("x_m,r_m\n", o.f);
-  for (size_t k = 0; k < n; k++) fprintf(o.f, "%.17g,%.17g\n", (double)k * a->dx - a->m.p.approach, r[k]);
+  for (size_t k = 0; k < n; k++) cli_fprintf(o.f, "%.17g,%.17g\n", (double)k * a->dx - a->m.p.approach, r[k]);
   if ((rc = cli_out_finish(c->name, &o))) {
     if (psd) cli_out_discard(&q);
     goto done;

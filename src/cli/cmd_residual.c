@@ -83,16 +83,16 @@ static int run(const cli_command *c, void *va) {
   cli_out o;
   int rc = cli_out_open(c->name, a->out, &o);
   if (!rc) {
-    fprintf(o.f, "# vbi %s residual: two traverses at v1 %.17g and v2 %.17g m/s over the same road (seed 003 eq. 8)\n",
+    cli_fprintf(o.f, "# vbi %s residual: two traverses at v1 %.17g and v2 %.17g m/s over the same road (seed 003 eq. 8)\n",
             VBI_VERSION, a->v1, a->v2);
     cli_model_meta(o.f, &a->m, 1);
     cli_noise_meta(o.f, &a->noise, 1);
     fputs("# dP = P(v1) - P(v2) at the vehicle's place x_frac = x / L, P = (y + 2 xi_v y'/w_v + y''/w_v^2) / L\n", o.f);
     fputs("# road_dP: the road's part left in dP, alpha r'(x), alpha = 2 xi_v (v1 - v2) / (w_v L) (eq. 10)\n", o.f);
-    fprintf(o.f, "# alpha: %.17g\n# rms_dP: %.17g\n# rms_road_dP: %.17g\n", alpha, sqrt(s1 / (double)n),
+    cli_fprintf(o.f, "# alpha: %.17g\n# rms_dP: %.17g\n# rms_road_dP: %.17g\n", alpha, sqrt(s1 / (double)n),
             sqrt(s2 / (double)n));
     fputs("x_frac,dP,alpha,road_dP\n", o.f);
-    for (size_t i = 0; i < n; i++) fprintf(o.f, "%.17g,%.17g,%.17g,%.17g\n", x[i], dP[i], alpha, road[i]);
+    for (size_t i = 0; i < n; i++) cli_fprintf(o.f, "%.17g,%.17g,%.17g,%.17g\n", x[i], dP[i], alpha, road[i]);
     rc = cli_out_close(c->name, &o, 1);
   }
   free(x);

@@ -91,8 +91,8 @@ static size_t ncols(const args_t *a, const vbi_analytic_info *in) {
 }
 
 static void vehicle_label(char *buf, size_t size, const char *what, size_t k, size_t V) {
-  if (V == 1) snprintf(buf, size, "%s", what);
-  else snprintf(buf, size, "%s%zu", what, k + 1);
+  if (V == 1) cli_snprintf(buf, size, "%s", what);
+  else cli_snprintf(buf, size, "%s%zu", what, k + 1);
 }
 
 static int check(const cli_command *c, void *va) {
@@ -262,31 +262,31 @@ static int run(const cli_command *c, void *va) {
     goto done;
   }
   if (coupled) {
-    fprintf(o.f, "# vbi %s coupled: coupled model%s, GSL odeiv2 rk8pd, tol %.3g\n", VBI_VERSION,
+    cli_fprintf(o.f, "# vbi %s coupled: coupled model%s, GSL odeiv2 rk8pd, tol %.3g\n", VBI_VERSION,
             a->rolling ? " with rolling masses (yb_force@P: the exact moving-force response)"
                        : (a->wheel ? " with two-mass vehicles (yv, vv, av: the body)" : ""),
             a->tol);
     if (a->wheel)
-      fprintf(o.f, "# wheel_mw_kg: %.17g\n# wheel_kw_N_m: %.17g\n# wheel_cw_N_s_m: %.17g\n", a->w.mw, a->w.kw, a->w.cw);
+      cli_fprintf(o.f, "# wheel_mw_kg: %.17g\n# wheel_kw_N_m: %.17g\n# wheel_cw_N_s_m: %.17g\n", a->w.mw, a->w.kw, a->w.cw);
   } else {
-    fprintf(o.f, "# vbi %s response: exact closed form, decoupled model\n", VBI_VERSION);
+    cli_fprintf(o.f, "# vbi %s response: exact closed form, decoupled model\n", VBI_VERSION);
   }
   cli_model_meta(o.f, &a->m, 1);
-  fprintf(o.f, "# dt_s: %.17g\n# samples: %zu\n# after_s: %.17g\n", a->dt, n, a->after);
+  cli_fprintf(o.f, "# dt_s: %.17g\n# samples: %zu\n# after_s: %.17g\n", a->dt, n, a->after);
   cli_noise_meta(o.f, &a->noise, 2);
   cli_nd_meta(o.f, &nd);
   if (!ext) {
     double amax, amax_all;
     vbi_study_max_abs(veh[0].a, n, a->dt, in.T, &amax, &amax_all);
-    fprintf(o.f, "# max_abs_av_on_bridge_m_s2: %.17g\n# decoupling_max_abs_av_over_g: %.17g\n", amax,
+    cli_fprintf(o.f, "# max_abs_av_on_bridge_m_s2: %.17g\n# decoupling_max_abs_av_over_g: %.17g\n", amax,
             amax / p->g);
-    if (a->after > 0) fprintf(o.f, "# max_abs_av_record_m_s2: %.17g\n", amax_all);
+    if (a->after > 0) cli_fprintf(o.f, "# max_abs_av_record_m_s2: %.17g\n", amax_all);
   } else {
-    fprintf(o.f, "# t_exit_s: %.17g\n", in.t_exit);
+    cli_fprintf(o.f, "# t_exit_s: %.17g\n", in.t_exit);
     for (size_t k = 0; k < V; k++) {
       double on = 0, all = 0;
       vbi_study_max_abs_between(veh[k].a, n, a->dt, ax[k].t_entry, ax[k].t_entry + in.T, &on, &all);
-      fprintf(o.f, "# vehicle_%zu: axle %zu, offset_m %.17g, max_abs_av_on_bridge_m_s2 %.17g, "
+      cli_fprintf(o.f, "# vehicle_%zu: axle %zu, offset_m %.17g, max_abs_av_on_bridge_m_s2 %.17g, "
                    "max_abs_av_record_m_s2 %.17g, decoupling_max_abs_av_over_g %.17g\n",
               k + 1, aj[k] + 1, ax[k].offset, on, all, on / p->g);
     }
@@ -305,19 +305,19 @@ static int run(const cli_command *c, void *va) {
       }
       g[q] = big > 0 ? gap / big : gap;
     }
-    fprintf(o.f, "# contact_%zu: estimate vs exact over the crossing, max gap / max |exact|: yc %.3g, vc %.3g, ac %.3g "
+    cli_fprintf(o.f, "# contact_%zu: estimate vs exact over the crossing, max gap / max |exact|: yc %.3g, vc %.3g, ac %.3g "
                  "(tau = c/k %.17g s; fourth order in dt where the contact point is smooth%s)\n",
             k + 1, g[0], g[1], g[2], ax[k].cv / ax[k].kv,
             p->contact == VBI_CONTACT_PARTIAL ? "; partial contact: the vehicle does not feel v Phi' z, the "
                                                 "estimate assumes it does: --contact-velocity total removes that gap"
                                               : "");
   }
-  if (zero_cols) fprintf(o.f, "# noise_left_out: %zu all-zero columns stay exact (no level to set noise by)\n", zero_cols);
+  if (zero_cols) cli_fprintf(o.f, "# noise_left_out: %zu all-zero columns stay exact (no level to set noise by)\n", zero_cols);
   /* measurement noise on every column but t and x, each its own stream,
    * after the metadata (they describe the exact record) */
   for (size_t col = 0; a->noise.seen && col < ncol; col++) {
     char what[48];
-    snprintf(what, sizeof what, "column %zu", col + 3);
+    cli_snprintf(what, sizeof what, "column %zu", col + 3);
     if (zero[col]) continue;
     if ((rc = cli_noise_apply(c, &a->noise, buf + col * n, n, col + 2, what))) {
       cli_out_close(c->name, &o, 0);
@@ -342,20 +342,20 @@ static int run(const cli_command *c, void *va) {
   cli_nd_name(&nd, "t", name, sizeof name);
   fputs(name, o.f);
   cli_nd_name(&nd, "x", name, sizeof name);
-  fprintf(o.f, ",%s", name);
+  cli_fprintf(o.f, ",%s", name);
   static const char *vq[5] = {"yv", "vv", "av", "fc", "r"};
   for (size_t k = 0; k < V; k++)
     for (int q = 0; q < 3; q++) {
       vehicle_label(lab, sizeof lab, vq[q], k, V);
       cli_nd_name(&nd, lab, name, sizeof name);
-      fprintf(o.f, ",%s", name);
+      cli_fprintf(o.f, ",%s", name);
     }
   /* fc1..fck, then r1..rk: numbered even for one vehicle (the interface) */
   for (int q = 3; ext && q < 5; q++)
     for (size_t k = 0; k < V; k++) {
-      snprintf(lab, sizeof lab, "%s%zu", vq[q], k + 1);
+      cli_snprintf(lab, sizeof lab, "%s%zu", vq[q], k + 1);
       cli_nd_name(&nd, lab, name, sizeof name);
-      fprintf(o.f, ",%s", name);
+      cli_fprintf(o.f, ",%s", name);
     }
   for (size_t i = 0; i < np; i++) {
     vbi_study_signal s = {VBI_SIGNAL_BRIDGE, a->at.v[i], VBI_QUANTITY_Y, 0, 0};
@@ -363,7 +363,7 @@ static int run(const cli_command *c, void *va) {
       s.quantity = (vbi_quantity)q;
       vbi_study_signal_name(&s, lab, sizeof lab);
       cli_nd_name(&nd, lab, name, sizeof name);
-      fprintf(o.f, ",%s", name);
+      cli_fprintf(o.f, ",%s", name);
     }
   }
   for (size_t i = 0; a->rolling && i < np; i++) {
@@ -372,33 +372,33 @@ static int run(const cli_command *c, void *va) {
       s.quantity = (vbi_quantity)q;
       vbi_study_signal_name(&s, lab, sizeof lab);
       char *at = strchr(lab, '@');
-      snprintf(name, sizeof name, "%.*s_force%s", (int)(at - lab), lab, at);
+      cli_snprintf(name, sizeof name, "%.*s_force%s", (int)(at - lab), lab, at);
       cli_nd_name(&nd, name, lab, sizeof lab);
-      fprintf(o.f, ",%s", lab);
+      cli_fprintf(o.f, ",%s", lab);
     }
   }
   static const char *tq[4] = {"zt", "st", "sdt", "ft"};
   for (int q = 0; q < 4; q++)
     for (size_t j = 0; j < NT; j++) {
-      snprintf(lab, sizeof lab, "%s%zu", tq[q], j + 1);
+      cli_snprintf(lab, sizeof lab, "%s%zu", tq[q], j + 1);
       cli_nd_name(&nd, lab, name, sizeof name);
-      fprintf(o.f, ",%s", name);
+      cli_fprintf(o.f, ",%s", name);
     }
   static const char *cq[3] = {"yc", "vc", "ac"};
   for (size_t k = 0; a->contact && k < V; k++)
     for (int q = 0; q < 6; q++) {
       char num[24] = "";
-      if (V > 1) snprintf(num, sizeof num, "%zu", k + 1);
-      snprintf(lab, sizeof lab, "%s%s%s", cq[q % 3], num, q < 3 ? "" : "_est");
+      if (V > 1) cli_snprintf(num, sizeof num, "%zu", k + 1);
+      cli_snprintf(lab, sizeof lab, "%s%s%s", cq[q % 3], num, q < 3 ? "" : "_est");
       cli_nd_name(&nd, lab, name, sizeof name);
-      fprintf(o.f, ",%s", name);
+      cli_fprintf(o.f, ",%s", name);
     }
   fputc('\n', o.f);
   double d0 = p->axles ? p->axles[0].offset : 0.0;
   for (size_t k = 0; k < n; k++) {
     double t = (double)k * a->dt;
-    fprintf(o.f, "%.17g,%.17g", t / nd.t, (p->v * t - d0 + 0.0) / nd.x);
-    for (size_t col = 0; col < ncol; col++) fprintf(o.f, ",%.17g", buf[col * n + k]);
+    cli_fprintf(o.f, "%.17g,%.17g", t / nd.t, (p->v * t - d0 + 0.0) / nd.x);
+    for (size_t col = 0; col < ncol; col++) cli_fprintf(o.f, ",%.17g", buf[col * n + k]);
     fputc('\n', o.f);
   }
   rc = cli_out_close(c->name, &o, 1);

@@ -32,12 +32,12 @@ static int run(const cli_command *c, void *va) {
     vbi_spectrum_free(&s);
     return CLI_FAIL;
   }
-  fprintf(o.f, "# vbi %s spectrum\n", VBI_VERSION);
+  cli_fprintf(o.f, "# vbi %s spectrum\n", VBI_VERSION);
   cli_signal_meta(o.f, &a->s, &a->cfg, n, dt);
   if (!a->s.input) cli_model_meta(o.f, &a->m, 1);
-  fprintf(o.f, "# df_hz: %.17g\n# nfft: %zu\n", s.df, s.nfft);
+  cli_fprintf(o.f, "# df_hz: %.17g\n# nfft: %zu\n", s.df, s.nfft);
   fputs("f_hz,amplitude,psd\n", o.f);
-  for (size_t k = 0; k < s.bins; k++) fprintf(o.f, "%.17g,%.17g,%.17g\n", (double)k * s.df, s.amp[k], s.psd[k]);
+  for (size_t k = 0; k < s.bins; k++) cli_fprintf(o.f, "%.17g,%.17g,%.17g\n", (double)k * s.df, s.amp[k], s.psd[k]);
   vbi_spectrum_free(&s);
   return cli_out_close(c->name, &o, 1);
 }

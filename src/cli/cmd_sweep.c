@@ -81,19 +81,19 @@ static char *metadata(const args_t *a, size_t first, size_t count) {
   char sensors[200];
   cli_paper_sensors(sensors, sizeof sensors);
   if (w->set)
-    fprintf(f, "# vbi %s sweep of %zu scenarios from %s\n", VBI_VERSION, w->n, w->scenarios);
+    cli_fprintf(f, "# vbi %s sweep of %zu scenarios from %s\n", VBI_VERSION, w->n, w->scenarios);
   else
-    fprintf(f, "# vbi %s sweep of %s over %zu values\n", VBI_VERSION, vbi_field_name((vbi_field)w->param), w->n);
-  if (count != w->n) fprintf(f, "# subset: scenarios %zu to %zu\n", first + 1, first + count);
-  if (w->set) fprintf(f, "# seed: %llu\n", (unsigned long long)vbi_scenarios_set_seed(w->set));
+    cli_fprintf(f, "# vbi %s sweep of %s over %zu values\n", VBI_VERSION, vbi_field_name((vbi_field)w->param), w->n);
+  if (count != w->n) cli_fprintf(f, "# subset: scenarios %zu to %zu\n", first + 1, first + count);
+  if (w->set) cli_fprintf(f, "# seed: %llu\n", (unsigned long long)vbi_scenarios_set_seed(w->set));
   for (size_t k = 0; k < w->naxsets; k++) {
     char path[1200];
     cli_escape(w->axsets[k].path, path, sizeof path);
-    fprintf(f, "# axles_%zu: %s (%zu axles, %zu vehicles)\n", k + 1, path, w->axsets[k].n, w->axsets[k].vehicles);
+    cli_fprintf(f, "# axles_%zu: %s (%zu axles, %zu vehicles)\n", k + 1, path, w->axsets[k].n, w->axsets[k].vehicles);
   }
   if (w->seedcol != (size_t)-1) fputs("# profile_seed: each scenario's road is --profile's with its profile_seed\n", f);
   cli_model_meta(f, &w->m, 1);
-  fprintf(f, "# reading: %s\n# signal: %s\n# dt_s: %.17g\n# sensor: %s\n", vbi_reading_name(w->reading), w->signal,
+  cli_fprintf(f, "# reading: %s\n# signal: %s\n# dt_s: %.17g\n# sensor: %s\n", vbi_reading_name(w->reading), w->signal,
           w->dt, w->use_bridge && !isnan(w->cfg.sensor) ? w->signal + 7 : sensors);
   if (fclose(f)) {
     free(text);

@@ -56,8 +56,8 @@ static void table_bc(cli_doc *d, int number, vbi_bc bc, const vbi_study_result *
   vbi_paper_support pb;
   vbi_paper_support_get(bc, &pb);
   char name[32], title[160];
-  snprintf(name, sizeof name, "table%d_%s", number, vbi_bc_name(bc));
-  snprintf(title, sizeof title, "Table %d: frequencies identified on the %s bridge (paper baseline)", number,
+  cli_snprintf(name, sizeof name, "table%d_%s", number, vbi_bc_name(bc));
+  cli_snprintf(title, sizeof title, "Table %d: frequencies identified on the %s bridge (paper baseline)", number,
            vbi_bc_describe(bc));
   cli_doc_init(d, name, title,
                "mode,f_theory_hz,f_damped_hz,bridge_paper_hz,bridge_paper_reading_hz,"
@@ -82,10 +82,10 @@ static void table_bc(cli_doc *d, int number, vbi_bc bc, const vbi_study_result *
 /* The leading columns of a parameter study's rows (presentation only). */
 static void study_lead(int table, const vbi_paper_case *c, const vbi_analytic_params *p, char *buf, size_t size) {
   switch (table) {
-  case 5: snprintf(buf, size, "%g", c->fv); break;
-  case 6: snprintf(buf, size, "%g", c->v); break;
-  case 7: snprintf(buf, size, "%g,%.6g", 100 * c->mv_frac, p->mv); break;
-  default: snprintf(buf, size, "%g,%g", c->xi_v, c->xi_b); break;
+  case 5: cli_snprintf(buf, size, "%g", c->fv); break;
+  case 6: cli_snprintf(buf, size, "%g", c->v); break;
+  case 7: cli_snprintf(buf, size, "%g,%.6g", 100 * c->mv_frac, p->mv); break;
+  default: cli_snprintf(buf, size, "%g,%g", c->xi_v, c->xi_b); break;
   }
 }
 
@@ -93,7 +93,7 @@ static void table_study(cli_doc *d, int table, const vbi_paper_study *s, const v
                         const vbi_study_result *a, const vbi_study_result *b) {
   static const char *const cols[4] = {"fv_hz", "v_m_s", "mv_pct_of_bridge,mv_kg", "xi_v,xi_b"};
   char header[512];
-  snprintf(header, sizeof header,
+  cli_snprintf(header, sizeof header,
            "%s,max_av_m_s2,max_av_pct_g,paper_max_av_m_s2,max_yb_m,"
            "bridge_paper_reading_max_err_pct,vehicle_paper_reading_max_err_pct,"
            "paper_bridge_max_err_pct,paper_vehicle_max_err_pct,"

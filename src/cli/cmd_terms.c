@@ -51,12 +51,12 @@ static int run(const cli_command *c, void *va) {
   cli_out o;
   int rc = st ? cli_status(c->name, st, "the terms") : cli_out_open(c->name, a->out, &o);
   if (!rc) {
-    fprintf(o.f, "# vbi %s terms: frequency content of the vehicle response\n", VBI_VERSION);
+    cli_fprintf(o.f, "# vbi %s terms: frequency content of the vehicle response\n", VBI_VERSION);
     cli_model_meta(o.f, &a->m, 1);
-    fprintf(o.f, "# terms: %zu\n# decoupling_max_abs_av_over_g: %.17g (dt %g s)\n", n, amax / a->m.p.g, CHECK_DT);
+    cli_fprintf(o.f, "# terms: %zu\n# decoupling_max_abs_av_over_g: %.17g (dt %g s)\n", n, amax / a->m.p.g, CHECK_DT);
     fputs("mode,category,freq_hz,growth_1_s,amp_y_m,amp_a_m_s2,confluent\n", o.f);
     for (size_t k = 0; k < n; k++)
-      fprintf(o.f, "%d,%s,%.17g,%.17g,%.17g,%.17g,%d\n", t[k].mode, vbi_term_category_name(t[k].category),
+      cli_fprintf(o.f, "%d,%s,%.17g,%.17g,%.17g,%.17g,%d\n", t[k].mode, vbi_term_category_name(t[k].category),
               t[k].freq_hz, t[k].growth, t[k].amp_y, t[k].amp_a, t[k].confluent);
     rc = cli_out_close(c->name, &o, 1);
   }

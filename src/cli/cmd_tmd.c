@@ -36,7 +36,7 @@ static int reduction_write(const cli_command *c, const args_t *a, const char *un
   const cli_envelope *e = &t->e;
   cli_out o;
   if (cli_out_open(c->name, t->reduction, &o)) return CLI_FAIL;
-  fprintf(o.f, "# vbi %s tmd: the largest |deck %s| (%s) per speed without and with the dampers\n", VBI_VERSION,
+  cli_fprintf(o.f, "# vbi %s tmd: the largest |deck %s| (%s) per speed without and with the dampers\n", VBI_VERSION,
           t->objective == VBI_QUANTITY_A ? "acceleration" : "displacement", unit);
   cli_model_meta(o.f, &e->m, 1);
   cli_envelope_meta(o.f, e, 0);
@@ -45,9 +45,9 @@ static int reduction_write(const cli_command *c, const args_t *a, const char *un
   if (t->mtmd) fputs(",peak_mtmd", o.f);
   fputc('\n', o.f);
   for (size_t i = 0; i < e->nv; i++) {
-    fprintf(o.f, "%.17g,%.17g,%.17g,%.17g", e->v[i], cli_envelope_kmh(e, i), t->per[i], t->per[e->nv + i]);
-    if (t->optimise) fprintf(o.f, ",%.17g", t->per[2 * e->nv + i]);
-    if (t->mtmd) fprintf(o.f, ",%.17g", t->per[3 * e->nv + i]);
+    cli_fprintf(o.f, "%.17g,%.17g,%.17g,%.17g", e->v[i], cli_envelope_kmh(e, i), t->per[i], t->per[e->nv + i]);
+    if (t->optimise) cli_fprintf(o.f, ",%.17g", t->per[2 * e->nv + i]);
+    if (t->mtmd) cli_fprintf(o.f, ",%.17g", t->per[3 * e->nv + i]);
     fputc('\n', o.f);
   }
   return cli_out_close(c->name, &o, 1);
@@ -65,7 +65,7 @@ static int run(const cli_command *c, void *va) {
   cli_out o;
   if (cli_out_open(c->name, a->out, &o)) return CLI_FAIL;
   char opt[200];
-  fprintf(o.f, "# vbi %s tmd: a damper for mode %d, rule %s (%s)\n", VBI_VERSION, d->mode,
+  cli_fprintf(o.f, "# vbi %s tmd: a damper for mode %d, rule %s (%s)\n", VBI_VERSION, d->mode,
           vbi_tmd_rule_name((vbi_tmd_rule)t->rule), vbi_tmd_rule_enum()->items[t->rule].help);
   cli_model_meta(o.f, &t->e.m, 1);
   if (t->speeds) cli_envelope_meta(o.f, &t->e, 0);
@@ -75,40 +75,40 @@ static int run(const cli_command *c, void *va) {
   q.ntmds = 1;
   vbi_analytic_params_tmd(&q, 0, &ti);
   cli_tmd_option(&d->tmd, p->bridge.L, opt, sizeof opt);
-  fprintf(o.f, "# formula: %s\n", opt);
+  cli_fprintf(o.f, "# formula: %s\n", opt);
   if (t->speeds)
-    fprintf(o.f, "# peaks: the largest |deck %s| (%s) over the speeds, at the --at points or over the span\n",
+    cli_fprintf(o.f, "# peaks: the largest |deck %s| (%s) over the speeds, at the --at points or over the span\n",
             t->objective == VBI_QUANTITY_A ? "acceleration" : "displacement", unit);
   if (t->optimise) {
     cli_tmd_option(&t->opt.best, p->bridge.L, opt, sizeof opt);
-    fprintf(o.f, "# optimised: %s (Nelder-Mead, %zu evaluations, %s)\n", opt, t->opt.evals,
+    cli_fprintf(o.f, "# optimised: %s (Nelder-Mead, %zu evaluations, %s)\n", opt, t->opt.evals,
             t->opt.converged ? "converged" : "stopped at --max-evals");
   }
   if (t->mtmd) {
-    fprintf(o.f, "# mtmd: %d dampers of %.17g kg over f_t (1 -+ %.17g / 2):", t->mtmd, t->mt[0].m, t->band);
+    cli_fprintf(o.f, "# mtmd: %d dampers of %.17g kg over f_t (1 -+ %.17g / 2):", t->mtmd, t->mt[0].m, t->band);
     for (int j = 0; j < t->mtmd; j++) {
       cli_tmd_option(&t->mt[j], p->bridge.L, opt, sizeof opt);
-      fprintf(o.f, " %s", opt);
+      cli_fprintf(o.f, " %s", opt);
     }
     fputc('\n', o.f);
   }
   fputs("quantity,value\n", o.f);
-  fprintf(o.f, "mode,%d\nmu,%.17g\nmodal_mass_kg,%.17g\nm_t_kg,%.17g\nf_n_hz,%.17g\nxi_n,%.17g\n", d->mode, d->mu,
+  cli_fprintf(o.f, "mode,%d\nmu,%.17g\nmodal_mass_kg,%.17g\nm_t_kg,%.17g\nf_n_hz,%.17g\nxi_n,%.17g\n", d->mode, d->mu,
           d->modal_mass, d->tmd.m, d->f_n, d->xi_n);
-  fprintf(o.f, "f_t_hz,%.17g\nxi_t,%.17g\nx_m,%.17g\nk_t_N_m,%.17g\nc_t_N_s_m,%.17g\n", d->tmd.f, d->tmd.xi, d->tmd.x,
+  cli_fprintf(o.f, "f_t_hz,%.17g\nxi_t,%.17g\nx_m,%.17g\nk_t_N_m,%.17g\nc_t_N_s_m,%.17g\n", d->tmd.f, d->tmd.xi, d->tmd.x,
           ti.k, ti.c);
   if (t->speeds) {
-    fprintf(o.f, "peak_before,%.17g\npeak_formula,%.17g\nreduction_formula_pct,%.17g\n", t->peak[0], t->peak[1],
+    cli_fprintf(o.f, "peak_before,%.17g\npeak_formula,%.17g\nreduction_formula_pct,%.17g\n", t->peak[0], t->peak[1],
             pct(t->peak[0], t->peak[1]));
   }
   if (t->optimise) {
     const vbi_tmd *b = &t->opt.best;
-    fprintf(o.f, "f_t_opt_hz,%.17g\nxi_t_opt,%.17g\nx_opt_m,%.17g\npeak_after,%.17g\nreduction_after_pct,%.17g\n",
+    cli_fprintf(o.f, "f_t_opt_hz,%.17g\nxi_t_opt,%.17g\nx_opt_m,%.17g\npeak_after,%.17g\nreduction_after_pct,%.17g\n",
             b->f, b->xi, b->x, t->peak[2], pct(t->peak[0], t->peak[2]));
-    fprintf(o.f, "evaluations,%zu\nconverged,%d\n", t->opt.evals, t->opt.converged);
+    cli_fprintf(o.f, "evaluations,%zu\nconverged,%d\n", t->opt.evals, t->opt.converged);
   }
   if (t->mtmd)
-    fprintf(o.f, "mtmd_n,%d\nmtmd_band,%.17g\npeak_mtmd,%.17g\nreduction_mtmd_pct,%.17g\n", t->mtmd, t->band,
+    cli_fprintf(o.f, "mtmd_n,%d\nmtmd_band,%.17g\npeak_mtmd,%.17g\nreduction_mtmd_pct,%.17g\n", t->mtmd, t->band,
             t->peak[3], pct(t->peak[0], t->peak[3]));
   return cli_out_close(c->name, &o, 1);
 }

@@ -45,18 +45,18 @@ static int run(const cli_command *c, void *va) {
   rc = cli_out_open(c->name, a->out, &o);
   if (!rc) {
     int k = 0;
-    fprintf(o.f, "# vbi %s train\n", VBI_VERSION);
+    cli_fprintf(o.f, "# vbi %s train\n", VBI_VERSION);
     if (!vbi_train_hslm_parse(a->name, &k)) {
       vbi_train_hslm_row r;
       vbi_train_hslm_params(k, &r);
-      fprintf(o.f, "# train: HSLM-A%d (EN 1991-2 Annex E)\n# N: %d\n# D_m: %.17g\n# d_m: %.17g\n# P_N: %.17g\n", k, r.N,
+      cli_fprintf(o.f, "# train: HSLM-A%d (EN 1991-2 Annex E)\n# N: %d\n# D_m: %.17g\n# d_m: %.17g\n# P_N: %.17g\n", k, r.N,
               r.D, r.d, r.P);
-      fprintf(o.f, "# nose_m: %.17g (ahead of the first axle)\n", VBI_TRAIN_HSLM_NOSE);
+      cli_fprintf(o.f, "# nose_m: %.17g (ahead of the first axle)\n", VBI_TRAIN_HSLM_NOSE);
     } else {
       fputs("# train: unit (one 1 N moving force)\n", o.f);
     }
     cli_axles_spread_meta(o.f, &ax);
-    fprintf(o.f, "# axles: %zu\n# length_m: %.17g (first to last axle)\n", ax.n, ax.v[ax.n - 1].offset);
+    cli_fprintf(o.f, "# axles: %zu\n# length_m: %.17g (first to last axle)\n", ax.n, ax.v[ax.n - 1].offset);
     cli_axles_write(o.f, ax.v, ax.n);
     rc = cli_out_close(c->name, &o, 1);
   }

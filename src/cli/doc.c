@@ -12,10 +12,10 @@
 static char *vfmt(const char *fmt, va_list ap) {
   va_list aq;
   va_copy(aq, ap);
-  int n = vsnprintf(NULL, 0, fmt, aq);
+  int n = cli_vsnprintf(NULL, 0, fmt, aq);
   va_end(aq);
   char *s = n >= 0 ? malloc((size_t)n + 1) : NULL;
-  if (s) vsnprintf(s, (size_t)n + 1, fmt, ap);
+  if (s) cli_vsnprintf(s, (size_t)n + 1, fmt, ap);
   return s;
 }
 
@@ -65,7 +65,7 @@ void cli_doc_free(cli_doc *d) {
 
 const char *cli_cell(char *buf, size_t size, const char *fmt, double v) {
   if (!isfinite(v)) buf[0] = '\0';
-  else snprintf(buf, size, fmt, v);
+  else cli_snprintf(buf, size, fmt, v);
   return buf;
 }
 
@@ -77,7 +77,7 @@ static void md_line(FILE *f, const char *csv) {
   for (const char *p = csv;; p++) {
     const char *c = strchr(p, ',');
     size_t len = c ? (size_t)(c - p) : strlen(p);
-    fprintf(f, " %.*s |", (int)len, p);
+    cli_fprintf(f, " %.*s |", (int)len, p);
     if (!c) break;
     p = c;
   }
@@ -85,15 +85,15 @@ static void md_line(FILE *f, const char *csv) {
 }
 
 static void write_csv(FILE *f, const cli_doc *d) {
-  fprintf(f, "# %s\n", d->title);
-  for (size_t i = 0; i < d->nnotes; i++) fprintf(f, "# %s\n", d->notes[i]);
-  fprintf(f, "%s\n", d->header);
-  for (size_t i = 0; i < d->nrows; i++) fprintf(f, "%s\n", d->rows[i]);
+  cli_fprintf(f, "# %s\n", d->title);
+  for (size_t i = 0; i < d->nnotes; i++) cli_fprintf(f, "# %s\n", d->notes[i]);
+  cli_fprintf(f, "%s\n", d->header);
+  for (size_t i = 0; i < d->nrows; i++) cli_fprintf(f, "%s\n", d->rows[i]);
 }
 
 static void write_md(FILE *f, const cli_doc *d) {
-  fprintf(f, "# %s\n\n", d->title);
-  for (size_t i = 0; i < d->nnotes; i++) fprintf(f, "%s\n", d->notes[i]);
+  cli_fprintf(f, "# %s\n\n", d->title);
+  for (size_t i = 0; i < d->nnotes; i++) cli_fprintf(f, "%s\n", d->notes[i]);
   fputc('\n', f);
   md_line(f, d->header);
   fputs("|", f);
@@ -118,7 +118,7 @@ int cli_docs_write(const char *cmd, const cli_doc *docs, size_t n, const char *d
       rc = cli_fail(cmd, "out of memory");
       break;
     }
-    snprintf(path, len, "%s/%s.%s", dir, d->name, i % 2 ? "md" : "csv");
+    cli_snprintf(path, len, "%s/%s.%s", dir, d->name, i % 2 ? "md" : "csv");
     rc = cli_out_open(cmd, path, &o[i]);
     free(path);
     if (rc) break;

@@ -71,13 +71,13 @@ int cli_envelope_check(const cli_command *c, cli_envelope *a) {
 
 void cli_envelope_meta(FILE *f, const cli_envelope *a, int hslm) {
   const vbi_analytic_params *p = &a->m.p;
-  fprintf(f, "# frequency_rule_hz: %.17g (EN 1990 A2: every mode up to max(30 Hz, 1.5 f1, f3))\n", a->f_lim);
-  fprintf(f, "# modes_by_rule: %d%s\n", a->rule_modes, a->m.seen[VBI_FIELD_MODES] ? " (--modes given instead)" : "");
-  fprintf(f, "# record: the first entry to the last exit plus after_s %.17g\n", a->after);
+  cli_fprintf(f, "# frequency_rule_hz: %.17g (EN 1990 A2: every mode up to max(30 Hz, 1.5 f1, f3))\n", a->f_lim);
+  cli_fprintf(f, "# modes_by_rule: %d%s\n", a->rule_modes, a->m.seen[VBI_FIELD_MODES] ? " (--modes given instead)" : "");
+  cli_fprintf(f, "# record: the first entry to the last exit plus after_s %.17g\n", a->after);
   if (a->span) fputs("# points: the whole span (every L/40, then a golden-section search in x)\n", f);
   else {
     fputs("# points:", f);
-    for (size_t i = 0; i < a->at.n; i++) fprintf(f, "%s%.17g", i ? "," : " ", a->at.v[i]);
+    for (size_t i = 0; i < a->at.n; i++) cli_fprintf(f, "%s%.17g", i ? "," : " ", a->at.v[i]);
     fputs(" (fractions of L)\n", f);
   }
   enum { SHOWN = 3 };
@@ -86,13 +86,13 @@ void cli_envelope_meta(FILE *f, const cli_envelope *a, int hslm) {
   if (vbi_roots_bridge_modes(p->bc, &p->bridge, nm, m)) return;
   /* a single force excites mode n at n pi v / L = omega_n */
   for (int n = 0; n < nm; n++)
-    fprintf(f, "# critical_speed_single_load_mode_%d_km_h: %.17g (v = 2 f_n L / n)\n", n + 1,
+    cli_fprintf(f, "# critical_speed_single_load_mode_%d_km_h: %.17g (v = 2 f_n L / n)\n", n + 1,
             3.6 * 2 * m[n].f * p->bridge.L / (n + 1));
   vbi_train_hslm_row r;
   if (hslm && !vbi_train_hslm_params(hslm, &r))
     for (int n = 0; n < nm; n++) {
-      fprintf(f, "# resonance_speeds_mode_%d_km_h: v_i = f_n D / i:", n + 1);
-      for (int i = 1; i <= 4; i++) fprintf(f, " %.6g", 3.6 * m[n].f * r.D / i);
+      cli_fprintf(f, "# resonance_speeds_mode_%d_km_h: v_i = f_n D / i:", n + 1);
+      for (int i = 1; i <= 4; i++) cli_fprintf(f, " %.6g", 3.6 * m[n].f * r.D / i);
       fputs("\n", f);
     }
 }
@@ -107,7 +107,7 @@ int cli_envelope_run(const cli_command *c, const cli_envelope *a, vbi_study_enve
   for (size_t i = 0; i < a->nv && !rc; i++)
     if (status[i]) {
       char what[80];
-      snprintf(what, sizeof what, "the envelope at %.6g m/s", a->v[i]);
+      cli_snprintf(what, sizeof what, "the envelope at %.6g m/s", a->v[i]);
       rc = cli_status(c->name, status[i], what);
     }
   free(status);

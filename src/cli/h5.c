@@ -225,7 +225,7 @@ static int append(hid_t d, hid_t type, hsize_t at, hsize_t m, const void *buf) {
 
 static int put_history(cli_h5 *h, const cli_row *r) {
   char name[32];
-  snprintf(name, sizeof name, "%09llu", (unsigned long long)r->scenario);
+  cli_snprintf(name, sizeof name, "%09llu", (unsigned long long)r->scenario);
   if (H5Lexists(h->hist, name, H5P_DEFAULT) > 0) H5Ldelete(h->hist, name, H5P_DEFAULT); /* resumed over */
   hsize_t dim[2] = {r->nhist, h->spec->hist_width};
   hid_t sp = H5Screate_simple(2, dim, NULL);

@@ -16,7 +16,7 @@ static int say(char *err, size_t size, int rc, const char *fmt, ...) __attribute
 static int say(char *err, size_t size, int rc, const char *fmt, ...) {
   va_list ap;
   va_start(ap, fmt);
-  vsnprintf(err, size, fmt, ap);
+  cli_vsnprintf(err, size, fmt, ap);
   va_end(ap);
   return rc;
 }
@@ -44,7 +44,7 @@ static int columns(const char *opt, const char *path, const vbi_table *t, const 
                    size_t nreq, size_t *col, char *err, size_t size) {
   char list[200] = "";
   for (size_t i = 0, k = 0; i < nn && k < sizeof list; i++)
-    k += (size_t)snprintf(list + k, sizeof list - k, "%s%s", i ? ", " : "", names[i]);
+    k += (size_t)cli_snprintf(list + k, sizeof list - k, "%s%s", i ? ", " : "", names[i]);
   if (!t->header)
     return say(err, size, CLI_USAGE, "%s %s:%zu: the first line must name the columns (%s)", opt, path,
                t->nrow ? t->line[0] : 1, list);
@@ -59,7 +59,7 @@ static int columns(const char *opt, const char *path, const vbi_table *t, const 
   }
   char req[200] = "";
   for (size_t i = 0, k = 0; i < nreq && k < sizeof req; i++)
-    k += (size_t)snprintf(req + k, sizeof req - k, "%s%s", i ? ", " : "", names[i]);
+    k += (size_t)cli_snprintf(req + k, sizeof req - k, "%s%s", i ? ", " : "", names[i]);
   for (size_t i = 0; i < nreq; i++)
     if (col[i] == t->ncol)
       return say(err, size, CLI_USAGE, "%s %s:%zu: no column '%s' (required: %s)", opt, path, t->header_line,
@@ -73,7 +73,7 @@ void cli_axles_write(FILE *f, const vbi_axle *v, size_t n) {
   fputs(sprung ? "offset_m,load_N,mv_kg,fv_hz,kv_N_m,xi_v,cv_N_s_m\n" : "offset_m,load_N\n", f);
   for (size_t j = 0; j < n; j++) {
     const vbi_axle *x = &v[j];
-    fprintf(f, "%.17g,%.17g", x->offset, x->load);
+    cli_fprintf(f, "%.17g,%.17g", x->offset, x->load);
     if (!sprung) {
       fputc('\n', f);
       continue;
@@ -82,14 +82,14 @@ void cli_axles_write(FILE *f, const vbi_axle *v, size_t n) {
       fputs(",,,,,\n", f);
       continue;
     }
-    fprintf(f, ",%.17g,", x->mv);
-    if (x->fv != 0) fprintf(f, "%.17g", x->fv);
+    cli_fprintf(f, ",%.17g,", x->mv);
+    if (x->fv != 0) cli_fprintf(f, "%.17g", x->fv);
     fputc(',', f);
-    if (x->kv != 0) fprintf(f, "%.17g", x->kv);
+    if (x->kv != 0) cli_fprintf(f, "%.17g", x->kv);
     fputc(',', f);
-    if (x->xi_v != 0 || x->cv == 0) fprintf(f, "%.17g", x->xi_v);
+    if (x->xi_v != 0 || x->cv == 0) cli_fprintf(f, "%.17g", x->xi_v);
     fputc(',', f);
-    if (x->cv != 0) fprintf(f, "%.17g", x->cv);
+    if (x->cv != 0) cli_fprintf(f, "%.17g", x->cv);
     fputc('\n', f);
   }
 }
@@ -163,7 +163,7 @@ int cli_axles_distribute(cli_axles *a, char *err, size_t size) {
 
 void cli_axles_spread_meta(FILE *f, const cli_axles *a) {
   if (a->spread)
-    fprintf(f, "# distributed: every load 25/50/25 %% at -%g, 0, +%g m (offsets shifted by %g m)\n",
+    cli_fprintf(f, "# distributed: every load 25/50/25 %% at -%g, 0, +%g m (offsets shifted by %g m)\n",
             VBI_TRAIN_SLEEPER_A, VBI_TRAIN_SLEEPER_A, VBI_TRAIN_SLEEPER_A);
 }
 
@@ -240,7 +240,7 @@ int cli_axles_why(const cli_axles *a, const char *msg, char *out, size_t size) {
   const char *p = msg, *pending = "";
   while (p < colon) {
     char pre[48];
-    int n = snprintf(pre, sizeof pre, "axles[%lu].", j);
+    int n = cli_snprintf(pre, sizeof pre, "axles[%lu].", j);
     if (strncmp(p, pre, (size_t)n)) return 0; /* another axle, or not a field list */
     p += n;
     const char *e = colon, *an = strstr(p, " and "), *cm = strstr(p, ", ");
@@ -251,11 +251,11 @@ int cli_axles_why(const cli_axles *a, const char *msg, char *out, size_t size) {
       if (strlen(axle_col[i].field) == (size_t)(e - p) && !strncmp(axle_col[i].field, p, (size_t)(e - p)))
         name = axle_col[i].name;
     if (!name) return 0;
-    if (k < sizeof fields) k += (size_t)snprintf(fields + k, sizeof fields - k, "%s%s", pending, name);
+    if (k < sizeof fields) k += (size_t)cli_snprintf(fields + k, sizeof fields - k, "%s%s", pending, name);
     pending = e == an ? " and " : ", ";
     p = e == colon ? colon : e + strlen(pending);
   }
-  snprintf(out, size, "%s %s:%zu: %s%s", a->opt ? a->opt : "--axles", a->path, a->line[j], fields, colon);
+  cli_snprintf(out, size, "%s %s:%zu: %s%s", a->opt ? a->opt : "--axles", a->path, a->line[j], fields, colon);
   return 1;
 }
 
@@ -459,22 +459,22 @@ void cli_road_meta(FILE *f, const cli_road *r) {
   char spec[1200];
   cli_escape(r->spec, spec, sizeof spec);
   const vbi_enum *e = vbi_profile_kind_enum();
-  fprintf(f, "# profile: %s\n# profile_kind: %s (%s)\n", spec, vbi_profile_kind_name(in.kind), e->items[in.kind].help);
+  cli_fprintf(f, "# profile: %s\n# profile_kind: %s (%s)\n", spec, vbi_profile_kind_name(in.kind), e->items[in.kind].help);
   switch (in.kind) {
   case VBI_PROFILE_ISO:
-    fprintf(f, "# profile_class: %c\n# profile_gd_n0_m3: %.17g\n# profile_n0_cyc_m: %.17g\n# profile_seed: %lu\n",
+    cli_fprintf(f, "# profile_class: %c\n# profile_gd_n0_m3: %.17g\n# profile_n0_cyc_m: %.17g\n# profile_seed: %lu\n",
             in.cls, vbi_profile_iso_gd(in.cls), VBI_PROFILE_ISO_N0, in.seed);
-    fprintf(f, "# profile_nmin_cyc_m: %.17g\n# profile_nmax_cyc_m: %.17g\n# profile_harmonics: %zu\n", in.nmin,
+    cli_fprintf(f, "# profile_nmin_cyc_m: %.17g\n# profile_nmax_cyc_m: %.17g\n# profile_harmonics: %zu\n", in.nmin,
             in.nmax, in.harmonics);
     break;
-  case VBI_PROFILE_HARMONICS: fprintf(f, "# profile_harmonics: %zu\n", in.harmonics); break;
+  case VBI_PROFILE_HARMONICS: cli_fprintf(f, "# profile_harmonics: %zu\n", in.harmonics); break;
   case VBI_PROFILE_SAMPLES:
-    fprintf(f, "# profile_samples: %zu\n# profile_x0_m: %.17g\n# profile_dx_m: %.17g\n# profile_harmonics: %zu\n",
+    cli_fprintf(f, "# profile_samples: %zu\n# profile_x0_m: %.17g\n# profile_dx_m: %.17g\n# profile_harmonics: %zu\n",
             in.samples, in.x0, in.dx, in.harmonics);
     break;
   case VBI_PROFILE_RAMP:
-    fprintf(f, "# profile_h_m: %.17g\n# profile_x1_m: %.17g\n# profile_x2_m: %.17g\n", in.h, in.x1, in.x2);
+    cli_fprintf(f, "# profile_h_m: %.17g\n# profile_x1_m: %.17g\n# profile_x2_m: %.17g\n", in.h, in.x1, in.x2);
     break;
-  default: fprintf(f, "# profile_h_m: %.17g\n# profile_x_m: %.17g\n", in.h, in.x1); break;
+  default: cli_fprintf(f, "# profile_h_m: %.17g\n# profile_x_m: %.17g\n", in.h, in.x1); break;
   }
 }

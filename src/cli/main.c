@@ -18,7 +18,7 @@ static void usage(FILE *f) {
         "\n"
         "Commands:\n",
         f);
-  for (const cli_command *const *c = cli_commands; *c; c++) fprintf(f, "  %-10s %s\n", (*c)->name, (*c)->summary);
+  for (const cli_command *const *c = cli_commands; *c; c++) cli_fprintf(f, "  %-10s %s\n", (*c)->name, (*c)->summary);
   fputs("\nOutput is CSV with '#' metadata lines, SI units.  Defaults reproduce the\n"
         "baseline of Shi & Uddin (docs/formulation.md).  --man prints the manual page.\n"
         "Exit status: 0 ok, 1 failure, 2 bad usage or bad input.\n",
@@ -56,7 +56,7 @@ static int dispatch(int argc, char **argv) {
     return fflush(stdout) ? CLI_FAIL : CLI_OK;
   }
   if (strcmp(c, "--version") == 0) {
-    printf("vbi %s\n", vbi_version());
+    cli_printf("vbi %s\n", vbi_version());
     return fflush(stdout) ? CLI_FAIL : CLI_OK;
   }
   if (strcmp(c, "--man") == 0) {
@@ -70,7 +70,7 @@ static int dispatch(int argc, char **argv) {
     char list[200] = "";
     size_t k = 0;
     for (const cli_command *const *s = cmd->sub; *s && k < sizeof list; s++)
-      k += (size_t)snprintf(list + k, sizeof list - k, "%s%s", k ? ", " : "", (*s)->name + strlen(cmd->name) + 1);
+      k += (size_t)cli_snprintf(list + k, sizeof list - k, "%s%s", k ? ", " : "", (*s)->name + strlen(cmd->name) + 1);
     return cli_error(cmd->name, "which %s: %s (see vbi %s --help)", cmd->name, list, cmd->name);
   }
   if (strcmp(argv[2], "--help") == 0 || strcmp(argv[2], "-h") == 0) {

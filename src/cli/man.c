@@ -150,7 +150,7 @@ static void command(FILE *f, const cli_command *c) {
 }
 
 void cli_man(FILE *f) {
-  fprintf(f, ".TH VBI 1 \"\" \"vbi %s\" \"User Commands\"\n", VBI_VERSION);
+  cli_fprintf(f, ".TH VBI 1 \"\" \"vbi %s\" \"User Commands\"\n", VBI_VERSION);
   fputs(".SH NAME\nvbi \\- exact solutions for vehicle\\-bridge interaction\n"
         ".SH SYNOPSIS\n.B vbi\n.I command\n.RI [ options ]\n.br\n.B vbi\n.I command\n.B \\-\\-help\n"
         ".br\n.B vbi \\-\\-help\n|\n.B \\-\\-version\n|\n.B \\-\\-man\n"

@@ -14,7 +14,7 @@
 static int parse_rayleigh(const char *v, void *dest, char *err, size_t size) {
   double x[4];
   if (!cli_numbers(v, 4, x)) {
-    snprintf(err, size, "'%s' is not f1,xi1,f2,xi2 (four numbers: Hz, ratio, Hz, ratio)", v);
+    cli_snprintf(err, size, "'%s' is not f1,xi1,f2,xi2 (four numbers: Hz, ratio, Hz, ratio)", v);
     return CLI_USAGE;
   }
   vbi_bridge *b = dest;
@@ -27,12 +27,12 @@ static int parse_rayleigh(const char *v, void *dest, char *err, size_t size) {
 
 /* --axles FILE and --profile SPEC keep their value; cli_model_check loads it. */
 static int parse_axles(const char *v, void *dest, char *err, size_t size) {
-  if (!*v) return snprintf(err, size, "empty value"), CLI_USAGE;
+  if (!*v) return cli_snprintf(err, size, "empty value"), CLI_USAGE;
   ((cli_axles *)dest)->path = v;
   return CLI_OK;
 }
 static int parse_profile(const char *v, void *dest, char *err, size_t size) {
-  if (!*v) return snprintf(err, size, "empty value"), CLI_USAGE;
+  if (!*v) return cli_snprintf(err, size, "empty value"), CLI_USAGE;
   ((cli_road *)dest)->spec = v;
   return CLI_OK;
 }
@@ -42,11 +42,11 @@ static int parse_tmd(const char *v, void *dest, char *err, size_t size) {
   cli_tmds *t = dest;
   double x[4];
   if (!cli_numbers(v, 4, x))
-    return snprintf(err, size, "'%.60s' is not M_KG,F_HZ,XI,X (four numbers: kg, Hz, ratio, fraction of L)", v),
+    return cli_snprintf(err, size, "'%.60s' is not M_KG,F_HZ,XI,X (four numbers: kg, Hz, ratio, fraction of L)", v),
            CLI_USAGE;
-  if (t->n >= VBI_TMDS_MAX) return snprintf(err, size, "at most %d dampers", VBI_TMDS_MAX), CLI_USAGE;
+  if (t->n >= VBI_TMDS_MAX) return cli_snprintf(err, size, "at most %d dampers", VBI_TMDS_MAX), CLI_USAGE;
   if (!(x[3] >= 0 && x[3] <= 1))
-    return snprintf(err, size, "X must be a fraction of L in [0, 1] (got %g in '%.60s')", x[3], v), CLI_USAGE;
+    return cli_snprintf(err, size, "X must be a fraction of L in [0, 1] (got %g in '%.60s')", x[3], v), CLI_USAGE;
   t->v[t->n] = (vbi_tmd){x[0], x[1], 0, x[2], 0, 0};
   t->frac[t->n++] = x[3];
   return CLI_OK;
@@ -196,7 +196,7 @@ static int tmd_why(const cli_command *c, const char *why) {
 static void tmd_warn(const cli_command *c, const cli_model *m) {
   for (size_t j = 0; j < m->tmds.n; j++)
     if (vbi_roots_support_at(m->p.bc, m->p.bridge.L, m->tmds.v[j].x))
-      fprintf(stderr, "vbi %s: warning: --tmd %zu: x = %g m is a support of the %s bridge: the damper does nothing\n",
+      cli_fprintf(stderr, "vbi %s: warning: --tmd %zu: x = %g m is a support of the %s bridge: the damper does nothing\n",
               c->name, j + 1, m->tmds.v[j].x, vbi_bc_name(m->p.bc));
 }
 
@@ -290,22 +290,22 @@ static void axles_meta(FILE *f, const cli_model *m) {
   const cli_axles *a = &m->axles;
   char path[1200];
   cli_escape(a->path ? a->path : "", path, sizeof path);
-  if (a->train) fprintf(f, "# train: %s%s\n", strcmp(a->train, "unit") ? "HSLM-" : "", a->train);
-  else fprintf(f, "# axles_file: %s\n", path);
+  if (a->train) cli_fprintf(f, "# train: %s%s\n", strcmp(a->train, "unit") ? "HSLM-" : "", a->train);
+  else cli_fprintf(f, "# axles_file: %s\n", path);
   cli_axles_spread_meta(f, a);
-  fprintf(f, "# axles: %zu\n# vehicles: %zu\n", a->n, a->vehicles);
+  cli_fprintf(f, "# axles: %zu\n# vehicles: %zu\n", a->n, a->vehicles);
   for (size_t j = 0, k = 0; j < a->n; j++) {
     const vbi_axle *x = &a->v[j];
-    fprintf(f, "# axle_%zu: offset_m %.17g, load_N %.17g", j + 1, x->offset, x->load);
+    cli_fprintf(f, "# axle_%zu: offset_m %.17g, load_N %.17g", j + 1, x->offset, x->load);
     if (!(x->mv > 0)) {
       fputs(", moving force\n", f);
       continue;
     }
-    fprintf(f, ", vehicle %zu: mv_kg %.17g", ++k, x->mv);
-    if (x->fv != 0) fprintf(f, ", fv_hz %.17g", x->fv);
-    if (x->kv != 0) fprintf(f, ", kv_N_m %.17g", x->kv);
-    if (x->xi_v != 0 || x->cv == 0) fprintf(f, ", xi_v %.17g", x->xi_v);
-    if (x->cv != 0) fprintf(f, ", cv_N_s_m %.17g", x->cv);
+    cli_fprintf(f, ", vehicle %zu: mv_kg %.17g", ++k, x->mv);
+    if (x->fv != 0) cli_fprintf(f, ", fv_hz %.17g", x->fv);
+    if (x->kv != 0) cli_fprintf(f, ", kv_N_m %.17g", x->kv);
+    if (x->xi_v != 0 || x->cv == 0) cli_fprintf(f, ", xi_v %.17g", x->xi_v);
+    if (x->cv != 0) cli_fprintf(f, ", cv_N_s_m %.17g", x->cv);
     fputc('\n', f);
   }
 }
@@ -313,27 +313,27 @@ static void axles_meta(FILE *f, const cli_model *m) {
 void cli_model_meta(FILE *f, const cli_model *m, int vehicle) {
   const vbi_analytic_params *p = &m->p;
   const vbi_bridge *b = &p->bridge;
-  fprintf(f, "# bc: %s (%s)\n# modes: %d\n", vbi_bc_name(p->bc), vbi_bc_describe(p->bc), p->modes);
-  fprintf(f, "# L_m: %.17g\n# EI_N_m2: %.17g\n# mbar_kg_m: %.17g\n", b->L, b->EI, b->mbar);
-  if (b->damping != VBI_DAMPING_RAYLEIGH) fprintf(f, "# xi_b: %.17g\n", b->xi_b);
+  cli_fprintf(f, "# bc: %s (%s)\n# modes: %d\n", vbi_bc_name(p->bc), vbi_bc_describe(p->bc), p->modes);
+  cli_fprintf(f, "# L_m: %.17g\n# EI_N_m2: %.17g\n# mbar_kg_m: %.17g\n", b->L, b->EI, b->mbar);
+  if (b->damping != VBI_DAMPING_RAYLEIGH) cli_fprintf(f, "# xi_b: %.17g\n", b->xi_b);
   if (m->seen_lower)
-    fprintf(f, "# lower_damping: %s (EN 1991-2 Table 6.6 at L %g m)\n", vbi_enum_name(vbi_deck_enum(), m->lower_deck),
+    cli_fprintf(f, "# lower_damping: %s (EN 1991-2 Table 6.6 at L %g m)\n", vbi_enum_name(vbi_deck_enum(), m->lower_deck),
             b->L);
   if (b->damping != VBI_DAMPING_MASS) {
     const vbi_enum *e = vbi_damping_enum();
-    fprintf(f, "# damping: %s (%s)\n", vbi_damping_name(b->damping), e->items[b->damping].help);
+    cli_fprintf(f, "# damping: %s (%s)\n", vbi_damping_name(b->damping), e->items[b->damping].help);
   }
   if (b->damping == VBI_DAMPING_RAYLEIGH) {
     double alpha = NAN, beta = NAN;
     vbi_roots_rayleigh(b, &alpha, &beta);
-    fprintf(f, "# rayleigh_f1_hz: %.17g\n# rayleigh_xi1: %.17g\n# rayleigh_f2_hz: %.17g\n# rayleigh_xi2: %.17g\n",
+    cli_fprintf(f, "# rayleigh_f1_hz: %.17g\n# rayleigh_xi1: %.17g\n# rayleigh_f2_hz: %.17g\n# rayleigh_xi2: %.17g\n",
             b->f1, b->xi1, b->f2, b->xi2);
-    fprintf(f, "# rayleigh_alpha_1_s: %.17g\n# rayleigh_beta_s: %.17g\n", alpha, beta);
+    cli_fprintf(f, "# rayleigh_alpha_1_s: %.17g\n# rayleigh_beta_s: %.17g\n", alpha, beta);
   }
   for (size_t j = 0; j < m->tmds.n; j++) {
     vbi_tmd_info ti;
     if (vbi_analytic_params_tmd(p, j, &ti)) continue;
-    fprintf(f, "# tmd_%zu: m_kg %.17g, f_hz %.17g, xi %.17g, x_m %.17g, k_N_m %.17g, c_N_s_m %.17g\n", j + 1,
+    cli_fprintf(f, "# tmd_%zu: m_kg %.17g, f_hz %.17g, xi %.17g, x_m %.17g, k_N_m %.17g, c_N_s_m %.17g\n", j + 1,
             ti.m, ti.f, ti.xi, ti.x, ti.k, ti.c);
   }
   if (!vehicle) return;
@@ -342,16 +342,16 @@ void cli_model_meta(FILE *f, const cli_model *m, int vehicle) {
   if (p->axles)
     axles_meta(f, m);
   else
-    fprintf(f, "# mv_kg: %.17g\n# fv_hz: %.17g\n# kv_N_m: %.17g\n# xi_v: %.17g\n# cv_N_s_m: %.17g\n", p->mv, in.fv,
+    cli_fprintf(f, "# mv_kg: %.17g\n# fv_hz: %.17g\n# kv_N_m: %.17g\n# xi_v: %.17g\n# cv_N_s_m: %.17g\n", p->mv, in.fv,
             in.kv, in.xi_v, in.cv);
-  fprintf(f, "# v_m_s: %.17g\n# g_m_s2: %.17g\n# contact_velocity: %s\n", p->v, p->g,
+  cli_fprintf(f, "# v_m_s: %.17g\n# g_m_s2: %.17g\n# contact_velocity: %s\n", p->v, p->g,
           vbi_contact_name(p->contact));
   if (p->axles)
-    fprintf(f, "# T_s: %.17g\n", in.T);
+    cli_fprintf(f, "# T_s: %.17g\n", in.T);
   else
-    fprintf(f, "# omega_v_rad_s: %.17g\n# T_s: %.17g\n", in.omega_v, in.T);
+    cli_fprintf(f, "# omega_v_rad_s: %.17g\n# T_s: %.17g\n", in.omega_v, in.T);
   if (p->profile) {
     cli_road_meta(f, &m->road);
-    fprintf(f, "# approach_m: %.17g\n", p->approach);
+    cli_fprintf(f, "# approach_m: %.17g\n", p->approach);
   }
 }

@@ -40,19 +40,19 @@ void cli_nd_meta(FILE *f, const cli_nd *nd) {
   fputs("# dimensionless: tau = omega_B t, positions and displacements / L_B, velocities / (L_B omega_B), "
         "accelerations / (L_B omega_B^2), forces / (k_B L_B) (vbi groups)\n",
         f);
-  fprintf(f, "# m_B_kg: %.17g\n# L_B_m: %.17g\n# omega_B_rad_s: %.17g\n# k_B_N_m: %.17g\n", r->m_B, r->L_B, r->omega_B,
+  cli_fprintf(f, "# m_B_kg: %.17g\n# L_B_m: %.17g\n# omega_B_rad_s: %.17g\n# k_B_N_m: %.17g\n", r->m_B, r->L_B, r->omega_B,
           r->k_B);
-  fprintf(f, "# static_deflection_over_L_B: %.17g (the largest static deflection at x = %.17g L under the loads: "
+  cli_fprintf(f, "# static_deflection_over_L_B: %.17g (the largest static deflection at x = %.17g L under the loads: "
              "y / delta_st = y_nd / this)\n",
           nd->static_over_L, r->x_peak / r->L_B);
 }
 
 void cli_nd_name(const cli_nd *nd, const char *name, char *buf, size_t size) {
   if (!nd->on) {
-    snprintf(buf, size, "%s", name);
+    cli_snprintf(buf, size, "%s", name);
     return;
   }
   const char *at = strchr(name, '@');
-  if (at) snprintf(buf, size, "%.*s_nd%s", (int)(at - name), name, at);
-  else snprintf(buf, size, "%s_nd", name);
+  if (at) cli_snprintf(buf, size, "%.*s_nd%s", (int)(at - name), name, at);
+  else cli_snprintf(buf, size, "%s_nd", name);
 }

@@ -1,4 +1,5 @@
 /* The option engine (see opt.h). */
+#include "print.h"
 #include "opt.h"
 
 #include <math.h>
@@ -33,7 +34,7 @@ cli_flat *cli_flatten(const cli_option *opts, size_t *n) {
 }
 
 const char *cli_flag(const cli_option *o, char buf[64]) {
-  snprintf(buf, 64, "%s%s", strcmp(o->name, "o") == 0 ? "-" : "--", o->name);
+  cli_snprintf(buf, 64, "%s%s", strcmp(o->name, "o") == 0 ? "-" : "--", o->name);
   return buf;
 }
 
@@ -52,13 +53,13 @@ const char *cli_enum_choice(const cli_option *o, int i, const char **help) {
 
 const char *cli_argname(const cli_option *o, char *buf, size_t size) {
   if (o->arg || o->kind != CLI_OPT_ENUM_) {
-    snprintf(buf, size, "%s", o->arg ? o->arg : "");
+    cli_snprintf(buf, size, "%s", o->arg ? o->arg : "");
     return buf;
   }
   size_t k = 0;
   buf[0] = '\0';
   for (int i = 0; i < cli_enum_count(o) && k + 1 < size; i++)
-    k += (size_t)snprintf(buf + k, size - k, "%s%s", i ? "|" : "", cli_enum_choice(o, i, NULL));
+    k += (size_t)cli_snprintf(buf + k, size - k, "%s%s", i ? "|" : "", cli_enum_choice(o, i, NULL));
   return buf;
 }
 
@@ -72,7 +73,7 @@ const char *cli_default(const cli_option *o, const void *base, size_t off, char 
     return buf;
   }
   if (o->def) {
-    snprintf(buf, size, "%s", o->def);
+    cli_snprintf(buf, size, "%s", o->def);
     return buf;
   }
   const void *d = cat(base, off);
@@ -83,11 +84,11 @@ const char *cli_default(const cli_option *o, const void *base, size_t off, char 
     if (!isnan(v) && size >= 32) vbi_format_shortest(v, buf, size);
     break;
   }
-  case CLI_OPT_INT_: snprintf(buf, size, "%d", *(const int *)d); break;
-  case CLI_OPT_STRING_: snprintf(buf, size, "%s", *(const char *const *)d ? *(const char *const *)d : ""); break;
+  case CLI_OPT_INT_: cli_snprintf(buf, size, "%d", *(const int *)d); break;
+  case CLI_OPT_STRING_: cli_snprintf(buf, size, "%s", *(const char *const *)d ? *(const char *const *)d : ""); break;
   case CLI_OPT_ENUM_: {
     const char *nm = cli_enum_choice(o, *(const int *)d, NULL);
-    snprintf(buf, size, "%s", nm ? nm : "");
+    cli_snprintf(buf, size, "%s", nm ? nm : "");
     break;
   }
   case CLI_OPT_LIST_: {
@@ -96,7 +97,7 @@ const char *cli_default(const cli_option *o, const void *base, size_t off, char 
     for (size_t i = 0; i < l->n && k + 40 < size; i++) {
       char num[40];
       vbi_format_shortest(l->v[i], num, sizeof num);
-      k += (size_t)snprintf(buf + k, size - k, "%s%s", i ? "," : "", num);
+      k += (size_t)cli_snprintf(buf + k, size - k, "%s%s", i ? "," : "", num);
     }
     break;
   }
@@ -108,18 +109,18 @@ const char *cli_default(const cli_option *o, const void *base, size_t off, char 
 /* "in [0, 1]", "> 0", ">= 1", "in 1..10" */
 static void range_text(const cli_option *o, char *buf, size_t size) {
   char a[40], b[40];
-  snprintf(a, sizeof a, "%.15g", o->min);
-  snprintf(b, sizeof b, "%.15g", o->max);
+  cli_snprintf(a, sizeof a, "%.15g", o->min);
+  cli_snprintf(b, sizeof b, "%.15g", o->max);
   unsigned r = o->range;
   if ((r & CLI_R_MIN) && (r & CLI_R_MAX)) {
     if (o->kind == CLI_OPT_INT_ && !(r & (CLI_R_MIN_OPEN | CLI_R_MAX_OPEN)))
-      snprintf(buf, size, "in %s..%s", a, b);
+      cli_snprintf(buf, size, "in %s..%s", a, b);
     else
-      snprintf(buf, size, "in %c%s, %s%c", r & CLI_R_MIN_OPEN ? '(' : '[', a, b, r & CLI_R_MAX_OPEN ? ')' : ']');
+      cli_snprintf(buf, size, "in %c%s, %s%c", r & CLI_R_MIN_OPEN ? '(' : '[', a, b, r & CLI_R_MAX_OPEN ? ')' : ']');
   } else if (r & CLI_R_MIN) {
-    snprintf(buf, size, "%s %s", r & CLI_R_MIN_OPEN ? ">" : ">=", a);
+    cli_snprintf(buf, size, "%s %s", r & CLI_R_MIN_OPEN ? ">" : ">=", a);
   } else {
-    snprintf(buf, size, "%s %s", r & CLI_R_MAX_OPEN ? "<" : "<=", b);
+    cli_snprintf(buf, size, "%s %s", r & CLI_R_MAX_OPEN ? "<" : "<=", b);
   }
 }
 
@@ -132,8 +133,8 @@ static int in_range(const cli_option *o, double v) {
 
 static int bad(char *err, size_t size, const cli_option *o, const char *fmt, const char *a, double x) {
   char f[64], text[400];
-  snprintf(text, sizeof text, fmt, a, x);
-  snprintf(err, size, "%s: %s", cli_flag(o, f), text);
+  cli_snprintf(text, sizeof text, fmt, a, x);
+  cli_snprintf(err, size, "%s: %s", cli_flag(o, f), text);
   return CLI_USAGE;
 }
 
@@ -149,7 +150,7 @@ static int check_range(const cli_option *o, double v, char *err, size_t size) {
   char r[120], g[40], text[200];
   range_text(o, r, sizeof r);
   vbi_format_shortest(v, g, sizeof g);
-  snprintf(text, sizeof text, "must be %s (got %s)", r, g);
+  cli_snprintf(text, sizeof text, "must be %s (got %s)", r, g);
   return bad(err, size, o, "%s", text, 0);
 }
 
@@ -168,7 +169,7 @@ static int parse_list(const cli_option *o, const char *s, cli_list *l, char *err
       free(v);
       if (st == VBI_ERANGE) {
         char text[300];
-        snprintf(text, sizeof text, "item %zu ('%.128s') is out of the double range (overflow or underflow)", n + 1, item);
+        cli_snprintf(text, sizeof text, "item %zu ('%.128s') is out of the double range (overflow or underflow)", n + 1, item);
         return bad(err, size, o, "%s", text, 0);
       }
       return bad(err, size, o, "'%s' is not a comma-separated list of numbers", s, 0);
@@ -179,7 +180,7 @@ static int parse_list(const cli_option *o, const char *s, cli_list *l, char *err
       vbi_format_shortest(v[n], g, sizeof g);
       free(v);
       char text[200];
-      snprintf(text, sizeof text, "item %zu (%s) is not %s", n + 1, g, r);
+      cli_snprintf(text, sizeof text, "item %zu (%s) is not %s", n + 1, g, r);
       return bad(err, size, o, "%s", text, 0);
     }
     if (!c) break;
@@ -218,7 +219,7 @@ static int set_value(const cli_option *o, void *d, const char *value, char *err,
       else {
         char ch[200], text[400];
         cli_argname(o, ch, sizeof ch);
-        snprintf(text, sizeof text, "must be one of %s (got '%s')", ch, value);
+        cli_snprintf(text, sizeof text, "must be one of %s (got '%s')", ch, value);
         return bad(err, size, o, "%s", text, 0);
       }
     }
@@ -243,7 +244,7 @@ int cli_parse(const cli_option *opts, void *base, int argc, char **argv, char *e
   unsigned char *seen = calloc(nf ? nf : 1, 1);
   int rc = CLI_OK;
   if (!f || !seen) {
-    snprintf(err, size, "out of memory");
+    cli_snprintf(err, size, "out of memory");
     rc = CLI_USAGE;
   }
   for (int i = 0; !rc && i < argc; i++) {
@@ -258,7 +259,7 @@ int cli_parse(const cli_option *opts, void *base, int argc, char **argv, char *e
       name = "o";
       len = 1;
     } else {
-      snprintf(err, size, "unexpected argument '%s'", arg);
+      cli_snprintf(err, size, "unexpected argument '%s'", arg);
       rc = CLI_USAGE;
       break;
     }
@@ -268,14 +269,14 @@ int cli_parse(const cli_option *opts, void *base, int argc, char **argv, char *e
       if (o->kind != CLI_OPT_GROUP_ && strlen(o->name) == len && strncmp(o->name, name, len) == 0) break;
     }
     if (k == nf) {
-      snprintf(err, size, "unknown option '%.*s'", (int)strcspn(arg, "="), arg);
+      cli_snprintf(err, size, "unknown option '%.*s'", (int)strcspn(arg, "="), arg);
       rc = CLI_USAGE;
       break;
     }
     const cli_option *o = f[k].o;
     char fl[64];
     if (seen[k] && !(o->repeat && o->kind == CLI_OPT_CALLBACK_)) {
-      snprintf(err, size, "%s: given twice", cli_flag(o, fl));
+      cli_snprintf(err, size, "%s: given twice", cli_flag(o, fl));
       rc = CLI_USAGE;
       break;
     }
@@ -283,7 +284,7 @@ int cli_parse(const cli_option *opts, void *base, int argc, char **argv, char *e
     void *d = at(base, f[k].off);
     if (o->kind == CLI_OPT_FLAG_) {
       if (value) {
-        snprintf(err, size, "%s takes no value", cli_flag(o, fl));
+        cli_snprintf(err, size, "%s takes no value", cli_flag(o, fl));
         rc = CLI_USAGE;
         break;
       }
@@ -291,7 +292,7 @@ int cli_parse(const cli_option *opts, void *base, int argc, char **argv, char *e
     } else {
       if (!value) {
         if (i + 1 >= argc) {
-          snprintf(err, size, "%s: missing value", cli_flag(o, fl));
+          cli_snprintf(err, size, "%s: missing value", cli_flag(o, fl));
           rc = CLI_USAGE;
           break;
         }
@@ -333,7 +334,7 @@ static int field_flag(const cli_flat *f, size_t nf, const char *tok, size_t len,
     const char *fd = f[k].o->field;
     if (fd && strlen(fd) == len && strncmp(fd, tok, len) == 0) {
       char fl[64];
-      snprintf(out, size, "%s", cli_flag(f[k].o, fl));
+      cli_snprintf(out, size, "%s", cli_flag(f[k].o, fl));
       return 1;
     }
   }
@@ -341,7 +342,7 @@ static int field_flag(const cli_flat *f, size_t nf, const char *tok, size_t len,
 }
 
 void cli_map_fields(const cli_option *opts, const char *msg, char *out, size_t size) {
-  snprintf(out, size, "%s", msg);
+  cli_snprintf(out, size, "%s", msg);
   const char *colon = strstr(msg, ": ");
   if (!colon) return;
   size_t nf;
@@ -374,11 +375,11 @@ void cli_map_fields(const cli_option *opts, const char *msg, char *out, size_t s
   const char *pending = "";
   for (size_t i = 0; i < nt; i++) {
     if (!ok[i]) continue;
-    k += (size_t)snprintf(out + k, k < size ? size - k : 0, "%s%s", k ? pending : "", mapped[i]);
+    k += (size_t)cli_snprintf(out + k, k < size ? size - k : 0, "%s%s", k ? pending : "", mapped[i]);
     pending = sep[i];
     if (k >= size) return;
   }
-  snprintf(out + k, k < size ? size - k : 0, "%s", colon);
+  cli_snprintf(out + k, k < size ? size - k : 0, "%s", colon);
 }
 
 /* Writes text wrapped at 79 columns, continuation lines indented by 24. */
@@ -389,13 +390,13 @@ static void wrapped(FILE *f, const char *text, size_t col) {
     while (*p == ' ') p++;
     size_t w = strcspn(p, " ");
     if (col + 1 + w > width && col > indent) {
-      fprintf(f, "\n%*s", (int)indent, "");
+      cli_fprintf(f, "\n%*s", (int)indent, "");
       col = indent;
     } else if (col > indent) {
       fputc(' ', f);
       col++;
     }
-    fprintf(f, "%.*s", (int)w, p);
+    cli_fprintf(f, "%.*s", (int)w, p);
     col += w;
     p += w;
   }
@@ -409,20 +410,20 @@ void cli_help_options(FILE *f, const cli_option *opts, const void *base) {
   for (size_t k = 0; k < nf; k++) {
     const cli_option *o = fl[k].o;
     if (o->kind == CLI_OPT_GROUP_) {
-      fprintf(f, "%s%s:\n", k ? "\n" : "", o->help);
+      cli_fprintf(f, "%s%s:\n", k ? "\n" : "", o->help);
       continue;
     }
     char flag[64], arg[200], def[200], text[800];
     cli_flag(o, flag);
     cli_argname(o, arg, sizeof arg);
     cli_default(o, base, fl[k].off, def, sizeof def);
-    int col = fprintf(f, "  %s%s%s", flag, *arg ? " " : "", arg);
+    int col = cli_fprintf(f, "  %s%s%s", flag, *arg ? " " : "", arg);
     if (col > 22) {
-      fprintf(f, "\n%24s", "");
+      cli_fprintf(f, "\n%24s", "");
     } else {
-      fprintf(f, "%*s", 24 - col, "");
+      cli_fprintf(f, "%*s", 24 - col, "");
     }
-    snprintf(text, sizeof text, "%s%s%s%s", o->help, *def ? " [" : "", def, *def ? "]" : "");
+    cli_snprintf(text, sizeof text, "%s%s%s%s", o->help, *def ? " [" : "", def, *def ? "]" : "");
     wrapped(f, text, 24);
   }
   free(fl);

@@ -101,7 +101,7 @@ static char *link_target(const char *path) {
   const char *slash = strrchr(path, '/');
   size_t dir = slash ? (size_t)(slash - path) + 1 : 0, len = dir + (size_t)n + 1;
   char *t = malloc(len);
-  if (t) snprintf(t, len, "%.*s%s", (int)dir, path, buf);
+  if (t) cli_snprintf(t, len, "%.*s%s", (int)dir, path, buf);
   return t;
 }
 
@@ -167,8 +167,8 @@ static char *temp_name(const char *target) {
   size_t dir = (size_t)(base - target), n = strlen(target) + 16;
   char *t = malloc(n);
   if (!t) return NULL;
-  if (strlen(base) + 10 <= NAME_MAX) snprintf(t, n, "%s.tmpXXXXXX", target);
-  else snprintf(t, n, "%.*s.vbi.tmpXXXXXX", (int)dir, target);
+  if (strlen(base) + 10 <= NAME_MAX) cli_snprintf(t, n, "%s.tmpXXXXXX", target);
+  else cli_snprintf(t, n, "%.*s.vbi.tmpXXXXXX", (int)dir, target);
   return t;
 }
 
@@ -189,7 +189,7 @@ static char *canonical(const char *path) {
   const char *base = slash ? slash + 1 : path;
   size_t len = strlen(rdir) + strlen(base) + 2;
   char *out = malloc(len);
-  if (out) snprintf(out, len, "%s/%s", rdir, base);
+  if (out) cli_snprintf(out, len, "%s/%s", rdir, base);
   free(rdir);
   return out;
 }

@@ -26,7 +26,7 @@ static const char *find_gnuplot(char *buf, size_t size) {
   for (const char *p = path; *p;) {
     const char *c = strchr(p, ':');
     size_t len = c ? (size_t)(c - p) : strlen(p);
-    snprintf(buf, size, "%.*s/%s", (int)len, p, name);
+    cli_snprintf(buf, size, "%.*s/%s", (int)len, p, name);
     if (len && access(buf, X_OK) == 0) return buf;
     if (!c) break;
     p = c + 1;
@@ -41,7 +41,7 @@ int cli_plot_size(const char *value, void *dest, char *err, size_t size) {
   if (comma && (size_t)(comma - value) < sizeof a) memcpy(a, value, (size_t)(comma - value));
   if (!comma || vbi_parse_int(a, &s.w) || vbi_parse_int(comma + 1, &s.h) || s.w < 100 || s.h < 100 ||
       s.w > 10000 || s.h > 10000) {
-    snprintf(err, size, "'%s' is not W,H in pixels (100..10000)", value);
+    cli_snprintf(err, size, "'%s' is not W,H in pixels (100..10000)", value);
     return CLI_USAGE;
   }
   memcpy(dest, &s, sizeof s);
@@ -62,8 +62,8 @@ int cli_plot_begin(const cli_command *c, const char *path, cli_size size, cli_pl
     return cli_error(c->name, "-o %s: the file must end in .png or .svg", path);
   p->gp = open_memstream(&p->buf, &p->len);
   if (!p->gp) return cli_fail(c->name, "out of memory");
-  if (is_svg(path)) fprintf(p->gp, "set terminal svg size %d,%d dynamic enhanced font 'Sans,11'\n", w, h);
-  else fprintf(p->gp, "set terminal pngcairo size %d,%d enhanced font 'Sans,10'\n", w, h);
+  if (is_svg(path)) cli_fprintf(p->gp, "set terminal svg size %d,%d dynamic enhanced font 'Sans,11'\n", w, h);
+  else cli_fprintf(p->gp, "set terminal pngcairo size %d,%d enhanced font 'Sans,10'\n", w, h);
   fputs("set grid\nset key top right opaque box\n", p->gp);
   return CLI_OK;
 }
@@ -89,7 +89,7 @@ static void first_line(const char *err, char *out, size_t size) {
     const char *q = p;
     while (q < p + len && (*q == ' ' || *q == '^')) q++;
     if (q < p + len) {
-      snprintf(out, size, "%.*s", (int)(p + len - q), q);
+      cli_snprintf(out, size, "%.*s", (int)(p + len - q), q);
       return;
     }
     if (!e) break;
@@ -233,8 +233,8 @@ int cli_plot_end(const cli_command *c, cli_plot *p, const char *path) {
     first_line(err, why, sizeof why);
     cli_out_close(c->name, &o, 0);
     if (werr) return cli_fail(c->name, "-o %s: write failed", path);
-    if (WIFSIGNALED(status)) snprintf(how, sizeof how, "killed by signal %d", WTERMSIG(status));
-    else snprintf(how, sizeof how, "status %d", WIFEXITED(status) ? WEXITSTATUS(status) : -1);
+    if (WIFSIGNALED(status)) cli_snprintf(how, sizeof how, "killed by signal %d", WTERMSIG(status));
+    else cli_snprintf(how, sizeof how, "status %d", WIFEXITED(status) ? WEXITSTATUS(status) : -1);
     return cli_fail(c->name, "gnuplot failed (%s)%s%s; no plot written", how, *why ? ": " : "", why);
   }
   /* what came back is the image asked for, not diagnostics on stdout */

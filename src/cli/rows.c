@@ -30,9 +30,9 @@ static char *preamble(const cli_rows_spec *s) {
   for (size_t j = 0; j < s->ncol; j++) len += strlen(s->names[j]) + 1;
   char *p = malloc(len);
   if (!p) return NULL;
-  size_t at = (size_t)snprintf(p, len, "%s", s->meta);
-  for (size_t j = 0; j < s->ncol; j++) at += (size_t)snprintf(p + at, len - at, "%s,", s->names[j]);
-  snprintf(p + at, len - at, "scenario,seed,status\n");
+  size_t at = (size_t)cli_snprintf(p, len, "%s", s->meta);
+  for (size_t j = 0; j < s->ncol; j++) at += (size_t)cli_snprintf(p + at, len - at, "%s,", s->names[j]);
+  cli_snprintf(p + at, len - at, "scenario,seed,status\n");
   return p;
 }
 
@@ -86,7 +86,7 @@ int cli_rows_open(const cli_rows_spec *spec, cli_rows **out, size_t *done) {
       free(w);
       return cli_fail(cmd, "out of memory");
     }
-    snprintf(w->part, len, "%s.part", spec->path);
+    cli_snprintf(w->part, len, "%s.part", spec->path);
   }
   int rc = CLI_OK;
   if (h5) rc = cli_h5_open(spec, w->part, &w->h5, done);
@@ -115,8 +115,8 @@ int cli_rows_put(cli_rows *w, const cli_row *rows, size_t m) {
   if (w->h5) return cli_h5_put(w->h5, rows, m);
   char cell[40];
   for (size_t i = 0; i < m; i++) {
-    for (size_t j = 0; j < w->spec.ncol; j++) fprintf(w->f, "%s,", cli_num(cell, sizeof cell, rows[i].v[j]));
-    fprintf(w->f, "%" PRIu64 ",%" PRIu64 ",%d\n", rows[i].scenario, rows[i].seed, rows[i].status);
+    for (size_t j = 0; j < w->spec.ncol; j++) cli_fprintf(w->f, "%s,", cli_num(cell, sizeof cell, rows[i].v[j]));
+    cli_fprintf(w->f, "%" PRIu64 ",%" PRIu64 ",%d\n", rows[i].scenario, rows[i].seed, rows[i].status);
   }
   if (fflush(w->f) || ferror(w->f))
     return cli_fail(w->spec.cmd, "-o %s: %s", w->spec.path ? w->spec.path : "-", strerror(errno ? errno : EIO));

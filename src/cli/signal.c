@@ -150,7 +150,7 @@ static int from_file(const cli_command *c, cli_signal *s, double **x, size_t *n,
   int st = vbi_io_series_read(s->input, s->time_column, s->column ? s->column : def, VBI_FFT_MIN_SAMPLES, 1,
                               &ser, &e);
   if (st) return cli_io_error(c, s->input, st, &e);
-  snprintf(s->column_used, sizeof s->column_used, "%s", ser.column);
+  cli_snprintf(s->column_used, sizeof s->column_used, "%s", ser.column);
   vbi_io_series_uniform(&ser, dt);
   *x = ser.x;
   *n = ser.n;
@@ -219,25 +219,25 @@ int cli_signal_get(const cli_command *c, cli_signal *s, const cli_model *m, cons
 
 void cli_signal_meta(FILE *f, const cli_signal *s, const vbi_study_config *cfg, size_t n, double dt) {
   if (s->input)
-    fprintf(f, "# input: %s\n# column: %s\n# time_column: %s\n", s->input, s->column_used, s->time_column);
+    cli_fprintf(f, "# input: %s\n# column: %s\n# time_column: %s\n", s->input, s->column_used, s->time_column);
   else if (!strchr(s->signal, '@') && s->sig.kind == VBI_SIGNAL_BRIDGE) {
     char p[40];
     vbi_format_shortest(s->sig.P, p, sizeof p);
-    fprintf(f, "# signal: bridge@%s (closed form, first entry to last exit; the paper's sensor)\n", p);
+    cli_fprintf(f, "# signal: bridge@%s (closed form, first entry to last exit; the paper's sensor)\n", p);
   } else if (s->sig.kind == VBI_SIGNAL_BRIDGE)
-    fprintf(f, "# signal: %s (closed form, first entry to last exit)\n", s->signal);
+    cli_fprintf(f, "# signal: %s (closed form, first entry to last exit)\n", s->signal);
   else {
-    fprintf(f, "# signal: %s (%s, vehicle %zu's crossing from t0_s)\n", s->signal,
+    cli_fprintf(f, "# signal: %s (%s, vehicle %zu's crossing from t0_s)\n", s->signal,
             s->sig.estimate ? "back-calculated from the closed form's vehicle y, y', y''" : "closed form",
             s->sig.vehicle + 1);
-    fprintf(f, "# t0_s: %.17g\n", s->t0);
+    cli_fprintf(f, "# t0_s: %.17g\n", s->t0);
   }
   if (!s->input && s->sig.estimate)
-    fprintf(f, "# contact_est_gap: %.3g of the exact contact point's max |%s|\n", s->est_gap,
+    cli_fprintf(f, "# contact_est_gap: %.3g of the exact contact point's max |%s|\n", s->est_gap,
             vbi_quantity_name(s->quantity));
-  fprintf(f, "# quantity: %s\n# samples: %zu\n# dt_s: %.17g\n", vbi_quantity_name(s->quantity), n, dt);
+  cli_fprintf(f, "# quantity: %s\n# samples: %zu\n# dt_s: %.17g\n", vbi_quantity_name(s->quantity), n, dt);
   cli_noise_meta(f, &s->noise, 1);
   if (cfg) /* the spectrum's reading (none for SSI) */
-    fprintf(f, "# window: %s\n# pad: %d\n# detrend: %s\n", vbi_fft_window_name(cfg->window), cfg->pad,
+    cli_fprintf(f, "# window: %s\n# pad: %d\n# detrend: %s\n", vbi_fft_window_name(cfg->window), cfg->pad,
             vbi_fft_detrend_name(cfg->detrend));
 }

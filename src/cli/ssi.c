@@ -144,13 +144,13 @@ int cli_ssi_run(const cli_command *c, const cli_ssi *s, int kind, const double *
 
 void cli_ssi_meta(FILE *f, const cli_ssi *s, int kind, const vbi_ssi_window *w, size_t nw) {
   const vbi_ssi_config *g = &s->cfg;
-  fprintf(f, "# method: %s (%s)\n# orders: %d:%d\n# lags: %d\n", vbi_ssi_kind_name((vbi_ssi_kind)kind),
+  cli_fprintf(f, "# method: %s (%s)\n# orders: %d:%d\n# lags: %d\n", vbi_ssi_kind_name((vbi_ssi_kind)kind),
           vbi_ssi_kind_enum()->items[kind].help, g->order_min, g->order_max, nw ? w[0].r.lags : 0);
-  fprintf(f, "# stable: |df|/f <= %.17g, |dxi|/xi <= %.17g, 1 - MAC <= %.17g, through %d orders in a row\n",
+  cli_fprintf(f, "# stable: |df|/f <= %.17g, |dxi|/xi <= %.17g, 1 - MAC <= %.17g, through %d orders in a row\n",
           g->tol_f, g->tol_xi, g->tol_mac, g->count_min);
-  fprintf(f, "# poles kept: 0 < xi < %.17g, %.17g <= f <= %s\n", g->xi_max, g->f_min,
+  cli_fprintf(f, "# poles kept: 0 < xi < %.17g, %.17g <= f <= %s\n", g->xi_max, g->f_min,
           g->f_max > 0 ? "f_max" : "Nyquist");
-  if (kind == VBI_SSI_SHORT_TIME) fprintf(f, "# window_s: %.17g\n# step_s: %.17g\n# windows: %zu\n", s->window, s->step, nw);
+  if (kind == VBI_SSI_SHORT_TIME) cli_fprintf(f, "# window_s: %.17g\n# step_s: %.17g\n# windows: %zu\n", s->window, s->step, nw);
 }
 
 void cli_ssi_write(int kind, const vbi_ssi_window *w, size_t nw, FILE *f) {
@@ -159,8 +159,8 @@ void cli_ssi_write(int kind, const vbi_ssi_window *w, size_t nw, FILE *f) {
   for (size_t i = 0; i < nw; i++)
     for (size_t k = 0; k < w[i].r.nmodes; k++) {
       const vbi_ssi_mode *m = &w[i].r.modes[k];
-      if (st_t) fprintf(f, "%.17g,%.17g,", w[i].t0, w[i].t1);
-      fprintf(f, "%.17g,%.17g,%d,%d\n", m->f, m->xi, m->order_first, m->order_count);
+      if (st_t) cli_fprintf(f, "%.17g,%.17g,", w[i].t0, w[i].t1);
+      cli_fprintf(f, "%.17g,%.17g,%d,%d\n", m->f, m->xi, m->order_first, m->order_count);
     }
 }
 
@@ -168,14 +168,14 @@ int cli_ssi_write_poles(const cli_command *c, const cli_ssi *s, int kind, const 
   int st_t = kind == VBI_SSI_SHORT_TIME;
   cli_out o;
   if (cli_out_open(c->name, s->poles, &o)) return CLI_FAIL;
-  fprintf(o.f, "# vbi %s identify: every pole of the %s reading\n", VBI_VERSION, vbi_ssi_kind_name((vbi_ssi_kind)kind));
+  cli_fprintf(o.f, "# vbi %s identify: every pole of the %s reading\n", VBI_VERSION, vbi_ssi_kind_name((vbi_ssi_kind)kind));
   cli_ssi_meta(o.f, s, kind, w, nw);
   fputs(st_t ? "t0_s,order,f_hz,xi,stable\n" : "order,f_hz,xi,stable\n", o.f);
   for (size_t i = 0; i < nw; i++)
     for (size_t k = 0; k < w[i].r.npoles; k++) {
       const vbi_ssi_pole *p = &w[i].r.poles[k];
-      if (st_t) fprintf(o.f, "%.17g,", w[i].t0);
-      fprintf(o.f, "%d,%.17g,%.17g,%d\n", p->order, p->f, p->xi, p->stable);
+      if (st_t) cli_fprintf(o.f, "%.17g,", w[i].t0);
+      cli_fprintf(o.f, "%d,%.17g,%.17g,%d\n", p->order, p->f, p->xi, p->stable);
     }
   return cli_out_close(c->name, &o, 1);
 }

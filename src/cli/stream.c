@@ -31,7 +31,7 @@ size_t cli_stream_columns(const cli_stream *s, const char **names, const char **
   for (size_t j = 0; j < NSUM; j++) names[n] = summary_cols[j], units[n++] = summary_units[j];
   for (int k = 1; k <= s->cfg->K; k++)
     for (int e = 0; e < 2; e++) {
-      int w = snprintf(store + at, size > at ? size - at : 0, e ? "err_%d_pct" : "f_id_%d_hz", k);
+      int w = cli_snprintf(store + at, size > at ? size - at : 0, e ? "err_%d_pct" : "f_id_%d_hz", k);
       names[n] = store + at;
       units[n++] = e ? "%" : "Hz";
       at += (size_t)w + 1;

@@ -155,7 +155,7 @@ static int scenarios_load(const cli_command *c, cli_sweep *w) {
         for (size_t j = 0; j < w->ncol && k < sizeof at; j++) {
           vbi_scenario_column col;
           vbi_scenarios_column(w->set, j, &col);
-          k += (size_t)snprintf(at + k, sizeof at - k, "%s%s = %g", j ? ", " : "", vbi_field_name(col.field), v[j]);
+          k += (size_t)cli_snprintf(at + k, sizeof at - k, "%s%s = %g", j ? ", " : "", vbi_field_name(col.field), v[j]);
         }
         rc = cli_error(c->name, "%s: scenario %zu (%s): %s", w->scenarios, i + 1, at, mapped);
       }
@@ -211,7 +211,7 @@ int cli_sweep_check(const cli_command *c, cli_sweep *w) {
   int also = w->scenarios ? -1 : given(w, w->param);
   if (also >= 0) {
     char msg[200];
-    snprintf(msg, sizeof msg, "%s: not with --param %s (the sweep sets it)", vbi_field_path((vbi_field)also),
+    cli_snprintf(msg, sizeof msg, "%s: not with --param %s (the sweep sets it)", vbi_field_path((vbi_field)also),
              vbi_field_name((vbi_field)w->param));
     return cli_why(c, msg);
   }
@@ -239,7 +239,7 @@ int cli_sweep_check(const cli_command *c, cli_sweep *w) {
   for (size_t i = 0; i < w->n; i++) {
     w->ps[i] = w->m.p;
     int st = vbi_analytic_params_set(&w->ps[i], (vbi_field)w->param, w->val[i]);
-    if (st) snprintf(why, sizeof why, "%s: must be an integer in 1..%d", vbi_field_path((vbi_field)w->param), VBI_MODES_MAX);
+    if (st) cli_snprintf(why, sizeof why, "%s: must be an integer in 1..%d", vbi_field_path((vbi_field)w->param), VBI_MODES_MAX);
     else st = vbi_study_scenario_why(&w->ps[i], &w->cfg, NULL, why, sizeof why);
     if (st) {
       cli_map_fields(c->options, why, mapped, sizeof mapped);
@@ -264,8 +264,8 @@ int cli_sweep_run(const cli_command *c, cli_sweep *w) {
   for (size_t i = 0; st && i < w->n; i++)
     if (status[i]) {
       char what[80];
-      if (w->ncol) snprintf(what, sizeof what, "scenario %zu of %s", i + 1, w->scenarios);
-      else snprintf(what, sizeof what, "%s = %g", vbi_field_name((vbi_field)w->param), w->val[i]);
+      if (w->ncol) cli_snprintf(what, sizeof what, "scenario %zu of %s", i + 1, w->scenarios);
+      else cli_snprintf(what, sizeof what, "%s = %g", vbi_field_name((vbi_field)w->param), w->val[i]);
       rc = cli_status(c->name, status[i], what);
       break;
     }

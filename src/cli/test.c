@@ -181,6 +181,26 @@ static void test_numbers(void) {
   th_check(strcmp(b, "0.30000000000000004") == 0, "shortest form of 0.1 + 0.2 (%s)", b);
 }
 
+/* cli_snprintf is snprintf but for %.17g (the shortest form). */
+static void test_print(void) {
+  char a[256], b[256], big[2000];
+  int na = cli_snprintf(a, sizeof a, "%s|%5d|%-8.3f|%zu|%llu|%x|%c|%%|%*d|%.*s|%e|%g|%ld|%+.2e|%05.1f", "ab", -42, 3.14159,
+                        (size_t)77, 18446744073709551615ULL, 255u, 'q', 6, 9, 3, "abcdef", 1e-300, 0.5, -7L, 12345.678, 2.25);
+  int nb = snprintf(b, sizeof b, "%s|%5d|%-8.3f|%zu|%llu|%x|%c|%%|%*d|%.*s|%e|%g|%ld|%+.2e|%05.1f", "ab", -42, 3.14159,
+                    (size_t)77, 18446744073709551615ULL, 255u, 'q', 6, 9, 3, "abcdef", 1e-300, 0.5, -7L, 12345.678, 2.25);
+  th_check(na == nb && !strcmp(a, b), "cli_snprintf: as snprintf without %%.17g ('%s' / '%s')", a, b);
+  cli_snprintf(a, sizeof a, "t=%.17g,%.17g,%.17g,%.17g;%g", 0.1, -0.0, 1.0 / 3, 5e-324, 0.1);
+  th_check(!strcmp(a, "t=0.1,-0,0.3333333333333333,5e-324;0.1"), "cli_snprintf: %%.17g the shortest form (%s)", a);
+  int n = cli_snprintf(a, 8, "%.17g|%s", 0.30000000000000004, "tail");
+  th_check(n == 24 && !strcmp(a, "0.30000"), "cli_snprintf: cut to the buffer, the full length returned (%d, %s)", n, a);
+  memset(big, 'x', sizeof big - 1);
+  big[sizeof big - 1] = '\0';
+  char *out = malloc(4000);
+  n = out ? cli_snprintf(out, 4000, "[%s]", big) : -1;
+  th_check(n == (int)sizeof big + 1 && out[n - 1] == ']' && out[1000] == 'x', "cli_snprintf: a long %%s is not cut (%d)", n);
+  free(out);
+}
+
 static void test_map_fields(void) {
   char out[300];
   cli_map_fields(table, "dt: must be > 0", out, sizeof out);
@@ -482,6 +502,7 @@ int main(void) {
   test_model_release();
   test_parse();
   test_numbers();
+  test_print();
   test_map_fields();
   test_escape();
   test_commands();

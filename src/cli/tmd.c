@@ -57,7 +57,7 @@ void cli_tmd_free(cli_tmd *t) {
 }
 
 void cli_tmd_option(const vbi_tmd *d, double L, char *buf, size_t size) {
-  snprintf(buf, size, "--tmd %.17g,%.17g,%.17g,%.17g", d->m, d->f, d->xi, d->x / L);
+  cli_snprintf(buf, size, "--tmd %.17g,%.17g,%.17g,%.17g", d->m, d->f, d->xi, d->x / L);
 }
 
 int cli_tmd_check(const cli_command *c, cli_tmd *t) {

@@ -146,12 +146,8 @@ int vbi_parse_int(const char *s, int *out) {
 }
 
 int vbi_format_shortest(double x, char *buf, size_t size) {
-  if (!buf || size < 32) return VBI_EINVAL;
-  for (int prec = 1; prec <= 17; prec++) {
-    snprintf(buf, size, "%.*g", prec, x);
-    if (!isfinite(x) || strtod(buf, NULL) == x) break;
-  }
-  return VBI_SUCCESS;
+  if (!buf || size < VBI__SHORTEST_MAX) return VBI_EINVAL;
+  return vbi__shortest(x, buf, size) ? VBI_EINVAL : VBI_SUCCESS;
 }
 
 int vbi_sample_count(double T, double dt, vbi_sample_rule rule, size_t *n) {

@@ -59,4 +59,16 @@ size_t vbi__first_at_least(const double *a, size_t n, double t);
 /* qsort's comparison of doubles, ascending. */
 int vbi__cmp_double(const void *a, const void *b);
 
+/* The shortest decimal that reads back as x, bit for bit (-0 included),
+ * into buf (size >= VBI__SHORTEST_MAX): 0, or -1 (src/common/shortest.cc,
+ * through libdouble-conversion). */
+#define VBI__SHORTEST_MAX 32
+#ifdef __cplusplus
+extern "C" {
+#endif
+int vbi__shortest(double x, char *buf, size_t size);
+#ifdef __cplusplus
+}
+#endif
+
 #endif

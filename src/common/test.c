@@ -1,8 +1,11 @@
 /* Tests of src/common: status and enum tables, sample counts against a
- * direct count of k dt, the number grammar's edge cases. */
+ * direct count of k dt, the number grammar's edge cases, the shortest
+ * round-trip form against glibc's printf and strtod. */
 #include <float.h>
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "../../tests/harness.h"
@@ -98,9 +101,85 @@ static void test_numbers(void) {
   th_check(badr == 0, "shortest forms read back exactly");
 }
 
+/* Significant digits of a decimal: those of its mantissa, leading and
+ * trailing zeros of the digit string aside. */
+static int digits_of(const char *s) {
+  char d[40];
+  int n = 0;
+  for (const char *p = s; *p && *p != 'e'; p++)
+    if (*p >= '0' && *p <= '9' && n < 39) d[n++] = *p;
+  int a = 0;
+  while (a < n && d[a] == '0') a++;
+  while (n > a && d[n - 1] == '0') n--;
+  return n > a ? n - a : 1;
+}
+
+/* vbi_format_shortest (libdouble-conversion) against glibc's printf and
+ * strtod: every form reads back to the same bits, and no form with one
+ * digit fewer (%.*e, correctly rounded by glibc) does. */
+static void shortest_case(double x, int *bad_back, int *bad_short, int *bad_len) {
+  char b[48], f[48];
+  if (vbi_format_shortest(x, b, sizeof b)) {
+    (*bad_back)++;
+    return;
+  }
+  double back = strtod(b, NULL);
+  if (memcmp(&back, &x, sizeof x)) {
+    if (!*bad_back) printf("      %.17g printed %s, read back %.17g\n", x, b, back);
+    (*bad_back)++;
+  }
+  int n = digits_of(b);
+  if (n > 1) {
+    snprintf(f, sizeof f, "%.*e", n - 2, x);
+    double y = strtod(f, NULL);
+    if (!memcmp(&y, &x, sizeof x)) {
+      if (!*bad_short) printf("      %s: %s has fewer digits and reads back too\n", b, f);
+      (*bad_short)++;
+    }
+  }
+  snprintf(f, sizeof f, "%.17g", x);
+  if (strlen(b) > strlen(f)) (*bad_len)++;
+}
+
+static void test_shortest(void) {
+  static const double edge[] = {0.0, 0.1, 0.2, 0.3, 1.0 / 3.0, 2.0 / 3.0, 1e-4, 9.999999999999999e-5, 1e-5, 1e16, 1e17,
+                                123456789012345678.0, 5e-324, -5e-324, 2.2250738585072009e-308, 2.2250738585072014e-308,
+                                1.7976931348623157e308, -1.7976931348623157e308, 9007199254740993.0, 0.30000000000000004,
+                                1877.9, 8.94, 4.35, 100, 1e300, 1e-300, 3.0517578125e-05};
+  int bb = 0, bs = 0, bl = 0;
+  for (size_t i = 0; i < sizeof edge / sizeof edge[0]; i++) {
+    shortest_case(edge[i], &bb, &bs, &bl);
+    shortest_case(-edge[i], &bb, &bs, &bl);
+  }
+  /* random bits over every exponent, and random short decimals */
+  uint64_t z = 0x2545F4914F6CDD1DULL;
+  for (int i = 0; i < 150000; i++) {
+    z ^= z << 13, z ^= z >> 7, z ^= z << 17; /* xorshift64 */
+    double x;
+    memcpy(&x, &z, sizeof x);
+    if (!isfinite(x)) continue;
+    shortest_case(x, &bb, &bs, &bl);
+    shortest_case((double)(z % 1000000) / 1000.0, &bb, &bs, &bl);
+  }
+  th_check(bb == 0, "shortest: every form reads back to the same bits, -0 and subnormals too (%d did not)", bb);
+  th_check(bs == 0, "shortest: no form one digit shorter reads back (%d did)", bs);
+  th_check(bl == 0, "shortest: never longer than %%.17g (%d were)", bl);
+  char b[48];
+  th_check(!vbi_format_shortest(-0.0, b, sizeof b) && !strcmp(b, "-0") && !vbi_format_shortest(0.1, b, sizeof b) &&
+               !strcmp(b, "0.1") && !vbi_format_shortest(1e-5, b, sizeof b) && !strcmp(b, "1e-5") &&
+               !vbi_format_shortest(1e17, b, sizeof b) && !strcmp(b, "1e+17") &&
+               !vbi_format_shortest(1e16, b, sizeof b) && !strcmp(b, "10000000000000000") &&
+               !vbi_format_shortest(-INFINITY, b, sizeof b) && !strcmp(b, "-inf") &&
+               !vbi_format_shortest(NAN, b, sizeof b) && !strcmp(b, "nan"),
+           "shortest: -0, 0.1, 1e-5, 1e+17, 1e16, -inf and nan as %%g would write them");
+  th_check(vbi_format_shortest(0.1, b, 31) == VBI_EINVAL && vbi_format_shortest(0.1, NULL, 64) == VBI_EINVAL,
+           "shortest: a buffer under 32 bytes is refused");
+}
+
 int main(void) {
   test_tables();
   test_sample_count();
   test_numbers();
+  test_shortest();
   return th_summary("common");
 }

@@ -53,7 +53,7 @@ usage_error "No such file" compare --input "$TMP/nope.csv" --signal av
 usage_error "no column 'zz'" compare --input "$TMP/exact.csv" --signal av --column zz
 sed '30s/,[^,]*$/,oops/' "$TMP/exact.csv" >"$TMP/badcell.csv"
 usage_error "badcell.csv:30:" compare --input "$TMP/badcell.csv" --signal ab@0.45
-awk -F, 'BEGIN { OFS = "," } !/^#/ && $1 == "0.10000000000000001" { $1 = 0.05 } { print }' "$TMP/exact.csv" >"$TMP/back.csv"
+awk -F, 'BEGIN { OFS = "," } !/^#/ && $1 == "0.1" { $1 = 0.05 } { print }' "$TMP/exact.csv" >"$TMP/back.csv"
 usage_error "time does not increase" compare --input "$TMP/back.csv" --signal av
 printf 't,av\n' >"$TMP/late.csv"; for i in $(seq 0 19); do echo "$((i * 20))e-2,0"; done >>"$TMP/late.csv"
 usage_error "outside the modelled record" compare --input "$TMP/late.csv" --signal av

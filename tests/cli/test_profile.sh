@@ -197,8 +197,8 @@ _c() { grep -q '^# axle_3: offset_m 6.5, load_N 70000, moving force$' "$OUT" && 
 check "... no single-vehicle lines" bash -c "! grep -q '^# mv_kg' '$OUT'"
 printf 'xi_v,kv_N_m,mv_kg,load_N,offset_m\n0.1,1e6,1000,9800,0\n' > "$TMP/order.csv"
 run terms --axles "$TMP/order.csv"
-# metadata numbers round-trip (%.17g): 0.1 is 0.10000000000000001
-_c() { [ "$RC" -eq 0 ] && grep -q '^# axle_1: offset_m 0, load_N 9800, vehicle 1: mv_kg 1000, kv_N_m 1000000, xi_v 0.10000000000000001$' "$OUT"; }; check "axles: columns in any order, kv for fv" _c
+# metadata numbers round-trip, shortest: 0.1 is 0.1
+_c() { [ "$RC" -eq 0 ] && grep -q '^# axle_1: offset_m 0, load_N 9800, vehicle 1: mv_kg 1000, kv_N_m 1000000, xi_v 0.1$' "$OUT"; }; check "axles: columns in any order, kv for fv" _c
 printf 'offset_m,load_N\n0,1e5\n5,1e5\n3,1e5\n' > "$TMP/unsorted.csv"
 refused "unsorted.csv:4: offset_m: offsets must increase strictly (3 after 5)" terms --axles "$TMP/unsorted.csv"
 printf '# a train\n\noffset_m,load_N\n0,1e5\n0,1e5\n' > "$TMP/dup.csv"

@@ -12,7 +12,7 @@ for row in A1:50:394 A2:48:394.5 A3:46:390 A4:44:386 A5:42:378 A6:40:369 A7:40:3
   check "train $name: last axle $span m behind the first" [ "$(grep -v '^#' "$OUT" | tail -n 1 | cut -d, -f1)" = "$span" ]
 done
 run train --name A1
-check "A1: nose 3.525 m ahead" [ "$(meta "$OUT" nose_m | cut -d' ' -f1)" = "3.5249999999999999" ]
+check "A1: nose 3.525 m ahead" [ "$(meta "$OUT" nose_m | cut -d' ' -f1)" = "3.525" ]
 run train --name A1 --distributed
 check "A1 distributed: 150 sleeper loads" [ "$(rows "$OUT")" -eq 150 ]
 check "A1 distributed: total load kept (50 x 170 kN)" awk -F, '!/^#/ && $1 != "offset_m" { s += $2 } END { exit !(s == 8500000) }' "$OUT"

@@ -146,11 +146,11 @@ done
 
 # the single vehicle, a ramp (written inline) and a measured road (written to a file)
 run similar --scale-length 4 --profile ramp:0.02,3,5 --approach 10
-_c() { [ "$RC" -eq 0 ] && grep -q -- "--profile ramp:0.080000000000000002,12,20 --approach 40" "$OUT" && grep -q -- "--mv 22680 --fv 150 " "$OUT"; }
+_c() { [ "$RC" -eq 0 ] && grep -q -- "--profile ramp:0.08,12,20 --approach 40" "$OUT" && grep -q -- "--mv 22680 --fv 150 " "$OUT"; }
 check "similar: a ramp scaled inline, the vehicle's mass kept and frequency halved" _c
 awk 'BEGIN { print "x_m,r_m"; for (i = 0; i < 64; i++) printf "%.17g,%.17g\n", -12 + 0.8 * i, 1e-3 * sin(0.3 * i) }' > "$TMP/meas.csv"
 run similar --scale-length 0.5 --profile "samples:$TMP/meas.csv" --approach 10 --profile-out "$TMP/meas_b.csv"
-_c() { [ "$RC" -eq 0 ] && grep -q -- "--profile samples:$TMP/meas_b.csv" "$OUT" && sed -n 3p "$TMP/meas_b.csv" | grep -q '^-6,' && sed -n 4p "$TMP/meas_b.csv" | grep -q '^-5.5999999999999996,'; }
+_c() { [ "$RC" -eq 0 ] && grep -q -- "--profile samples:$TMP/meas_b.csv" "$OUT" && sed -n 3p "$TMP/meas_b.csv" | grep -q '^-6,' && sed -n 4p "$TMP/meas_b.csv" | grep -q '^-5.6,'; }
 check "similar: a measured road written as samples at x / 2" _c
 run response --dimensionless --dt 0.05
 check "response --dimensionless: t_nd,x_nd,yv_nd,vv_nd,av_nd,yb_nd@0.5,vb_nd@0.5,ab_nd@0.5" \

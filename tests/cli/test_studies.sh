@@ -8,6 +8,10 @@ body() { grep -v '^#' "$1"; }
 # col NAME FILE: a column of a CSV by its header name
 col() { body "$2" | awk -F, -v n="$1" 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == n) c = i; next } { print $c }'; }
 # h5col FILE DATASET: a dataset's values, one a line, as %.17g
+# same_values A B: two lists of numbers, line for line, the same doubles
+# (h5dump prints %.17g, the CSV the shortest form: both read back alike)
+same_values() { [ "$(printf '%s\n' "$1" | wc -l)" -eq "$(printf '%s\n' "$2" | wc -l)" ] &&
+  paste -d' ' <(printf '%s\n' "$1") <(printf '%s\n' "$2") | awk '{ n++; if ($1 + 0 != $2 + 0) bad++ } END { exit !(n > 0 && !bad) }'; }
 h5col() { h5dump -A 0 -m %.17g -d "$2" -y -O /dev/null "$1" | tr ',' '\n' | tr -d ' ' | sed '/^$/d'; }
 
 # ---- a plan: a product, then draws ----
@@ -92,7 +96,7 @@ for fmt in csv h5; do
 done
 _c() { cmp -s "$TMP/cut.csv" "$TMP/full.csv"; }
 check "csv: the resumed file equals the uninterrupted run, byte for byte" _c
-_c() { [ "$(h5col "$TMP/cut.h5" /sweep/max_av_m_s2)" = "$(col max_av_m_s2 "$TMP/full.csv")" ] &&
+_c() { same_values "$(h5col "$TMP/cut.h5" /sweep/max_av_m_s2)" "$(col max_av_m_s2 "$TMP/full.csv")" &&
   [ "$(h5col "$TMP/cut.h5" /sweep/scenario)" = "$(seq 1 776)" ]; }
 check "h5: the resumed file holds every row once, in order, as the CSV" _c
 cp "$TMP/mc.csv" "$TMP/other.csv.part"
@@ -104,10 +108,12 @@ usage_error "--resume: needs -o" sweep --scenarios "$TMP/big.plan" --resume
 run sweep --scenarios "$TMP/mc.plan" --envelope --histories -o "$TMP/mc.h5"
 _c() { [ "$RC" -eq 0 ] && [ -s "$TMP/mc.h5" ]; }
 check "HDF5 with the envelope and histories" _c
-_c() { [ "$(h5col "$TMP/mc.h5" /sweep/max_av_m_s2)" = "$(col max_av_m_s2 "$TMP/mc.csv")" ] &&
-  [ "$(h5col "$TMP/mc.h5" /sweep/xi_b)" = "$(col xi_b "$TMP/mc.csv")" ] &&
+_c() { same_values "$(h5col "$TMP/mc.h5" /sweep/max_av_m_s2)" "$(col max_av_m_s2 "$TMP/mc.csv")" &&
+  same_values "$(h5col "$TMP/mc.h5" /sweep/xi_b)" "$(col xi_b "$TMP/mc.csv")" &&
   [ "$(h5col "$TMP/mc.h5" /sweep/seed)" = "$(col seed "$TMP/mc.csv")" ] && [ "$(h5col "$TMP/mc.h5" /sweep/status | sort -u)" = 0 ]; }
-check "HDF5 columns equal the CSV's, to the last digit (uint64 seeds too)" _c
+check "HDF5 columns equal the CSV's, the same doubles (uint64 seeds digit for digit)" _c
+_c() { ! same_values "$(h5col "$TMP/mc.h5" /sweep/max_av_m_s2)" "$(col max_yb_m "$TMP/mc.csv")"; }
+check "(the comparison of values tells two columns apart)" _c
 _c() { h5dump -a /sweep/max_av_m_s2/unit "$TMP/mc.h5" | grep -q '"m/s^2"' && h5dump -a /sweep/xi_b/unit "$TMP/mc.h5" | grep -q '"1"' &&
   h5dump -a /reading "$TMP/mc.h5" | grep -q '"refined"' && h5dump -a /bc "$TMP/mc.h5" | grep -q '"ff (fixed-fixed)"' &&
   h5dump -a /sweep/columns "$TMP/mc.h5" | grep -q '"daf", "scenario"'; }

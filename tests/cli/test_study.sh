@@ -13,7 +13,9 @@ for t in table1_modes table2_ff table3_fs table4_cf table5_vehicle_frequency tab
   check "$t.md matches the committed file" "$ROOT/tests/cli/tablecmp" "$TMP/tables/$t.md" "$ROOT/tables/$t.md"
 done
 # ... and tablecmp itself tells a real change from a last-digit one
-sed "s/^ff,1,4.7300407448627038,/ff,1,4.7300407449627038,/" "$ROOT/tables/table1_modes.csv" >"$TMP/t1.csv"
+sed "s/^ff,1,4.730040744862704,/ff,1,4.730040744962704,/" "$ROOT/tables/table1_modes.csv" >"$TMP/t1.csv"
+_c() { ! cmp -s "$TMP/t1.csv" "$ROOT/tables/table1_modes.csv"; }
+check "(the changed table differs)" _c
 check "tablecmp refuses a change beyond rounding" bash -c "! '$ROOT/tests/cli/tablecmp' '$TMP/t1.csv' '$ROOT/tables/table1_modes.csv' >/dev/null"
 # a set is written whole or not at all: with one file impossible, none appears
 mkdir -p "$TMP/partial/table9_decoupling.md"
