@@ -36,8 +36,16 @@ CFLAGS_BASE += -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitiz
 LDSAN := -fsanitize=address,undefined
 endif
 # HDF5 for the CLI's study output (src/cli/h5.c): the library does not use it.
+# Linked statically where Debian ships the archive: the shared libhdf5 pulls
+# in libcurl, TLS and Kerberos (for remote files, which vbi never reads), and
+# loading those 30 libraries took 12 ms of every run's start.
 PKG_CFLAGS = $(shell pkg-config --cflags $(PKGS) hdf5)
+HDF5_A    := $(firstword $(wildcard $(addsuffix /libhdf5.a,$(patsubst -L%,%,$(filter -L%,$(shell pkg-config --libs-only-L hdf5))))))
+ifneq ($(HDF5_A),)
+CLI_LIBS   = $(HDF5_A) -lsz -lz -ldl
+else
 CLI_LIBS   = $(shell pkg-config --libs hdf5)
+endif
 PKG_LIBS   = $(shell pkg-config --libs $(PKGS))
 ALL_CFLAGS = $(CFLAGS_BASE) -fopenmp $(PKG_CFLAGS) $(CFLAGS)
 ALL_LIBS   = $(PKG_LIBS) -ldouble-conversion -lstdc++ -lm -fopenmp $(LDSAN)
@@ -217,6 +225,7 @@ tables: deps
 bench: deps
 	@$(MAKE) --no-print-directory $(BENCH_BIN) all $(BUILD)/vbi-mpi
 	@for b in $(BENCH_BIN); do $$b || exit 1; done
+	@bench/startup.sh $(BUILD)
 	@bench/scale.sh $(BUILD)
 
 # make install PREFIX=/usr/local [DESTDIR=...]: the library, headers, CLI,

@@ -78,8 +78,8 @@ int main(void) {
   printf("  closed form, build + direct exp:         %8.3f ms   recurrence speed-up %.1fx\n",
          d * 1e3, d / c);
   printf("  GSL odeiv2 rk8pd at tol 1e-10:           %8.3f ms\n", ode * 1e3);
-  printf("  ratio ODE / closed form:                 %8.0fx     (target >= 200x: %s)\n",
-         ode / c2, ode / c2 >= 200 ? "met" : "NOT met");
+  printf("  ratio ODE / closed form:                 %8.0fx     (target >= 500x: %s)\n",
+         ode / c2, ode / c2 >= 500 ? "met" : "NOT met");
   printf("  (ODE at 1e-10 differs from the closed form by %.2g of max |ab@0.45|)\n", err / m);
   return 0;
 }

@@ -353,6 +353,16 @@ typedef struct {
  * L1, then w z added to every output (the outputs are read and written
  * once per sample, whatever the number of terms).  One term (free
  * vibration): straight into each output. */
+/* Built twice, for AVX2 and for any x86-64, the one run picked when the
+ * program loads (GCC's target_clones): 4 doubles a vector instead of 2.
+ * No FMA, and C11 leaves multiply-adds uncontracted: the same rounding,
+ * so the same bits, on every machine. */
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
+#define VBI__SIMD_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define VBI__SIMD_CLONES
+#endif
+VBI__SIMD_CLONES
 static void fused_block(const live_term *lt, size_t nt, size_t nb, size_t kb, const vbi__grid_out *outs,
                         size_t nouts) {
   if (nt == 1) { /* one term (free vibration): straight into each output */
