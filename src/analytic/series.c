@@ -267,9 +267,13 @@ int vbi__powers_make(const vbi__series *ser, size_t nser, double dt, size_t max_
   return VBI_SUCCESS;
 }
 
+/* The kernels below are inlined into each build of fused_block, so they
+ * take its vector width. */
+#define VBI__INLINE __attribute__((always_inline)) inline
+
 /* y[k] += Re(A0 p_k), v[k] += Re(A1 p_k), a[k] += Re(A2 p_k), p_k = pr[k] + i pi[k]:
  * one pass over contiguous samples, vectorised (this file is built with -O3). */
-static void axpy3(double *restrict y, double *restrict v, double *restrict a, const double *restrict A,
+VBI__INLINE static void axpy3(double *restrict y, double *restrict v, double *restrict a, const double *restrict A,
                   const double *restrict pr, const double *restrict pi, size_t n) {
   const double yr = A[0], yi = A[1], vr = A[2], vi = A[3], ar = A[4], ai = A[5];
   for (size_t k = 0; k < n; k++) {
@@ -281,7 +285,7 @@ static void axpy3(double *restrict y, double *restrict v, double *restrict a, co
 }
 
 /* Real exponents: Re[A p] with p real is Re(A) p, one multiply-add. */
-static void axpy3r(double *restrict y, double *restrict v, double *restrict a, const double *restrict A,
+VBI__INLINE static void axpy3r(double *restrict y, double *restrict v, double *restrict a, const double *restrict A,
                    const double *restrict pr, size_t n) {
   const double yr = A[0], vr = A[2], ar = A[4];
   for (size_t k = 0; k < n; k++) {
@@ -293,20 +297,20 @@ static void axpy3r(double *restrict y, double *restrict v, double *restrict a, c
 }
 
 /* dst[k] += Re(A p_k) for one output. */
-static void axpy1(double *restrict dst, const double *restrict A, const double *restrict pr,
+VBI__INLINE static void axpy1(double *restrict dst, const double *restrict A, const double *restrict pr,
                   const double *restrict pi, size_t n) {
   const double ar = A[0], ai = A[1];
   for (size_t k = 0; k < n; k++) dst[k] += ar * pr[k] - ai * pi[k];
 }
 
-static void axpy1r(double *restrict dst, const double *restrict A, const double *restrict pr, size_t n) {
+VBI__INLINE static void axpy1r(double *restrict dst, const double *restrict A, const double *restrict pr, size_t n) {
   const double ar = A[0];
   for (size_t k = 0; k < n; k++) dst[k] += ar * pr[k];
 }
 
 /* axpy3 with = for the first term of a block: the scratch needs no clearing
  * pass (measured: clearing it costs the 50-axle bench 10 %). */
-static void set3(double *restrict y, double *restrict v, double *restrict a, const double *restrict A,
+VBI__INLINE static void set3(double *restrict y, double *restrict v, double *restrict a, const double *restrict A,
                  const double *restrict pr, const double *restrict pi, size_t n) {
   const double yr = A[0], yi = A[1], vr = A[2], vi = A[3], ar = A[4], ai = A[5];
   for (size_t k = 0; k < n; k++) {
@@ -317,7 +321,7 @@ static void set3(double *restrict y, double *restrict v, double *restrict a, con
   }
 }
 
-static void set3r(double *restrict y, double *restrict v, double *restrict a, const double *restrict A,
+VBI__INLINE static void set3r(double *restrict y, double *restrict v, double *restrict a, const double *restrict A,
                   const double *restrict pr, size_t n) {
   const double yr = A[0], vr = A[2], ar = A[4];
   for (size_t k = 0; k < n; k++) {
@@ -328,7 +332,7 @@ static void set3r(double *restrict y, double *restrict v, double *restrict a, co
   }
 }
 
-static void spread3(double *restrict y, double *restrict v, double *restrict a, double w, const double *restrict zy,
+VBI__INLINE static void spread3(double *restrict y, double *restrict v, double *restrict a, double w, const double *restrict zy,
                     const double *restrict zv, const double *restrict za, size_t n) {
   for (size_t k = 0; k < n; k++) {
     y[k] += w * zy[k];
@@ -337,7 +341,7 @@ static void spread3(double *restrict y, double *restrict v, double *restrict a, 
   }
 }
 
-static void spread1(double *restrict y, double w, const double *restrict z, size_t n) {
+VBI__INLINE static void spread1(double *restrict y, double w, const double *restrict z, size_t n) {
   for (size_t k = 0; k < n; k++) y[k] += w * z[k];
 }
 
