@@ -6,6 +6,7 @@
 
 #include "options.h"
 #include "out.h"
+#include "vbi/scenario.h"
 #include "vbi/study.h"
 
 #define N cli_noise
@@ -31,17 +32,11 @@ int cli_noise_check(const cli_command *c, const cli_noise *n) {
   return CLI_OK;
 }
 
-/* splitmix64: neighbouring seeds and streams give unrelated generators */
-static unsigned long mix(unsigned long long x) {
-  x += 0x9E3779B97F4A7C15ULL;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
-  x ^= x >> 31;
-  return (unsigned long)(x ? x : 1); /* GSL reads 0 as its default seed */
-}
-
+/* splitmix64 (vbi_scenarios_mix): neighbouring seeds and streams give
+ * unrelated generators */
 unsigned long cli_noise_seed(unsigned long seed, unsigned long stream) {
-  return mix(((unsigned long long)seed << 32) ^ (unsigned long long)stream);
+  uint64_t x = vbi_scenarios_mix(((uint64_t)seed << 32) ^ (uint64_t)stream);
+  return (unsigned long)(x ? x : 1); /* GSL reads 0 as its default seed */
 }
 
 int cli_noise_apply(const cli_command *c, const cli_noise *n, double *x, size_t len, unsigned long stream,

@@ -6,7 +6,7 @@
 #include <string.h>
 
 #include "../common/internal.h"
-#include "vbi/io.h"
+#include "internal.h"
 
 typedef struct {
   FILE *f;          /* a file, or */
@@ -17,9 +17,7 @@ typedef struct {
   int started; /* a byte was read: a byte-order mark is only at the very start */
 } reader;
 
-static int fail(vbi_io_error *err, size_t line, int status, const char *fmt, ...)
-    __attribute__((format(printf, 4, 5)));
-static int fail(vbi_io_error *err, size_t line, int status, const char *fmt, ...) {
+int vbi__io_fail(vbi_io_error *err, size_t line, int status, const char *fmt, ...) {
   if (err) {
     va_list ap;
     va_start(ap, fmt);
@@ -40,15 +38,15 @@ static void shown(const char *s, char out[48]) {
 
 static int put(reader *r, int c, vbi_io_error *err) {
   if (r->n >= VBI_IO_LINE_MAX)
-    return fail(err, r->lineno, VBI_EFORMAT, "line longer than %zu bytes", VBI_IO_LINE_MAX);
+    return vbi__io_fail(err, r->lineno, VBI_EFORMAT, "line longer than %zu bytes", VBI_IO_LINE_MAX);
   if (r->n + 1 >= r->cap) {
     size_t cap = r->cap ? 2 * r->cap : 256;
     char *nl = vbi__realloc(r->line, cap);
-    if (!nl) return fail(err, r->lineno, VBI_ENOMEM, "out of memory");
+    if (!nl) return vbi__io_fail(err, r->lineno, VBI_ENOMEM, "out of memory");
     r->line = nl;
     r->cap = cap;
   }
-  if (c == '\0') return fail(err, r->lineno, VBI_EFORMAT, "NUL byte in the line");
+  if (c == '\0') return vbi__io_fail(err, r->lineno, VBI_EFORMAT, "NUL byte in the line");
   r->line[r->n++] = (char)c;
   return VBI_SUCCESS;
 }
@@ -69,14 +67,14 @@ static int next_line(reader *r, vbi_io_error *err) {
       int b2 = r->f ? getc(r->f) : (r->pos < r->len ? (unsigned char)r->text[r->pos++] : EOF);
       if (b1 == 0xBB && b2 == 0xBF) continue;
       r->lineno = 1;
-      return -fail(err, 1, VBI_EFORMAT, "not text (a byte 0xEF that starts no byte-order mark)");
+      return -vbi__io_fail(err, 1, VBI_EFORMAT, "not text (a byte 0xEF that starts no byte-order mark)");
     }
     if ((st = put(r, c, err))) {
       if (err) err->line = r->lineno + 1;
       return -st;
     }
   }
-  if (r->f && ferror(r->f)) return -fail(err, r->lineno + 1, VBI_EIO, "read error: %s", strerror(errno));
+  if (r->f && ferror(r->f)) return -vbi__io_fail(err, r->lineno + 1, VBI_EIO, "read error: %s", strerror(errno));
   if (c == EOF && !any) return 0;
   r->lineno++;
   if (r->n == 0 && !r->cap) {
@@ -176,7 +174,7 @@ static int first_line(vbi_table *t, char **fields, size_t nf, size_t lineno, vbi
       if (vbi_parse_double(fields[c], &d) != VBI_SUCCESS) {
         char s[48];
         shown(fields[c], s);
-        return fail(err, lineno, VBI_EFORMAT,
+        return vbi__io_fail(err, lineno, VBI_EFORMAT,
                     "field %zu '%s' is not a number, but the line has numbers (a header has none)",
                     c + 1, s);
       }
@@ -190,7 +188,7 @@ static int first_line(vbi_table *t, char **fields, size_t nf, size_t lineno, vbi
   t->word_line = vbi__calloc(nf, sizeof *t->word_line);
   t->word_text = vbi__calloc(nf, sizeof *t->word_text);
   if (!t->names || !t->bad_line || !t->bad_text || !t->word_line || !t->word_text)
-    return fail(err, lineno, VBI_ENOMEM, "out of memory");
+    return vbi__io_fail(err, lineno, VBI_ENOMEM, "out of memory");
   for (size_t c = 0; c < nf; c++) {
     char num[24];
     snprintf(num, sizeof num, "%zu", c + 1);
@@ -199,10 +197,10 @@ static int first_line(vbi_table *t, char **fields, size_t nf, size_t lineno, vbi
         if (strcmp(t->names[k], fields[c]) == 0) {
           char s[48];
           shown(fields[c], s);
-          return fail(err, lineno, VBI_EFORMAT, "column name '%s' appears twice", s);
+          return vbi__io_fail(err, lineno, VBI_EFORMAT, "column name '%s' appears twice", s);
         }
     if (!(t->names[c] = dup(t->header ? fields[c] : num)))
-      return fail(err, lineno, VBI_ENOMEM, "out of memory");
+      return vbi__io_fail(err, lineno, VBI_ENOMEM, "out of memory");
   }
   return VBI_SUCCESS;
 }
@@ -212,12 +210,12 @@ static int add_row(vbi_table *t, char **fields, size_t lineno, size_t *cap, vbi_
     size_t ncap = *cap ? 2 * *cap : 1024;
     if (vbi__mul(ncap, t->ncol) > VBI_IO_CELLS_MAX) ncap = VBI_IO_CELLS_MAX / t->ncol;
     if (ncap <= t->nrow)
-      return fail(err, lineno, VBI_ENOMEM, "more than %zu cells in the table", VBI_IO_CELLS_MAX);
+      return vbi__io_fail(err, lineno, VBI_ENOMEM, "more than %zu cells in the table", VBI_IO_CELLS_MAX);
     double *nd = vbi__realloc(t->data, ncap * t->ncol * sizeof *nd);
     if (nd) t->data = nd;
     size_t *nl = nd ? vbi__realloc(t->line, ncap * sizeof *nl) : NULL;
     if (nl) t->line = nl;
-    if (!nd || !nl) return fail(err, lineno, VBI_ENOMEM, "out of memory");
+    if (!nd || !nl) return vbi__io_fail(err, lineno, VBI_ENOMEM, "out of memory");
     *cap = ncap;
   }
   for (size_t c = 0; c < t->ncol; c++) {
@@ -225,11 +223,11 @@ static int add_row(vbi_table *t, char **fields, size_t lineno, size_t *cap, vbi_
     if (vbi_parse_double(fields[c], &d)) {
       d = NAN;
       if (!t->bad_line[c]) {
-        if (!(t->bad_text[c] = dup(fields[c]))) return fail(err, lineno, VBI_ENOMEM, "out of memory");
+        if (!(t->bad_text[c] = dup(fields[c]))) return vbi__io_fail(err, lineno, VBI_ENOMEM, "out of memory");
         t->bad_line[c] = lineno;
       }
       if (fields[c][0] && !t->word_line[c]) {
-        if (!(t->word_text[c] = dup(fields[c]))) return fail(err, lineno, VBI_ENOMEM, "out of memory");
+        if (!(t->word_text[c] = dup(fields[c]))) return vbi__io_fail(err, lineno, VBI_ENOMEM, "out of memory");
         t->word_line[c] = lineno;
       }
     }
@@ -251,7 +249,7 @@ static int read_all(reader *r, vbi_table *t, vbi_io_error *err) {
     if (nf > fcap) {
       char **nfld = vbi__realloc(fields, nf * sizeof *nfld);
       if (!nfld) {
-        st = fail(err, r->lineno, VBI_ENOMEM, "out of memory");
+        st = vbi__io_fail(err, r->lineno, VBI_ENOMEM, "out of memory");
         break;
       }
       fields = nfld;
@@ -263,13 +261,13 @@ static int read_all(reader *r, vbi_table *t, vbi_io_error *err) {
       if (t->header) continue;
     }
     if (nf != t->ncol) {
-      st = fail(err, r->lineno, VBI_EFORMAT, "%zu fields where the first line has %zu", nf, t->ncol);
+      st = vbi__io_fail(err, r->lineno, VBI_EFORMAT, "%zu fields where the first line has %zu", nf, t->ncol);
       break;
     }
     if ((st = add_row(t, fields, r->lineno, &cap, err))) break;
   }
   if (!st && got < 0) st = -got;
-  if (!st && t->ncol == 0) st = fail(err, 0, VBI_EFORMAT, "no data");
+  if (!st && t->ncol == 0) st = vbi__io_fail(err, 0, VBI_EFORMAT, "no data");
   vbi__free(fields);
   vbi__free(r->line);
   if (st) vbi_io_table_free(t);
@@ -283,7 +281,7 @@ int vbi_io_table_read(const char *path, vbi_table *t, vbi_io_error *err) {
   if (!path) return VBI_EINVAL;
   reader r = {0};
   r.f = fopen(path, "r");
-  if (!r.f) return fail(err, 0, VBI_EIO, "%s", strerror(errno));
+  if (!r.f) return vbi__io_fail(err, 0, VBI_EIO, "%s", strerror(errno));
   int st = read_all(&r, t, err);
   fclose(r.f);
   return st;
@@ -313,7 +311,7 @@ static int find_column(const vbi_table *t, const char *sel, size_t *col, vbi_io_
   if (c == t->ncol) {
     char s[48];
     shown(sel, s);
-    return fail(err, 0, VBI_ENOTFOUND, "no column '%s'", s);
+    return vbi__io_fail(err, 0, VBI_ENOTFOUND, "no column '%s'", s);
   }
   *col = c;
   return VBI_SUCCESS;
@@ -326,7 +324,7 @@ static int column_cells(const vbi_table *t, size_t c, const size_t *bad_line, ch
   char n[48], s[48];
   shown(t->names[c], n);
   shown(bad_text[c] ? bad_text[c] : "", s);
-  return fail(err, bad_line[c], VBI_EFORMAT, "column '%s': '%s' is not a number", n, s);
+  return vbi__io_fail(err, bad_line[c], VBI_EFORMAT, "column '%s': '%s' is not a number", n, s);
 }
 
 int vbi_io_table_column(const vbi_table *t, const char *sel, size_t *col, vbi_io_error *err) {

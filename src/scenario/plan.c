@@ -8,20 +8,9 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "../io/internal.h"
 #include "internal.h"
 
-static int fail(vbi_io_error *err, size_t line, int status, const char *fmt, ...)
-    __attribute__((format(printf, 4, 5)));
-static int fail(vbi_io_error *err, size_t line, int status, const char *fmt, ...) {
-  if (err) {
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(err->msg, sizeof err->msg, fmt, ap);
-    va_end(ap);
-    err->line = line;
-  }
-  return status;
-}
 
 void vbi_scenarios_free(vbi_scenarios *s) {
   if (!s) return;
@@ -97,17 +86,17 @@ static int values_of(vbi__scol *c, char *v, size_t line, vbi_io_error *err) {
     char *p = v;
     for (int i = 0; i < 3; i++) {
       char *e = strchr(p, ':');
-      if ((i < 2) != (e != NULL)) return fail(err, line, VBI_EFORMAT, "%s: '%s' is not A:B:STEP", name, v);
+      if ((i < 2) != (e != NULL)) return vbi__io_fail(err, line, VBI_EFORMAT, "%s: '%s' is not A:B:STEP", name, v);
       if (e) *e = '\0';
       if (number(p, &x[i]))
-        return fail(err, line, VBI_EFORMAT, "%s: '%.40s' is not a number (in A:B:STEP)", name, trim(p));
+        return vbi__io_fail(err, line, VBI_EFORMAT, "%s: '%.40s' is not a number (in A:B:STEP)", name, trim(p));
       p = e ? e + 1 : p;
     }
-    if (!(x[2] > 0)) return fail(err, line, VBI_EFORMAT, "%s: the step must be > 0 (got %g)", name, x[2]);
-    if (!(x[1] >= x[0])) return fail(err, line, VBI_EFORMAT, "%s: the range %g:%g is empty (B < A)", name, x[0], x[1]);
+    if (!(x[2] > 0)) return vbi__io_fail(err, line, VBI_EFORMAT, "%s: the step must be > 0 (got %g)", name, x[2]);
+    if (!(x[1] >= x[0])) return vbi__io_fail(err, line, VBI_EFORMAT, "%s: the range %g:%g is empty (B < A)", name, x[0], x[1]);
     double count = floor((x[1] - x[0]) / x[2] + 1e-9) + 1;
     if (!(count <= (double)VBI_SCENARIOS_MAX))
-      return fail(err, line, VBI_ERANGE, "%s: %.3g values (at most %zu)", name, count, VBI_SCENARIOS_MAX);
+      return vbi__io_fail(err, line, VBI_ERANGE, "%s: %.3g values (at most %zu)", name, count, VBI_SCENARIOS_MAX);
     c->a = x[0];
     c->step = x[2];
     c->c.values = (size_t)count;
@@ -120,7 +109,7 @@ static int values_of(vbi__scol *c, char *v, size_t line, vbi_io_error *err) {
       char *e = strchr(p, ',');
       if (e) *e = '\0';
       if (number(p, &c->list[i]))
-        return fail(err, line, VBI_EFORMAT, "%s: '%.40s' is not a number", name, *trim(p) ? trim(p) : "(empty)");
+        return vbi__io_fail(err, line, VBI_EFORMAT, "%s: '%.40s' is not a number", name, *trim(p) ? trim(p) : "(empty)");
       p = e ? e + 1 : p;
     }
     c->c.values = n;
@@ -144,7 +133,7 @@ static int integers(const vbi__scol *c, size_t line, vbi_io_error *err) {
   for (size_t k = 0; k < c->c.values; k++) {
     double m = c->list ? c->list[k] : c->a + (double)k * c->step, hi;
     if (!integer_ok(&c->c, m, &hi))
-      return fail(err, line, VBI_EFORMAT, "%s = %g: must be an integer in 1..%.0f", c->c.name, m, hi);
+      return vbi__io_fail(err, line, VBI_EFORMAT, "%s = %g: must be an integer in 1..%.0f", c->c.name, m, hi);
   }
   return VBI_SUCCESS;
 }
@@ -160,7 +149,7 @@ static int files_of(vbi__scol *c, char *v, size_t line, vbi_io_error *err) {
     char *e = strchr(p, ',');
     if (e) *e = '\0';
     char *f = trim(p);
-    if (!*f) return fail(err, line, VBI_EFORMAT, "axles: an empty file name in the list");
+    if (!*f) return vbi__io_fail(err, line, VBI_EFORMAT, "axles: an empty file name in the list");
     if (!(c->files[i] = vbi__malloc(strlen(f) + 1))) return VBI_ENOMEM;
     strcpy(c->files[i], f);
     p = e ? e + 1 : p;
@@ -175,38 +164,38 @@ static int files_of(vbi__scol *c, char *v, size_t line, vbi_io_error *err) {
 static int draw_of(vbi__scol *c, char *v, size_t line, vbi_io_error *err) {
   const char *name = c->c.name;
   if (c->c.kind != VBI_SCENARIO_FIELD || c->c.field == VBI_FIELD_MODES)
-    return fail(err, line, VBI_EFORMAT, "%s: takes a %s, not a draw", name,
+    return vbi__io_fail(err, line, VBI_EFORMAT, "%s: takes a %s, not a draw", name,
                 c->c.kind == VBI_SCENARIO_AXLES ? "list of files" : "range or a list of integers");
   char *open = strchr(v, '('), *close = open ? strchr(open, ')') : NULL;
   if (!open || !close)
-    return fail(err, line, VBI_EFORMAT, "%s: '%.60s' is not uniform(a, b), normal(mu, sigma) or lognormal(mu, sigma)",
+    return vbi__io_fail(err, line, VBI_EFORMAT, "%s: '%.60s' is not uniform(a, b), normal(mu, sigma) or lognormal(mu, sigma)",
                 name, v);
   *open = '\0';
   *close = '\0';
   if (vbi_draw_parse(trim(v), &c->c.draw) || c->c.draw == VBI_DRAW_NONE)
-    return fail(err, line, VBI_EFORMAT, "%s: '%.40s' is not a distribution (uniform, normal, lognormal)", name, trim(v));
+    return vbi__io_fail(err, line, VBI_EFORMAT, "%s: '%.40s' is not a distribution (uniform, normal, lognormal)", name, trim(v));
   char *comma = strchr(open + 1, ',');
   if (!comma || strchr(comma + 1, ','))
-    return fail(err, line, VBI_EFORMAT, "%s: %s takes two arguments", name, vbi_draw_name(c->c.draw));
+    return vbi__io_fail(err, line, VBI_EFORMAT, "%s: %s takes two arguments", name, vbi_draw_name(c->c.draw));
   *comma = '\0';
   if (number(open + 1, &c->c.arg[0]) || number(comma + 1, &c->c.arg[1]))
-    return fail(err, line, VBI_EFORMAT, "%s: the arguments of %s must be numbers", name, vbi_draw_name(c->c.draw));
+    return vbi__io_fail(err, line, VBI_EFORMAT, "%s: the arguments of %s must be numbers", name, vbi_draw_name(c->c.draw));
   c->c.lo = -INFINITY;
   c->c.hi = INFINITY;
   char *rest = trim(close + 1);
   if (*rest) {
     char *lb = strchr(rest, '['), *rb = lb ? strchr(lb, ']') : NULL, *mid = lb ? strchr(lb, ',') : NULL;
     if (strncmp(rest, "in", 2) || !lb || *trim(rest + 2) != '[' || !rb || !mid || mid > rb || *trim(rb + 1))
-      return fail(err, line, VBI_EFORMAT, "%s: after the distribution only 'in [lo, hi]' may follow (got '%.40s')", name,
+      return vbi__io_fail(err, line, VBI_EFORMAT, "%s: after the distribution only 'in [lo, hi]' may follow (got '%.40s')", name,
                   rest);
     *mid = '\0';
     *rb = '\0';
     if (number(lb + 1, &c->c.lo) || number(mid + 1, &c->c.hi))
-      return fail(err, line, VBI_EFORMAT, "%s: the bounds of 'in [lo, hi]' must be numbers", name);
+      return vbi__io_fail(err, line, VBI_EFORMAT, "%s: the bounds of 'in [lo, hi]' must be numbers", name);
   }
   c->c.values = 1;
   char why[200];
-  if (vbi__scol_draw_setup(c, why, sizeof why)) return fail(err, line, VBI_EFORMAT, "%s: %s", name, why);
+  if (vbi__scol_draw_setup(c, why, sizeof why)) return vbi__io_fail(err, line, VBI_EFORMAT, "%s: %s", name, why);
   return VBI_SUCCESS;
 }
 
@@ -228,18 +217,18 @@ static const char *column_name(vbi_scenario_kind kind, vbi_field f) {
 static int plan_line(vbi_scenarios *s, char *text, size_t line, size_t *cap, int *seen_draws, int *seen_seed,
                      vbi_io_error *err) {
   char *eq = strpbrk(text, "=~");
-  if (!eq) return fail(err, line, VBI_EFORMAT, "'%.60s' is not NAME = VALUES or NAME ~ DISTRIBUTION", text);
+  if (!eq) return vbi__io_fail(err, line, VBI_EFORMAT, "'%.60s' is not NAME = VALUES or NAME ~ DISTRIBUTION", text);
   int draw = *eq == '~';
   *eq = '\0';
   char *name = trim(text), *v = trim(eq + 1);
-  if (!*v) return fail(err, line, VBI_EFORMAT, "%s: no value", name);
+  if (!*v) return vbi__io_fail(err, line, VBI_EFORMAT, "%s: no value", name);
   if (!strcmp(name, "draws") || !strcmp(name, "seed")) {
     int d = name[0] == 'd';
-    if (draw) return fail(err, line, VBI_EFORMAT, "%s: takes = and an integer", name);
-    if (d ? (*seen_draws)++ : (*seen_seed)++) return fail(err, line, VBI_EFORMAT, "%s: given twice", name);
+    if (draw) return vbi__io_fail(err, line, VBI_EFORMAT, "%s: takes = and an integer", name);
+    if (d ? (*seen_draws)++ : (*seen_seed)++) return vbi__io_fail(err, line, VBI_EFORMAT, "%s: given twice", name);
     uint64_t x;
     if (unsigned64(v, &x) || (d && (x < 1 || x > VBI_SCENARIOS_MAX)))
-      return fail(err, line, VBI_EFORMAT, d ? "draws: '%.40s' is not an integer in 1..2^40" : "seed: '%.40s' is not an integer in 0..2^64-1", v);
+      return vbi__io_fail(err, line, VBI_EFORMAT, d ? "draws: '%.40s' is not an integer in 1..2^40" : "seed: '%.40s' is not an integer in 0..2^64-1", v);
     if (d) s->draws = (size_t)x;
     else s->seed = x;
     return VBI_SUCCESS;
@@ -247,12 +236,12 @@ static int plan_line(vbi_scenarios *s, char *text, size_t line, size_t *cap, int
   vbi_field f = VBI_FIELD_V;
   vbi_scenario_kind kind;
   if (column_kind(name, &kind, &f))
-    return fail(err, line, VBI_EFORMAT, "'%.40s' is not a parameter (" PARAMS ") or draws, seed", name);
+    return vbi__io_fail(err, line, VBI_EFORMAT, "'%.40s' is not a parameter (" PARAMS ") or draws, seed", name);
   for (size_t j = 0; j < s->ncol; j++)
     if (!strcmp(s->col[j].c.name, name))
-      return fail(err, line, VBI_EFORMAT, "%s: given twice (line %zu and this)", name, s->col[j].c.line);
+      return vbi__io_fail(err, line, VBI_EFORMAT, "%s: given twice (line %zu and this)", name, s->col[j].c.line);
   vbi__scol *c;
-  if (add_column(s, cap, &c)) return fail(err, line, VBI_ENOMEM, "out of memory");
+  if (add_column(s, cap, &c)) return vbi__io_fail(err, line, VBI_ENOMEM, "out of memory");
   c->c.kind = kind;
   c->c.name = column_name(kind, f);
   c->c.field = f;
@@ -279,45 +268,45 @@ static int plan_parse(char *text, vbi_scenarios *s, vbi_io_error *err) {
     }
     p = nl ? nl + 1 : NULL;
   }
-  if (s->ncol == 0) return fail(err, 0, VBI_EFORMAT, "no parameter (a line NAME = VALUES or NAME ~ DISTRIBUTION)");
+  if (s->ncol == 0) return vbi__io_fail(err, 0, VBI_EFORMAT, "no parameter (a line NAME = VALUES or NAME ~ DISTRIBUTION)");
   double count = (double)s->draws;
   for (size_t j = 0; j < s->ncol; j++) {
     count *= (double)s->col[j].c.values;
     any_draw |= s->col[j].c.draw != VBI_DRAW_NONE;
   }
   if (seen_draws && !any_draw && s->draws > 1)
-    return fail(err, 0, VBI_EFORMAT, "draws = %zu: no parameter is drawn (NAME ~ DISTRIBUTION)", s->draws);
+    return vbi__io_fail(err, 0, VBI_EFORMAT, "draws = %zu: no parameter is drawn (NAME ~ DISTRIBUTION)", s->draws);
   if (!(count <= (double)VBI_SCENARIOS_MAX))
-    return fail(err, 0, VBI_ERANGE, "%.3g scenarios (at most %zu)", count, VBI_SCENARIOS_MAX);
+    return vbi__io_fail(err, 0, VBI_ERANGE, "%.3g scenarios (at most %zu)", count, VBI_SCENARIOS_MAX);
   s->count = (size_t)count;
   return VBI_SUCCESS;
 }
 
 static int table_of(const vbi_table *t, vbi_scenarios *s, vbi_io_error *err) {
-  if (!t->header) return fail(err, 1, VBI_EFORMAT, "needs a header naming the parameters (v,mv,...)");
-  if (!(s->col = vbi__calloc(t->ncol, sizeof *s->col))) return fail(err, 0, VBI_ENOMEM, "out of memory");
+  if (!t->header) return vbi__io_fail(err, 1, VBI_EFORMAT, "needs a header naming the parameters (v,mv,...)");
+  if (!(s->col = vbi__calloc(t->ncol, sizeof *s->col))) return vbi__io_fail(err, 0, VBI_ENOMEM, "out of memory");
   s->ncol = t->ncol;
   for (size_t j = 0; j < t->ncol; j++) {
     vbi_field f = VBI_FIELD_V;
     vbi_scenario_kind kind;
     if (column_kind(t->names[j], &kind, &f))
-      return fail(err, t->header_line, VBI_EFORMAT, "column '%.40s' is not a parameter (" PARAMS ")", t->names[j]);
+      return vbi__io_fail(err, t->header_line, VBI_EFORMAT, "column '%.40s' is not a parameter (" PARAMS ")", t->names[j]);
     if (kind == VBI_SCENARIO_AXLES)
-      return fail(err, t->header_line, VBI_EFORMAT, "column axles: only a plan takes axle files (axles = a.csv, b.csv)");
+      return vbi__io_fail(err, t->header_line, VBI_EFORMAT, "column axles: only a plan takes axle files (axles = a.csv, b.csv)");
     for (size_t k = 0; k < j; k++)
       if (!strcmp(s->col[k].c.name, t->names[j]))
-        return fail(err, t->header_line, VBI_EFORMAT, "column '%s' twice", t->names[j]);
+        return vbi__io_fail(err, t->header_line, VBI_EFORMAT, "column '%s' twice", t->names[j]);
     if (t->bad_line[j])
-      return fail(err, t->bad_line[j], VBI_EFORMAT, "'%.40s' is not a number (column %s)", t->bad_text[j], t->names[j]);
+      return vbi__io_fail(err, t->bad_line[j], VBI_EFORMAT, "'%.40s' is not a number (column %s)", t->bad_text[j], t->names[j]);
     s->col[j].c = (vbi_scenario_column){kind, column_name(kind, f), f, t->header_line, VBI_DRAW_NONE, t->nrow, {0, 0},
                                         -INFINITY, INFINITY};
     for (size_t i = 0; i < t->nrow; i++) {
       double v = t->data[i * t->ncol + j], hi;
       if (!integer_ok(&s->col[j].c, v, &hi))
-        return fail(err, t->line[i], VBI_EFORMAT, "%s = %g: must be an integer in 1..%.0f", t->names[j], v, hi);
+        return vbi__io_fail(err, t->line[i], VBI_EFORMAT, "%s = %g: must be an integer in 1..%.0f", t->names[j], v, hi);
     }
   }
-  if (t->nrow == 0) return fail(err, t->header_line, VBI_EFORMAT, "no scenario (a header and no rows)");
+  if (t->nrow == 0) return vbi__io_fail(err, t->header_line, VBI_EFORMAT, "no scenario (a header and no rows)");
   s->table = 1;
   s->nrow = t->nrow;
   s->draws = 1;
@@ -325,7 +314,7 @@ static int table_of(const vbi_table *t, vbi_scenarios *s, vbi_io_error *err) {
   size_t cells = t->nrow * t->ncol;
   s->data = vbi__malloc(cells * sizeof *s->data);
   s->lines = vbi__malloc(t->nrow * sizeof *s->lines);
-  if (!s->data || !s->lines) return fail(err, 0, VBI_ENOMEM, "out of memory");
+  if (!s->data || !s->lines) return vbi__io_fail(err, 0, VBI_ENOMEM, "out of memory");
   memcpy(s->data, t->data, cells * sizeof *s->data);
   memcpy(s->lines, t->line, t->nrow * sizeof *s->lines);
   return VBI_SUCCESS;
@@ -355,14 +344,14 @@ int vbi_scenarios_parse(const char *text, size_t len, vbi_scenarios **out, vbi_i
   *out = NULL;
   if (!text && len) return VBI_EINVAL;
   vbi_scenarios *s = vbi__calloc(1, sizeof *s);
-  if (!s) return fail(err, 0, VBI_ENOMEM, "out of memory");
+  if (!s) return vbi__io_fail(err, 0, VBI_ENOMEM, "out of memory");
   int st;
   if (is_plan(text, len)) {
-    if (len > VBI_SCENARIOS_PLAN_BYTES) st = fail(err, 0, VBI_EFORMAT, "a plan of more than %zu bytes", VBI_SCENARIOS_PLAN_BYTES);
-    else if (memchr(text, '\0', len)) st = fail(err, 0, VBI_EFORMAT, "NUL byte in the plan");
+    if (len > VBI_SCENARIOS_PLAN_BYTES) st = vbi__io_fail(err, 0, VBI_EFORMAT, "a plan of more than %zu bytes", VBI_SCENARIOS_PLAN_BYTES);
+    else if (memchr(text, '\0', len)) st = vbi__io_fail(err, 0, VBI_EFORMAT, "NUL byte in the plan");
     else {
       char *copy = vbi__malloc(len + 1);
-      if (!copy) st = fail(err, 0, VBI_ENOMEM, "out of memory");
+      if (!copy) st = vbi__io_fail(err, 0, VBI_ENOMEM, "out of memory");
       else {
         memcpy(copy, text, len);
         copy[len] = '\0';
@@ -390,15 +379,15 @@ int vbi_scenarios_read(const char *path, vbi_scenarios **out, vbi_io_error *err)
   *out = NULL;
   if (!path) return VBI_EINVAL;
   FILE *f = fopen(path, "rb");
-  if (!f) return fail(err, 0, VBI_EIO, "%s", strerror(errno));
+  if (!f) return vbi__io_fail(err, 0, VBI_EIO, "%s", strerror(errno));
   size_t cap = 1 << 16, len = 0;
   char *buf = vbi__malloc(cap);
-  int st = buf ? VBI_SUCCESS : fail(err, 0, VBI_ENOMEM, "out of memory");
+  int st = buf ? VBI_SUCCESS : vbi__io_fail(err, 0, VBI_ENOMEM, "out of memory");
   while (!st) {
     if (len == cap) {
       char *nb = cap <= ((size_t)1 << 40) ? vbi__realloc(buf, 2 * cap) : NULL;
       if (!nb) {
-        st = fail(err, 0, VBI_ENOMEM, "out of memory");
+        st = vbi__io_fail(err, 0, VBI_ENOMEM, "out of memory");
         break;
       }
       buf = nb;
@@ -407,7 +396,7 @@ int vbi_scenarios_read(const char *path, vbi_scenarios **out, vbi_io_error *err)
     size_t got = fread(buf + len, 1, cap - len, f);
     len += got;
     if (got == 0) {
-      if (ferror(f)) st = fail(err, 0, VBI_EIO, "%s", strerror(errno ? errno : EIO));
+      if (ferror(f)) st = vbi__io_fail(err, 0, VBI_EIO, "%s", strerror(errno ? errno : EIO));
       break;
     }
   }
