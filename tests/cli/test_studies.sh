@@ -159,6 +159,24 @@ printf 'offset_m,load_N\n0,-5\n' >"$TMP/neg.csv"
 printf 'axles = %s\n' "$TMP/neg.csv" >"$TMP/neg.plan"
 usage_error "neg.csv:2:" sweep --scenarios "$TMP/neg.plan"
 
+# h5py (Debian's python3-h5py) reads it as a user would
+_c() { /usr/bin/python3 - "$TMP/mc.h5" "$TMP/mc.csv" <<'EOF'
+import csv, sys, h5py
+f = h5py.File(sys.argv[1], "r")
+rows = [r for r in csv.reader(l for l in open(sys.argv[2]) if not l.startswith("#"))]
+head, body = rows[0], rows[1:]
+cols = [c.decode() for c in f["sweep"].attrs["columns"]]
+assert cols[:len(head) - 3] == head[:-3] and cols[-3:] == head[-3:] and len(cols) == len(head) + 6, cols
+for name in ("xi_b", "max_av_m_s2", "f_id_1_hz"):
+    j = head.index(name)
+    assert [float(r[j]) for r in body] == list(f["sweep/" + name][:]), name
+assert [int(r[head.index("seed")]) for r in body] == [int(x) for x in f["sweep/seed"][:]]
+assert f["sweep/max_av_m_s2"].attrs["unit"].decode() == "m/s^2" and f.attrs["bc"].decode().startswith("ff")
+assert f["histories/000000060"].shape[1] == 4 and f["histories/000000060"][1, 0] == 0.001
+EOF
+}
+check "h5py reads the columns, seeds, units, metadata and histories as the CSV has them" _c
+
 # ---- a failing scenario is recorded, the run goes on ----
 run sweep --param v --values 8,9 --signal bridge@0 --envelope -o "$TMP/fail.csv"
 _c() { [ "$RC" -eq 1 ] && [ "$(rows "$TMP/fail.csv")" -eq 2 ] && [ "$(col status "$TMP/fail.csv" | sort -u)" != 0 ] &&
