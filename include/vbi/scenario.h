@@ -18,8 +18,10 @@
  *
  * Every scenario has a stable index i (0-based here; the CLI prints i + 1)
  * and its own seed, vbi_scenarios_seed: splitmix64 of the set's seed and
- * i.  A scenario's draws come from GSL's mt19937 seeded with it, by the
- * inverse of the (truncated) distribution function, so any subset of a
+ * i.  A scenario's draws are a counter-based splitmix64 stream of it (64
+ * bits: GSL's generators take 32-bit seeds, which a million scenarios
+ * would share in about a hundred pairs), mapped by the inverse of the
+ * (truncated) distribution function (GSL's gsl_cdf_*), so any subset of a
  * set gives the same scenarios alone as in the whole.  A plan's scenarios
  * are made from their index (memory does not grow with their number); a
  * table is held in memory (8 bytes a cell).

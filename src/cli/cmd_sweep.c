@@ -13,7 +13,7 @@
 
 typedef struct {
   cli_sweep w;
-  const char *out, *subset;
+  const char *out;
   int resume, envelope, histories;
 } args_t;
 
@@ -21,7 +21,7 @@ typedef struct {
 static const cli_option options[] = {
     CLI_OPT_INCLUDE(A, w, cli_sweep_options),
     CLI_OPT_GROUP("Large studies"),
-    CLI_OPT_STRING(A, subset, "subset", "I:J",
+    CLI_OPT_STRING(A, w.subset, "subset", "I:J",
                    "run scenarios I..J only (1-based, as the scenario column numbers them): each gives the same "
                    "row as in the whole run",
                    .def = ""),
@@ -52,22 +52,6 @@ static int check(const cli_command *c, void *va) {
   if (a->histories && !cli_rows_is_h5(a->out)) return cli_error(c->name, "--histories: needs -o FILE.h5 (an HDF5 output)");
   if (a->resume && (!a->out || !strcmp(a->out, "-")))
     return cli_error(c->name, "--resume: needs -o FILE (the rows written so far are in FILE.part)");
-  return CLI_OK;
-}
-
-/* --subset I:J of n scenarios: [first, first + count). */
-static int subset_of(const cli_command *c, const char *s, size_t n, size_t *first, size_t *count) {
-  *first = 0;
-  *count = n;
-  if (!s) return CLI_OK;
-  unsigned long long i, j;
-  char tail;
-  if (sscanf(s, "%llu:%llu%c", &i, &j, &tail) != 2 || strchr(s, '-') || strchr(s, '+'))
-    return cli_error(c->name, "--subset: '%s' is not I:J (two scenario numbers)", s);
-  if (i < 1 || j < i || j > n)
-    return cli_error(c->name, "--subset: %s is not a range within 1..%zu (I <= J)", s, n);
-  *first = (size_t)i - 1;
-  *count = (size_t)(j - i + 1);
   return CLI_OK;
 }
 
@@ -115,9 +99,8 @@ static const char *param_unit(vbi_field f) {
 static int run(const cli_command *c, void *va) {
   args_t *a = va;
   cli_sweep *w = &a->w;
-  size_t first, count;
-  int rc = subset_of(c, a->subset, w->n, &first, &count);
-  if (rc) return cli_mpi_start(rc);
+  size_t first = w->first, count = w->count;
+  int rc = CLI_OK;
   cli_stream s = {c->name, cli_sweep_get, cli_sweep_release, w, w->set ? w->ncol : 1, first, count, &w->cfg,
                   w->use_bridge, a->envelope, a->histories, w->progress};
   /* the columns: the scenario's, then the results (scenario,seed,status added by the rows) */

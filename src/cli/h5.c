@@ -62,19 +62,36 @@ static int put_names(hid_t obj, const char *name, const char *const *names, size
   return bad;
 }
 
-/* A string attribute's value (NULL when absent). */
+/* A scalar fixed-length string attribute's value (NULL when absent or
+ * anything else: a file not written here). */
 static char *get_attr(hid_t obj, const char *name) {
   if (H5Aexists(obj, name) <= 0) return NULL;
-  hid_t a = H5Aopen(obj, name, H5P_DEFAULT), t = a >= 0 ? H5Aget_type(a) : -1;
-  size_t len = t >= 0 ? H5Tget_size(t) : 0;
+  hid_t a = H5Aopen(obj, name, H5P_DEFAULT), t = a >= 0 ? H5Aget_type(a) : -1, sp = a >= 0 ? H5Aget_space(a) : -1;
+  int ok = t >= 0 && sp >= 0 && H5Tget_class(t) == H5T_STRING && H5Tis_variable_str(t) == 0 &&
+           H5Sget_simple_extent_npoints(sp) == 1;
+  size_t len = ok ? H5Tget_size(t) : 0;
   char *v = len ? calloc(1, len + 1) : NULL;
   if (v && H5Aread(a, t, v) < 0) {
     free(v);
     v = NULL;
   }
+  if (sp >= 0) H5Sclose(sp);
   if (t >= 0) H5Tclose(t);
   if (a >= 0) H5Aclose(a);
   return v;
+}
+
+/* What a resumed run must share with the file: its columns, and whether
+ * it has histories (the metadata does not say). */
+static char *layout(const cli_rows_spec *s) {
+  size_t len = 64;
+  for (size_t j = 0; j < s->ncol; j++) len += strlen(s->names[j]) + 1;
+  char *p = malloc(len);
+  if (!p) return NULL;
+  size_t at = 0;
+  for (size_t j = 0; j < s->ncol; j++) at += (size_t)snprintf(p + at, len - at, "%s,", s->names[j]);
+  snprintf(p + at, len - at, "scenario,seed,status%s", s->hist_columns ? ";histories" : "");
+  return p;
 }
 
 static hid_t column_type(size_t j, size_t ncol) {
@@ -114,7 +131,10 @@ static int create(cli_h5 *h, const char *path) {
   size_t nd = s->ncol + 3;
   h->file = H5Fcreate(path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   if (h->file < 0) return 1;
-  if (put_attr(h->file, "vbi_study", s->meta) || put_meta(h->file, s->meta)) return 1;
+  char *lay = layout(s);
+  int lbad = !lay || put_attr(h->file, "vbi_layout", lay);
+  free(lay);
+  if (lbad || put_attr(h->file, "vbi_study", s->meta) || put_meta(h->file, s->meta)) return 1;
   h->group = H5Gcreate2(h->file, "sweep", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
   if (h->group < 0) return 1;
   const char **names = malloc(nd * sizeof *names);
@@ -148,9 +168,11 @@ static int reopen(cli_h5 *h, const char *path, size_t *done, int *foreign) {
   const cli_rows_spec *s = h->spec;
   h->file = H5Fopen(path, H5F_ACC_RDWR, H5P_DEFAULT);
   if (h->file < 0) return 1;
-  char *meta = get_attr(h->file, "vbi_study");
-  *foreign = !meta || strcmp(meta, s->meta) != 0;
+  char *meta = get_attr(h->file, "vbi_study"), *lay = get_attr(h->file, "vbi_layout"), *want = layout(s);
+  *foreign = !meta || !lay || !want || strcmp(meta, s->meta) != 0 || strcmp(lay, want) != 0;
   free(meta);
+  free(lay);
+  free(want);
   if (*foreign) return 1;
   h->group = H5Gopen2(h->file, "sweep", H5P_DEFAULT);
   if (h->group < 0) return 1;

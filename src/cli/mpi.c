@@ -38,9 +38,24 @@ int cli_mpi_start(int rc) { return rc; }
 
 #include "progress.h"
 
-#define TAG_WORK 1   /* rank 0 -> rank: a chunk's first index, or -1: stop */
+#define TAG_WORK 1   /* rank 0 -> rank: a chunk's first index and size (rank 0's: ranks may run other
+                        thread counts), or -1: stop */
 #define TAG_RESULT 2 /* rank -> rank 0: [chunk, len, payload...], chunk -1: ready */
 #define WINDOW_PER_RANK 4
+#define PIECE (1 << 30) /* doubles a message carries at most: MPI counts are int */
+
+/* A payload in messages of at most PIECE doubles (a chunk of records can
+ * pass INT_MAX); received by recv_pieces in the same pieces. */
+static void send_pieces(const double *buf, size_t len, int to) {
+  for (size_t at = 0; at < len; at += PIECE)
+    MPI_Send(buf + at, (int)(len - at < PIECE ? len - at : PIECE), MPI_DOUBLE, to, TAG_RESULT, MPI_COMM_WORLD);
+}
+
+static void recv_pieces(double *buf, size_t len, int from) {
+  for (size_t at = 0; at < len; at += PIECE)
+    MPI_Recv(buf + at, (int)(len - at < PIECE ? len - at : PIECE), MPI_DOUBLE, from, TAG_RESULT, MPI_COMM_WORLD,
+             MPI_STATUS_IGNORE);
+}
 
 static int ranks(void) {
   int init = 0, n = 1;
@@ -97,12 +112,12 @@ static int worker(const cli_stream *s) {
   double *buf[2] = {NULL, NULL};
   MPI_Request req[2][2] = {{MPI_REQUEST_NULL, MPI_REQUEST_NULL}, {MPI_REQUEST_NULL, MPI_REQUEST_NULL}};
   MPI_Send(ready, 2, MPI_LONG_LONG, 0, TAG_RESULT, MPI_COMM_WORLD);
-  size_t chunk = cli_stream_chunk(s, threads(), ranks()), end = s->first + s->count;
   for (int k = 0;; k ^= 1) {
-    long long i0;
-    MPI_Recv(&i0, 1, MPI_LONG_LONG, 0, TAG_WORK, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    long long work[2];
+    MPI_Recv(work, 2, MPI_LONG_LONG, 0, TAG_WORK, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    long long i0 = work[0];
     if (i0 < 0) break;
-    size_t m = end - (size_t)i0 < chunk ? end - (size_t)i0 : chunk, len = 0;
+    size_t m = (size_t)work[1], len = 0;
     MPI_Waitall(2, req[k], MPI_STATUSES_IGNORE); /* this buffer's last send is done */
     free(buf[k]);
     buf[k] = NULL;
@@ -110,7 +125,10 @@ static int worker(const cli_stream *s) {
     head[k][0] = i0;
     head[k][1] = (long long)len;
     MPI_Isend(head[k], 2, MPI_LONG_LONG, 0, TAG_RESULT, MPI_COMM_WORLD, &req[k][0]);
-    if (len) MPI_Isend(buf[k], (int)len, MPI_DOUBLE, 0, TAG_RESULT, MPI_COMM_WORLD, &req[k][1]);
+    if (len > PIECE) {
+      MPI_Wait(&req[k][0], MPI_STATUS_IGNORE);
+      send_pieces(buf[k], len, 0); /* rare (long records): blocking */
+    } else if (len) MPI_Isend(buf[k], (int)len, MPI_DOUBLE, 0, TAG_RESULT, MPI_COMM_WORLD, &req[k][1]);
   }
   for (int k = 0; k < 2; k++) {
     MPI_Waitall(2, req[k], MPI_STATUSES_IGNORE);
@@ -158,12 +176,16 @@ int cli_mpi_run(const cli_stream *s, cli_rows *out, size_t done, size_t *failed)
     for (int r = 1; r < nr; r++) {
       peer_t *q = &peer[r];
       while (q->credit > 0) {
-        long long i0 = -1;
-        if (!rc && next < nchunks && next < written + window) i0 = (long long)START(next++);
-        else if (!rc && next < nchunks) break; /* the window is full: later */
+        long long work[2] = {-1, 0};
+        if (!rc && next < nchunks && next < written + window) {
+          work[0] = (long long)START(next);
+          work[1] = (long long)SIZE(next);
+          next++;
+        } else if (!rc && next < nchunks) break; /* the window is full: later */
         else if (q->stopped) break;
-        MPI_Send(&i0, 1, MPI_LONG_LONG, r, TAG_WORK, MPI_COMM_WORLD);
+        MPI_Send(work, 2, MPI_LONG_LONG, r, TAG_WORK, MPI_COMM_WORLD);
         q->credit--;
+        long long i0 = work[0];
         if (i0 < 0) q->stopped = 1;
         else q->outstanding++;
       }
@@ -209,8 +231,7 @@ int cli_mpi_run(const cli_stream *s, cli_rows *out, size_t done, size_t *failed)
         cli_fail(s->cmd, "out of memory (the results of a rank)");
         MPI_Abort(MPI_COMM_WORLD, CLI_FAIL);
       }
-      if (head[1])
-        MPI_Recv(buf, (int)head[1], MPI_DOUBLE, ms.MPI_SOURCE, TAG_RESULT, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+      if (head[1]) recv_pieces(buf, (size_t)head[1], ms.MPI_SOURCE);
       q->outstanding--;
       q->credit++;
       size_t c = ((size_t)head[0] - first) / chunk;

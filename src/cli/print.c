@@ -53,59 +53,64 @@ int cli_vsnprintf(char *buf, size_t size, const char *fmt, va_list ap) {
     spec[n] = '\0';
     int w = star_w ? va_arg(ap, int) : 0, pr = star_p ? va_arg(ap, int) : 0, k = 0;
     size_t nl = (size_t)(q - 1 - len);
-#define ONE(x) (star_w && star_p ? snprintf(one, sizeof one, spec, w, pr, x) \
-                : star_w ? snprintf(one, sizeof one, spec, w, x)              \
-                : star_p ? snprintf(one, sizeof one, spec, pr, x)             \
-                         : snprintf(one, sizeof one, spec, x))
+    char *out = one; /* a conversion longer than one[] is made again in a buffer of its size */
+    size_t cap = sizeof one;
+#define ONE(x)                                                                                             \
+  do {                                                                                                     \
+    for (int pass = 0; pass < 2; pass++) {                                                                 \
+      k = star_w && star_p ? snprintf(out, cap, spec, w, pr, x)                                            \
+          : star_w         ? snprintf(out, cap, spec, w, x)                                                \
+          : star_p         ? snprintf(out, cap, spec, pr, x)                                               \
+                           : snprintf(out, cap, spec, x);                                                  \
+      if (k < 0 || (size_t)k < cap || pass) break;                                                         \
+      if (!(out = malloc((size_t)k + 1))) return -1;                                                       \
+      cap = (size_t)k + 1;                                                                                 \
+    }                                                                                                      \
+  } while (0)
     switch (conv) {
     case '%':
       k = 1, one[0] = '%', one[1] = '\0';
       break;
     case 'd': case 'i':
-      if (nl == 2 && len[0] == 'l') k = ONE(va_arg(ap, long long));
-      else if (nl == 1 && len[0] == 'l') k = ONE(va_arg(ap, long));
-      else if (nl == 1 && (len[0] == 'z' || len[0] == 't')) k = ONE(va_arg(ap, ptrdiff_t));
-      else if (nl == 1 && len[0] == 'j') k = ONE(va_arg(ap, intmax_t));
-      else k = ONE(va_arg(ap, int));
+      if (nl == 2 && len[0] == 'l') ONE(va_arg(ap, long long));
+      else if (nl == 1 && len[0] == 'l') ONE(va_arg(ap, long));
+      else if (nl == 1 && (len[0] == 'z' || len[0] == 't')) ONE(va_arg(ap, ptrdiff_t));
+      else if (nl == 1 && len[0] == 'j') ONE(va_arg(ap, intmax_t));
+      else ONE(va_arg(ap, int));
       break;
     case 'u': case 'x': case 'X': case 'o':
-      if (nl == 2 && len[0] == 'l') k = ONE(va_arg(ap, unsigned long long));
-      else if (nl == 1 && len[0] == 'l') k = ONE(va_arg(ap, unsigned long));
-      else if (nl == 1 && (len[0] == 'z' || len[0] == 't')) k = ONE(va_arg(ap, size_t));
-      else if (nl == 1 && len[0] == 'j') k = ONE(va_arg(ap, uintmax_t));
-      else k = ONE(va_arg(ap, unsigned));
+      if (nl == 2 && len[0] == 'l') ONE(va_arg(ap, unsigned long long));
+      else if (nl == 1 && len[0] == 'l') ONE(va_arg(ap, unsigned long));
+      else if (nl == 1 && (len[0] == 'z' || len[0] == 't')) ONE(va_arg(ap, size_t));
+      else if (nl == 1 && len[0] == 'j') ONE(va_arg(ap, uintmax_t));
+      else ONE(va_arg(ap, unsigned));
       break;
     case 'c':
-      k = ONE(va_arg(ap, int));
+      ONE(va_arg(ap, int));
       break;
     case 's': {
-      /* a long string is not cut to the scratch buffer */
       const char *s = va_arg(ap, const char *);
-      if (!star_w && !star_p && n == 2) {
-        put(buf, size, &at, s ? s : "(null)", strlen(s ? s : "(null)"));
-        p = q;
-        continue;
-      }
-      k = ONE(s);
+      ONE(s);
       break;
     }
     case 'p':
-      k = ONE(va_arg(ap, void *));
+      ONE(va_arg(ap, void *));
       break;
     case 'f': case 'F': case 'e': case 'E': case 'g': case 'G': case 'a': case 'A':
-      if (nl == 1 && len[0] == 'L') k = ONE(va_arg(ap, long double));
+      if (nl == 1 && len[0] == 'L') ONE(va_arg(ap, long double));
       else {
         double x = va_arg(ap, double);
         if (!strcmp(spec, "%.17g")) k = vbi_format_shortest(x, one, sizeof one) ? -1 : (int)strlen(one);
-        else k = ONE(x);
+        else ONE(x);
       }
       break;
     default:
       return -1; /* %n and unknown conversions are not used */
     }
 #undef ONE
+    if (k >= 0) put(buf, size, &at, out, (size_t)k);
+    if (out != one) free(out);
     if (k < 0) return -1;
-    put(buf, size, &at, one, (size_t)k < sizeof one ? (size_t)k : sizeof one - 1);
     p = q;
   }
   if (size) buf[at < size ? at : size - 1] = '\0';

@@ -127,8 +127,13 @@ int cli_stream_compute(const cli_stream *s, size_t i0, size_t m, double **buf, s
     rc = s->get(s->src, i0 + k, &ps[k], NULL, &seed, &owned[k]);
   }
   if (!rc) {
+    /* each scenario's status is kept; a batch that stops before its
+     * scenarios (out of memory) leaves its status on every one */
+    for (size_t k = 0; k < m; k++) status[k] = -1;
     vbi_study_batch_job bj = {job, &c, 1, NULL, NULL};
-    vbi_study_batch(s->cfg, ps, m, &bj, status); /* each scenario's status is kept */
+    int bst = vbi_study_batch(s->cfg, ps, m, &bj, status);
+    for (size_t k = 0; k < m; k++)
+      if (status[k] == -1) status[k] = bst ? bst : VBI_EINVAL;
   }
   size_t total = 0;
   for (size_t k = 0; !rc && k < m; k++) total += 2 + nr + c.nhist[k] * CLI_STREAM_HIST_WIDTH;

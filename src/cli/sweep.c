@@ -101,6 +101,28 @@ static int axle_files(const cli_command *c, cli_sweep *w, size_t j, const vbi_sc
   return CLI_OK;
 }
 
+/* --subset I:J of the n scenarios: [first, first + count); then --yes for
+ * a large run. */
+static int subset_of(const cli_command *c, cli_sweep *w, const char *what) {
+  w->first = 0;
+  w->count = w->n;
+  if (w->subset) {
+    const char *s = w->subset, *colon = strchr(s, ':');
+    size_t ni = colon ? (size_t)(colon - s) : 0;
+    unsigned long long i = 0, j = 0;
+    int ok = colon && ni > 0 && ni == strspn(s, "0123456789") && colon[1] &&
+             strlen(colon + 1) == strspn(colon + 1, "0123456789") && ni < 20 && strlen(colon + 1) < 20;
+    if (ok) i = strtoull(s, NULL, 10), j = strtoull(colon + 1, NULL, 10);
+    if (!ok) return cli_error(c->name, "--subset: '%s' is not I:J (two scenario numbers)", s);
+    if (i < 1 || j < i || j > w->n) return cli_error(c->name, "--subset: %s is not a range within 1..%zu (I <= J)", s, w->n);
+    w->first = (size_t)i - 1;
+    w->count = (size_t)(j - i + 1);
+  }
+  if (w->count > CLI_SWEEP_CONFIRM && !w->yes)
+    return cli_error(c->name, "%s: %zu scenarios (more than %d need --yes)", what, w->count, CLI_SWEEP_CONFIRM);
+  return CLI_OK;
+}
+
 /* --scenarios FILE: a plan or a table; its columns as fields, none also
  * given as an option, every scenario checked (a table's line, or a
  * plan's scenario, named in a refusal). */
@@ -130,14 +152,15 @@ static int scenarios_load(const cli_command *c, cli_sweep *w) {
       if (rc) return rc;
     }
   }
-  if (w->n > CLI_SWEEP_CONFIRM && !w->yes)
-    return cli_error(c->name, "--scenarios %s: %zu scenarios (more than %d need --yes)", w->scenarios, w->n,
-                     CLI_SWEEP_CONFIRM);
+  char what[300];
+  cli_snprintf(what, sizeof what, "--scenarios %s", w->scenarios);
+  int src = subset_of(c, w, what);
+  if (src) return src;
   char why[600], mapped[700];
   double *v = malloc((w->ncol ? w->ncol : 1) * sizeof *v);
   if (!v) return cli_fail(c->name, "out of memory");
   int rc = CLI_OK;
-  for (size_t i = 0; !rc && i < w->n; i++) {
+  for (size_t i = w->first; !rc && i < w->first + w->count; i++) {
     vbi_analytic_params p;
     uint64_t seed;
     /* a profile_seed's road is not made here: an ISO road is defined on
@@ -155,7 +178,7 @@ static int scenarios_load(const cli_command *c, cli_sweep *w) {
         for (size_t j = 0; j < w->ncol && k < sizeof at; j++) {
           vbi_scenario_column col;
           vbi_scenarios_column(w->set, j, &col);
-          k += (size_t)cli_snprintf(at + k, sizeof at - k, "%s%s = %g", j ? ", " : "", vbi_field_name(col.field), v[j]);
+          k += (size_t)cli_snprintf(at + k, sizeof at - k, "%s%s = %g", j ? ", " : "", col.name, v[j]);
         }
         rc = cli_error(c->name, "%s: scenario %zu (%s): %s", w->scenarios, i + 1, at, mapped);
       }
@@ -229,8 +252,7 @@ int cli_sweep_check(const cli_command *c, cli_sweep *w) {
   if (vbi_study_config_why(&w->cfg, why, sizeof why)) return cli_why(c, why);
   if (w->scenarios) return scenarios_load(c, w);
   if ((rc = cli_range(c->name, "--values", w->values, 0, MAX_SCENARIOS, &w->val, &w->n))) return rc;
-  if (w->n > CLI_SWEEP_CONFIRM && !w->yes)
-    return cli_error(c->name, "--values: %zu scenarios (more than %d need --yes)", w->n, CLI_SWEEP_CONFIRM);
+  if ((rc = subset_of(c, w, "--values"))) return rc;
   w->ps = malloc(w->n * sizeof *w->ps);
   w->res = malloc(w->n * sizeof *w->res);
   if (!w->ps || !w->res) return cli_fail(c->name, "--values: %zu scenarios do not fit in memory", w->n);
@@ -238,6 +260,7 @@ int cli_sweep_check(const cli_command *c, cli_sweep *w) {
   const char *name = vbi_field_name((vbi_field)w->param);
   for (size_t i = 0; i < w->n; i++) {
     w->ps[i] = w->m.p;
+    if (i < w->first || i >= w->first + w->count) continue; /* not run: not checked */
     int st = vbi_analytic_params_set(&w->ps[i], (vbi_field)w->param, w->val[i]);
     if (st) cli_snprintf(why, sizeof why, "%s: must be an integer in 1..%d", vbi_field_path((vbi_field)w->param), VBI_MODES_MAX);
     else st = vbi_study_scenario_why(&w->ps[i], &w->cfg, NULL, why, sizeof why);

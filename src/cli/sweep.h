@@ -18,6 +18,8 @@ typedef struct {
   const char *values, *signal;
   const char *scenarios; /* --scenarios FILE: a plan or a table (vbi/scenario.h) */
   int K, progress, yes;
+  const char *subset;    /* --subset I:J (vbi sweep's), NULL: every scenario */
+  size_t first, count;   /* the scenarios run, set by cli_sweep_check */
   vbi_scenarios *set;    /* --scenarios: the set (its scenarios made from their index) */
   cli_axles *axsets;     /* an axles column's files, loaded */
   size_t naxsets, axcol; /* how many; the column */

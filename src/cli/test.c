@@ -198,6 +198,17 @@ static void test_print(void) {
   char *out = malloc(4000);
   n = out ? cli_snprintf(out, 4000, "[%s]", big) : -1;
   th_check(n == (int)sizeof big + 1 && out[n - 1] == ']' && out[1000] == 'x', "cli_snprintf: a long %%s is not cut (%d)", n);
+  /* widths and precisions on long strings, as a symbolic link's target is made (out.c) */
+  char *ref = malloc(4000);
+  int same = out && ref;
+  static const char *const fmts[] = {"%.*s/%s", "%-*s|", "%*.3s|"};
+  for (int f = 0; same && f < 3; f++) {
+    int a1 = cli_snprintf(out, 4000, fmts[f], 1500, big, "x"), b1 = snprintf(ref, 4000, fmts[f], 1500, big, "x");
+    int a2 = cli_snprintf(out + 2000, 100, fmts[f], 1500, big, "x"), b2 = snprintf(ref + 2000, 100, fmts[f], 1500, big, "x");
+    same = a1 == b1 && a2 == b2 && !strcmp(out, ref) && !strcmp(out + 2000, ref + 2000);
+  }
+  th_check(same, "cli_snprintf: %%.*s, %%-*s and %%*.3s on a 1999-byte string as snprintf, whole or cut");
+  free(ref);
   free(out);
 }
 

@@ -29,6 +29,15 @@ for np in 2 3; do
     [ ! -s "$TMP/out" ]; }
   check "mpirun -np $np: the CSV identical to one process's, row for row (312 scenarios)" _c
 done
+# ranks of other thread counts (other node sizes): rank 0's chunks all the same
+M2=(mpirun --oversubscribe)
+[ "$(id -u)" -eq 0 ] && M2+=(--allow-run-as-root)
+"${M2[@]}" -np 1 -x OMP_NUM_THREADS=2 "$VBI_MPI" sweep --scenarios "$TMP/mc.plan" -o "$TMP/het.csv" : \
+  -np 2 -x OMP_NUM_THREADS=1 "$VBI_MPI" sweep --scenarios "$TMP/mc.plan" -o "$TMP/het.csv" >/dev/null 2>&1
+check "ranks with 2, 1 and 1 threads: the same CSV" cmp -s "$TMP/serial.csv" "$TMP/het.csv"
+"${M2[@]}" -np 1 -x OMP_NUM_THREADS=1 "$VBI_MPI" sweep --scenarios "$TMP/mc.plan" -o "$TMP/het2.csv" : \
+  -np 1 -x OMP_NUM_THREADS=2 "$VBI_MPI" sweep --scenarios "$TMP/mc.plan" -o "$TMP/het2.csv" >/dev/null 2>&1
+check "ranks with 1 and 2 threads: the same CSV" cmp -s "$TMP/serial.csv" "$TMP/het2.csv"
 "${MPIRUN[@]}" -np 2 "$VBI_MPI" sweep --scenarios "$TMP/mc.plan" -o "$TMP/mpi.h5" >/dev/null 2>&1
 _c() { for d in v xi_b max_av_m_s2 f_id_1_hz err_5_pct scenario seed status; do
     [ "$(h5col "$TMP/mpi.h5" /sweep/$d)" = "$(h5col "$TMP/serial.h5" /sweep/$d)" ] || return 1; done

@@ -59,6 +59,14 @@ run sweep --scenarios "$TMP/mc.plan" --subset 29:33
 _c() { [ "$RC" -eq 0 ] && [ "$(body "$OUT" | tail -n +2)" = "$(body "$TMP/mc.csv" | sed -n 30,34p)" ] &&
   [ "$(meta "$OUT" subset)" = "scenarios 29 to 33" ]; }
 check "--subset 29:33: the same five rows as in the whole run" _c
+printf 'v = 5:10000004:1\n' >"$TMP/ten_million.plan"
+run sweep --scenarios "$TMP/ten_million.plan" --subset 1:2
+cp "$OUT" "$TMP/tm.csv"
+run sweep --param v --values 5,6
+_c() { [ "$(body "$TMP/tm.csv")" = "$(body "$OUT")" ]; }
+check "--subset 1:2 of 10^7 scenarios: only those two checked and run (no --yes), the rows of --values 5,6" _c
+usage_error "--subset: ' 1:2' is not I:J" sweep --scenarios "$TMP/mc.plan" --subset " 1:2"
+usage_error "--subset: '1:+2' is not I:J" sweep --scenarios "$TMP/mc.plan" --subset "1:+2"
 OMP_NUM_THREADS=1 "$VBI" sweep --scenarios "$TMP/mc.plan" >"$TMP/t1.csv"
 OMP_NUM_THREADS=2 "$VBI" sweep --scenarios "$TMP/mc.plan" >"$TMP/t2.csv"
 _c() { cmp -s "$TMP/t1.csv" "$TMP/t2.csv" && cmp -s "$TMP/t1.csv" "$TMP/mc.csv"; }
@@ -99,6 +107,13 @@ check "csv: the resumed file equals the uninterrupted run, byte for byte" _c
 _c() { same_values "$(h5col "$TMP/cut.h5" /sweep/max_av_m_s2)" "$(col max_av_m_s2 "$TMP/full.csv")" &&
   [ "$(h5col "$TMP/cut.h5" /sweep/scenario)" = "$(seq 1 776)" ]; }
 check "h5: the resumed file holds every row once, in order, as the CSV" _c
+# HDF5: another study's columns (--envelope) or a file not written here are refused
+run sweep --scenarios "$TMP/v.plan" --envelope -o "$TMP/env.h5"
+cp "$TMP/env.h5" "$TMP/noenv.h5.part"
+usage_error "not this study's" sweep --scenarios "$TMP/v.plan" -o "$TMP/noenv.h5" --resume
+/usr/bin/python3 -c 'import sys, h5py, numpy; f = h5py.File(sys.argv[1], "w"); f.attrs["vbi_study"] = numpy.arange(8000, dtype="int32")' \
+  "$TMP/odd.h5.part"
+usage_error "not this study's" sweep --scenarios "$TMP/v.plan" -o "$TMP/odd.h5" --resume
 cp "$TMP/mc.csv" "$TMP/other.csv.part"
 usage_error "not this study's" sweep --scenarios "$TMP/big.plan" -o "$TMP/other.csv" --resume
 usage_error "nothing to resume" sweep --scenarios "$TMP/big.plan" -o "$TMP/never.csv" --resume
@@ -154,6 +169,8 @@ run sweep --param v --values 10 --axles "$TMP/two.csv"
 _c() { [ "$(body "$TMP/ax.csv" | sed -n 4p | cut -d, -f3- | rev | cut -d, -f4- | rev)" = "$(body "$OUT" | tail -n 1 | cut -d, -f2- | rev | cut -d, -f4- | rev)" ]; }
 check "the scenario of axles 1 at 10 m/s equals --axles two.csv run alone" _c
 usage_error "road.plan:2: profile_seed: needs --profile iso:C" sweep --scenarios "$TMP/road.plan"
+printf 'profile_seed = 1:2:1\nv = 10, 1e6\n' >"$TMP/fast.plan"
+usage_error "fast.plan: scenario 2 (profile_seed = 1, v = 1e+06): " sweep --scenarios "$TMP/fast.plan" --profile iso:C
 usage_error "--axles: not with --scenarios" sweep --scenarios "$TMP/ax.plan" --axles "$TMP/one.csv"
 printf 'offset_m,load_N\n0,-5\n' >"$TMP/neg.csv"
 printf 'axles = %s\n' "$TMP/neg.csv" >"$TMP/neg.plan"
