@@ -11,6 +11,7 @@
 
 #include <gsl/gsl_errno.h>
 
+#include "bench.h"
 #include "vbi.h"
 
 static double run(int threads, int n, const vbi_analytic_params *ps, const vbi_study_config *c,
@@ -49,6 +50,35 @@ int main(void) {
   printf("  %d threads:  %8.0f scenarios/s   speed-up %.2fx   (target >= 2000/s on 2 cores: %s)\n", th,
          N / tn, t1 / tn, N / tn >= 2000 ? "met" : "NOT met");
   printf("  parallel results identical to serial: %s\n", same ? "yes" : "NO");
+  /* issue-17 targets: 2.5x the 2380/s this machine ran when they were set,
+   * 90 % parallel efficiency, a scenario within 1.5x of its parts alone */
+  double eff = t1 / tn / th;
+  vbi_study *st = NULL;
+  size_t n = 0;
+  double tp[3] = {0, 0, 0};
+  if (vbi_study_samples(&ps[0], &c, &n) || vbi_study_create(&c, n, &st)) return 1;
+  double *buf = malloc(3 * n * sizeof *buf), x = vbi_study_sensor(&ps[0], &c) * ps[0].bridge.L;
+  vbi_signal veh = {NULL, NULL, buf}, br = {buf + 2 * n, NULL, buf + n};
+  enum { R = 200 };
+  for (int r = 0; r < R; r++) {
+    vbi_id_result id[VBI_STUDY_MAX_K];
+    double t0 = bench_now();
+    if (vbi_study_response(&ps[r], VBI_SOLVER_EXACT, NULL, c.dt, n, &veh, 1, &x, &br)) return 1;
+    double ta = bench_now();
+    if (vbi_study_identify(st, &ps[r], VBI_SIGNAL_BRIDGE, buf + n, c.dt, id, NULL)) return 1;
+    double tb = bench_now();
+    if (vbi_study_identify(st, &ps[r], VBI_SIGNAL_VEHICLE, buf, c.dt, id, NULL)) return 1;
+    tp[0] += ta - t0, tp[1] += tb - ta, tp[2] += bench_now() - tb;
+  }
+  double parts = (tp[0] + tp[1] + tp[2]) / R, one = t1 / N;
+  printf("  against the performance targets: %d threads %.0f/s = %.2fx the 2380/s of their setting (target >= 2.5x: %s);\n"
+         "  parallel efficiency %.0f %% (target >= 90 %%: %s); one scenario %.3f ms, its parts alone %.3f ms (response\n"
+         "  %.3f, bridge spectrum + identification %.3f, vehicle's %.3f): %.2fx (target <= 1.5x: %s)\n",
+         th, N / tn, N / tn / 2380, N / tn / 2380 >= 2.5 ? "met" : "NOT met", 100 * eff, eff >= 0.9 ? "met" : "NOT met",
+         one * 1e3, parts * 1e3, tp[0] / R * 1e3, tp[1] / R * 1e3, tp[2] / R * 1e3, one / parts,
+         one / parts <= 1.5 ? "met" : "NOT met");
+  free(buf);
+  vbi_study_free(st);
   free(ps);
   free(r1);
   free(r2);

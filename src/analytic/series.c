@@ -267,13 +267,9 @@ int vbi__powers_make(const vbi__series *ser, size_t nser, double dt, size_t max_
   return VBI_SUCCESS;
 }
 
-/* The kernels below are inlined into each build of fused_block, so they
- * take its vector width. */
-#define VBI__INLINE __attribute__((always_inline)) inline
-
 /* y[k] += Re(A0 p_k), v[k] += Re(A1 p_k), a[k] += Re(A2 p_k), p_k = pr[k] + i pi[k]:
  * one pass over contiguous samples, vectorised (this file is built with -O3). */
-VBI__INLINE static void axpy3(double *restrict y, double *restrict v, double *restrict a, const double *restrict A,
+static void axpy3(double *restrict y, double *restrict v, double *restrict a, const double *restrict A,
                   const double *restrict pr, const double *restrict pi, size_t n) {
   const double yr = A[0], yi = A[1], vr = A[2], vi = A[3], ar = A[4], ai = A[5];
   for (size_t k = 0; k < n; k++) {
@@ -285,7 +281,7 @@ VBI__INLINE static void axpy3(double *restrict y, double *restrict v, double *re
 }
 
 /* Real exponents: Re[A p] with p real is Re(A) p, one multiply-add. */
-VBI__INLINE static void axpy3r(double *restrict y, double *restrict v, double *restrict a, const double *restrict A,
+static void axpy3r(double *restrict y, double *restrict v, double *restrict a, const double *restrict A,
                    const double *restrict pr, size_t n) {
   const double yr = A[0], vr = A[2], ar = A[4];
   for (size_t k = 0; k < n; k++) {
@@ -297,20 +293,20 @@ VBI__INLINE static void axpy3r(double *restrict y, double *restrict v, double *r
 }
 
 /* dst[k] += Re(A p_k) for one output. */
-VBI__INLINE static void axpy1(double *restrict dst, const double *restrict A, const double *restrict pr,
+static void axpy1(double *restrict dst, const double *restrict A, const double *restrict pr,
                   const double *restrict pi, size_t n) {
   const double ar = A[0], ai = A[1];
   for (size_t k = 0; k < n; k++) dst[k] += ar * pr[k] - ai * pi[k];
 }
 
-VBI__INLINE static void axpy1r(double *restrict dst, const double *restrict A, const double *restrict pr, size_t n) {
+static void axpy1r(double *restrict dst, const double *restrict A, const double *restrict pr, size_t n) {
   const double ar = A[0];
   for (size_t k = 0; k < n; k++) dst[k] += ar * pr[k];
 }
 
 /* axpy3 with = for the first term of a block: the scratch needs no clearing
  * pass (measured: clearing it costs the 50-axle bench 10 %). */
-VBI__INLINE static void set3(double *restrict y, double *restrict v, double *restrict a, const double *restrict A,
+static void set3(double *restrict y, double *restrict v, double *restrict a, const double *restrict A,
                  const double *restrict pr, const double *restrict pi, size_t n) {
   const double yr = A[0], yi = A[1], vr = A[2], vi = A[3], ar = A[4], ai = A[5];
   for (size_t k = 0; k < n; k++) {
@@ -321,7 +317,7 @@ VBI__INLINE static void set3(double *restrict y, double *restrict v, double *res
   }
 }
 
-VBI__INLINE static void set3r(double *restrict y, double *restrict v, double *restrict a, const double *restrict A,
+static void set3r(double *restrict y, double *restrict v, double *restrict a, const double *restrict A,
                   const double *restrict pr, size_t n) {
   const double yr = A[0], vr = A[2], ar = A[4];
   for (size_t k = 0; k < n; k++) {
@@ -332,7 +328,7 @@ VBI__INLINE static void set3r(double *restrict y, double *restrict v, double *re
   }
 }
 
-VBI__INLINE static void spread3(double *restrict y, double *restrict v, double *restrict a, double w, const double *restrict zy,
+static void spread3(double *restrict y, double *restrict v, double *restrict a, double w, const double *restrict zy,
                     const double *restrict zv, const double *restrict za, size_t n) {
   for (size_t k = 0; k < n; k++) {
     y[k] += w * zy[k];
@@ -341,7 +337,7 @@ VBI__INLINE static void spread3(double *restrict y, double *restrict v, double *
   }
 }
 
-VBI__INLINE static void spread1(double *restrict y, double w, const double *restrict z, size_t n) {
+static void spread1(double *restrict y, double w, const double *restrict z, size_t n) {
   for (size_t k = 0; k < n; k++) y[k] += w * z[k];
 }
 
@@ -357,16 +353,6 @@ typedef struct {
  * L1, then w z added to every output (the outputs are read and written
  * once per sample, whatever the number of terms).  One term (free
  * vibration): straight into each output. */
-/* Built twice, for AVX2 and for any x86-64, the one run picked when the
- * program loads (GCC's target_clones): 4 doubles a vector instead of 2.
- * No FMA, and C11 leaves multiply-adds uncontracted: the same rounding,
- * so the same bits, on every machine. */
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
-#define VBI__SIMD_CLONES __attribute__((target_clones("avx2", "default")))
-#else
-#define VBI__SIMD_CLONES
-#endif
-VBI__SIMD_CLONES
 static void fused_block(const live_term *lt, size_t nt, size_t nb, size_t kb, const vbi__grid_out *outs,
                         size_t nouts) {
   if (nt == 1) { /* one term (free vibration): straight into each output */
