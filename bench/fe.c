@@ -13,28 +13,12 @@
 
 #include "vbi.h"
 #include "bench.h"
-
-static void model(vbi_analytic_params *p) {
-  vbi_analytic_params_default(p);
-  p->bc = VBI_BC_SS;
-  p->modes = 60;
-  p->bridge.L = 25;
-  p->bridge.EI = 2.87e9 * 2.9;
-  p->bridge.mbar = 2303;
-  p->bridge.damping = VBI_DAMPING_MASS;
-  p->bridge.xi_b = 0.02;
-  p->mv = 5750;
-  p->fv = 0;
-  p->kv = 1595e3;
-  p->xi_v = 0;
-  p->cv = 0;
-  p->v = 100 / 3.6;
-}
+#include "../src/fe/test_model.h" /* Yang & Yau's sprung mass, as the FE tests take it */
 
 int main(void) {
   gsl_set_error_handler_off();
   vbi_analytic_params p;
-  model(&p);
+  yang_yau(&p, 60);
   const int elements[4] = {10, 20, 40, 80};
   const double dts[3] = {1e-3, 5e-4, 2.5e-4};
   printf("FE (seed 004 section 4.1, decoupled, average acceleration) against the exact closed form (60 modes)\n");

@@ -446,7 +446,8 @@ typedef struct {
 /* Runs job on every scenario ps[0..n-1] in parallel (OpenMP; no more
  * threads at once than the configuration's max_bytes allows), with one
  * study per distinct record length, made first.  status[i] receives each
- * scenario's status (may be NULL).  Returns VBI_SUCCESS when every one
+ * scenario's status (may be NULL), the batch's own when it stops before
+ * any (an invalid configuration, out of memory).  Returns VBI_SUCCESS when every one
  * succeeded, else the first failure's status in index order. */
 int vbi_study_batch(const vbi_study_config *c, const vbi_analytic_params *ps, size_t n,
                     const vbi_study_batch_job *job, int *status);

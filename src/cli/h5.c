@@ -83,16 +83,7 @@ static char *get_attr(hid_t obj, const char *name) {
 
 /* What a resumed run must share with the file: its columns, and whether
  * it has histories (the metadata does not say). */
-static char *layout(const cli_rows_spec *s) {
-  size_t len = 64;
-  for (size_t j = 0; j < s->ncol; j++) len += strlen(s->names[j]) + 1;
-  char *p = malloc(len);
-  if (!p) return NULL;
-  size_t at = 0;
-  for (size_t j = 0; j < s->ncol; j++) at += (size_t)snprintf(p + at, len - at, "%s,", s->names[j]);
-  snprintf(p + at, len - at, "scenario,seed,status%s", s->hist_columns ? ";histories" : "");
-  return p;
-}
+static char *layout(const cli_rows_spec *s) { return cli_rows_header(s, "", s->hist_columns ? ";histories" : ""); }
 
 static hid_t column_type(size_t j, size_t ncol) {
   return j < ncol ? H5T_NATIVE_DOUBLE : (j == ncol + 2 ? H5T_NATIVE_INT32 : H5T_NATIVE_UINT64);

@@ -154,7 +154,7 @@ int cli_mpi_run(const cli_stream *s, cli_rows *out, size_t done, size_t *failed)
   int nr = ranks();
   if (nr < 2) return cli_stream_run(s, out, done, failed);
   if (cli_mpi_rank() != 0) return worker(s);
-  size_t chunk = cli_stream_chunk(s, threads(), nr), first = s->first + done, end = s->first + s->count;
+  size_t chunk = cli_stream_chunk(threads()), first = s->first + done, end = s->first + s->count;
   size_t nchunks = (end - first + chunk - 1) / chunk, window = (size_t)nr * WINDOW_PER_RANK;
   slot_t *slot = calloc(nchunks ? nchunks : 1, sizeof *slot);
   peer_t *peer = calloc((size_t)nr, sizeof *peer);
@@ -164,8 +164,7 @@ int cli_mpi_run(const cli_stream *s, cli_rows *out, size_t done, size_t *failed)
     return cli_fail(s->cmd, "out of memory");
   }
   cli_bar bar;
-  cli_bar_init(&bar, s->progress, "");
-  if (!s->progress && s->count < 50) bar.on = 0;
+  cli_stream_bar(s, &bar);
   size_t next = 0, written = 0;
   int rc = CLI_OK;
 #define START(c) (first + (c) * chunk)

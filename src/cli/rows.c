@@ -24,17 +24,19 @@ int cli_rows_is_h5(const char *path) {
   return (n > 3 && !strcmp(path + n - 3, ".h5")) || (n > 5 && !strcmp(path + n - 5, ".hdf5"));
 }
 
-/* The CSV's text before the rows: the metadata and the header. */
-static char *preamble(const cli_rows_spec *s) {
-  size_t len = strlen(s->meta) + 64;
+char *cli_rows_header(const cli_rows_spec *s, const char *before, const char *after) {
+  size_t len = strlen(before) + strlen(after) + 32;
   for (size_t j = 0; j < s->ncol; j++) len += strlen(s->names[j]) + 1;
   char *p = malloc(len);
   if (!p) return NULL;
-  size_t at = (size_t)cli_snprintf(p, len, "%s", s->meta);
-  for (size_t j = 0; j < s->ncol; j++) at += (size_t)cli_snprintf(p + at, len - at, "%s,", s->names[j]);
-  cli_snprintf(p + at, len - at, "scenario,seed,status\n");
+  size_t at = (size_t)snprintf(p, len, "%s", before);
+  for (size_t j = 0; j < s->ncol; j++) at += (size_t)snprintf(p + at, len - at, "%s,", s->names[j]);
+  snprintf(p + at, len - at, "scenario,seed,status%s", after);
   return p;
 }
+
+/* The CSV's text before the rows: the metadata and the header. */
+static char *preamble(const cli_rows_spec *s) { return cli_rows_header(s, s->meta, "\n"); }
 
 /* --resume of a CSV: FILE.part must begin with this study's preamble;
  * its complete rows are kept (a line cut by the interruption is dropped). */

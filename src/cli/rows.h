@@ -43,6 +43,10 @@ int cli_rows_put(cli_rows *w, const cli_row *rows, size_t m);
 /* ok: moves FILE.part onto FILE; else leaves FILE.part for --resume. */
 int cli_rows_close(cli_rows *w, int ok);
 
+/* The column names joined by commas, scenario,seed,status last, between
+ * before and after (malloc'd; NULL when out of memory). */
+char *cli_rows_header(const cli_rows_spec *s, const char *before, const char *after);
+
 /* The HDF5 side (h5.c), behind the same calls. */
 typedef struct cli_h5 cli_h5;
 int cli_h5_open(const cli_rows_spec *spec, const char *part, cli_h5 **out, size_t *done);

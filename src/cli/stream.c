@@ -40,10 +40,11 @@ size_t cli_stream_columns(const cli_stream *s, const char **names, const char **
   return n;
 }
 
-size_t cli_stream_chunk(const cli_stream *s, int nt, int ranks) {
-  (void)s;
-  (void)ranks;
-  return (size_t)(nt > 0 ? nt : 1) * PER_THREAD;
+size_t cli_stream_chunk(int nt) { return (size_t)(nt > 0 ? nt : 1) * PER_THREAD; }
+
+void cli_stream_bar(const cli_stream *s, cli_bar *bar) {
+  cli_bar_init(bar, s->progress, "");
+  if (!s->progress && s->count < 50) bar->on = 0;
 }
 
 /* One chunk's scenarios and what their job leaves. */
@@ -127,13 +128,8 @@ int cli_stream_compute(const cli_stream *s, size_t i0, size_t m, double **buf, s
     rc = s->get(s->src, i0 + k, &ps[k], NULL, &seed, &owned[k]);
   }
   if (!rc) {
-    /* each scenario's status is kept; a batch that stops before its
-     * scenarios (out of memory) leaves its status on every one */
-    for (size_t k = 0; k < m; k++) status[k] = -1;
     vbi_study_batch_job bj = {job, &c, 1, NULL, NULL};
-    int bst = vbi_study_batch(s->cfg, ps, m, &bj, status);
-    for (size_t k = 0; k < m; k++)
-      if (status[k] == -1) status[k] = bst ? bst : VBI_EINVAL;
+    vbi_study_batch(s->cfg, ps, m, &bj, status); /* each scenario's status is kept */
   }
   size_t total = 0;
   for (size_t k = 0; !rc && k < m; k++) total += 2 + nr + c.nhist[k] * CLI_STREAM_HIST_WIDTH;
@@ -211,10 +207,9 @@ int cli_stream_run(const cli_stream *s, cli_rows *out, size_t done, size_t *fail
 #ifdef _OPENMP
   nt = omp_get_max_threads();
 #endif
-  size_t chunk = cli_stream_chunk(s, nt, 1), end = s->first + s->count;
+  size_t chunk = cli_stream_chunk(nt), end = s->first + s->count;
   cli_bar bar;
-  cli_bar_init(&bar, s->progress, "");
-  if (!s->progress && s->count < 50) bar.on = 0;
+  cli_stream_bar(s, &bar);
   int rc = CLI_OK;
   for (size_t i = s->first + done; i < end && !rc; i += chunk) {
     size_t m = end - i < chunk ? end - i : chunk, len = 0;

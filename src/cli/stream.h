@@ -9,6 +9,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "progress.h"
 #include "rows.h"
 #include "vbi/study.h"
 
@@ -46,7 +47,10 @@ int cli_stream_run(const cli_stream *s, cli_rows *out, size_t done, size_t *fail
 /* ---- what mpi.c builds on ---- */
 
 /* Scenarios per chunk for nt threads. */
-size_t cli_stream_chunk(const cli_stream *s, int nt, int ranks);
+size_t cli_stream_chunk(int nt);
+/* The progress bar of a run: drawn on a terminal or with --progress, and
+ * not for a run of under 50 scenarios unless asked. */
+void cli_stream_bar(const cli_stream *s, cli_bar *bar);
 /* Runs scenarios [i0, i0 + m) into a packed payload (*buf, *len doubles,
  * malloc'd): per scenario its status, result values and history. */
 int cli_stream_compute(const cli_stream *s, size_t i0, size_t m, double **buf, size_t *len);

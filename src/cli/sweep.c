@@ -193,9 +193,7 @@ int cli_sweep_get(const void *vw, size_t i, vbi_analytic_params *p, double *valu
   if (owned) *owned = NULL;
   if (w->set) {
     *seed = vbi_scenarios_seed(w->set, i);
-    double one[64], *v = values;
-    if (!v && w->ncol > 64) return VBI_ENOMEM;
-    if (!v) v = one;
+    double one[VBI_FIELD_COUNT + 2], *v = values ? values : one; /* a set names each column once */
     int st = vbi_scenarios_get(w->set, i, &w->m.p, v, p);
     if (st) return st;
     if (w->axcol != (size_t)-1) {

@@ -132,12 +132,13 @@ static int integer_ok(const vbi_scenario_column *c, double v, double *hi) {
 static int integers(const vbi__scol *c, size_t line, vbi_io_error *err) {
   double hi;
   if (integer_ok(&c->c, 0.5, &hi)) return VBI_SUCCESS; /* any number: not an integer column */
-  /* a range's values are integers in range when its first, its step and
-   * its last are (no loop: a range may hold 2^40 values) */
+  /* a list's values one by one; a range's (up to 2^40 of them) are all
+   * integers in range when its first and last are and its step is whole:
+   * the second value stands for a fractional step */
   size_t n = c->list ? c->c.values : (c->c.values > 1 ? 3 : 1);
+  double range[3] = {c->a, c->a + (double)(c->c.values - 1) * c->step, c->step == floor(c->step) ? c->a : c->a + c->step};
   for (size_t k = 0; k < n; k++) {
-    double m = c->list ? c->list[k] : (k == 0 ? c->a : (k == 1 ? c->step + 1 : c->a + (double)(c->c.values - 1) * c->step));
-    if (!c->list && k == 1 && !(c->step == floor(c->step))) m = c->a + c->step; /* report a value the step makes */
+    double m = c->list ? c->list[k] : range[k];
     if (!integer_ok(&c->c, m, &hi))
       return vbi__io_fail(err, line, VBI_EFORMAT, "%s = %g: must be an integer in 1..%.0f", c->c.name, m, hi);
   }

@@ -51,13 +51,28 @@ static int threads_for(const vbi_study_config *c, size_t n, double weight, size_
   return nt;
 }
 
+static int every(int *status, size_t n, int st);
+static int batch(const vbi_study_config *c, const vbi_analytic_params *ps, size_t n, const vbi_study_batch_job *job,
+                 int *status);
+
 int vbi_study_batch(const vbi_study_config *c, const vbi_analytic_params *ps, size_t n,
                     const vbi_study_batch_job *job, int *status) {
   if (!c || (n && !ps) || !job || !job->job || !(job->weight > 0 && job->weight <= 1e6)) return VBI_EINVAL;
   int st = vbi_study_config_why(c, NULL, 0);
-  if (st) return st;
+  if (!st && n && (!vbi__mul(n, sizeof(item)) || !vbi__mul(n, sizeof(vbi_study *)))) st = VBI_ENOMEM;
+  return st ? every(status, n, st) : batch(c, ps, n, job, status);
+}
+
+/* A batch stopped before its scenarios: the reason is every one's status. */
+static int every(int *status, size_t n, int st) {
+  for (size_t i = 0; status && i < n; i++) status[i] = st;
+  return st;
+}
+
+static int batch(const vbi_study_config *c, const vbi_analytic_params *ps, size_t n, const vbi_study_batch_job *job,
+                 int *status) {
+  int st = VBI_SUCCESS;
   if (n == 0) return VBI_SUCCESS;
-  if (!vbi__mul(n, sizeof(item)) || !vbi__mul(n, sizeof(vbi_study *))) return VBI_ENOMEM;
   item *it = vbi__malloc(n * sizeof *it);
   int *own = status ? NULL : vbi__malloc(n * sizeof *own);
   vbi_study **study = vbi__calloc(n, sizeof *study);
@@ -67,7 +82,7 @@ int vbi_study_batch(const vbi_study_config *c, const vbi_analytic_params *ps, si
     vbi__free(own);
     vbi__free(study);
     vbi__free(live);
-    return VBI_ENOMEM;
+    return every(status, n, VBI_ENOMEM);
   }
   if (!status) status = own;
   size_t m = 0; /* scenarios with a valid record, sorted by length */

@@ -210,6 +210,12 @@ static void test_batch(void) {
   badw.weight = NAN;
   th_check(vbi_study_batch(&c, ps, N, &badw, NULL) == VBI_EINVAL, "a NaN job weight refused");
   th_check(vbi_study_batch(&c, ps, (size_t)-1, &job, NULL) == VBI_ENOMEM, "a count that overflows a size: ENOMEM");
+  vbi_study_config bad = c;
+  bad.K = 0;
+  for (int i = 0; i < N; i++) status[i] = 12345;
+  int every = vbi_study_batch(&bad, ps, N, &job, status) == VBI_EINVAL;
+  for (int i = 0; i < N; i++) every &= status[i] == VBI_EINVAL;
+  th_check(every, "a batch stopped before its scenarios (an invalid configuration): its status on every one");
   vbi_study_decoupling_report rep[2];
   vbi_study_decoupling_jobs dj = {1e-8, 0, rep};
   vbi_study_batch_job d = {vbi_study_job_decoupling, &dj, 3, NULL, NULL};
