@@ -134,8 +134,22 @@ $(BUILD)/mpi.flag: .FORCE
 	@mkdir -p $(BUILD); echo '$(MPI)' | cmp -s - $@ 2>/dev/null || echo '$(MPI)' > $@
 .FORCE:
 
+# build/vbi is linked statically where every archive is there (Debian's
+# -dev packages ship them), except with MPI or the sanitizers: resolving
+# 12 shared libraries' symbols took 3 ms of every run, a quarter of the
+# baseline response (bench/startup.sh).  -w: the one warning is HDF5's
+# plugin dlopen, which cli_h5_open turns off.
+STATIC_AR  := libgsl.a libgslcblas.a libfftw3.a libdouble-conversion.a libsz.a libaec.a libz.a libstdc++.a \
+              libgomp.a libc.a libm.a
+STATIC_OK  := $(if $(HDF5_A),$(if $(filter-out /%,$(foreach a,$(STATIC_AR),$(shell $(CC) -print-file-name=$(a)))),,1))
+ifeq ($(STATIC_OK)$(MPI)$(SAN),1)
+VBI_LINK   = -static -Wl,-w $(ALL_LIBS) $(HDF5_A) -lsz -laec -lz
+else
+VBI_LINK   = $(ALL_LIBS) $(CLI_LIBS)
+endif
+
 $(BUILD)/vbi: $(BUILD)/obj/src/cli/main.o $(VBI_MPI_OBJ) $(BUILD)/libvbicli.a $(BUILD)/libvbi.a $(BUILD)/mpi.flag
-	$(VBI_LD) $(ALL_CFLAGS) -o $@ $(filter-out %.flag,$^) $(ALL_LIBS) $(CLI_LIBS)
+	$(VBI_LD) $(ALL_CFLAGS) -o $@ $(filter-out %.flag,$^) $(VBI_LINK)
 
 $(BUILD)/vbi-mpi: $(BUILD)/obj/src/cli/main.o $(MPI_OBJ) $(BUILD)/libvbicli.a $(BUILD)/libvbi.a
 	$(MPICC) $(ALL_CFLAGS) -o $@ $^ $(ALL_LIBS) $(CLI_LIBS)

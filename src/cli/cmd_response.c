@@ -397,8 +397,9 @@ static int run(const cli_command *c, void *va) {
   double d0 = p->axles ? p->axles[0].offset : 0.0;
   for (size_t k = 0; k < n; k++) {
     double t = (double)k * a->dt;
-    cli_fprintf(o.f, "%.17g,%.17g", t / nd.t, (p->v * t - d0 + 0.0) / nd.x);
-    for (size_t col = 0; col < ncol; col++) cli_fprintf(o.f, ",%.17g", buf[col * n + k]);
+    double tx[2] = {t / nd.t, (p->v * t - d0 + 0.0) / nd.x};
+    cli_print_doubles(o.f, tx, 2, 1, 1);
+    cli_print_doubles(o.f, buf + k, ncol, n, 0);
     fputc('\n', o.f);
   }
   rc = cli_out_close(c->name, &o, 1);

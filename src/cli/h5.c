@@ -203,6 +203,9 @@ int cli_h5_open(const cli_rows_spec *spec, const char *part, cli_h5 **out, size_
   const char *cmd = spec->cmd;
   if (!part) return cli_error(cmd, "-o: an HDF5 output needs a file, not standard output");
   H5Eset_auto2(H5E_DEFAULT, NULL, NULL); /* errors are reported here, in one line */
+  /* vbi's files use no filter plugins: a crafted file's filter must not
+   * make HDF5 load a shared object (nor, in the static build, dlopen) */
+  H5PLset_loading_state(0);
   cli_h5 *h = calloc(1, sizeof *h);
   if (!h) return cli_fail(cmd, "out of memory");
   h->own = *spec;

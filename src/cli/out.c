@@ -254,6 +254,9 @@ int cli_out_open_as(const char *cmd, const char *opt, const char *path, cli_out 
     memset(o, 0, sizeof *o);
     return cli_fail(cmd, "%s %s: cannot write: %s", opt, path, strerror(e));
   }
+  /* one write per 64 KiB, not per 4 KiB: a record of a few MB made 200+
+   * write calls, each a trip through the file system */
+  setvbuf(o->f, NULL, _IOFBF, 1 << 16);
   o->path = target;
   o->owned = 1;
   o->shown = path;

@@ -157,3 +157,21 @@ int cli_printf(const char *fmt, ...) {
   va_end(ap);
   return n;
 }
+
+int cli_print_doubles(FILE *f, const double *x, size_t n, size_t stride, int first) {
+  /* a CSV row's numbers: formatted into one buffer and written in few
+   * fwrites (a cli_fprintf per number spent as long parsing its format
+   * and writing as formatting) */
+  char buf[4096];
+  size_t at = 0;
+  for (size_t i = 0; i < n; i++) {
+    if (at > sizeof buf - 40) {
+      if (fwrite(buf, 1, at, f) != at) return -1;
+      at = 0;
+    }
+    if (!(first && i == 0)) buf[at++] = ',';
+    if (vbi_format_shortest(x[i * stride], buf + at, sizeof buf - at)) return -1;
+    at += strlen(buf + at);
+  }
+  return at && fwrite(buf, 1, at, f) != at ? -1 : 0;
+}
