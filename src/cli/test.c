@@ -212,6 +212,34 @@ static void test_print(void) {
   free(out);
 }
 
+/* cli_print_doubles writes what a cli_fprintf per number writes, over
+ * rows longer than its buffer, with a stride and without a lead comma. */
+static void test_print_doubles(void) {
+  enum { N = 700 }; /* 700 numbers of up to 24 bytes: several buffers' worth */
+  static double x[2 * N];
+  for (int i = 0; i < 2 * N; i++) x[i] = (i % 7 == 0 ? -1 : 1) * pow(10.0, (i % 41) - 20) / 3 + (i % 5 == 0 ? 0.0 : i);
+  x[2] = -0.0, x[4] = 5e-324, x[6] = 1.7976931348623157e308;
+  char *a = NULL, *b = NULL;
+  size_t la = 0, lb = 0;
+  FILE *fa = open_memstream(&a, &la), *fb = open_memstream(&b, &lb);
+  int ok = fa && fb;
+  for (int first = 0; ok && first < 2; first++) {
+    ok = cli_print_doubles(fa, x, N, 2, first) == 0;
+    for (int i = 0; i < N; i++) cli_fprintf(fb, first && i == 0 ? "%.17g" : ",%.17g", x[2 * i]);
+  }
+  if (fa) fclose(fa);
+  if (fb) fclose(fb);
+  th_check(ok && la == lb && la > 2 * 4096 && !memcmp(a, b, la), "cli_print_doubles: as cli_fprintf's %%.17g per number (%zu / %zu bytes)", la, lb);
+  free(a);
+  free(b);
+  FILE *full = fopen("/dev/full", "w");
+  if (full) {
+    setvbuf(full, NULL, _IONBF, 0);
+    th_check(cli_print_doubles(full, x, N, 1, 1) == -1, "cli_print_doubles: a failed write is reported");
+    fclose(full);
+  }
+}
+
 static void test_map_fields(void) {
   char out[300];
   cli_map_fields(table, "dt: must be > 0", out, sizeof out);
@@ -514,6 +542,7 @@ int main(void) {
   test_parse();
   test_numbers();
   test_print();
+  test_print_doubles();
   test_map_fields();
   test_escape();
   test_commands();
