@@ -93,9 +93,11 @@ $(BUILD)/pic/%.o: %.c
 
 -include $(shell find $(BUILD)/obj $(BUILD)/obj-mpi $(BUILD)/pic -name '*.d' 2>/dev/null)
 
-# The grid kernel is the hot loop: -O3 lets GCC vectorise it.
-$(BUILD)/obj/src/analytic/series.o: CFLAGS += -O3
-$(BUILD)/pic/src/analytic/series.o: CFLAGS += -O3
+# The grid kernel is the hot loop: -O3 lets GCC vectorise it, and its
+# AVX2 build fuses each multiply and add (-ffp-contract=fast; the SSE2 build
+# has no FMA to fuse with).
+$(BUILD)/obj/src/analytic/series.o: CFLAGS += -O3 -ffp-contract=fast
+$(BUILD)/pic/src/analytic/series.o: CFLAGS += -O3 -ffp-contract=fast
 
 $(BUILD)/libvbi.a: $(LIB_OBJ)
 	@mkdir -p $(dir $@)
@@ -240,6 +242,7 @@ bench: deps
 	@$(MAKE) --no-print-directory $(BENCH_BIN) all $(BUILD)/vbi-mpi
 	@for b in $(BENCH_BIN); do $$b || exit 1; done
 	@bench/startup.sh $(BUILD)
+	@$${VBI_PYTHON:-/usr/bin/python3} bench/response_numpy.py $(BUILD)
 	@bench/scale.sh $(BUILD)
 
 # make install PREFIX=/usr/local [DESTDIR=...]: the library, headers, CLI,

@@ -16,6 +16,15 @@
 #include "vbi/common.h"
 
 #define BLOCK_MAX 256
+
+/* The block kernel is built twice, for x86-64-v3 (AVX2 and FMA: four
+ * doubles a register, a multiply-add one instruction) and for the baseline
+ * (SSE2), and the machine's is chosen at load time. */
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define VBI__CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
+#else
+#define VBI__CLONES
+#endif
 #define LOG_DROP (-600.0)
 #define LOG_DENORMAL (-700.0)
 
@@ -213,12 +222,25 @@ static size_t block_of(double maxr) {
   return B < 1 ? 1 : B;
 }
 
-static void fill_powers(double complex s, double dt, size_t B, double *pr, double *pi) {
+/* m^k, m = e^{s dt}, k < B: the first 8 one after another, then each 8
+ * on from the one 8 before (p_{k+8} = p_k m^8): eight independent chains
+ * that vectorise, where one chain waited on every multiply (and the
+ * rounding grows with k / 8, not k). */
+#define POWER_LANES 8
+VBI__CLONES static void fill_powers(double complex s, double dt, size_t B, double *restrict pr,
+                                    double *restrict pi) {
   double complex m = cexp(s * dt), p = 1;
-  for (size_t k = 0; k < B; k++) {
+  size_t k = 0;
+  for (; k < B && k < POWER_LANES; k++) {
     pr[k] = creal(p);
     pi[k] = cimag(p);
     p *= m;
+  }
+  const double Mr = creal(p), Mi = cimag(p); /* m^8 */
+  for (; k < B; k++) {
+    double a = pr[k - POWER_LANES], b = pi[k - POWER_LANES];
+    pr[k] = a * Mr - b * Mi;
+    pi[k] = a * Mi + b * Mr;
   }
 }
 
@@ -269,7 +291,7 @@ int vbi__powers_make(const vbi__series *ser, size_t nser, double dt, size_t max_
 
 /* y[k] += Re(A0 p_k), v[k] += Re(A1 p_k), a[k] += Re(A2 p_k), p_k = pr[k] + i pi[k]:
  * one pass over contiguous samples, vectorised (this file is built with -O3). */
-static void axpy3(double *restrict y, double *restrict v, double *restrict a, const double *restrict A,
+static inline __attribute__((always_inline)) void axpy3(double *restrict y, double *restrict v, double *restrict a, const double *restrict A,
                   const double *restrict pr, const double *restrict pi, size_t n) {
   const double yr = A[0], yi = A[1], vr = A[2], vi = A[3], ar = A[4], ai = A[5];
   for (size_t k = 0; k < n; k++) {
@@ -281,7 +303,7 @@ static void axpy3(double *restrict y, double *restrict v, double *restrict a, co
 }
 
 /* Real exponents: Re[A p] with p real is Re(A) p, one multiply-add. */
-static void axpy3r(double *restrict y, double *restrict v, double *restrict a, const double *restrict A,
+static inline __attribute__((always_inline)) void axpy3r(double *restrict y, double *restrict v, double *restrict a, const double *restrict A,
                    const double *restrict pr, size_t n) {
   const double yr = A[0], vr = A[2], ar = A[4];
   for (size_t k = 0; k < n; k++) {
@@ -293,20 +315,20 @@ static void axpy3r(double *restrict y, double *restrict v, double *restrict a, c
 }
 
 /* dst[k] += Re(A p_k) for one output. */
-static void axpy1(double *restrict dst, const double *restrict A, const double *restrict pr,
+static inline __attribute__((always_inline)) void axpy1(double *restrict dst, const double *restrict A, const double *restrict pr,
                   const double *restrict pi, size_t n) {
   const double ar = A[0], ai = A[1];
   for (size_t k = 0; k < n; k++) dst[k] += ar * pr[k] - ai * pi[k];
 }
 
-static void axpy1r(double *restrict dst, const double *restrict A, const double *restrict pr, size_t n) {
+static inline __attribute__((always_inline)) void axpy1r(double *restrict dst, const double *restrict A, const double *restrict pr, size_t n) {
   const double ar = A[0];
   for (size_t k = 0; k < n; k++) dst[k] += ar * pr[k];
 }
 
 /* axpy3 with = for the first term of a block: the scratch needs no clearing
  * pass (measured: clearing it costs the 50-axle bench 10 %). */
-static void set3(double *restrict y, double *restrict v, double *restrict a, const double *restrict A,
+static inline __attribute__((always_inline)) void set3(double *restrict y, double *restrict v, double *restrict a, const double *restrict A,
                  const double *restrict pr, const double *restrict pi, size_t n) {
   const double yr = A[0], yi = A[1], vr = A[2], vi = A[3], ar = A[4], ai = A[5];
   for (size_t k = 0; k < n; k++) {
@@ -317,7 +339,7 @@ static void set3(double *restrict y, double *restrict v, double *restrict a, con
   }
 }
 
-static void set3r(double *restrict y, double *restrict v, double *restrict a, const double *restrict A,
+static inline __attribute__((always_inline)) void set3r(double *restrict y, double *restrict v, double *restrict a, const double *restrict A,
                   const double *restrict pr, size_t n) {
   const double yr = A[0], vr = A[2], ar = A[4];
   for (size_t k = 0; k < n; k++) {
@@ -328,7 +350,7 @@ static void set3r(double *restrict y, double *restrict v, double *restrict a, co
   }
 }
 
-static void spread3(double *restrict y, double *restrict v, double *restrict a, double w, const double *restrict zy,
+static inline __attribute__((always_inline)) void spread3(double *restrict y, double *restrict v, double *restrict a, double w, const double *restrict zy,
                     const double *restrict zv, const double *restrict za, size_t n) {
   for (size_t k = 0; k < n; k++) {
     y[k] += w * zy[k];
@@ -337,7 +359,7 @@ static void spread3(double *restrict y, double *restrict v, double *restrict a, 
   }
 }
 
-static void spread1(double *restrict y, double w, const double *restrict z, size_t n) {
+static inline __attribute__((always_inline)) void spread1(double *restrict y, double w, const double *restrict z, size_t n) {
   for (size_t k = 0; k < n; k++) y[k] += w * z[k];
 }
 
@@ -348,12 +370,93 @@ typedef struct {
   double A[6];
 } live_term;
 
+/* Several terms over CHUNK samples: z, z', z'' summed in registers, term
+ * after term in order, then w z added to every output.  (A scratch of the
+ * block's z, written and read back for every term, made the loop bound by
+ * its stores: 2.4 cycles per term-sample.) */
+#define CHUNK 8
+
+static inline __attribute__((always_inline)) void spread(const vbi__grid_out *outs, size_t nouts, size_t at, const double *zy, const double *zv,
+                   const double *za, size_t n) {
+  for (size_t o = 0; o < nouts; o++) {
+    const vbi__grid_out *g = &outs[o];
+    if (g->y && g->v && g->a) spread3(g->y + at, g->v + at, g->a + at, g->weight, zy, zv, za, n);
+    else {
+      if (g->y) spread1(g->y + at, g->weight, zy, n);
+      if (g->v) spread1(g->v + at, g->weight, zv, n);
+      if (g->a) spread1(g->a + at, g->weight, za, n);
+    }
+  }
+}
+
+/* four doubles: one AVX2 register, two SSE2 ones; CHUNK / 4 per sum */
+typedef double vd __attribute__((vector_size(32)));
+#define NV (CHUNK / 4)
+
+/* (memcpy: unaligned; a macro, as a function returning a 32-byte vector
+ * has another ABI in the SSE2 build) */
+#define LOADV(x, p) memcpy(&(x), (p), sizeof(vd))
+
+static inline __attribute__((always_inline)) void addv(double *p, double w, const vd *z) {
+  vd x;
+  LOADV(x, p);
+  x += w * *z;
+  memcpy(p, &x, sizeof x);
+}
+
+static inline __attribute__((always_inline)) void chunk(const live_term *lt, size_t nt, size_t at, size_t k0, const vbi__grid_out *outs, size_t nouts) {
+  vd y[NV] = {{0}}, v[NV] = {{0}}, a[NV] = {{0}};
+  for (size_t j = 0; j < nt; j++) {
+    const live_term *t = &lt[j];
+    const double *pr = t->pr + k0;
+    for (int l = 0; l < NV; l++) {
+      vd p;
+      LOADV(p, pr + 4 * l);
+      y[l] += t->A[0] * p;
+      v[l] += t->A[2] * p;
+      a[l] += t->A[4] * p;
+    }
+    if (t->pi)
+      for (int l = 0; l < NV; l++) {
+        vd q;
+        LOADV(q, t->pi + k0 + 4 * l);
+        y[l] -= t->A[1] * q;
+        v[l] -= t->A[3] * q;
+        a[l] -= t->A[5] * q;
+      }
+  }
+  for (size_t o = 0; o < nouts; o++) {
+    const vbi__grid_out *g = &outs[o];
+    double w = g->weight;
+    for (int l = 0; l < NV; l++) {
+      if (g->y) addv(g->y + at + 4 * l, w, &y[l]);
+      if (g->v) addv(g->v + at + 4 * l, w, &v[l]);
+      if (g->a) addv(g->a + at + 4 * l, w, &a[l]);
+    }
+  }
+}
+
+/* the block's last n < CHUNK samples, the same sums */
+static inline __attribute__((always_inline)) void tail(const live_term *lt, size_t nt, size_t at, size_t k0, size_t n, const vbi__grid_out *outs,
+                 size_t nouts) {
+  double zy[CHUNK], zv[CHUNK], za[CHUNK];
+  for (size_t j = 0; j < nt; j++) {
+    const live_term *t = &lt[j];
+    if (j == 0) {
+      if (t->pi) set3(zy, zv, za, t->A, t->pr + k0, t->pi + k0, n);
+      else set3r(zy, zv, za, t->A, t->pr + k0, n);
+    } else if (t->pi) axpy3(zy, zv, za, t->A, t->pr + k0, t->pi + k0, n);
+    else axpy3r(zy, zv, za, t->A, t->pr + k0, n);
+  }
+  spread(outs, nouts, at, zy, zv, za, n);
+}
+
 /* One block of the live terms into the outputs.  Several terms: z, z',
  * z'' = sum of Re[A p_k] made once in a block-sized scratch that stays in
  * L1, then w z added to every output (the outputs are read and written
  * once per sample, whatever the number of terms).  One term (free
  * vibration): straight into each output. */
-static void fused_block(const live_term *lt, size_t nt, size_t nb, size_t kb, const vbi__grid_out *outs,
+VBI__CLONES static void fused_block(const live_term *lt, size_t nt, size_t nb, size_t kb, const vbi__grid_out *outs,
                         size_t nouts) {
   if (nt == 1) { /* one term (free vibration): straight into each output */
     for (size_t o = 0; o < nouts; o++) {
@@ -373,24 +476,9 @@ static void fused_block(const live_term *lt, size_t nt, size_t nb, size_t kb, co
     }
     return;
   }
-  double zy[BLOCK_MAX], zv[BLOCK_MAX], za[BLOCK_MAX];
-  for (size_t j = 0; j < nt; j++) {
-    const live_term *t = &lt[j];
-    if (j == 0) {
-      if (t->pi) set3(zy, zv, za, t->A, t->pr, t->pi, nb);
-      else set3r(zy, zv, za, t->A, t->pr, nb);
-    } else if (t->pi) axpy3(zy, zv, za, t->A, t->pr, t->pi, nb);
-    else axpy3r(zy, zv, za, t->A, t->pr, nb);
-  }
-  for (size_t o = 0; o < nouts; o++) {
-    const vbi__grid_out *g = &outs[o];
-    if (g->y && g->v && g->a) spread3(g->y + kb, g->v + kb, g->a + kb, g->weight, zy, zv, za, nb);
-    else {
-      if (g->y) spread1(g->y + kb, g->weight, zy, nb);
-      if (g->v) spread1(g->v + kb, g->weight, zv, nb);
-      if (g->a) spread1(g->a + kb, g->weight, za, nb);
-    }
-  }
+  size_t k = 0;
+  for (; k + CHUNK <= nb; k += CHUNK) chunk(lt, nt, kb + k, k, outs, nouts);
+  if (k < nb) tail(lt, nt, kb + k, k, nb - k, outs, nouts);
 }
 
 int vbi__series_grid_pw(const vbi__series *ser, double dt, size_t k0, size_t k1, const vbi__grid_out *outs,
