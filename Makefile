@@ -33,6 +33,9 @@ CFLAGS_BASE += -Werror
 endif
 ifeq ($(SAN),1)
 CFLAGS_BASE += -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined -g
+# the grid kernel's baseline (SSE2) build alone: make test runs the
+# machine's (AVX2 where there is one), test-asan this one
+CFLAGS_BASE += -DVBI_NO_CLONES
 LDSAN := -fsanitize=address,undefined
 endif
 # HDF5 for the CLI's study output (src/cli/h5.c): the library does not use it.

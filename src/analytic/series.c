@@ -17,13 +17,14 @@
 
 #define BLOCK_MAX 256
 
-/* The block kernel is built twice, for x86-64-v3 (AVX2 and FMA: four
- * doubles a register, a multiply-add one instruction) and for the baseline
- * (SSE2), and the machine's is chosen at load time. */
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
-#define VBI__CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
+/* The block kernel is built twice, for AVX2 with FMA (four doubles a
+ * register, a multiply-add one instruction) and for the x86-64 baseline
+ * (SSE2), and the machine's is taken at each grid.  VBI_NO_CLONES builds
+ * the baseline alone (the sanitizer build: CI then tests both). */
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__)) && !defined(VBI_NO_CLONES)
+#define VBI__V3 1
 #else
-#define VBI__CLONES
+#define VBI__V3 0
 #endif
 #define LOG_DROP (-600.0)
 #define LOG_DENORMAL (-700.0)
@@ -222,27 +223,9 @@ static size_t block_of(double maxr) {
   return B < 1 ? 1 : B;
 }
 
-/* m^k, m = e^{s dt}, k < B: the first 8 one after another, then each 8
- * on from the one 8 before (p_{k+8} = p_k m^8): eight independent chains
- * that vectorise, where one chain waited on every multiply (and the
- * rounding grows with k / 8, not k). */
 #define POWER_LANES 8
-VBI__CLONES static void fill_powers(double complex s, double dt, size_t B, double *restrict pr,
-                                    double *restrict pi) {
-  double complex m = cexp(s * dt), p = 1;
-  size_t k = 0;
-  for (; k < B && k < POWER_LANES; k++) {
-    pr[k] = creal(p);
-    pi[k] = cimag(p);
-    p *= m;
-  }
-  const double Mr = creal(p), Mi = cimag(p); /* m^8 */
-  for (; k < B; k++) {
-    double a = pr[k - POWER_LANES], b = pi[k - POWER_LANES];
-    pr[k] = a * Mr - b * Mi;
-    pi[k] = a * Mi + b * Mr;
-  }
-}
+typedef void (*powers_fn)(double complex, double, size_t, double *restrict, double *restrict);
+static powers_fn powers_kernel(void);
 
 void vbi__powers_free(vbi__powers *pw) {
   if (!pw) return;
@@ -284,7 +267,8 @@ int vbi__powers_make(const vbi__series *ser, size_t nser, double dt, size_t max_
     vbi__powers_free(pw);
     return VBI_ENOMEM;
   }
-  for (size_t q = 0; q < pw->n; q++) fill_powers(pw->s[q], dt, pw->B, pw->pr + q * pw->B, pw->pi + q * pw->B);
+  powers_fn fill = powers_kernel();
+  for (size_t q = 0; q < pw->n; q++) fill(pw->s[q], dt, pw->B, pw->pr + q * pw->B, pw->pi + q * pw->B);
   *out = pw;
   return VBI_SUCCESS;
 }
@@ -370,115 +354,45 @@ typedef struct {
   double A[6];
 } live_term;
 
-/* Several terms over CHUNK samples: z, z', z'' summed in registers, term
- * after term in order, then w z added to every output.  (A scratch of the
- * block's z, written and read back for every term, made the loop bound by
- * its stores: 2.4 cycles per term-sample.) */
+/* The block kernel and the powers, once per instruction set (block.inc). */
 #define CHUNK 8
+#define BLK_CAT2(x, s) x##_##s
+#define BLK_CAT(x, s) BLK_CAT2(x, s)
+#define BLK(x) BLK_CAT(x, BLK_SUFFIX)
 
-static inline __attribute__((always_inline)) void spread(const vbi__grid_out *outs, size_t nouts, size_t at, const double *zy, const double *zv,
-                   const double *za, size_t n) {
-  for (size_t o = 0; o < nouts; o++) {
-    const vbi__grid_out *g = &outs[o];
-    if (g->y && g->v && g->a) spread3(g->y + at, g->v + at, g->a + at, g->weight, zy, zv, za, n);
-    else {
-      if (g->y) spread1(g->y + at, g->weight, zy, n);
-      if (g->v) spread1(g->v + at, g->weight, zv, n);
-      if (g->a) spread1(g->a + at, g->weight, za, n);
-    }
-  }
+#define BLK_SUFFIX base
+#define BLK_W 2
+#define BLK_ATTR
+#include "block.inc"
+#undef BLK_SUFFIX
+#undef BLK_W
+#undef BLK_ATTR
+
+#if VBI__V3
+#define BLK_SUFFIX v3
+#define BLK_W 4
+#define BLK_ATTR __attribute__((target("avx2,fma")))
+#include "block.inc"
+#undef BLK_SUFFIX
+#undef BLK_W
+#undef BLK_ATTR
+#endif
+
+typedef void (*block_fn)(const live_term *, size_t, size_t, size_t, const vbi__grid_out *, size_t);
+
+/* the machine's builds (the CPU's features, read by the compiler's runtime) */
+static block_fn block_kernel(void) {
+#if VBI__V3
+  if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) return fused_block_v3;
+#endif
+  return fused_block_base;
 }
 
-/* four doubles: one AVX2 register, two SSE2 ones; CHUNK / 4 per sum */
-typedef double vd __attribute__((vector_size(32)));
-#define NV (CHUNK / 4)
-
-/* (memcpy: unaligned; a macro, as a function returning a 32-byte vector
- * has another ABI in the SSE2 build) */
-#define LOADV(x, p) memcpy(&(x), (p), sizeof(vd))
-
-static inline __attribute__((always_inline)) void addv(double *p, double w, const vd *z) {
-  vd x;
-  LOADV(x, p);
-  x += w * *z;
-  memcpy(p, &x, sizeof x);
-}
-
-static inline __attribute__((always_inline)) void chunk(const live_term *lt, size_t nt, size_t at, size_t k0, const vbi__grid_out *outs, size_t nouts) {
-  vd y[NV] = {{0}}, v[NV] = {{0}}, a[NV] = {{0}};
-  for (size_t j = 0; j < nt; j++) {
-    const live_term *t = &lt[j];
-    const double *pr = t->pr + k0;
-    for (int l = 0; l < NV; l++) {
-      vd p;
-      LOADV(p, pr + 4 * l);
-      y[l] += t->A[0] * p;
-      v[l] += t->A[2] * p;
-      a[l] += t->A[4] * p;
-    }
-    if (t->pi)
-      for (int l = 0; l < NV; l++) {
-        vd q;
-        LOADV(q, t->pi + k0 + 4 * l);
-        y[l] -= t->A[1] * q;
-        v[l] -= t->A[3] * q;
-        a[l] -= t->A[5] * q;
-      }
-  }
-  for (size_t o = 0; o < nouts; o++) {
-    const vbi__grid_out *g = &outs[o];
-    double w = g->weight;
-    for (int l = 0; l < NV; l++) {
-      if (g->y) addv(g->y + at + 4 * l, w, &y[l]);
-      if (g->v) addv(g->v + at + 4 * l, w, &v[l]);
-      if (g->a) addv(g->a + at + 4 * l, w, &a[l]);
-    }
-  }
-}
-
-/* the block's last n < CHUNK samples, the same sums */
-static inline __attribute__((always_inline)) void tail(const live_term *lt, size_t nt, size_t at, size_t k0, size_t n, const vbi__grid_out *outs,
-                 size_t nouts) {
-  double zy[CHUNK], zv[CHUNK], za[CHUNK];
-  for (size_t j = 0; j < nt; j++) {
-    const live_term *t = &lt[j];
-    if (j == 0) {
-      if (t->pi) set3(zy, zv, za, t->A, t->pr + k0, t->pi + k0, n);
-      else set3r(zy, zv, za, t->A, t->pr + k0, n);
-    } else if (t->pi) axpy3(zy, zv, za, t->A, t->pr + k0, t->pi + k0, n);
-    else axpy3r(zy, zv, za, t->A, t->pr + k0, n);
-  }
-  spread(outs, nouts, at, zy, zv, za, n);
-}
-
-/* One block of the live terms into the outputs.  Several terms: z, z',
- * z'' = sum of Re[A p_k] made once in a block-sized scratch that stays in
- * L1, then w z added to every output (the outputs are read and written
- * once per sample, whatever the number of terms).  One term (free
- * vibration): straight into each output. */
-VBI__CLONES static void fused_block(const live_term *lt, size_t nt, size_t nb, size_t kb, const vbi__grid_out *outs,
-                        size_t nouts) {
-  if (nt == 1) { /* one term (free vibration): straight into each output */
-    for (size_t o = 0; o < nouts; o++) {
-      const vbi__grid_out *g = &outs[o];
-      double A[6];
-      for (int i = 0; i < 6; i++) A[i] = g->weight * lt->A[i];
-      if (g->y && g->v && g->a) {
-        if (lt->pi) axpy3(g->y + kb, g->v + kb, g->a + kb, A, lt->pr, lt->pi, nb);
-        else axpy3r(g->y + kb, g->v + kb, g->a + kb, A, lt->pr, nb);
-        continue;
-      }
-      for (int i = 0; i < 3; i++) {
-        double *dst = slot(g, i);
-        if (dst && lt->pi) axpy1(dst + kb, A + 2 * i, lt->pr, lt->pi, nb);
-        else if (dst) axpy1r(dst + kb, A + 2 * i, lt->pr, nb);
-      }
-    }
-    return;
-  }
-  size_t k = 0;
-  for (; k + CHUNK <= nb; k += CHUNK) chunk(lt, nt, kb + k, k, outs, nouts);
-  if (k < nb) tail(lt, nt, kb + k, k, nb - k, outs, nouts);
+static powers_fn powers_kernel(void) {
+#if VBI__V3
+  if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) return fill_powers_v3;
+#endif
+  return fill_powers_base;
 }
 
 int vbi__series_grid_pw(const vbi__series *ser, double dt, size_t k0, size_t k1, const vbi__grid_out *outs,
@@ -508,6 +422,7 @@ int vbi__series_grid_pw(const vbi__series *ser, double dt, size_t k0, size_t k1,
       }
     }
     size_t B = pw->B;
+    block_fn block = block_kernel();
     int status = VBI_SUCCESS;
     for (size_t j = 0; j < nx; j++) {
       size_t q = 0;
@@ -536,7 +451,7 @@ int vbi__series_grid_pw(const vbi__series *ser, double dt, size_t k0, size_t k1,
           t->A[2 * k + 1] = cimag(c);
         }
       }
-      if (nt) fused_block(lt, nt, nb, kb, outs, nouts);
+      if (nt) block(lt, nt, nb, kb, outs, nouts);
     }
     if (lt != lt_stack) vbi__free(lt);
     if (q_of != q_stack) vbi__free(q_of);
