@@ -124,8 +124,8 @@ static size_t index_of(const double *tb, size_t nb, double t, double tol) {
  * *done = 0 (nothing written) when an exponent is within
  * VBI__CLUSTER_THETA / len of a pole. */
 static int lean_piece(double complex r1, const piece *pc, int np, const double complex *G, const bpiece *b,
-                      double len, double t0, double complex eosc, double ed, double *y, double *yd, int mode,
-                      vbi__series *ser, int *done) {
+                      double len, double t0, double complex eosc, double ed, double complex epole, double *y,
+                      double *yd, int mode, vbi__series *ser, int *done) {
   double complex r2 = conj(r1);
   double th2 = VBI__LEAN_THETA * VBI__LEAN_THETA / (len * len);
   *done = 0;
@@ -155,7 +155,7 @@ static int lean_piece(double complex r1, const piece *pc, int np, const double c
     if (Pp != 0 && (status = vbi__series_push(ser, &xp))) return status;
   }
   double hy = *y - p0, hyd = *yd - p0d;
-  double complex A2 = free_coef(r1, hy, hyd), e1 = A2 * cexp(r1 * len);
+  double complex A2 = free_coef(r1, hy, hyd), e1 = A2 * epole;
   if (A2 != 0) {
     vbi__xterm x = {A2, r1, t0, mode, TPOLE};
     if ((status = vbi__series_push(ser, &x))) return status;
@@ -190,14 +190,31 @@ int vbi__build_bridge(vbi_analytic *S, int n, const size_t *ent, const size_t *e
    * the interval's e^{-+a v len} (a few ulps each), and made afresh where
    * they would underflow. */
   size_t range[2] = {0, 0}, *lo = &range[0], *hi = &range[1];
-  double complex rot0 = 1.0, rot1 = S->nb ? cexp(I * av * S->tb[0]) : 1.0;
+  /* e^{i a v tb[i]} at every breakpoint from the axles' phasors: each is
+   * an entry t_j or an exit t_j + T, e^{i a v (t_j + T)} = conj(ph_j)
+   * e^{i beta} (a sincos per breakpoint was a tenth of a train's build) */
+  double complex *rb = ph + S->J, eb = cexp(I * av * T);
+  for (size_t i = 0; i < S->nb; i++) rb[i] = NAN;
+  for (size_t j = 0; j < S->J; j++) {
+    rb[ent[j]] = conj(ph[j]);
+    rb[ext[j]] = conj(ph[j]) * eb;
+  }
+  for (size_t i = 0; i < S->nb; i++)
+    if (isnan(creal(rb[i]))) rb[i] = cexp(I * av * S->tb[i]); /* cannot happen: every breakpoint is one */
+  /* what depends on an interval's length alone, for the last length seen
+   * (evenly spaced axles repeat lengths) */
+  double last_len = NAN, ed = 0.0;
+  double complex epole = 1.0;
   double ed_prev = 1.0;
   for (size_t i = 0; i + 1 < S->nb; i++) {
     double t0 = S->tb[i], t1 = S->tb[i + 1], len = t1 - t0;
     bpiece *b = &bp[i];
-    rot0 = rot1;
-    rot1 = cexp(I * av * t1);
-    double ed = np == 4 ? exp(-av * len) : 0.0;
+    double complex rot0 = rb[i], eosc = rb[i + 1] * conj(rot0); /* e^{i a v len} */
+    if (len != last_len) {
+      last_len = len;
+      ed = np == 4 ? exp(-av * len) : 0.0;
+      epole = cexp(r1 * len);
+    }
     size_t hi0 = *hi;
     while (*hi < S->J && ent[*hi] <= i) ++*hi;
     while (*lo < *hi && ext[*lo] <= i) ++*lo;
@@ -235,7 +252,7 @@ int vbi__build_bridge(vbi_analytic *S, int n, const size_t *ent, const size_t *e
     b->A2 = free_coef(r1, y, yd);
     if (!track) continue; /* the dampers' system solves it (tmd.c) */
     int done = 0;
-    if ((status = lean_piece(r1, pc, np, G, b, len, t0, rot1 * conj(rot0), ed, &y, &yd, n, &tr->ser[i + 1], &done)))
+    if ((status = lean_piece(r1, pc, np, G, b, len, t0, eosc, ed, epole, &y, &yd, n, &tr->ser[i + 1], &done)))
       return status;
     if (done) continue;
     vbi__dd f[4];
@@ -430,7 +447,7 @@ int vbi_analytic_build(const vbi_analytic_params *p, vbi_analytic **out) {
     ent = vbi__malloc(S->J * sizeof *ent);
     ext = vbi__malloc(S->J * sizeof *ext);
     bp = vbi__calloc(S->nb * (S->NT ? (size_t)S->N : 1), sizeof *bp);
-    ph = vbi__malloc(S->J * sizeof *ph);
+    ph = vbi__malloc((S->J + S->nb) * sizeof *ph); /* the axles' phasors, then the breakpoints' */
     fdg = vbi__malloc(2 * S->J * sizeof *fdg);
     if (!ent || !ext || !bp || !ph || !fdg) status = VBI_ENOMEM;
   }
