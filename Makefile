@@ -101,6 +101,10 @@ $(BUILD)/pic/%.o: %.c
 # has no FMA to fuse with).
 $(BUILD)/obj/src/analytic/series.o: CFLAGS += -O3 -ffp-contract=fast
 $(BUILD)/pic/src/analytic/series.o: CFLAGS += -O3 -ffp-contract=fast
+# The spectrum's loops over the bins vectorise at -O3 (sqrt only without
+# errno, which a sqrt of |X|^2 >= 0 never sets).
+$(BUILD)/obj/src/fft/plan.o: CFLAGS += -O3 -fno-math-errno
+$(BUILD)/pic/src/fft/plan.o: CFLAGS += -O3 -fno-math-errno
 
 $(BUILD)/libvbi.a: $(LIB_OBJ)
 	@mkdir -p $(dir $@)

@@ -1,5 +1,6 @@
 /* Plans and spectra (see vbi/fft.h for the scaling). */
 #include <complex.h>
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -125,6 +126,28 @@ static void trend(const double *x, size_t n, vbi_detrend d, double *a, double *b
   *a = mean - *b * kc;
 }
 
+/* amp = ka |X|, psd = kp |X|^2 over bins [m0, m1) (ka, kp > 0): whether
+ * all are finite.  The loop has its constants taken once and no branch,
+ * so it vectorises (a division, a sqrt and two isfinite a bin were a sixth
+ * of a sweep's scenario); the check is then one sum of the psd, in four
+ * chains: it is finite iff every psd is (and so every amp), unless the
+ * total power alone overflows, which is refused too. */
+static int spectrum_bins(const fftw_complex *o, size_t m0, size_t m1, double ka, double kp, double *restrict amp,
+                         double *restrict psd) {
+  const double *d = (const double *)o; /* re, im pairs (FFTW's layout): as complex, GCC would not vectorise */
+  for (size_t m = m0; m < m1; m++) {
+    double re = d[2 * m], im = d[2 * m + 1], mag2 = re * re + im * im;
+    amp[m] = ka * sqrt(mag2);
+    psd[m] = kp * mag2;
+  }
+  double s[4] = {0, 0, 0, 0};
+  size_t m = m0;
+  for (; m + 4 <= m1; m += 4)
+    for (int j = 0; j < 4; j++) s[j] += psd[m + j];
+  for (; m < m1; m++) s[0] += psd[m];
+  return isfinite(s[0] + s[1] + s[2] + s[3]);
+}
+
 int vbi_fft_spectrum(const vbi_fft_plan *p, const double *x, double dt, vbi_spectrum *s) {
   if (s) memset(s, 0, sizeof *s);
   if (!p || !x || !s || !(dt > 0) || !isfinite(dt)) return VBI_EINVAL;
@@ -149,17 +172,14 @@ int vbi_fft_spectrum(const vbi_fft_plan *p, const double *x, double dt, vbi_spec
   for (size_t k = 0; k < n; k++) in[k] = s->y[k] = p->w[k] * (x[k] - a - b * (double)k);
   memset(in + n, 0, (nfft - n) * sizeof *in);
   fftw_execute_dft_r2c(p->plan, in, o);
-  int finite = 1;
-  for (size_t m = 0; m < bins; m++) {
-    double c = (m == 0 || 2 * m == nfft) ? 1.0 : 2.0;
-    double mag2 = creal(o[m]) * creal(o[m]) + cimag(o[m]) * cimag(o[m]); /* C99 complex: complex.h precedes fftw3.h */
-    s->amp[m] = c * sqrt(mag2) / p->wsum;
-    s->psd[m] = c * mag2 * dt / p->w2sum;
-    finite &= isfinite(s->amp[m]) && isfinite(s->psd[m]);
-  }
+  /* c = 2 but at 0 and at the Nyquist bin, if there is one */
+  size_t nyq = 2 * (bins - 1) == nfft ? bins - 1 : bins;
+  int finite = spectrum_bins(o, 1, nyq, 2.0 / p->wsum, 2.0 * dt / p->w2sum, s->amp, s->psd);
+  finite &= spectrum_bins(o, 0, 1, 1.0 / p->wsum, dt / p->w2sum, s->amp, s->psd);
+  if (nyq < bins) finite &= spectrum_bins(o, nyq, bins, 1.0 / p->wsum, dt / p->w2sum, s->amp, s->psd);
   vbi__aligned_free(in);
   vbi__aligned_free(o);
-  for (size_t k = 0; finite && k < n; k++) finite = isfinite(s->y[k]);
+  for (size_t k = 0; k < n; k++) finite &= fabs(s->y[k]) <= DBL_MAX;
   if (!finite) { /* |x| near the top of the double range */
     vbi_spectrum_free(s);
     return VBI_ERANGE;
