@@ -103,7 +103,7 @@ int vbi_fft_blind(const vbi_spectrum *s, double rel, vbi_interp interp, vbi_blin
       !vbi__enum_valid(vbi_fft_interp_enum(), (int)interp))
     return VBI_EINVAL;
   double mx = 0;
-  for (size_t b = 0; b < s->bins; b++) mx = fmax(mx, s->amp[b]);
+  for (size_t b = 0; b < s->bins; b++) mx = s->amp[b] > mx ? s->amp[b] : mx; /* finite: no fmax call */
   vbi_peak_filter f;
   vbi_peak_filter_default(&f);
   f.prominence = rel * mx;

@@ -297,8 +297,9 @@ int vbi_study_max_abs_between(const double *x, size_t n, double dt, double t0, d
   for (size_t k = 0; k < n; k++) {
     double v = fabs(x[k]), t = (double)k * dt;
     if (!isfinite(v)) return VBI_ENOTFINITE;
-    if (t >= t0 && t <= t1) b = fmax(b, v);
-    a = fmax(a, v);
+    /* comparisons, not fmax (a libm call per sample; v is finite) */
+    if (t >= t0 && t <= t1 && v > b) b = v;
+    if (v > a) a = v;
   }
   if (within) *within = b;
   if (all) *all = a;
