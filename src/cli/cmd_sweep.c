@@ -68,6 +68,16 @@ static char *metadata(const args_t *a, size_t first, size_t count) {
     cli_fprintf(f, "# vbi %s sweep of %zu scenarios from %s\n", VBI_VERSION, w->n, w->scenarios);
   else
     cli_fprintf(f, "# vbi %s sweep of %s over %zu values\n", VBI_VERSION, vbi_field_name((vbi_field)w->param), w->n);
+  /* the model lines below are the base: say which of them each row sets */
+  fputs("# varied: ", f);
+  if (!w->set) fputs(vbi_field_name((vbi_field)w->param), f);
+  for (size_t j = 0; w->set && j < w->ncol; j++) {
+    vbi_scenario_column col;
+    if (!vbi_scenarios_column(w->set, j, &col)) cli_fprintf(f, "%s%s", j ? ", " : "", col.name);
+  }
+  fputs(" (each row's own; the model lines below are the base it starts from, and what follows from a varied "
+        "value, as T_s from v, is the base's too)\n",
+        f);
   if (count != w->n) cli_fprintf(f, "# subset: scenarios %zu to %zu\n", first + 1, first + count);
   if (w->set) cli_fprintf(f, "# seed: %llu\n", (unsigned long long)vbi_scenarios_set_seed(w->set));
   for (size_t k = 0; k < w->naxsets; k++) {

@@ -27,6 +27,8 @@ check "the first line varies slowest; scenarios numbered from 1; all ok" _c
 run sweep --param mv --values 20000,30000 --v 9.5 --bc ss
 _c() { [ "$(body "$TMP/prod.csv" | sed -n 4,5p | cut -d, -f3- | rev | cut -d, -f4- | rev)" = "$(body "$OUT" | tail -n 2 | cut -d, -f2- | rev | cut -d, -f4- | rev)" ]; }
 check "scenarios 3 and 4 equal the same runs of --param mv" _c
+_c() { [ "$(meta "$OUT" varied | cut -d'(' -f1)" = "mv " ]; }
+check "--param: its parameter named as varied in the metadata" _c
 printf 'v = 8, 9.5\n' >"$TMP/v.plan"
 run sweep --scenarios "$TMP/v.plan"
 cp "$OUT" "$TMP/v.csv"
@@ -46,6 +48,8 @@ run sweep --scenarios "$TMP/mc.plan"
 cp "$OUT" "$TMP/mc.csv"
 _c() { [ "$RC" -eq 0 ] && [ "$(rows "$OUT")" -eq 60 ] && [ "$(meta "$OUT" seed)" = 2026 ]; }
 check "Monte Carlo: 2 points x 30 draws, the set's seed in the metadata" _c
+_c() { [ "$(meta "$OUT" varied | cut -d'(' -f1)" = "v, xi_b, fv, mv " ] && [ "$(meta "$TMP/prod.csv" varied | cut -d'(' -f1)" = "v, mv " ]; }
+check "the metadata name the plan's columns as varied (the model lines are the base)" _c
 _c() { body "$OUT" | awk -F, 'NR > 1 { n++; if ($2 < 0.01 || $2 > 0.03 || $3 < 200 || $3 > 400 || $4 <= 0) bad++ }
   END { exit !(n == 60 && !bad) }'; }
 check "every draw within its bounds" _c
