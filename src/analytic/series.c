@@ -440,7 +440,8 @@ int vbi__series_grid_pw(const vbi__series *ser, double dt, size_t k0, size_t k1,
         const vbi__xterm *x = &ser->x[j];
         double complex E = x->s * (tb - x->tau);
         double re = creal(E), G = creal(x->s) * (double)nb * dt;
-        if (re + fmax(G, 0) < LOG_DROP || re + fmin(G, 0) < LOG_DENORMAL) continue;
+        /* (comparisons: fmax and fmin were library calls, per term and block) */
+        if (re + (G > 0 ? G : 0) < LOG_DROP || re + (G < 0 ? G : 0) < LOG_DENORMAL) continue;
         double complex an = cimag(E) == 0 ? exp(creal(E)) : cexp(E); /* real exponents: no sincos */
         live_term *t = &lt[nt++];
         t->pr = pw->pr + q_of[j] * B;
