@@ -50,7 +50,8 @@ else
 CLI_LIBS   = $(shell pkg-config --libs hdf5)
 endif
 PKG_LIBS   = $(shell pkg-config --libs $(PKGS))
-ALL_CFLAGS = $(CFLAGS_BASE) -fopenmp $(PKG_CFLAGS) $(CFLAGS)
+# FILE_CFLAGS: a file's own (below), kept when CFLAGS is given on the command line
+ALL_CFLAGS = $(CFLAGS_BASE) -fopenmp $(PKG_CFLAGS) $(FILE_CFLAGS) $(CFLAGS)
 ALL_LIBS   = $(PKG_LIBS) -ldouble-conversion -lstdc++ -lm -fopenmp $(LDSAN)
 ALL_CXXFLAGS = $(filter-out -std=c11,$(CFLAGS_BASE)) -std=c++17 -fno-exceptions -fno-rtti $(CXXFLAGS)
 
@@ -99,12 +100,12 @@ $(BUILD)/pic/%.o: %.c
 # The grid kernel is the hot loop: -O3 lets GCC vectorise it, and its
 # AVX2 build fuses each multiply and add (-ffp-contract=fast; the SSE2 build
 # has no FMA to fuse with).
-$(BUILD)/obj/src/analytic/series.o: CFLAGS += -O3 -ffp-contract=fast
-$(BUILD)/pic/src/analytic/series.o: CFLAGS += -O3 -ffp-contract=fast
+$(BUILD)/obj/src/analytic/series.o: FILE_CFLAGS := -O3 -ffp-contract=fast
+$(BUILD)/pic/src/analytic/series.o: FILE_CFLAGS := -O3 -ffp-contract=fast
 # The spectrum's loops over the bins vectorise at -O3 (sqrt only without
 # errno, which a sqrt of |X|^2 >= 0 never sets).
-$(BUILD)/obj/src/fft/plan.o: CFLAGS += -O3 -fno-math-errno
-$(BUILD)/pic/src/fft/plan.o: CFLAGS += -O3 -fno-math-errno
+$(BUILD)/obj/src/fft/plan.o: FILE_CFLAGS := -O3 -fno-math-errno
+$(BUILD)/pic/src/fft/plan.o: FILE_CFLAGS := -O3 -fno-math-errno
 
 $(BUILD)/libvbi.a: $(LIB_OBJ)
 	@mkdir -p $(dir $@)
@@ -151,7 +152,7 @@ $(BUILD)/mpi.flag: .FORCE
 STATIC_AR  := libgsl.a libgslcblas.a libfftw3.a libdouble-conversion.a libsz.a libaec.a libz.a libstdc++.a \
               libgomp.a libc.a libm.a
 STATIC_OK  := $(if $(HDF5_A),$(if $(filter-out /%,$(foreach a,$(STATIC_AR),$(shell $(CC) -print-file-name=$(a)))),,1))
-ifeq ($(STATIC_OK)$(MPI)$(SAN),1)
+ifeq ($(STATIC_OK):$(filter 1,$(MPI)):$(filter 1,$(SAN)),1::)
 VBI_LINK   = -static -Wl,-w $(ALL_LIBS) $(HDF5_A) -lsz -laec -lz
 else
 VBI_LINK   = $(ALL_LIBS) $(CLI_LIBS)

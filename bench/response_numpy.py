@@ -230,7 +230,7 @@ def main():
             subprocess.run(args, check=True)
             head, data = numpy_run(bc, N, out_n)
             err, col = agreement(head, data, out_v)
-            if not err < 1e-6:
+            if not err < 1e-8:
                 print("  %s, %d modes: numpy and vbi disagree by %.2g of max |%s|: no timing" % (bc, N, err, col))
                 bad = 1
                 continue

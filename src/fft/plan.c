@@ -126,12 +126,11 @@ static void trend(const double *x, size_t n, vbi_detrend d, double *a, double *b
   *a = mean - *b * kc;
 }
 
-/* amp = ka |X|, psd = kp |X|^2 over bins [m0, m1) (ka, kp > 0): whether
- * all are finite.  The loop has its constants taken once and no branch,
- * so it vectorises (a division, a sqrt and two isfinite a bin were a sixth
- * of a sweep's scenario); the check is then one sum of the psd, in four
- * chains: it is finite iff every psd is (and so every amp), unless the
- * total power alone overflows, which is refused too. */
+/* amp = ka |X|, psd = kp |X|^2 over bins [m0, m1): whether all are
+ * finite.  The loop has its constants taken once and no branch, so it
+ * vectorises (a division, a sqrt and two isfinite a bin were a sixth of a
+ * sweep's scenario); then the check: a value >= 0 is finite iff it is
+ * <= DBL_MAX (NaN compares false). */
 static int spectrum_bins(const fftw_complex *o, size_t m0, size_t m1, double ka, double kp, double *restrict amp,
                          double *restrict psd) {
   const double *d = (const double *)o; /* re, im pairs (FFTW's layout): as complex, GCC would not vectorise */
@@ -140,12 +139,9 @@ static int spectrum_bins(const fftw_complex *o, size_t m0, size_t m1, double ka,
     amp[m] = ka * sqrt(mag2);
     psd[m] = kp * mag2;
   }
-  double s[4] = {0, 0, 0, 0};
-  size_t m = m0;
-  for (; m + 4 <= m1; m += 4)
-    for (int j = 0; j < 4; j++) s[j] += psd[m + j];
-  for (; m < m1; m++) s[0] += psd[m];
-  return isfinite(s[0] + s[1] + s[2] + s[3]);
+  int bad = 0; /* a second pass: in the first, this kept the SSE2 build from vectorising */
+  for (size_t m = m0; m < m1; m++) bad |= !(amp[m] <= DBL_MAX) | !(psd[m] <= DBL_MAX);
+  return !bad;
 }
 
 int vbi_fft_spectrum(const vbi_fft_plan *p, const double *x, double dt, vbi_spectrum *s) {
@@ -174,7 +170,8 @@ int vbi_fft_spectrum(const vbi_fft_plan *p, const double *x, double dt, vbi_spec
   fftw_execute_dft_r2c(p->plan, in, o);
   /* c = 2 but at 0 and at the Nyquist bin, if there is one */
   size_t nyq = 2 * (bins - 1) == nfft ? bins - 1 : bins;
-  int finite = spectrum_bins(o, 1, nyq, 2.0 / p->wsum, 2.0 * dt / p->w2sum, s->amp, s->psd);
+  /* (dt / w2sum first: 2 dt overflows for dt near DBL_MAX) */
+  int finite = spectrum_bins(o, 1, nyq, 2.0 / p->wsum, 2.0 * (dt / p->w2sum), s->amp, s->psd);
   finite &= spectrum_bins(o, 0, 1, 1.0 / p->wsum, dt / p->w2sum, s->amp, s->psd);
   if (nyq < bins) finite &= spectrum_bins(o, nyq, bins, 1.0 / p->wsum, dt / p->w2sum, s->amp, s->psd);
   vbi__aligned_free(in);

@@ -436,6 +436,26 @@ static void test_refusals(void) {
   for (size_t k = 0; fin && k < s.bins; k++) fin = isfinite(s.amp[k]) && isfinite(s.psd[k]);
   th_check(fin, "1e100: a finite spectrum");
   vbi_spectrum_free(&s);
+  { /* finite bins whose total overflows, and a step near DBL_MAX: still spectra */
+    double imp[64] = {8.99e153};
+    vbi_fft_plan *pr = NULL;
+    vbi_spectrum si;
+    int ok = vbi_fft_plan_create(64, 16, VBI_WINDOW_RECT, VBI_DETREND_NONE, &pr) == 0 &&
+             vbi_fft_spectrum(pr, imp, 1.0, &si) == 0;
+    double top = 0;
+    for (size_t k = 0; ok && k < si.bins; k++) {
+      ok = isfinite(si.amp[k]) && isfinite(si.psd[k]);
+      top = fmax(top, si.psd[k]);
+    }
+    th_check(ok && top > 1e306, "an impulse of 9e153: every bin finite (psd up to %.3g), though they sum past DBL_MAX", top);
+    if (ok) vbi_spectrum_free(&si);
+    double zero[64] = {0};
+    ok = vbi_fft_spectrum(pr, zero, 1e308, &si) == 0;
+    for (size_t k = 0; ok && k < si.bins; k++) ok = si.psd[k] == 0 && si.amp[k] == 0;
+    th_check(ok, "a zero record at dt 1e308: a zero spectrum (2 dt overflows, dt / w2sum does not)");
+    if (ok) vbi_spectrum_free(&si);
+    vbi_fft_plan_free(pr);
+  }
   th_check(vbi_fft_spectrum(p, x, 1e-320, &s) == VBI_EINVAL || vbi_fft_spectrum(p, x, 1e-320, &s) == VBI_ERANGE,
            "a subnormal step: refused, no df = inf");
   vbi_fft_plan_free(p);
