@@ -134,7 +134,8 @@ static int lean_piece(double complex r1, const piece *pc, int np, const double c
     if (creal(d1) * creal(d1) + cimag(d1) * cimag(d1) < th2 || creal(d2) * creal(d2) + cimag(d2) * cimag(d2) < th2)
       return VBI_SUCCESS;
   }
-  int status = vbi__series_reserve(ser, (size_t)np + 1); /* and the free vibration */
+  /* the pair of i a v and -i a v folds into one term, the free vibration adds one: np */
+  int status = vbi__series_reserve(ser, (size_t)np);
   if (status) return status;
   /* the oscillating pair: Re[2 P e^{i a v (t - t0)}] */
   double complex P = 2.0 * b->f[0].c * G[0], kap = pc[0].kappa, e = eosc;
