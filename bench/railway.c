@@ -98,6 +98,21 @@ int main(void) {
     nm[k][i] = newmark(&q, m, modes, t_end, 1e-3);
   }
   double nmt = bench_now() - t0;
+  /* what 20x leaves the peaks: the builds alone, on the same 2 threads */
+  t0 = bench_now();
+  int bad = 0;
+#pragma omp parallel for schedule(dynamic, 1) reduction(| : bad)
+  for (int r = 0; r < 10 * SPEEDS; r++) {
+    vbi_analytic_params q = p;
+    q.axles = ax[r / SPEEDS];
+    q.naxles = na[r / SPEEDS];
+    q.v = v[r % SPEEDS];
+    vbi_analytic *s = NULL;
+    bad |= vbi_analytic_build(&q, &s) != 0;
+    vbi_analytic_free(s);
+  }
+  double builds = bench_now() - t0;
+  if (bad) return 1;
   double worst_a = 0, best = 0;
   int bk = 0, bi = 0;
   for (int k = 0; k < 10; k++)
@@ -113,6 +128,10 @@ int main(void) {
   printf("  modal Newmark, dt 1 ms (sampled peaks):        %8.3f s\n", nmt);
   printf("  ratio Newmark / exact:                         %8.1fx    (target >= 20x: %s)\n", nmt / exact,
          nmt / exact >= 20 ? "met" : "NOT met");
+  printf("  (20x asks the exact envelope in %.3f s; the %d closed forms alone take %.3f s, leaving %.1f us of\n"
+         "   a thread for each run's two exact peak searches, where they take %.0f us)\n",
+         nmt / 20, 10 * SPEEDS, builds, fmax(nmt / 20 - builds, 0) * 2 / (10 * SPEEDS) * 1e6,
+         fmax(exact - builds, 0) * 2 / (10 * SPEEDS) * 1e6);
   printf("  (Newmark's peak accelerations differ from the exact ones by up to %.2g; the largest is\n"
          "   %.3f m/s^2, HSLM-A%d at %d km/h)\n",
          worst_a, best, bk + 1, 100 + bi);

@@ -21,6 +21,7 @@ and numpy's import left out, in numpy's favour).
 Usage: bench/response_numpy.py BUILD_DIR
 """
 import os
+import re
 import subprocess
 import sys
 import tempfile
@@ -222,6 +223,12 @@ def main():
     print("response benchmark: vbi response end to end (process, CSV to a file) against a vectorised numpy\n"
           "  closed form of the same columns + np.savetxt (in process), vehicle + 3 points, 3410 samples")
     bad = 0
+    # the cost of a shortest decimal, from bench-format (the C library's)
+    fmt_ns = "?"
+    fb = os.path.join(build, "bench-format")
+    if os.access(fb, os.X_OK):
+        m = re.search(r"\((\d+) ns a number", subprocess.run([fb], capture_output=True, text=True).stdout)
+        fmt_ns = m.group(1) if m else "?"
     with tempfile.TemporaryDirectory() as tmp:
         for (bc, N), target in targets.items():
             out_v, out_n = os.path.join(tmp, "v.csv"), os.path.join(tmp, "n.csv")
@@ -239,6 +246,14 @@ def main():
             ratio = tn / tv
             print("  %s, %3d modes: vbi %7.2f ms, numpy %8.2f ms, ratio %5.1fx (target >= %.0fx: %s); they agree to %.1g"
                   % (bc, N, tv * 1e3, tn * 1e3, ratio, target, "met" if ratio >= target else "NOT met", err))
+            # what the target leaves vbi: a one-sample run is the process, the build and the exit
+            one = [a if a != out_v else os.devnull for a in args] + ["--dt", "10"]
+            t1 = median_time(lambda: subprocess.run(one, check=True), 41)
+            print("    the target asks vbi's whole run in %.2f ms; a one-sample run (start-up, build, exit) takes %.2f,"
+                  "\n    leaving %.2f ms for the grid and %d numbers: %.0f ns a number, where the shortest decimal"
+                  "\n    alone takes %s ns (bench-format)"
+                  % (tn / target * 1e3, t1 * 1e3, (tn / target - t1) * 1e3, data.size,
+                     max(tn / target - t1, 0) / data.size * 1e9, fmt_ns))
     return bad
 
 

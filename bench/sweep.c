@@ -9,10 +9,45 @@
 #include <string.h>
 #include <omp.h>
 
+#include <fftw3.h>
 #include <gsl/gsl_errno.h>
 
 #include "bench.h"
 #include "vbi.h"
+
+/* median time of an r2c FFTW transform of length n (FFTW_ESTIMATE, as
+ * the library plans) */
+static double r2c_time(size_t n) {
+  double *in = fftw_malloc(n * sizeof *in);
+  fftw_complex *o = fftw_malloc((n / 2 + 1) * sizeof *o);
+  fftw_plan pl = in && o ? fftw_plan_dft_r2c_1d((int)n, in, o, FFTW_ESTIMATE) : NULL;
+  double t[15] = {0};
+  for (size_t k = 0; pl && k < n; k++) in[k] = sin(0.1 * (double)k);
+  for (int r = 0; pl && r < 15; r++) {
+    double t0 = bench_now();
+    for (int j = 0; j < 20; j++) fftw_execute(pl);
+    t[r] = (bench_now() - t0) / 20;
+  }
+  if (pl) fftw_destroy_plan(pl);
+  fftw_free(in);
+  fftw_free(o);
+  return bench_median(t, 15);
+}
+
+/* the smallest m >= n with no prime factor above 7 */
+static size_t smooth7(size_t n) {
+  for (size_t m = n;; m++) {
+    size_t r = m;
+    for (size_t p = 2; p <= 7; p++)
+      while (r % p == 0) r /= p;
+    if (r == 1) return m;
+  }
+}
+
+static void print_factors(size_t n) {
+  for (size_t p = 2, first = 1; n > 1; p++)
+    for (; n % p == 0; n /= p, first = 0) printf("%s%zu", first ? "" : "*", p);
+}
 
 static double run(int threads, int n, const vbi_analytic_params *ps, const vbi_study_config *c,
                   vbi_study_result *res) {
@@ -77,6 +112,16 @@ int main(void) {
          th, N / tn, N / tn / 2380, N / tn / 2380 >= 2.5 ? "met" : "NOT met", 100 * eff, eff >= 0.9 ? "met" : "NOT met",
          one * 1e3, parts * 1e3, tp[0] / R * 1e3, tp[1] / R * 1e3, tp[2] / R * 1e3, one / parts,
          one / parts <= 1.5 ? "met" : "NOT met");
+  /* What 2.5x leaves a scenario: th / (2.5 x 2380) s of a thread. */
+  size_t nfft = (size_t)c.pad * n, nsm = smooth7(nfft);
+  double budget = th / (2.5 * 2380), f_now = r2c_time(nfft), f_sm = r2c_time(nsm);
+  printf("  (2.5x asks a scenario in %.3f ms a thread: the response alone takes %.3f (its engine is within\n"
+         "   1.6x of the roofline: bench-roofline), leaving %.3f for the two spectra and identifications, which\n"
+         "   take %.3f; FFTW's r2c of nfft = pad n = %zu = ",
+         budget * 1e3, tp[0] / R * 1e3, (budget - tp[0] / R) * 1e3, (tp[1] + tp[2]) / R * 1e3, nfft);
+  print_factors(nfft);
+  printf(" is %.3f ms of each, %.3f at the 7-smooth %zu,\n   which would move every spectrum's bins)\n", f_now * 1e3,
+         f_sm * 1e3, nsm);
   free(buf);
   vbi_study_free(st);
   free(ps);
