@@ -356,6 +356,12 @@ typedef struct {
  * record of another length. */
 int vbi_study_run(const vbi_study *s, const vbi_analytic_params *p, vbi_study_result *r,
                   vbi_study_spectra *spectra);
+/* vbi_study_run, handing out as well the record it analysed: the vehicle's
+ * acceleration av and the deck's displacement yb and acceleration ab at
+ * the sensor, vbi_study_get_samples(s) samples each (any may be NULL; on
+ * failure their contents are unspecified). */
+int vbi_study_run_record(const vbi_study *s, const vbi_analytic_params *p, vbi_study_result *r,
+                         vbi_study_spectra *spectra, double *av, double *yb, double *ab);
 
 /* How far the paper's decoupling assumption (|a_v| << g) can be trusted:
  * the decoupled closed form against the coupled equations integrated at

@@ -56,41 +56,33 @@ typedef struct {
   size_t *nhist;
 } chunk_t;
 
-/* The study's record of a scenario: t, the vehicle's acceleration, the
- * deck's displacement and acceleration at the sensor. */
-static int record(const vbi_study *st, const vbi_analytic_params *p, double **out, size_t *len) {
-  const vbi_study_config *c = vbi_study_get_config(st);
-  size_t n = vbi_study_get_samples(st);
-  double *buf = malloc(3 * n * sizeof *buf), *h = malloc(n * CLI_STREAM_HIST_WIDTH * sizeof *h);
-  int rc = buf && h ? VBI_SUCCESS : VBI_ENOMEM;
-  double x = vbi_study_sensor(p, c) * p->bridge.L;
-  vbi_signal veh = {NULL, NULL, buf}, br = {buf + n, NULL, buf + 2 * n};
-  if (!rc) rc = vbi_study_response(p, VBI_SOLVER_EXACT, NULL, c->dt, n, &veh, 1, &x, &br);
-  for (size_t k = 0; !rc && k < n; k++) {
-    double *r = h + k * CLI_STREAM_HIST_WIDTH;
-    r[0] = (double)k * c->dt;
-    r[1] = buf[k];
-    r[2] = buf[n + k];
-    r[3] = buf[2 * n + k];
-  }
-  free(buf);
-  if (rc) {
-    free(h);
-    return rc;
-  }
-  *out = h;
-  *len = n;
-  return VBI_SUCCESS;
-}
-
+/* A scenario's summary (and envelope); with --histories also the record
+ * it is made from, rows of t, the vehicle's acceleration, the deck's
+ * displacement and acceleration at the sensor (one response, not two). */
 static int job(const vbi_study *st, const vbi_analytic_params *p, size_t index, void *data) {
   chunk_t *c = data;
-  int rc = vbi_study_run(st, p, &c->res[index], NULL);
+  int rc;
+  if (c->s->histories) { /* the record the summary is made from, kept */
+    size_t n = vbi_study_get_samples(st);
+    double *buf = malloc(3 * n * sizeof *buf), *h = malloc(n * CLI_STREAM_HIST_WIDTH * sizeof *h);
+    rc = buf && h ? vbi_study_run_record(st, p, &c->res[index], NULL, buf, buf + n, buf + 2 * n) : VBI_ENOMEM;
+    const vbi_study_config *cf = vbi_study_get_config(st);
+    for (size_t k = 0; !rc && k < n; k++) {
+      double *r = h + k * CLI_STREAM_HIST_WIDTH;
+      r[0] = (double)k * cf->dt;
+      r[1] = buf[k];
+      r[2] = buf[n + k];
+      r[3] = buf[2 * n + k];
+    }
+    free(buf);
+    if (rc) free(h);
+    else c->hist[index] = h, c->nhist[index] = n;
+  } else
+    rc = vbi_study_run(st, p, &c->res[index], NULL);
   if (!rc && c->s->envelope) {
     double P = vbi_study_sensor(p, c->s->cfg);
     rc = vbi_study_envelope(p, &P, 1, ENVELOPE_AFTER, 0, &c->env[index]);
   }
-  if (!rc && c->s->histories) rc = record(st, p, &c->hist[index], &c->nhist[index]);
   return rc;
 }
 

@@ -56,23 +56,29 @@ static int record_of(const vbi_study *s, const vbi_analytic_params *p, size_t *n
   return *n == vbi_study_get_samples(s) ? VBI_SUCCESS : VBI_EINVAL;
 }
 
-int vbi_study_run(const vbi_study *s, const vbi_analytic_params *p, vbi_study_result *r,
-                  vbi_study_spectra *spectra) {
+int vbi_study_run_record(const vbi_study *s, const vbi_analytic_params *p, vbi_study_result *r,
+                         vbi_study_spectra *spectra, double *av, double *yb, double *ab) {
   if (spectra) memset(spectra, 0, sizeof *spectra);
   size_t n;
   int st = record_of(s, p, &n);
   if (st) return st;
   if (!r) return VBI_EINVAL;
   const vbi_study_config *c = vbi_study_get_config(s);
+  /* the caller's arrays where given, ours for the rest */
   double *buf = vbi__malloc(3 * n * sizeof *buf);
   if (!buf) return VBI_ENOMEM;
   double x = vbi_study_sensor(p, c) * p->bridge.L;
-  double *av = buf, *ab = buf + n, *yb = buf + 2 * n;
-  vbi_signal veh = {NULL, NULL, av}, br = {yb, NULL, ab};
+  double *a_v = av ? av : buf, *a_b = ab ? ab : buf + n, *y_b = yb ? yb : buf + 2 * n;
+  vbi_signal veh = {NULL, NULL, a_v}, br = {y_b, NULL, a_b};
   st = vbi_study_response(p, VBI_SOLVER_EXACT, NULL, c->dt, n, &veh, 1, &x, &br);
-  if (!st) st = analyse(s, p, x, av, ab, yb, r, spectra);
+  if (!st) st = analyse(s, p, x, a_v, a_b, y_b, r, spectra);
   vbi__free(buf);
   return st;
+}
+
+int vbi_study_run(const vbi_study *s, const vbi_analytic_params *p, vbi_study_result *r,
+                  vbi_study_spectra *spectra) {
+  return vbi_study_run_record(s, p, r, spectra, NULL, NULL, NULL);
 }
 
 static double rel_diff(const double *a, const double *b, size_t n) {

@@ -121,8 +121,23 @@ static void test_study_object(void) {
   th_close(amp, b.bridge[2].amplitude, 0.02, 0, "the returned bridge spectrum holds mode 3's peak");
   vbi_spectrum_free(&sp.bridge);
   vbi_spectrum_free(&sp.vehicle);
+  { /* the record a run hands out is the response it analysed */
+    double *rec = malloc(6 * n * sizeof *rec);
+    vbi_study_result rr;
+    double x = vbi_study_sensor(&p, &c) * p.bridge.L;
+    vbi_signal veh = {NULL, NULL, rec + 3 * n}, br = {rec + 4 * n, NULL, rec + 5 * n};
+    int ok = rec && vbi_study_run_record(s, &p, &rr, NULL, rec, rec + n, rec + 2 * n) == 0 &&
+             vbi_study_response(&p, VBI_SOLVER_EXACT, NULL, c.dt, n, &veh, 1, &x, &br) == 0 &&
+             !memcmp(rec, rec + 3 * n, 3 * n * sizeof *rec) && rr.max_av == b.max_av;
+    for (int k = 0; ok && k < 5; k++) ok = rr.vehicle[k].f_id == b.vehicle[k].f_id && rr.bridge[k].f_id == b.bridge[k].f_id;
+    th_check(ok, "vbi_study_run_record: vbi_study_run's result, and the record: av, yb, ab as vbi_study_response");
+    th_check(rec && vbi_study_run_record(s, &p, &rr, NULL, NULL, rec, NULL) == 0 && !memcmp(rec, rec + 4 * n, n * sizeof *rec),
+             "vbi_study_run_record: any array may be left out");
+    free(rec);
+  }
   p.v = 10;
   th_check(vbi_study_run(s, &p, &b, NULL) == VBI_EINVAL, "a record of another length is refused");
+  th_check(vbi_study_run_record(s, &p, &b, NULL, NULL, NULL, NULL) == VBI_EINVAL, "vbi_study_run_record too");
   vbi_study_free(s);
   /* a rectangular reading gets a rectangular plan: the amplitude of a
    * run under the paper's reading differs from the refined one's */
