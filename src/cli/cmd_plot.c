@@ -658,6 +658,23 @@ static int fe_check(const cli_command *c, void *va) {
   return CLI_OK;
 }
 
+/* The FE's options from the plot's --elements and --decoupled. */
+static vbi_fe_options fe_options_of(const fe_t *a) {
+  vbi_fe_options o;
+  vbi_fe_options_default(&o);
+  o.elements = a->elements;
+  o.coupled = !a->decoupled;
+  return o;
+}
+
+/* After a solve (status st, of what): the plot begun, or the error; the
+ * buffer b freed when there is no plot. */
+static int fe_plot_begin(const cli_command *c, const fe_t *a, int st, const char *what, double *b, cli_plot *pl) {
+  int rc = st ? cli_status(c->name, st, what) : cli_plot_begin(c, a->out, a->size, pl);
+  if (rc) free(b);
+  return rc;
+}
+
 /* Seed 004's Figs. 7-9: a car over the deck, FE only. */
 static int fe_car_run(const cli_command *c, fe_t *a) {
   size_t n = a->n, ns = a->spans.n ? a->spans.n : 1;
@@ -670,23 +687,17 @@ static int fe_car_run(const cli_command *c, fe_t *a) {
   for (size_t i = 0; i < ns; i++) br[i] = (vbi_signal){b + i * n, NULL, NULL};
   dofs[0] = (vbi_signal){b + ns * n, NULL, b + (ns + 1) * n};
   dofs[1] = (vbi_signal){b + (ns + 2) * n, NULL, b + (ns + 3) * n};
-  vbi_fe_options o;
-  vbi_fe_options_default(&o);
-  o.elements = a->elements;
+  vbi_fe_options o = fe_options_of(a);
   o.spans = a->spans.n ? a->spans.v : NULL;
   o.nspans = a->spans.n;
-  o.coupled = !a->decoupled;
   o.vehicles = &a->veh;
   o.offsets = &off;
   o.nvehicles = 1;
   o.dofs = dofs;
   int st = vbi_fe_solve(&a->m.p, &o, a->dt, n, NULL, ns, x, br, NULL, NULL);
   cli_plot pl;
-  int rc = st ? cli_status(c->name, st, "the finite-element solution") : cli_plot_begin(c, a->out, a->size, &pl);
-  if (rc) {
-    free(b);
-    return rc;
-  }
+  int rc = fe_plot_begin(c, a, st, "the finite-element solution", b, &pl);
+  if (rc) return rc;
   FILE *g = pl.gp;
   fputs("$d << EOD\n", g);
   for (size_t k = 0; k < n; k++) {
@@ -758,18 +769,12 @@ static int fe_run(const cli_command *c, void *va) {
   if (!b) return cli_fail(c->name, "out of memory");
   vbi_signal ev = {b, NULL, b + n}, eb = {b + 2 * n, NULL, b + 3 * n}, fv = {b + 4 * n, NULL, b + 5 * n},
              fb = {b + 6 * n, NULL, b + 7 * n};
-  vbi_fe_options o;
-  vbi_fe_options_default(&o);
-  o.elements = a->elements;
-  o.coupled = !a->decoupled;
+  vbi_fe_options o = fe_options_of(a);
   int st = vbi_study_response(&a->m.p, VBI_SOLVER_EXACT, NULL, a->dt, n, &ev, 1, &x, &eb);
   if (!st) st = vbi_fe_solve(&a->m.p, &o, a->dt, n, &fv, 1, &x, &fb, NULL, NULL);
   cli_plot pl;
-  int rc = st ? cli_status(c->name, st, "the responses") : cli_plot_begin(c, a->out, a->size, &pl);
-  if (rc) {
-    free(b);
-    return rc;
-  }
+  int rc = fe_plot_begin(c, a, st, "the responses", b, &pl);
+  if (rc) return rc;
   FILE *g = pl.gp;
   fputs("$d << EOD\n", g);
   for (size_t k = 0; k < n; k++)

@@ -35,7 +35,7 @@ void cli_envelope_init(cli_envelope *a) {
   a->at_default[0] = 0.5;
   a->at = (cli_list){a->at_default, 1, 0};
   a->cap = 100;
-  a->after = 1.0;
+  a->after = CLI_ENVELOPE_AFTER;
 }
 
 static int parse_speeds(const cli_command *c, cli_envelope *a, double scale) {

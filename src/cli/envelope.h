@@ -9,6 +9,10 @@
 #include "model.h"
 #include "vbi/study.h"
 
+/* s of free vibration after the last exit: --after's default, and the
+ * record of vbi sweep --envelope */
+#define CLI_ENVELOPE_AFTER 1.0
+
 typedef struct {
   cli_model m;
   const char *speeds, *unit;

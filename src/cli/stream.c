@@ -10,10 +10,10 @@
 #endif
 
 #include "cmd.h"
+#include "envelope.h"
 #include "progress.h"
 
 #define PER_THREAD 64 /* scenarios per thread in a chunk: the batch's tail idles < 2 % */
-#define ENVELOPE_AFTER 1.0
 
 static const char *const summary_cols[] = {"max_av_m_s2", "max_av_pct_g", "max_yb_m", "bridge_max_err_pct",
                                            "vehicle_max_err_pct", "psd_drop_pct", "decoupling_av_over_g"};
@@ -81,7 +81,7 @@ static int job(const vbi_study *st, const vbi_analytic_params *p, size_t index, 
     rc = vbi_study_run(st, p, &c->res[index], NULL);
   if (!rc && c->s->envelope) {
     double P = vbi_study_sensor(p, c->s->cfg);
-    rc = vbi_study_envelope(p, &P, 1, ENVELOPE_AFTER, 0, &c->env[index]);
+    rc = vbi_study_envelope(p, &P, 1, CLI_ENVELOPE_AFTER, 0, &c->env[index]);
   }
   return rc;
 }
