@@ -1,7 +1,7 @@
 /* The grid's block kernel and the powers it reads: a template that
  * series.c includes once per instruction set.  BLK(name) names this
  * build's functions, BLK_W is its vector width in doubles and BLK_ATTR its
- * target attribute; the scalar helpers (axpy3, set3, ..) are inlined into
+ * target attribute; the scalar helpers (axpy3, set3, spread, ..) are inlined into
  * it and vectorised for its target. */
 
 /* m^k, m = e^{s dt}, k < B: the first POWER_LANES one after another, then
@@ -22,20 +22,6 @@ BLK_ATTR static void BLK(fill_powers)(double complex s, double dt, size_t B, dou
     double a = pr[k - POWER_LANES], b = pi[k - POWER_LANES];
     pr[k] = a * Mr - b * Mi;
     pi[k] = a * Mi + b * Mr;
-  }
-}
-
-static inline __attribute__((always_inline)) BLK_ATTR void BLK(spread)(const vbi__grid_out *outs, size_t nouts,
-                                                                      size_t at, const double *zy, const double *zv,
-                                                                      const double *za, size_t n) {
-  for (size_t o = 0; o < nouts; o++) {
-    const vbi__grid_out *g = &outs[o];
-    if (g->y && g->v && g->a) spread3(g->y + at, g->v + at, g->a + at, g->weight, zy, zv, za, n);
-    else {
-      if (g->y) spread1(g->y + at, g->weight, zy, n);
-      if (g->v) spread1(g->v + at, g->weight, zv, n);
-      if (g->a) spread1(g->a + at, g->weight, za, n);
-    }
   }
 }
 
@@ -102,7 +88,7 @@ static inline __attribute__((always_inline)) BLK_ATTR void BLK(tail)(const live_
     } else if (t->pi) axpy3(zy, zv, za, t->A, t->pr + k0, t->pi + k0, n);
     else axpy3r(zy, zv, za, t->A, t->pr + k0, n);
   }
-  BLK(spread)(outs, nouts, at, zy, zv, za, n);
+  spread(outs, nouts, at, zy, zv, za, n);
 }
 
 /* One block of nb samples from kb: one term (free vibration) straight

@@ -124,8 +124,8 @@ static size_t index_of(const double *tb, size_t nb, double t, double tol) {
  * *done = 0 (nothing written) when an exponent is within
  * VBI__CLUSTER_THETA / len of a pole. */
 static int lean_piece(double complex r1, const piece *pc, int np, const double complex *G, const bpiece *b,
-                      double len, double t0, double complex eosc, double ed, double complex epole, double *y,
-                      double *yd, int mode, vbi__series *ser, int *done) {
+                      double len, double t0, double complex eosc, double ed, double *y, double *yd, int mode,
+                      vbi__series *ser, int *done) {
   double complex r2 = conj(r1);
   double th2 = VBI__LEAN_THETA * VBI__LEAN_THETA / (len * len);
   *done = 0;
@@ -156,7 +156,7 @@ static int lean_piece(double complex r1, const piece *pc, int np, const double c
     if (Pp != 0 && (status = vbi__series_push(ser, &xp))) return status;
   }
   double hy = *y - p0, hyd = *yd - p0d;
-  double complex A2 = free_coef(r1, hy, hyd), e1 = A2 * epole;
+  double complex A2 = free_coef(r1, hy, hyd), e1 = A2 * cexp(r1 * len);
   if (A2 != 0) {
     vbi__xterm x = {A2, r1, t0, mode, TPOLE};
     if ((status = vbi__series_push(ser, &x))) return status;
@@ -192,30 +192,21 @@ int vbi__build_bridge(vbi_analytic *S, int n, const size_t *ent, const size_t *e
    * they would underflow. */
   size_t range[2] = {0, 0}, *lo = &range[0], *hi = &range[1];
   /* e^{i a v tb[i]} at every breakpoint from the axles' phasors: each is
-   * an entry t_j or an exit t_j + T, e^{i a v (t_j + T)} = conj(ph_j)
-   * e^{i beta} (a sincos per breakpoint was a tenth of a train's build) */
+   * an entry t_j or an exit t_j + T (every merged breakpoint is the first
+   * time of its group, which index_of maps to it), and e^{i a v (t_j + T)}
+   * = conj(ph_j) e^{i beta}: a sincos per breakpoint was a tenth of a
+   * train's build */
   double complex *rb = ph + S->J, eb = cexp(I * av * T);
-  for (size_t i = 0; i < S->nb; i++) rb[i] = NAN;
   for (size_t j = 0; j < S->J; j++) {
     rb[ent[j]] = conj(ph[j]);
     rb[ext[j]] = conj(ph[j]) * eb;
   }
-  for (size_t i = 0; i < S->nb; i++)
-    if (isnan(creal(rb[i]))) rb[i] = cexp(I * av * S->tb[i]); /* cannot happen: every breakpoint is one */
-  /* what depends on an interval's length alone, for the last length seen
-   * (evenly spaced axles repeat lengths) */
-  double last_len = NAN, ed = 0.0;
-  double complex epole = 1.0;
   double ed_prev = 1.0;
   for (size_t i = 0; i + 1 < S->nb; i++) {
     double t0 = S->tb[i], t1 = S->tb[i + 1], len = t1 - t0;
     bpiece *b = &bp[i];
     double complex rot0 = rb[i], eosc = rb[i + 1] * conj(rot0); /* e^{i a v len} */
-    if (len != last_len) {
-      last_len = len;
-      ed = np == 4 ? exp(-av * len) : 0.0;
-      epole = cexp(r1 * len);
-    }
+    double ed = np == 4 ? exp(-av * len) : 0.0;
     size_t hi0 = *hi;
     while (*hi < S->J && ent[*hi] <= i) ++*hi;
     while (*lo < *hi && ext[*lo] <= i) ++*lo;
@@ -253,7 +244,7 @@ int vbi__build_bridge(vbi_analytic *S, int n, const size_t *ent, const size_t *e
     b->A2 = free_coef(r1, y, yd);
     if (!track) continue; /* the dampers' system solves it (tmd.c) */
     int done = 0;
-    if ((status = lean_piece(r1, pc, np, G, b, len, t0, eosc, ed, epole, &y, &yd, n, &tr->ser[i + 1], &done)))
+    if ((status = lean_piece(r1, pc, np, G, b, len, t0, eosc, ed, &y, &yd, n, &tr->ser[i + 1], &done)))
       return status;
     if (done) continue;
     vbi__dd f[4];

@@ -347,6 +347,21 @@ static inline __attribute__((always_inline)) void spread1(double *restrict y, do
   for (size_t k = 0; k < n; k++) y[k] += w * z[k];
 }
 
+/* w z, w z', w z'' added to every output */
+static inline __attribute__((always_inline)) void spread(const vbi__grid_out *outs, size_t nouts, size_t at,
+                                                         const double *zy, const double *zv, const double *za,
+                                                         size_t n) {
+  for (size_t o = 0; o < nouts; o++) {
+    const vbi__grid_out *g = &outs[o];
+    if (g->y && g->v && g->a) spread3(g->y + at, g->v + at, g->a + at, g->weight, zy, zv, za, n);
+    else {
+      if (g->y) spread1(g->y + at, g->weight, zy, n);
+      if (g->v) spread1(g->v + at, g->weight, zv, n);
+      if (g->a) spread1(g->a + at, g->weight, za, n);
+    }
+  }
+}
+
 /* A term live in one block: its powers (pi NULL for a real exponent) and
  * the coefficients of z, z', z'' (re, im), the block anchor folded in. */
 typedef struct {
@@ -380,20 +395,23 @@ typedef struct {
 
 typedef void (*block_fn)(const live_term *, size_t, size_t, size_t, const vbi__grid_out *, size_t);
 
-/* the machine's builds (the CPU's features, read by the compiler's runtime) */
-static block_fn block_kernel(void) {
+/* whether the machine runs the AVX2 + FMA build (the CPU's features, read
+ * by the compiler's runtime) */
+static int have_v3(void) {
 #if VBI__V3
-  if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) return fused_block_v3;
+  return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+#else
+  return 0;
 #endif
-  return fused_block_base;
 }
 
-static powers_fn powers_kernel(void) {
-#if VBI__V3
-  if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) return fill_powers_v3;
+#if !VBI__V3 /* the dispatch below names both builds */
+#define fused_block_v3 fused_block_base
+#define fill_powers_v3 fill_powers_base
 #endif
-  return fill_powers_base;
-}
+
+static block_fn block_kernel(void) { return have_v3() ? fused_block_v3 : fused_block_base; }
+static powers_fn powers_kernel(void) { return have_v3() ? fill_powers_v3 : fill_powers_base; }
 
 int vbi__series_grid_pw(const vbi__series *ser, double dt, size_t k0, size_t k1, const vbi__grid_out *outs,
                         size_t nouts, const vbi__powers *pw) {

@@ -56,6 +56,14 @@ static int record_of(const vbi_study *s, const vbi_analytic_params *p, size_t *n
   return *n == vbi_study_get_samples(s) ? VBI_SUCCESS : VBI_EINVAL;
 }
 
+/* a caller's array, or the next n of spare */
+static double *given_or(double *given, double **spare, size_t n) {
+  if (given) return given;
+  double *p = *spare;
+  *spare += n;
+  return p;
+}
+
 int vbi_study_run_record(const vbi_study *s, const vbi_analytic_params *p, vbi_study_result *r,
                          vbi_study_spectra *spectra, double *av, double *yb, double *ab) {
   if (spectra) memset(spectra, 0, sizeof *spectra);
@@ -65,10 +73,11 @@ int vbi_study_run_record(const vbi_study *s, const vbi_analytic_params *p, vbi_s
   if (!r) return VBI_EINVAL;
   const vbi_study_config *c = vbi_study_get_config(s);
   /* the caller's arrays where given, ours for the rest */
-  double *buf = vbi__malloc(3 * n * sizeof *buf);
-  if (!buf) return VBI_ENOMEM;
+  size_t own = (size_t)!av + !yb + !ab;
+  double *buf = own ? vbi__malloc(own * n * sizeof *buf) : NULL;
+  if (own && !buf) return VBI_ENOMEM;
   double x = vbi_study_sensor(p, c) * p->bridge.L;
-  double *a_v = av ? av : buf, *a_b = ab ? ab : buf + n, *y_b = yb ? yb : buf + 2 * n;
+  double *spare = buf, *a_v = given_or(av, &spare, n), *a_b = given_or(ab, &spare, n), *y_b = given_or(yb, &spare, n);
   vbi_signal veh = {NULL, NULL, a_v}, br = {y_b, NULL, a_b};
   st = vbi_study_response(p, VBI_SOLVER_EXACT, NULL, c->dt, n, &veh, 1, &x, &br);
   if (!st) st = analyse(s, p, x, a_v, a_b, y_b, r, spectra);
