@@ -52,7 +52,7 @@ endif
 PKG_LIBS   = $(shell pkg-config --libs $(PKGS))
 # FILE_CFLAGS: a file's own (below), kept when CFLAGS is given on the command line
 ALL_CFLAGS = $(CFLAGS_BASE) -fopenmp $(PKG_CFLAGS) $(FILE_CFLAGS) $(CFLAGS)
-ALL_LIBS   = $(PKG_LIBS) -ldouble-conversion -lstdc++ -lm -fopenmp $(LDSAN)
+ALL_LIBS   = $(PKG_LIBS) -lstdc++ -lm -fopenmp $(LDSAN)
 ALL_CXXFLAGS = $(filter-out -std=c11,$(CFLAGS_BASE)) -std=c++17 -fno-exceptions -fno-rtti $(CXXFLAGS)
 
 # Library modules, lowest layer first (docs/architecture.md).
@@ -65,7 +65,7 @@ TEST_MOD := $(foreach m,$(MODULES),$(if $(wildcard src/$(m)/test.c),$(m)))
 TEST_SUB_NAME = $(patsubst test_%,%,$(basename $(notdir $(1))))
 TEST_EXTRA := $(filter-out tests/harness.c,$(wildcard tests/*.c))
 
-# C++ only where a C++ library is the component: the double-conversion shim.
+# C++ only where a C++ library is the component: the std::to_chars shim.
 LIB_CXX  := $(foreach m,$(MODULES),$(wildcard src/$(m)/*.cc))
 LIB_OBJ  := $(LIB_SRC:%.c=$(BUILD)/obj/%.o) $(LIB_CXX:%.cc=$(BUILD)/obj/%.o)
 PIC_OBJ  := $(LIB_SRC:%.c=$(BUILD)/pic/%.o) $(LIB_CXX:%.cc=$(BUILD)/pic/%.o)
@@ -149,7 +149,7 @@ $(BUILD)/mpi.flag: .FORCE
 # 12 shared libraries' symbols took 3 ms of every run, a quarter of the
 # baseline response (bench/startup.sh).  -w: the one warning is HDF5's
 # plugin dlopen, which cli_h5_open turns off.
-STATIC_AR  := libgsl.a libgslcblas.a libfftw3.a libdouble-conversion.a libsz.a libaec.a libz.a libstdc++.a \
+STATIC_AR  := libgsl.a libgslcblas.a libfftw3.a libsz.a libaec.a libz.a libstdc++.a \
               libgomp.a libc.a libm.a
 STATIC_OK  := $(if $(HDF5_A),$(if $(filter-out /%,$(foreach a,$(STATIC_AR),$(shell $(CC) -print-file-name=$(a)))),,1))
 ifeq ($(STATIC_OK):$(filter 1,$(MPI)):$(filter 1,$(SAN)),1::)
@@ -235,7 +235,7 @@ $(FUZZ_DIR)/obj/%.o: %.cc
 	clang++ $(filter-out -std=c11,$(FUZZ_CFLAGS)) -std=c++17 -fno-exceptions -fsanitize=fuzzer-no-link -MMD -MP -c $< -o $@
 
 $(FUZZ_DIR)/%: tests/fuzz/%.c $(FUZZ_LIB_OBJ)
-	clang $(FUZZ_CFLAGS) -fsanitize=fuzzer -o $@ $^ $(PKG_LIBS) $(CLI_LIBS) -ldouble-conversion -lstdc++ -lm
+	clang $(FUZZ_CFLAGS) -fsanitize=fuzzer -o $@ $^ $(PKG_LIBS) $(CLI_LIBS) -lstdc++ -lm
 
 fuzz: deps
 	@$(MAKE) --no-print-directory $(FUZZ_TARGETS)

@@ -129,8 +129,8 @@ int vbi_parse_double(const char *s, double *out);
 int vbi_parse_int(const char *s, int *out);
 /* The shortest decimal that reads back as x, bit for bit ("0.45", "1e-5",
  * "-0", "5e-324", "1.7976931348623157e+308"; "inf", "-inf", "nan"), by
- * Google's double-conversion: plain from 1e-4 up to 1e17, else with an
- * exponent, as %g would.  size >= 32; VBI_EINVAL for a smaller buffer. */
+ * the C++ standard library's std::to_chars: plain from 1e-4 up to 1e17,
+ * else with an exponent, as %g would.  size >= 32; VBI_EINVAL for a smaller buffer. */
 int vbi_format_shortest(double x, char *buf, size_t size);
 
 /* ---- sampling ----

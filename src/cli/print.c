@@ -1,6 +1,6 @@
 /* printf for the CLI's outputs (see cmd.h): the C library's, except that
  * %.17g prints the shortest decimal that reads back as the same double
- * (vbi_format_shortest: libdouble-conversion), so "0.1" and not
+ * (vbi_format_shortest: std::to_chars), so "0.1" and not
  * "0.10000000000000001"; the formats keep their compile-time checks. */
 #include <stdarg.h>
 #include <stdint.h>

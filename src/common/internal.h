@@ -61,7 +61,7 @@ int vbi__cmp_double(const void *a, const void *b);
 
 /* The shortest decimal that reads back as x, bit for bit (-0 included),
  * into buf (size >= VBI__SHORTEST_MAX): 0, or -1 (src/common/shortest.cc,
- * through libdouble-conversion). */
+ * through the C++ library's std::to_chars). */
 #define VBI__SHORTEST_MAX 32
 #ifdef __cplusplus
 extern "C" {

@@ -114,9 +114,36 @@ static int digits_of(const char *s) {
   return n > a ? n - a : 1;
 }
 
-/* vbi_format_shortest (libdouble-conversion) against glibc's printf and
- * strtod: every form reads back to the same bits, and no form with one
- * digit fewer (%.*e, correctly rounded by glibc) does. */
+/* The layout a shortest form b of x must have, from glibc's correctly
+ * rounded %.*e of its digit count: the same digits, plain from 1e-4 up to
+ * 1e17 and with an unpadded signed exponent outside that. */
+static int layout_ok(double x, const char *b, int n) {
+  char e[48], want[48];
+  snprintf(e, sizeof e, "%.*e", n - 1, x);
+  const char *ep = strchr(e, 'e');
+  int E = atoi(ep + 1), neg = e[0] == '-';
+  char d[24];
+  int nd = 0;
+  for (const char *p = e; p < ep; p++)
+    if (*p >= '0' && *p <= '9') d[nd++] = *p;
+  while (nd > 1 && d[nd - 1] == '0') nd--; /* x = 0 has one digit */
+  d[nd] = '\0';
+  if (E < -4 || E >= 17)
+    snprintf(want, sizeof want, "%s%c%s%s%se%c%d", neg ? "-" : "", d[0], nd > 1 ? "." : "", d + 1, "", E < 0 ? '-' : '+',
+             E < 0 ? -E : E);
+  else if (E < 0)
+    snprintf(want, sizeof want, "%s0.%.*s%s", neg ? "-" : "", -E - 1, "0000", d);
+  else if (E + 1 >= nd)
+    snprintf(want, sizeof want, "%s%s%.*s", neg ? "-" : "", d, E + 1 - nd, "0000000000000000");
+  else
+    snprintf(want, sizeof want, "%s%.*s.%s", neg ? "-" : "", E + 1, d, d + E + 1);
+  return !strcmp(b, want);
+}
+
+/* vbi_format_shortest (std::to_chars) against glibc's printf and
+ * strtod: every form reads back to the same bits, no form with one digit
+ * fewer (%.*e, correctly rounded by glibc) does, and the digits are
+ * glibc's, laid out as %g lays them out. */
 static void shortest_case(double x, int *bad_back, int *bad_short, int *bad_len) {
   char b[48], f[48];
   if (vbi_format_shortest(x, b, sizeof b)) {
@@ -138,7 +165,10 @@ static void shortest_case(double x, int *bad_back, int *bad_short, int *bad_len)
     }
   }
   snprintf(f, sizeof f, "%.17g", x);
-  if (strlen(b) > strlen(f)) (*bad_len)++;
+  if (strlen(b) > strlen(f) || !layout_ok(x, b, n)) {
+    if (!*bad_len) printf("      %.17g printed %s: longer than %%.17g, or not laid out as %%g\n", x, b);
+    (*bad_len)++;
+  }
 }
 
 static void test_shortest(void) {
@@ -163,7 +193,7 @@ static void test_shortest(void) {
   }
   th_check(bb == 0, "shortest: every form reads back to the same bits, -0 and subnormals too (%d did not)", bb);
   th_check(bs == 0, "shortest: no form one digit shorter reads back (%d did)", bs);
-  th_check(bl == 0, "shortest: never longer than %%.17g (%d were)", bl);
+  th_check(bl == 0, "shortest: glibc's digits laid out as %%g, never longer than %%.17g (%d were not)", bl);
   char b[48];
   th_check(!vbi_format_shortest(-0.0, b, sizeof b) && !strcmp(b, "-0") && !vbi_format_shortest(0.1, b, sizeof b) &&
                !strcmp(b, "0.1") && !vbi_format_shortest(1e-5, b, sizeof b) && !strcmp(b, "1e-5") &&
