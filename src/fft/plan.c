@@ -3,6 +3,7 @@
 #include <float.h>
 #include <math.h>
 #include <stdlib.h>
+#include <stdint.h>
 #include <string.h>
 
 #include <fftw3.h>
@@ -127,21 +128,25 @@ static void trend(const double *x, size_t n, vbi_detrend d, double *a, double *b
 }
 
 /* amp = ka |X|, psd = kp |X|^2 over bins [m0, m1): whether all are
- * finite.  The loop has its constants taken once and no branch, so it
- * vectorises (a division, a sqrt and two isfinite a bin were a sixth of a
- * sweep's scenario); then the check: a value >= 0 is finite iff it is
- * <= DBL_MAX (NaN compares false). */
+ * finite.  One branch-free loop that vectorises (a division, a sqrt and
+ * two isfinite a bin were a sixth of a sweep's scenario).  The check is on
+ * the bits: both values are >= +0 or NaN, and such a double is finite iff
+ * neither its sign bit nor the carry of its exponent field plus one is
+ * set (compares kept the SSE2 build's loop scalar). */
 static int spectrum_bins(const fftw_complex *o, size_t m0, size_t m1, double ka, double kp, double *restrict amp,
                          double *restrict psd) {
   const double *d = (const double *)o; /* re, im pairs (FFTW's layout): as complex, GCC would not vectorise */
+  uint64_t bad = 0;
   for (size_t m = m0; m < m1; m++) {
-    double re = d[2 * m], im = d[2 * m + 1], mag2 = re * re + im * im;
-    amp[m] = ka * sqrt(mag2);
-    psd[m] = kp * mag2;
+    double re = d[2 * m], im = d[2 * m + 1], mag2 = re * re + im * im, a = ka * sqrt(mag2), q = kp * mag2;
+    amp[m] = a;
+    psd[m] = q;
+    uint64_t ba, bq;
+    memcpy(&ba, &a, sizeof ba);
+    memcpy(&bq, &q, sizeof bq);
+    bad |= ba | (ba + 0x0010000000000000u) | bq | (bq + 0x0010000000000000u);
   }
-  int bad = 0; /* a second pass: in the first, this kept the SSE2 build from vectorising */
-  for (size_t m = m0; m < m1; m++) bad |= !(amp[m] <= DBL_MAX) | !(psd[m] <= DBL_MAX);
-  return !bad;
+  return !(bad >> 63);
 }
 
 int vbi_fft_spectrum(const vbi_fft_plan *p, const double *x, double dt, vbi_spectrum *s) {
