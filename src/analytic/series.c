@@ -95,6 +95,51 @@ static int cmp_xterm(const void *pa, const void *pb) {
   return 0;
 }
 
+/* A stable sort of the terms in cmp_xterm's order: indices merge-sorted
+ * with the comparison inlined, then the terms moved once.  Any stable sort
+ * gives the one order (and so the same sums after it); glibc's qsort, a
+ * merge sort through a function pointer, was a thirteenth of a sweep's
+ * scenario. */
+static int sort_xterms(vbi__xterm *x, size_t n) {
+  enum { STACK = 256, RUN = 8 };
+  size_t si[2 * STACK];
+  vbi__xterm st[STACK];
+  size_t *a = si;
+  vbi__xterm *t = st;
+  void *heap = NULL;
+  if (n > STACK) {
+    size_t bytes = vbi__mul(n, sizeof *t + 2 * sizeof *a);
+    if (!bytes || !(heap = vbi__malloc(bytes))) return VBI_ENOMEM;
+    t = heap;
+    a = (size_t *)(t + n);
+  }
+  size_t *b = a + n;
+  for (size_t i = 0; i < n; i++) a[i] = i;
+  for (size_t lo = 0; lo < n; lo += RUN) { /* runs by insertion */
+    size_t hi = lo + RUN < n ? lo + RUN : n;
+    for (size_t i = lo + 1; i < hi; i++) {
+      size_t v = a[i], j = i;
+      for (; j > lo && cmp_xterm(&x[a[j - 1]], &x[v]) > 0; j--) a[j] = a[j - 1];
+      a[j] = v;
+    }
+  }
+  for (size_t w = RUN; w < n; w *= 2) { /* merged pairwise, the left first on ties */
+    for (size_t lo = 0; lo < n; lo += 2 * w) {
+      size_t mid = lo + w < n ? lo + w : n, hi = lo + 2 * w < n ? lo + 2 * w : n, i = lo, j = mid, k = lo;
+      while (i < mid && j < hi) b[k++] = cmp_xterm(&x[a[j]], &x[a[i]]) < 0 ? a[j++] : a[i++];
+      while (i < mid) b[k++] = a[i++];
+      while (j < hi) b[k++] = a[j++];
+    }
+    size_t *swap = a;
+    a = b;
+    b = swap;
+  }
+  for (size_t i = 0; i < n; i++) t[i] = x[a[i]];
+  memcpy(x, t, n * sizeof *x);
+  vbi__free(heap);
+  return VBI_SUCCESS;
+}
+
 int vbi__series_merge(vbi__series *s) {
   for (size_t i = 0; i < s->nx; i++) {
     vbi__xterm *x = &s->x[i];
@@ -104,19 +149,8 @@ int vbi__series_merge(vbi__series *s) {
       x->tag.ni = (signed char)-x->tag.ni;
     }
   }
-  if (s->nx > 32) {
-    qsort(s->x, s->nx, sizeof *s->x, cmp_xterm);
-  } else { /* a piece's few terms: insertion sort (stable, as glibc's merge sort) */
-    for (size_t i = 1; i < s->nx; i++) {
-      vbi__xterm t = s->x[i];
-      size_t j = i;
-      while (j > 0 && cmp_xterm(&s->x[j - 1], &t) > 0) {
-        s->x[j] = s->x[j - 1];
-        j--;
-      }
-      s->x[j] = t;
-    }
-  }
+  int status = sort_xterms(s->x, s->nx);
+  if (status) return status;
   size_t w = 0;
   for (size_t i = 0; i < s->nx;) {
     vbi__xterm acc = s->x[i];

@@ -402,10 +402,12 @@ static void test_grid_paths(void) {
 }
 
 /* Frequency content: every category of the paper appears, each at the
- * frequency its physics gives (from src/roots, not from the series). */
-static void test_terms(void) {
+ * frequency its physics gives (from src/roots, not from the series).  At
+ * 40 modes the merge sorts over 256 terms (its heap path). */
+static void test_terms(int modes) {
   vbi_analytic_params p;
   vbi_analytic_params_default(&p);
+  p.modes = modes;
   vbi_analytic *s;
   vbi_analytic_build(&p, &s);
   size_t n = 0;
@@ -438,13 +440,13 @@ static void test_terms(void) {
     if (!(fabs(f - expect) <= 1e-9 * (1 + expect))) bad++;
     if (!(t[i].amp_y >= 0) || !isfinite(t[i].amp_a)) bad++;
   }
-  th_check(bad == 0, "every term at the frequency of its category (%d bad of %zu)", bad, n);
+  th_check(bad == 0, "%d modes: every term at the frequency of its category (%d bad of %zu)", modes, bad, n);
   for (int c = 0; c < 7; c++)
-    th_check(seen[c] > 0, "category %s present", vbi_term_category_name((vbi_term_category)c));
-  th_check(seen[VBI_TERM_VEHICLE] == 1, "one vehicle term");
-  th_check(seen[VBI_TERM_BRIDGE] == 2 * p.modes, "two bridge terms (growth -xi w +- a v) per mode");
+    th_check(seen[c] > 0, "%d modes: category %s present", modes, vbi_term_category_name((vbi_term_category)c));
+  th_check(seen[VBI_TERM_VEHICLE] == 1, "%d modes: one vehicle term", modes);
+  th_check(seen[VBI_TERM_BRIDGE] == 2 * p.modes, "%d modes: two bridge terms (growth -xi w +- a v) per mode", modes);
   th_check(seen[VBI_TERM_BRIDGE_PLUS] == p.modes && seen[VBI_TERM_BRIDGE_MINUS] == p.modes,
-           "one bridge+-driving pair per mode");
+           "%d modes: one bridge+-driving pair per mode", modes);
   free(t);
   vbi_analytic_free(s);
 }
@@ -530,7 +532,8 @@ static void test_params(void) {
 int main(void) {
   gsl_set_error_handler_off();
   test_params();
-  test_terms();
+  test_terms(10);
+  test_terms(40);
   test_grid_paths();
   test_moving_force_ss();
   test_static_limit();
