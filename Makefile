@@ -251,6 +251,7 @@ bench: deps
 	@for b in $(BENCH_BIN); do $$b || exit 1; done
 	@bench/startup.sh $(BUILD)
 	@$${VBI_PYTHON:-/usr/bin/python3} bench/response_numpy.py $(BUILD)
+	@$${VBI_PYTHON:-/usr/bin/python3} bench/reference.py $(BUILD)
 	@bench/scale.sh $(BUILD)
 
 # make install PREFIX=/usr/local [DESTDIR=...]: the library, headers, CLI,
