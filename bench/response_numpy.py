@@ -249,10 +249,11 @@ def main():
             # what the target leaves vbi: a one-sample run is the process, the build and the exit
             one = [a if a != out_v else os.devnull for a in args] + ["--dt", "10"]
             t1 = median_time(lambda: subprocess.run(one, check=True), 41)
-            print("    the target asks vbi's whole run in %.2f ms; a one-sample run (start-up, build, exit) takes %.2f,"
-                  "\n    leaving %.2f ms for the grid and %d numbers: %.0f ns a number, where the shortest decimal"
-                  "\n    alone takes %s ns (bench-format)"
-                  % (tn / target * 1e3, t1 * 1e3, (tn / target - t1) * 1e3, data.size,
+            t_true = median_time(lambda: subprocess.run(["true"], check=True), 41)
+            print("    the target asks vbi's whole run in %.2f ms; a one-sample run (start-up, build, exit) takes %.2f"
+                  "\n    (a process that does nothing, true, %.2f), leaving %.2f ms for the grid and %d numbers: %.0f ns"
+                  "\n    a number, where the shortest decimal alone takes %s ns (bench-format)"
+                  % (tn / target * 1e3, t1 * 1e3, t_true * 1e3, (tn / target - t1) * 1e3, data.size,
                      max(tn / target - t1, 0) / data.size * 1e9, fmt_ns))
     return bad
 
