@@ -106,6 +106,9 @@ $(BUILD)/pic/src/analytic/series.o: FILE_CFLAGS := -O3 -ffp-contract=fast
 # errno, which a sqrt of |X|^2 >= 0 never sets).
 $(BUILD)/obj/src/fft/plan.o: FILE_CFLAGS := -O3 -fno-math-errno
 $(BUILD)/pic/src/fft/plan.o: FILE_CFLAGS := -O3 -fno-math-errno
+# The grid's finiteness check over every output sample vectorises at -O3.
+$(BUILD)/obj/src/analytic/eval.o: FILE_CFLAGS := -O3
+$(BUILD)/pic/src/analytic/eval.o: FILE_CFLAGS := -O3
 
 $(BUILD)/libvbi.a: $(LIB_OBJ)
 	@mkdir -p $(dir $@)

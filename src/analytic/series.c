@@ -9,6 +9,7 @@
  * below e^-600 of their peak drop out before they underflow.
  */
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -263,7 +264,7 @@ static powers_fn powers_kernel(void);
 
 void vbi__powers_free(vbi__powers *pw) {
   if (!pw) return;
-  vbi__free(pw->s);
+  vbi__free(pw->s); /* and the steps */
   vbi__free(pw->pr);
   vbi__free(pw->pi);
   vbi__free(pw);
@@ -274,7 +275,10 @@ int vbi__powers_make(const vbi__series *ser, size_t nser, double dt, size_t max_
   *out = NULL;
   vbi__powers *pw = vbi__calloc(1, sizeof *pw);
   if (!pw) return VBI_ENOMEM;
-  pw->s = vbi__malloc(max_exponents * sizeof *pw->s);
+  /* the exponents, then their steps (a field or an allocation more moved
+   * glibc's heap so that it trimmed and re-faulted it after every 50-axle
+   * run: 25 page faults a run, 15 % of its time) */
+  pw->s = vbi__malloc(vbi__mul(2 * sizeof *pw->s, max_exponents));
   if (!pw->s) {
     vbi__powers_free(pw);
     return VBI_ENOMEM;
@@ -302,7 +306,11 @@ int vbi__powers_make(const vbi__series *ser, size_t nser, double dt, size_t max_
     return VBI_ENOMEM;
   }
   powers_fn fill = powers_kernel();
-  for (size_t q = 0; q < pw->n; q++) fill(pw->s[q], dt, pw->B, pw->pr + q * pw->B, pw->pi + q * pw->B);
+  for (size_t q = 0; q < pw->n; q++) {
+    fill(pw->s[q], dt, pw->B, pw->pr + q * pw->B, pw->pi + q * pw->B);
+    double complex sB = pw->s[q] * ((double)pw->B * dt);
+    pw->s[pw->n + q] = cimag(sB) == 0 ? exp(creal(sB)) : cexp(sB);
+  }
   *out = pw;
   return VBI_SUCCESS;
 }
@@ -403,6 +411,13 @@ typedef struct {
   double A[6];
 } live_term;
 
+/* A term's anchor a at the block before block next. */
+typedef struct {
+  double complex a;
+  size_t next;
+} anchor;
+#define REANCHOR 16
+
 /* The block kernel and the powers, once per instruction set (block.inc). */
 #define CHUNK 8
 #define BLK_CAT2(x, s) x##_##s
@@ -459,16 +474,23 @@ int vbi__series_grid_pw(const vbi__series *ser, double dt, size_t k0, size_t k1,
       if (!own) return VBI_ENOMEM; /* cannot happen: nx exponents at most */
       pw = own;
     }
-    /* a piece's few terms on the stack; a road's many harmonics on the heap */
+    /* a piece's few terms on the stack; a road's many harmonics on the
+     * heap, with their anchors only where a piece spans blocks (a train's
+     * many short pieces: a larger allocation per piece made glibc map and
+     * unmap it, page faults that cost the 50-axle run 15 %) */
     enum { STACK_TERMS = 32 };
     live_term lt_stack[STACK_TERMS], *lt = lt_stack;
     size_t q_stack[STACK_TERMS], *q_of = q_stack; /* each term's powers, found once */
+    int spans = k1 - k0 > pw->B;
+    anchor an_stack[STACK_TERMS], *an = spans ? an_stack : NULL;
     if (nx > STACK_TERMS) {
       lt = vbi__malloc(nx * sizeof *lt);
       q_of = vbi__malloc(nx * sizeof *q_of);
-      if (!lt || !q_of) {
+      if (spans) an = vbi__malloc(nx * sizeof *an);
+      if (!lt || !q_of || (spans && !an)) {
         if (lt != lt_stack) vbi__free(lt);
         if (q_of != q_stack) vbi__free(q_of);
+        if (an != an_stack) vbi__free(an);
         vbi__powers_free(own);
         return VBI_ENOMEM;
       }
@@ -484,8 +506,9 @@ int vbi__series_grid_pw(const vbi__series *ser, double dt, size_t k0, size_t k1,
         break;
       }
       q_of[j] = q;
+      if (an) an[j].next = SIZE_MAX;
     }
-    for (size_t kb = k0; !status && kb < k1; kb += B) {
+    for (size_t kb = k0, blk = 0; !status && kb < k1; kb += B, blk++) {
       size_t nb = (k1 - kb < B) ? k1 - kb : B, nt = 0;
       double tb = (double)kb * dt;
       for (size_t j = 0; j < nx; j++) {
@@ -494,11 +517,25 @@ int vbi__series_grid_pw(const vbi__series *ser, double dt, size_t k0, size_t k1,
         double re = creal(E), G = creal(x->s) * (double)nb * dt;
         /* (comparisons: fmax and fmin were library calls, per term and block) */
         if (re + (G > 0 ? G : 0) < LOG_DROP || re + (G < 0 ? G : 0) < LOG_DENORMAL) continue;
-        double complex an = cimag(E) == 0 ? exp(creal(E)) : cexp(E); /* real exponents: no sincos */
+        /* The anchor e^{s (t_b - tau)}: the last block's times e^{s B dt},
+         * and every REANCHOR blocks (or when the term comes alive) from
+         * the exponential itself (a twelfth of a sweep's scenario was in
+         * cexp).  The step's rounding accumulates over at most REANCHOR
+         * blocks: under the ~B ulps of the powers, and about the rounding
+         * of s (t_b - tau) itself, which the direct anchor has too. */
+        double complex a;
+        if (an && an[j].next == blk && blk % REANCHOR != 0)
+          a = an[j].a * pw->s[pw->n + q_of[j]];
+        else
+          a = cimag(E) == 0 ? exp(creal(E)) : cexp(E); /* real exponents: no sincos */
+        if (an) {
+          an[j].a = a;
+          an[j].next = blk + 1;
+        }
         live_term *t = &lt[nt++];
         t->pr = pw->pr + q_of[j] * B;
         t->pi = cimag(x->s) == 0 ? NULL : pw->pi + q_of[j] * B;
-        double complex c = x->c * an;
+        double complex c = x->c * a;
         for (int k = 0; k < 3; k++, c *= x->s) {
           t->A[2 * k] = creal(c);
           t->A[2 * k + 1] = cimag(c);
@@ -508,6 +545,7 @@ int vbi__series_grid_pw(const vbi__series *ser, double dt, size_t k0, size_t k1,
     }
     if (lt != lt_stack) vbi__free(lt);
     if (q_of != q_stack) vbi__free(q_of);
+    if (an != an_stack) vbi__free(an);
     vbi__powers_free(own);
     if (status) return status;
   }

@@ -126,10 +126,12 @@ typedef struct {
 int vbi__series_grid(const vbi__series *ser, double dt, size_t k0, size_t k1,
                     const vbi__grid_out *outs, size_t nouts);
 /* Powers (e^{s dt})^k, k < B, of the exponents of several series (the
- * pieces of a track share theirs): computed once per grid. */
+ * pieces of a track share theirs), and the steps e^{s B dt} from one
+ * block's anchor to the next (s[n + q], after the exponents): computed
+ * once per grid. */
 typedef struct {
   size_t B, n;
-  double complex *s; /* n */
+  double complex *s; /* 2 n */
   double *pr, *pi;   /* n B */
 } vbi__powers;
 

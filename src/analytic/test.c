@@ -346,6 +346,31 @@ static void test_linearity_and_convergence(void) {
   rec_free(&B);
 }
 
+/* Outputs past the double range are refused (by the build's bound, or
+ * the grid's check of every sample), not written as inf. */
+static void test_grid_overflow(void) {
+  vbi_analytic_params p;
+  vbi_analytic_params_default(&p);
+  enum { n = 3410 };
+  static double buf[9 * n];
+  vbi_signal veh = {buf, buf + n, buf + 2 * n}, br[2] = {{buf + 3 * n, buf + 4 * n, buf + 5 * n},
+                                                         {buf + 6 * n, buf + 7 * n, buf + 8 * n}};
+  double x[2] = {0.45 * p.bridge.L, 0.5 * p.bridge.L};
+  for (int big = 0; big < 2; big++) {
+    p.g = big ? 1.7e308 : 1e300;
+    vbi_analytic *s = NULL;
+    int st = vbi_analytic_build(&p, &s);
+    if (!st) st = vbi_analytic_grid(s, 1e-3, n, &veh, 2, x, br);
+    int finite = 1;
+    for (size_t k = 0; k < 9 * (size_t)n; k++) finite &= isfinite(buf[k]) != 0;
+    if (big)
+      th_check(st == VBI_ERANGE, "g = 1.7e308: VBI_ERANGE, no inf written (status %d)", st);
+    else
+      th_check(st == 0 && finite, "g = 1e300: every output finite (status %d)", st);
+    vbi_analytic_free(s);
+  }
+}
+
 /* The fast grid path equals direct evaluation and the single-time calls. */
 static void test_grid_paths(void) {
   for (int i = 0; i < 4; i++) {
@@ -535,6 +560,7 @@ int main(void) {
   test_terms(10);
   test_terms(40);
   test_grid_paths();
+  test_grid_overflow();
   test_moving_force_ss();
   test_static_limit();
   test_linearity_and_convergence();
