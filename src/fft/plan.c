@@ -149,14 +149,33 @@ static int spectrum_bins(const fftw_complex *o, size_t m0, size_t m1, double ka,
   return !(bad >> 63);
 }
 
+/* Whether x[0..n) are all finite: on the bits, branch-free, so that it
+ * vectorises (a double is inf or NaN iff adding one to its exponent field
+ * carries into the sign bit). */
+static int all_finite(const double *x, size_t n) {
+  uint64_t bad = 0;
+  for (size_t k = 0; k < n; k++) {
+    uint64_t u;
+    memcpy(&u, &x[k], sizeof u);
+    bad |= (u & 0x7ff0000000000000u) + 0x0010000000000000u;
+  }
+  return !(bad >> 63);
+}
+
+/* in = y = w (x - a - b k): restrict, so that it vectorises (as one loop
+ * writing through two pointers that might alias x it stayed scalar) */
+static void condition(const double *restrict x, const double *restrict w, double a, double b, size_t n,
+                      double *restrict in, double *restrict y) {
+  for (size_t k = 0; k < n; k++) in[k] = y[k] = w[k] * (x[k] - a - b * (double)k);
+}
+
 int vbi_fft_spectrum(const vbi_fft_plan *p, const double *x, double dt, vbi_spectrum *s) {
   if (s) memset(s, 0, sizeof *s);
   if (!p || !x || !s || !(dt > 0) || !isfinite(dt)) return VBI_EINVAL;
   size_t n = p->n, nfft = p->nfft, bins = nfft / 2 + 1;
   double df = 1.0 / ((double)nfft * dt);
   if (!isfinite(df)) return VBI_ERANGE;
-  for (size_t k = 0; k < n; k++)
-    if (!isfinite(x[k])) return VBI_ENOTFINITE;
+  if (!all_finite(x, n)) return VBI_ENOTFINITE;
   double *in = vbi__aligned_malloc(nfft * sizeof *in);
   fftw_complex *o = vbi__aligned_malloc(bins * sizeof *o);
   s->y = vbi__malloc(n * sizeof *s->y);
@@ -170,7 +189,7 @@ int vbi_fft_spectrum(const vbi_fft_plan *p, const double *x, double dt, vbi_spec
   }
   double a, b;
   trend(x, n, p->detrend, &a, &b);
-  for (size_t k = 0; k < n; k++) in[k] = s->y[k] = p->w[k] * (x[k] - a - b * (double)k);
+  condition(x, p->w, a, b, n, in, s->y);
   memset(in + n, 0, (nfft - n) * sizeof *in);
   fftw_execute_dft_r2c(p->plan, in, o);
   /* c = 2 but at 0 and at the Nyquist bin, if there is one */
@@ -181,7 +200,7 @@ int vbi_fft_spectrum(const vbi_fft_plan *p, const double *x, double dt, vbi_spec
   if (nyq < bins) finite &= spectrum_bins(o, nyq, bins, 1.0 / p->wsum, dt / p->w2sum, s->amp, s->psd);
   vbi__aligned_free(in);
   vbi__aligned_free(o);
-  for (size_t k = 0; k < n; k++) finite &= fabs(s->y[k]) <= DBL_MAX;
+  finite &= all_finite(s->y, n);
   if (!finite) { /* |x| near the top of the double range */
     vbi_spectrum_free(s);
     return VBI_ERANGE;
