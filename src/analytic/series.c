@@ -308,8 +308,10 @@ int vbi__powers_make(const vbi__series *ser, size_t nser, double dt, size_t max_
   powers_fn fill = powers_kernel();
   for (size_t q = 0; q < pw->n; q++) {
     fill(pw->s[q], dt, pw->B, pw->pr + q * pw->B, pw->pi + q * pw->B);
-    double complex sB = pw->s[q] * ((double)pw->B * dt);
-    pw->s[pw->n + q] = cimag(sB) == 0 ? exp(creal(sB)) : cexp(sB);
+    if (max_len == 0 || max_len > pw->B) { /* only where a piece spans blocks (a train's short ones do not) */
+      double complex sB = pw->s[q] * ((double)pw->B * dt);
+      pw->s[pw->n + q] = cimag(sB) == 0 ? exp(creal(sB)) : cexp(sB);
+    }
   }
   *out = pw;
   return VBI_SUCCESS;
@@ -481,7 +483,7 @@ int vbi__series_grid_pw(const vbi__series *ser, double dt, size_t k0, size_t k1,
     enum { STACK_TERMS = 32 };
     live_term lt_stack[STACK_TERMS], *lt = lt_stack;
     size_t q_stack[STACK_TERMS], *q_of = q_stack; /* each term's powers, found once */
-    int spans = k1 - k0 > pw->B;
+    int spans = k1 - k0 > pw->B; /* then the powers have their steps */
     anchor an_stack[STACK_TERMS], *an = spans ? an_stack : NULL;
     if (nx > STACK_TERMS) {
       lt = vbi__malloc(nx * sizeof *lt);
