@@ -85,8 +85,9 @@ int main(void) {
   printf("  %d threads:  %8.0f scenarios/s   speed-up %.2fx   (target >= 2000/s on 2 cores: %s)\n", th,
          N / tn, t1 / tn, N / tn >= 2000 ? "met" : "NOT met");
   printf("  parallel results identical to serial: %s\n", same ? "yes" : "NO");
-  /* issue-17 targets: 2.5x the 2380/s this machine ran when they were set,
-   * 90 % parallel efficiency, a scenario within 1.5x of its parts alone */
+  /* issue-17 targets: 2.5x the 2380/s a machine ran when they were set
+   * (bench/reference.py measures that code beside this in one run), 90 %
+   * parallel efficiency, a scenario within 1.5x of its parts alone */
   double eff = t1 / tn / th;
   vbi_study *st = NULL;
   size_t n = 0;
@@ -115,13 +116,14 @@ int main(void) {
   /* What 2.5x leaves a scenario: th / (2.5 x 2380) s of a thread. */
   size_t nfft = (size_t)c.pad * n, nsm = smooth7(nfft);
   double budget = th / (2.5 * 2380), f_now = r2c_time(nfft), f_sm = r2c_time(nsm);
-  printf("  (2.5x asks a scenario in %.3f ms a thread: the response alone takes %.3f (its engine is within\n"
-         "   1.6x of the roofline: bench-roofline), leaving %.3f for the two spectra and identifications, which\n"
+  printf("  (2.5x asks a scenario in %.3f ms a thread: the response alone takes %.3f (its engine against the\n"
+         "   roofline: bench-roofline), leaving %.3f for the two spectra and identifications, which\n"
          "   take %.3f; FFTW's r2c of nfft = pad n = %zu = ",
          budget * 1e3, tp[0] / R * 1e3, (budget - tp[0] / R) * 1e3, (tp[1] + tp[2]) / R * 1e3, nfft);
   print_factors(nfft);
-  printf(" is %.3f ms of each, %.3f at the 7-smooth %zu,\n   which would move every spectrum's bins)\n", f_now * 1e3,
-         f_sm * 1e3, nsm);
+  double at_sm = one - 2 * (f_now - f_sm);
+  printf(" is %.3f ms of each, %.3f at the 7-smooth %zu,\n   which would move every spectrum's bins; with it a scenario"
+         " would take %.3f ms: %s)\n", f_now * 1e3, f_sm * 1e3, nsm, at_sm * 1e3, at_sm <= budget ? "within" : "still over");
   free(buf);
   vbi_study_free(st);
   free(ps);
