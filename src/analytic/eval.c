@@ -1,6 +1,5 @@
 /* Public evaluation: at one time, and on a uniform grid, track by track. */
 #include <math.h>
-#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -114,21 +113,7 @@ static void zero(double *a, size_t n) {
   if (a) memset(a, 0, n * sizeof *a);
 }
 
-/* On the bits, branch-free, so that it vectorises (isfinite per sample
- * was 7 % of a 50-axle train's grid): a double is inf or NaN iff its
- * exponent field is all ones, iff adding one to that field carries into
- * the sign bit. */
-static int finite_all(const double *a, size_t n) {
-  if (!a) return 1;
-  const uint64_t expo = 0x7ff0000000000000u, one = 0x0010000000000000u;
-  uint64_t bad = 0;
-  for (size_t i = 0; i < n; i++) {
-    uint64_t u;
-    memcpy(&u, &a[i], sizeof u);
-    bad |= (u & expo) + one;
-  }
-  return !(bad >> 63);
-}
+static int finite_all(const double *a, size_t n) { return !a || vbi__all_finite(a, n); }
 
 static int finite_signal(const vbi_signal *g, size_t n) {
   return finite_all(g->y, n) && finite_all(g->v, n) && finite_all(g->a, n);

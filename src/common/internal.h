@@ -5,6 +5,8 @@
 
 #include <stdarg.h>
 #include <stddef.h>
+#include <stdint.h>
+#include <string.h>
 
 #include "vbi/common.h"
 
@@ -21,6 +23,20 @@ void vbi__aligned_free(void *p);
 
 /* n * size, or 0 when it overflows size_t (callers treat 0 as too large). */
 size_t vbi__mul(size_t n, size_t size);
+
+/* Whether x[0..n) are all finite.  On the bits and branch-free, so that it
+ * vectorises where it is inlined (an isfinite per sample was 7 % of a
+ * 50-axle train's grid): a double is inf or NaN iff adding one to its
+ * exponent field carries into the sign bit. */
+static inline int vbi__all_finite(const double *x, size_t n) {
+  uint64_t bad = 0;
+  for (size_t k = 0; k < n; k++) {
+    uint64_t u;
+    memcpy(&u, &x[k], sizeof u);
+    bad |= (u & 0x7ff0000000000000u) + 0x0010000000000000u;
+  }
+  return !(bad >> 63);
+}
 
 /* Defines the table, accessor, parse and name functions of an enum from
  * its X-macro map: VBI__ENUM_DEFINE(vbi_bc, bc, "support", VBI_BC_MAP). */

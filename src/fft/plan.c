@@ -149,19 +149,6 @@ static int spectrum_bins(const fftw_complex *o, size_t m0, size_t m1, double ka,
   return !(bad >> 63);
 }
 
-/* Whether x[0..n) are all finite: on the bits, branch-free, so that it
- * vectorises (a double is inf or NaN iff adding one to its exponent field
- * carries into the sign bit). */
-static int all_finite(const double *x, size_t n) {
-  uint64_t bad = 0;
-  for (size_t k = 0; k < n; k++) {
-    uint64_t u;
-    memcpy(&u, &x[k], sizeof u);
-    bad |= (u & 0x7ff0000000000000u) + 0x0010000000000000u;
-  }
-  return !(bad >> 63);
-}
-
 /* in = y = w (x - a - b k): restrict, so that it vectorises (as one loop
  * writing through two pointers that might alias x it stayed scalar) */
 static void condition(const double *restrict x, const double *restrict w, double a, double b, size_t n,
@@ -175,7 +162,7 @@ int vbi_fft_spectrum(const vbi_fft_plan *p, const double *x, double dt, vbi_spec
   size_t n = p->n, nfft = p->nfft, bins = nfft / 2 + 1;
   double df = 1.0 / ((double)nfft * dt);
   if (!isfinite(df)) return VBI_ERANGE;
-  if (!all_finite(x, n)) return VBI_ENOTFINITE;
+  if (!vbi__all_finite(x, n)) return VBI_ENOTFINITE;
   double *in = vbi__aligned_malloc(nfft * sizeof *in);
   fftw_complex *o = vbi__aligned_malloc(bins * sizeof *o);
   s->y = vbi__malloc(n * sizeof *s->y);
@@ -200,7 +187,7 @@ int vbi_fft_spectrum(const vbi_fft_plan *p, const double *x, double dt, vbi_spec
   if (nyq < bins) finite &= spectrum_bins(o, nyq, bins, 1.0 / p->wsum, dt / p->w2sum, s->amp, s->psd);
   vbi__aligned_free(in);
   vbi__aligned_free(o);
-  finite &= all_finite(s->y, n);
+  finite &= vbi__all_finite(s->y, n);
   if (!finite) { /* |x| near the top of the double range */
     vbi_spectrum_free(s);
     return VBI_ERANGE;
