@@ -275,9 +275,9 @@ int vbi__powers_make(const vbi__series *ser, size_t nser, double dt, size_t max_
   *out = NULL;
   vbi__powers *pw = vbi__calloc(1, sizeof *pw);
   if (!pw) return VBI_ENOMEM;
-  /* the exponents, then their steps (a field or an allocation more moved
-   * glibc's heap so that it trimmed and re-faulted it after every 50-axle
-   * run: 25 page faults a run, 15 % of its time) */
+  /* the exponents, then their steps: a field more (this struct from 40 to
+   * 48 bytes) moved glibc's heap so that it trimmed and re-faulted it after
+   * every 50-axle run, 25 page faults a run and 15 % of its time */
   pw->s = vbi__malloc(vbi__mul(2 * sizeof *pw->s, max_exponents));
   if (!pw->s) {
     vbi__powers_free(pw);
@@ -477,9 +477,8 @@ int vbi__series_grid_pw(const vbi__series *ser, double dt, size_t k0, size_t k1,
       pw = own;
     }
     /* a piece's few terms on the stack; a road's many harmonics on the
-     * heap, with their anchors only where a piece spans blocks (a train's
-     * many short pieces: a larger allocation per piece made glibc map and
-     * unmap it, page faults that cost the 50-axle run 15 %) */
+     * heap; their anchors kept only where a piece spans blocks (a train's
+     * many short pieces need none) */
     enum { STACK_TERMS = 32 };
     live_term lt_stack[STACK_TERMS], *lt = lt_stack;
     size_t q_stack[STACK_TERMS], *q_of = q_stack; /* each term's powers, found once */

@@ -1,9 +1,8 @@
 /* Plans and spectra (see vbi/fft.h for the scaling). */
 #include <complex.h>
-#include <float.h>
 #include <math.h>
-#include <stdlib.h>
 #include <stdint.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include <fftw3.h>
