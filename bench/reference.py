@@ -26,7 +26,7 @@ import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
-REF = "c0e0124"  # main before issue 17's first change (b7d8b82)
+REF = "c0e0124d33771465ee2cb8cfe7cffc1eee3769c5"  # main before issue 17's first change (b7d8b82)
 POINTS = "0.25,0.45,0.5"
 
 
@@ -45,11 +45,13 @@ def build_reference(build):
     sh(["rm", "-rf", d])
     os.makedirs(d)
     tar = subprocess.Popen(["git", "-C", ROOT, "archive", REF], stdout=subprocess.PIPE)
-    sh(["tar", "-x", "-C", d], stdin=tar.stdout)
-    if tar.wait():
+    untar = subprocess.run(["tar", "-x", "-C", d], stdin=tar.stdout)
+    if tar.wait() or untar.returncode:
         raise SystemExit("bench/reference.py: git archive %s failed" % REF)
-    # its own make: none of this run's make variables (BUILD=, WERROR=) reach it
-    env = {k: v for k, v in os.environ.items() if k not in ("MAKEFLAGS", "MFLAGS", "MAKELEVEL", "MAKEOVERRIDES")}
+    # its own make on its own defaults: make exports this run's variables
+    # (BUILD=, SAN=, WERROR=, CFLAGS=) to recipes, so only these pass
+    keep = ("PATH", "HOME", "LANG", "LC_ALL", "TMPDIR", "USER")
+    env = {k: v for k, v in os.environ.items() if k in keep}
     with open(os.path.join(build, "reference.log"), "w") as log:
         sh(["make", "-C", d, "-j2", "build/vbi", "build/bench-sweep"], stdout=log, stderr=subprocess.STDOUT, env=env)
     with open(stamp, "w") as f:
@@ -72,11 +74,15 @@ def median(xs):
 
 def main():
     build = sys.argv[1] if len(sys.argv) > 1 else "build"
-    print("reference benchmark: issue 17's \"today\" (main at %s, built here) against this tree, side by side" % REF)
+    print("reference benchmark: issue 17's \"today\" (main at %s, built here) against this tree, side by side" % REF[:7])
     if subprocess.run(["git", "-C", ROOT, "cat-file", "-e", REF + "^{commit}"], stderr=subprocess.DEVNULL).returncode:
-        print("  commit %s is not in this checkout's history: skipped" % REF)
+        print("  commit %s is not in this checkout's history: skipped" % REF[:7])
         return 0
-    ref_vbi, ref_sweep = build_reference(build)
+    try:
+        ref_vbi, ref_sweep = build_reference(build)
+    except subprocess.CalledProcessError:
+        print("  its build failed (%s): skipped" % os.path.join(build, "reference.log"))
+        return 0
     vbi, sweep = os.path.join(build, "vbi"), os.path.join(build, "bench-sweep")
     # alternated, so that both see the same machine
     rates = {ref_sweep: [], sweep: []}

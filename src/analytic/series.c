@@ -102,6 +102,7 @@ static int cmp_xterm(const void *pa, const void *pb) {
  * merge sort through a function pointer, was a thirteenth of a sweep's
  * scenario. */
 static int sort_xterms(vbi__xterm *x, size_t n) {
+  if (n < 2) return VBI_SUCCESS; /* (and x may be NULL) */
   enum { STACK = 256, RUN = 8 };
   size_t si[2 * STACK];
   vbi__xterm st[STACK];

@@ -114,36 +114,51 @@ static int digits_of(const char *s) {
   return n > a ? n - a : 1;
 }
 
-/* The layout a shortest form b of x must have, from glibc's correctly
- * rounded %.*e of its digit count: the same digits, plain from 1e-4 up to
- * 1e17 and with an unpadded signed exponent outside that. */
-static int layout_ok(double x, const char *b, int n) {
-  char e[48], want[48];
-  snprintf(e, sizeof e, "%.*e", n - 1, x);
-  const char *ep = strchr(e, 'e');
-  int E = atoi(ep + 1), neg = e[0] == '-';
-  char d[24];
-  int nd = 0;
-  for (const char *p = e; p < ep; p++)
-    if (*p >= '0' && *p <= '9') d[nd++] = *p;
-  while (nd > 1 && d[nd - 1] == '0') nd--; /* x = 0 has one digit */
+/* The layout a shortest form b must have, from its own digits and decimal
+ * exponent (what it reads back to is checked apart): plain from 1e-4 up
+ * to 1e17, else d.ddd with a signed exponent and no leading zeros, as %g
+ * lays digits out. */
+static int layout_ok(const char *b) {
+  const char *p = b;
+  int neg = *p == '-';
+  p += neg;
+  char d[40];
+  int nd = 0, point = -1, E = 0;
+  for (; *p && *p != 'e'; p++) {
+    if (*p == '.') point = nd;
+    else if (*p >= '0' && *p <= '9' && nd < 39) d[nd++] = *p;
+    else return 0;
+  }
+  if (*p == 'e') E = atoi(p + 1);
+  if (point < 0) point = nd;
+  int lead = 0; /* the digits without their leading and trailing zeros, and the exponent of the first */
+  while (lead < nd - 1 && d[lead] == '0') lead++;
+  int e10 = E + point - lead - 1;
+  while (nd > lead + 1 && d[nd - 1] == '0') nd--;
   d[nd] = '\0';
-  if (E < -4 || E >= 17)
-    snprintf(want, sizeof want, "%s%c%s%s%se%c%d", neg ? "-" : "", d[0], nd > 1 ? "." : "", d + 1, "", E < 0 ? '-' : '+',
-             E < 0 ? -E : E);
-  else if (E < 0)
-    snprintf(want, sizeof want, "%s0.%.*s%s", neg ? "-" : "", -E - 1, "0000", d);
-  else if (E + 1 >= nd)
-    snprintf(want, sizeof want, "%s%s%.*s", neg ? "-" : "", d, E + 1 - nd, "0000000000000000");
+  const char *g = d + lead;
+  int ng = nd - lead;
+  if (ng == 1 && g[0] == '0') e10 = 0; /* zero */
+  char want[64];
+  if (e10 < -4 || e10 >= 17)
+    snprintf(want, sizeof want, "%s%c%s%se%c%d", neg ? "-" : "", g[0], ng > 1 ? "." : "", g + 1, e10 < 0 ? '-' : '+',
+             e10 < 0 ? -e10 : e10);
+  else if (e10 < 0)
+    snprintf(want, sizeof want, "%s0.%.*s%s", neg ? "-" : "", -e10 - 1, "0000", g);
+  else if (e10 + 1 >= ng)
+    snprintf(want, sizeof want, "%s%s%.*s", neg ? "-" : "", g, e10 + 1 - ng, "0000000000000000");
   else
-    snprintf(want, sizeof want, "%s%.*s.%s", neg ? "-" : "", E + 1, d, d + E + 1);
+    snprintf(want, sizeof want, "%s%.*s.%s", neg ? "-" : "", e10 + 1, g, g + e10 + 1);
   return !strcmp(b, want);
 }
 
 /* vbi_format_shortest (std::to_chars) against glibc's printf and
  * strtod: every form reads back to the same bits, no form with one digit
- * fewer (%.*e, correctly rounded by glibc) does, and the digits are
- * glibc's, laid out as %g lays them out. */
+ * fewer (%.*e, correctly rounded by glibc) does, and it is laid out as %g
+ * lays digits out.  (Its digits are not always glibc's correctly rounded
+ * ones: at a power of two the interval that reads back is lopsided, and a
+ * shorter decimal inside it that is not the nearest is still the shortest:
+ * 2^-24 is 5.960464477539063e-8, where %.16g's nearest does not read back.) */
 static void shortest_case(double x, int *bad_back, int *bad_short, int *bad_len) {
   char b[48], f[48];
   if (vbi_format_shortest(x, b, sizeof b)) {
@@ -165,7 +180,7 @@ static void shortest_case(double x, int *bad_back, int *bad_short, int *bad_len)
     }
   }
   snprintf(f, sizeof f, "%.17g", x);
-  if (strlen(b) > strlen(f) || !layout_ok(x, b, n)) {
+  if (strlen(b) > strlen(f) || !layout_ok(b)) {
     if (!*bad_len) printf("      %.17g printed %s: longer than %%.17g, or not laid out as %%g\n", x, b);
     (*bad_len)++;
   }
@@ -175,7 +190,8 @@ static void test_shortest(void) {
   static const double edge[] = {0.0, 0.1, 0.2, 0.3, 1.0 / 3.0, 2.0 / 3.0, 1e-4, 9.999999999999999e-5, 1e-5, 1e16, 1e17,
                                 123456789012345678.0, 5e-324, -5e-324, 2.2250738585072009e-308, 2.2250738585072014e-308,
                                 1.7976931348623157e308, -1.7976931348623157e308, 9007199254740993.0, 0.30000000000000004,
-                                1877.9, 8.94, 4.35, 100, 1e300, 1e-300, 3.0517578125e-05};
+                                1877.9, 8.94, 4.35, 100, 1e300, 1e-300, 3.0517578125e-05,
+                                0x1p-24, 0x1p-44, 0x1p+89, 0x1p-1017, 0x1p+60, 0x1p-1074, 0x1p+1023};
   int bb = 0, bs = 0, bl = 0;
   for (size_t i = 0; i < sizeof edge / sizeof edge[0]; i++) {
     shortest_case(edge[i], &bb, &bs, &bl);
@@ -193,7 +209,7 @@ static void test_shortest(void) {
   }
   th_check(bb == 0, "shortest: every form reads back to the same bits, -0 and subnormals too (%d did not)", bb);
   th_check(bs == 0, "shortest: no form one digit shorter reads back (%d did)", bs);
-  th_check(bl == 0, "shortest: glibc's digits laid out as %%g, never longer than %%.17g (%d were not)", bl);
+  th_check(bl == 0, "shortest: laid out as %%g lays digits out, never longer than %%.17g (%d were not)", bl);
   char b[48];
   th_check(!vbi_format_shortest(-0.0, b, sizeof b) && !strcmp(b, "-0") && !vbi_format_shortest(0.1, b, sizeof b) &&
                !strcmp(b, "0.1") && !vbi_format_shortest(1e-5, b, sizeof b) && !strcmp(b, "1e-5") &&
