@@ -108,7 +108,9 @@ static void shared(FILE *f) {
   size_t n;
   cli_flat *fl = a ? cli_flatten(best->options, &n) : NULL;
   fputs(".SH \"MODEL OPTIONS\"\nTaken by every command that evaluates the model (vbi modes takes the\n"
-        "bridge's).  They are checked together, by the library: a refusal names the option.\n", f);
+        "bridge's).  They are checked together, by the library: a refusal names the option.\n"
+        "The defaults below are the paper baseline's; a command with a model of its own\n"
+        "(vbi driveby: seed 003's bridge and vehicles) says its defaults in its \\-\\-help.\n", f);
   for (size_t k = 0; fl && k < n; k++)
     if (fl[k].group && (fl[k].group->flags & CLI_G_SHARED)) option(f, fl[k].o, a, fl[k].off);
   free(fl);

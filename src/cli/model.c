@@ -57,7 +57,7 @@ static void release_road(void *d) { cli_road_free(d); }
 
 #define M cli_model
 const cli_option cli_bridge_options[] = {
-    CLI_OPT_GROUP("Model options (defaults: the paper baseline, docs/formulation.md)", .flags = CLI_G_SHARED),
+    CLI_OPT_GROUP("Model options (docs/formulation.md; each command's defaults in brackets)", .flags = CLI_G_SHARED),
     CLI_OPT_ENUM(M, p.bc, "bc", vbi_bc_enum, "supports", .field = "bc"),
     CLI_OPT_INT(M, p.modes, "modes", "N", "number of bridge modes, 1..1000", .field = "modes",
                 .seen = CLI_SEEN(M, seen[VBI_FIELD_MODES])),
