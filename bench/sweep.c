@@ -74,7 +74,14 @@ int main(void) {
   }
   int th = omp_get_max_threads();
   run(th, 50, ps, &c, r2); /* warm-up */
-  double t1 = run(1, N, ps, &c, r1), tn = run(th, N, ps, &c, r2);
+  /* one thread and all, alternated three times, the medians: a single
+   * pair read a one-thread run disturbed by the VM (130 % efficiency) */
+  double a1[3], an[3];
+  for (int r = 0; r < 3; r++) {
+    a1[r] = run(1, N, ps, &c, r1);
+    an[r] = run(th, N, ps, &c, r2);
+  }
+  double t1 = bench_median(a1, 3), tn = bench_median(an, 3);
   int same = 1;
   for (int i = 0; i < N; i++)
     for (int k = 0; k < 5; k++)
