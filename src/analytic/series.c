@@ -27,6 +27,9 @@
 #else
 #define VBI__V3 0
 #endif
+/* e^E, by exp alone when E is real (no sincos) */
+static double complex expc(double complex E) { return cimag(E) == 0 ? exp(creal(E)) : cexp(E); }
+
 #define LOG_DROP (-600.0)
 #define LOG_DENORMAL (-700.0)
 
@@ -311,7 +314,7 @@ int vbi__powers_make(const vbi__series *ser, size_t nser, double dt, size_t max_
     fill(pw->s[q], dt, pw->B, pw->pr + q * pw->B, pw->pi + q * pw->B);
     if (max_len == 0 || max_len > pw->B) { /* only where a piece spans blocks (a train's short ones do not) */
       double complex sB = pw->s[q] * ((double)pw->B * dt);
-      pw->s[pw->n + q] = cimag(sB) == 0 ? exp(creal(sB)) : cexp(sB);
+      pw->s[pw->n + q] = expc(sB);
     }
   }
   *out = pw;
@@ -529,7 +532,7 @@ int vbi__series_grid_pw(const vbi__series *ser, double dt, size_t k0, size_t k1,
         if (an && an[j].next == blk && blk % REANCHOR != 0)
           a = an[j].a * pw->s[pw->n + q_of[j]];
         else
-          a = cimag(E) == 0 ? exp(creal(E)) : cexp(E); /* real exponents: no sincos */
+          a = expc(E);
         if (an) {
           an[j].a = a;
           an[j].next = blk + 1;

@@ -346,8 +346,9 @@ static void test_linearity_and_convergence(void) {
   rec_free(&B);
 }
 
-/* Outputs past the double range are refused (by the build's bound, or
- * the grid's check of every sample), not written as inf. */
+/* Outputs past the double range are refused, not written as inf: here by
+ * the build's bound on the terms (no public parameters get past it to the
+ * grid's own check of every sample, which stays as a guard). */
 static void test_grid_overflow(void) {
   vbi_analytic_params p;
   vbi_analytic_params_default(&p);

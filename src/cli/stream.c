@@ -56,29 +56,38 @@ typedef struct {
   size_t *nhist;
 } chunk_t;
 
-/* A scenario's summary (and envelope); with --histories also the record
- * it is made from, rows of t, the vehicle's acceleration, the deck's
- * displacement and acceleration at the sensor (one response, not two). */
+/* A scenario's summary, and the record it is made from (one response,
+ * not two): *hist gets rows of t, the vehicle's acceleration, the deck's
+ * displacement and acceleration at the sensor. */
+static int run_keeping(const vbi_study *st, const vbi_analytic_params *p, vbi_study_result *r, double **hist,
+                       size_t *len) {
+  size_t n = vbi_study_get_samples(st);
+  double dt = vbi_study_get_config(st)->dt;
+  double *buf = malloc(3 * n * sizeof *buf), *h = malloc(n * CLI_STREAM_HIST_WIDTH * sizeof *h);
+  int rc = buf && h ? vbi_study_run_record(st, p, r, NULL, buf, buf + n, buf + 2 * n) : VBI_ENOMEM;
+  for (size_t k = 0; !rc && k < n; k++) {
+    double *row = h + k * CLI_STREAM_HIST_WIDTH;
+    row[0] = (double)k * dt;
+    row[1] = buf[k];
+    row[2] = buf[n + k];
+    row[3] = buf[2 * n + k];
+  }
+  free(buf);
+  if (rc) {
+    free(h);
+    return rc;
+  }
+  *hist = h;
+  *len = n;
+  return VBI_SUCCESS;
+}
+
+/* A scenario's summary, with --histories its record, with --envelope its
+ * envelope. */
 static int job(const vbi_study *st, const vbi_analytic_params *p, size_t index, void *data) {
   chunk_t *c = data;
-  int rc;
-  if (c->s->histories) { /* the record the summary is made from, kept */
-    size_t n = vbi_study_get_samples(st);
-    double *buf = malloc(3 * n * sizeof *buf), *h = malloc(n * CLI_STREAM_HIST_WIDTH * sizeof *h);
-    rc = buf && h ? vbi_study_run_record(st, p, &c->res[index], NULL, buf, buf + n, buf + 2 * n) : VBI_ENOMEM;
-    const vbi_study_config *cf = vbi_study_get_config(st);
-    for (size_t k = 0; !rc && k < n; k++) {
-      double *r = h + k * CLI_STREAM_HIST_WIDTH;
-      r[0] = (double)k * cf->dt;
-      r[1] = buf[k];
-      r[2] = buf[n + k];
-      r[3] = buf[2 * n + k];
-    }
-    free(buf);
-    if (rc) free(h);
-    else c->hist[index] = h, c->nhist[index] = n;
-  } else
-    rc = vbi_study_run(st, p, &c->res[index], NULL);
+  int rc = c->s->histories ? run_keeping(st, p, &c->res[index], &c->hist[index], &c->nhist[index])
+                           : vbi_study_run(st, p, &c->res[index], NULL);
   if (!rc && c->s->envelope) {
     double P = vbi_study_sensor(p, c->s->cfg);
     rc = vbi_study_envelope(p, &P, 1, CLI_ENVELOPE_AFTER, 0, &c->env[index]);
