@@ -115,7 +115,8 @@ $(BUILD)/libvbi.a: $(LIB_OBJ)
 	rm -f $@ && ar rcs $@ $^
 
 # libvbi.so: soname libvbi.so.MAJOR, the public API alone exported (vbi.map).
-VERSION := $(shell sed -n 's/^\#define VBI_VERSION "\(.*\)"/\1/p' include/vbi/common.h)
+VERSION_PART = $(shell sed -n 's/^\#define VBI_VERSION_$(1) \([0-9][0-9]*\)$$/\1/p' include/vbi/common.h)
+VERSION := $(call VERSION_PART,MAJOR).$(call VERSION_PART,MINOR).$(call VERSION_PART,PATCH)
 SOMAJOR := $(firstword $(subst ., ,$(VERSION)))
 $(BUILD)/libvbi.so.$(VERSION): $(PIC_OBJ) vbi.map
 	$(CC) -shared -Wl,-soname,libvbi.so.$(SOMAJOR) -Wl,--version-script=vbi.map -Wl,--no-undefined \

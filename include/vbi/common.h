@@ -20,10 +20,15 @@
 extern "C" {
 #endif
 
+/* The one version fact: the three numbers.  The string, VBI_VERSION_HEX,
+ * the soname (the Makefile reads these lines) and Python's __version__
+ * (from vbi_version()) are all made from them. */
 #define VBI_VERSION_MAJOR 0
-#define VBI_VERSION_MINOR 2
+#define VBI_VERSION_MINOR 3
 #define VBI_VERSION_PATCH 0
-#define VBI_VERSION "0.3.0"
+#define VBI__STR_(x) #x
+#define VBI__STR(x) VBI__STR_(x)
+#define VBI_VERSION VBI__STR(VBI_VERSION_MAJOR) "." VBI__STR(VBI_VERSION_MINOR) "." VBI__STR(VBI_VERSION_PATCH)
 #define VBI_VERSION_HEX ((VBI_VERSION_MAJOR << 16) | (VBI_VERSION_MINOR << 8) | VBI_VERSION_PATCH)
 
 /* The version of the library linked (VBI_VERSION is the headers'). */

@@ -194,3 +194,9 @@ def test_gil_released():
     th.join()
     # with the GIL held through the call the loop would run only at its ends
     assert count[0] > 1000, count[0]
+
+
+def test_version_is_the_cli_s():
+    out = subprocess.run([VBI, "--version"], check=True, capture_output=True, text=True).stdout
+    assert vbi.__version__ in out.split()
+    assert [int(x) for x in vbi.__version__.split(".")] == [int(x) for x in out.split()[-1].split(".")]

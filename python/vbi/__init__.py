@@ -37,6 +37,8 @@ except ImportError:  # another python3 first on PATH (pyenv): Debian's numpy, sa
 from . import _lib
 from ._lib import lib
 
+__version__ = _lib.version().decode()  # the library's, so it cannot disagree with vbi --version
+
 __all__ = ["VbiError", "modes", "response", "coupled", "terms", "spectrum", "identify", "peaks", "compare", "run",
            "testing"]
 

@@ -139,6 +139,7 @@ def _fn(name, restype, *argtypes):
 
 abi_sizeof = _fn("vbi_study_abi_sizeof", c_size_t, c_char_p)
 strerror = _fn("vbi_strerror", c_char_p, c_int)
+version = _fn("vbi_version", c_char_p)
 params_default = _fn("vbi_analytic_params_default", None, P(Params))
 params_why = _fn("vbi_analytic_params_why", c_int, P(Params), c_char_p, c_size_t)
 params_info = _fn("vbi_analytic_params_info", c_int, P(Params), P(Info))

@@ -32,8 +32,14 @@ static void test_tables(void) {
   th_check(strcmp(vbi_bc_name((vbi_bc)7), "?") == 0 && strcmp(vbi_bc_describe((vbi_bc)-1), "?") == 0 &&
                vbi_enum_name(e, 4) == NULL,
            "out-of-table values have no name");
-  th_check(strcmp(vbi_version(), VBI_VERSION) == 0 && VBI_VERSION_HEX == ((VBI_VERSION_MAJOR << 16) | (VBI_VERSION_MINOR << 8) | VBI_VERSION_PATCH),
-           "version");
+  /* the string parsed back into the three numbers, and the hex from them */
+  unsigned maj = 99, min = 99, pat = 99;
+  char tail = 0;
+  int got = sscanf(vbi_version(), "%u.%u.%u%c", &maj, &min, &pat, &tail);
+  th_check(got == 3 && maj == VBI_VERSION_MAJOR && min == VBI_VERSION_MINOR && pat == VBI_VERSION_PATCH,
+           "version: vbi_version() \"%s\" is MAJOR.MINOR.PATCH", vbi_version());
+  th_check((unsigned)VBI_VERSION_HEX == (maj << 16 | min << 8 | pat), "version: VBI_VERSION_HEX 0x%06x matches the string",
+           (unsigned)VBI_VERSION_HEX);
 }
 
 /* Sample counts against counting k dt < T (or <= T) one by one. */
