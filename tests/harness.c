@@ -3,6 +3,8 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
+#include <unistd.h>
 
 static int n_pass, n_fail;
 
@@ -57,6 +59,11 @@ int th_small(double obs, double bound, const char *fmt, ...) {
   va_end(ap);
   printf("      observed %.17g\n      bound    %.17g\n", obs, bound);
   return 0;
+}
+
+void th_scratch(char *path, size_t size, const char *name) {
+  const char *dir = getenv("TMPDIR");
+  snprintf(path, size, "%s/vbi-%d-%s", dir && *dir ? dir : "/tmp", (int)getpid(), name);
 }
 
 int th_summary(const char *suite) {

@@ -25,6 +25,10 @@ double th_max_diff(const double *a, const double *b, size_t n);
  * absolute gap when b is all zero). */
 double th_rel_gap(const double *a, const double *b, size_t n);
 
+/* A scratch file's path for this process: $TMPDIR/vbi-PID-NAME (TMPDIR:
+ * tests/run gives every suite a fresh one; /tmp when unset). */
+void th_scratch(char *path, size_t size, const char *name);
+
 /* Prints the summary and returns the process exit code (0 if all passed). */
 int th_summary(const char *suite);
 

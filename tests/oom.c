@@ -138,7 +138,7 @@ struct fixture {
   vbi_roots_mode modes[3];
   double *x, *t;
   size_t n;
-  char path[64];        /* a table file */
+  char path[512];       /* a table file */
   /* outputs */
   vbi_analytic *out_s;
   vbi_fft_plan *out_plan;
@@ -555,7 +555,7 @@ int main(void) {
   if (!st) st = vbi_study_spectrum(f.study, f.x, 1e-3, &f.spec);
   if (!st) st = vbi_roots_bridge_modes(f.p.bc, &f.p.bridge, 3, f.modes);
   for (size_t k = 0; k < f.n; k++) f.t[k] = (double)k * 1e-3;
-  snprintf(f.path, sizeof f.path, "/tmp/vbi-oom-%d.csv", (int)getpid());
+  th_scratch(f.path, sizeof f.path, "oom.csv");
   FILE *tf = fopen(f.path, "w");
   if (tf) {
     fputs(table_text, tf);

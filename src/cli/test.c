@@ -4,6 +4,7 @@
  * command, that its table, its --help and the man page name the same
  * options, both ways. */
 #include <math.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -232,11 +233,19 @@ static void test_print_doubles(void) {
   th_check(ok && la == lb && la > 2 * 4096 && !memcmp(a, b, la), "cli_print_doubles: as cli_fprintf's %%.17g per number (%zu / %zu bytes)", la, lb);
   free(a);
   free(b);
-  FILE *full = fopen("/dev/full", "w");
-  if (full) {
-    setvbuf(full, NULL, _IONBF, 0);
-    th_check(cli_print_doubles(full, x, N, 1, 1) == -1, "cli_print_doubles: a failed write is reported");
-    fclose(full);
+  /* a write that fails: a pipe whose reader is gone (EPIPE, SIGPIPE
+   * ignored), not a device of the system's */
+  int fds[2];
+  if (pipe(fds) == 0) {
+    close(fds[0]);
+    void (*old)(int) = signal(SIGPIPE, SIG_IGN);
+    FILE *full = fdopen(fds[1], "w");
+    if (full) {
+      setvbuf(full, NULL, _IONBF, 0);
+      th_check(cli_print_doubles(full, x, N, 1, 1) == -1, "cli_print_doubles: a failed write is reported");
+      fclose(full);
+    } else close(fds[1]);
+    signal(SIGPIPE, old);
   }
 }
 
@@ -375,7 +384,9 @@ static void test_commands(void) {
 
 /* A file of text in /tmp, its path in path. */
 static void write_file(char *path, size_t size, const char *name, const char *text) {
-  snprintf(path, size, "/tmp/vbi-cli-test-%d-%s", (int)getpid(), name);
+  char base[200];
+  snprintf(base, sizeof base, "cli-test-%s", name);
+  th_scratch(path, size, base);
   FILE *f = fopen(path, "w");
   if (f) {
     fputs(text, f);
@@ -385,7 +396,7 @@ static void write_file(char *path, size_t size, const char *name, const char *te
 
 /* An axle file that loads (or not, with want in the message). */
 static void axles_case(const char *what, const char *text, int rc_want, const char *want) {
-  char path[128], err[400] = "";
+  char path[512], err[400] = "";
   write_file(path, sizeof path, "axles.csv", text);
   cli_axles a = {.path = path};
   int rc = cli_axles_load(&a, err, sizeof err);
@@ -395,7 +406,7 @@ static void axles_case(const char *what, const char *text, int rc_want, const ch
 }
 
 static void test_load_axles(void) {
-  char path[128], err[400], out[600];
+  char path[512], err[400], out[600];
   write_file(path, sizeof path, "train.csv",
              "# a train\n\nload_N,offset_m,mv_kg,fv_hz,cv_N_s_m\n6e4,0,,,\n5e4,3,5000,2.2,100\n# gap\n7e4,6.5,0,,\n");
   cli_axles a = {.path = path};
@@ -477,7 +488,7 @@ static void test_load_road(void) {
            "ramp: h, x1, x2");
   th_check(cli_road_covers(&r, -100, 100, err, sizeof err) == CLI_OK, "ramp: defined everywhere");
   cli_road_free(&r);
-  char path[128];
+  char path[512];
   write_file(path, sizeof path, "s.csv", "x_m,r_m\n-1,0\n-0.5,0.001\n0,0\n0.5,-0.001\n1,0\n");
   char spec[160];
   snprintf(spec, sizeof spec, "samples:%s", path);
@@ -515,7 +526,7 @@ static void test_load_road(void) {
 /* The model's table frees what a check loaded, through cli_args_free. */
 static void test_model_release(void) {
   static const cli_command cmd = {.name = "test", .options = cli_model_options};
-  char path[128], err[300];
+  char path[512], err[300];
   write_file(path, sizeof path, "m.csv", "offset_m,load_N,mv_kg,fv_hz\n0,1e4,1000,2\n4,1e4,,\n");
   char a0[] = "--axles", a2[] = "--profile", a3[] = "iso:A", a4[] = "--damping", a5[] = "constant";
   char *argv[] = {a0, path, a2, a3, a4, a5};

@@ -91,8 +91,8 @@ static void test_columns(void) {
 }
 
 static void test_series(void) {
-  char path[64];
-  snprintf(path, sizeof path, "/tmp/vbi-io-test-%d.csv", (int)getpid());
+  char path[4200];
+  th_scratch(path, sizeof path, "io-test.csv");
   FILE *f = fopen(path, "w");
   fputs("t,a\n", f);
   for (int i = 0; i < 20; i++) fprintf(f, "%.17g,%d\n", i * 0.1, i);

@@ -1,6 +1,6 @@
 # Shell test harness for the CLI: each check counts, failures say why, and
 # the suite ends with "<suite>: N passed, N failed" (summed by tests/run).
-VBI=${VBI:-build/vbi}
+VBI=${VBI:-$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)/build/vbi}
 PASS=0 FAIL=0
 TMP=$(mktemp -d)
 trap 'rm -rf "$TMP"' EXIT

@@ -151,9 +151,9 @@ refused "--psd: 4 samples, at least 16" profile --profile iso:C --dx 10 --psd "$
 check "... and no PSD file" [ ! -e "$TMP/never_psd.csv" ]
 refused "--psd: the same file as -o" profile --profile iso:C --psd "$TMP/never.csv"
 usage_error "--psd: standard output already takes -o" profile --profile iso:C --psd -
-if [ -w /dev/full ]; then
-  run profile --profile iso:C --L 10 --psd /dev/full
-  _c() { [ "$RC" -eq 1 ] && [ ! -s "$OUT" ] && grep -q -- "--psd /dev/full: write failed" "$ERR"; }
+if [ "$(id -u)" -eq 0 ] && mknod "$TMP/full" c 1 7 2>/dev/null; then
+  run profile --profile iso:C --L 10 --psd "$TMP/full"
+  _c() { [ "$RC" -eq 1 ] && [ ! -s "$OUT" ] && grep -q -- "--psd $TMP/full: write failed" "$ERR"; }
   check "a PSD that cannot be written: nothing on standard output either" _c
 fi
 refused "--approach: only with --profile" terms --approach 3

@@ -4,7 +4,8 @@
 . "$(dirname "$0")/lib.sh"
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
 PY=${VBI_PYTHON:-/usr/bin/python3}
-export PYTHONPATH=$ROOT/python VBI_LIBRARY=$ROOT/${BUILD:-build}/libvbi.so VBI="$ROOT/${VBI#$ROOT/}"
+abs() { case $1 in /*) printf '%s' "$1" ;; *) printf '%s' "$ROOT/$1" ;; esac; }
+export PYTHONPATH=$ROOT/python VBI_LIBRARY=$(abs "${BUILD:-build}")/libvbi.so VBI=$(abs "$VBI")
 if [ -n "${SAN:-}" ]; then
   # an instrumented library in an uninstrumented interpreter: the runtimes first
   export LD_PRELOAD="$(cc -print-file-name=libasan.so) $(cc -print-file-name=libubsan.so)"

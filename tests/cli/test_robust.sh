@@ -101,8 +101,8 @@ usage_error "dup.csv:1: column name 'av' appears twice" spectrum --signal vehicl
 
 # ---- -o: never a device or a link replaced, never a temporary left ----
 tmps() { ls -a "$1" 2>/dev/null | grep -c '\.tmp[A-Za-z0-9]\{6\}$'; }
-run modes -o /dev/null
-_c() { [ "$RC" -eq 0 ] && [ -c /dev/null ]; }; check "-o /dev/null: exit 0, still a character device" _c
+# never a real system path as an output: copies of the devices in $TMP
+# (mknod as root), a FIFO, and links to this process's own descriptors
 if [ "$(id -u)" -eq 0 ] && mknod "$TMP/null" c 1 3 2>/dev/null; then
   run modes -o "$TMP/null"
   _c() { [ "$RC" -eq 0 ] && [ -c "$TMP/null" ]; }; check "-o onto a device node: written through, not replaced" _c
@@ -123,15 +123,16 @@ _c() { [ "$RC" -eq 0 ] && [ -L "$TMP/dangling.csv" ] && \
 ln -s no/such/dir/x.csv "$TMP/nowhere.csv"
 run modes -o "$TMP/nowhere.csv"
 _c() { [ "$RC" -eq 1 ] && [ "$(wc -l <"$ERR")" -eq 1 ]; }; check "-o onto a link into a missing folder: exit 1, one line" _c
-"$VBI" modes --modes 1 -o /dev/stderr 2>&1 >/dev/null | cat >"$TMP/pipe.out"
-check "-o /dev/stderr onto a pipe: written through" grep -q '^n,beta' "$TMP/pipe.out"
-"$VBI" modes --modes 1 -o /dev/fd/1 | cat >"$TMP/pipe.out"
-check "-o /dev/fd/1 onto a pipe: written through" grep -q '^n,beta' "$TMP/pipe.out"
+ln -s /proc/self/fd/2 "$TMP/fd2"; ln -s /proc/self/fd/1 "$TMP/fd1"
+"$VBI" modes --modes 1 -o "$TMP/fd2" 2>&1 >"$TMP/pipe.stdout" | cat >"$TMP/pipe.out"
+check "-o a link to fd 2, a pipe: written through" grep -q '^n,beta' "$TMP/pipe.out"
+"$VBI" modes --modes 1 -o "$TMP/fd1" | cat >"$TMP/pipe.out"
+check "-o a link to fd 1, a pipe: written through" grep -q '^n,beta' "$TMP/pipe.out"
 long=$(printf 'a%.0s' $(seq 1 250))
 run modes --modes 1 -o "$TMP/$long.csv"
 _c() { [ "$RC" -eq 0 ] && [ -s "$TMP/$long.csv" ] && [ "$(tmps "$TMP")" -eq 0 ]; }; check "-o with a 254-byte file name" _c
-run modes --modes 2 -o /dev/stdout
-_c() { [ "$RC" -eq 0 ] && grep -q '^n,beta' "$OUT"; }; check "-o /dev/stdout writes standard output" _c
+run modes --modes 2 -o "$TMP/fd1"
+_c() { [ "$RC" -eq 0 ] && grep -q '^n,beta' "$OUT" && [ -L "$TMP/fd1" ]; }; check "-o a link to fd 1, a file: written through" _c
 chmod 640 "$TMP/target.csv"
 run modes -o "$TMP/target.csv"
 check "-o keeps the mode of the file it replaces" [ "$(stat -c %a "$TMP/target.csv")" = 640 ]
