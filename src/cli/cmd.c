@@ -54,6 +54,15 @@ int cli_fail(const char *cmd, const char *fmt, ...) {
   return CLI_FAIL;
 }
 
+void cli_note(const char *cmd, const char *fmt, ...) {
+  char msg[1100];
+  va_list ap;
+  va_start(ap, fmt);
+  cli_vsnprintf(msg, sizeof msg, fmt, ap);
+  va_end(ap);
+  cli_fail(cmd, "note: %s", msg);
+}
+
 int cli_why(const cli_command *c, const char *msg) {
   char out[1000];
   cli_map_fields(c->options, msg, out, sizeof out);

@@ -58,6 +58,9 @@ void cli_man(FILE *f);
 int cli_error(const char *cmd, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 
 int cli_fail(const char *cmd, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+/* The same line, "vbi CMD: note: message", for what a user must know of a
+ * run that goes on (the run's status is not changed). */
+void cli_note(const char *cmd, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 /* A library message naming fields ("bridge.L: ..."), printed with the
  * options of c that fill them; CLI_USAGE. */
 int cli_why(const cli_command *c, const char *msg);

@@ -35,7 +35,8 @@ static const cli_option options[] = {
     CLI_OPT_GROUP("Output"),
     CLI_OPT_STRING(A, out, "o", "FILE",
                    "write to FILE (CSV, or HDF5 when it ends in .h5 or .hdf5): rows go to FILE.part as they "
-                   "complete, renamed onto FILE at the end",
+                   "complete, renamed onto FILE at the end (onto a symbolic link's target); a device, FIFO or pipe "
+                   "is written through, with no .part to resume",
                    .def = ""),
     CLI_OPT_FLAG(A, resume, "resume", "continue an interrupted run from the rows in FILE.part (-o FILE)"),
     CLI_OPT_END,
@@ -135,7 +136,7 @@ static int run(const cli_command *c, void *va) {
   size_t done = 0, failed = 0;
   if (!rc && cli_mpi_rank() == 0) {
     cli_rows_spec spec = {c->name, a->out, a->resume, nc, names, units, meta,
-                          a->histories ? CLI_STREAM_HIST_COLUMNS : NULL, CLI_STREAM_HIST_WIDTH};
+                          a->histories ? CLI_STREAM_HIST_COLUMNS : NULL, CLI_STREAM_HIST_WIDTH, first};
     rc = cli_rows_open(&spec, &out, &done);
     if (!rc && done > count) rc = cli_error(c->name, "--resume: %s.part holds %zu rows, more than the run's %zu", a->out, done, count);
   }

@@ -172,6 +172,13 @@ static char *temp_name(const char *target) {
   return t;
 }
 
+int cli_out_resolve(const char *cmd, const char *opt, const char *path, char **target, int *direct) {
+  *target = NULL;
+  *direct = 1;
+  if (!path || strcmp(path, "-") == 0 || strcmp(path, "/dev/stdout") == 0) return CLI_OK;
+  return target_of(cmd, opt, path, target, direct);
+}
+
 int cli_out_open(const char *cmd, const char *path, cli_out *o) { return cli_out_open_as(cmd, "-o", path, o); }
 
 /* The file a path names, for comparing two outputs: the path's directory

@@ -20,6 +20,14 @@ typedef struct {
   const char *opt;   /* the option that gave it (messages): "-o", "--psd" */
 } cli_out;
 
+/* Where an output to path goes, decided before any work, by the rules
+ * above (shared by every command, streamed sweeps included): *target is
+ * the regular file to replace (path, or the file its symbolic link names;
+ * malloc'd), or NULL with *direct = 1 when the output is written through
+ * (standard output, a device, a FIFO, a pipe).  A directory, a link loop
+ * or an unresolvable link: CLI_FAIL after one line naming opt. */
+int cli_out_resolve(const char *cmd, const char *opt, const char *path, char **target, int *direct);
+
 /* CLI_OK, or CLI_FAIL after printing the reason ("-o PATH: ..."). */
 int cli_out_open(const char *cmd, const char *path, cli_out *o);
 /* The same for a file given by another option (opt: "--psd"). */

@@ -1,8 +1,11 @@
 /* The rows of a large study (vbi sweep), streamed: written in index order
  * as they complete, to standard output or to FILE.part beside -o FILE,
- * renamed onto FILE when the last row is in.  An interrupted run leaves
- * FILE.part; --resume continues it from the rows already written (the
- * study's metadata and header must match).  CSV, or HDF5 when FILE ends
+ * renamed onto FILE when the last row is in (FILE resolved as every
+ * output is, out.h: a symbolic link's target is replaced, a device, FIFO
+ * or pipe is written through, with no .part and no resume; a directory is
+ * refused before any work).  An interrupted run leaves FILE.part;
+ * --resume continues it from the rows already written (the study's
+ * metadata and header must match, and every row be whole and in order).  CSV, or HDF5 when FILE ends
  * in .h5 or .hdf5 (rows.c, h5.c; docs/scenarios.md gives the layout). */
 #ifndef VBI_CLI_ROWS_H
 #define VBI_CLI_ROWS_H
@@ -20,6 +23,7 @@ typedef struct {
   const char *meta;  /* the '#' lines, each ending in a newline */
   const char *hist_columns; /* "t_s,av_m_s2,..." when rows carry histories; NULL: none */
   size_t hist_width;
+  uint64_t first;    /* the scenarios before the first row (--subset): --resume checks the rows' numbers */
 } cli_rows_spec;
 
 typedef struct {
