@@ -12,7 +12,7 @@ col() { body "$2" | awk -F, -v n="$1" 'NR == 1 { for (i = 1; i <= NF; i++) if ($
 # (h5dump prints %.17g, the CSV the shortest form: both read back alike)
 same_values() { [ "$(printf '%s\n' "$1" | wc -l)" -eq "$(printf '%s\n' "$2" | wc -l)" ] &&
   paste -d' ' <(printf '%s\n' "$1") <(printf '%s\n' "$2") | awk '{ n++; if ($1 + 0 != $2 + 0) bad++ } END { exit !(n > 0 && !bad) }'; }
-h5col() { h5dump -A 0 -m %.17g -d "$2" -y -O /dev/null "$1" | tr ',' '\n' | tr -d ' ' | sed '/^$/d'; }
+h5col() { h5dump -A 0 -m %.17g -d "$2" -y -O "$TMP/h5col.ddl" "$1" | tr ',' '\n' | tr -d ' ' | sed '/^$/d'; }
 
 # ---- a plan: a product, then draws ----
 printf '# speeds and damping\nv = 8, 9.5   # two\nmv = 20000:30000:10000\n' >"$TMP/prod.plan"
@@ -122,6 +122,63 @@ cp "$TMP/mc.csv" "$TMP/other.csv.part"
 usage_error "not this study's" sweep --scenarios "$TMP/big.plan" -o "$TMP/other.csv" --resume
 usage_error "nothing to resume" sweep --scenarios "$TMP/big.plan" -o "$TMP/never.csv" --resume
 usage_error "--resume: needs -o" sweep --scenarios "$TMP/big.plan" --resume
+# a .part whose rows were tampered with or cut: refused with the line, nothing written
+pre() { grep '^#' "$TMP/full.csv"; header "$TMP/full.csv"; }   # the preamble, hl lines
+fr() { grep -v '^#' "$TMP/full.csv" | tail -n +2 | sed -n "$1"; }  # rows of the full run
+hl=$(( $(grep -c '^#' "$TMP/full.csv") + 1 ))
+{ pre; fr 1,3p; fr 4p | awk -F, '{ for (i = 1; i <= NF; i++) $i = "1e300"; print }' OFS=,; } >"$TMP/t300.csv.part"
+usage_error "t300.csv.part:$((hl + 4)): not a row of this study" sweep --scenarios "$TMP/big.plan" -o "$TMP/t300.csv" --resume
+check "... and no FILE made" [ ! -e "$TMP/t300.csv" ]
+{ pre; fr '1,3p;5p'; } >"$TMP/skip.csv.part"
+usage_error "skip.csv.part:$((hl + 4)): not a row" sweep --scenarios "$TMP/big.plan" -o "$TMP/skip.csv" --resume
+{ pre; fr 1,3p; fr 4p | sed 's/^[^,]*,/x,/'; } >"$TMP/nan.csv.part"
+usage_error "nan.csv.part:$((hl + 4)): not a row" sweep --scenarios "$TMP/big.plan" -o "$TMP/nan.csv" --resume
+{ pre; fr 1,3p; fr 4p | sed 's/,[^,]*$//'; } >"$TMP/short.csv.part"
+usage_error "short.csv.part:$((hl + 4)): not a row" sweep --scenarios "$TMP/big.plan" -o "$TMP/short.csv" --resume
+# whole rows in order, then a line cut by the interruption: the cut line is dropped, the run completes
+{ pre; fr 1,4p; fr 5p | head -c 20; } >"$TMP/cut2.csv.part"
+run sweep --scenarios "$TMP/big.plan" -o "$TMP/cut2.csv" --resume
+_c() { [ "$RC" -eq 0 ] && cmp -s "$TMP/cut2.csv" "$TMP/full.csv"; }
+check "--resume after a cut line: the same file as the uninterrupted run" _c
+
+# ---- -o onto what is not a plain new file: never replaced, refused before any work ----
+tiny=(sweep --param v --values 8,9)
+mkdir "$TMP/adir"
+run "${tiny[@]}" -o "$TMP/adir"
+_c() { [ "$RC" -ne 0 ] && [ "$(wc -l <"$ERR")" -eq 1 ] && grep -q "is a directory" "$ERR" && [ ! -e "$TMP/adir.part" ] && [ -d "$TMP/adir" ]; }
+check "-o DIR: refused in one line, no DIR.part" _c
+echo old >"$TMP/real.csv"; ln -s real.csv "$TMP/lnk.csv"
+run "${tiny[@]}" -o "$TMP/lnk.csv"
+_c() { [ "$RC" -eq 0 ] && [ -L "$TMP/lnk.csv" ] && [ "$(rows "$TMP/real.csv")" -eq 2 ] && [ ! -e "$TMP/lnk.csv.part" ] && [ ! -e "$TMP/real.csv.part" ]; }
+check "-o a symbolic link: the link stays, its target gets the rows" _c
+ln -s real.h5 "$TMP/lnk5.h5"
+run "${tiny[@]}" -o "$TMP/lnk5.h5"
+_c() { [ "$RC" -eq 0 ] && [ -L "$TMP/lnk5.h5" ] && h5dump -H "$TMP/real.h5" >"$TMP/h5h.txt" 2>&1; }
+check "-o a symbolic link to FILE.h5: the link stays, its target is the HDF5 file" _c
+mkfifo "$TMP/pipe.csv"
+cat "$TMP/pipe.csv" >"$TMP/pipe.out" & reader=$!
+run "${tiny[@]}" -o "$TMP/pipe.csv"
+wait $reader
+_c() { [ "$RC" -eq 0 ] && [ -p "$TMP/pipe.csv" ] && [ "$(rows "$TMP/pipe.out")" -eq 2 ] && grep -q "note: .*written through" "$ERR" && [ ! -e "$TMP/pipe.csv.part" ]; }
+check "-o a FIFO: the rows stream through it, it stays a FIFO, a note says so" _c
+usage_error "is not a regular file" "${tiny[@]}" -o "$TMP/pipe.csv" --resume
+ln -s pipe.csv "$TMP/lnkp.h5"
+usage_error "HDF5 output needs a regular file" "${tiny[@]}" -o "$TMP/lnkp.h5"
+if [ "$(id -u)" -eq 0 ] && mknod "$TMP/null" c 1 3 2>/dev/null; then
+  run "${tiny[@]}" -o "$TMP/null"
+  _c() { [ "$RC" -eq 0 ] && [ -c "$TMP/null" ] && [ ! -e "$TMP/null.part" ]; }
+  check "-o a device node (as root): written through, still a device" _c
+  # the same as an unprivileged user, who cannot create a .part beside a device
+  if command -v setpriv >/dev/null && chmod 777 "$TMP" && chmod 666 "$TMP/null"; then
+    setpriv --reuid=65534 --regid=65534 --clear-groups "$VBI" "${tiny[@]}" -o "$TMP/null" >"$TMP/np.out" 2>"$TMP/np.err"; nrc=$?
+    _c() { [ "$nrc" -eq 0 ] && [ -c "$TMP/null" ] && ! grep -q "cannot write" "$TMP/np.err"; }
+    check "-o a device node (unprivileged): written through" _c
+    mkdir "$TMP/ro"; chmod 555 "$TMP/ro"
+    setpriv --reuid=65534 --regid=65534 --clear-groups "$VBI" "${tiny[@]}" -o "$TMP/ro/x.csv" >"$TMP/np.out" 2>"$TMP/np.err"; nrc=$?
+    _c() { [ "$nrc" -eq 2 ] && [ "$(wc -l <"$TMP/np.err")" -eq 1 ] && [ ! -s "$TMP/np.out" ] && [ ! -e "$TMP/ro/x.csv.part" ]; }
+    check "-o in a folder the user cannot write: refused in one line before any work" _c
+  fi
+fi
 
 # ---- HDF5: the table, units, metadata and histories ----
 run sweep --scenarios "$TMP/mc.plan" --envelope --histories -o "$TMP/mc.h5"
