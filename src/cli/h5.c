@@ -24,6 +24,7 @@ struct cli_h5 {
   hid_t file, group, hist;
   hid_t *d; /* ncol + 3 datasets */
   size_t n; /* rows written */
+  int failed; /* a write failed (said once, by cli_h5_put) */
 };
 
 static hid_t string_type(size_t len) {
@@ -202,6 +203,12 @@ static void release(cli_h5 *h) {
 int cli_h5_open(const cli_rows_spec *spec, const char *part, cli_h5 **out, size_t *done) {
   const char *cmd = spec->cmd;
   if (!part) return cli_error(cmd, "-o: an HDF5 output needs a file, not standard output");
+  /* no HDF5 clean-up at exit: a file whose writes failed (a full disk,
+   * ulimit -f) is left half-closed by H5Fclose, and HDF5's exit handler
+   * closing it again crashed (SIGSEGV in H5F__close_cb).  Every file is
+   * closed here, so the handler has nothing else to do.  Must come
+   * before the first other HDF5 call. */
+  H5dont_atexit();
   H5Eset_auto2(H5E_DEFAULT, NULL, NULL); /* errors are reported here, in one line */
   /* vbi's files use no filter plugins: a crafted file's filter must not
    * make HDF5 load a shared object (nor, in the static build, dlopen) */
@@ -220,6 +227,7 @@ int cli_h5_open(const cli_rows_spec *spec, const char *part, cli_h5 **out, size_
   int foreign = 0, bad = spec->resume ? reopen(h, part, done, &foreign) : create(h, part);
   if (bad || H5Fflush(h->file, H5F_SCOPE_GLOBAL) < 0) {
     release(h);
+    if (!spec->resume) remove(part); /* nothing of the run is in it: no debris */
     if (spec->resume && foreign) return cli_error(cmd, "--resume: %s is not this study's (its metadata or columns differ)", part);
     if (spec->resume) return cli_error(cmd, "--resume: %s cannot be opened as HDF5 (missing, or damaged by the interruption)", part);
     return cli_error(cmd, "-o %s: cannot write %s as HDF5", spec->path, part);
@@ -270,7 +278,10 @@ int cli_h5_put(cli_h5 *h, const cli_row *rows, size_t m) {
   free(buf);
   for (size_t i = 0; i < m && !bad && s->hist_columns; i++) bad = put_history(h, &rows[i]);
   if (!bad) bad = H5Fflush(h->file, H5F_SCOPE_GLOBAL) < 0;
-  if (bad) return cli_fail(s->cmd, "-o %s: writing HDF5 failed (disk full?)", s->path);
+  if (bad) {
+    h->failed = 1;
+    return cli_fail(s->cmd, "-o %s: writing HDF5 failed (disk full?)", s->path);
+  }
   h->n += m;
   return CLI_OK;
 }
@@ -278,7 +289,8 @@ int cli_h5_put(cli_h5 *h, const cli_row *rows, size_t m) {
 int cli_h5_close(cli_h5 *h) {
   if (!h) return CLI_OK;
   const char *cmd = h->spec->cmd, *path = h->spec->path;
-  int bad = H5Fflush(h->file, H5F_SCOPE_GLOBAL) < 0;
+  int failed = h->failed, bad = H5Fflush(h->file, H5F_SCOPE_GLOBAL) < 0;
   release(h);
+  if (failed) return CLI_FAIL;
   return bad ? cli_fail(cmd, "-o %s: closing the HDF5 file failed", path) : CLI_OK;
 }

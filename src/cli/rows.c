@@ -21,6 +21,7 @@ struct cli_rows {
   cli_h5 *h5;   /* or HDF5 */
   char *target; /* the regular file the rows end in (FILE, or what its link names); NULL: written through */
   char *part;   /* target.part; NULL when written through */
+  int failed;   /* a write failed (said once, by cli_rows_put) */
 };
 
 int cli_rows_is_h5(const char *path) {
@@ -179,6 +180,7 @@ int cli_rows_open(const cli_rows_spec *spec, cli_rows **out, size_t *done) {
   }
   if (rc) {
     if (w->f && w->f != stdout) fclose(w->f);
+    if (w->f && w->part && !spec->resume) remove(w->part); /* made here, holds nothing of the run */
     free(w->part);
     free(w->target);
     free(w);
@@ -196,7 +198,7 @@ int cli_rows_put(cli_rows *w, const cli_row *rows, size_t m) {
     cli_fprintf(w->f, "%" PRIu64 ",%" PRIu64 ",%d\n", rows[i].scenario, rows[i].seed, rows[i].status);
   }
   if (fflush(w->f) || ferror(w->f))
-    return cli_fail(w->spec.cmd, "-o %s: %s", w->spec.path ? w->spec.path : "-", strerror(errno ? errno : EIO));
+    return w->failed = 1, cli_fail(w->spec.cmd, "-o %s: %s", w->spec.path ? w->spec.path : "-", strerror(errno ? errno : EIO));
   return CLI_OK;
 }
 
@@ -204,8 +206,9 @@ int cli_rows_close(cli_rows *w, int ok) {
   if (!w) return CLI_OK;
   int rc = CLI_OK;
   if (w->h5) rc = cli_h5_close(w->h5);
-  else if (w->f && w->f != stdout && fclose(w->f))
+  else if (w->f && w->f != stdout && fclose(w->f) && !w->failed)
     rc = cli_fail(w->spec.cmd, "-o %s: %s", w->spec.path, strerror(errno));
+  if (w->failed && !rc) rc = CLI_FAIL;
   if (!rc && ok && w->part && rename(w->part, w->target))
     rc = cli_fail(w->spec.cmd, "-o %s: cannot move %s onto it: %s", w->spec.path, w->part, strerror(errno));
   free(w->part);

@@ -141,6 +141,16 @@ run sweep --scenarios "$TMP/big.plan" -o "$TMP/cut2.csv" --resume
 _c() { [ "$RC" -eq 0 ] && cmp -s "$TMP/cut2.csv" "$TMP/full.csv"; }
 check "--resume after a cut line: the same file as the uninterrupted run" _c
 
+# a write that fails (a file size limit, SIGXFSZ ignored): one line, exit 1 or 2, never a crash
+for lim in 1 40; do
+  for f in lim$lim.h5 lim$lim.csv; do
+    (ulimit -f $lim; trap '' XFSZ; exec "$VBI" sweep --param v --values 5:20:0.005 -o "$TMP/$f") >"$TMP/lim.out" 2>"$TMP/lim.err"; lrc=$?
+    _c() { { [ "$lrc" -eq 1 ] || [ "$lrc" -eq 2 ]; } && [ "$(wc -l <"$TMP/lim.err")" -eq 1 ] && [ ! -e "$TMP/$f" ]; }
+    check "-o $f past ulimit -f $lim KiB: exit $lrc, one line, no FILE" _c
+  done
+done
+_c() { [ ! -e "$TMP/lim1.h5.part" ]; }; check "an HDF5 file that could not even be made leaves no .part" _c
+
 # ---- -o onto what is not a plain new file: never replaced, refused before any work ----
 tiny=(sweep --param v --values 8,9)
 mkdir "$TMP/adir"

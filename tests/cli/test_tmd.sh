@@ -13,7 +13,7 @@ col() { grep -v '^#' "$2" | head -n 1 | tr , '\n' | grep -n -x -- "$1" | cut -d:
 maxgap() {
   awk -F, -v ca="$2" -v cb="$4" 'function abs(x) { return x < 0 ? -x : x }
     /^#/ { next } FNR == NR { if (na++) A[na] = $ca; next } { if (nb++ == 0) next; d = abs(A[nb] - $cb)
-      if (d > D) D = d; if (abs($cb) > big) big = abs($cb) } END { if (na != nb || nb < 3) print "rows"; else printf "%.3g\n", (big > 0 ? D / big : D) }' "$1" "$3"
+      if (d > D) D = d; if (abs($cb) > big) big = abs($cb) } END { r = big > 0 ? D / big : D; if (na != nb || nb < 3) print "rows"; else printf "%.3g\n", r }' "$1" "$3"
 }
 
 SS="--bc ss --L 20 --EI 7e9 --mbar 12000 --xi-b 0.015 --modes 3"
