@@ -243,8 +243,9 @@ int vbi_analytic_params_set(vbi_analytic_params *p, vbi_field f, double value);
 typedef struct vbi_analytic vbi_analytic;
 
 /* The most memory a built solution may take (its terms, estimated before
- * they are made): larger models are refused with VBI_ENOMEM rather than
- * left to the system's overcommit. */
+ * they are made, and counted as they are made, since how many of them
+ * are confluent is known only then): larger models are refused with
+ * VBI_ENOMEM rather than left to the system's overcommit. */
 #define VBI_ANALYTIC_MAX_BYTES ((size_t)2 << 30)
 
 /* Builds the solution; *out must be released with vbi_analytic_free.

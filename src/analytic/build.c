@@ -257,6 +257,14 @@ int vbi__build_bridge(vbi_analytic *S, int n, const size_t *ent, const size_t *e
 }
 
 /* Vehicle k's response to mode n, from the bridge forcing bp. */
+/* The bytes a track's terms hold (their capacity: what was allocated). */
+static double track_bytes(const vbi__track *tr) {
+  double b = 0;
+  for (size_t i = 0; i < tr->n; i++)
+    b += (double)tr->ser[i].capx * sizeof(vbi__xterm) + (double)tr->ser[i].capc * sizeof(vbi__cterm);
+  return b;
+}
+
 static int build_vehicle_mode(vbi_analytic *S, size_t k, int n, const size_t *ent, const size_t *ext,
                               const bpiece *bp) {
   const vbi_roots_mode *m = &S->modes[n - 1];
@@ -462,9 +470,20 @@ int vbi_analytic_build(const vbi_analytic_params *p, vbi_analytic **out) {
     }
     if (bytes > (double)VBI_ANALYTIC_MAX_BYTES) status = VBI_ENOMEM;
   }
+  /* The estimate above cannot know how many nodes will cluster into
+   * confluent terms (4 KiB each, against 48 bytes for a simple one): a
+   * train of similar vehicles made 18 a piece and 13 GB at 300 axles.  So
+   * the bytes made are also counted as they are made, and the build stops
+   * at the same bound, overshooting it by one vehicle's mode at most. */
+  double made = 0;
   for (int n = 1; !status && !S->NT && n <= S->N; n++) {
     status = vbi__build_bridge(S, n, ent, ext, bp, ph, fdg, fdg + S->J, 1);
-    for (size_t k = 0; !status && k < S->V; k++) status = build_vehicle_mode(S, k, n, ent, ext, bp);
+    if (!status) made += track_bytes(&S->bridge[n - 1]);
+    for (size_t k = 0; !status && k < S->V; k++) {
+      status = build_vehicle_mode(S, k, n, ent, ext, bp);
+      if (!status) made += track_bytes(&S->vmode[k * (size_t)S->N + (size_t)(n - 1)]);
+      if (!status && made > (double)VBI_ANALYTIC_MAX_BYTES) status = VBI_ENOMEM;
+    }
   }
   for (int n = 1; !status && S->NT && n <= S->N; n++) /* the forcing of every mode, then the system */
     status = vbi__build_bridge(S, n, ent, ext, bp + (size_t)(n - 1) * S->nb, ph, fdg, fdg + S->J, 0);

@@ -6,6 +6,9 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "vbi/analytic.h"
+#include "vbi/study.h"
+
 void cli_escape(const char *s, char *out, size_t size) {
   static const char hex[] = "0123456789abcdef";
   size_t k = 0;
@@ -75,6 +78,11 @@ int cli_status(const char *cmd, int st, const char *what) {
   case VBI_ERANGE:
     return cli_error(cmd, "%s: the result is out of the double range for these parameters", what);
   case VBI_EINVAL: return cli_error(cmd, "%s: invalid input (%s)", what, vbi_strerror(st));
+  case VBI_ENOMEM: /* the library's caps are what a user meets first: say them and what sets them */
+    return cli_fail(cmd,
+                    "%s: out of memory, or past vbi's caps (a model's terms %zu MiB: --axles, --modes; a run's record "
+                    "%zu MiB: --dt and the record's length)",
+                    what, VBI_ANALYTIC_MAX_BYTES >> 20, VBI_STUDY_MAX_BYTES_DEFAULT >> 20);
   default: return cli_fail(cmd, "%s: %s", what, vbi_strerror(st));
   }
 }

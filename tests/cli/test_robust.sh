@@ -85,6 +85,18 @@ run response --mbar 1e308 --dt 0.01
 _c() { bash -c "[ $RC -eq 0 ] || [ $RC -eq 2 ]" && \
   bash -c "! grep -v '^#' '$OUT' | grep -qiE 'nan|inf'"; }; check "response --mbar 1e308: exit 0 or a clear refusal, never NaN" _c
 
+# ---- memory: a train of 300 similar vehicles (the limit is 1000 axles) ----
+# took 13 GB in the build (confluent terms the estimate did not count):
+# now the build stops at its cap, and the refusal names what sets it
+awk 'BEGIN { print "offset_m,load_N,mv_kg,fv_hz,xi_v"; for (i = 0; i < 300; i++) printf "%d,1e4,1000,%g,0.05\n", i, 2 + 0.01 * i }' >"$TMP/ax300.csv"
+for what in response peaks; do
+  if [ -z "${SAN:-}" ]; then
+    (ulimit -v 6000000; exec "$VBI" $what --axles "$TMP/ax300.csv" -o "$TMP/ax300.out") >"$OUT" 2>"$ERR"; RC=$?
+  else run $what --axles "$TMP/ax300.csv" -o "$TMP/ax300.out"; fi
+  _c() { [ "$RC" -eq 1 ] && [ "$(wc -l <"$ERR")" -eq 1 ] && grep -q -- "--axles" "$ERR" && [ ! -e "$TMP/ax300.out" ]; }
+  check "$what: 300 sprung axles refused within 6 GB, naming --axles ($(head -c 120 "$ERR"))" _c
+done
+
 # ---- input quirks ----
 printf '\xef\xbb\xbf0,1\n' >"$TMP/bom.csv"; for i in $(seq 1 19); do echo "$i,1"; done >>"$TMP/bom.csv"
 run spectrum --signal vehicle --input "$TMP/bom.csv" --time-column 1 --column 2
