@@ -186,10 +186,17 @@ int vbi_study_response_tmds(const vbi_analytic_params *p, vbi_solver solver, con
                             size_t n, vbi_signal *veh, size_t npts, const double *x, vbi_signal *out, vbi_signal *z,
                             vbi_signal *stroke);
 
+/* The signal-to-noise ratios vbi_study_add_noise takes, dB: +-300 dB is a
+ * noise 10^15 times smaller or larger than the signal; past it the noise
+ * level leaves the double range for ordinary signals. */
+#define VBI_NOISE_SNR_DB_MAX 300.0
+
 /* Adds white Gaussian noise to x[0..n-1] at snr_db = 10 log10(mean x^2 /
  * sigma^2) dB, from GSL's mt19937 seeded with seed (the same seed, the
- * same noise).  VBI_EINVAL for a non-finite snr_db, a non-finite sample
- * or an all-zero signal (no level to measure against); VBI_ENOMEM. */
+ * same noise).  VBI_EINVAL for snr_db not in [-VBI_NOISE_SNR_DB_MAX,
+ * VBI_NOISE_SNR_DB_MAX], a non-finite sample, a noise level that is not
+ * finite, or an all-zero signal (no level to measure against);
+ * VBI_ENOMEM. */
 int vbi_study_add_noise(double *x, size_t n, double snr_db, unsigned long seed);
 
 /* Two traverses at speeds v1 and v2 over the same road (seed 003 section
@@ -293,7 +300,8 @@ int vbi_study_max_abs_between(const double *x, size_t n, double dt, double t0, d
  * P + m a_v (N, from its acceleration a; what the decoupling leaves out
  * of the bridge load), into fc, and the road under it, r(x) with
  * x = v (t - t_entry) held at -approach before the approach, into r
- * (0 without a profile).  fc or r may be NULL. */
+ * (0 without a profile).  fc or r may be NULL.  VBI_ERANGE when a contact
+ * force leaves the double range. */
 int vbi_study_wheel(const vbi_analytic_params *p, size_t k, double dt, size_t n, const double *a, double *fc,
                     double *r);
 

@@ -254,6 +254,13 @@ static int run(const cli_command *c, void *va) {
     while (k < n && buf[col * n + k] == 0) k++;
     zero_cols += zero[col] = k == n;
   }
+  /* every column finite before anything is written: the library checks
+   * its own outputs, and the columns made here (damper forces) too */
+  for (size_t i = 0; i < n * ncol; i++)
+    if (!isfinite(buf[i])) {
+      rc = cli_status(c->name, VBI_ERANGE, coupled ? "the coupled integration" : "the exact response");
+      goto done;
+    }
   cli_nd nd;
   if ((rc = cli_nd_make(c, p, a->dimensionless, &nd))) goto done;
   cli_out o;

@@ -27,7 +27,11 @@ void cli_noise_init(cli_noise *n) {
 }
 
 int cli_noise_check(const cli_command *c, const cli_noise *n) {
-  if (n->seen && !isfinite(n->db)) return cli_error(c->name, "--noise-snr-db: must be a finite number of dB (got %g)", n->db);
+  /* before any work: a refusal after the record is made would come after
+   * the output's metadata on standard output */
+  if (n->seen && !(fabs(n->db) <= VBI_NOISE_SNR_DB_MAX))
+    return cli_error(c->name, "--noise-snr-db: must be in [-%g, %g] dB (got %g)", VBI_NOISE_SNR_DB_MAX,
+                     VBI_NOISE_SNR_DB_MAX, n->db);
   if (n->seen_seed && !n->seen) return cli_error(c->name, "--noise-seed: only with --noise-snr-db");
   return CLI_OK;
 }

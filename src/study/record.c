@@ -201,7 +201,7 @@ int vbi_study_response_vehicles(const vbi_analytic_params *p, vbi_solver solver,
 }
 
 int vbi_study_add_noise(double *x, size_t n, double snr_db, unsigned long seed) {
-  if ((n && !x) || !isfinite(snr_db)) return VBI_EINVAL;
+  if ((n && !x) || !(fabs(snr_db) <= VBI_NOISE_SNR_DB_MAX)) return VBI_EINVAL;
   double p = 0;
   for (size_t k = 0; k < n; k++) {
     if (!isfinite(x[k])) return VBI_EINVAL;
@@ -319,7 +319,8 @@ int vbi_study_wheel(const vbi_analytic_params *p, size_t k, double dt, size_t n,
   if (!st) st = vbi_analytic_params_axle(p, j, &ax);
   for (size_t i = 0; !st && i < n; i++) {
     if (fc) fc[i] = ax.load + ax.mv * a[i];
-    if (!r) continue;
+    if (fc && !isfinite(fc[i])) st = VBI_ERANGE; /* m a_v past the double range (a road of 1e300 m) */
+    if (!r || st) continue;
     r[i] = 0;
     if (p->profile) { /* flat at r(-approach) before the approach */
       double rr[3];

@@ -338,8 +338,55 @@ static void test_records(void) {
            "a run past the memory budget (%s)", why);
 }
 
+/* The noise's level by its definition (the measured power of what was
+ * added), its seed, and the refusals. */
+static void test_noise(void) {
+  enum { N = 200000 };
+  double *x = malloc(N * sizeof *x), *y = malloc(N * sizeof *y), *z = malloc(N * sizeof *z);
+  if (!x || !y || !z) {
+    th_check(0, "noise: memory");
+    free(x);
+    free(y);
+    free(z);
+    return;
+  }
+  double p = 0;
+  for (int k = 0; k < N; k++) {
+    x[k] = 2.0 * sin(0.01 * k);
+    p += x[k] * x[k];
+  }
+  p /= N;
+  memcpy(y, x, N * sizeof *x);
+  memcpy(z, x, N * sizeof *x);
+  th_check(vbi_study_add_noise(y, N, 20.0, 7) == 0 && vbi_study_add_noise(z, N, 20.0, 7) == 0 &&
+               memcmp(y, z, N * sizeof *y) == 0,
+           "noise: the same seed, the same noise");
+  double q = 0;
+  for (int k = 0; k < N; k++) q += (y[k] - x[k]) * (y[k] - x[k]);
+  q /= N;
+  /* 20 dB: noise power p / 100; the estimate's spread is sqrt(2 / N) = 0.3 % */
+  th_close(10.0 * log10(p / q), 20.0, 0, 0.03, "noise: 20 dB measured as %.4f dB", 10.0 * log10(p / q));
+  memcpy(z, x, N * sizeof *x);
+  th_check(vbi_study_add_noise(z, N, 20.0, 8) == 0 && memcmp(y, z, N * sizeof *y) != 0, "noise: another seed, other noise");
+  memcpy(z, x, N * sizeof *x);
+  th_check(vbi_study_add_noise(z, N, VBI_NOISE_SNR_DB_MAX, 1) == 0 && vbi_study_add_noise(z, N, -VBI_NOISE_SNR_DB_MAX, 1) == 0,
+           "noise: the ends of the range are taken");
+  static const double bad_db[] = {300.0000001, -1e308, 1e308, NAN, INFINITY};
+  for (size_t i = 0; i < sizeof bad_db / sizeof bad_db[0]; i++) {
+    memcpy(z, x, N * sizeof *x);
+    th_check(vbi_study_add_noise(z, N, bad_db[i], 1) == VBI_EINVAL && memcmp(z, x, N * sizeof *x) == 0,
+             "noise: snr_db %g refused, the signal untouched", bad_db[i]);
+  }
+  memset(z, 0, N * sizeof *z);
+  th_check(vbi_study_add_noise(z, N, 10, 1) == VBI_EINVAL, "noise: an all-zero signal has no level");
+  free(x);
+  free(y);
+  free(z);
+}
+
 int main(void) {
   gsl_set_error_handler_off();
+  test_noise();
   test_paper_max_av();
   test_trends();
   test_study_object();

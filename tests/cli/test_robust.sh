@@ -97,6 +97,14 @@ for what in response peaks; do
   check "$what: 300 sprung axles refused within 6 GB, naming --axles ($(head -c 120 "$ERR"))" _c
 done
 
+# ---- results past the double range, refusals after the work: nothing written first ----
+usage_error "the road profile: the result is out of the double range" response --profile step:1e300,5
+for what in peaks "coupled --dt 0.01" "spectrum --signal vehicle"; do
+  usage_error "out of the double range" $what --profile step:1e300,5
+done
+usage_error "--noise-snr-db: must be in .-300, 300. dB" response --noise-snr-db -1e308
+usage_error "--noise-snr-db: must be in" spectrum --signal vehicle --noise-snr-db 1e308
+
 # ---- input quirks ----
 printf '\xef\xbb\xbf0,1\n' >"$TMP/bom.csv"; for i in $(seq 1 19); do echo "$i,1"; done >>"$TMP/bom.csv"
 run spectrum --signal vehicle --input "$TMP/bom.csv" --time-column 1 --column 2
