@@ -352,6 +352,11 @@ typedef struct {
   double min, t_min;
 } vbi_peaks;
 
+/* The most samples one peak search scans, t1 / dt: a smaller step or a
+ * longer record is refused (VBI_EINVAL) rather than left to run for
+ * hours; vbi_study_scan_why says so before any work. */
+#define VBI_ANALYTIC_PEAKS_MAX_SCAN 1e7
+
 /* The exact extrema of an output on [t0, t1] (0 <= t0 < t1): samples dt
  * apart (dt > 0) bracket every local extremum wider than about 2 dt, whose
  * time is then found by Brent's method (GSL) on the output's derivative
@@ -359,8 +364,9 @@ typedef struct {
  * the ends of the record are candidates too (accelerations jump there:
  * the value just after a breakpoint is reported at the next double, where
  * vbi_analytic_output_at gives it).  The result is never below the largest
- * sample.  VBI_EINVAL for a bad output or times, VBI_ERANGE, VBI_ENOCONV
- * if a root search fails. */
+ * sample.  VBI_EINVAL for a bad output or times (t1 / dt past
+ * VBI_ANALYTIC_PEAKS_MAX_SCAN among them), VBI_ERANGE, VBI_ENOCONV if a
+ * root search fails. */
 int vbi_analytic_peaks(const vbi_analytic *s, const vbi_analytic_output *o, double t0, double t1,
                        double dt, vbi_peaks *out);
 

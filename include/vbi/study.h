@@ -100,7 +100,8 @@ size_t vbi_study_bytes(const vbi_study_config *c, size_t n);
 /* Samples of a scenario's record (0 <= t_k < T at c->dt).  VBI_EINVAL for
  * invalid parameters or configuration; VBI_ENOMEM past VBI_SAMPLES_MAX. */
 int vbi_study_samples(const vbi_analytic_params *p, const vbi_study_config *c, size_t *n);
-/* Whether a scenario can be run: p and c valid, a record of at least
+/* Whether a scenario can be run: p and c valid, a vehicle among the
+ * axles (its record is the study's), a record of at least
  * VBI_FFT_MIN_SAMPLES samples, and one run within c's max_bytes.  The
  * reason names the fields (vbi/common.h); n may be NULL. */
 int vbi_study_scenario_why(const vbi_analytic_params *p, const vbi_study_config *c, size_t *n,
@@ -264,6 +265,12 @@ int vbi_study_record_end(const vbi_analytic_params *p, double after, double *t_e
  * frequency in the model (the highest damped mode plus its driving
  * frequency a_N v, the stiffest vehicle), s. */
 int vbi_study_peak_step(const vbi_analytic_params *p, double *dt);
+/* Whether a peak search of p's outputs up to t_end (s) at step dt (0:
+ * vbi_study_peak_step's) stays within VBI_ANALYTIC_PEAKS_MAX_SCAN samples:
+ * VBI_SUCCESS, or VBI_EINVAL with the reason in buf naming the fields
+ * ("modes, dt: ..."; the step of many modes is what makes it long), before
+ * any work.  VBI_EINVAL also for invalid p, t_end or dt; VBI_ENOMEM. */
+int vbi_study_scan_why(const vbi_analytic_params *p, double t_end, double dt, char *buf, size_t size);
 
 /* The exact extrema of nsig signals over [t0, t1] (vbi_analytic_peaks,
  * from one solution): the bridge at sig[i].P (NaN is refused) or vehicle
@@ -434,6 +441,10 @@ typedef struct {
  * under a moving force at alpha; the point's static maximum is exact
  * (vbi_train_static_max), the dynamic ones exact in time. */
 int vbi_study_daf(const vbi_analytic_params *p, double P, double alpha, vbi_study_daf_row *out);
+/* Whether vbi_study_daf can run: VBI_SUCCESS, or VBI_EINVAL with the
+ * reason in buf naming the fields (P, alpha, p's, and "modes" when the
+ * peak search of that many modes is past VBI_ANALYTIC_PEAKS_MAX_SCAN). */
+int vbi_study_daf_why(const vbi_analytic_params *p, double P, double alpha, char *buf, size_t size);
 
 /* The modes EN 1990 A2 asks a dynamic analysis to include: those up to
  * f_lim = max(30 Hz, 1.5 f_1, f_3), counted among the first cap (>= 3);

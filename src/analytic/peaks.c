@@ -15,7 +15,6 @@
 
 #include "internal.h"
 
-#define MAX_SCAN 10000000.0 /* samples a search may scan */
 #define ROOT_TOL 1e-13      /* s, or ROOT_REL of t: past 512 s one ulp of t exceeds 1e-13 s */
 #define ROOT_REL 4e-16
 #define ROOT_ITER 200
@@ -119,7 +118,7 @@ static int settled(const vbi_analytic *s, const vbi_analytic_output *o, const do
 int vbi_analytic_peaks(const vbi_analytic *s, const vbi_analytic_output *o, double t0, double t1, double dt,
                        vbi_peaks *out) {
   if (vbi__output_check(s, o) || !out || !isfinite(t0) || !isfinite(t1) || !(t0 >= 0) || !(t1 > t0) ||
-      !(dt > 0) || !isfinite(dt) || t1 / dt > MAX_SCAN || (!o->bridge && t1 > s->t_valid))
+      !(dt > 0) || !isfinite(dt) || t1 / dt > VBI_ANALYTIC_PEAKS_MAX_SCAN || (!o->bridge && t1 > s->t_valid))
     return VBI_EINVAL;
   int q = o->quantity == VBI_QUANTITY_Y ? 0 : (o->quantity == VBI_QUANTITY_V ? 1 : 2);
   double *bp = NULL;

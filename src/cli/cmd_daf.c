@@ -57,7 +57,11 @@ static int check(const cli_command *c, void *va) {
   if (!(a->at > 0 && a->at < 1)) return cli_error(c->name, "--at: the point must be inside the span, in (0, 1) (got %g)", a->at);
   if (a->abacus && a->alpha != alpha_default) return cli_error(c->name, "--alpha: not with --abacus (it has its own grid)");
   if (a->abacus && a->m.seen[VBI_FIELD_MODES]) return cli_error(c->name, "--modes: not with --abacus (mode 1 alone)");
-  return cli_range(c->name, "--alpha", a->alpha, 1, ALPHAS_MAX, &a->alphas, &a->n);
+  if ((rc = cli_range(c->name, "--alpha", a->alpha, 1, ALPHAS_MAX, &a->alphas, &a->n))) return rc;
+  char why[400];
+  for (size_t i = 0; !a->abacus && i < a->n; i++)
+    if (vbi_study_daf_why(&a->m.p, a->at, a->alphas[i], why, sizeof why)) return cli_why(c, why);
+  return CLI_OK;
 }
 
 /* Seed 002's abacus (its appendix B): mode 1 alone, on the span, at

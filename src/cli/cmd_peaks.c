@@ -34,7 +34,7 @@ static const cli_option peaks_options[] = {
                    .def = "yv,av,yb,ab"),
     CLI_OPT_DOUBLE(args_t, dt, "dt", "s",
                    "search step: samples that bracket every extremum (0: a tenth of the fastest period in the model)",
-                   CLI_ATLEAST(0)),
+                   CLI_ATLEAST(0), .field = "dt"),
     CLI_OPT_AFTER(args_t, after, "record after the last exit"),
     CLI_OPT_DIMENSIONLESS(args_t, dimensionless),
     CLI_OPT_OUTPUT(args_t, out),
@@ -112,10 +112,10 @@ static int check_peaks(const cli_command *c, void *va) {
     if (!s[len]) break;
     s += len + 1;
   }
+  char why[400];
+  if (vbi_study_scan_why(&a->m.p, a->t_end, a->dt, why, sizeof why)) return cli_why(c, why);
   double dt = a->dt;
   if (dt == 0 && vbi_study_peak_step(&a->m.p, &dt)) return cli_error(c->name, "--dt: no search step for this model");
-  if (a->t_end / dt > 1e7)
-    return cli_error(c->name, "--dt: %.3g s over a %.3g s record is more than 1e7 search samples", dt, a->t_end);
   a->dt = dt;
   return CLI_OK;
 }

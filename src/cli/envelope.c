@@ -16,7 +16,8 @@ const cli_option cli_envelope_options[] = {
     CLI_OPT_GROUP("Envelope"),
     CLI_OPT_STRING(cli_envelope, speeds, "speeds", "A:B:STEP|a,b,c",
                    "speeds from A to B by STEP, or a list, in --unit (vbi envelope and the plots need them)", .def = ""),
-    CLI_OPT_STRING(cli_envelope, unit, "unit", "kmh|ms", "the unit of --speeds: km/h or m/s"),
+    CLI_OPT_STRING(cli_envelope, unit, "unit", "kmh|ms", "the unit of --speeds: km/h or m/s",
+                   .seen = CLI_SEEN(cli_envelope, seen_unit)),
     CLI_OPT_LIST(cli_envelope, at, "at", "P1,P2,...", "deck points as fractions of L (the extrema over them)",
                  CLI_RANGE(0, 1)),
     CLI_OPT_FLAG(cli_envelope, span, "span", "the extrema over the whole span instead of --at (located in x too)"),
@@ -25,7 +26,7 @@ const cli_option cli_envelope_options[] = {
                 CLI_RANGE(3, 1000)),
     CLI_OPT_AFTER(cli_envelope, after, "free vibration recorded after the last exit"),
     CLI_OPT_DOUBLE(cli_envelope, dt, "dt", "s", "peak search step (0: a tenth of the fastest period in the model)",
-                   CLI_ATLEAST(0)),
+                   CLI_ATLEAST(0), .field = "dt"),
     CLI_OPT_END,
 };
 
@@ -47,13 +48,20 @@ static int parse_speeds(const cli_command *c, cli_envelope *a, double scale) {
   return CLI_OK;
 }
 
+int cli_envelope_unit(const cli_command *c, cli_envelope *a, double *scale) {
+  a->kmh = !strcmp(a->unit, "kmh");
+  if (a->kmh) *scale = 1 / 3.6;
+  else if (!strcmp(a->unit, "ms")) *scale = 1;
+  else return cli_error(c->name, "--unit: '%.40s' is not kmh or ms", a->unit);
+  if (a->seen_unit && !a->speeds) return cli_error(c->name, "--unit: only with --speeds (it is their unit)");
+  return CLI_OK;
+}
+
 int cli_envelope_check(const cli_command *c, cli_envelope *a) {
   if (!a->speeds) return cli_error(c->name, "--speeds: required (A:B:STEP)");
   double scale;
-  a->kmh = !strcmp(a->unit, "kmh");
-  if (a->kmh) scale = 1 / 3.6;
-  else if (!strcmp(a->unit, "ms")) scale = 1;
-  else return cli_error(c->name, "--unit: '%.40s' is not kmh or ms", a->unit);
+  int urc = cli_envelope_unit(c, a, &scale);
+  if (urc) return urc;
   int rc = cli_model_check(c, &a->m, 1);
   if (rc) return rc;
   if (a->span && a->at.v != a->at_default) return cli_error(c->name, "--span: not with --at (one or the other)");
@@ -66,6 +74,16 @@ int cli_envelope_check(const cli_command *c, cli_envelope *a) {
   if (st) return cli_status(c->name, st, "the frequency rule");
   if (!a->m.seen[VBI_FIELD_MODES]) p->modes = a->rule_modes;
   if ((rc = parse_speeds(c, a, scale))) return rc;
+  /* the slowest speed makes the longest record, and every speed the same
+   * step but for its driving frequencies: each is checked, before any work */
+  char why[400];
+  for (size_t i = 0; i < a->nv; i++) {
+    vbi_analytic_params q = *p;
+    q.v = a->v[i];
+    double t_end;
+    if (vbi_analytic_params_check(&q) || vbi_study_record_end(&q, a->after, &t_end)) continue; /* the run says why */
+    if (vbi_study_scan_why(&q, t_end, a->dt, why, sizeof why)) return cli_why(c, why);
+  }
   return CLI_OK;
 }
 

@@ -24,6 +24,7 @@ typedef struct {
   double *v, *given; /* the speeds, m/s, and as given in --unit */
   size_t nv;
   int kmh, rule_modes;
+  int seen_unit; /* --unit given */
   double f_lim;
 } cli_envelope;
 
@@ -37,6 +38,9 @@ int cli_envelope_run(const cli_command *c, const cli_envelope *e, vbi_study_enve
 /* "# key: value" lines: the mode rule, the record, the points, the critical
  * speeds and, for an HSLM train (hslm 1..10, 0: none), its resonance speeds. */
 void cli_envelope_meta(FILE *f, const cli_envelope *e, int hslm);
+/* --unit: kmh or ms (its scale to m/s into *scale), and given only with
+ * --speeds.  CLI_OK or CLI_USAGE after the message. */
+int cli_envelope_unit(const cli_command *c, cli_envelope *a, double *scale);
 /* The speed in km/h of row i, as given when --unit kmh. */
 double cli_envelope_kmh(const cli_envelope *e, size_t i);
 void cli_envelope_free(cli_envelope *e);

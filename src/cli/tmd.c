@@ -70,7 +70,9 @@ int cli_tmd_check(const cli_command *c, cli_tmd *t) {
   if (t->optimise && !t->speeds) return cli_error(c->name, "--optimise: needs --speeds (and a --train to run over them)");
   if (t->reduction && !t->speeds) return cli_error(c->name, "--reduction: needs --speeds");
   if (t->mtmd && !t->speeds) return cli_error(c->name, "--mtmd: needs --speeds (the comparison runs over them)");
-  int rc = t->speeds ? cli_envelope_check(c, &t->e) : cli_model_check(c, &t->e.m, 1);
+  double scale;
+  int rc = t->speeds ? CLI_OK : cli_envelope_unit(c, &t->e, &scale);
+  if (!rc) rc = t->speeds ? cli_envelope_check(c, &t->e) : cli_model_check(c, &t->e.m, 1);
   if (rc) return rc;
   vbi_analytic_params *p = &t->e.m.p;
   if (t->mode > p->modes)

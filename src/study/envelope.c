@@ -218,18 +218,26 @@ static int window_max(const vbi_analytic *s, double x, double t0, double t1, dou
   return st;
 }
 
-/* span and free-vibration maxima of a unit force at alpha with N modes */
-static int daf_parts(const vbi_analytic_params *p, int N, double x, double alpha, double f1, double *span,
-                     double *free_) {
-  static const vbi_axle unit = {0, 1.0, 0, 0, 0, 0, 0};
+static const vbi_axle unit_force = {0, 1.0, 0, 0, 0, 0, 0};
+
+/* The model of the DAF at alpha with N modes: a unit force, smooth road,
+ * one fundamental period recorded after it leaves. */
+static vbi_analytic_params daf_model(const vbi_analytic_params *p, int N, double alpha, double f1) {
   vbi_analytic_params q = *p;
   q.modes = N;
-  q.axles = &unit;
+  q.axles = &unit_force;
   q.naxles = 1;
   q.profile = NULL;
   q.approach = 0;
   q.v = alpha * 2 * f1 * p->bridge.L;
   q.after = 1 / f1;
+  return q;
+}
+
+/* span and free-vibration maxima of a unit force at alpha with N modes */
+static int daf_parts(const vbi_analytic_params *p, int N, double x, double alpha, double f1, double *span,
+                     double *free_) {
+  vbi_analytic_params q = daf_model(p, N, alpha, f1);
   double T = p->bridge.L / q.v, dt;
   int st = vbi_study_peak_step(&q, &dt);
   vbi_analytic *s = NULL;
@@ -240,15 +248,26 @@ static int daf_parts(const vbi_analytic_params *p, int N, double x, double alpha
   return st;
 }
 
+int vbi_study_daf_why(const vbi_analytic_params *p, double P, double alpha, char *buf, size_t size) {
+  if (!(P > 0 && P < 1)) return vbi__why(buf, size, VBI_EINVAL, "P: must be in (0, 1) (got %g)", P);
+  if (!(alpha > 0) || !isfinite(alpha)) return vbi__why(buf, size, VBI_EINVAL, "alpha: must be finite > 0 (got %g)", alpha);
+  int st = vbi_analytic_params_why(p, buf, size);
+  if (st) return st;
+  vbi_roots_mode m1;
+  if ((st = vbi_roots_bridge_modes(p->bc, &p->bridge, 1, &m1))) return vbi__why(buf, size, st, "bridge: no first mode");
+  vbi_analytic_params q = daf_model(p, p->modes, alpha, m1.f);
+  if ((st = vbi_analytic_params_why(&q, buf, size))) return st;
+  return vbi_study_scan_why(&q, p->bridge.L / q.v + 1 / m1.f, 0, buf, size);
+}
+
 int vbi_study_daf(const vbi_analytic_params *p, double P, double alpha, vbi_study_daf_row *out) {
-  if (!p || !out || !(P > 0 && P < 1) || !(alpha > 0) || !isfinite(alpha)) return VBI_EINVAL;
-  int st = vbi_analytic_params_check(p);
+  if (!p || !out) return VBI_EINVAL;
+  int st = vbi_study_daf_why(p, P, alpha, NULL, 0);
   if (st) return st;
   vbi_roots_mode m1;
   if ((st = vbi_roots_bridge_modes(p->bc, &p->bridge, 1, &m1))) return st;
-  static const vbi_axle unit = {0, 1.0, 0, 0, 0, 0, 0};
   double x = P * p->bridge.L, stat, s_at, one_span, one_free;
-  if ((st = vbi_train_static_max(p->bc, &p->bridge, &unit, 1, x, &stat, &s_at))) return st;
+  if ((st = vbi_train_static_max(p->bc, &p->bridge, &unit_force, 1, x, &stat, &s_at))) return st;
   memset(out, 0, sizeof *out);
   out->alpha = alpha;
   out->v = alpha * 2 * m1.f * p->bridge.L;

@@ -36,6 +36,21 @@ int vbi_study_peak_step(const vbi_analytic_params *p, double *dt) {
   return VBI_SUCCESS;
 }
 
+int vbi_study_scan_why(const vbi_analytic_params *p, double t_end, double dt, char *buf, size_t size) {
+  if (!(t_end > 0) || !isfinite(t_end) || !(dt >= 0) || !isfinite(dt))
+    return vbi__why(buf, size, VBI_EINVAL, "t_end, dt: must be finite, t_end > 0 and dt >= 0 (got %g, %g)", t_end, dt);
+  int given = dt > 0, st = given ? vbi_analytic_params_why(p, buf, size) : vbi_study_peak_step(p, &dt);
+  if (st) return st == VBI_EINVAL ? vbi_analytic_params_why(p, buf, size) : st;
+  if (t_end / dt > VBI_ANALYTIC_PEAKS_MAX_SCAN)
+    return vbi__why(buf, size, VBI_EINVAL,
+                    "%s: a peak search step of %.3g s%s over a %.4g s record is more than %.0e samples (fewer "
+                    "modes, or a larger step)",
+                    given ? "dt" : "modes", dt, given ? "" : " (a tenth of the fastest period of the modes)", t_end,
+                    VBI_ANALYTIC_PEAKS_MAX_SCAN);
+  if (buf && size) buf[0] = '\0';
+  return VBI_SUCCESS;
+}
+
 static int output_of(const vbi_analytic_params *p, const vbi_study_signal *sig, vbi_analytic_output *o) {
   if (!sig || !vbi__enum_valid(vbi_quantity_enum(), (int)sig->quantity)) return VBI_EINVAL;
   memset(o, 0, sizeof *o);

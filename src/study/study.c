@@ -65,6 +65,13 @@ int vbi_study_scenario_why(const vbi_analytic_params *p, const vbi_study_config 
   int st = vbi_analytic_params_why(p, buf, size);
   if (!st) st = vbi_study_config_why(c, buf, size);
   if (st) return st;
+  vbi_analytic_info in;
+  if ((st = vbi_analytic_params_info(p, &in))) return st;
+  if (in.vehicles == 0) /* a train of moving forces: there is no vehicle record to read */
+    return vbi__why(buf, size, VBI_EINVAL,
+                    "axles: %zu moving forces and no vehicle: the study reads the first vehicle's record (an axle "
+                    "with mv_kg)",
+                    in.axles);
   double T = p->bridge.L / p->v;
   size_t k;
   if ((st = vbi_study_record_why(T, c->dt, 3, budget(c), &k, buf, size))) return st;

@@ -384,8 +384,47 @@ static void test_noise(void) {
   free(z);
 }
 
+/* The peak search's sample cap, said before any work: by the step of
+ * the modes (a tenth of the fastest period) or by a step given. */
+static void test_scan_why(void) {
+  vbi_analytic_params p;
+  vbi_analytic_params_default(&p);
+  char why[400] = "x";
+  th_check(vbi_study_scan_why(&p, 3.4, 0, why, sizeof why) == 0 && why[0] == '\0', "scan: the baseline's search is taken");
+  double dt;
+  vbi_study_peak_step(&p, &dt);
+  /* the cap by its definition: t_end / dt samples */
+  th_check(vbi_study_scan_why(&p, 0.99 * VBI_ANALYTIC_PEAKS_MAX_SCAN * dt, 0, NULL, 0) == 0 &&
+               vbi_study_scan_why(&p, 1.01 * VBI_ANALYTIC_PEAKS_MAX_SCAN * dt, 0, why, sizeof why) == VBI_EINVAL &&
+               strncmp(why, "modes: ", 7) == 0,
+           "scan: the cap at t_end / dt = %g samples, the modes named (%s)", VBI_ANALYTIC_PEAKS_MAX_SCAN, why);
+  th_check(vbi_study_scan_why(&p, 3.4, 1e-9, why, sizeof why) == VBI_EINVAL && strncmp(why, "dt: ", 4) == 0,
+           "scan: a step given too small names dt (%s)", why);
+  p.modes = 1000;
+  th_check(vbi_study_scan_why(&p, 3.4, 0, why, sizeof why) == VBI_EINVAL, "scan: 1000 modes over 3.4 s refused");
+  th_check(vbi_study_daf_why(&p, 0.5, 0.05, why, sizeof why) == VBI_EINVAL && strncmp(why, "modes: ", 7) == 0,
+           "daf: 1000 modes refused before the work, naming modes (%s)", why);
+  vbi_study_daf_row row;
+  th_check(vbi_study_daf(&p, 0.5, 0.05, &row) == VBI_EINVAL, "daf: and the run refuses the same");
+  /* a study reads a vehicle: a set of moving forces alone is refused up front */
+  static const vbi_axle forces[2] = {{0, 1e5, 0, 0, 0, 0, 0}, {3, 1e5, 0, 0, 0, 0, 0}};
+  vbi_analytic_params f = p;
+  f.modes = 10;
+  f.axles = forces;
+  f.naxles = 2;
+  vbi_study_config cf;
+  vbi_study_config_default(&cf);
+  th_check(vbi_study_scenario_why(&f, &cf, NULL, why, sizeof why) == VBI_EINVAL && strncmp(why, "axles: ", 7) == 0,
+           "scenario: moving forces alone refused, naming axles (%s)", why);
+  p.modes = 10;
+  th_check(vbi_study_daf_why(&p, 0.5, 0.05, why, sizeof why) == 0 && vbi_study_daf_why(&p, 1, 0.05, why, sizeof why) ==
+               VBI_EINVAL && strncmp(why, "P: ", 3) == 0,
+           "daf: 10 modes taken, P = 1 refused (%s)", why);
+}
+
 int main(void) {
   gsl_set_error_handler_off();
+  test_scan_why();
   test_noise();
   test_paper_max_av();
   test_trends();

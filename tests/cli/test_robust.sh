@@ -105,6 +105,16 @@ done
 usage_error "--noise-snr-db: must be in .-300, 300. dB" response --noise-snr-db -1e308
 usage_error "--noise-snr-db: must be in" spectrum --signal vehicle --noise-snr-db 1e308
 
+# ---- refused at the check, not after the work (or not at all) ----
+usage_error "--unit: 'bogus' is not kmh or ms" tmd --unit bogus
+usage_error "--unit: only with --speeds" tmd --unit ms
+usage_error "moving forces and no vehicle" sweep --train A1 --param v --values 8,9
+usage_error "--modes: a peak search step" daf --modes 1000
+usage_error "--modes: a peak search step" envelope --modes 1000 --speeds 100 --train A1
+usage_error "--dt: a peak search step of 1e-09 s" envelope --dt 1e-9 --speeds 100 --train A1
+usage_error "--modes: a peak search step" peaks --modes 1000
+usage_error "--dt: a peak search step" peaks --dt 1e-9
+
 # ---- input quirks ----
 printf '\xef\xbb\xbf0,1\n' >"$TMP/bom.csv"; for i in $(seq 1 19); do echo "$i,1"; done >>"$TMP/bom.csv"
 run spectrum --signal vehicle --input "$TMP/bom.csv" --time-column 1 --column 2

@@ -179,12 +179,14 @@ if [ "$(id -u)" -eq 0 ] && mknod "$TMP/null" c 1 3 2>/dev/null; then
   _c() { [ "$RC" -eq 0 ] && [ -c "$TMP/null" ] && [ ! -e "$TMP/null.part" ]; }
   check "-o a device node (as root): written through, still a device" _c
   # the same as an unprivileged user, who cannot create a .part beside a device
-  if command -v setpriv >/dev/null && chmod 777 "$TMP" && chmod 666 "$TMP/null"; then
-    setpriv --reuid=65534 --regid=65534 --clear-groups "$VBI" "${tiny[@]}" -o "$TMP/null" >"$TMP/np.out" 2>"$TMP/np.err"; nrc=$?
+  nobody() { setpriv --reuid=65534 --regid=65534 --clear-groups "$@"; }
+  if command -v setpriv >/dev/null && chmod 777 "$TMP" && chmod 666 "$TMP/null" &&
+    nobody "$VBI" --version >/dev/null 2>&1 && nobody test -w "$TMP"; then
+    nobody "$VBI" "${tiny[@]}" -o "$TMP/null" >"$TMP/np.out" 2>"$TMP/np.err"; nrc=$?
     _c() { [ "$nrc" -eq 0 ] && [ -c "$TMP/null" ] && ! grep -q "cannot write" "$TMP/np.err"; }
     check "-o a device node (unprivileged): written through" _c
     mkdir "$TMP/ro"; chmod 555 "$TMP/ro"
-    setpriv --reuid=65534 --regid=65534 --clear-groups "$VBI" "${tiny[@]}" -o "$TMP/ro/x.csv" >"$TMP/np.out" 2>"$TMP/np.err"; nrc=$?
+    nobody "$VBI" "${tiny[@]}" -o "$TMP/ro/x.csv" >"$TMP/np.out" 2>"$TMP/np.err"; nrc=$?
     _c() { [ "$nrc" -eq 2 ] && [ "$(wc -l <"$TMP/np.err")" -eq 1 ] && [ ! -s "$TMP/np.out" ] && [ ! -e "$TMP/ro/x.csv.part" ]; }
     check "-o in a folder the user cannot write: refused in one line before any work" _c
   fi
