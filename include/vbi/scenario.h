@@ -79,8 +79,14 @@ typedef struct {
   double arg[2], lo, hi;
 } vbi_scenario_column;
 
+/* The largest plan file read, bytes: a plan is a few lines (a plan that
+ * names files of values names them, it does not hold them). */
+#define VBI_SCENARIOS_MAX_BYTES ((size_t)16 << 20)
+
 /* Reads a set from a file, or from a buffer of len bytes.  VBI_EIO when
- * the file cannot be read, VBI_EFORMAT for text that is not a set (err:
+ * the file cannot be read, VBI_EFORMAT for a NUL byte (said as soon as it
+ * is read: /dev/zero is refused at once), for a file past
+ * VBI_SCENARIOS_MAX_BYTES, and for text that is not a set (err:
  * the line and the reason: an unknown parameter, one given twice, an
  * empty range, a draw with invalid arguments or bounds that exclude all
  * of its mass, a draw of modes), VBI_ERANGE for more than

@@ -387,12 +387,16 @@ int vbi_scenarios_read(const char *path, vbi_scenarios **out, vbi_io_error *err)
   if (!path) return VBI_EINVAL;
   FILE *f = fopen(path, "rb");
   if (!f) return vbi__io_fail(err, 0, VBI_EIO, "%s", strerror(errno));
-  size_t cap = 1 << 16, len = 0;
+  size_t cap = 1 << 16, len = 0, lines = 1;
   char *buf = vbi__malloc(cap);
   int st = buf ? VBI_SUCCESS : vbi__io_fail(err, 0, VBI_ENOMEM, "out of memory");
   while (!st) {
     if (len == cap) {
-      char *nb = cap <= ((size_t)1 << 40) ? vbi__realloc(buf, 2 * cap) : NULL;
+      if (cap >= VBI_SCENARIOS_MAX_BYTES) {
+        st = vbi__io_fail(err, 0, VBI_EFORMAT, "more than %zu MiB: not a plan", VBI_SCENARIOS_MAX_BYTES >> 20);
+        break;
+      }
+      char *nb = vbi__realloc(buf, 2 * cap);
       if (!nb) {
         st = vbi__io_fail(err, 0, VBI_ENOMEM, "out of memory");
         break;
@@ -401,7 +405,15 @@ int vbi_scenarios_read(const char *path, vbi_scenarios **out, vbi_io_error *err)
       cap *= 2;
     }
     size_t got = fread(buf + len, 1, cap - len, f);
+    /* a NUL is refused as it arrives, with its line: an endless stream of
+     * them (/dev/zero) must not be read to the cap first */
+    const char *nul = got ? memchr(buf + len, '\0', got) : NULL;
+    for (const char *q = buf + len; q < (nul ? nul : buf + len + got); q++) lines += *q == '\n';
     len += got;
+    if (nul) {
+      st = vbi__io_fail(err, lines, VBI_EFORMAT, "NUL byte in the plan");
+      break;
+    }
     if (got == 0) {
       if (ferror(f)) st = vbi__io_fail(err, 0, VBI_EIO, "%s", strerror(errno ? errno : EIO));
       break;

@@ -105,6 +105,15 @@ done
 usage_error "--noise-snr-db: must be in .-300, 300. dB" response --noise-snr-db -1e308
 usage_error "--noise-snr-db: must be in" spectrum --signal vehicle --noise-snr-db 1e308
 
+# ---- a plan that is no plan: refused at once, not read into gigabytes ----
+if [ "$(id -u)" -eq 0 ] && mknod "$TMP/zero" c 1 5 2>/dev/null; then
+  usage_error "zero:1: NUL byte in the plan" sweep --scenarios "$TMP/zero"
+fi
+printf 'v = 8,9\n\0\n' >"$TMP/nul.plan"
+usage_error "nul.plan:2: NUL byte in the plan" sweep --scenarios "$TMP/nul.plan"
+yes '# a comment line of a plan that goes on and on' | head -c 17000000 >"$TMP/huge.plan"
+usage_error "more than 16 MiB: not a plan" sweep --scenarios "$TMP/huge.plan"
+
 # ---- refused at the check, not after the work (or not at all) ----
 usage_error "--unit: 'bogus' is not kmh or ms" tmd --unit bogus
 usage_error "--unit: only with --speeds" tmd --unit ms
