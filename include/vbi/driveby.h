@@ -91,7 +91,10 @@ typedef struct {
  * and approach are set here) on road class rrc ('A'..'H', or 0 for a
  * smooth road), at v1 then v2 (> 0, different).  rows: 3 K of them, by
  * method then mode; alpha: seed 003's eq. 10.  VBI_EINVAL for bad
- * arguments (the reason in why, may be NULL), statuses of the readings. */
+ * arguments (the reason in why, may be NULL), VBI_ENOMEM with the reason
+ * when a record from rest (approach m before the bridge) to the exit would
+ * not fit in VBI_STUDY_MAX_BYTES_DEFAULT (before any work), statuses of
+ * the readings. */
 int vbi_driveby_case(const vbi_analytic_params *p, const vbi_driveby_config *c, char rrc, double v1, double v2,
                      vbi_driveby_row *rows, double *alpha, char *why, size_t size);
 

@@ -45,7 +45,7 @@ static const cli_option options[] = {
     CLI_OPT_DOUBLE(args_t, tol, "tol-pct", "%", "a mode is recovered within this error of f_dn", .min = 0, .max = 100,
                    .range = CLI_R_MIN | CLI_R_MAX | CLI_R_MIN_OPEN | CLI_R_MAX_OPEN),
     CLI_OPT_DOUBLE(args_t, approach, "road-before", "m", "road before the bridge, where the vehicle starts at rest",
-                   CLI_ABOVE(0)),
+                   CLI_ABOVE(0), .field = "config.approach"),
     CLI_OPT_INT(args_t, sequence, "sequence", "N",
                 "a sequence of N such vehicles (seed 003 section 3.2: 5), read from the last, 1..100", CLI_RANGE(1, 100)),
     CLI_OPT_DOUBLE(args_t, spacing, "spacing", "m", "the sequence's spacing", CLI_ABOVE(0)),
@@ -219,7 +219,7 @@ static int run(const cli_command *c, void *va) {
     a->cfg.noise_db = a->noise.seen ? a->noise.db : NAN;
     a->cfg.noise_seed = cli_noise_seed((unsigned long)a->noise.seed, (unsigned long)i);
     int st = vbi_driveby_case(&k->p, &a->cfg, a->rrc[k->ic], k->v1, k->v2, rows + i * 3 * K, &k->alpha, why, sizeof why);
-    if (st == VBI_EINVAL && why[0]) rc = cli_why(c, why);
+    if ((st == VBI_EINVAL || st == VBI_ENOMEM) && why[0]) rc = cli_why(c, why); /* a cap is said like a refusal */
     else if (st) rc = cli_status(c->name, st, "the study");
     cli_bar_draw(&bar, (double)(i + 1), (double)ncase);
   }

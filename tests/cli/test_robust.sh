@@ -105,6 +105,8 @@ done
 usage_error "--noise-snr-db: must be in .-300, 300. dB" response --noise-snr-db -1e308
 usage_error "--noise-snr-db: must be in" spectrum --signal vehicle --noise-snr-db 1e308
 
+usage_error "--road-before: 1e+06 m of road before the bridge" driveby --road-before 1e6
+
 # ---- a plan that is no plan: refused at once, not read into gigabytes ----
 if [ "$(id -u)" -eq 0 ] && mknod "$TMP/zero" c 1 5 2>/dev/null; then
   usage_error "zero:1: NUL byte in the plan" sweep --scenarios "$TMP/zero"
