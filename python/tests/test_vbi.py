@@ -200,3 +200,11 @@ def test_version_is_the_cli_s():
     out = subprocess.run([VBI, "--version"], check=True, capture_output=True, text=True).stdout
     assert vbi.__version__ in out.split()
     assert [int(x) for x in vbi.__version__.split(".")] == [int(x) for x in out.split()[-1].split(".")]
+
+
+def test_record_cap_as_the_cli():
+    # the CLI's cap on a record's memory, before any array is made
+    with pytest.raises(vbi.VbiError, match="dt.*samples"):
+        vbi.response(dt=1e-7)
+    r = subprocess.run([VBI, "response", "--dt", "1e-7"], capture_output=True, text=True)
+    assert r.returncode == 2 and "samples" in r.stderr

@@ -223,10 +223,13 @@ def _history(solver, at, dt, after, model):
         raise ValueError("at: fractions of L in [0, 1] expected")
     if len(set(P.tolist())) != len(P):
         raise ValueError("at: a point given twice")
-    n = ctypes.c_size_t()
-    _check(_lib.sample_count(m.info.t_exit + after, dt, 0, ctypes.byref(n)), "dt")
-    n = n.value
     V, npts = m.info.vehicles, len(P)
+    # the CLI's cap on a record (the library's rule): refused before any array is made
+    n, why = ctypes.c_size_t(), ctypes.create_string_buffer(400)
+    st = _lib.record_why(m.info.t_exit + after, dt, 2 + 3 * (V + npts), 0, ctypes.byref(n), why, len(why))
+    if st:
+        raise VbiError(why.value.decode() or _lib.strerror(st).decode(), st)
+    n = n.value
     cols = {"t": np.arange(n) * dt}
     d0 = m.axles[0].offset if m.axles is not None else 0.0
     cols["x"] = m.p.v * cols["t"] - d0 + 0.0

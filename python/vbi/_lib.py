@@ -162,6 +162,7 @@ study_compare = _fn("vbi_study_compare", c_int, P(Params), P(StudySignal), P(c_d
                     c_double, c_int, P(Comparison))
 study_record_end = _fn("vbi_study_record_end", c_int, P(Params), c_double, P(c_double))
 sample_count = _fn("vbi_sample_count", c_int, c_double, c_double, c_int, P(c_size_t))
+record_why = _fn("vbi_study_record_why", c_int, c_double, c_double, c_size_t, c_size_t, P(c_size_t), c_char_p, c_size_t)
 profile_iso = _fn("vbi_profile_iso", c_int, ctypes.c_char, ctypes.c_ulong, c_double, c_double, c_int, P(c_void_p),
                   c_char_p, c_size_t)
 profile_ramp = _fn("vbi_profile_ramp", c_int, c_double, c_double, c_double, P(c_void_p), c_char_p, c_size_t)
