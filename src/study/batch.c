@@ -109,6 +109,7 @@ static int batch(const vbi_study_config *c, const vbi_analytic_params *ps, size_
       w1++;
     }
     int nt = threads_for(c, longest, job->weight, w1 - w0);
+    (void)nt; /* read by the pragma alone: unused in a build without OpenMP (the fuzz targets) */
     long lo = (long)w0, hi = (long)w1;
 #pragma omp parallel for schedule(dynamic, 1) num_threads(nt)
     for (long k = lo; k < hi; k++) {
