@@ -42,6 +42,10 @@ struct cli_command {
 
 /* Every command, in the order --help lists them (NULL-terminated). */
 extern const cli_command *const cli_commands[];
+/* The command of list named name once its first skip characters are
+ * dropped (a subcommand "plot response" is found as "response" with
+ * skip 5), or NULL. */
+const cli_command *cli_command_find(const cli_command *const *list, const char *name, size_t skip);
 
 /* Parses argv for c and runs it: the exit status. */
 int cli_command_main(const cli_command *c, int argc, char **argv);

@@ -1,11 +1,42 @@
-/* The command registry: what vbi --help lists, in this order. */
+/* The command registry: what vbi --help lists, in this order.  A new
+ * command is one line here (as git's commands[] table). */
 #include "cmd.h"
 
-extern const cli_command cli_cmd_modes, cli_cmd_response, cli_cmd_coupled, cli_cmd_decoupling, cli_cmd_compare,
-    cli_cmd_terms, cli_cmd_peaks, cli_cmd_converge, cli_cmd_profile, cli_cmd_train, cli_cmd_envelope, cli_cmd_tmd, cli_cmd_residual, cli_cmd_driveby, cli_cmd_fe, cli_cmd_daf, cli_cmd_catalogue, cli_cmd_groups, cli_cmd_similar, cli_cmd_spectrum, cli_cmd_identify, cli_cmd_sweep, cli_cmd_plot, cli_cmd_tables;
+#include <string.h>
 
-const cli_command *const cli_commands[] = {
-    &cli_cmd_modes,   &cli_cmd_response, &cli_cmd_coupled,  &cli_cmd_decoupling, &cli_cmd_compare,
-    &cli_cmd_terms,   &cli_cmd_peaks,    &cli_cmd_converge, &cli_cmd_profile,  &cli_cmd_train, &cli_cmd_envelope, &cli_cmd_tmd, &cli_cmd_residual, &cli_cmd_driveby, &cli_cmd_fe, &cli_cmd_daf, &cli_cmd_catalogue, &cli_cmd_groups, &cli_cmd_similar, &cli_cmd_spectrum, &cli_cmd_identify,   &cli_cmd_sweep,
-    &cli_cmd_plot,    &cli_cmd_tables,   NULL,
-};
+#define CLI_COMMANDS(X) \
+  X(modes)              \
+  X(response)           \
+  X(coupled)            \
+  X(decoupling)         \
+  X(compare)            \
+  X(terms)              \
+  X(peaks)              \
+  X(converge)           \
+  X(profile)            \
+  X(train)              \
+  X(envelope)           \
+  X(tmd)                \
+  X(residual)           \
+  X(driveby)            \
+  X(fe)                 \
+  X(daf)                \
+  X(catalogue)          \
+  X(groups)             \
+  X(similar)            \
+  X(spectrum)           \
+  X(identify)           \
+  X(sweep)              \
+  X(plot)               \
+  X(tables)
+
+#define CLI_DECLARE(name) extern const cli_command cli_cmd_##name;
+CLI_COMMANDS(CLI_DECLARE)
+#define CLI_ENTRY(name) &cli_cmd_##name,
+const cli_command *const cli_commands[] = {CLI_COMMANDS(CLI_ENTRY) NULL};
+
+const cli_command *cli_command_find(const cli_command *const *list, const char *name, size_t skip) {
+  for (; *list; list++)
+    if (strlen((*list)->name) >= skip && strcmp((*list)->name + skip, name) == 0) return *list;
+  return NULL;
+}

@@ -25,11 +25,6 @@ static void usage(FILE *f) {
         f);
 }
 
-static const cli_command *find(const cli_command *const *list, const char *name, size_t skip) {
-  for (; *list; list++)
-    if (strcmp((*list)->name + skip, name) == 0) return *list;
-  return NULL;
-}
 
 static int dispatch(int argc, char **argv);
 
@@ -63,7 +58,7 @@ static int dispatch(int argc, char **argv) {
     cli_man(stdout);
     return fflush(stdout) ? CLI_FAIL : CLI_OK;
   }
-  const cli_command *cmd = find(cli_commands, c, 0);
+  const cli_command *cmd = cli_command_find(cli_commands, c, 0);
   if (!cmd) return cli_error("", "unknown command '%s' (see vbi --help)", c);
   if (!cmd->sub) return cli_command_main(cmd, argc - 2, argv + 2);
   if (argc < 3) {
@@ -77,7 +72,7 @@ static int dispatch(int argc, char **argv) {
     cli_command_help(stdout, cmd);
     return fflush(stdout) ? CLI_FAIL : CLI_OK;
   }
-  const cli_command *sub = find(cmd->sub, argv[2], strlen(cmd->name) + 1);
+  const cli_command *sub = cli_command_find(cmd->sub, argv[2], strlen(cmd->name) + 1);
   if (!sub) return cli_error(cmd->name, "unknown %s '%s' (see vbi %s --help)", cmd->name, argv[2], cmd->name);
   return cli_command_main(sub, argc - 3, argv + 3);
 }

@@ -9,11 +9,6 @@
 
 #include "../../src/cli/cmd.h"
 
-static const cli_command *find(const cli_command *const *list, const char *name, size_t skip) {
-  for (; *list; list++)
-    if (strcmp((*list)->name + skip, name) == 0) return *list;
-  return NULL;
-}
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   if (size > 4096) return 0;
@@ -30,10 +25,10 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     *nl = '\0';
     p = nl + 1;
   }
-  const cli_command *c = argc ? find(cli_commands, argv[0], 0) : NULL;
+  const cli_command *c = argc ? cli_command_find(cli_commands, argv[0], 0) : NULL;
   int skip = 1;
   if (c && c->sub) {
-    c = argc > 1 ? find(c->sub, argv[1], strlen(c->name) + 1) : NULL;
+    c = argc > 1 ? cli_command_find(c->sub, argv[1], strlen(c->name) + 1) : NULL;
     skip = 2;
   }
   if (c) cli_command_check_only(c, argc - skip, argv + skip);
