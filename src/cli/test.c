@@ -490,7 +490,7 @@ static void test_load_road(void) {
   cli_road_free(&r);
   char path[512];
   write_file(path, sizeof path, "s.csv", "x_m,r_m\n-1,0\n-0.5,0.001\n0,0\n0.5,-0.001\n1,0\n");
-  char spec[160];
+  char spec[600];
   snprintf(spec, sizeof spec, "samples:%s", path);
   r = (cli_road){.spec = spec};
   th_check(cli_road_load(&r, err, sizeof err) == CLI_OK && vbi_profile_get_info(r.p, &in) == 0 && in.samples == 5 &&
