@@ -7,6 +7,7 @@
 #   make test-asan  the same suite under AddressSanitizer + UBSan
 #   make fuzz     bounded libFuzzer runs of the option parser and the readers
 #   make bench    benchmarks (reports, not tests)
+#   make coverage line coverage of the library by the suite (a report)
 #   make tables   regenerate tables/ from the exact solution
 #   make install PREFIX=/usr/local
 #
@@ -75,7 +76,7 @@ TEST_BIN := $(TEST_MOD:%=$(BUILD)/test-%) $(foreach f,$(TEST_SUB),$(BUILD)/test-
 BENCH_BIN := $(patsubst bench/%.c,$(BUILD)/bench-%,$(wildcard bench/*.c))
 
 .SECONDARY:
-.PHONY: all deps demo test check test-asan fuzz bench install clean tables .FORCE
+.PHONY: all deps demo test check test-asan fuzz bench coverage install clean tables .FORCE
 all: $(BUILD)/vbi $(BUILD)/libvbi.a $(BUILD)/libvbi.so $(BUILD)/vbi.1
 
 $(BUILD)/obj/%.o: %.c
@@ -258,6 +259,10 @@ bench: deps
 	@$${VBI_PYTHON:-/usr/bin/python3} bench/reference.py $(BUILD)
 	@bench/scale.sh $(BUILD)
 
+# gcc --coverage build in build/coverage, the suite, gcov: a report.
+coverage: deps
+	@scripts/coverage $(BUILD)/coverage
+
 # make install PREFIX=/usr/local [DESTDIR=...]: the library, headers, CLI,
 # man page and pkg-config file.
 install: all
@@ -275,4 +280,4 @@ install: all
 	  > $(DESTDIR)$(PREFIX)/lib/pkgconfig/vbi.pc
 
 clean:
-	rm -rf build
+	rm -rf $(BUILD)

@@ -133,6 +133,8 @@ static int main_of(const cli_command *c, int argc, char **argv, int run) {
   if (rc == CLI_HELP) {
     if (run) cli_command_help(stdout, c);
     rc = fflush(stdout) ? cli_fail(c->name, "error writing standard output") : CLI_OK;
+  } else if (rc == CLI_FAIL) {
+    rc = cli_fail(c->name, "%s", err);
   } else if (rc) {
     int hint = strncmp(err, "unknown", 7) == 0 || strncmp(err, "unexpected", 10) == 0;
     rc = hint ? cli_error(c->name, "%s (see vbi %s --help)", err, c->name) : cli_error(c->name, "%s", err);

@@ -245,7 +245,7 @@ int cli_parse(const cli_option *opts, void *base, int argc, char **argv, char *e
   int rc = CLI_OK;
   if (!f || !seen) {
     cli_snprintf(err, size, "out of memory");
-    rc = CLI_USAGE;
+    rc = CLI_FAIL; /* not bad usage: exit 1 */
   }
   for (int i = 0; !rc && i < argc; i++) {
     const char *arg = argv[i], *name, *value = NULL;
