@@ -16,7 +16,9 @@
 #include "vbi/ssi.h"
 #include "vbi/paper.h"
 #include "vbi/scenario.h"
+#include "vbi/record.h"
 #include "vbi/study.h"
+#include "vbi/rail.h"
 #include "vbi/tmd.h"
 #include "vbi/driveby.h"
 

@@ -8,6 +8,7 @@
 #include "options.h"
 #include "out.h"
 #include "vbi/ode.h"
+#include "vbi/rail.h"
 #include "vbi/study.h"
 
 #define CATALOGUE_VERSION 1

@@ -7,6 +7,7 @@
 #include "model.h"
 #include "options.h"
 #include "out.h"
+#include "vbi/rail.h"
 #include "vbi/study.h"
 
 #define ALPHAS_MAX 100000

@@ -7,6 +7,7 @@
 #include <stdio.h>
 
 #include "model.h"
+#include "vbi/rail.h"
 #include "vbi/study.h"
 
 /* s of free vibration after the last exit: --after's default, and the

@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "../common/internal.h"
+#include "vbi/rail.h"
 #include "vbi/study.h"
 #include "vbi/train.h"
 

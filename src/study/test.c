@@ -1,5 +1,6 @@
 /* Tests of src/study: the paper's printed decoupling values, its
  * qualitative findings, and plan reuse (planning apart from execution). */
+#include "vbi/rail.h"
 #include "vbi/study.h"
 
 #include <math.h>

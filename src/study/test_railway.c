@@ -11,6 +11,7 @@
 
 #include "../../tests/harness.h"
 #include "vbi/ode.h"
+#include "vbi/rail.h"
 #include "vbi/study.h"
 #include "vbi/train.h"
 

@@ -8,6 +8,7 @@
 #include <gsl/gsl_multimin.h>
 
 #include "../common/internal.h"
+#include "vbi/rail.h"
 #include "vbi/tmd.h"
 
 int vbi_tmd_objective_eval(const vbi_analytic_params *p, const vbi_tmd_objective *obj, double *peak,
