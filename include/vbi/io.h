@@ -67,6 +67,15 @@ int vbi_io_table_column(const vbi_table *t, const char *sel, size_t *col, vbi_io
  * that is neither. */
 int vbi_io_table_column_optional(const vbi_table *t, const char *sel, size_t *col, vbi_io_error *err);
 
+/* The columns a file of names[0..nn-1] may have, the first nreq of them
+ * required: a header, each column named once, none unknown.  col[i] gets
+ * the table column of names[i] (t->ncol when an optional one is absent).
+ * VBI_EFORMAT with the header's line ("unknown column 'speed' (the
+ * columns are ...)", "no column 'x_m' (required: ...)", "the first line
+ * must name the columns (...)"). */
+int vbi_io_table_columns(const vbi_table *t, const char *const *names, size_t nn, size_t nreq, size_t *col,
+                         vbi_io_error *err);
+
 /* A time series: a time column and a value column of a table. */
 typedef struct {
   size_t n;

@@ -73,6 +73,36 @@ int vbi_profile_samples(double x0, double dx, const double *r, size_t N, vbi_pro
 int vbi_profile_ramp(double h, double x1, double x2, vbi_profile **out, char *why, size_t size);
 int vbi_profile_step(double h, double x, vbi_profile **out, char *why, size_t size);
 
+/* ---- specs: a profile as one string (the CLI's --profile, Python) ----
+ *
+ *   iso:C[,seed=N][,nmin=A][,nmax=B][,harmonics=K]   ISO 8608 class C
+ *   harmonics:FILE   CSV n_cyc_m,amplitude_m,phase_rad
+ *   samples:FILE     CSV x_m,r_m on a uniform grid (steps within
+ *                    VBI_IO_STEP_TOL of the mean), 4..VBI_PROFILE_MAX_SAMPLES
+ *   ramp:H,X1,X2     step:H,X
+ *
+ * The defaults of an ISO profile: the band follows ISO 8608's notes (0.01
+ * cycles/m is low enough for on-road vehicles; the tyre's enveloping
+ * filters above 10 cycles/m); mt19937 takes 32-bit seeds. */
+#define VBI_PROFILE_SPECS \
+  "iso:C[,seed=N][,nmin=A][,nmax=B][,harmonics=K]|harmonics:FILE|samples:FILE|ramp:H,X1,X2|step:H,X"
+#define VBI_PROFILE_ISO_SEED 1
+#define VBI_PROFILE_ISO_SEED_MAX 4294967295UL
+#define VBI_PROFILE_ISO_NMIN 0.01
+#define VBI_PROFILE_ISO_NMAX 10
+#define VBI_PROFILE_ISO_HARMONICS 200
+
+/* Makes the profile a spec names (read with vbi/io.h's table reader for
+ * the file forms).  The reason in why (may be NULL) without any option's
+ * name: "iso: unknown key 'x' (...)", and for a file "FILE:LINE: x_m:
+ * does not increase (...)" or "FILE: ...".  VBI_EINVAL for a spec that is
+ * not one or a refused value, VBI_EIO for a file that cannot be read,
+ * VBI_EFORMAT for one that is not such a file, VBI_ENOMEM. */
+int vbi_profile_parse(const char *spec, vbi_profile **out, char *why, size_t size);
+/* The file a spec names (harmonics:FILE, samples:FILE: a pointer into
+ * spec), or NULL. */
+const char *vbi_profile_spec_file(const char *spec);
+
 void vbi_profile_free(vbi_profile *p);
 /* A copy (the closed form keeps its own). */
 int vbi_profile_copy(const vbi_profile *p, vbi_profile **out);

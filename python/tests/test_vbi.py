@@ -170,6 +170,28 @@ def test_profile_equals_cli():
         vbi.response(profile="iso:Z")
 
 
+def test_profile_files_as_the_cli(tmp_path):
+    # the library's reader: the file forms, and its refusals with the file and line
+    f = tmp_path / "s.csv"
+    f.write_text("x_m,r_m\n" + "".join("%g,%g\n" % (-12 + 0.5 * i, 0.001 * ((i * 7) % 5)) for i in range(90)))
+    model = dict(bc="ss", modes=3, profile="samples:%s" % f, approach=10)
+    r = vbi.response(**model)
+    c = cli("response", "--bc", "ss", "--modes", "3", "--profile", "samples:%s" % f, "--approach", "10")
+    for k in ("yv", "av", "yb@0.5"):
+        assert np.array_equal(r[k], c[k]), k
+    g = tmp_path / "h.csv"
+    g.write_text("n_cyc_m,amplitude_m,phase_rad\n0.1,0.002,0\n0.5,0.001,1\n")
+    r = vbi.response(bc="ss", modes=3, profile="harmonics:%s" % g)
+    c = cli("response", "--bc", "ss", "--modes", "3", "--profile", "harmonics:%s" % g)
+    assert np.array_equal(r["av"], c["av"])
+    bad = tmp_path / "bad.csv"
+    bad.write_text("x_m,r_m\n0,0\n1,0\n0.5,0\n3,0\n4,0\n")
+    with pytest.raises(ValueError, match=r"bad.csv:4: x_m: does not increase"):
+        vbi.response(profile="samples:%s" % bad)
+    with pytest.raises(vbi.VbiError, match="cannot|No such"):
+        vbi.response(profile="samples:%s" % (tmp_path / "none.csv"))
+
+
 def test_run_equals_sweep():
     r = vbi.run(bc="ff")
     c = cli("sweep", "--bc", "ff", "--param", "v", "--values", "8.94")

@@ -7,7 +7,8 @@ function takes the model as keyword arguments named as the CLI's options
 fv or kv, xi_v or cv, v, g, contact ("partial", "total"), axles (rows of
 offset_m, load_N[, mv_kg, fv_hz, kv_N_m, xi_v, cv_N_s_m]), profile (as the
 CLI's --profile: "iso:C[,seed=N][,nmin=A][,nmax=B][,harmonics=K]",
-"ramp:H,X1,X2", "step:H,X") and approach.
+"ramp:H,X1,X2", "step:H,X", "harmonics:FILE", "samples:FILE": the library's
+reader, as the CLI's) and approach.
 Left out, a value is the paper baseline's (vbi_analytic_params_default).
 
 Arrays given to the package are converted to contiguous float64 (a copy
@@ -39,7 +40,7 @@ from ._lib import lib
 
 __version__ = _lib.version().decode()  # the library's, so it cannot disagree with vbi --version
 
-__all__ = ["VbiError", "modes", "response", "coupled", "terms", "spectrum", "identify", "peaks", "compare", "run",
+__all__ = ["VbiError", "VbiValueError", "modes", "response", "coupled", "terms", "spectrum", "identify", "peaks", "compare", "run",
            "testing"]
 
 
@@ -49,6 +50,10 @@ class VbiError(Exception):
     def __init__(self, message, status=1):
         super().__init__(message)
         self.status = status
+
+
+class VbiValueError(VbiError, ValueError):
+    """The library refused an argument's value (VBI_EINVAL): a VbiError with its message, and a ValueError."""
 
 
 def _check(st, what):
@@ -131,38 +136,14 @@ class _Model:
             self.profile = None
 
     def _set_profile(self, spec):
-        if not isinstance(spec, str) or ":" not in spec:
+        """The library reads the spec (vbi_profile_parse): the CLI's grammar, files included."""
+        if not isinstance(spec, str):
             raise TypeError("profile: a spec such as 'iso:C,seed=3' expected (got %r)" % (spec,))
-        kind, rest = spec.split(":", 1)
-        parts = rest.split(",")
-        out, why = ctypes.c_void_p(), ctypes.create_string_buffer(300)
-        try:
-            if kind == "iso":
-                keys = {"seed": 1, "nmin": 0.01, "nmax": 10.0, "harmonics": 200}
-                cls = parts[0]
-                for kv in parts[1:]:
-                    k, _, v = kv.partition("=")
-                    if k not in keys:
-                        raise ValueError("profile: iso: unknown key %r (seed, nmin, nmax, harmonics)" % k)
-                    keys[k] = int(v) if k in ("seed", "harmonics") else float(v)
-                _integer(keys["seed"], "profile: seed", 1, 4294967295)
-                _integer(keys["harmonics"], "profile: harmonics", 1, 20000)
-                if len(cls) != 1:
-                    raise ValueError("profile: iso: a class letter A..H expected (got %r)" % cls)
-                st = _lib.profile_iso(cls.encode(), keys["seed"], keys["nmin"], keys["nmax"], keys["harmonics"],
-                                      ctypes.byref(out), why, len(why))
-            elif kind == "ramp" and len(parts) == 3:
-                st = _lib.profile_ramp(*(float(x) for x in parts), ctypes.byref(out), why, len(why))
-            elif kind == "step" and len(parts) == 2:
-                st = _lib.profile_step(*(float(x) for x in parts), ctypes.byref(out), why, len(why))
-            else:
-                raise ValueError("profile: %r is not iso:C[,...], ramp:H,X1,X2 or step:H,X" % spec)
-        except (TypeError, ValueError) as e:
-            if isinstance(e, ValueError) and str(e).startswith("profile"):
-                raise
-            raise ValueError("profile: %r: %s" % (spec, e)) from None
+        out, why = ctypes.c_void_p(), ctypes.create_string_buffer(600)
+        st = _lib.profile_parse(spec.encode(), ctypes.byref(out), why, len(why))
         if st:
-            raise VbiError("profile: " + (why.value.decode() or _lib.strerror(st).decode()), st)
+            kind = VbiValueError if st in (1, 6) else VbiError  # VBI_EINVAL, VBI_EFORMAT: the spec or its file
+            raise kind("profile: " + (why.value.decode() or _lib.strerror(st).decode()), st)
         self.profile = out
         self.p.profile = out
 

@@ -267,182 +267,22 @@ void cli_road_free(cli_road *r) {
   r->file = NULL;
 }
 
-/* The comma-separated items of s, at most cap, each NUL-terminated in
- * buf[i] (cap of 160 bytes): their count, or -1 when one is empty or too
- * long, or there are more than cap. */
-#define ITEM 160
-static int items(const char *s, char (*buf)[ITEM], int cap) {
-  int n = 0;
-  for (const char *p = s;; n++) {
-    size_t len = strcspn(p, ",");
-    if (n >= cap || len == 0 || len >= ITEM) return -1;
-    memcpy(buf[n], p, len);
-    buf[n][len] = '\0';
-    if (!p[len]) return n + 1;
-    p += len + 1;
-  }
-}
-
-/* n numbers "a,b[,c]" of a ramp or a step. */
-static int numbers(const char *what, const char *s, int n, double *v, char *err, size_t size) {
-  char b[3][ITEM];
-  if (items(s, b, n) != n) return say(err, size, CLI_USAGE, "--profile: %s needs %d numbers (got '%s')", what, n, s);
-  for (int i = 0; i < n; i++)
-    if (vbi_parse_double(b[i], &v[i])) return say(err, size, CLI_USAGE, "--profile: %s: '%s' is not a number", what, b[i]);
-  return CLI_OK;
-}
-
-static int lib_fail(int st, const char *why, char *err, size_t size) {
-  if (st == VBI_ENOMEM) return say(err, size, CLI_FAIL, "--profile: out of memory");
-  return say(err, size, CLI_USAGE, "--profile: %s", why);
-}
-
-/* iso:C[,seed=N][,nmin=A][,nmax=B][,harmonics=K] */
-static int load_iso(cli_road *r, const char *s, char *err, size_t size) {
-  char b[5][ITEM];
-  int n = items(s, b, 5);
-  if (n < 0)
-    return say(err, size, CLI_USAGE, "--profile: 'iso:%s' is not iso:C[,seed=N][,nmin=A][,nmax=B][,harmonics=K]", s);
-  if (strlen(b[0]) != 1) return say(err, size, CLI_USAGE, "--profile: iso: '%s' is not an ISO 8608 class A..H", b[0]);
-  char cls = b[0][0];
-  unsigned long seed = CLI_ISO_SEED;
-  double nmin = CLI_ISO_NMIN, nmax = CLI_ISO_NMAX;
-  int K = CLI_ISO_HARMONICS, given[4] = {0, 0, 0, 0};
-  static const char *const keys[4] = {"seed", "nmin", "nmax", "harmonics"};
-  for (int i = 1; i < n; i++) {
-    char *eq = strchr(b[i], '=');
-    if (!eq) return say(err, size, CLI_USAGE, "--profile: iso: '%s' is not key=value (seed, nmin, nmax, harmonics)", b[i]);
-    *eq = '\0';
-    const char *v = eq + 1;
-    int k = 0;
-    while (k < 4 && strcmp(b[i], keys[k])) k++;
-    if (k == 4) return say(err, size, CLI_USAGE, "--profile: iso: unknown key '%s' (seed, nmin, nmax, harmonics)", b[i]);
-    if (given[k]++) return say(err, size, CLI_USAGE, "--profile: iso: %s given twice", b[i]);
-    if (k == 0) {
-      char *end;
-      errno = 0;
-      unsigned long x = strtoul(v, &end, 10);
-      if (!(*v >= '0' && *v <= '9') || *end || errno || x < 1 || x > CLI_ISO_SEED_MAX)
-        return say(err, size, CLI_USAGE, "--profile: seed: '%s' is not an integer in 1..%lu", v, CLI_ISO_SEED_MAX);
-      seed = x;
-    } else if (k == 3) {
-      if (vbi_parse_int(v, &K)) return say(err, size, CLI_USAGE, "--profile: harmonics: '%s' is not an integer", v);
-    } else {
-      double x;
-      if (vbi_parse_double(v, &x)) return say(err, size, CLI_USAGE, "--profile: %s: '%s' is not a number", b[i], v);
-      *(k == 1 ? &nmin : &nmax) = x;
-    }
-  }
-  char why[300];
-  int st = vbi_profile_iso(cls, seed, nmin, nmax, K, &r->p, why, sizeof why);
-  return st ? lib_fail(st, why, err, size) : CLI_OK;
-}
-
-/* harmonics:FILE, CSV n_cyc_m,amplitude_m,phase_rad */
-static int load_harmonics(cli_road *r, char *err, size_t size) {
-  static const char *const names[3] = {"n_cyc_m", "amplitude_m", "phase_rad"};
-  const char *P = r->file, *O = "--profile";
-  vbi_table t;
-  vbi_io_error e;
-  int st = vbi_io_table_read(P, &t, &e);
-  if (st) return io_fail(O, P, st, &e, err, size);
-  size_t col[3];
-  int rc = columns(O, P, &t, names, 3, 3, col, err, size);
-  if (!rc && (t.nrow < 1 || t.nrow > VBI_PROFILE_MAX_HARMONICS))
-    rc = say(err, size, CLI_USAGE, "%s %s: %zu harmonics (1..%d needed)", O, P, t.nrow, VBI_PROFILE_MAX_HARMONICS);
-  for (size_t i = 0; !rc && i < 3; i++) {
-    size_t c;
-    if ((st = vbi_io_table_column(&t, names[i], &c, &e))) rc = cell_fail(O, P, names[i], st, &e, err, size);
-  }
-  double *v = rc ? NULL : malloc(3 * t.nrow * sizeof *v);
-  if (!rc && !v) rc = say(err, size, CLI_FAIL, "%s %s: out of memory", O, P);
-  for (size_t k = 0; !rc && k < t.nrow; k++) {
-    for (size_t i = 0; i < 3; i++) v[i * t.nrow + k] = t.data[k * t.ncol + col[i]];
-    if (!(v[k] > 0))
-      rc = say(err, size, CLI_USAGE, "%s %s:%zu: n_cyc_m: must be > 0 (got %g)", O, P, t.line[k], v[k]);
-  }
-  if (!rc) {
-    char why[300];
-    st = vbi_profile_harmonics(v, v + t.nrow, v + 2 * t.nrow, t.nrow, &r->p, why, sizeof why);
-    if (st) rc = lib_fail(st, why, err, size);
-  }
-  free(v);
-  vbi_io_table_free(&t);
-  return rc;
-}
-
-/* samples:FILE, CSV x_m,r_m on a uniform grid */
-static int load_samples(cli_road *r, char *err, size_t size) {
-  static const char *const names[2] = {"x_m", "r_m"};
-  const char *P = r->file, *O = "--profile";
-  vbi_table t;
-  vbi_io_error e;
-  int st = vbi_io_table_read(P, &t, &e);
-  if (st) return io_fail(O, P, st, &e, err, size);
-  size_t col[2], N = t.nrow, C = t.ncol;
-  int rc = columns(O, P, &t, names, 2, 2, col, err, size);
-  if (!rc && N < 4) rc = say(err, size, CLI_USAGE, "%s %s: %zu samples, at least 4 needed", O, P, N);
-  if (!rc && N > VBI_PROFILE_MAX_SAMPLES)
-    rc = say(err, size, CLI_USAGE, "%s %s: %zu samples, at most %d", O, P, N, VBI_PROFILE_MAX_SAMPLES);
-  for (size_t i = 0; !rc && i < 2; i++) {
-    size_t c;
-    if ((st = vbi_io_table_column(&t, names[i], &c, &e))) rc = cell_fail(O, P, names[i], st, &e, err, size);
-  }
-  double x0 = rc ? 0 : t.data[col[0]], dx = rc ? 0 : (t.data[(N - 1) * C + col[0]] - x0) / (double)(N - 1);
-  for (size_t k = 1; !rc && k < N; k++) {
-    double step = t.data[k * C + col[0]] - t.data[(k - 1) * C + col[0]];
-    if (!(step > 0))
-      rc = say(err, size, CLI_USAGE, "%s %s:%zu: x_m: does not increase (step %.9g m)", O, P, t.line[k], step);
-    else if (!(fabs(step - dx) <= VBI_IO_STEP_TOL * dx))
-      rc = say(err, size, CLI_USAGE, "%s %s:%zu: x_m: not uniform (step %.9g m, mean step %.9g m)", O, P, t.line[k],
-               step, dx);
-  }
-  double *v = rc ? NULL : malloc(N * sizeof *v);
-  if (!rc && !v) rc = say(err, size, CLI_FAIL, "%s %s: out of memory", O, P);
-  for (size_t k = 0; !rc && k < N; k++) v[k] = t.data[k * C + col[1]];
-  if (!rc) {
-    char why[300];
-    st = vbi_profile_samples(x0, dx, v, N, &r->p, why, sizeof why);
-    if (st) rc = lib_fail(st, why, err, size);
-  }
-  free(v);
-  vbi_io_table_free(&t);
-  return rc;
-}
-
+/* The library reads the spec (vbi_profile_parse); a file's message
+ * starts with its path: "--profile FILE:LINE: ...", the others
+ * "--profile: ...". */
 int cli_road_load(cli_road *r, char *err, size_t size) {
   if (!r->spec || r->p) return CLI_OK;
-  const char *s = r->spec, *colon = strchr(s, ':');
-  char name[16];
-  vbi_profile_kind kind;
-  size_t len = colon ? (size_t)(colon - s) : 0;
-  if (!colon || len >= sizeof name || (memcpy(name, s, len), name[len] = '\0', vbi_profile_kind_parse(name, &kind)))
-    return say(err, size, CLI_USAGE, "--profile: '%s' is not one of " CLI_PROFILE_SPECS, s);
-  const char *rest = colon + 1;
-  int rc;
-  char why[300];
-  double v[3];
-  switch (kind) {
-  case VBI_PROFILE_ISO: rc = load_iso(r, rest, err, size); break;
-  case VBI_PROFILE_HARMONICS:
-  case VBI_PROFILE_SAMPLES:
-    if (!*rest) return say(err, size, CLI_USAGE, "--profile: %s: the file is missing (%s:FILE)", name, name);
-    r->file = rest;
-    rc = kind == VBI_PROFILE_HARMONICS ? load_harmonics(r, err, size) : load_samples(r, err, size);
-    break;
-  case VBI_PROFILE_RAMP:
-    if ((rc = numbers("ramp:H,X1,X2", rest, 3, v, err, size))) break;
-    rc = vbi_profile_ramp(v[0], v[1], v[2], &r->p, why, sizeof why);
-    if (rc) rc = lib_fail(rc, why, err, size);
-    break;
-  default:
-    if ((rc = numbers("step:H,X", rest, 2, v, err, size))) break;
-    rc = vbi_profile_step(v[0], v[1], &r->p, why, sizeof why);
-    if (rc) rc = lib_fail(rc, why, err, size);
-    break;
-  }
-  if (rc) cli_road_free(r);
-  return rc;
+  char why[600];
+  int st = vbi_profile_parse(r->spec, &r->p, why, sizeof why);
+  r->file = vbi_profile_spec_file(r->spec);
+  if (!st) return CLI_OK;
+  cli_road_free(r);
+  if (st == VBI_ENOMEM) return say(err, size, CLI_FAIL, "--profile: out of memory");
+  const char *file = vbi_profile_spec_file(r->spec);
+  size_t n = file ? strlen(file) : 0;
+  if (file && !strncmp(why, file, n) && (why[n] == ':'))
+    return say(err, size, CLI_USAGE, "--profile %s", why);
+  return say(err, size, CLI_USAGE, "--profile: %s", why);
 }
 
 int cli_road_covers(const cli_road *r, double lo, double hi, char *err, size_t size) {

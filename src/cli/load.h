@@ -73,18 +73,8 @@ int cli_axles_why(const cli_axles *a, const char *msg, char *out, size_t size);
 
 /* ---- road profiles ---- */
 
-/* The defaults of an ISO 8608 profile: the band follows ISO 8608's notes
- * (0.01 cycles/m is low enough for on-road vehicles; the tyre's
- * enveloping filters above 10 cycles/m). */
-#define CLI_ISO_SEED 1
-#define CLI_ISO_SEED_MAX 4294967295UL /* mt19937 takes 32-bit seeds */
-#define CLI_ISO_NMIN 0.01
-#define CLI_ISO_NMAX 10
-#define CLI_ISO_HARMONICS 200
-
-/* The forms of SPEC, as help shows them. */
-#define CLI_PROFILE_SPECS \
-  "iso:C[,seed=N][,nmin=A][,nmax=B][,harmonics=K]|harmonics:FILE|samples:FILE|ramp:H,X1,X2|step:H,X"
+/* The forms of SPEC, as help shows them (the library's grammar). */
+#define CLI_PROFILE_SPECS VBI_PROFILE_SPECS
 
 typedef struct {
   const char *spec; /* --profile SPEC (an argv string), NULL: a smooth road */
@@ -92,10 +82,8 @@ typedef struct {
   const char *file; /* the file of harmonics:FILE or samples:FILE (points into spec) */
 } cli_road;
 
-/* Parses r->spec and makes the profile (once).  harmonics:FILE is CSV
- * n_cyc_m,amplitude_m,phase_rad (r = sum A cos(2 pi n x + phase));
- * samples:FILE is CSV x_m,r_m on a uniform grid (steps within
- * VBI_IO_STEP_TOL of the mean), at least 4 samples. */
+/* Makes the profile of r->spec (once), by vbi_profile_parse: its
+ * message with the option's name. */
 int cli_road_load(cli_road *r, char *err, size_t size);
 void cli_road_free(cli_road *r);
 /* CLI_OK when the profile is defined without repeating on [lo, hi] (a

@@ -120,9 +120,9 @@ static const cli_option vehicle_options[] = {
 const cli_option cli_road_options[] = {
     CLI_OPT_CALLBACK(M, road, cli_road, "profile", "SPEC",
                      "road profile r(x) under every vehicle (x = 0 at the bridge's entry): iso:C (ISO 8608 class "
-                     "A..H, random phases; seed=N in 1..4294967295 [" CLI_STR(CLI_ISO_SEED) "], band nmin=A to "
-                     "nmax=B cycles/m [" CLI_STR(CLI_ISO_NMIN) " to " CLI_STR(CLI_ISO_NMAX) "], harmonics=K in "
-                     "1.." CLI_STR(VBI_PROFILE_MAX_HARMONICS) " [" CLI_STR(CLI_ISO_HARMONICS) "]), harmonics:FILE "
+                     "A..H, random phases; seed=N in 1..4294967295 [" CLI_STR(VBI_PROFILE_ISO_SEED) "], band nmin=A to "
+                     "nmax=B cycles/m [" CLI_STR(VBI_PROFILE_ISO_NMIN) " to " CLI_STR(VBI_PROFILE_ISO_NMAX) "], harmonics=K in "
+                     "1.." CLI_STR(VBI_PROFILE_MAX_HARMONICS) " [" CLI_STR(VBI_PROFILE_ISO_HARMONICS) "]), harmonics:FILE "
                      "(CSV n_cyc_m,amplitude_m,phase_rad: r = sum A cos(2 pi n x + phase)), samples:FILE (CSV x_m,r_m "
                      "on a uniform grid covering the approach and the bridge), ramp:H,X1,X2 (a height H m reached "
                      "linearly from x = X1 to X2) or step:H,X (H m from x = X on); without it the road is smooth",

@@ -342,3 +342,38 @@ int vbi_io_table_column_optional(const vbi_table *t, const char *sel, size_t *co
   if (!st) *col = c;
   return st;
 }
+
+/* "a, b, c" of names[0..n-1], cut to the buffer. */
+static void name_list(const char *const *names, size_t n, char *buf, size_t size) {
+  size_t k = 0;
+  buf[0] = '\0';
+  for (size_t i = 0; i < n && k < size; i++) {
+    int w = snprintf(buf + k, size - k, "%s%s", i ? ", " : "", names[i]);
+    if (w < 0) break;
+    k += (size_t)w;
+  }
+}
+
+int vbi_io_table_columns(const vbi_table *t, const char *const *names, size_t nn, size_t nreq, size_t *col,
+                         vbi_io_error *err) {
+  if (err) memset(err, 0, sizeof *err);
+  if (!t || (nn && (!names || !col)) || nreq > nn) return VBI_EINVAL;
+  char list[160], req[160];
+  name_list(names, nn, list, sizeof list);
+  name_list(names, nreq, req, sizeof req);
+  if (!t->header)
+    return vbi__io_fail(err, t->nrow ? t->line[0] : 1, VBI_EFORMAT, "the first line must name the columns (%s)", list);
+  for (size_t i = 0; i < nn; i++) col[i] = t->ncol;
+  for (size_t c = 0; c < t->ncol; c++) {
+    size_t i = 0;
+    while (i < nn && strcmp(t->names[c], names[i])) i++;
+    if (i == nn)
+      return vbi__io_fail(err, t->header_line, VBI_EFORMAT, "unknown column '%.40s' (the columns are %s)", t->names[c],
+                          list);
+    col[i] = c;
+  }
+  for (size_t i = 0; i < nreq; i++)
+    if (col[i] == t->ncol)
+      return vbi__io_fail(err, t->header_line, VBI_EFORMAT, "no column '%s' (required: %s)", names[i], req);
+  return VBI_SUCCESS;
+}

@@ -190,8 +190,95 @@ static void test_refusals(void) {
            "a negative spatial frequency refused");
 }
 
+/* A scratch file of text; its path in path. */
+static void scratch_file(char *path, size_t size, const char *name, const char *text) {
+  th_scratch(path, size, name);
+  FILE *f = fopen(path, "w");
+  if (f) {
+    fputs(text, f);
+    fclose(f);
+  }
+}
+
+/* The spec grammar: each form gives the profile its constructor gives,
+ * every refusal a reason, the file forms with the file and line. */
+static void test_parse(void) {
+  vbi_profile *p = NULL, *q = NULL;
+  char why[600];
+  /* the same as the constructor with the defaults and with every key */
+  th_check(vbi_profile_parse("iso:C", &p, why, sizeof why) == 0 &&
+               vbi_profile_iso('C', VBI_PROFILE_ISO_SEED, VBI_PROFILE_ISO_NMIN, VBI_PROFILE_ISO_NMAX,
+                               VBI_PROFILE_ISO_HARMONICS, &q, NULL, 0) == 0,
+           "parse: iso:C (%s)", why);
+  double a[3], b[3];
+  int same = p && q;
+  for (double x = -20; same && x < 30; x += 0.37) same = !vbi_profile_eval(p, x, a) && !vbi_profile_eval(q, x, b) && a[0] == b[0];
+  th_check(same, "parse: iso:C is the constructor's profile with the stated defaults");
+  vbi_profile_free(p);
+  vbi_profile_free(q);
+  p = q = NULL;
+  th_check(vbi_profile_parse("iso:B,harmonics=50,nmax=3,seed=42,nmin=0.1", &p, why, sizeof why) == 0 &&
+               vbi_profile_iso('B', 42, 0.1, 3, 50, &q, NULL, 0) == 0 && !vbi_profile_eval(p, 1.3, a) &&
+               !vbi_profile_eval(q, 1.3, b) && a[0] == b[0],
+           "parse: iso with every key, in any order");
+  vbi_profile_free(p);
+  vbi_profile_free(q);
+  p = NULL;
+  th_check(vbi_profile_parse("ramp:0.02,-1,2.5", &p, why, sizeof why) == 0 && !vbi_profile_eval(p, 0.75, a) &&
+               fabs(a[0] - 0.01) < 1e-17,
+           "parse: ramp:H,X1,X2, halfway up at the middle");
+  vbi_profile_free(p);
+  p = NULL;
+  th_check(vbi_profile_parse("step:0.01,3", &p, why, sizeof why) == 0 && !vbi_profile_eval(p, 4, a) && a[0] == 0.01,
+           "parse: step:H,X");
+  vbi_profile_free(p);
+  p = NULL;
+  char path[512], spec[600];
+  scratch_file(path, sizeof path, "h.csv", "n_cyc_m,amplitude_m,phase_rad\n0.5,0.002,0\n");
+  snprintf(spec, sizeof spec, "harmonics:%s", path);
+  th_check(vbi_profile_parse(spec, &p, why, sizeof why) == 0 && !vbi_profile_eval(p, 1, a) &&
+               fabs(a[0] - 0.002 * cos(2 * M_PI * 0.5)) < 1e-17 && vbi_profile_spec_file(spec) == spec + 10,
+           "parse: harmonics:FILE, r = A cos(2 pi n x + phase) (%s)", why);
+  vbi_profile_free(p);
+  p = NULL;
+  scratch_file(path, sizeof path, "s.csv", "x_m,r_m\n-1,0\n-0.5,0.001\n0,0\n0.5,-0.001\n1,0\n");
+  snprintf(spec, sizeof spec, "samples:%s", path);
+  vbi_profile_info in;
+  th_check(vbi_profile_parse(spec, &p, why, sizeof why) == 0 && !vbi_profile_get_info(p, &in) && in.samples == 5 &&
+               in.x0 == -1 && in.dx == 0.5 && !vbi_profile_eval(p, -0.5, a) && fabs(a[0] - 0.001) < 1e-15,
+           "parse: samples:FILE, through its samples (%s)", why);
+  vbi_profile_free(p);
+  p = NULL;
+  static const struct {
+    const char *spec, *reason;
+    int status;
+  } bad[] = {
+      {"iso", "is not one of", VBI_EINVAL},          {"cobble:3", "is not one of", VBI_EINVAL},
+      {"iso:CC", "not an ISO 8608 class", VBI_EINVAL}, {"iso:C,colour=3", "unknown key 'colour'", VBI_EINVAL},
+      {"iso:C,seed=0", "seed: '0' is not an integer in 1..", VBI_EINVAL},
+      {"iso:C,seed=1,seed=2", "seed given twice", VBI_EINVAL}, {"iso:C,nmin=x", "nmin: 'x' is not a number", VBI_EINVAL},
+      {"iso:C,", "is not iso:C", VBI_EINVAL},         {"ramp:1,2", "ramp:H,X1,X2 needs 3 numbers", VBI_EINVAL},
+      {"step:1,nan", "step:H,X: 'nan' is not a number", VBI_EINVAL}, {"samples:", "the file is missing", VBI_EINVAL},
+  };
+  for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+    int st = vbi_profile_parse(bad[i].spec, &p, why, sizeof why);
+    th_check(st == bad[i].status && !p && strstr(why, bad[i].reason), "parse: '%s' refused: %s", bad[i].spec, why);
+  }
+  scratch_file(path, sizeof path, "d.csv", "x_m,r_m\n0,0\n1,0\n0.5,0\n3,0\n4,0\n");
+  snprintf(spec, sizeof spec, "samples:%s", path);
+  th_check(vbi_profile_parse(spec, &p, why, sizeof why) == VBI_EFORMAT && !p && strstr(why, "d.csv:4: x_m: does not increase"),
+           "parse: a file's refusal names its line (%s)", why);
+  scratch_file(path, sizeof path, "u.csv", "x_m,speed\n0,0\n1,0\n2,0\n3,0\n");
+  snprintf(spec, sizeof spec, "samples:%s", path);
+  th_check(vbi_profile_parse(spec, &p, why, sizeof why) == VBI_EFORMAT && strstr(why, "u.csv:1: unknown column 'speed'"),
+           "parse: an unknown column (%s)", why);
+  th_check(vbi_profile_parse("samples:/nonexistent/vbi/none.csv", &p, why, sizeof why) == VBI_EIO && !p,
+           "parse: a file that cannot be read: VBI_EIO (%s)", why);
+}
+
 int main(void) {
   gsl_set_error_handler_off();
+  test_parse();
   test_iso();
   test_samples();
   test_shapes();
