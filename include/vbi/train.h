@@ -89,6 +89,30 @@ int vbi_train_static_at(vbi_bc bc, const vbi_bridge *b, const vbi_axle *axles, s
 int vbi_train_static_max(vbi_bc bc, const vbi_bridge *b, const vbi_axle *axles, size_t n, double x, double *wmax,
                          double *s_at);
 
+/* ---- axle files ----
+ *
+ * CSV (or whitespace) whose header names the columns, in any order:
+ * offset_m, load_N (required), mv_kg (empty or 0: a moving force), fv_hz
+ * or kv_N_m, xi_v or cv_N_s_m (empty: 0); one row per axle. */
+#define VBI_TRAIN_AXLE_COLUMNS "offset_m,load_N[,mv_kg,fv_hz|kv_N_m,xi_v|cv_N_s_m]"
+
+/* Reads an axle file into *axles (*n of them, 1..VBI_AXLES_MAX) and, when
+ * lines is not NULL, each axle's source line into *lines; release both
+ * with vbi_train_axles_free.  An unknown, repeated or missing column, a
+ * cell that is not a number, vehicle data on a moving force are refused
+ * here, with the reason in why ("FILE:LINE: offset_m: 'x' is not a
+ * number"); the rest (offsets >= 0 and increasing, loads and masses > 0,
+ * one of fv/kv, ratios < 1) by vbi_analytic_params_why, whose message
+ * vbi_train_axles_why turns into the file's line.  VBI_EIO (the file
+ * cannot be read), VBI_EFORMAT, VBI_ENOMEM; nothing is left on failure. */
+int vbi_train_axles_read(const char *path, vbi_axle **axles, size_t **lines, size_t *n, char *why, size_t size);
+void vbi_train_axles_free(vbi_axle *axles, size_t *lines);
+/* A library message about axle j of a set read from path ("axles[3].fv
+ * and axles[3].kv: give one, not both") as the file's ("FILE:5: fv_hz and
+ * kv_N_m: give one, not both") into out: 1, or 0 (out untouched) when msg
+ * names no axle of the n. */
+int vbi_train_axles_why(const char *path, const size_t *lines, size_t n, const char *msg, char *out, size_t size);
+
 #ifdef __cplusplus
 }
 #endif

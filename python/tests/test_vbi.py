@@ -230,3 +230,17 @@ def test_record_cap_as_the_cli():
         vbi.response(dt=1e-7)
     r = subprocess.run([VBI, "response", "--dt", "1e-7"], capture_output=True, text=True)
     assert r.returncode == 2 and "samples" in r.stderr
+
+
+def test_axle_file_as_the_cli(tmp_path):
+    f = tmp_path / "train.csv"
+    f.write_text("offset_m,load_N,mv_kg,fv_hz,xi_v\n0,1e5,8000,2.5,0.05\n4,1e5,,,\n11,2e5,9000,3,\n")
+    r = vbi.response(bc="ss", modes=3, axles=str(f))
+    c = cli("response", "--bc", "ss", "--modes", "3", "--axles", str(f))
+    for k in ("yv1", "av2", "yb@0.5"):
+        assert np.array_equal(r[k], c[k]), k
+    assert np.array_equal(vbi.response(bc="ss", modes=3, axles=f)["av1"], r["av1"])  # a path object too
+    bad = tmp_path / "bad.csv"
+    bad.write_text("offset_m,load_N,speed\n0,1,2\n")
+    with pytest.raises(ValueError, match="bad.csv:1: unknown column 'speed'"):
+        vbi.response(axles=str(bad))

@@ -148,6 +148,20 @@ class _Model:
         self.p.profile = out
 
     def _set_axles(self, rows):
+        if isinstance(rows, (str, os.PathLike)):  # an axle file: the library's reader, as --axles
+            path = os.fsencode(rows)
+            v, lines, n = ctypes.POINTER(_lib.Axle)(), ctypes.POINTER(ctypes.c_size_t)(), ctypes.c_size_t()
+            why = ctypes.create_string_buffer(600)
+            st = _lib.train_axles_read(path, ctypes.byref(v), ctypes.byref(lines), ctypes.byref(n), why, len(why))
+            if st:
+                kind = VbiValueError if st in (1, 6) else VbiError
+                raise kind("axles: " + (why.value.decode() or _lib.strerror(st).decode()), st)
+            arr = (_lib.Axle * n.value)(*v[:n.value])
+            _lib.train_axles_free(v, lines)
+            self.axles = arr
+            self.p.axles = arr
+            self.p.naxles = n.value
+            return
         a = np.asarray(rows, dtype=np.float64)
         if a.ndim != 2 or a.shape[0] < 1 or a.shape[1] not in (2, 7):
             raise ValueError("axles: rows of offset, load (and mv, fv, kv, xi_v, cv) expected, shape (n, 2) or (n, 7)")

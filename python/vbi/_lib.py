@@ -168,6 +168,9 @@ profile_iso = _fn("vbi_profile_iso", c_int, ctypes.c_char, ctypes.c_ulong, c_dou
 profile_ramp = _fn("vbi_profile_ramp", c_int, c_double, c_double, c_double, P(c_void_p), c_char_p, c_size_t)
 profile_step = _fn("vbi_profile_step", c_int, c_double, c_double, P(c_void_p), c_char_p, c_size_t)
 profile_free = _fn("vbi_profile_free", None, c_void_p)
+train_axles_read = _fn("vbi_train_axles_read", c_int, c_char_p, P(P(Axle)), P(P(c_size_t)), P(c_size_t), c_char_p,
+                       c_size_t)
+train_axles_free = _fn("vbi_train_axles_free", None, P(Axle), P(c_size_t))
 profile_parse = _fn("vbi_profile_parse", c_int, c_char_p, P(c_void_p), c_char_p, c_size_t)
 analytic_build = _fn("vbi_analytic_build", c_int, P(Params), P(c_void_p))
 analytic_free = _fn("vbi_analytic_free", None, c_void_p)

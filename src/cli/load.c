@@ -21,52 +21,6 @@ static int say(char *err, size_t size, int rc, const char *fmt, ...) {
   return rc;
 }
 
-/* A failure of the table reader: "OPT FILE:LINE: reason". */
-static int io_fail(const char *opt, const char *path, int st, const vbi_io_error *e, char *err, size_t size) {
-  int rc = st == VBI_ENOMEM ? CLI_FAIL : CLI_USAGE;
-  if (e->line) return say(err, size, rc, "%s %s:%zu: %s", opt, path, e->line, e->msg);
-  return say(err, size, rc, "%s %s: %s", opt, path, e->msg);
-}
-
-/* A refused cell of column name, as "OPT FILE:LINE: name: 'x' is not a
- * number" (the reader's "column 'name': " prefix folded). */
-static int cell_fail(const char *opt, const char *path, const char *name, int st, const vbi_io_error *e, char *err,
-                     size_t size) {
-  const char *rest = strstr(e->msg, "': ");
-  if (strncmp(e->msg, "column '", 8) || !rest) return io_fail(opt, path, st, e, err, size);
-  return say(err, size, CLI_USAGE, "%s %s:%zu: %s: %s", opt, path, e->line, name, rest + 3);
-}
-
-/* The columns a file may have: each named once, none unknown, the
- * required ones present.  col[i] gets the table column of names[i]
- * (t->ncol when absent). */
-static int columns(const char *opt, const char *path, const vbi_table *t, const char *const *names, size_t nn,
-                   size_t nreq, size_t *col, char *err, size_t size) {
-  char list[200] = "";
-  for (size_t i = 0, k = 0; i < nn && k < sizeof list; i++)
-    k += (size_t)cli_snprintf(list + k, sizeof list - k, "%s%s", i ? ", " : "", names[i]);
-  if (!t->header)
-    return say(err, size, CLI_USAGE, "%s %s:%zu: the first line must name the columns (%s)", opt, path,
-               t->nrow ? t->line[0] : 1, list);
-  for (size_t i = 0; i < nn; i++) col[i] = t->ncol;
-  for (size_t c = 0; c < t->ncol; c++) {
-    size_t i = 0;
-    while (i < nn && strcmp(t->names[c], names[i])) i++;
-    if (i == nn)
-      return say(err, size, CLI_USAGE, "%s %s:%zu: unknown column '%.40s' (the columns are %s)", opt, path,
-                 t->header_line, t->names[c], list);
-    col[i] = c;
-  }
-  char req[200] = "";
-  for (size_t i = 0, k = 0; i < nreq && k < sizeof req; i++)
-    k += (size_t)cli_snprintf(req + k, sizeof req - k, "%s%s", i ? ", " : "", names[i]);
-  for (size_t i = 0; i < nreq; i++)
-    if (col[i] == t->ncol)
-      return say(err, size, CLI_USAGE, "%s %s:%zu: no column '%s' (required: %s)", opt, path, t->header_line,
-                 names[i], req);
-  return CLI_OK;
-}
-
 void cli_axles_write(FILE *f, const vbi_axle *v, size_t n) {
   int sprung = 0;
   for (size_t j = 0; j < n; j++) sprung |= v[j].mv > 0;
@@ -101,19 +55,6 @@ int cli_loaded(const char *cmd, int rc, const char *msg) {
 }
 
 /* ---- axle sets ---- */
-
-/* The columns of an axle file and the vbi_axle fields they fill (the
- * library's messages name the fields). */
-static const struct {
-  const char *name, *field;
-  size_t off;
-} axle_col[] = {
-    {"offset_m", "offset", offsetof(vbi_axle, offset)}, {"load_N", "load", offsetof(vbi_axle, load)},
-    {"mv_kg", "mv", offsetof(vbi_axle, mv)},            {"fv_hz", "fv", offsetof(vbi_axle, fv)},
-    {"kv_N_m", "kv", offsetof(vbi_axle, kv)},           {"xi_v", "xi_v", offsetof(vbi_axle, xi_v)},
-    {"cv_N_s_m", "cv", offsetof(vbi_axle, cv)},
-};
-enum { AXLE_COLS = sizeof axle_col / sizeof axle_col[0], AXLE_REQUIRED = 2 };
 
 int cli_axles_train(cli_axles *a, const char *spec, char *err, size_t size) {
   int k;
@@ -176,86 +117,38 @@ void cli_axles_free(cli_axles *a) {
   a->spread = 0;
 }
 
+/* The library reads the file (vbi_train_axles_read); its messages start
+ * with the path, given here with the option: "--axles FILE:LINE: ...". */
 int cli_axles_load(cli_axles *a, char *err, size_t size) {
   if (!a->path || a->v) return CLI_OK;
-  const char *P = a->path, *O = a->opt ? a->opt : "--axles";
-  vbi_table t;
-  vbi_io_error e;
-  int st = vbi_io_table_read(P, &t, &e);
-  if (st) return io_fail(O, P, st, &e, err, size);
-  const char *names[AXLE_COLS];
-  for (size_t i = 0; i < AXLE_COLS; i++) names[i] = axle_col[i].name;
-  size_t col[AXLE_COLS];
-  int rc = columns(O, P, &t, names, AXLE_COLS, AXLE_REQUIRED, col, err, size);
-  if (!rc && t.nrow == 0) rc = say(err, size, CLI_USAGE, "%s %s: no axles (one row per axle after the header)", O, P);
-  if (!rc && t.nrow > VBI_AXLES_MAX)
-    rc = say(err, size, CLI_USAGE, "%s %s: %zu axles, at most %d", O, P, t.nrow, VBI_AXLES_MAX);
-  for (size_t i = 0; !rc && i < AXLE_COLS; i++) {
-    size_t c;
-    if (col[i] == t.ncol) continue;
-    st = i < AXLE_REQUIRED ? vbi_io_table_column(&t, names[i], &c, &e)
-                           : vbi_io_table_column_optional(&t, names[i], &c, &e);
-    if (st) rc = cell_fail(O, P, names[i], st, &e, err, size);
+  const char *O = a->opt ? a->opt : "--axles";
+  char why[600];
+  vbi_axle *v;
+  size_t *line, n;
+  int st = vbi_train_axles_read(a->path, &v, &line, &n, why, sizeof why);
+  if (st) return say(err, size, st == VBI_ENOMEM ? CLI_FAIL : CLI_USAGE, "%s %s", O, why);
+  /* copied into the CLI's own memory: a set is freed one way, whatever made it */
+  a->v = malloc(n * sizeof *a->v);
+  a->line = malloc(n * sizeof *a->line);
+  if (a->v && a->line) {
+    memcpy(a->v, v, n * sizeof *v);
+    memcpy(a->line, line, n * sizeof *line);
   }
-  if (!rc) {
-    a->v = calloc(t.nrow, sizeof *a->v);
-    a->line = malloc(t.nrow * sizeof *a->line);
-    if (!a->v || !a->line) rc = say(err, size, CLI_FAIL, "%s %s: out of memory (%zu axles)", O, P, t.nrow);
+  vbi_train_axles_free(v, line);
+  if (!a->v || !a->line) {
+    cli_axles_free(a);
+    return say(err, size, CLI_FAIL, "%s %s: out of memory (%zu axles)", O, a->path, n);
   }
-  for (size_t j = 0; !rc && j < t.nrow; j++) {
-    vbi_axle *x = &a->v[j];
-    for (size_t i = 0; i < AXLE_COLS; i++) {
-      double v = col[i] == t.ncol ? 0 : t.data[j * t.ncol + col[i]];
-      if (isnan(v)) v = 0; /* an empty optional cell */
-      memcpy((char *)x + axle_col[i].off, &v, sizeof v);
-    }
-    a->line[j] = t.line[j];
-    if (x->mv == 0) {
-      /* a moving force: vehicle data would be silently unused */
-      for (size_t i = 3; i < AXLE_COLS && !rc; i++) {
-        double v;
-        memcpy(&v, (const char *)x + axle_col[i].off, sizeof v);
-        if (v != 0)
-          rc = say(err, size, CLI_USAGE, "%s %s:%zu: %s: given for a moving force (mv_kg empty or 0)", O, P,
-                   t.line[j], names[i]);
-      }
-    }
-    a->vehicles += x->mv > 0;
-  }
-  if (!rc) a->n = t.nrow;
-  else cli_axles_free(a);
-  vbi_io_table_free(&t);
-  return rc;
+  a->n = n;
+  a->vehicles = 0;
+  for (size_t j = 0; j < a->n; j++) a->vehicles += a->v[j].mv > 0;
+  return CLI_OK;
 }
 
 int cli_axles_why(const cli_axles *a, const char *msg, char *out, size_t size) {
-  const char *colon = strstr(msg, ": ");
-  if (!a->v || !a->line || !colon || strncmp(msg, "axles[", 6)) return 0;
-  char *end;
-  errno = 0;
-  unsigned long j = strtoul(msg + 6, &end, 10);
-  if (errno || *end != ']' || j >= a->n) return 0;
-  char fields[300] = "";
-  size_t k = 0;
-  const char *p = msg, *pending = "";
-  while (p < colon) {
-    char pre[48];
-    int n = cli_snprintf(pre, sizeof pre, "axles[%lu].", j);
-    if (strncmp(p, pre, (size_t)n)) return 0; /* another axle, or not a field list */
-    p += n;
-    const char *e = colon, *an = strstr(p, " and "), *cm = strstr(p, ", ");
-    if (an && an < e) e = an;
-    if (cm && cm < e) e = cm;
-    const char *name = NULL;
-    for (size_t i = 0; i < AXLE_COLS && !name; i++)
-      if (strlen(axle_col[i].field) == (size_t)(e - p) && !strncmp(axle_col[i].field, p, (size_t)(e - p)))
-        name = axle_col[i].name;
-    if (!name) return 0;
-    if (k < sizeof fields) k += (size_t)cli_snprintf(fields + k, sizeof fields - k, "%s%s", pending, name);
-    pending = e == an ? " and " : ", ";
-    p = e == colon ? colon : e + strlen(pending);
-  }
-  cli_snprintf(out, size, "%s %s:%zu: %s%s", a->opt ? a->opt : "--axles", a->path, a->line[j], fields, colon);
+  char why[700];
+  if (!a->v || !vbi_train_axles_why(a->path, a->line, a->n, msg, why, sizeof why)) return 0;
+  cli_snprintf(out, size, "%s %s", a->opt ? a->opt : "--axles", why);
   return 1;
 }
 

@@ -27,7 +27,7 @@ int cli_loaded(const char *cmd, int rc, const char *msg);
 /* The columns of an axle file, in the order the help names them:
  * offset_m, load_N (required), mv_kg (empty or 0: a moving force), fv_hz
  * or kv_N_m, xi_v or cv_N_s_m (empty: 0). */
-#define CLI_AXLE_COLUMNS "offset_m,load_N[,mv_kg,fv_hz|kv_N_m,xi_v|cv_N_s_m]"
+#define CLI_AXLE_COLUMNS VBI_TRAIN_AXLE_COLUMNS
 
 typedef struct {
   const char *path; /* --axles FILE (an argv string), NULL: none */
@@ -40,12 +40,9 @@ typedef struct {
   int spread;       /* spread over sleepers (cli_axles_distribute) */
 } cli_axles;
 
-/* Reads a->path (once: a loaded set is kept).  The file's header names the
- * columns, in any order; an unknown or missing column, a cell that is not
- * a number, vehicle data on a moving force, or more than VBI_AXLES_MAX
- * axles are refused here; the rest (offsets >= 0 and increasing, loads
- * and masses > 0, one of fv/kv, ratios < 1) by the library, whose message
- * cli_axles_why turns into the file's line. */
+/* Reads a->path (once: a loaded set is kept) by vbi_train_axles_read: its
+ * refusals with the option's name; the library's later ones about an axle
+ * cli_axles_why turns into the file's line (vbi_train_axles_why). */
 int cli_axles_load(cli_axles *a, char *err, size_t size);
 void cli_axles_free(cli_axles *a);
 /* --train SPEC: A1..A10 (HSLM-A of EN 1991-2) or unit (one 1 N force)

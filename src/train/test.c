@@ -7,6 +7,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "../../tests/harness.h"
 #include "vbi/train.h"
@@ -176,7 +177,66 @@ static void test_lower_damping(void) {
            "lower damping: a span <= 0 or an unknown deck refused");
 }
 
+/* A scratch file of text; its path in path. */
+static void scratch_file(char *path, size_t size, const char *name, const char *text) {
+  th_scratch(path, size, name);
+  FILE *f = fopen(path, "w");
+  if (f) {
+    fputs(text, f);
+    fclose(f);
+  }
+}
+
+/* Axle files: the values as written, the source lines, the refusals with
+ * the file and line, and a library message mapped to the file's names. */
+static void test_axles_read(void) {
+  char path[512], why[700];
+  vbi_axle *v = NULL;
+  size_t *line = NULL, n = 0;
+  scratch_file(path, sizeof path, "set.csv",
+               "# a comment\nload_N,offset_m,mv_kg,kv_N_m,cv_N_s_m\n1e5,0,8000,2e6,\n\n2e5,4.5,,,\n3e5,9,9000,,150\n");
+  int st = vbi_train_axles_read(path, &v, &line, &n, why, sizeof why);
+  th_check(st == 0 && n == 3 && v[0].offset == 0 && v[0].load == 1e5 && v[0].mv == 8000 && v[0].kv == 2e6 &&
+               v[0].cv == 0 && v[1].offset == 4.5 && v[1].mv == 0 && v[2].cv == 150 && v[2].kv == 0 && line[0] == 3 &&
+               line[1] == 5 && line[2] == 6,
+           "axles: columns in any order, empty cells 0, the source lines (%s)", why);
+  vbi_analytic_params p;
+  vbi_analytic_params_default(&p);
+  if (!st) {
+    p.axles = v;
+    p.naxles = n;
+  }
+  char msg[300], out[700];
+  /* axle 3 has neither fv nor kv: the library names the fields, the map the file's columns and line */
+  th_check(!st && vbi_analytic_params_why(&p, msg, sizeof msg) == VBI_EINVAL &&
+               vbi_train_axles_why(path, line, n, msg, out, sizeof out) == 1 && strstr(out, "set.csv:6: fv_hz") &&
+               strstr(out, "kv_N_m"),
+           "axles: a library message about axle 3 as the file's line 6 (%s -> %s)", msg, out);
+  th_check(vbi_train_axles_why(path, line, n, "bridge.L: must be > 0", out, sizeof out) == 0,
+           "axles: a message about no axle is left alone");
+  vbi_train_axles_free(v, line);
+  static const struct {
+    const char *text, *reason;
+  } bad[] = {
+      {"offset_m,load_N,speed\n0,1,2\n", "bad.csv:1: unknown column 'speed'"},
+      {"offset_m\n0\n", "bad.csv:1: no column 'load_N'"},
+      {"0,1\n2,3\n", "the first line must name the columns"},
+      {"offset_m,load_N\n0,x\n", "bad.csv:2: load_N: 'x' is not a number"},
+      {"offset_m,load_N,fv_hz\n0,1,3\n", "bad.csv:2: fv_hz: given for a moving force"},
+      {"offset_m,load_N\n", "no axles"},
+  };
+  for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+    scratch_file(path, sizeof path, "bad.csv", bad[i].text);
+    v = (vbi_axle *)&p;
+    st = vbi_train_axles_read(path, &v, &line, &n, why, sizeof why);
+    th_check(st == VBI_EFORMAT && !v && !line && n == 0 && strstr(why, bad[i].reason), "axles: refused: %s", why);
+  }
+  th_check(vbi_train_axles_read("/nonexistent/vbi/none.csv", &v, NULL, &n, why, sizeof why) == VBI_EIO && !v,
+           "axles: a file that cannot be read: VBI_EIO (%s)", why);
+}
+
 int main(void) {
+  test_axles_read();
   test_hslm();
   test_lower_damping();
   test_spread();
