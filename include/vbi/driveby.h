@@ -33,6 +33,11 @@ extern "C" {
 /* Seed 003's test vehicles (its Table 2), i = 1..3: mass (kg), stiffness
  * (N/m), damping (N s/m).  VBI_EINVAL for another i. */
 int vbi_driveby_vehicle(int i, double *m, double *k, double *c);
+/* Seed 003's bridge and test vehicle 1, the study's defaults: 30 m simply
+ * supported (EI 3.4e10 N m^2, 6000 kg/m: f_1 4.15 Hz), constant damping
+ * 2 %, 5 modes, total contact velocity; v, the road and the approach are
+ * the study's to set (vbi_driveby_case). */
+void vbi_driveby_params_default(vbi_analytic_params *p);
 
 #define VBI_DRIVEBY_METHOD_MAP(X)                                                    \
   X(VBI_DRIVEBY_FFT_VEHICLE, "fft-vehicle", "FFT of the vehicle's acceleration")      \

@@ -66,21 +66,7 @@ static const cli_option options[] = {
 static void init(void *va) {
   args_t *a = va;
   cli_model_init(&a->m);
-  /* seed 003's bridge: 30 m simply supported, f_1 4.15 Hz */
-  vbi_analytic_params *p = &a->m.p;
-  p->bc = VBI_BC_SS;
-  p->modes = 5;
-  p->bridge.L = 30;
-  p->bridge.EI = 3.4e10;
-  p->bridge.mbar = 6000;
-  p->bridge.damping = VBI_DAMPING_CONSTANT;
-  p->bridge.xi_b = 0.02;
-  p->mv = 5000;
-  p->fv = 0;
-  p->kv = 2.84e5;
-  p->xi_v = 0;
-  p->cv = 3.77e4;
-  p->contact = VBI_CONTACT_TOTAL;
+  vbi_driveby_params_default(&a->m.p); /* seed 003's bridge and vehicle 1 */
   a->classes = "smooth,A,B,C,D";
   a->vehicles = "1,2,3";
   vbi_driveby_config_default(&a->cfg);

@@ -19,6 +19,21 @@ int vbi_driveby_vehicle(int i, double *m, double *k, double *c) {
   return VBI_SUCCESS;
 }
 
+void vbi_driveby_params_default(vbi_analytic_params *p) {
+  vbi_analytic_params_default(p);
+  p->bc = VBI_BC_SS;
+  p->modes = 5;
+  p->bridge.L = 30;
+  p->bridge.EI = 3.4e10;
+  p->bridge.mbar = 6000;
+  p->bridge.damping = VBI_DAMPING_CONSTANT;
+  p->bridge.xi_b = 0.02;
+  p->fv = 0;
+  p->xi_v = 0;
+  p->contact = VBI_CONTACT_TOTAL;
+  vbi_driveby_vehicle(1, &p->mv, &p->kv, &p->cv);
+}
+
 void vbi_driveby_config_default(vbi_driveby_config *c) {
   if (!c) return;
   memset(c, 0, sizeof *c);

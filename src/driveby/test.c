@@ -12,20 +12,27 @@
 #include "../../tests/harness.h"
 #include "vbi/driveby.h"
 
-/* seed 003's bridge as the study's defaults take it: 30 m ss, f_1 4.15 Hz */
+/* seed 003's bridge as the study's defaults take it (checked against the
+ * paper's numbers in test_defaults), with test vehicle i */
 static void bridge(vbi_analytic_params *p, int vehicle) {
-  vbi_analytic_params_default(p);
-  p->bc = VBI_BC_SS;
-  p->modes = 5;
-  p->bridge.L = 30;
-  p->bridge.EI = 3.4e10;
-  p->bridge.mbar = 6000;
-  p->bridge.damping = VBI_DAMPING_CONSTANT;
-  p->bridge.xi_b = 0.02;
-  p->fv = 0;
-  p->xi_v = 0;
-  p->contact = VBI_CONTACT_TOTAL;
+  vbi_driveby_params_default(p);
   vbi_driveby_vehicle(vehicle, &p->mv, &p->kv, &p->cv);
+}
+
+/* The defaults are seed 003's bridge: 30 m ss, EI 3.4e10, 6000 kg/m,
+ * whose f_1 = (pi / L)^2 sqrt(EI / m) / 2 pi is the paper's 4.15 Hz. */
+static void test_defaults(void) {
+  vbi_analytic_params p;
+  vbi_driveby_params_default(&p);
+  vbi_roots_mode m;
+  double f1 = M_PI / (2 * 30.0 * 30.0) * sqrt(3.4e10 / 6000);
+  th_check(p.bc == VBI_BC_SS && p.bridge.L == 30 && p.bridge.EI == 3.4e10 && p.bridge.mbar == 6000 && p.modes == 5 &&
+               p.bridge.xi_b == 0.02 && p.mv == 5000 && p.kv == 2.84e5 && p.cv == 3.77e4 &&
+               p.contact == VBI_CONTACT_TOTAL && vbi_analytic_params_check(&p) == 0,
+           "defaults: seed 003's bridge and vehicle 1");
+  th_check(vbi_roots_bridge_modes(p.bc, &p.bridge, 1, &m) == 0 && fabs(m.f - f1) < 1e-12 * f1 &&
+               fabs(m.f - 4.15) < 0.005,
+           "defaults: f_1 = %.6f Hz, the paper's 4.15", m.f);
 }
 
 static void test_vehicles(void) {
@@ -186,6 +193,7 @@ static void test_refusals(void) {
 
 int main(void) {
   gsl_set_error_handler_off();
+  test_defaults();
   test_vehicles();
   test_smooth();
   test_rough();
