@@ -149,19 +149,32 @@ struct fixture {
   vbi_study_spectra out_spectra;
 };
 
-/* Runs e with the k-th allocation failing for every k until it succeeds. */
-static void oom_loop(const char *name, fixture *f, entry e, untouched clean, void (*release)(fixture *f)) {
+/* One entry of the loop: name says which public functions it covers (a
+ * comma-separated list of their full names, then any context in
+ * parentheses: the coverage check below reads it); clean says that a
+ * failed call left its output untouched; release frees a successful
+ * call's output. */
+typedef struct {
+  const char *name;
+  entry e;
+  untouched clean;
+  void (*release)(fixture *f);
+} oom_case;
+
+/* Runs the case with the k-th allocation failing for every k until it succeeds. */
+static void oom_loop(const oom_case *c, fixture *f) {
+  const char *name = c->name;
   int bad_status = 0, leaks = 0, dirty = 0;
   long k, total = 0;
   for (k = 0; k < 100000; k++) {
     long before = live;
     counter = 0;
     fail_at = k;
-    int st = e(f);
+    int st = c->e(f);
     fail_at = -1;
     if (st == VBI_SUCCESS) {
       total = k;
-      if (release) release(f);
+      if (c->release) c->release(f);
       break;
     }
     if (st != VBI_ENOMEM) {
@@ -172,7 +185,7 @@ static void oom_loop(const char *name, fixture *f, entry e, untouched clean, voi
       if (!leaks) printf("      %s: allocation %ld failing leaks %ld allocations\n", name, k, live - before);
       leaks++;
     }
-    if (clean && !clean(f)) dirty++;
+    if (c->clean && !c->clean(f)) dirty++;
   }
   th_check(k < 100000 && total > 0, "%s: succeeds once its %ld allocations do", name, total);
   th_check(bad_status == 0, "%s: every failing allocation gives VBI_ENOMEM (%d did not)", name, bad_status);
@@ -538,6 +551,44 @@ static int e_series(fixture *f) {
 static int c_series(const fixture *f) { return f->out_series.n == 0 && f->out_series.x == NULL; }
 static void r_series(fixture *f) { vbi_io_series_free(&f->out_series); }
 
+static const oom_case cases[] = {
+    {"vbi_roots_beta", e_beta, NULL, NULL},
+    {"vbi_analytic_build", e_build, c_build, r_build},
+    {"vbi_analytic_grid", e_grid, NULL, NULL},
+    {"vbi_analytic_build (axle set, ISO road)", e_build_train, c_build, r_build},
+    {"vbi_analytic_grid_vehicles, vbi_analytic_peaks, vbi_analytic_vehicle_terms (axle set)", e_train_outputs,
+     NULL, NULL},
+    {"vbi_analytic_vehicle_terms", e_terms, NULL, NULL},
+    {"vbi_analytic_system_modes, vbi_analytic_build, vbi_analytic_grid_tmds, vbi_ode_solve_vehicles (dampers)",
+     e_tmds, NULL, NULL},
+    {"vbi_groups_list, vbi_groups_similar_make (axle set, ISO road)", e_groups, NULL, NULL},
+    {"vbi_ssi_run, vbi_ssi_windows, vbi_study_add_noise", e_ssi, NULL, NULL},
+    {"vbi_study_residual (axle set, ISO road)", e_residual, NULL, NULL},
+    {"vbi_study_contact_record, vbi_study_signal_record_at, vbi_study_contact_estimate (axle set, ISO road)",
+     e_contact, NULL, NULL},
+    {"vbi_driveby_case (class C, a sequence of 2)", e_driveby, NULL, NULL},
+    {"vbi_fe_solve (coupled, axle set, ISO road), vbi_fe_frequencies", e_fe, NULL, NULL},
+    {"vbi_tmd_tune (damped)", e_tmd_damped, NULL, NULL},
+    {"vbi_tmd_optimise", e_tmd_optimise, NULL, NULL},
+    {"vbi_ode_solve", e_ode, NULL, NULL},
+    {"vbi_fft_plan_create", e_plan, c_plan, r_plan},
+    {"vbi_study_spectrum", e_spectrum, c_spectrum, r_spectrum},
+    {"vbi_fft_find_peaks", e_peaks, NULL, NULL},
+    {"vbi_fft_blind", e_blind, NULL, NULL},
+    {"vbi_fft_identify (dtft)", e_identify, NULL, NULL},
+    {"vbi_study_create", e_study_create, c_study_create, r_study_create},
+    {"vbi_study_run", e_run, c_run, r_run},
+    {"vbi_study_identify", e_study_identify, NULL, NULL},
+    {"vbi_study_decoupling", e_decoupling, NULL, NULL},
+    {"vbi_study_batch", e_batch, NULL, NULL},
+    {"vbi_study_compare", e_compare, NULL, NULL},
+    {"vbi_study_crossing_max_av", e_crossing, NULL, NULL},
+    {"vbi_io_table_parse", e_table_parse, c_table, r_table},
+    {"vbi_scenarios_parse (a plan, a table), vbi_scenarios_get", e_scenarios, NULL, NULL},
+    {"vbi_io_table_read", e_table_read, c_table, r_table},
+    {"vbi_io_series_read", e_series, c_series, r_series},
+};
+
 int main(void) {
   gsl_set_error_handler_off();
   static fixture f;
@@ -563,40 +614,7 @@ int main(void) {
   }
   th_check(st == 0 && tf, "fixtures (status %d)", st);
 
-  oom_loop("vbi_roots_beta", &f, e_beta, NULL, NULL);
-  oom_loop("vbi_analytic_build", &f, e_build, c_build, r_build);
-  oom_loop("vbi_analytic_grid", &f, e_grid, NULL, NULL);
-  oom_loop("vbi_analytic_build (axle set, ISO road)", &f, e_build_train, c_build, r_build);
-  oom_loop("vbi_analytic_grid_vehicles, _peaks, _vehicle_terms (axle set)", &f, e_train_outputs, NULL, NULL);
-  oom_loop("vbi_analytic_vehicle_terms", &f, e_terms, NULL, NULL);
-  oom_loop("vbi_analytic_system_modes, _build, _grid_tmds, vbi_ode_solve_vehicles (dampers)", &f, e_tmds, NULL,
-           NULL);
-  oom_loop("vbi_groups_list, vbi_groups_similar_make (axle set, ISO road)", &f, e_groups, NULL, NULL);
-  oom_loop("vbi_ssi_run, vbi_ssi_windows, vbi_study_add_noise", &f, e_ssi, NULL, NULL);
-  oom_loop("vbi_study_residual (axle set, ISO road)", &f, e_residual, NULL, NULL);
-  oom_loop("vbi_study_contact_record, _signal_record_at, _contact_estimate (axle set, ISO road)", &f, e_contact, NULL,
-           NULL);
-  oom_loop("vbi_driveby_case (class C, a sequence of 2)", &f, e_driveby, NULL, NULL);
-  oom_loop("vbi_fe_solve (coupled, axle set, ISO road), vbi_fe_frequencies", &f, e_fe, NULL, NULL);
-  oom_loop("vbi_tmd_tune (damped)", &f, e_tmd_damped, NULL, NULL);
-  oom_loop("vbi_tmd_optimise", &f, e_tmd_optimise, NULL, NULL);
-  oom_loop("vbi_ode_solve", &f, e_ode, NULL, NULL);
-  oom_loop("vbi_fft_plan_create", &f, e_plan, c_plan, r_plan);
-  oom_loop("vbi_study_spectrum", &f, e_spectrum, c_spectrum, r_spectrum);
-  oom_loop("vbi_fft_find_peaks", &f, e_peaks, NULL, NULL);
-  oom_loop("vbi_fft_blind", &f, e_blind, NULL, NULL);
-  oom_loop("vbi_fft_identify (dtft)", &f, e_identify, NULL, NULL);
-  oom_loop("vbi_study_create", &f, e_study_create, c_study_create, r_study_create);
-  oom_loop("vbi_study_run", &f, e_run, c_run, r_run);
-  oom_loop("vbi_study_identify", &f, e_study_identify, NULL, NULL);
-  oom_loop("vbi_study_decoupling", &f, e_decoupling, NULL, NULL);
-  oom_loop("vbi_study_batch", &f, e_batch, NULL, NULL);
-  oom_loop("vbi_study_compare", &f, e_compare, NULL, NULL);
-  oom_loop("vbi_study_crossing_max_av", &f, e_crossing, NULL, NULL);
-  oom_loop("vbi_io_table_parse", &f, e_table_parse, c_table, r_table);
-  oom_loop("vbi_scenarios_parse (a plan, a table), vbi_scenarios_get", &f, e_scenarios, NULL, NULL);
-  oom_loop("vbi_io_table_read", &f, e_table_read, c_table, r_table);
-  oom_loop("vbi_io_series_read", &f, e_series, c_series, r_series);
+  for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) oom_loop(&cases[i], &f);
 
   unlink(f.path);
   vbi_spectrum_free(&f.spec);
