@@ -519,6 +519,21 @@ static int e_crossing(fixture *f) {
   double m;
   return vbi_study_crossing_max_av(&f->p, 1e-3, &m);
 }
+/* The modal convergence of an axle set's outputs on an ISO road: four
+ * buffers, then the solution and its modal parts. */
+static int e_converge(fixture *f) {
+  (void)f;
+  vbi_analytic_params p;
+  vbi_profile *prof = NULL;
+  int st = train_params(&p, &prof);
+  vbi_study_convergence out[6];
+  memset(out, 0xff, sizeof out);
+  size_t count = 0;
+  if (!st) st = vbi_study_converge(&p, 3, 1e-2, 0.5, 2e-3, 0.3, out, 6, &count);
+  vbi_profile_free(prof);
+  if (st && (count || out[0].modes_peak != -1)) return VBI_EINVAL; /* half filled */
+  return st;
+}
 static const char table_text[] = "# a table\nt,av,note\n0,1,a\n0.001,2,b\n0.002,3,c\n";
 static int e_table_parse(fixture *f) {
   vbi_io_error e;
@@ -583,6 +598,7 @@ static const oom_case cases[] = {
     {"vbi_study_batch", e_batch, NULL, NULL},
     {"vbi_study_compare", e_compare, NULL, NULL},
     {"vbi_study_crossing_max_av", e_crossing, NULL, NULL},
+    {"vbi_study_converge (axle set, ISO road)", e_converge, NULL, NULL},
     {"vbi_io_table_parse", e_table_parse, c_table, r_table},
     {"vbi_scenarios_parse (a plan, a table), vbi_scenarios_get", e_scenarios, NULL, NULL},
     {"vbi_io_table_read", e_table_read, c_table, r_table},

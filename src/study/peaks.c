@@ -94,11 +94,25 @@ int vbi_study_converge(const vbi_analytic_params *p, int modes_ref, double tol, 
   size_t n, V = in.vehicles, K = 2 + 2 * V;
   if ((st = vbi_sample_count(t_end, dt, VBI_SAMPLES_THROUGH, &n))) return st;
   if (n > VBI_STUDY_MAX_BYTES_DEFAULT / (3 * K * sizeof(double))) return VBI_ENOMEM;
-  double *ref = vbi__calloc(3 * K * n, sizeof *ref), *sum = ref + K * n, *part = sum + K * n;
-  vbi_signal *veh = vbi__calloc(2 * V + 1, sizeof *veh), *pveh = veh + V;
+  /* every buffer first: no pointer into one is formed before it is known
+   * to exist (a failed allocation must not be written through) */
+  double *ref = vbi__calloc(3 * K * n, sizeof *ref);
+  vbi_signal *veh = vbi__calloc(2 * V + 1, sizeof *veh);
+  int *last_peak = vbi__calloc(2 * K, sizeof *last_peak);
+  double *pref = vbi__calloc(K, sizeof *pref);
+  if (!ref || !veh || !last_peak || !pref) {
+    vbi__free(ref);
+    vbi__free(veh);
+    vbi__free(last_peak);
+    vbi__free(pref);
+    return VBI_ENOMEM;
+  }
+  double *sum = ref + K * n;
+  double *part = sum + K * n;
+  vbi_signal *pveh = veh + V;
+  int *last_hist = last_peak + K;
   vbi_analytic *s = NULL;
-  if (!ref || !veh) st = VBI_ENOMEM;
-  if (!st) st = vbi_analytic_build(&q, &s);
+  st = vbi_analytic_build(&q, &s);
   double x = P * q.bridge.L;
   /* rows: yb, ab, then yv, av of each vehicle */
   vbi_signal br = {ref, NULL, ref + n}, pbr = {part, NULL, part + n};
@@ -107,10 +121,6 @@ int vbi_study_converge(const vbi_analytic_params *p, int modes_ref, double tol, 
     pveh[k] = (vbi_signal){part + (2 + 2 * k) * n, NULL, part + (3 + 2 * k) * n};
   }
   if (!st) st = vbi_analytic_grid_vehicles(s, dt, n, veh, 1, &x, &br);
-  int *last_peak = vbi__calloc(2 * K, sizeof *last_peak), *last_hist = last_peak ? last_peak + K : NULL;
-  if (!st && !last_peak) st = VBI_ENOMEM;
-  double *pref = vbi__calloc(K, sizeof *pref);
-  if (!st && !pref) st = VBI_ENOMEM;
   for (size_t r = 0; !st && r < K; r++) pref[r] = max_abs(ref + r * n, n);
   /* partial sums: the road's part (m = 0), then mode by mode */
   for (int m = 0; !st && m <= modes_ref; m++) {
