@@ -156,7 +156,8 @@ typedef struct {
  * into out[], and every wheel's contact force (fc: NULL or info.wheels
  * arrays of n; the model's moving forces are not wheels).  info may be
  * NULL; it is filled on failure too (fail_t on VBI_ENOCONV and VBI_ERANGE).  VBI_EINVAL
- * for invalid parameters or options (see vbi_fe_why), VBI_ENOMEM,
+ * for invalid parameters or options (see vbi_fe_why), VBI_ENOMEM (also,
+ * before any step, for n past VBI_SAMPLES_MAX: no output holds it),
  * VBI_ENOCONV when the coupled iteration does not converge, VBI_ERANGE on
  * a non-finite value. */
 int vbi_fe_solve(const vbi_analytic_params *p, const vbi_fe_options *o, double dt, size_t n, vbi_signal *veh,

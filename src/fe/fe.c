@@ -1,5 +1,6 @@
 /* The finite-element VBI solver (vbi/fe.h): mesh, banded assembly,
  * Newmark over the record, rigid contact decoupled or coupled. */
+#include <limits.h>
 #include <math.h>
 #include <string.h>
 
@@ -540,6 +541,9 @@ int vbi_fe_solve(const vbi_analytic_params *p, const vbi_fe_options *o, double d
     info->loss_t = info->loss_x = info->fail_t = NAN;
   }
   if (vbi_fe_why(p, o, NULL, 0) || !vbi__positive(dt) || (npts && (!x || !out))) return VBI_EINVAL;
+  /* the steps are counted in a long: a record past it (SIZE_MAX turned
+   * into -1) would be "done" without a step */
+  if (n > VBI_SAMPLES_MAX || n > (size_t)LONG_MAX) return VBI_ENOMEM;
   mesh m = {0};
   int st = mesh_make(p, o, &m);
   if (st) return st;

@@ -5,7 +5,9 @@
  * decoupled histories against the exact closed form (order 2 in dt,
  * about 3 in the element size for the vehicle), the coupled ones against
  * the GSL ODE of the coupled modal model, and the refusals. */
+#include <limits.h>
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 
@@ -256,7 +258,7 @@ static void test_refusals(void) {
   vbi_fe_options o;
   vbi_fe_options_default(&o);
   char why[200];
-  double y[4], x = 30, spans[2] = {25, 20};
+  double y[4], x = 30, xm = 12.5, spans[2] = {25, 20};
   vbi_signal s = {y, NULL, NULL};
   o.elements = 0;
   th_check(vbi_fe_why(&p, &o, why, sizeof why) == VBI_EINVAL, "no elements refused: %s", why);
@@ -276,6 +278,12 @@ static void test_refusals(void) {
   vbi_fe_options_default(&o);
   th_check(vbi_fe_solve(&p, &o, 1e-3, 4, NULL, 1, &x, &s, NULL, NULL) == VBI_EINVAL, "a point past the deck refused");
   th_check(vbi_fe_solve(&p, &o, 0, 4, NULL, 0, NULL, NULL, NULL, NULL) == VBI_EINVAL, "dt 0 refused");
+  /* a record no output can hold is refused, not taken for an empty one */
+  vbi_fe_info info;
+  th_check(vbi_fe_solve(&p, &o, 1e-3, SIZE_MAX, NULL, 1, &xm, &s, NULL, &info) == VBI_ENOMEM && info.steps == 0,
+           "n = SIZE_MAX refused (VBI_ENOMEM)");
+  th_check(vbi_fe_solve(&p, &o, 1e-3, (size_t)LONG_MAX + 1, NULL, 0, NULL, NULL, NULL, NULL) == VBI_ENOMEM,
+           "n = LONG_MAX + 1 refused (VBI_ENOMEM)");
   p.mv = -1;
   th_check(vbi_fe_why(&p, &o, why, sizeof why) == VBI_EINVAL, "a bad model refused: %s", why);
 }
