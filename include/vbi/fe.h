@@ -23,7 +23,8 @@
  * Decoupled, the deck takes the static wheel loads only (the exact
  * engine's model, so the FE answer must converge to it); coupled, it
  * takes the contact forces, solved with the vehicles by a fixed-point
- * iteration within every step.
+ * iteration within every step (relaxed by Aitken's factor: the plain one
+ * diverges where a stiff vehicle meets a light deck).
  *
  * Time: Newmark (beta, gamma; average acceleration 1/4, 1/2 by default)
  * on the effective stiffness K + M / (beta dt^2) + gamma C / (beta dt),

@@ -553,7 +553,11 @@ int vbi_fe_solve(const vbi_analytic_params *p, const vbi_fe_options *o, double d
   double *loff = NULL, *lP = NULL;
   size_t NV = 0, NL = 0, nd = m.nd;
   if (!st) st = vehicles_make(p, o, &V, &NV, &loff, &lP, &NL);
-  double *buf = st ? NULL : vbi__calloc(9 * nd + 1, sizeof *buf);
+  size_t NW = 0;
+  for (size_t i = 0; i < NV; i++) NW += V[i].v.nw;
+  /* the deck's nine vectors, then the coupled iteration's residuals (this
+   * pass's and the last's, one a wheel) */
+  double *buf = st ? NULL : vbi__calloc(9 * nd + 2 * NW + 1, sizeof *buf);
   gsl_matrix *K = st ? NULL : gsl_matrix_alloc(nd, BAND + 1), *M = st ? NULL : gsl_matrix_alloc(nd, BAND + 1),
              *S = st ? NULL : gsl_matrix_alloc(nd, BAND + 1);
   if (!st && (!buf || !K || !M || !S)) st = VBI_ENOMEM;
@@ -568,14 +572,12 @@ int vbi_fe_solve(const vbi_analytic_params *p, const vbi_fe_options *o, double d
   double *Z = U ? U + nd * nm : NULL, *G = Z ? Z + nd * nm : NULL, *wv = G ? G + nm * nm : NULL;
   double *u = buf, *ud = u + nd, *udd = ud + nd, *un = udd + nd, *udn = un + nd, *uddn = udn + nd, *f = uddn + nd,
          *r1 = f + nd, *r2 = r1 + nd;
+  double *res = buf ? r2 + nd : NULL, *res_last = res ? res + NW : NULL;
   const double be = o->beta, ga = o->gamma;
   ctx C = {p, o, &m, 1 / (be * dt * dt), ga / (be * dt), 1 / (be * dt), 1 / (2 * be) - 1, dt, ga};
   const double a0 = C.a0, a1 = C.a1, a2 = C.a2, a3 = C.a3, a4 = ga / be - 1, a5 = dt / 2 * (ga / be - 2);
-  size_t NW = 0;
-  for (size_t i = 0; !st && i < NV; i++) {
+  for (size_t i = 0; !st && i < NV; i++)
     if (vehicle_check(&V[i].v) || !(V[i].off >= 0) || (i && V[i].off < V[i - 1].off)) st = VBI_EINVAL;
-    NW += V[i].v.nw;
-  }
   gsl_vector_view Sv0 = gsl_vector_view_array(un, nd);
   if (!st) {
     assemble(p, &m, K, M);
@@ -611,6 +613,9 @@ int vbi_fe_solve(const vbi_analytic_params *p, const vbi_fe_options *o, double d
   int worst = 0;
   size_t steps = 0, losses = 0, loss_wheel = 0;
   double loss_t = NAN, loss_x = NAN, longest = 0, t_fail = NAN;
+  /* the coupled iteration's relaxation (Aitken's): kept from step to step,
+   * where the coupling changes little */
+  double omega = 1;
   gsl_vector_view Sv = gsl_vector_view_array(un, nd);
   for (long k = k0; !st && k < (long)n; k++) {
     double t = (double)k * dt;
@@ -670,14 +675,22 @@ int vbi_fe_solve(const vbi_analytic_params *p, const vbi_fe_options *o, double d
           uddn[i] = a0 * (un[i] - u[i]) - a2 * ud[i] - a3 * udd[i];
           udn[i] = ud[i] + dt * ((1 - ga) * udd[i] + ga * uddn[i]);
         }
-        double change = 0, scale = 0;
+        double change = 0, scale = 0, rd = 0, dd = 0;
+        size_t wi = 0;
         for (size_t i = 0; i < NV && !st; i++) {
           double F0[VBI_FE_WHEELS_MAX];
           memcpy(F0, V[i].F, sizeof F0);
           st = vehicle_step(&C, &V[i], t, un, udn);
-          for (size_t w = 0; w < V[i].v.nw; w++) {
-            change = fmax(change, fabs(V[i].F[w] - F0[w]));
+          for (size_t w = 0; w < V[i].v.nw; w++, wi++) {
+            double r = V[i].F[w] - F0[w], xw = v * t - V[i].off - V[i].v.offset[w];
+            change = fmax(change, fabs(r));
             scale = fmax(scale, V[i].Fmag[w]);
+            /* the residual of a wheel on the deck: a wheel off it takes
+             * no part in the coupling (its force is final at once) */
+            res[wi] = xw >= 0 && xw <= L ? r : 0;
+            double d = res[wi] - res_last[wi];
+            rd += res_last[wi] * d;
+            dd += d * d;
           }
         }
         /* converged, or stalled at the rounding of the terms (far below
@@ -688,6 +701,23 @@ int vbi_fe_solve(const vbi_analytic_params *p, const vbi_fe_options *o, double d
           st = VBI_ENOCONV;
           break;
         }
+        /* The plain iteration (the deck takes the forces the vehicles
+         * answered) multiplies the error by -lambda, lambda >= 0 the
+         * vehicles' dynamic stiffness times the deck's flexibility under
+         * the wheels: past 1 (a stiff vehicle away from the supports) it
+         * diverges.  So the deck takes F + omega r, omega Aitken's secant
+         * of the last two residuals: 1 / (1 + lambda) for one wheel of a
+         * linear law, exact, and so kept in (0, 1]. */
+        if (it > 1 && dd > 0) {
+          double w = -omega * rd / dd;
+          if (w > 0) omega = fmin(w, 1);
+        }
+        wi = 0;
+        for (size_t i = 0; i < NV; i++)
+          for (size_t w = 0; w < V[i].v.nw; w++, wi++) {
+            V[i].F[w] -= (1 - omega) * res[wi];
+            res_last[wi] = res[wi];
+          }
       }
       if (it > worst) worst = it;
       if (st) {

@@ -213,6 +213,72 @@ static void test_coupled(void) {
   free(b);
 }
 
+/* max |a_k - b_(r k)| over max |b| for the n samples of a at r times b's step. */
+static double gap_every(const double *a, size_t n, const double *b, size_t nb, size_t r) {
+  double d = 0, m = 0;
+  for (size_t k = 0; k < n && r * k < nb; k++) d = fmax(d, fabs(a[k] - b[r * k]));
+  for (size_t k = 0; k < nb; k++) m = fmax(m, fabs(b[k]));
+  return d / m;
+}
+
+/* The library's and vbi fe's defaults: the baseline's 300 Hz vehicle,
+ * coupled, rigid contact.  A few metres from the support the vehicle's
+ * dynamic stiffness passes the deck's under it, where the plain
+ * fixed-point iteration of the contact force diverged (VBI_ENOCONV at
+ * t = 0.29 s).  They run now, finite, in a few passes a step, and agree
+ * with the coupled GSL ODE (20 modes) over the first 1.2 s (past 10 m),
+ * nearer than the decoupled FE; refined, nearer still. */
+static void test_defaults(void) {
+  vbi_analytic_params p;
+  vbi_analytic_params_default(&p);
+  const double xm = 0.5 * p.bridge.L, dt = 1e-3, fine = 2.5e-4;
+  const size_t n = (size_t)(p.bridge.L / p.v / dt), nf = 4800, r = 4; /* nf fine steps: 1.2 s */
+  double *b = calloc(4 * n + 8 * nf, sizeof *b);
+  if (!b) return;
+  double *cb = b, *db = cb + n, *cv = db + n, *dv = cv + n; /* the defaults, coupled and decoupled */
+  double *ov = dv + n, *oa = ov + nf, *ob = oa + nf;         /* the ODE */
+  double *fv = ob + nf, *fa = fv + nf, *fb = fa + nf, *ua = fb + nf, *ub = ua + nf; /* refined */
+  vbi_signal scv = {cv, NULL, NULL}, scb = {cb, NULL, NULL}, sdv = {dv, NULL, NULL}, sdb = {db, NULL, NULL},
+             sov = {ov, NULL, oa}, sob = {ob, NULL, NULL}, sfv = {fv, NULL, fa}, sfb = {fb, NULL, NULL},
+             suv = {NULL, NULL, ua}, sub = {ub, NULL, NULL};
+  vbi_fe_options o;
+  vbi_fe_options_default(&o);
+  o.coupled = 1; /* vbi fe's default */
+  vbi_fe_info info;
+  int st = vbi_fe_solve(&p, &o, dt, n, &scv, 1, &xm, &scb, NULL, &info);
+  th_check(st == 0, "defaults, coupled: vbi_fe_solve succeeds (%d, %s at t = %g s)", st, vbi_strerror(st), info.fail_t);
+  int finite = 1;
+  for (size_t k = 0; !st && k < n; k++) finite &= isfinite(cv[k]) && isfinite(cb[k]);
+  th_check(!st && finite && th_max_abs(cb, n) > 0, "defaults, coupled: a finite record of the whole crossing");
+  th_check(!st && info.max_iterations <= 5, "defaults, coupled: %d passes a step at most", info.max_iterations);
+  vbi_analytic_params q = p;
+  q.modes = 20;
+  vbi_ode_options oo;
+  vbi_ode_options_default(&oo);
+  oo.coupled = 1;
+  if (!st) st = vbi_ode_solve_vehicles(&q, &oo, fine, nf, &sov, 1, &xm, &sob);
+  o.coupled = 0;
+  if (!st) st = vbi_fe_solve(&p, &o, dt, n, &sdv, 1, &xm, &sdb, NULL, NULL);
+  o.elements = 40;
+  if (!st) st = vbi_fe_solve(&p, &o, fine, nf, &suv, 1, &xm, &sub, NULL, NULL);
+  o.coupled = 1;
+  if (!st) st = vbi_fe_solve(&p, &o, fine, nf, &sfv, 1, &xm, &sfb, NULL, NULL);
+  th_check(st == 0, "defaults: the ODE and the other FE records (%d)", st);
+  if (!st) {
+    double gc = gap_every(cb, n, ob, nf, r), gd = gap_every(db, n, ob, nf, r);
+    th_check(gc < 1e-4 && gd > 1e-4, "defaults: the deck at midspan %.3g from the coupled ODE (the decoupled FE %.3g)",
+             gc, gd);
+    th_small(gap_every(cv, n, ov, nf, r), 3e-3, "defaults: the vehicle %.3g from the coupled ODE",
+             gap_every(cv, n, ov, nf, r));
+    th_small(gap(fb, ob, nf), 1e-4, "defaults, 40 elements, 0.25 ms: the deck %.3g from the ODE", gap(fb, ob, nf));
+    th_small(gap(fv, ov, nf), 5e-4, "defaults, 40 elements, 0.25 ms: the vehicle %.3g from the ODE", gap(fv, ov, nf));
+    th_check(gap(fa, oa, nf) < 0.2 && gap(ua, oa, nf) > 0.4,
+             "defaults, 40 elements, 0.25 ms: the vehicle's acceleration %.3g from the ODE (the decoupled FE's %.3g)",
+             gap(fa, oa, nf), gap(ua, oa, nf));
+  }
+  free(b);
+}
+
 /* The constant law: modal damping of the first modes.  Its decoupled FE
  * converges to the exact closed form as the mass law's does. */
 static void test_constant(void) {
@@ -295,6 +361,7 @@ int main(void) {
   test_three_spans();
   test_decoupled();
   test_coupled();
+  test_defaults();
   test_constant();
   test_refusals();
   return th_summary("fe");

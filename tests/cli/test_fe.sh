@@ -18,6 +18,17 @@ check "fe --decoupled against the exact through vbi compare: yv within 2e-5 (see
 _c() { awk -F, '!/^#/ && h++ == 1 { d = $9 - 5750 * 9.8; ok = d < 1e-6 && d > -1e-6 } END { exit !ok }' "$TMP/fe.csv"; }
 check "fe: fw1 starts at the weight m g" _c
 
+# the defaults (the baseline's stiff 300 Hz vehicle, coupled): the plain
+# fixed-point iteration of the contact force diverged at t = 0.29 s
+run fe
+_c() { [ "$RC" -eq 0 ] && [ "$(rows "$OUT")" -eq "$(meta "$OUT" samples)" ] && awk -F, '!/^#/ && h++ { n++; for (i = 1; i <= NF; i++) if ($i != $i + 0 || $i == "inf" || $i == "-inf") bad = 1 } END { exit bad || n < 3000 }' "$OUT"; }
+check "fe on its defaults: exit 0, every cell a finite number" _c
+_c() { i=$(meta "$OUT" iterations_per_step_max); [ -n "$i" ] && [ "$i" -le 5 ]; }
+check "fe on its defaults: a few coupled passes a step ($(meta "$OUT" iterations_per_step_max))" _c
+run plot fe -o "$TMP/defaults.png"
+_c() { [ "$RC" -eq 0 ] && [ "$(head -c 4 "$TMP/defaults.png" | od -An -c | tr -d ' ')" = "211PNG" ]; }
+check "plot fe on its defaults: a PNG (rc $RC: $(head -c 200 "$ERR"))" _c
+
 run fe $Y --modes 60 --convergence --elements 5 --dt 2e-3
 _c() { [ "$RC" -eq 0 ] && [ "$(header "$OUT")" = "elements,dt_s,err_yb,err_ab,err_yv,err_av" ] && [ "$(rows "$OUT")" -eq 6 ]; }
 check "fe --convergence: the issue's columns, six rows" _c
