@@ -4,7 +4,8 @@
  * k-th allocation of each public entry point for k = 0, 1, ... until the
  * call succeeds.  Every failure must be VBI_ENOMEM, leave no allocation
  * behind (counted here; ASan's leak check runs at exit under make
- * test-asan) and no half-filled output. */
+ * test-asan) and no half-filled output, and no failed allocation may end
+ * in success. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -164,7 +165,7 @@ typedef struct {
 /* Runs the case with the k-th allocation failing for every k until it succeeds. */
 static void oom_loop(const oom_case *c, fixture *f) {
   const char *name = c->name;
-  int bad_status = 0, leaks = 0, dirty = 0;
+  int bad_status = 0, leaks = 0, dirty = 0, swallowed = 0;
   long k, total = 0;
   for (k = 0; k < 100000; k++) {
     long before = live;
@@ -172,6 +173,16 @@ static void oom_loop(const oom_case *c, fixture *f) {
     fail_at = k;
     int st = c->e(f);
     fail_at = -1;
+    if (st == VBI_SUCCESS && counter > k) {
+      /* allocation k was made and failed, yet the call succeeded: a
+       * failure lost on the way up (its output is then whatever the
+       * caller did without it), and the loop would stop short of the
+       * allocations after it */
+      if (!swallowed) printf("      %s: allocation %ld failing still gives success\n", name, k);
+      swallowed++;
+      if (c->release) c->release(f);
+      continue;
+    }
     if (st == VBI_SUCCESS) {
       total = k;
       if (c->release) c->release(f);
@@ -191,6 +202,7 @@ static void oom_loop(const oom_case *c, fixture *f) {
   th_check(bad_status == 0, "%s: every failing allocation gives VBI_ENOMEM (%d did not)", name, bad_status);
   th_check(leaks == 0, "%s: nothing leaks after a failure (%d leaked)", name, leaks);
   th_check(dirty == 0, "%s: no half-filled output after a failure (%d)", name, dirty);
+  th_check(swallowed == 0, "%s: no failing allocation ends in success (%d did)", name, swallowed);
 }
 
 static int e_beta(fixture *f) {
@@ -513,7 +525,9 @@ static int e_batch(fixture *f) {
 static int e_compare(fixture *f) {
   vbi_study_signal sig = {VBI_SIGNAL_VEHICLE, 0, VBI_QUANTITY_A, 0, 0};
   vbi_study_comparison r;
-  return vbi_study_compare(&f->p, &sig, f->t, f->x, f->n, 0, 3, &r);
+  int st = vbi_study_compare(&f->p, &sig, f->t, f->x, f->n, 0, 3, &r);
+  if (st && (r.samples || r.K || r.uniform)) return VBI_EINVAL; /* half filled */
+  return st;
 }
 static int e_crossing(fixture *f) {
   double m;

@@ -126,8 +126,10 @@ int vbi_groups_list(const vbi_analytic_params *p, vbi_group **out, size_t *n) {
   vbi_groups_ref r;
   int st = vbi_groups_reference(p, &r);
   if (st) return st;
+  /* either can run out of memory: the roots of a deck that is not simply supported */
   vbi_analytic_info in;
-  vbi_analytic_params_info(p, &in);
+  vbi_roots_mode m1;
+  if ((st = vbi_analytic_params_info(p, &in)) || (st = vbi_roots_bridge_modes(p->bc, &p->bridge, 1, &m1))) return st;
   size_t na = in.axles;
   list l = {NULL, 0, 24 + AXLE_GROUPS * na};
   double *val = vbi__malloc(vbi__mul(AXLE_GROUPS * na, sizeof *val));
@@ -139,8 +141,6 @@ int vbi_groups_list(const vbi_analytic_params *p, vbi_group **out, size_t *n) {
     vbi__free(l.g);
     return VBI_ENOMEM;
   }
-  vbi_roots_mode m1;
-  vbi_roots_bridge_modes(p->bc, &p->bridge, 1, &m1);
   double f_B = r.omega_B / (2 * M_PI);
   add(&l, "m_B", r.m_B, "reference mass (kg): mode 1's generalised mass mbar int Phi_1^2 dx / max Phi_1^2");
   add(&l, "L_B", r.L_B, "reference length (m): the span");
@@ -161,9 +161,9 @@ int vbi_groups_list(const vbi_analytic_params *p, vbi_group **out, size_t *n) {
                                                   : "bridge damping ratio of mode 1 (from the Rayleigh targets)");
   add(&l, "gravity", p->g / r.a_B, "g / (L_B omega_B^2)");
   if (p->profile) add(&l, "approach", p->approach / r.L_B, "road ridden before the bridge over L_B");
-  for (size_t j = 0; j < na; j++) {
+  for (size_t j = 0; !st && j < na; j++) {
     vbi_axle_info ax;
-    vbi_analytic_params_axle(p, j, &ax);
+    if ((st = vbi_analytic_params_axle(p, j, &ax))) break;
     int sprung = ax.mv > 0;
     app[j] = 1;
     app[na + j] = sprung;
@@ -174,6 +174,12 @@ int vbi_groups_list(const vbi_analytic_params *p, vbi_group **out, size_t *n) {
     val[4 * na + j] = sprung ? ax.cv / (r.m_B * r.omega_B) : 0;
     val[5 * na + j] = sprung ? ax.xi_v : 0;
     val[6 * na + j] = sprung ? ax.omega_v / r.omega_B : 0;
+  }
+  if (st) {
+    vbi__free(val);
+    vbi__free(app);
+    vbi__free(l.g);
+    return st;
   }
   add_axles(&l, "d", val, app, na, "scaled axle distance d_j / L_B (behind the first)");
   add_axles(&l, "weight", val + na, app, na, "normalised axle load P_j / (k_B L_B) (m_V g / (k_B L_B) for a vehicle)");

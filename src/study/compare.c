@@ -10,9 +10,11 @@ static double pick(const vbi_state *st, vbi_quantity q) {
   return q == VBI_QUANTITY_Y ? st->y : (q == VBI_QUANTITY_V ? st->v : st->a);
 }
 
-/* The refined reading of both signals, when they are uniform. */
-static void frequencies(const vbi_analytic_params *p, const vbi_study_signal *sig, const double *e,
-                        const double *x, size_t n, double dt, int K, vbi_study_comparison *r) {
+/* The refined reading of both signals, when they are uniform.  A record
+ * the study cannot read leaves the frequencies out; running out of memory
+ * is the comparison's failure (the result must not depend on it). */
+static int frequencies(const vbi_analytic_params *p, const vbi_study_signal *sig, const double *e,
+                       const double *x, size_t n, double dt, int K, vbi_study_comparison *r) {
   vbi_study_config c;
   vbi_study_config_default(&c);
   c.K = K;
@@ -21,8 +23,10 @@ static void frequencies(const vbi_analytic_params *p, const vbi_study_signal *si
   if (!st) st = vbi_study_identify(s, p, sig->kind, e, dt, r->exact, NULL);
   if (!st) st = vbi_study_identify(s, p, sig->kind, x, dt, r->input, NULL);
   vbi_study_free(s);
+  if (st == VBI_ENOMEM) return st;
   if (st) r->uniform = 0; /* too short, too long: no frequency comparison */
   else r->K = K;
+  return VBI_SUCCESS;
 }
 
 int vbi_study_compare(const vbi_analytic_params *p, const vbi_study_signal *sig, const double *t,
@@ -87,7 +91,11 @@ int vbi_study_compare(const vbi_analytic_params *p, const vbi_study_signal *sig,
   vbi_io_series ser = {.n = n, .t = (double *)t};
   double dt;
   r->uniform = vbi_io_series_uniform(&ser, &dt);
-  if (r->uniform) frequencies(p, sig, e, x, n, dt, K, r);
+  st = r->uniform ? frequencies(p, sig, e, x, n, dt, K, r) : VBI_SUCCESS;
   vbi__free(e);
-  return VBI_SUCCESS;
+  if (st) { /* nothing half filled */
+    memset(r, 0, sizeof *r);
+    r->bad_index = SIZE_MAX;
+  }
+  return st;
 }
