@@ -1,11 +1,11 @@
 /* Allocation failure, libuv's test-loop-oom: this test supplies libvbi's
  * allocator (src/common/alloc.c) and wraps the constructors of GSL and
  * FFTW the library calls (-Wl,--wrap, see the Makefile), then fails the
- * k-th allocation of each public entry point for k = 0, 1, ... until the
- * call succeeds.  Every failure must be VBI_ENOMEM, leave no allocation
- * behind (counted here; ASan's leak check runs at exit under make
- * test-asan) and no half-filled output, and no failed allocation may end
- * in success. */
+ * k-th allocation of each case of the table below for k = 0, 1, ... until
+ * the call succeeds.  Every failure must be VBI_ENOMEM, leave no
+ * allocation behind (counted here; ASan's leak check runs at exit under
+ * make test-asan) and no half-filled output, and no failed allocation may
+ * end in success. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -580,6 +580,116 @@ static int e_series(fixture *f) {
 static int c_series(const fixture *f) { return f->out_series.n == 0 && f->out_series.x == NULL; }
 static void r_series(fixture *f) { vbi_io_series_free(&f->out_series); }
 
+/* ---- the checks and the parameters' derived facts ---- */
+
+/* A fixed-fixed deck with Rayleigh damping: its check takes the roots of
+ * modes 1 and N, each by a GSL root solver (vbi_roots_beta), so even the
+ * parameters' checks and getters allocate here. */
+static void rayleigh_deck(vbi_analytic_params *p) {
+  vbi_analytic_params_default(p);
+  p->bc = VBI_BC_FF;
+  p->modes = 3;
+  p->bridge.damping = VBI_DAMPING_RAYLEIGH;
+  p->bridge.f1 = 20;
+  p->bridge.xi1 = 0.02;
+  p->bridge.f2 = 120;
+  p->bridge.xi2 = 0.03;
+}
+/* The axle set on its road over the Rayleigh-damped fixed-fixed deck. */
+static int rayleigh_train(vbi_analytic_params *p, vbi_profile **prof) {
+  int st = train_params(p, prof);
+  vbi_analytic_params q;
+  rayleigh_deck(&q);
+  p->bc = q.bc;
+  p->bridge = q.bridge;
+  return st;
+}
+static int e_params(fixture *f) {
+  (void)f;
+  vbi_analytic_params p;
+  rayleigh_deck(&p);
+  p.tmds = oom_tmds;
+  p.ntmds = 2;
+  char why[200];
+  vbi_analytic_info in;
+  vbi_axle_info ax;
+  vbi_tmd_info ti;
+  size_t axle;
+  int st = vbi_analytic_params_why(&p, why, sizeof why);
+  if (!st) st = vbi_analytic_params_check(&p);
+  if (!st) st = vbi_analytic_params_info(&p, &in);
+  if (!st) st = vbi_analytic_params_axle(&p, 0, &ax);
+  if (!st) st = vbi_analytic_params_tmd(&p, 1, &ti);
+  if (!st) st = vbi_analytic_params_vehicle_axle(&p, 0, &axle);
+  return st;
+}
+static int e_roots(fixture *f) {
+  (void)f;
+  vbi_analytic_params p;
+  rayleigh_deck(&p);
+  char why[200];
+  vbi_roots_mode m[3];
+  vbi_roots_shape sh;
+  int st = vbi_roots_bridge_why(p.bc, &p.bridge, p.modes, why, sizeof why);
+  if (!st) st = vbi_roots_bridge_modes(p.bc, &p.bridge, 3, m);
+  if (!st) st = vbi_roots_shape_init(VBI_BC_CF, 2, &sh);
+  return st;
+}
+static int e_study_params(fixture *f) {
+  (void)f;
+  vbi_analytic_params p, q;
+  rayleigh_deck(&p);
+  vbi_study_config c;
+  vbi_study_config_default(&c);
+  char why[200];
+  size_t n;
+  double t_end, dt;
+  vbi_groups_ref ref;
+  int st = vbi_study_samples(&p, &c, &n);
+  if (!st) st = vbi_study_scenario_why(&p, &c, &n, why, sizeof why);
+  if (!st) st = vbi_study_record_end(&p, 0.5, &t_end);
+  if (!st) st = vbi_study_params_for(&p, t_end, &q);
+  if (!st) st = vbi_study_peak_step(&p, &dt);
+  if (!st) st = vbi_groups_reference(&p, &ref);
+  return st;
+}
+
+/* The FE on the same deck: every entry checks the parameters first. */
+static int e_fe_rayleigh(fixture *f) {
+  (void)f;
+  vbi_analytic_params p;
+  rayleigh_deck(&p);
+  vbi_fe_options o;
+  vbi_fe_options_default(&o);
+  o.elements = 4;
+  char why[200];
+  size_t nv, nw, nq;
+  double fr[2], y[20], x = 0.5 * p.bridge.L;
+  vbi_signal b = {y, NULL, NULL};
+  int st = vbi_fe_why(&p, &o, why, sizeof why);
+  if (!st) st = vbi_fe_counts(&p, &o, &nv, &nw, &nq);
+  if (!st) st = vbi_fe_frequencies(&p, &o, 2, fr);
+  if (!st) st = vbi_fe_solve(&p, &o, 1e-3, 20, NULL, 1, &x, &b, NULL, NULL);
+  return st;
+}
+
+/* The groups and a similar model of the set on the Rayleigh-damped deck. */
+static int e_groups_rayleigh(fixture *f) {
+  (void)f;
+  vbi_analytic_params p;
+  vbi_profile *prof = NULL;
+  vbi_group *g = NULL;
+  vbi_groups_similar *b = NULL;
+  size_t n = 0;
+  int st = rayleigh_train(&p, &prof);
+  if (!st && (st = vbi_groups_list(&p, &g, &n)) && (g || n)) st = VBI_EINVAL; /* half filled */
+  if (!st && (st = vbi_groups_similar_make(&p, 1.5, 2.0, &b, NULL, 0)) && b) st = VBI_EINVAL;
+  vbi_groups_free(g);
+  vbi_groups_similar_free(b);
+  vbi_profile_free(prof);
+  return st;
+}
+
 static const oom_case cases[] = {
     {"vbi_roots_beta", e_beta, NULL, NULL},
     {"vbi_analytic_build", e_build, c_build, r_build},
@@ -596,7 +706,7 @@ static const oom_case cases[] = {
     {"vbi_study_contact_record, vbi_study_signal_record_at, vbi_study_contact_estimate (axle set, ISO road)",
      e_contact, NULL, NULL},
     {"vbi_driveby_case (class C, a sequence of 2)", e_driveby, NULL, NULL},
-    {"vbi_fe_solve (coupled, axle set, ISO road), vbi_fe_frequencies", e_fe, NULL, NULL},
+    {"vbi_fe_solve, vbi_fe_frequencies (coupled, axle set, ISO road)", e_fe, NULL, NULL},
     {"vbi_tmd_tune (damped)", e_tmd_damped, NULL, NULL},
     {"vbi_tmd_optimise", e_tmd_optimise, NULL, NULL},
     {"vbi_ode_solve", e_ode, NULL, NULL},
@@ -614,9 +724,18 @@ static const oom_case cases[] = {
     {"vbi_study_crossing_max_av", e_crossing, NULL, NULL},
     {"vbi_study_converge (axle set, ISO road)", e_converge, NULL, NULL},
     {"vbi_io_table_parse", e_table_parse, c_table, r_table},
-    {"vbi_scenarios_parse (a plan, a table), vbi_scenarios_get", e_scenarios, NULL, NULL},
+    {"vbi_scenarios_parse (a plan, a table; then vbi_scenarios_get)", e_scenarios, NULL, NULL},
     {"vbi_io_table_read", e_table_read, c_table, r_table},
     {"vbi_io_series_read", e_series, c_series, r_series},
+    {"vbi_analytic_params_why, vbi_analytic_params_check, vbi_analytic_params_info, vbi_analytic_params_axle, "
+     "vbi_analytic_params_tmd, vbi_analytic_params_vehicle_axle (ff, rayleigh)",
+     e_params, NULL, NULL},
+    {"vbi_roots_bridge_why, vbi_roots_bridge_modes, vbi_roots_shape_init (ff, rayleigh)", e_roots, NULL, NULL},
+    {"vbi_study_samples, vbi_study_scenario_why, vbi_study_record_end, vbi_study_params_for, vbi_study_peak_step, "
+     "vbi_groups_reference (ff, rayleigh)",
+     e_study_params, NULL, NULL},
+    {"vbi_fe_why, vbi_fe_counts, vbi_fe_frequencies, vbi_fe_solve (ff, rayleigh)", e_fe_rayleigh, NULL, NULL},
+    {"vbi_groups_list, vbi_groups_similar_make (ff, rayleigh)", e_groups_rayleigh, NULL, NULL},
 };
 
 int main(void) {

@@ -374,7 +374,8 @@ static int build_road(vbi_analytic *S, size_t k) {
 
 static int setup(vbi_analytic *S, const vbi_analytic_params *p) {
   S->p = *p;
-  vbi_analytic_params_info(p, &S->info);
+  int st = vbi_analytic_params_info(p, &S->info); /* checks again: may run out of memory */
+  if (st) return st;
   S->N = p->modes;
   S->J = S->info.axles;
   S->V = S->info.vehicles;

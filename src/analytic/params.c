@@ -258,20 +258,30 @@ int vbi_analytic_params_check(const vbi_analytic_params *p) {
   return vbi_analytic_params_why(p, NULL, 0);
 }
 
+/* The getters below check p again, and the check can fail for want of
+ * memory (a Rayleigh law's roots take a GSL solver): its status, not
+ * VBI_EINVAL, is theirs. */
 int vbi_analytic_params_info(const vbi_analytic_params *p, vbi_analytic_info *in) {
-  if (!p || !in || vbi_analytic_params_check(p)) return VBI_EINVAL;
+  if (!p || !in) return VBI_EINVAL;
+  int st = vbi_analytic_params_check(p);
+  if (st) return st;
   info_of(p, in);
   return VBI_SUCCESS;
 }
 
 int vbi_analytic_params_axle(const vbi_analytic_params *p, size_t j, vbi_axle_info *out) {
-  if (!p || !out || vbi_analytic_params_check(p) || j >= vbi__params_naxles(p)) return VBI_EINVAL;
+  if (!p || !out) return VBI_EINVAL;
+  int st = vbi_analytic_params_check(p);
+  if (st) return st;
+  if (j >= vbi__params_naxles(p)) return VBI_EINVAL;
   vbi__params_axle(p, j, out);
   return VBI_SUCCESS;
 }
 
 int vbi_analytic_params_vehicle_axle(const vbi_analytic_params *p, size_t k, size_t *axle) {
-  if (!p || !axle || vbi_analytic_params_check(p)) return VBI_EINVAL;
+  if (!p || !axle) return VBI_EINVAL;
+  int st = vbi_analytic_params_check(p);
+  if (st) return st;
   size_t J = vbi__params_naxles(p), seen = 0;
   for (size_t j = 0; j < J; j++) {
     int sprung = p->axles ? p->axles[j].mv > 0 : 1;
@@ -284,7 +294,10 @@ int vbi_analytic_params_vehicle_axle(const vbi_analytic_params *p, size_t k, siz
 }
 
 int vbi_analytic_params_tmd(const vbi_analytic_params *p, size_t j, vbi_tmd_info *out) {
-  if (!p || !out || vbi_analytic_params_check(p) || !p->tmds || j >= p->ntmds) return VBI_EINVAL;
+  if (!p || !out) return VBI_EINVAL;
+  int st = vbi_analytic_params_check(p);
+  if (st) return st;
+  if (!p->tmds || j >= p->ntmds) return VBI_EINVAL;
   vbi__tmd_resolve(&p->tmds[j], out);
   return VBI_SUCCESS;
 }

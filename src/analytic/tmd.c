@@ -193,7 +193,9 @@ static int cmode_cmp(const void *pa, const void *pb) {
 }
 
 int vbi_analytic_system_modes(const vbi_analytic_params *p, vbi_analytic_cmode *out, size_t cap, size_t *count) {
-  if (!count || (cap && !out) || vbi_analytic_params_check(p)) return VBI_EINVAL;
+  if (!count || (cap && !out)) return VBI_EINVAL;
+  int st = vbi_analytic_params_check(p);
+  if (st) return st;
   size_t N = (size_t)p->modes;
   vbi_roots_mode *m = vbi__malloc(N * sizeof *m);
   if (!m) return VBI_ENOMEM;

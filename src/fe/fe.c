@@ -474,7 +474,12 @@ static int vehicles_make(const vbi_analytic_params *p, const vbi_fe_options *o, 
   } else {
     for (size_t j = 0; j < in.axles; j++) {
       vbi_axle_info ax;
-      vbi_analytic_params_axle(p, j, &ax);
+      if ((st = vbi_analytic_params_axle(p, j, &ax))) { /* it checks p again: out of memory */
+        vbi__free(fv);
+        vbi__free(off);
+        vbi__free(P);
+        return st;
+      }
       if (ax.vehicle < 0) {
         off[l] = ax.offset;
         P[l++] = ax.load;
@@ -540,12 +545,15 @@ int vbi_fe_solve(const vbi_analytic_params *p, const vbi_fe_options *o, double d
     memset(info, 0, sizeof *info);
     info->loss_t = info->loss_x = info->fail_t = NAN;
   }
-  if (vbi_fe_why(p, o, NULL, 0) || !vbi__positive(dt) || (npts && (!x || !out))) return VBI_EINVAL;
+  /* the check's own status: it can run out of memory (a Rayleigh law's roots) */
+  int st = vbi_fe_why(p, o, NULL, 0);
+  if (st) return st;
+  if (!vbi__positive(dt) || (npts && (!x || !out))) return VBI_EINVAL;
   /* the steps are counted in a long: a record past it (SIZE_MAX turned
    * into -1) would be "done" without a step */
   if (n > VBI_SAMPLES_MAX || n > (size_t)LONG_MAX) return VBI_ENOMEM;
   mesh m = {0};
-  int st = mesh_make(p, o, &m);
+  st = mesh_make(p, o, &m);
   if (st) return st;
   for (size_t i = 0; i < npts; i++)
     if (!(x[i] >= 0 && x[i] <= m.length)) st = VBI_EINVAL;
@@ -808,9 +816,10 @@ int vbi_fe_solve(const vbi_analytic_params *p, const vbi_fe_options *o, double d
 }
 
 int vbi_fe_counts(const vbi_analytic_params *p, const vbi_fe_options *o, size_t *vehicles, size_t *wheels, size_t *dofs) {
-  if (vbi_fe_why(p, o, NULL, 0)) return VBI_EINVAL;
+  int st = vbi_fe_why(p, o, NULL, 0);
   vbi_analytic_info in;
-  vbi_analytic_params_info(p, &in);
+  if (!st) st = vbi_analytic_params_info(p, &in); /* checks p again: may run out of memory */
+  if (st) return st;
   size_t V = o->vehicles ? o->nvehicles : in.vehicles, W = 0, D = 0;
   for (size_t i = 0; i < V; i++) {
     W += o->vehicles ? o->vehicles[i].nw : 1;
@@ -823,9 +832,11 @@ int vbi_fe_counts(const vbi_analytic_params *p, const vbi_fe_options *o, size_t 
 }
 
 int vbi_fe_frequencies(const vbi_analytic_params *p, const vbi_fe_options *o, int K, double *f) {
-  if (vbi_fe_why(p, o, NULL, 0) || K < 1 || !f) return VBI_EINVAL;
+  int st = vbi_fe_why(p, o, NULL, 0);
+  if (st) return st;
+  if (K < 1 || !f) return VBI_EINVAL;
   mesh m = {0};
-  int st = mesh_make(p, o, &m);
+  st = mesh_make(p, o, &m);
   if (st) return st;
   size_t nd = m.nd;
   if (nd > 2000 || (size_t)K > nd) {

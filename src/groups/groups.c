@@ -56,9 +56,11 @@ static int peak(const vbi_roots_shape *shape, double *xi_peak, double *phi_peak)
 }
 
 int vbi_groups_reference(const vbi_analytic_params *p, vbi_groups_ref *ref) {
-  if (!p || !ref || vbi_analytic_params_check(p)) return VBI_EINVAL;
+  if (!p || !ref) return VBI_EINVAL;
+  int st = vbi_analytic_params_check(p); /* may run out of memory: a Rayleigh law's roots */
+  if (st) return st;
   vbi_roots_mode m;
-  int st = vbi_roots_bridge_modes(p->bc, &p->bridge, 1, &m);
+  st = vbi_roots_bridge_modes(p->bc, &p->bridge, 1, &m);
   if (st) return st;
   double xi, phi;
   if ((st = peak(&m.shape, &xi, &phi))) return st;

@@ -108,9 +108,10 @@ int vbi_groups_similar_make(const vbi_analytic_params *a, double length, double 
     p->profile = s->profile;
   }
   char inner[400];
-  if (vbi_analytic_params_why(p, inner, sizeof inner)) {
+  if ((st = vbi_analytic_params_why(p, inner, sizeof inner))) {
     vbi_groups_similar_free(s);
-    return vbi__why(why, size, VBI_ERANGE, "scale_length: the similar model is out of range (%s)", inner);
+    return st == VBI_ENOMEM ? st
+                            : vbi__why(why, size, VBI_ERANGE, "scale_length: the similar model is out of range (%s)", inner);
   }
   *out = s;
   return VBI_SUCCESS;

@@ -513,7 +513,8 @@ static void *alloc_array(size_t n, size_t size) {
 static int solve(const vbi_analytic_params *p, const vbi_ode_options *opt, double dt, size_t n, vbi_signal *veh,
                  size_t nveh, size_t npts, const double *x, vbi_signal *out) {
   vbi_analytic_info info;
-  if (vbi_analytic_params_info(p, &info)) return VBI_EINVAL;
+  int st = vbi_analytic_params_info(p, &info);
+  if (st) return st;
   size_t J = info.axles, V = info.vehicles, N_ = (size_t)p->modes, NT = info.tmds;
   size_t dim = 2 * N_ + 2 * V + (opt->wheels ? 2 * V : 0) + 2 * NT;
   int N = p->modes;
@@ -554,7 +555,9 @@ static int solve(const vbi_analytic_params *p, const vbi_ode_options *opt, doubl
   S.tmd0 = 2 * N_ + 2 * V + (opt->wheels ? 2 * V : 0);
   S.ti = vbi__malloc((NT ? NT : 1) * sizeof *S.ti);
   S.tphi = vbi__malloc((NT ? NT : 1) * N_ * sizeof *S.tphi);
-  for (size_t t = 0; t < NT && S.ti; t++) vbi_analytic_params_tmd(p, t, &S.ti[t]);
+  /* each checks p again, which can run out of memory (a Rayleigh law's roots) */
+  for (size_t t = 0; t < NT && S.ti && !status; t++) status = vbi_analytic_params_tmd(p, t, &S.ti[t]);
+  if (status) goto done;
   for (size_t q = 0; q < NT; q++) {
     zero(opt->tmds ? opt->tmds[q].y : NULL, n);
     zero(opt->tmds ? opt->tmds[q].v : NULL, n);
@@ -763,7 +766,8 @@ int vbi_ode_solve_vehicles(const vbi_analytic_params *p, const vbi_ode_options *
   int st = check_args(p, opt, dt, n, npts, x, out);
   if (st) return st;
   vbi_analytic_info info;
-  if (vbi_analytic_params_info(p, &info) || (veh && info.vehicles == 0)) return VBI_EINVAL;
+  if ((st = vbi_analytic_params_info(p, &info))) return st;
+  if (veh && info.vehicles == 0) return VBI_EINVAL;
   for (size_t k = 0; opt->wheels && k < info.vehicles; k++) {
     const vbi_ode_wheel *w = &opt->wheels[k];
     if (!vbi__positive(w->mw) || !vbi__positive(w->kw) || !(w->cw >= 0) || !isfinite(w->cw)) return VBI_EINVAL;
@@ -776,11 +780,14 @@ int vbi_ode_solve(const vbi_analytic_params *p, const vbi_ode_options *opt, doub
                   size_t npts, const double *x, vbi_signal *out) {
   if (!veh) return vbi_ode_solve_vehicles(p, opt, dt, n, NULL, npts, x, out);
   vbi_analytic_info info;
-  if (!p || vbi_analytic_params_info(p, &info) || info.vehicles == 0) return VBI_EINVAL;
+  if (!p) return VBI_EINVAL;
+  int st = vbi_analytic_params_info(p, &info);
+  if (st) return st;
+  if (info.vehicles == 0) return VBI_EINVAL;
   vbi_signal *all = vbi__calloc(info.vehicles, sizeof *all);
   if (!all) return VBI_ENOMEM;
   all[0] = *veh;
-  int st = vbi_ode_solve_vehicles(p, opt, dt, n, all, npts, x, out);
+  st = vbi_ode_solve_vehicles(p, opt, dt, n, all, npts, x, out);
   vbi__free(all);
   return st;
 }

@@ -94,7 +94,11 @@ static int static_axles(const vbi_analytic_params *p, vbi_axle **ax, size_t *n) 
   if (!*ax) return VBI_ENOMEM;
   for (size_t j = 0; j < in.axles; j++) {
     vbi_axle_info a;
-    vbi_analytic_params_axle(p, j, &a);
+    if ((st = vbi_analytic_params_axle(p, j, &a))) { /* it checks p again: may run out of memory */
+      vbi__free(*ax);
+      *ax = NULL;
+      return st;
+    }
     (*ax)[j] = (vbi_axle){a.offset, a.load, 0, 0, 0, 0, 0};
   }
   *n = in.axles;

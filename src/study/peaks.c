@@ -28,8 +28,8 @@ int vbi_study_peak_step(const vbi_analytic_params *p, double *dt) {
   vbi__free(m);
   for (size_t j = 0; !st && j < in.axles; j++) {
     vbi_axle_info a;
-    vbi_analytic_params_axle(p, j, &a);
-    if (a.vehicle >= 0) f = fmax(f, a.fv);
+    st = vbi_analytic_params_axle(p, j, &a); /* it checks p again: may run out of memory */
+    if (!st && a.vehicle >= 0) f = fmax(f, a.fv);
   }
   if (st) return st;
   *dt = 0.1 / f;

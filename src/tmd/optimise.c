@@ -61,7 +61,10 @@ static double objective(const gsl_vector *u, void *vs) {
   q.tmds = s->all;
   q.ntmds = s->n;
   double peak = INFINITY;
-  int st = vbi_analytic_params_check(&q) ? VBI_EINVAL : vbi_tmd_objective_eval(&q, s->obj, &peak, NULL);
+  /* the check's own status: VBI_EINVAL is a point outside the model, but
+   * VBI_ENOMEM must stop the search */
+  int st = vbi_analytic_params_check(&q);
+  if (!st) st = vbi_tmd_objective_eval(&q, s->obj, &peak, NULL);
   s->evals++;
   if (st) { /* a point outside what the model takes (xi_t rounds to 1): worse than any */
     if (st != VBI_EINVAL && !s->status) s->status = st;

@@ -14,13 +14,14 @@
 VBI__ENUM_DEFINE(vbi_tmd_rule, vbi_tmd_rule, "tuning rule", VBI_TMD_RULE_MAP)
 
 int vbi_tmd_modal_mass(vbi_bc bc, const vbi_bridge *b, int n, double x, double *M) {
-  if (!b || !M || n < 1 || n > VBI_MODES_MAX || vbi_roots_bridge_why(bc, b, n, NULL, 0) || !isfinite(x) || x < 0 ||
-      x > b->L)
-    return VBI_EINVAL;
+  if (!b || !M || n < 1 || n > VBI_MODES_MAX) return VBI_EINVAL;
+  int st = vbi_roots_bridge_why(bc, b, n, NULL, 0); /* VBI_ENOMEM too: a Rayleigh law's roots */
+  if (st) return st;
+  if (!isfinite(x) || x < 0 || x > b->L) return VBI_EINVAL;
   vbi_roots_mode *m = vbi__malloc((size_t)n * sizeof *m);
   if (!m) return VBI_ENOMEM;
   double phi = 0;
-  int st = vbi_roots_bridge_modes(bc, b, n, m);
+  st = vbi_roots_bridge_modes(bc, b, n, m);
   if (!st) st = vbi_roots_phi_deriv(&m[n - 1].shape, b->L, x, 0, &phi);
   double A = st ? 0 : m[n - 1].A;
   vbi__free(m);
@@ -174,7 +175,8 @@ int vbi_tmd_tune(const vbi_analytic_params *p, int n, double mu, double x, vbi_t
                  vbi_tmd_design *out, char *why, size_t size) {
   if (why && size) why[0] = '\0';
   if (!p || !out) return vbi__why(why, size, VBI_EINVAL, "params: none given");
-  if (vbi_roots_bridge_why(p->bc, &p->bridge, p->modes, why, size)) return VBI_EINVAL;
+  int st = vbi_roots_bridge_why(p->bc, &p->bridge, p->modes, why, size); /* VBI_ENOMEM too */
+  if (st) return st;
   if (n < 1 || n > VBI_MODES_MAX)
     return vbi__why(why, size, VBI_EINVAL, "mode: must be in 1..%d (got %d)", VBI_MODES_MAX, n);
   if (!(mu > 0 && mu <= 1)) return vbi__why(why, size, VBI_EINVAL, "mu: must be in (0, 1] (got %g)", mu);
@@ -183,14 +185,14 @@ int vbi_tmd_tune(const vbi_analytic_params *p, int n, double mu, double x, vbi_t
   if (!vbi__enum_valid(vbi_tmd_rule_enum(), (int)rule))
     return vbi__why(why, size, VBI_EINVAL, "rule: unknown tuning rule (%d)", (int)rule);
   double M;
-  int st = vbi_tmd_modal_mass(p->bc, &p->bridge, n, x, &M);
+  st = vbi_tmd_modal_mass(p->bc, &p->bridge, n, x, &M);
   if (st == VBI_EINVAL)
     return vbi__why(why, size, VBI_EINVAL, "x: %g m is a node of mode %d (no damper there acts on it)", x, n);
   if (st) return st;
   vbi_roots_mode *m = vbi__malloc((size_t)n * sizeof *m);
   if (!m) return VBI_ENOMEM;
   st = vbi_roots_bridge_modes(p->bc, &p->bridge, n, m);
-  double fn = m[n - 1].f, xin = m[n - 1].xi;
+  double fn = st ? 0 : m[n - 1].f, xin = st ? 0 : m[n - 1].xi;
   vbi__free(m);
   if (st) return st;
   double ratio = 1.0 / (1.0 + mu), xi = sqrt(3 * mu / (8 * (1 + mu)));
