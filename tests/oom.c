@@ -140,6 +140,7 @@ struct fixture {
   double *x, *t;
   size_t n;
   char path[512];       /* a table file */
+  char plan[512];       /* a scenario plan file */
   /* outputs */
   vbi_analytic *out_s;
   vbi_fft_plan *out_plan;
@@ -672,6 +673,72 @@ static int e_fe_rayleigh(fixture *f) {
   if (!st) st = vbi_fe_solve(&p, &o, 1e-3, 20, NULL, 1, &x, &b, NULL, NULL);
   return st;
 }
+/* The decoupled FE against the closed form, on a coarse mesh and step. */
+static int e_fe_errors(fixture *f) {
+  (void)f;
+  vbi_analytic_params p;
+  vbi_analytic_params_default(&p);
+  p.bc = VBI_BC_SS;
+  p.modes = 2;
+  p.v = 30;
+  vbi_fe_options o;
+  vbi_fe_options_default(&o);
+  o.elements = 2;
+  double err[4];
+  return vbi_fe_errors(&p, &o, 1e-2, 0.5, err);
+}
+
+/* ---- roads ---- */
+
+/* Every constructor of a profile, and the PSD of one: a failed
+ * constructor leaves its output NULL. */
+static int e_profiles(fixture *f) {
+  (void)f;
+  static const double n[2] = {0.1, 0.5}, amp[2] = {1e-3, 2e-4}, phase[2] = {0, 1}, r[8] = {0, 1e-3, 0, -1e-3};
+  double psd[32];
+  char why[200];
+  vbi_profile *pr[6] = {NULL, NULL, NULL, NULL, NULL, NULL};
+  int st = vbi_profile_harmonics(n, amp, phase, 2, &pr[0], why, sizeof why), half = st && pr[0];
+  if (!st) half |= (st = vbi_profile_samples(-1, 0.5, r, 8, &pr[1], why, sizeof why)) && pr[1];
+  if (!st) half |= (st = vbi_profile_ramp(0.01, 1, 2, &pr[2], why, sizeof why)) && pr[2];
+  if (!st) half |= (st = vbi_profile_step(0.01, 1, &pr[3], why, sizeof why)) && pr[3];
+  if (!st) half |= (st = vbi_profile_iso('B', 7, 0.1, 2, 4, &pr[4], why, sizeof why)) && pr[4];
+  if (!st) half |= (st = vbi_profile_copy(pr[4], &pr[5])) && pr[5];
+  if (!st) st = vbi_profile_psd(pr[0], 0, 0.25, 32, psd);
+  for (int i = 0; i < 6; i++) vbi_profile_free(pr[i]);
+  return half ? VBI_EINVAL : st;
+}
+
+/* ---- spectra ---- */
+
+/* A plan's spectrum: a failed one is left empty. */
+static int e_fft_spectrum(fixture *f) {
+  vbi_fft_plan *plan = NULL;
+  vbi_spectrum s;
+  memset(&s, 0xff, sizeof s);
+  int st = vbi_fft_plan_create(f->n, 2, VBI_WINDOW_HANN, VBI_DETREND_MEAN, &plan);
+  if (st) return st;
+  st = vbi_fft_spectrum(plan, f->x, 1e-3, &s);
+  vbi_fft_plan_free(plan);
+  if (st) return s.amp || s.y || s.psd || s.bins ? VBI_EINVAL : st;
+  vbi_spectrum_free(&s);
+  return st;
+}
+/* Brent's search about the fixture's spectrum's highest bin. */
+static int e_interpolate(fixture *f) {
+  size_t b = 1;
+  for (size_t k = 1; k + 1 < f->spec.bins; k++)
+    if (f->spec.amp[k] > f->spec.amp[b]) b = k;
+  double fr, a;
+  return vbi_fft_interpolate(&f->spec, b, VBI_INTERP_DTFT, &fr, &a);
+}
+static int e_study_blind(fixture *f) {
+  vbi_blind_peak b[8];
+  size_t n = 0;
+  int st = vbi_study_blind(f->study, f->x, 1e-3, 0.01, b, 8, &n);
+  if (st && n) return VBI_EINVAL;
+  return st;
+}
 
 /* The groups and a similar model of the set on the Rayleigh-damped deck. */
 static int e_groups_rayleigh(fixture *f) {
@@ -687,6 +754,205 @@ static int e_groups_rayleigh(fixture *f) {
   vbi_groups_free(g);
   vbi_groups_similar_free(b);
   vbi_profile_free(prof);
+  return st;
+}
+
+/* ---- records and responses ---- */
+
+static int e_records(fixture *f) {
+  (void)f;
+  vbi_analytic_params p;
+  vbi_profile *prof = NULL;
+  int st = rayleigh_train(&p, &prof);
+  vbi_study_signal sig = {VBI_SIGNAL_VEHICLE, 0, VBI_QUANTITY_A, 1, 0};
+  static double a[200], fc[200], r[200];
+  size_t k0, n;
+  if (!st) st = vbi_study_signal_record(&p, &sig, 1e-3, 200, a);
+  if (!st) st = vbi_study_signal_window(&p, &sig, 1e-3, &k0, &n);
+  if (!st) st = vbi_study_wheel(&p, 1, 1e-3, 200, a, fc, r);
+  vbi_profile_free(prof);
+  return st;
+}
+/* The exact and the coupled responses of the set with its two dampers
+ * (the Rayleigh-damped fixed-fixed deck). */
+static int e_responses(fixture *f) {
+  vbi_analytic_params p;
+  vbi_profile *prof = NULL;
+  int st = rayleigh_train(&p, &prof);
+  p.modes = 2;
+  p.tmds = oom_tmds;
+  p.ntmds = 2;
+  vbi_ode_options o;
+  vbi_ode_options_default(&o);
+  o.tol = 1e-6;
+  double x = 10, *b = f->x;
+  vbi_signal veh[2] = {{b, NULL, NULL}, {NULL, NULL, b + 100}}, out = {b + 200, NULL, b + 300},
+             z[2] = {{b + 400, NULL, NULL}, {NULL, NULL, NULL}}, sk[2] = {{NULL, NULL, NULL}, {b + 500, NULL, NULL}};
+  for (int solver = 0; solver < 2 && !st; solver++) {
+    vbi_solver s = solver ? VBI_SOLVER_COUPLED : VBI_SOLVER_EXACT;
+    st = vbi_study_response(&p, s, &o, 2e-3, 100, veh, 1, &x, &out);
+    if (!st) st = vbi_study_response_vehicles(&p, s, &o, 2e-3, 100, veh, 1, &x, &out);
+    if (!st) st = vbi_study_response_tmds(&p, s, &o, 2e-3, 100, veh, 1, &x, &out, z, sk);
+  }
+  vbi_profile_free(prof);
+  return st;
+}
+static int e_grid_parts(fixture *f) {
+  double x = 0.4 * f->p.bridge.L, *b = f->x;
+  vbi_signal veh = {b, NULL, b + 100}, out = {b + 200, NULL, b + 300};
+  int st = vbi_analytic_grid_direct(f->s, 1e-3, 100, &veh, 1, &x, &out);
+  for (int m = 0; m <= 2 && !st; m++) st = vbi_analytic_grid_mode(f->s, m, 1e-3, 100, &veh, 1, &x, &out);
+  return st;
+}
+
+/* ---- the study ---- */
+
+/* vbi_study_run's record handed out too: a failure leaves no spectrum. */
+static int e_run_record(fixture *f) {
+  vbi_study_result r;
+  double *b = f->x;
+  int st = vbi_study_run_record(f->study, &f->p, &r, &f->out_spectra, b, b + f->n, b + 2 * f->n);
+  return st;
+}
+static int e_jobs(fixture *f) {
+  vbi_analytic_params p = f->p;
+  vbi_study_result r[2];
+  int st = vbi_study_job_run(f->study, &p, 1, r);
+  p.modes = 2;
+  vbi_study_decoupling_report rep[1];
+  vbi_study_decoupling_jobs d = {1e-8, 0, rep};
+  if (!st) st = vbi_study_job_decoupling(f->study, &p, 0, &d);
+  return st;
+}
+
+/* ---- exact extrema, envelopes and rules ---- */
+
+/* Two moving forces and a sprung axle on a short fixed-fixed deck with
+ * Rayleigh damping (every check of it allocates). */
+static void short_deck(vbi_analytic_params *p) {
+  static const vbi_axle ax[3] = {{0, 1e5, 0, 0, 0, 0, 0}, {3, 1e5, 0, 0, 0, 0, 0}, {6, 5e4, 4e3, 3.0, 0, 0.05, 0}};
+  rayleigh_deck(p);
+  p->modes = 2;
+  p->bridge.L = 12;
+  p->axles = ax;
+  p->naxles = 3;
+  p->v = 25;
+}
+static int e_envelope(fixture *f) {
+  (void)f;
+  vbi_analytic_params p;
+  short_deck(&p);
+  double P = 0.5, v[2] = {20, 30};
+  vbi_study_envelope_row row, rows[2];
+  int status[2];
+  int st = vbi_study_envelope(&p, &P, 1, 0.1, 0, &row);
+  if (!st) st = vbi_study_envelope_speeds(&p, v, 2, &P, 1, 0, 0, rows, status);
+  return st;
+}
+/* The search over the whole span (some 80 exact extrema): one force, one
+ * mode, to keep the loop short. */
+static int e_envelope_span(fixture *f) {
+  (void)f;
+  vbi_analytic_params p;
+  short_deck(&p);
+  p.naxles = 1;
+  p.modes = 1;
+  vbi_study_envelope_row row;
+  return vbi_study_envelope(&p, NULL, 0, 0, 0, &row);
+}
+static int e_study_peaks(fixture *f) {
+  (void)f;
+  vbi_analytic_params p;
+  short_deck(&p);
+  vbi_study_signal sig[2] = {{VBI_SIGNAL_BRIDGE, 0.5, VBI_QUANTITY_A, 0, 0},
+                             {VBI_SIGNAL_VEHICLE, 0, VBI_QUANTITY_Y, 0, 0}};
+  vbi_peaks pk[2];
+  return vbi_study_peaks(&p, sig, 2, 0, 1, 0, pk);
+}
+static int e_daf(fixture *f) {
+  (void)f;
+  vbi_analytic_params p;
+  short_deck(&p);
+  vbi_study_daf_row row;
+  int modes;
+  double f_lim;
+  int st = vbi_study_daf(&p, 0.5, 0.1, &row);
+  if (!st) st = vbi_study_frequency_rule(&p, 8, &modes, &f_lim);
+  return st;
+}
+/* Two traverses of the set's second sprung axle over the ISO road. */
+static int e_residual_of(fixture *f) {
+  (void)f;
+  vbi_analytic_params p;
+  vbi_profile *prof = NULL;
+  int st = train_params(&p, &prof);
+  double x[3] = {0, 0.5, 1}, dP[3], road[3], alpha;
+  if (!st) st = vbi_study_residual_of(&p, 1, 8, 9, x, 3, dP, road, &alpha);
+  vbi_profile_free(prof);
+  return st;
+}
+
+/* ---- dampers and trains ---- */
+
+/* The dampers' entries on the Rayleigh-damped fixed-fixed deck, where
+ * each check of the model allocates: the system's modes, Den Hartog's
+ * tuning and a short optimisation from it. */
+static int e_tmd_rayleigh(fixture *f) {
+  (void)f;
+  static const vbi_axle ax[2] = {{0, 1e5, 0, 0, 0, 0, 0}, {5, 1e5, 0, 0, 0, 0, 0}};
+  vbi_analytic_params p;
+  rayleigh_deck(&p);
+  p.modes = 2;
+  p.axles = ax;
+  p.naxles = 2;
+  vbi_tmd_design d;
+  int st = vbi_tmd_tune(&p, 1, 0.02, 10, VBI_TMD_RULE_DENHARTOG, &d, NULL, 0);
+  vbi_analytic_params q = p;
+  q.tmds = !st ? &d.tmd : NULL;
+  q.ntmds = 1;
+  vbi_analytic_cmode cm[8];
+  size_t n = 0;
+  if (!st) st = vbi_analytic_system_modes(&q, cm, 8, &n);
+  double v[1] = {20}, P = 0.5;
+  vbi_tmd_objective obj = {v, 1, &P, 1, 0.2, 0, VBI_QUANTITY_A};
+  vbi_tmd_optimise_config cfg = {0, 2, 1e-2};
+  vbi_tmd_optimise_result r;
+  if (!st) st = vbi_tmd_optimise(&p, &obj, &d.tmd, &cfg, &r);
+  return st;
+}
+
+static int e_tmd_parts(fixture *f) {
+  (void)f;
+  vbi_analytic_params p;
+  tmd_deck(&p);
+  double peak[4], w[4], M, v[2] = {20, 25}, P = 0.5, best, per[2];
+  size_t count;
+  int st = vbi_tmd_frf_peaks(1, 1, 0.01, 0.02, 0.02, 0.002, peak, w, &count);
+  vbi_analytic_params q;
+  rayleigh_deck(&q);
+  if (!st) st = vbi_tmd_modal_mass(q.bc, &q.bridge, 2, 0.3 * q.bridge.L, &M);
+  p.tmds = oom_tmds;
+  p.ntmds = 1;
+  vbi_tmd_objective obj = {v, 2, &P, 1, 0.2, 0, VBI_QUANTITY_A};
+  if (!st) st = vbi_tmd_objective_eval(&p, &obj, &best, per);
+  return st;
+}
+static int e_static_max(fixture *f) {
+  (void)f;
+  vbi_analytic_params p;
+  short_deck(&p);
+  double w, s;
+  return vbi_train_static_max(VBI_BC_FF, &p.bridge, p.axles, p.naxles, 5, &w, &s);
+}
+
+/* ---- a scenario file ---- */
+
+static int e_scenarios_read(fixture *f) {
+  vbi_io_error e;
+  vbi_scenarios *s = (vbi_scenarios *)&e; /* must become NULL on failure */
+  int st = vbi_scenarios_read(f->plan, &s, &e);
+  if (st) return s ? VBI_EINVAL : st;
+  vbi_scenarios_free(s);
   return st;
 }
 
@@ -735,7 +1001,31 @@ static const oom_case cases[] = {
      "vbi_groups_reference (ff, rayleigh)",
      e_study_params, NULL, NULL},
     {"vbi_fe_why, vbi_fe_counts, vbi_fe_frequencies, vbi_fe_solve (ff, rayleigh)", e_fe_rayleigh, NULL, NULL},
+    {"vbi_fe_errors (2 elements)", e_fe_errors, NULL, NULL},
+    {"vbi_profile_harmonics, vbi_profile_samples, vbi_profile_ramp, vbi_profile_step, vbi_profile_iso, "
+     "vbi_profile_copy, vbi_profile_psd",
+     e_profiles, NULL, NULL},
+    {"vbi_fft_spectrum", e_fft_spectrum, NULL, NULL},
+    {"vbi_fft_interpolate (dtft)", e_interpolate, NULL, NULL},
+    {"vbi_study_blind", e_study_blind, NULL, NULL},
     {"vbi_groups_list, vbi_groups_similar_make (ff, rayleigh)", e_groups_rayleigh, NULL, NULL},
+    {"vbi_study_signal_record, vbi_study_signal_window, vbi_study_wheel (axle set, ISO road, ff, rayleigh)", e_records,
+     NULL, NULL},
+    {"vbi_study_response, vbi_study_response_vehicles, vbi_study_response_tmds (exact, coupled; dampers)",
+     e_responses, NULL, NULL},
+    {"vbi_analytic_grid_direct, vbi_analytic_grid_mode", e_grid_parts, NULL, NULL},
+    {"vbi_study_run_record", e_run_record, c_run, r_run},
+    {"vbi_study_job_run, vbi_study_job_decoupling", e_jobs, NULL, NULL},
+    {"vbi_study_envelope, vbi_study_envelope_speeds (two forces and a sprung axle, at midspan)", e_envelope, NULL,
+     NULL},
+    {"vbi_study_envelope (one force, the whole span)", e_envelope_span, NULL, NULL},
+    {"vbi_study_peaks", e_study_peaks, NULL, NULL},
+    {"vbi_study_daf, vbi_study_frequency_rule", e_daf, NULL, NULL},
+    {"vbi_study_residual_of (the second vehicle)", e_residual_of, NULL, NULL},
+    {"vbi_tmd_frf_peaks, vbi_tmd_modal_mass, vbi_tmd_objective_eval", e_tmd_parts, NULL, NULL},
+    {"vbi_tmd_tune, vbi_analytic_system_modes, vbi_tmd_optimise (ff, rayleigh)", e_tmd_rayleigh, NULL, NULL},
+    {"vbi_train_static_max", e_static_max, NULL, NULL},
+    {"vbi_scenarios_read", e_scenarios_read, NULL, NULL},
 };
 
 int main(void) {
@@ -761,11 +1051,18 @@ int main(void) {
     fputs(table_text, tf);
     fclose(tf);
   }
-  th_check(st == 0 && tf, "fixtures (status %d)", st);
+  th_scratch(f.plan, sizeof f.plan, "oom-plan.txt");
+  FILE *pf = fopen(f.plan, "w");
+  if (pf) {
+    fputs(plan_text, pf);
+    fclose(pf);
+  }
+  th_check(st == 0 && tf && pf, "fixtures (status %d)", st);
 
   for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) oom_loop(&cases[i], &f);
 
   unlink(f.path);
+  unlink(f.plan);
   vbi_spectrum_free(&f.spec);
   vbi_study_free(f.study);
   vbi_analytic_free(f.s);
