@@ -186,9 +186,11 @@ $(foreach f,$(TEST_SUB),$(eval $(call SUB_TEST,$(f))))
 
 # tests/oom.c supplies the library's allocator (src/common/alloc.c) and
 # wraps the constructors of GSL and FFTW that libvbi calls, to fail them.
+# It also reads the exports of libvbi.so (every one must have an OOM case
+# or be known to allocate nothing), so the shared library is made first.
 OOM_WRAP := -Wl,--wrap=gsl_root_fsolver_alloc,--wrap=gsl_min_fminimizer_alloc,--wrap=gsl_odeiv2_driver_alloc_scaled_new,--wrap=fftw_plan_guru64_dft_r2c,--wrap=gsl_matrix_calloc,--wrap=gsl_matrix_complex_alloc,--wrap=gsl_vector_complex_alloc,--wrap=gsl_permutation_alloc,--wrap=gsl_eigen_nonsymmv_alloc,--wrap=gsl_matrix_alloc,--wrap=gsl_vector_alloc,--wrap=gsl_rng_alloc,--wrap=gsl_multimin_fminimizer_alloc,--wrap=gsl_eigen_gensymm_alloc,--wrap=gsl_eigen_gensymmv_alloc
-$(BUILD)/test-oom: $(BUILD)/obj/tests/oom.o $(HARNESS) $(BUILD)/libvbi.a
-	$(CC) $(ALL_CFLAGS) $(OOM_WRAP) -o $@ $^ $(ALL_LIBS)
+$(BUILD)/test-oom: $(BUILD)/obj/tests/oom.o $(HARNESS) $(BUILD)/libvbi.a $(BUILD)/libvbi.so
+	$(CC) $(ALL_CFLAGS) $(OOM_WRAP) -o $@ $(filter-out %.so,$^) $(ALL_LIBS)
 
 $(BUILD)/test-%: $(BUILD)/obj/tests/%.o $(HARNESS) $(BUILD)/libvbi.a
 	$(CC) $(ALL_CFLAGS) -o $@ $^ $(ALL_LIBS)

@@ -5,7 +5,9 @@
  * the call succeeds.  Every failure must be VBI_ENOMEM, leave no
  * allocation behind (counted here; ASan's leak check runs at exit under
  * make test-asan) and no half-filled output, and no failed allocation may
- * end in success. */
+ * end in success.  Every function libvbi.so exports is in a case or in
+ * allocates_nothing[] (check_coverage): a new one fails the suite until
+ * it is classified. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -1028,6 +1030,153 @@ static const oom_case cases[] = {
     {"vbi_scenarios_read", e_scenarios_read, NULL, NULL},
 };
 
+/* ---- every exported function classified ----
+ *
+ * The exported functions that allocate nothing, neither themselves nor
+ * through a callee (read from their bodies, and from the call graph of
+ * the library's machine code when this list was made).  Every other
+ * exported function must be named by a case above: a new public function
+ * fails this suite until it is put in one or the other. */
+static const char *const allocates_nothing[] = {
+    /* enum tables, their names and parsers (static tables) */
+    "vbi_bc_describe", "vbi_bc_enum", "vbi_bc_name", "vbi_bc_parse", "vbi_contact_enum", "vbi_contact_name",
+    "vbi_contact_parse", "vbi_damping_enum", "vbi_damping_name", "vbi_damping_parse", "vbi_deck_enum", "vbi_deck_name",
+    "vbi_deck_parse", "vbi_draw_enum", "vbi_draw_name", "vbi_draw_parse", "vbi_driveby_method_enum",
+    "vbi_driveby_method_name", "vbi_driveby_method_parse", "vbi_enum_name", "vbi_enum_parse", "vbi_fe_contact_enum",
+    "vbi_fe_contact_name", "vbi_fe_contact_parse", "vbi_fft_detrend_enum", "vbi_fft_detrend_name",
+    "vbi_fft_detrend_parse", "vbi_fft_interp_enum", "vbi_fft_interp_name", "vbi_fft_interp_parse",
+    "vbi_fft_method_enum", "vbi_fft_method_name", "vbi_fft_method_parse", "vbi_fft_window_enum", "vbi_fft_window_name",
+    "vbi_fft_window_parse", "vbi_field_enum", "vbi_field_name", "vbi_field_parse", "vbi_field_path",
+    "vbi_profile_kind_enum", "vbi_profile_kind_name", "vbi_profile_kind_parse", "vbi_quantity_enum",
+    "vbi_quantity_name", "vbi_quantity_parse", "vbi_reading_enum", "vbi_reading_name", "vbi_reading_parse",
+    "vbi_signal_kind_enum", "vbi_signal_kind_name", "vbi_signal_kind_parse", "vbi_solver_enum", "vbi_solver_name",
+    "vbi_solver_parse", "vbi_ssi_kind_enum", "vbi_ssi_kind_name", "vbi_ssi_kind_parse", "vbi_status_name",
+    "vbi_study_signal_name", "vbi_study_signal_parse", "vbi_term_category_enum", "vbi_term_category_name",
+    "vbi_term_category_parse", "vbi_tmd_rule_enum", "vbi_tmd_rule_name", "vbi_tmd_rule_parse", "vbi_train_hslm_parse",
+    /* defaults, the version, messages and sizes */
+    "vbi_analytic_params_default", "vbi_driveby_config_default", "vbi_fe_options_default", "vbi_fft_bytes",
+    "vbi_ode_options_default", "vbi_peak_filter_default", "vbi_ssi_config_default", "vbi_strerror",
+    "vbi_study_abi_sizeof", "vbi_study_bytes", "vbi_study_config_default", "vbi_study_config_paper",
+    "vbi_study_config_reading", "vbi_version",
+    /* releases */
+    "vbi_analytic_free", "vbi_fft_plan_free", "vbi_groups_free", "vbi_groups_similar_free", "vbi_io_series_free",
+    "vbi_io_table_free", "vbi_profile_free", "vbi_scenarios_free", "vbi_spectrum_free", "vbi_ssi_result_free",
+    "vbi_ssi_windows_free", "vbi_study_free",
+    /* getters of what was built or read */
+    "vbi_analytic_get_axle", "vbi_analytic_get_info", "vbi_analytic_get_mode", "vbi_analytic_get_profile",
+    "vbi_analytic_get_tmd", "vbi_fft_plan_bins", "vbi_fft_plan_detrend", "vbi_fft_plan_nfft", "vbi_fft_plan_pad",
+    "vbi_fft_plan_samples", "vbi_fft_plan_window", "vbi_io_series_uniform", "vbi_io_table_column",
+    "vbi_io_table_column_optional", "vbi_paper_decoupling_cases", "vbi_paper_sensor", "vbi_paper_study_get",
+    "vbi_paper_support_get", "vbi_profile_get_info", "vbi_profile_span", "vbi_scenarios_column",
+    "vbi_scenarios_columns", "vbi_scenarios_count", "vbi_scenarios_file", "vbi_scenarios_get",
+    "vbi_scenarios_is_table", "vbi_scenarios_line", "vbi_scenarios_mix", "vbi_scenarios_seed", "vbi_study_get_config",
+    "vbi_study_get_samples",
+    /* checks and reasons that solve nothing */
+    "vbi_roots_bridge_check", "vbi_ssi_why", "vbi_study_config_why", "vbi_study_record_why",
+    /* closed forms at a point, on given arrays or numbers; setters */
+    "vbi_analytic_bridge_at", "vbi_analytic_contact_at", "vbi_analytic_grid_contact", "vbi_analytic_output_at",
+    "vbi_analytic_params_set", "vbi_analytic_tmd_at", "vbi_analytic_vehicle_at", "vbi_analytic_vehicle_k_at",
+    "vbi_driveby_vehicle", "vbi_fe_car_ktx", "vbi_fe_car_vehicle", "vbi_fe_hertz_coefficient", "vbi_fe_order",
+    "vbi_fe_two_mass_vehicle", "vbi_fft_amplitude_at", "vbi_format_shortest", "vbi_groups_similar_params",
+    "vbi_parse_double", "vbi_parse_int", "vbi_profile_eval", "vbi_profile_grid", "vbi_profile_iso_gd",
+    "vbi_profile_target", "vbi_roots_asymptote", "vbi_roots_charfn", "vbi_roots_charfn_deriv", "vbi_roots_phi",
+    "vbi_roots_phi_deriv", "vbi_roots_rayleigh", "vbi_roots_support_at", "vbi_sample_count", "vbi_scenarios_set_seed",
+    "vbi_study_max_abs", "vbi_study_max_abs_between", "vbi_study_paper_case", "vbi_study_sensor", "vbi_tmd_mtmd",
+    "vbi_tmd_receptance", "vbi_train_green", "vbi_train_hslm", "vbi_train_hslm_params", "vbi_train_lower_damping",
+    "vbi_train_spread", "vbi_train_static_at",
+};
+
+/* The function names a case covers, from its name "fn1, fn2 (context)":
+ * up to cap of them into tok, their number returned. */
+static size_t case_names(const oom_case *c, char tok[][64], size_t cap) {
+  size_t n = 0;
+  for (const char *q = c->name; *q && *q != '(' && n < cap;) {
+    size_t k = strcspn(q, ", (");
+    if (k && k < 64) {
+      memcpy(tok[n], q, k);
+      tok[n++][k] = '\0';
+    }
+    q += k;
+    q += strspn(q, ", ");
+  }
+  return n;
+}
+
+static int in_table(const char *fn) {
+  char tok[8][64];
+  for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++)
+    for (size_t j = 0, n = case_names(&cases[i], tok, 8); j < n; j++)
+      if (!strcmp(tok[j], fn)) return 1;
+  return 0;
+}
+
+static int listed(const char *fn) {
+  for (size_t i = 0; i < sizeof allocates_nothing / sizeof allocates_nothing[0]; i++)
+    if (!strcmp(allocates_nothing[i], fn)) return 1;
+  return 0;
+}
+
+static int exported(char *const *seen, size_t nseen, const char *fn) {
+  for (size_t j = 0; j < nseen; j++)
+    if (!strcmp(seen[j], fn)) return 1;
+  return 0;
+}
+
+/* Every exported vbi_ function of $BUILD/libvbi.so (tests/run exports
+ * BUILD; else the one beside this program, both in the build folder) is
+ * in the table or in allocates_nothing[], not in both, and neither names
+ * a function that is not exported (a stale entry). */
+static void check_coverage(void) {
+  const char *build = getenv("BUILD");
+  char lib[1024], cmd[1100], self[1024];
+  ssize_t len = readlink("/proc/self/exe", self, sizeof self - 1);
+  self[len > 0 ? len : 0] = '\0';
+  char *slash = strrchr(self, '/');
+  if (slash) *slash = '\0';
+  int w = snprintf(lib, sizeof lib, "%s/libvbi.so", build && *build ? build : slash ? self : "build");
+  if (w < 0 || (size_t)w >= sizeof lib || strchr(lib, '\'')) {
+    th_check(0, "the library's path %s fits and holds no quote (it goes to the shell)", lib);
+    return;
+  }
+  snprintf(cmd, sizeof cmd, "nm -D --defined-only '%s'", lib);
+  FILE *nm = popen(cmd, "r");
+  char line[512], **seen = NULL;
+  size_t nseen = 0, unclassified = 0, both = 0, stale = 0;
+  while (nm && fgets(line, sizeof line, nm)) {
+    char type, sym[256];
+    if (sscanf(line, "%*s %c %255s", &type, sym) != 2 || type != 'T' || strncmp(sym, "vbi_", 4)) continue;
+    sym[strcspn(sym, "@")] = '\0'; /* the version: vbi_x@@VBI_0 */
+    char **more = realloc(seen, (nseen + 1) * sizeof *seen);
+    if (!more) break;
+    seen = more;
+    if (!(seen[nseen] = strdup(sym))) break;
+    nseen++;
+    int t = in_table(sym), l = listed(sym);
+    if (!t && !l && unclassified++ < 20)
+      printf("      %s: exported, but neither in the OOM table nor in allocates_nothing[]\n", sym);
+    if (t && l && both++ < 20) printf("      %s: in the OOM table and in allocates_nothing[]\n", sym);
+  }
+  int rc = nm ? pclose(nm) : -1;
+  th_check(rc == 0 && nseen > 100, "nm -D of %s: %zu exported functions (status %d)", lib, nseen, rc);
+  th_check(unclassified == 0, "every exported function has an OOM case or allocates nothing (%zu unclassified)",
+           unclassified);
+  th_check(both == 0, "no function both in the OOM table and in allocates_nothing[] (%zu)", both);
+  for (size_t i = 0; nseen && i < sizeof allocates_nothing / sizeof allocates_nothing[0]; i++)
+    if (!exported(seen, nseen, allocates_nothing[i]) && stale++ < 20)
+      printf("      allocates_nothing[]: %s is not exported\n", allocates_nothing[i]);
+  char tok[8][64];
+  for (size_t i = 0; nseen && i < sizeof cases / sizeof cases[0]; i++) {
+    size_t n = case_names(&cases[i], tok, 8);
+    if (!n && stale++ < 20) printf("      the case \"%s\" names no function\n", cases[i].name);
+    for (size_t j = 0; j < n; j++)
+      if (!exported(seen, nseen, tok[j]) && stale++ < 20)
+        printf("      the case \"%s\": %s is not exported\n", cases[i].name, tok[j]);
+  }
+  th_check(stale == 0, "the OOM table and allocates_nothing[] name exported functions only (%zu stale)", stale);
+  for (size_t j = 0; j < nseen; j++) free(seen[j]);
+  free(seen);
+}
+
 int main(void) {
   gsl_set_error_handler_off();
   static fixture f;
@@ -1060,6 +1209,7 @@ int main(void) {
   th_check(st == 0 && tf && pf, "fixtures (status %d)", st);
 
   for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) oom_loop(&cases[i], &f);
+  check_coverage();
 
   unlink(f.path);
   unlink(f.plan);
