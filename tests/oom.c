@@ -1,10 +1,13 @@
 /* Allocation failure, libuv's test-loop-oom: this test supplies libvbi's
  * allocator (src/common/alloc.c) and wraps the constructors of GSL and
  * FFTW the library calls (-Wl,--wrap, see the Makefile), then fails the
- * k-th allocation of each public entry point for k = 0, 1, ... until the
- * call succeeds.  Every failure must be VBI_ENOMEM, leave no allocation
- * behind (counted here; ASan's leak check runs at exit under make
- * test-asan) and no half-filled output. */
+ * k-th allocation of each case of the table below for k = 0, 1, ... until
+ * the call succeeds.  Every failure must be VBI_ENOMEM, leave no
+ * allocation behind (counted here; ASan's leak check runs at exit under
+ * make test-asan) and no half-filled output, and no failed allocation may
+ * end in success.  Every function libvbi.so exports is in a case or in
+ * allocates_nothing[] (check_coverage): a new one fails the suite until
+ * it is classified. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -139,6 +142,7 @@ struct fixture {
   double *x, *t;
   size_t n;
   char path[512];       /* a table file */
+  char plan[512];       /* a scenario plan file */
   /* outputs */
   vbi_analytic *out_s;
   vbi_fft_plan *out_plan;
@@ -149,19 +153,42 @@ struct fixture {
   vbi_study_spectra out_spectra;
 };
 
-/* Runs e with the k-th allocation failing for every k until it succeeds. */
-static void oom_loop(const char *name, fixture *f, entry e, untouched clean, void (*release)(fixture *f)) {
-  int bad_status = 0, leaks = 0, dirty = 0;
+/* One entry of the loop: name says which public functions it covers (a
+ * comma-separated list of their full names, then any context in
+ * parentheses: the coverage check below reads it); clean says that a
+ * failed call left its output untouched; release frees a successful
+ * call's output. */
+typedef struct {
+  const char *name;
+  entry e;
+  untouched clean;
+  void (*release)(fixture *f);
+} oom_case;
+
+/* Runs the case with the k-th allocation failing for every k until it succeeds. */
+static void oom_loop(const oom_case *c, fixture *f) {
+  const char *name = c->name;
+  int bad_status = 0, leaks = 0, dirty = 0, swallowed = 0;
   long k, total = 0;
   for (k = 0; k < 100000; k++) {
     long before = live;
     counter = 0;
     fail_at = k;
-    int st = e(f);
+    int st = c->e(f);
     fail_at = -1;
+    if (st == VBI_SUCCESS && counter > k) {
+      /* allocation k was made and failed, yet the call succeeded: a
+       * failure lost on the way up (its output is then whatever the
+       * caller did without it), and the loop would stop short of the
+       * allocations after it */
+      if (!swallowed) printf("      %s: allocation %ld failing still gives success\n", name, k);
+      swallowed++;
+      if (c->release) c->release(f);
+      continue;
+    }
     if (st == VBI_SUCCESS) {
       total = k;
-      if (release) release(f);
+      if (c->release) c->release(f);
       break;
     }
     if (st != VBI_ENOMEM) {
@@ -172,12 +199,13 @@ static void oom_loop(const char *name, fixture *f, entry e, untouched clean, voi
       if (!leaks) printf("      %s: allocation %ld failing leaks %ld allocations\n", name, k, live - before);
       leaks++;
     }
-    if (clean && !clean(f)) dirty++;
+    if (c->clean && !c->clean(f)) dirty++;
   }
   th_check(k < 100000 && total > 0, "%s: succeeds once its %ld allocations do", name, total);
   th_check(bad_status == 0, "%s: every failing allocation gives VBI_ENOMEM (%d did not)", name, bad_status);
   th_check(leaks == 0, "%s: nothing leaks after a failure (%d leaked)", name, leaks);
   th_check(dirty == 0, "%s: no half-filled output after a failure (%d)", name, dirty);
+  th_check(swallowed == 0, "%s: no failing allocation ends in success (%d did)", name, swallowed);
 }
 
 static int e_beta(fixture *f) {
@@ -500,11 +528,28 @@ static int e_batch(fixture *f) {
 static int e_compare(fixture *f) {
   vbi_study_signal sig = {VBI_SIGNAL_VEHICLE, 0, VBI_QUANTITY_A, 0, 0};
   vbi_study_comparison r;
-  return vbi_study_compare(&f->p, &sig, f->t, f->x, f->n, 0, 3, &r);
+  int st = vbi_study_compare(&f->p, &sig, f->t, f->x, f->n, 0, 3, &r);
+  if (st && (r.samples || r.K || r.uniform)) return VBI_EINVAL; /* half filled */
+  return st;
 }
 static int e_crossing(fixture *f) {
   double m;
   return vbi_study_crossing_max_av(&f->p, 1e-3, &m);
+}
+/* The modal convergence of an axle set's outputs on an ISO road: four
+ * buffers, then the solution and its modal parts. */
+static int e_converge(fixture *f) {
+  (void)f;
+  vbi_analytic_params p;
+  vbi_profile *prof = NULL;
+  int st = train_params(&p, &prof);
+  vbi_study_convergence out[6];
+  memset(out, 0xff, sizeof out);
+  size_t count = 0;
+  if (!st) st = vbi_study_converge(&p, 3, 1e-2, 0.5, 2e-3, 0.3, out, 6, &count);
+  vbi_profile_free(prof);
+  if (st && (count || out[0].modes_peak != -1)) return VBI_EINVAL; /* half filled */
+  return st;
 }
 static const char table_text[] = "# a table\nt,av,note\n0,1,a\n0.001,2,b\n0.002,3,c\n";
 static int e_table_parse(fixture *f) {
@@ -538,6 +583,600 @@ static int e_series(fixture *f) {
 static int c_series(const fixture *f) { return f->out_series.n == 0 && f->out_series.x == NULL; }
 static void r_series(fixture *f) { vbi_io_series_free(&f->out_series); }
 
+/* ---- the checks and the parameters' derived facts ---- */
+
+/* A fixed-fixed deck with Rayleigh damping: its check takes the roots of
+ * modes 1 and N, each by a GSL root solver (vbi_roots_beta), so even the
+ * parameters' checks and getters allocate here. */
+static void rayleigh_deck(vbi_analytic_params *p) {
+  vbi_analytic_params_default(p);
+  p->bc = VBI_BC_FF;
+  p->modes = 3;
+  p->bridge.damping = VBI_DAMPING_RAYLEIGH;
+  p->bridge.f1 = 20;
+  p->bridge.xi1 = 0.02;
+  p->bridge.f2 = 120;
+  p->bridge.xi2 = 0.03;
+}
+/* The axle set on its road over the Rayleigh-damped fixed-fixed deck. */
+static int rayleigh_train(vbi_analytic_params *p, vbi_profile **prof) {
+  int st = train_params(p, prof);
+  vbi_analytic_params q;
+  rayleigh_deck(&q);
+  p->bc = q.bc;
+  p->bridge = q.bridge;
+  return st;
+}
+static int e_params(fixture *f) {
+  (void)f;
+  vbi_analytic_params p;
+  rayleigh_deck(&p);
+  p.tmds = oom_tmds;
+  p.ntmds = 2;
+  char why[200];
+  vbi_analytic_info in;
+  vbi_axle_info ax;
+  vbi_tmd_info ti;
+  size_t axle;
+  int st = vbi_analytic_params_why(&p, why, sizeof why);
+  if (!st) st = vbi_analytic_params_check(&p);
+  if (!st) st = vbi_analytic_params_info(&p, &in);
+  if (!st) st = vbi_analytic_params_axle(&p, 0, &ax);
+  if (!st) st = vbi_analytic_params_tmd(&p, 1, &ti);
+  if (!st) st = vbi_analytic_params_vehicle_axle(&p, 0, &axle);
+  return st;
+}
+static int e_roots(fixture *f) {
+  (void)f;
+  vbi_analytic_params p;
+  rayleigh_deck(&p);
+  char why[200];
+  vbi_roots_mode m[3];
+  vbi_roots_shape sh;
+  int st = vbi_roots_bridge_why(p.bc, &p.bridge, p.modes, why, sizeof why);
+  if (!st) st = vbi_roots_bridge_modes(p.bc, &p.bridge, 3, m);
+  if (!st) st = vbi_roots_shape_init(VBI_BC_CF, 2, &sh);
+  return st;
+}
+static int e_study_params(fixture *f) {
+  (void)f;
+  vbi_analytic_params p, q;
+  rayleigh_deck(&p);
+  vbi_study_config c;
+  vbi_study_config_default(&c);
+  char why[200];
+  size_t n;
+  double t_end, dt;
+  vbi_groups_ref ref;
+  int st = vbi_study_samples(&p, &c, &n);
+  if (!st) st = vbi_study_scenario_why(&p, &c, &n, why, sizeof why);
+  if (!st) st = vbi_study_record_end(&p, 0.5, &t_end);
+  if (!st) st = vbi_study_params_for(&p, t_end, &q);
+  if (!st) st = vbi_study_peak_step(&p, &dt);
+  if (!st) st = vbi_groups_reference(&p, &ref);
+  return st;
+}
+
+/* The FE on the same deck: every entry checks the parameters first. */
+static int e_fe_rayleigh(fixture *f) {
+  (void)f;
+  vbi_analytic_params p;
+  rayleigh_deck(&p);
+  vbi_fe_options o;
+  vbi_fe_options_default(&o);
+  o.elements = 4;
+  char why[200];
+  size_t nv, nw, nq;
+  double fr[2], y[20], x = 0.5 * p.bridge.L;
+  vbi_signal b = {y, NULL, NULL};
+  int st = vbi_fe_why(&p, &o, why, sizeof why);
+  if (!st) st = vbi_fe_counts(&p, &o, &nv, &nw, &nq);
+  if (!st) st = vbi_fe_frequencies(&p, &o, 2, fr);
+  if (!st) st = vbi_fe_solve(&p, &o, 1e-3, 20, NULL, 1, &x, &b, NULL, NULL);
+  return st;
+}
+/* The decoupled FE against the closed form, on a coarse mesh and step. */
+static int e_fe_errors(fixture *f) {
+  (void)f;
+  vbi_analytic_params p;
+  vbi_analytic_params_default(&p);
+  p.bc = VBI_BC_SS;
+  p.modes = 2;
+  p.v = 30;
+  vbi_fe_options o;
+  vbi_fe_options_default(&o);
+  o.elements = 2;
+  double err[4];
+  return vbi_fe_errors(&p, &o, 1e-2, 0.5, err);
+}
+
+/* ---- roads ---- */
+
+/* Every constructor of a profile, and the PSD of one: a failed
+ * constructor leaves its output NULL. */
+static int e_profiles(fixture *f) {
+  (void)f;
+  static const double n[2] = {0.1, 0.5}, amp[2] = {1e-3, 2e-4}, phase[2] = {0, 1}, r[8] = {0, 1e-3, 0, -1e-3};
+  double psd[32];
+  char why[200];
+  vbi_profile *pr[6] = {NULL, NULL, NULL, NULL, NULL, NULL};
+  int st = vbi_profile_harmonics(n, amp, phase, 2, &pr[0], why, sizeof why), half = st && pr[0];
+  if (!st) half |= (st = vbi_profile_samples(-1, 0.5, r, 8, &pr[1], why, sizeof why)) && pr[1];
+  if (!st) half |= (st = vbi_profile_ramp(0.01, 1, 2, &pr[2], why, sizeof why)) && pr[2];
+  if (!st) half |= (st = vbi_profile_step(0.01, 1, &pr[3], why, sizeof why)) && pr[3];
+  if (!st) half |= (st = vbi_profile_iso('B', 7, 0.1, 2, 4, &pr[4], why, sizeof why)) && pr[4];
+  if (!st) half |= (st = vbi_profile_copy(pr[4], &pr[5])) && pr[5];
+  if (!st) st = vbi_profile_psd(pr[0], 0, 0.25, 32, psd);
+  for (int i = 0; i < 6; i++) vbi_profile_free(pr[i]);
+  return half ? VBI_EINVAL : st;
+}
+
+/* ---- spectra ---- */
+
+/* A plan's spectrum: a failed one is left empty. */
+static int e_fft_spectrum(fixture *f) {
+  vbi_fft_plan *plan = NULL;
+  vbi_spectrum s;
+  memset(&s, 0xff, sizeof s);
+  int st = vbi_fft_plan_create(f->n, 2, VBI_WINDOW_HANN, VBI_DETREND_MEAN, &plan);
+  if (st) return st;
+  st = vbi_fft_spectrum(plan, f->x, 1e-3, &s);
+  vbi_fft_plan_free(plan);
+  if (st) return s.amp || s.y || s.psd || s.bins ? VBI_EINVAL : st;
+  vbi_spectrum_free(&s);
+  return st;
+}
+/* Brent's search about the fixture's spectrum's highest bin. */
+static int e_interpolate(fixture *f) {
+  size_t b = 1;
+  for (size_t k = 1; k + 1 < f->spec.bins; k++)
+    if (f->spec.amp[k] > f->spec.amp[b]) b = k;
+  double fr, a;
+  return vbi_fft_interpolate(&f->spec, b, VBI_INTERP_DTFT, &fr, &a);
+}
+static int e_study_blind(fixture *f) {
+  vbi_blind_peak b[8];
+  size_t n = 0;
+  int st = vbi_study_blind(f->study, f->x, 1e-3, 0.01, b, 8, &n);
+  if (st && n) return VBI_EINVAL;
+  return st;
+}
+
+/* The groups and a similar model of the set on the Rayleigh-damped deck. */
+static int e_groups_rayleigh(fixture *f) {
+  (void)f;
+  vbi_analytic_params p;
+  vbi_profile *prof = NULL;
+  vbi_group *g = NULL;
+  vbi_groups_similar *b = NULL;
+  size_t n = 0;
+  int st = rayleigh_train(&p, &prof);
+  if (!st && (st = vbi_groups_list(&p, &g, &n)) && (g || n)) st = VBI_EINVAL; /* half filled */
+  if (!st && (st = vbi_groups_similar_make(&p, 1.5, 2.0, &b, NULL, 0)) && b) st = VBI_EINVAL;
+  vbi_groups_free(g);
+  vbi_groups_similar_free(b);
+  vbi_profile_free(prof);
+  return st;
+}
+
+/* ---- records and responses ---- */
+
+static int e_records(fixture *f) {
+  (void)f;
+  vbi_analytic_params p;
+  vbi_profile *prof = NULL;
+  int st = rayleigh_train(&p, &prof);
+  vbi_study_signal sig = {VBI_SIGNAL_VEHICLE, 0, VBI_QUANTITY_A, 1, 0};
+  static double a[200], fc[200], r[200];
+  size_t k0, n;
+  if (!st) st = vbi_study_signal_record(&p, &sig, 1e-3, 200, a);
+  if (!st) st = vbi_study_signal_window(&p, &sig, 1e-3, &k0, &n);
+  if (!st) st = vbi_study_wheel(&p, 1, 1e-3, 200, a, fc, r);
+  vbi_profile_free(prof);
+  return st;
+}
+/* The exact and the coupled responses of the set with its two dampers
+ * (the Rayleigh-damped fixed-fixed deck). */
+static int e_responses(fixture *f) {
+  vbi_analytic_params p;
+  vbi_profile *prof = NULL;
+  int st = rayleigh_train(&p, &prof);
+  p.modes = 2;
+  p.tmds = oom_tmds;
+  p.ntmds = 2;
+  vbi_ode_options o;
+  vbi_ode_options_default(&o);
+  o.tol = 1e-6;
+  double x = 10, *b = f->x;
+  vbi_signal veh[2] = {{b, NULL, NULL}, {NULL, NULL, b + 100}}, out = {b + 200, NULL, b + 300},
+             z[2] = {{b + 400, NULL, NULL}, {NULL, NULL, NULL}}, sk[2] = {{NULL, NULL, NULL}, {b + 500, NULL, NULL}};
+  for (int solver = 0; solver < 2 && !st; solver++) {
+    vbi_solver s = solver ? VBI_SOLVER_COUPLED : VBI_SOLVER_EXACT;
+    st = vbi_study_response(&p, s, &o, 2e-3, 100, veh, 1, &x, &out);
+    if (!st) st = vbi_study_response_vehicles(&p, s, &o, 2e-3, 100, veh, 1, &x, &out);
+    if (!st) st = vbi_study_response_tmds(&p, s, &o, 2e-3, 100, veh, 1, &x, &out, z, sk);
+  }
+  vbi_profile_free(prof);
+  return st;
+}
+static int e_grid_parts(fixture *f) {
+  double x = 0.4 * f->p.bridge.L, *b = f->x;
+  vbi_signal veh = {b, NULL, b + 100}, out = {b + 200, NULL, b + 300};
+  int st = vbi_analytic_grid_direct(f->s, 1e-3, 100, &veh, 1, &x, &out);
+  for (int m = 0; m <= 2 && !st; m++) st = vbi_analytic_grid_mode(f->s, m, 1e-3, 100, &veh, 1, &x, &out);
+  return st;
+}
+
+/* ---- the study ---- */
+
+/* vbi_study_run's record handed out too: a failure leaves no spectrum. */
+static int e_run_record(fixture *f) {
+  vbi_study_result r;
+  double *b = f->x;
+  int st = vbi_study_run_record(f->study, &f->p, &r, &f->out_spectra, b, b + f->n, b + 2 * f->n);
+  return st;
+}
+static int e_jobs(fixture *f) {
+  vbi_analytic_params p = f->p;
+  vbi_study_result r[2];
+  int st = vbi_study_job_run(f->study, &p, 1, r);
+  p.modes = 2;
+  vbi_study_decoupling_report rep[1];
+  vbi_study_decoupling_jobs d = {1e-8, 0, rep};
+  if (!st) st = vbi_study_job_decoupling(f->study, &p, 0, &d);
+  return st;
+}
+
+/* ---- exact extrema, envelopes and rules ---- */
+
+/* Two moving forces and a sprung axle on a short fixed-fixed deck with
+ * Rayleigh damping (every check of it allocates). */
+static void short_deck(vbi_analytic_params *p) {
+  static const vbi_axle ax[3] = {{0, 1e5, 0, 0, 0, 0, 0}, {3, 1e5, 0, 0, 0, 0, 0}, {6, 5e4, 4e3, 3.0, 0, 0.05, 0}};
+  rayleigh_deck(p);
+  p->modes = 2;
+  p->bridge.L = 12;
+  p->axles = ax;
+  p->naxles = 3;
+  p->v = 25;
+}
+static int e_envelope(fixture *f) {
+  (void)f;
+  vbi_analytic_params p;
+  short_deck(&p);
+  double P = 0.5, v[2] = {20, 30};
+  vbi_study_envelope_row row, rows[2];
+  int status[2];
+  int st = vbi_study_envelope(&p, &P, 1, 0.1, 0, &row);
+  if (!st) st = vbi_study_envelope_speeds(&p, v, 2, &P, 1, 0, 0, rows, status);
+  return st;
+}
+/* The search over the whole span (some 80 exact extrema): one force, one
+ * mode, to keep the loop short. */
+static int e_envelope_span(fixture *f) {
+  (void)f;
+  vbi_analytic_params p;
+  short_deck(&p);
+  p.naxles = 1;
+  p.modes = 1;
+  vbi_study_envelope_row row;
+  return vbi_study_envelope(&p, NULL, 0, 0, 0, &row);
+}
+static int e_study_peaks(fixture *f) {
+  (void)f;
+  vbi_analytic_params p;
+  short_deck(&p);
+  vbi_study_signal sig[2] = {{VBI_SIGNAL_BRIDGE, 0.5, VBI_QUANTITY_A, 0, 0},
+                             {VBI_SIGNAL_VEHICLE, 0, VBI_QUANTITY_Y, 0, 0}};
+  vbi_peaks pk[2];
+  return vbi_study_peaks(&p, sig, 2, 0, 1, 0, pk);
+}
+static int e_daf(fixture *f) {
+  (void)f;
+  vbi_analytic_params p;
+  short_deck(&p);
+  vbi_study_daf_row row;
+  int modes;
+  double f_lim;
+  int st = vbi_study_daf(&p, 0.5, 0.1, &row);
+  if (!st) st = vbi_study_frequency_rule(&p, 8, &modes, &f_lim);
+  return st;
+}
+/* Two traverses of the set's second sprung axle over the ISO road. */
+static int e_residual_of(fixture *f) {
+  (void)f;
+  vbi_analytic_params p;
+  vbi_profile *prof = NULL;
+  int st = train_params(&p, &prof);
+  double x[3] = {0, 0.5, 1}, dP[3], road[3], alpha;
+  if (!st) st = vbi_study_residual_of(&p, 1, 8, 9, x, 3, dP, road, &alpha);
+  vbi_profile_free(prof);
+  return st;
+}
+
+/* ---- dampers and trains ---- */
+
+/* The dampers' entries on the Rayleigh-damped fixed-fixed deck, where
+ * each check of the model allocates: the system's modes, Den Hartog's
+ * tuning and a short optimisation from it. */
+static int e_tmd_rayleigh(fixture *f) {
+  (void)f;
+  static const vbi_axle ax[2] = {{0, 1e5, 0, 0, 0, 0, 0}, {5, 1e5, 0, 0, 0, 0, 0}};
+  vbi_analytic_params p;
+  rayleigh_deck(&p);
+  p.modes = 2;
+  p.axles = ax;
+  p.naxles = 2;
+  vbi_tmd_design d;
+  int st = vbi_tmd_tune(&p, 1, 0.02, 10, VBI_TMD_RULE_DENHARTOG, &d, NULL, 0);
+  vbi_analytic_params q = p;
+  q.tmds = !st ? &d.tmd : NULL;
+  q.ntmds = 1;
+  vbi_analytic_cmode cm[8];
+  size_t n = 0;
+  if (!st) st = vbi_analytic_system_modes(&q, cm, 8, &n);
+  double v[1] = {20}, P = 0.5;
+  vbi_tmd_objective obj = {v, 1, &P, 1, 0.2, 0, VBI_QUANTITY_A};
+  vbi_tmd_optimise_config cfg = {0, 2, 1e-2};
+  vbi_tmd_optimise_result r;
+  if (!st) st = vbi_tmd_optimise(&p, &obj, &d.tmd, &cfg, &r);
+  return st;
+}
+
+static int e_tmd_parts(fixture *f) {
+  (void)f;
+  vbi_analytic_params p;
+  tmd_deck(&p);
+  double peak[4], w[4], M, v[2] = {20, 25}, P = 0.5, best, per[2];
+  size_t count;
+  int st = vbi_tmd_frf_peaks(1, 1, 0.01, 0.02, 0.02, 0.002, peak, w, &count);
+  vbi_analytic_params q;
+  rayleigh_deck(&q);
+  if (!st) st = vbi_tmd_modal_mass(q.bc, &q.bridge, 2, 0.3 * q.bridge.L, &M);
+  p.tmds = oom_tmds;
+  p.ntmds = 1;
+  vbi_tmd_objective obj = {v, 2, &P, 1, 0.2, 0, VBI_QUANTITY_A};
+  if (!st) st = vbi_tmd_objective_eval(&p, &obj, &best, per);
+  return st;
+}
+static int e_static_max(fixture *f) {
+  (void)f;
+  vbi_analytic_params p;
+  short_deck(&p);
+  double w, s;
+  return vbi_train_static_max(VBI_BC_FF, &p.bridge, p.axles, p.naxles, 5, &w, &s);
+}
+
+/* ---- a scenario file ---- */
+
+static int e_scenarios_read(fixture *f) {
+  vbi_io_error e;
+  vbi_scenarios *s = (vbi_scenarios *)&e; /* must become NULL on failure */
+  int st = vbi_scenarios_read(f->plan, &s, &e);
+  if (st) return s ? VBI_EINVAL : st;
+  vbi_scenarios_free(s);
+  return st;
+}
+
+static const oom_case cases[] = {
+    {"vbi_roots_beta", e_beta, NULL, NULL},
+    {"vbi_analytic_build", e_build, c_build, r_build},
+    {"vbi_analytic_grid", e_grid, NULL, NULL},
+    {"vbi_analytic_build (axle set, ISO road)", e_build_train, c_build, r_build},
+    {"vbi_analytic_grid_vehicles, vbi_analytic_peaks, vbi_analytic_vehicle_terms (axle set)", e_train_outputs,
+     NULL, NULL},
+    {"vbi_analytic_vehicle_terms", e_terms, NULL, NULL},
+    {"vbi_analytic_system_modes, vbi_analytic_build, vbi_analytic_grid_tmds, vbi_ode_solve_vehicles (dampers)",
+     e_tmds, NULL, NULL},
+    {"vbi_groups_list, vbi_groups_similar_make (axle set, ISO road)", e_groups, NULL, NULL},
+    {"vbi_ssi_run, vbi_ssi_windows, vbi_study_add_noise", e_ssi, NULL, NULL},
+    {"vbi_study_residual (axle set, ISO road)", e_residual, NULL, NULL},
+    {"vbi_study_contact_record, vbi_study_signal_record_at, vbi_study_contact_estimate (axle set, ISO road)",
+     e_contact, NULL, NULL},
+    {"vbi_driveby_case (class C, a sequence of 2)", e_driveby, NULL, NULL},
+    {"vbi_fe_solve, vbi_fe_frequencies (coupled, axle set, ISO road)", e_fe, NULL, NULL},
+    {"vbi_tmd_tune (damped)", e_tmd_damped, NULL, NULL},
+    {"vbi_tmd_optimise", e_tmd_optimise, NULL, NULL},
+    {"vbi_ode_solve", e_ode, NULL, NULL},
+    {"vbi_fft_plan_create", e_plan, c_plan, r_plan},
+    {"vbi_study_spectrum", e_spectrum, c_spectrum, r_spectrum},
+    {"vbi_fft_find_peaks", e_peaks, NULL, NULL},
+    {"vbi_fft_blind", e_blind, NULL, NULL},
+    {"vbi_fft_identify (dtft)", e_identify, NULL, NULL},
+    {"vbi_study_create", e_study_create, c_study_create, r_study_create},
+    {"vbi_study_run", e_run, c_run, r_run},
+    {"vbi_study_identify", e_study_identify, NULL, NULL},
+    {"vbi_study_decoupling", e_decoupling, NULL, NULL},
+    {"vbi_study_batch", e_batch, NULL, NULL},
+    {"vbi_study_compare", e_compare, NULL, NULL},
+    {"vbi_study_crossing_max_av", e_crossing, NULL, NULL},
+    {"vbi_study_converge (axle set, ISO road)", e_converge, NULL, NULL},
+    {"vbi_io_table_parse", e_table_parse, c_table, r_table},
+    {"vbi_scenarios_parse (a plan, a table; then vbi_scenarios_get)", e_scenarios, NULL, NULL},
+    {"vbi_io_table_read", e_table_read, c_table, r_table},
+    {"vbi_io_series_read", e_series, c_series, r_series},
+    {"vbi_analytic_params_why, vbi_analytic_params_check, vbi_analytic_params_info, vbi_analytic_params_axle, "
+     "vbi_analytic_params_tmd, vbi_analytic_params_vehicle_axle (ff, rayleigh)",
+     e_params, NULL, NULL},
+    {"vbi_roots_bridge_why, vbi_roots_bridge_modes, vbi_roots_shape_init (ff, rayleigh)", e_roots, NULL, NULL},
+    {"vbi_study_samples, vbi_study_scenario_why, vbi_study_record_end, vbi_study_params_for, vbi_study_peak_step, "
+     "vbi_groups_reference (ff, rayleigh)",
+     e_study_params, NULL, NULL},
+    {"vbi_fe_why, vbi_fe_counts, vbi_fe_frequencies, vbi_fe_solve (ff, rayleigh)", e_fe_rayleigh, NULL, NULL},
+    {"vbi_fe_errors (2 elements)", e_fe_errors, NULL, NULL},
+    {"vbi_profile_harmonics, vbi_profile_samples, vbi_profile_ramp, vbi_profile_step, vbi_profile_iso, "
+     "vbi_profile_copy, vbi_profile_psd",
+     e_profiles, NULL, NULL},
+    {"vbi_fft_spectrum", e_fft_spectrum, NULL, NULL},
+    {"vbi_fft_interpolate (dtft)", e_interpolate, NULL, NULL},
+    {"vbi_study_blind", e_study_blind, NULL, NULL},
+    {"vbi_groups_list, vbi_groups_similar_make (ff, rayleigh)", e_groups_rayleigh, NULL, NULL},
+    {"vbi_study_signal_record, vbi_study_signal_window, vbi_study_wheel (axle set, ISO road, ff, rayleigh)", e_records,
+     NULL, NULL},
+    {"vbi_study_response, vbi_study_response_vehicles, vbi_study_response_tmds (exact, coupled; dampers)",
+     e_responses, NULL, NULL},
+    {"vbi_analytic_grid_direct, vbi_analytic_grid_mode", e_grid_parts, NULL, NULL},
+    {"vbi_study_run_record", e_run_record, c_run, r_run},
+    {"vbi_study_job_run, vbi_study_job_decoupling", e_jobs, NULL, NULL},
+    {"vbi_study_envelope, vbi_study_envelope_speeds (two forces and a sprung axle, at midspan)", e_envelope, NULL,
+     NULL},
+    {"vbi_study_envelope (one force, the whole span)", e_envelope_span, NULL, NULL},
+    {"vbi_study_peaks", e_study_peaks, NULL, NULL},
+    {"vbi_study_daf, vbi_study_frequency_rule", e_daf, NULL, NULL},
+    {"vbi_study_residual_of (the second vehicle)", e_residual_of, NULL, NULL},
+    {"vbi_tmd_frf_peaks, vbi_tmd_modal_mass, vbi_tmd_objective_eval", e_tmd_parts, NULL, NULL},
+    {"vbi_tmd_tune, vbi_analytic_system_modes, vbi_tmd_optimise (ff, rayleigh)", e_tmd_rayleigh, NULL, NULL},
+    {"vbi_train_static_max", e_static_max, NULL, NULL},
+    {"vbi_scenarios_read", e_scenarios_read, NULL, NULL},
+};
+
+/* ---- every exported function classified ----
+ *
+ * The exported functions that allocate nothing, neither themselves nor
+ * through a callee (read from their bodies, and from the call graph of
+ * the library's machine code when this list was made).  Every other
+ * exported function must be named by a case above: a new public function
+ * fails this suite until it is put in one or the other. */
+static const char *const allocates_nothing[] = {
+    /* enum tables, their names and parsers (static tables) */
+    "vbi_bc_describe", "vbi_bc_enum", "vbi_bc_name", "vbi_bc_parse", "vbi_contact_enum", "vbi_contact_name",
+    "vbi_contact_parse", "vbi_damping_enum", "vbi_damping_name", "vbi_damping_parse", "vbi_deck_enum", "vbi_deck_name",
+    "vbi_deck_parse", "vbi_draw_enum", "vbi_draw_name", "vbi_draw_parse", "vbi_driveby_method_enum",
+    "vbi_driveby_method_name", "vbi_driveby_method_parse", "vbi_enum_name", "vbi_enum_parse", "vbi_fe_contact_enum",
+    "vbi_fe_contact_name", "vbi_fe_contact_parse", "vbi_fft_detrend_enum", "vbi_fft_detrend_name",
+    "vbi_fft_detrend_parse", "vbi_fft_interp_enum", "vbi_fft_interp_name", "vbi_fft_interp_parse",
+    "vbi_fft_method_enum", "vbi_fft_method_name", "vbi_fft_method_parse", "vbi_fft_window_enum", "vbi_fft_window_name",
+    "vbi_fft_window_parse", "vbi_field_enum", "vbi_field_name", "vbi_field_parse", "vbi_field_path",
+    "vbi_profile_kind_enum", "vbi_profile_kind_name", "vbi_profile_kind_parse", "vbi_quantity_enum",
+    "vbi_quantity_name", "vbi_quantity_parse", "vbi_reading_enum", "vbi_reading_name", "vbi_reading_parse",
+    "vbi_signal_kind_enum", "vbi_signal_kind_name", "vbi_signal_kind_parse", "vbi_solver_enum", "vbi_solver_name",
+    "vbi_solver_parse", "vbi_ssi_kind_enum", "vbi_ssi_kind_name", "vbi_ssi_kind_parse", "vbi_status_name",
+    "vbi_study_signal_name", "vbi_study_signal_parse", "vbi_term_category_enum", "vbi_term_category_name",
+    "vbi_term_category_parse", "vbi_tmd_rule_enum", "vbi_tmd_rule_name", "vbi_tmd_rule_parse", "vbi_train_hslm_parse",
+    /* defaults, the version, messages and sizes */
+    "vbi_analytic_params_default", "vbi_driveby_config_default", "vbi_fe_options_default", "vbi_fft_bytes",
+    "vbi_ode_options_default", "vbi_peak_filter_default", "vbi_ssi_config_default", "vbi_strerror",
+    "vbi_study_abi_sizeof", "vbi_study_bytes", "vbi_study_config_default", "vbi_study_config_paper",
+    "vbi_study_config_reading", "vbi_version",
+    /* releases */
+    "vbi_analytic_free", "vbi_fft_plan_free", "vbi_groups_free", "vbi_groups_similar_free", "vbi_io_series_free",
+    "vbi_io_table_free", "vbi_profile_free", "vbi_scenarios_free", "vbi_spectrum_free", "vbi_ssi_result_free",
+    "vbi_ssi_windows_free", "vbi_study_free",
+    /* getters of what was built or read */
+    "vbi_analytic_get_axle", "vbi_analytic_get_info", "vbi_analytic_get_mode", "vbi_analytic_get_profile",
+    "vbi_analytic_get_tmd", "vbi_fft_plan_bins", "vbi_fft_plan_detrend", "vbi_fft_plan_nfft", "vbi_fft_plan_pad",
+    "vbi_fft_plan_samples", "vbi_fft_plan_window", "vbi_io_series_uniform", "vbi_io_table_column",
+    "vbi_io_table_column_optional", "vbi_paper_decoupling_cases", "vbi_paper_sensor", "vbi_paper_study_get",
+    "vbi_paper_support_get", "vbi_profile_get_info", "vbi_profile_span", "vbi_scenarios_column",
+    "vbi_scenarios_columns", "vbi_scenarios_count", "vbi_scenarios_file", "vbi_scenarios_get",
+    "vbi_scenarios_is_table", "vbi_scenarios_line", "vbi_scenarios_mix", "vbi_scenarios_seed", "vbi_study_get_config",
+    "vbi_study_get_samples",
+    /* checks and reasons that solve nothing */
+    "vbi_roots_bridge_check", "vbi_ssi_why", "vbi_study_config_why", "vbi_study_record_why",
+    /* closed forms at a point, on given arrays or numbers; setters */
+    "vbi_analytic_bridge_at", "vbi_analytic_contact_at", "vbi_analytic_grid_contact", "vbi_analytic_output_at",
+    "vbi_analytic_params_set", "vbi_analytic_tmd_at", "vbi_analytic_vehicle_at", "vbi_analytic_vehicle_k_at",
+    "vbi_driveby_vehicle", "vbi_fe_car_ktx", "vbi_fe_car_vehicle", "vbi_fe_hertz_coefficient", "vbi_fe_order",
+    "vbi_fe_two_mass_vehicle", "vbi_fft_amplitude_at", "vbi_format_shortest", "vbi_groups_similar_params",
+    "vbi_parse_double", "vbi_parse_int", "vbi_profile_eval", "vbi_profile_grid", "vbi_profile_iso_gd",
+    "vbi_profile_target", "vbi_roots_asymptote", "vbi_roots_charfn", "vbi_roots_charfn_deriv", "vbi_roots_phi",
+    "vbi_roots_phi_deriv", "vbi_roots_rayleigh", "vbi_roots_support_at", "vbi_sample_count", "vbi_scenarios_set_seed",
+    "vbi_study_max_abs", "vbi_study_max_abs_between", "vbi_study_paper_case", "vbi_study_sensor", "vbi_tmd_mtmd",
+    "vbi_tmd_receptance", "vbi_train_green", "vbi_train_hslm", "vbi_train_hslm_params", "vbi_train_lower_damping",
+    "vbi_train_spread", "vbi_train_static_at",
+};
+
+/* The function names a case covers, from its name "fn1, fn2 (context)":
+ * up to cap of them into tok, their number returned. */
+static size_t case_names(const oom_case *c, char tok[][64], size_t cap) {
+  size_t n = 0;
+  for (const char *q = c->name; *q && *q != '(' && n < cap;) {
+    size_t k = strcspn(q, ", (");
+    if (k && k < 64) {
+      memcpy(tok[n], q, k);
+      tok[n++][k] = '\0';
+    }
+    q += k;
+    q += strspn(q, ", ");
+  }
+  return n;
+}
+
+static int in_table(const char *fn) {
+  char tok[8][64];
+  for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++)
+    for (size_t j = 0, n = case_names(&cases[i], tok, 8); j < n; j++)
+      if (!strcmp(tok[j], fn)) return 1;
+  return 0;
+}
+
+static int listed(const char *fn) {
+  for (size_t i = 0; i < sizeof allocates_nothing / sizeof allocates_nothing[0]; i++)
+    if (!strcmp(allocates_nothing[i], fn)) return 1;
+  return 0;
+}
+
+static int exported(char *const *seen, size_t nseen, const char *fn) {
+  for (size_t j = 0; j < nseen; j++)
+    if (!strcmp(seen[j], fn)) return 1;
+  return 0;
+}
+
+/* Every exported vbi_ function of $BUILD/libvbi.so (tests/run exports
+ * BUILD; else the one beside this program, both in the build folder) is
+ * in the table or in allocates_nothing[], not in both, and neither names
+ * a function that is not exported (a stale entry). */
+static void check_coverage(void) {
+  const char *build = getenv("BUILD");
+  char lib[1024], cmd[1100], self[1024];
+  ssize_t len = readlink("/proc/self/exe", self, sizeof self - 1);
+  self[len > 0 ? len : 0] = '\0';
+  char *slash = strrchr(self, '/');
+  if (slash) *slash = '\0';
+  int w = snprintf(lib, sizeof lib, "%s/libvbi.so", build && *build ? build : slash ? self : "build");
+  if (w < 0 || (size_t)w >= sizeof lib || strchr(lib, '\'')) {
+    th_check(0, "the library's path %s fits and holds no quote (it goes to the shell)", lib);
+    return;
+  }
+  snprintf(cmd, sizeof cmd, "nm -D --defined-only '%s'", lib);
+  FILE *nm = popen(cmd, "r");
+  char line[512], **seen = NULL;
+  size_t nseen = 0, unclassified = 0, both = 0, stale = 0;
+  while (nm && fgets(line, sizeof line, nm)) {
+    char type, sym[256];
+    if (sscanf(line, "%*s %c %255s", &type, sym) != 2 || type != 'T' || strncmp(sym, "vbi_", 4)) continue;
+    sym[strcspn(sym, "@")] = '\0'; /* the version: vbi_x@@VBI_0 */
+    char **more = realloc(seen, (nseen + 1) * sizeof *seen);
+    if (!more) break;
+    seen = more;
+    if (!(seen[nseen] = strdup(sym))) break;
+    nseen++;
+    int t = in_table(sym), l = listed(sym);
+    if (!t && !l && unclassified++ < 20)
+      printf("      %s: exported, but neither in the OOM table nor in allocates_nothing[]\n", sym);
+    if (t && l && both++ < 20) printf("      %s: in the OOM table and in allocates_nothing[]\n", sym);
+  }
+  int rc = nm ? pclose(nm) : -1;
+  th_check(rc == 0 && nseen > 100, "nm -D of %s: %zu exported functions (status %d)", lib, nseen, rc);
+  th_check(unclassified == 0, "every exported function has an OOM case or allocates nothing (%zu unclassified)",
+           unclassified);
+  th_check(both == 0, "no function both in the OOM table and in allocates_nothing[] (%zu)", both);
+  for (size_t i = 0; nseen && i < sizeof allocates_nothing / sizeof allocates_nothing[0]; i++)
+    if (!exported(seen, nseen, allocates_nothing[i]) && stale++ < 20)
+      printf("      allocates_nothing[]: %s is not exported\n", allocates_nothing[i]);
+  char tok[8][64];
+  for (size_t i = 0; nseen && i < sizeof cases / sizeof cases[0]; i++) {
+    size_t n = case_names(&cases[i], tok, 8);
+    if (!n && stale++ < 20) printf("      the case \"%s\" names no function\n", cases[i].name);
+    for (size_t j = 0; j < n; j++)
+      if (!exported(seen, nseen, tok[j]) && stale++ < 20)
+        printf("      the case \"%s\": %s is not exported\n", cases[i].name, tok[j]);
+  }
+  th_check(stale == 0, "the OOM table and allocates_nothing[] name exported functions only (%zu stale)", stale);
+  for (size_t j = 0; j < nseen; j++) free(seen[j]);
+  free(seen);
+}
+
 int main(void) {
   gsl_set_error_handler_off();
   static fixture f;
@@ -561,44 +1200,19 @@ int main(void) {
     fputs(table_text, tf);
     fclose(tf);
   }
-  th_check(st == 0 && tf, "fixtures (status %d)", st);
+  th_scratch(f.plan, sizeof f.plan, "oom-plan.txt");
+  FILE *pf = fopen(f.plan, "w");
+  if (pf) {
+    fputs(plan_text, pf);
+    fclose(pf);
+  }
+  th_check(st == 0 && tf && pf, "fixtures (status %d)", st);
 
-  oom_loop("vbi_roots_beta", &f, e_beta, NULL, NULL);
-  oom_loop("vbi_analytic_build", &f, e_build, c_build, r_build);
-  oom_loop("vbi_analytic_grid", &f, e_grid, NULL, NULL);
-  oom_loop("vbi_analytic_build (axle set, ISO road)", &f, e_build_train, c_build, r_build);
-  oom_loop("vbi_analytic_grid_vehicles, _peaks, _vehicle_terms (axle set)", &f, e_train_outputs, NULL, NULL);
-  oom_loop("vbi_analytic_vehicle_terms", &f, e_terms, NULL, NULL);
-  oom_loop("vbi_analytic_system_modes, _build, _grid_tmds, vbi_ode_solve_vehicles (dampers)", &f, e_tmds, NULL,
-           NULL);
-  oom_loop("vbi_groups_list, vbi_groups_similar_make (axle set, ISO road)", &f, e_groups, NULL, NULL);
-  oom_loop("vbi_ssi_run, vbi_ssi_windows, vbi_study_add_noise", &f, e_ssi, NULL, NULL);
-  oom_loop("vbi_study_residual (axle set, ISO road)", &f, e_residual, NULL, NULL);
-  oom_loop("vbi_study_contact_record, _signal_record_at, _contact_estimate (axle set, ISO road)", &f, e_contact, NULL,
-           NULL);
-  oom_loop("vbi_driveby_case (class C, a sequence of 2)", &f, e_driveby, NULL, NULL);
-  oom_loop("vbi_fe_solve (coupled, axle set, ISO road), vbi_fe_frequencies", &f, e_fe, NULL, NULL);
-  oom_loop("vbi_tmd_tune (damped)", &f, e_tmd_damped, NULL, NULL);
-  oom_loop("vbi_tmd_optimise", &f, e_tmd_optimise, NULL, NULL);
-  oom_loop("vbi_ode_solve", &f, e_ode, NULL, NULL);
-  oom_loop("vbi_fft_plan_create", &f, e_plan, c_plan, r_plan);
-  oom_loop("vbi_study_spectrum", &f, e_spectrum, c_spectrum, r_spectrum);
-  oom_loop("vbi_fft_find_peaks", &f, e_peaks, NULL, NULL);
-  oom_loop("vbi_fft_blind", &f, e_blind, NULL, NULL);
-  oom_loop("vbi_fft_identify (dtft)", &f, e_identify, NULL, NULL);
-  oom_loop("vbi_study_create", &f, e_study_create, c_study_create, r_study_create);
-  oom_loop("vbi_study_run", &f, e_run, c_run, r_run);
-  oom_loop("vbi_study_identify", &f, e_study_identify, NULL, NULL);
-  oom_loop("vbi_study_decoupling", &f, e_decoupling, NULL, NULL);
-  oom_loop("vbi_study_batch", &f, e_batch, NULL, NULL);
-  oom_loop("vbi_study_compare", &f, e_compare, NULL, NULL);
-  oom_loop("vbi_study_crossing_max_av", &f, e_crossing, NULL, NULL);
-  oom_loop("vbi_io_table_parse", &f, e_table_parse, c_table, r_table);
-  oom_loop("vbi_scenarios_parse (a plan, a table), vbi_scenarios_get", &f, e_scenarios, NULL, NULL);
-  oom_loop("vbi_io_table_read", &f, e_table_read, c_table, r_table);
-  oom_loop("vbi_io_series_read", &f, e_series, c_series, r_series);
+  for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) oom_loop(&cases[i], &f);
+  check_coverage();
 
   unlink(f.path);
+  unlink(f.plan);
   vbi_spectrum_free(&f.spec);
   vbi_study_free(f.study);
   vbi_analytic_free(f.s);

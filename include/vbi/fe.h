@@ -23,7 +23,8 @@
  * Decoupled, the deck takes the static wheel loads only (the exact
  * engine's model, so the FE answer must converge to it); coupled, it
  * takes the contact forces, solved with the vehicles by a fixed-point
- * iteration within every step.
+ * iteration within every step (relaxed by Aitken's factor: the plain one
+ * diverges where a stiff vehicle meets a light deck).
  *
  * Time: Newmark (beta, gamma; average acceleration 1/4, 1/2 by default)
  * on the effective stiffness K + M / (beta dt^2) + gamma C / (beta dt),
@@ -156,7 +157,8 @@ typedef struct {
  * into out[], and every wheel's contact force (fc: NULL or info.wheels
  * arrays of n; the model's moving forces are not wheels).  info may be
  * NULL; it is filled on failure too (fail_t on VBI_ENOCONV and VBI_ERANGE).  VBI_EINVAL
- * for invalid parameters or options (see vbi_fe_why), VBI_ENOMEM,
+ * for invalid parameters or options (see vbi_fe_why), VBI_ENOMEM (also,
+ * before any step, for n past VBI_SAMPLES_MAX: no output holds it),
  * VBI_ENOCONV when the coupled iteration does not converge, VBI_ERANGE on
  * a non-finite value. */
 int vbi_fe_solve(const vbi_analytic_params *p, const vbi_fe_options *o, double dt, size_t n, vbi_signal *veh,

@@ -1,5 +1,6 @@
 /* The finite-element VBI solver (vbi/fe.h): mesh, banded assembly,
  * Newmark over the record, rigid contact decoupled or coupled. */
+#include <limits.h>
 #include <math.h>
 #include <string.h>
 
@@ -473,7 +474,12 @@ static int vehicles_make(const vbi_analytic_params *p, const vbi_fe_options *o, 
   } else {
     for (size_t j = 0; j < in.axles; j++) {
       vbi_axle_info ax;
-      vbi_analytic_params_axle(p, j, &ax);
+      if ((st = vbi_analytic_params_axle(p, j, &ax))) { /* it checks p again: out of memory */
+        vbi__free(fv);
+        vbi__free(off);
+        vbi__free(P);
+        return st;
+      }
       if (ax.vehicle < 0) {
         off[l] = ax.offset;
         P[l++] = ax.load;
@@ -539,9 +545,15 @@ int vbi_fe_solve(const vbi_analytic_params *p, const vbi_fe_options *o, double d
     memset(info, 0, sizeof *info);
     info->loss_t = info->loss_x = info->fail_t = NAN;
   }
-  if (vbi_fe_why(p, o, NULL, 0) || !vbi__positive(dt) || (npts && (!x || !out))) return VBI_EINVAL;
+  /* the check's own status: it can run out of memory (a Rayleigh law's roots) */
+  int st = vbi_fe_why(p, o, NULL, 0);
+  if (st) return st;
+  if (!vbi__positive(dt) || (npts && (!x || !out))) return VBI_EINVAL;
+  /* the steps are counted in a long: a record past it (SIZE_MAX turned
+   * into -1) would be "done" without a step */
+  if (n > VBI_SAMPLES_MAX || n > (size_t)LONG_MAX) return VBI_ENOMEM;
   mesh m = {0};
-  int st = mesh_make(p, o, &m);
+  st = mesh_make(p, o, &m);
   if (st) return st;
   for (size_t i = 0; i < npts; i++)
     if (!(x[i] >= 0 && x[i] <= m.length)) st = VBI_EINVAL;
@@ -549,7 +561,11 @@ int vbi_fe_solve(const vbi_analytic_params *p, const vbi_fe_options *o, double d
   double *loff = NULL, *lP = NULL;
   size_t NV = 0, NL = 0, nd = m.nd;
   if (!st) st = vehicles_make(p, o, &V, &NV, &loff, &lP, &NL);
-  double *buf = st ? NULL : vbi__calloc(9 * nd + 1, sizeof *buf);
+  size_t NW = 0;
+  for (size_t i = 0; i < NV; i++) NW += V[i].v.nw;
+  /* the deck's nine vectors, then the coupled iteration's residuals (this
+   * pass's and the last's, one a wheel) */
+  double *buf = st ? NULL : vbi__calloc(9 * nd + 2 * NW + 1, sizeof *buf);
   gsl_matrix *K = st ? NULL : gsl_matrix_alloc(nd, BAND + 1), *M = st ? NULL : gsl_matrix_alloc(nd, BAND + 1),
              *S = st ? NULL : gsl_matrix_alloc(nd, BAND + 1);
   if (!st && (!buf || !K || !M || !S)) st = VBI_ENOMEM;
@@ -564,14 +580,12 @@ int vbi_fe_solve(const vbi_analytic_params *p, const vbi_fe_options *o, double d
   double *Z = U ? U + nd * nm : NULL, *G = Z ? Z + nd * nm : NULL, *wv = G ? G + nm * nm : NULL;
   double *u = buf, *ud = u + nd, *udd = ud + nd, *un = udd + nd, *udn = un + nd, *uddn = udn + nd, *f = uddn + nd,
          *r1 = f + nd, *r2 = r1 + nd;
+  double *res = buf ? r2 + nd : NULL, *res_last = res ? res + NW : NULL;
   const double be = o->beta, ga = o->gamma;
   ctx C = {p, o, &m, 1 / (be * dt * dt), ga / (be * dt), 1 / (be * dt), 1 / (2 * be) - 1, dt, ga};
   const double a0 = C.a0, a1 = C.a1, a2 = C.a2, a3 = C.a3, a4 = ga / be - 1, a5 = dt / 2 * (ga / be - 2);
-  size_t NW = 0;
-  for (size_t i = 0; !st && i < NV; i++) {
+  for (size_t i = 0; !st && i < NV; i++)
     if (vehicle_check(&V[i].v) || !(V[i].off >= 0) || (i && V[i].off < V[i - 1].off)) st = VBI_EINVAL;
-    NW += V[i].v.nw;
-  }
   gsl_vector_view Sv0 = gsl_vector_view_array(un, nd);
   if (!st) {
     assemble(p, &m, K, M);
@@ -607,6 +621,9 @@ int vbi_fe_solve(const vbi_analytic_params *p, const vbi_fe_options *o, double d
   int worst = 0;
   size_t steps = 0, losses = 0, loss_wheel = 0;
   double loss_t = NAN, loss_x = NAN, longest = 0, t_fail = NAN;
+  /* the coupled iteration's relaxation (Aitken's): kept from step to step,
+   * where the coupling changes little */
+  double omega = 1;
   gsl_vector_view Sv = gsl_vector_view_array(un, nd);
   for (long k = k0; !st && k < (long)n; k++) {
     double t = (double)k * dt;
@@ -666,14 +683,22 @@ int vbi_fe_solve(const vbi_analytic_params *p, const vbi_fe_options *o, double d
           uddn[i] = a0 * (un[i] - u[i]) - a2 * ud[i] - a3 * udd[i];
           udn[i] = ud[i] + dt * ((1 - ga) * udd[i] + ga * uddn[i]);
         }
-        double change = 0, scale = 0;
+        double change = 0, scale = 0, rd = 0, dd = 0;
+        size_t wi = 0;
         for (size_t i = 0; i < NV && !st; i++) {
           double F0[VBI_FE_WHEELS_MAX];
           memcpy(F0, V[i].F, sizeof F0);
           st = vehicle_step(&C, &V[i], t, un, udn);
-          for (size_t w = 0; w < V[i].v.nw; w++) {
-            change = fmax(change, fabs(V[i].F[w] - F0[w]));
+          for (size_t w = 0; w < V[i].v.nw; w++, wi++) {
+            double r = V[i].F[w] - F0[w], xw = v * t - V[i].off - V[i].v.offset[w];
+            change = fmax(change, fabs(r));
             scale = fmax(scale, V[i].Fmag[w]);
+            /* the residual of a wheel on the deck: a wheel off it takes
+             * no part in the coupling (its force is final at once) */
+            res[wi] = xw >= 0 && xw <= L ? r : 0;
+            double d = res[wi] - res_last[wi];
+            rd += res_last[wi] * d;
+            dd += d * d;
           }
         }
         /* converged, or stalled at the rounding of the terms (far below
@@ -684,6 +709,23 @@ int vbi_fe_solve(const vbi_analytic_params *p, const vbi_fe_options *o, double d
           st = VBI_ENOCONV;
           break;
         }
+        /* The plain iteration (the deck takes the forces the vehicles
+         * answered) multiplies the error by -lambda, lambda >= 0 the
+         * vehicles' dynamic stiffness times the deck's flexibility under
+         * the wheels: past 1 (a stiff vehicle away from the supports) it
+         * diverges.  So the deck takes F + omega r, omega Aitken's secant
+         * of the last two residuals: 1 / (1 + lambda) for one wheel of a
+         * linear law, exact, and so kept in (0, 1]. */
+        if (it > 1 && dd > 0) {
+          double w = -omega * rd / dd;
+          if (w > 0) omega = fmin(w, 1);
+        }
+        wi = 0;
+        for (size_t i = 0; i < NV; i++)
+          for (size_t w = 0; w < V[i].v.nw; w++, wi++) {
+            V[i].F[w] -= (1 - omega) * res[wi];
+            res_last[wi] = res[wi];
+          }
       }
       if (it > worst) worst = it;
       if (st) {
@@ -774,9 +816,10 @@ int vbi_fe_solve(const vbi_analytic_params *p, const vbi_fe_options *o, double d
 }
 
 int vbi_fe_counts(const vbi_analytic_params *p, const vbi_fe_options *o, size_t *vehicles, size_t *wheels, size_t *dofs) {
-  if (vbi_fe_why(p, o, NULL, 0)) return VBI_EINVAL;
+  int st = vbi_fe_why(p, o, NULL, 0);
   vbi_analytic_info in;
-  vbi_analytic_params_info(p, &in);
+  if (!st) st = vbi_analytic_params_info(p, &in); /* checks p again: may run out of memory */
+  if (st) return st;
   size_t V = o->vehicles ? o->nvehicles : in.vehicles, W = 0, D = 0;
   for (size_t i = 0; i < V; i++) {
     W += o->vehicles ? o->vehicles[i].nw : 1;
@@ -789,9 +832,11 @@ int vbi_fe_counts(const vbi_analytic_params *p, const vbi_fe_options *o, size_t 
 }
 
 int vbi_fe_frequencies(const vbi_analytic_params *p, const vbi_fe_options *o, int K, double *f) {
-  if (vbi_fe_why(p, o, NULL, 0) || K < 1 || !f) return VBI_EINVAL;
+  int st = vbi_fe_why(p, o, NULL, 0);
+  if (st) return st;
+  if (K < 1 || !f) return VBI_EINVAL;
   mesh m = {0};
-  int st = mesh_make(p, o, &m);
+  st = mesh_make(p, o, &m);
   if (st) return st;
   size_t nd = m.nd;
   if (nd > 2000 || (size_t)K > nd) {
