@@ -958,7 +958,56 @@ static int e_scenarios_read(fixture *f) {
   return st;
 }
 
+/* ---- specs and files the library reads for the CLI and Python ---- */
+
+static void write_scratch(char *path, size_t size, const char *name, const char *text) {
+  th_scratch(path, size, name);
+  FILE *f = fopen(path, "w");
+  if (f) {
+    fputs(text, f);
+    fclose(f);
+  }
+}
+
+static int e_profile_parse(fixture *f) {
+  (void)f;
+  char path[512], spec[600], why[600];
+  write_scratch(path, sizeof path, "oom-s.csv", "x_m,r_m\n-1,0\n-0.5,0.001\n0,0\n0.5,-0.001\n1,0\n");
+  snprintf(spec, sizeof spec, "samples:%s", path);
+  vbi_profile *p = (vbi_profile *)f; /* must become NULL on failure */
+  int st = vbi_profile_parse(spec, &p, why, sizeof why);
+  if (st) return p ? VBI_EINVAL : st;
+  vbi_profile_free(p);
+  p = (vbi_profile *)f;
+  if ((st = vbi_profile_parse("iso:C,harmonics=20", &p, why, sizeof why))) return p ? VBI_EINVAL : st;
+  vbi_profile_free(p);
+  return st;
+}
+
+static int e_axles_read(fixture *f) {
+  (void)f;
+  char path[512], why[600], out[700];
+  write_scratch(path, sizeof path, "oom-axles.csv", "offset_m,load_N,mv_kg,fv_hz\n0,1e5,8000,2.5\n4,1e5,,\n");
+  vbi_axle *v = (vbi_axle *)f;
+  size_t *line = (size_t *)f, n = 7;
+  int st = vbi_train_axles_read(path, &v, &line, &n, why, sizeof why);
+  if (st) return v || line || n ? VBI_EINVAL : st;
+  vbi_train_axles_why(path, line, n, "axles[1].mv: must be > 0", out, sizeof out);
+  vbi_train_axles_free(v, line);
+  return st;
+}
+
+static int e_scan_why(fixture *f) {
+  char why[400];
+  int st = vbi_study_scan_why(&f->p, 3.4, 0, why, sizeof why);
+  if (!st) st = vbi_study_daf_why(&f->p, 0.5, 0.3, why, sizeof why);
+  return st;
+}
+
 static const oom_case cases[] = {
+    {"vbi_profile_parse (samples:FILE, iso)", e_profile_parse, NULL, NULL},
+    {"vbi_train_axles_read, vbi_train_axles_why", e_axles_read, NULL, NULL},
+    {"vbi_study_scan_why, vbi_study_daf_why", e_scan_why, NULL, NULL},
     {"vbi_roots_beta", e_beta, NULL, NULL},
     {"vbi_analytic_build", e_build, c_build, r_build},
     {"vbi_analytic_grid", e_grid, NULL, NULL},
@@ -1057,11 +1106,13 @@ static const char *const allocates_nothing[] = {
     "vbi_analytic_params_default", "vbi_driveby_config_default", "vbi_fe_options_default", "vbi_fft_bytes",
     "vbi_ode_options_default", "vbi_peak_filter_default", "vbi_ssi_config_default", "vbi_strerror",
     "vbi_study_abi_sizeof", "vbi_study_bytes", "vbi_study_config_default", "vbi_study_config_paper",
-    "vbi_study_config_reading", "vbi_version",
+    "vbi_study_config_reading", "vbi_version", "vbi_driveby_params_default", "vbi_profile_spec_file",
+    /* checks of what was read (no copy made) */
+    "vbi_io_table_columns",
     /* releases */
     "vbi_analytic_free", "vbi_fft_plan_free", "vbi_groups_free", "vbi_groups_similar_free", "vbi_io_series_free",
     "vbi_io_table_free", "vbi_profile_free", "vbi_scenarios_free", "vbi_spectrum_free", "vbi_ssi_result_free",
-    "vbi_ssi_windows_free", "vbi_study_free",
+    "vbi_ssi_windows_free", "vbi_study_free", "vbi_train_axles_free",
     /* getters of what was built or read */
     "vbi_analytic_get_axle", "vbi_analytic_get_info", "vbi_analytic_get_mode", "vbi_analytic_get_profile",
     "vbi_analytic_get_tmd", "vbi_fft_plan_bins", "vbi_fft_plan_detrend", "vbi_fft_plan_nfft", "vbi_fft_plan_pad",
