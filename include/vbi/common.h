@@ -64,7 +64,8 @@ enum {
  * VBI_EFORMAT: input text is malformed (see vbi/io.h);
  * VBI_ENOTFOUND: a requested item (a column, a printed value) is absent;
  * VBI_ENOTFINITE: input data hold NaN or infinity;
- * VBI_EMAXITER: an integrator reached its step limit. */
+ * VBI_EMAXITER: an integrator reached its step limit (or, before its first
+ *   step, showed that the record cannot fit in it). */
 
 /* Short English description of a status; never NULL. */
 const char *vbi_strerror(int status);

@@ -24,10 +24,25 @@ extern "C" {
 #define VBI_ODE_TOL_MAX 1e-2
 /* The work the integrator may do over a whole record when max_steps is 0,
  * in steps times modes (a step costs about 3 us per mode on a 2026 core,
- * so about a minute): the step limit is this over the mode count. */
+ * so about a minute): the step limit is this over the mode count.  Every
+ * step tried counts, the ones the error control rejects too. */
 #define VBI_ODE_MAX_WORK_DEFAULT 20000000
 /* The default step limit for N modes. */
 #define VBI_ODE_MAX_STEPS_DEFAULT(N) (VBI_ODE_MAX_WORK_DEFAULT / ((N) > 0 ? (size_t)(N) : 1))
+/* Before its first step the solve bounds the steps the record needs from
+ * below, and returns VBI_EMAXITER at once (no step taken) when that floor
+ * passes the step limit.  The floor is the sample count, or the time
+ * integral of the system's fastest rate over VBI_ODE_REACH: rk8pd is stable
+ * for |h lambda| up to 5.2 to 5.5 (its stability function, measured; runs
+ * step at 1.5 to 4.5), so no step spans more, and 8 leaves room for the
+ * rate's estimate.  The rate is the largest of the bridge's top mode, each
+ * damper's and each sprung vehicle's: omega_v on the road, and on the deck
+ * (coupled) that of the relative motion
+ * q'' = (1 + R) (-2 xi_v omega_v q' - omega_v^2 q),
+ * R = m_v sum Phi_n(x)^2 / (mbar A_n), whose fast root grows as
+ * 2 xi_v omega_v (1 + R): a vehicle many times the bridge's mass, or a very
+ * stiff one, is refused at once rather than after the budget's minute. */
+#define VBI_ODE_REACH 8.0
 
 /* The wheel under a two-mass vehicle's body (seed 002 eq. 60-61): the
  * body (the vehicle's mv on its kv, cv) rides a wheel of mass mw on a tyre
@@ -56,15 +71,17 @@ typedef struct {
   /* Optional histories of the parameters' tuned mass dampers: NULL or an
    * array of ntmds signals (z_t, z_t', z_t''; NULL pointers skipped). */
   vbi_signal *tmds;
-  /* Step limit over the record (0: VBI_ODE_MAX_STEPS_DEFAULT(modes)); past
-   * it the solve stops with VBI_EMAXITER.  Stiff sets (many modes, a light
-   * bridge) need many steps: raise it, or loosen tol. */
+  /* Step limit over the record (0: VBI_ODE_MAX_STEPS_DEFAULT(modes)): every
+   * step tried, rejected ones too; past it, or when the floor above passes
+   * it, the solve stops with VBI_EMAXITER.  Stiff sets (many modes, a light
+   * bridge, a heavy or stiff vehicle) need many steps: raise it, or loosen
+   * tol. */
   size_t max_steps;
   /* Called after each sample with the time reached and the record's end
    * (s); NULL for none.  Runs in the caller's thread. */
   void (*progress)(double t, double t_end, void *data);
   void *progress_data;
-  size_t *steps; /* receives the steps taken (also on failure); may be NULL */
+  size_t *steps; /* receives the steps tried (also on failure: 0 when the floor refused); may be NULL */
 } vbi_ode_options;
 
 /* Fills opt with tol 1e-10, coupled, no modal output, the default step

@@ -112,6 +112,14 @@ def test_lists_are_converted():
     assert a["max_rel_error"] < 1e-12 and a["samples"] == r["t"].size
 
 
+def test_stiff_coupled_refused():
+    # issue 29: a 2^31 kg vehicle on 2 modes crawled through the whole step
+    # budget (95 s); the stiffness floor refuses it before the first step
+    with pytest.raises(vbi.VbiError, match="step limit") as e:
+        vbi.coupled(modes=2, dt=0.005, mv=2147483648)
+    assert e.value.status == 9  # VBI_EMAXITER
+
+
 def test_errors():
     with pytest.raises(TypeError, match="unknown model parameter 'Lspan'"):
         vbi.response(Lspan=3)

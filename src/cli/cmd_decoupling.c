@@ -49,8 +49,9 @@ static int run(const cli_command *c, void *va) {
   int st = vbi_study_decoupling(s, &a->m.p, a->tol, (size_t)a->max_steps, &r);
   vbi_study_free(s);
   if (st == VBI_EMAXITER)
-    return cli_fail(c->name, "the integrator reached its step limit (--max-steps %zu): raise it, loosen --tol, "
-                             "or take fewer --modes",
+    return cli_fail(c->name, "the record needs more steps than the integrator's step limit (--max-steps %zu): "
+                             "raise it, loosen --tol, or take fewer --modes or a lighter, softer vehicle "
+                             "(--mv, --fv, --kv)",
                     a->max_steps ? (size_t)a->max_steps : VBI_ODE_MAX_STEPS_DEFAULT(a->m.p.modes));
   if (st) return cli_status(c->name, st, "the decoupling report");
   cli_out o;

@@ -210,8 +210,9 @@ static int run(const cli_command *c, void *va) {
   free(wheels);
   cli_bar_end(&bar);
   if (st == VBI_EMAXITER) {
-    rc = cli_fail(c->name, "the integrator reached its step limit (--max-steps %zu): raise it, loosen --tol, "
-                           "or take fewer --modes",
+    rc = cli_fail(c->name, "the record needs more steps than the integrator's step limit (--max-steps %zu): "
+                           "raise it, loosen --tol, or take fewer --modes or a lighter, softer vehicle "
+                           "(--mv, --fv, --kv)",
                   a->max_steps ? (size_t)a->max_steps : VBI_ODE_MAX_STEPS_DEFAULT(p->modes));
     goto done;
   }
@@ -449,8 +450,10 @@ const cli_command cli_cmd_coupled = {
         "mv (g + a_v)) integrated by GSL odeiv2 rk8pd, adaptive, with the options and\n"
         "CSV columns of vbi response:\n"
         "  t,x,yv,vv,av,yb@P,vb@P,ab@P,...\n"
-        "Stiff sets (many modes, a light bridge) take many steps: past --max-steps the\n"
-        "run stops with a message; a progress bar shows on a terminal.  vbi decoupling\n"
-        "reports how far the coupled solution is from the exact decoupled one.",
+        "Stiff sets (many modes, a light bridge, a heavy or stiff vehicle) take many\n"
+        "steps: past --max-steps the run stops with a message (at once when the\n"
+        "stiffness alone shows the record cannot fit); a progress bar shows on a\n"
+        "terminal.  vbi decoupling reports how far the coupled solution is from the\n"
+        "exact decoupled one.",
     CLI_HANDLERS(args_t, coupled_options, init, check, run),
 };

@@ -454,13 +454,21 @@ static int gsl_status(int s) {
   }
 }
 
-/* driver_apply within what is left of the step budget. */
+/* gsl_odeiv2_driver_apply's loop, with every step it tries taken from the
+ * budget: the driver counts accepted steps only, and a stiff set spends a
+ * quarter of its tries or more on rejected ones, each as dear as a step.
+ * The evolver counts every try that ran; one call's retries are bounded
+ * too (each shrinks h by a tenth at least, and stops at an ulp of t). */
 static int advance(gsl_odeiv2_driver *d, double *t, double t1, double *y, size_t *left) {
-  if (*left == 0) return VBI_EMAXITER;
-  gsl_odeiv2_driver_set_nmax(d, *left);
-  int s = gsl_odeiv2_driver_apply(d, t, t1, y);
-  *left = d->n >= *left ? 0 : *left - d->n;
-  return gsl_status(s);
+  while (*t < t1) {
+    if (*left == 0) return VBI_EMAXITER;
+    unsigned long before = d->e->count;
+    int s = gsl_odeiv2_evolve_apply(d->e, d->c, d->s, d->sys, t, t1, &d->h, y);
+    size_t tried = (size_t)(d->e->count - before);
+    *left = tried >= *left ? 0 : *left - tried;
+    if (s != GSL_SUCCESS) return gsl_status(s);
+  }
+  return VBI_SUCCESS;
 }
 
 static void zero(double *a, size_t n) {
@@ -501,6 +509,66 @@ static double road_scale(const vbi_profile_info *pi, double v, const veh_t *V) {
   if (h > 0 && pi->x1 == pi->x2) s += h;
   else if (h > 0) s += h * fmin(1.0, (1 + 2 * V->xi) * v / ((pi->x2 - pi->x1) * V->omega));
   return s;
+}
+
+/* The fastest rate |lambda| of a sprung mass (omega, xi) whose own inertia
+ * loads the deck, R = m sum Phi_n^2 / (mbar A_n) at its point: its relative
+ * motion obeys q'' = (1 + R) (-2 xi omega q' - omega^2 q), a pair at
+ * omega sqrt(1 + R) with ratio xi sqrt(1 + R), overdamped when that
+ * passes 1 (a heavy vehicle on a light bridge: then the fast root grows as
+ * 2 xi omega (1 + R)). */
+static double sprung_rate(double omega, double xi, double R) {
+  double s = sqrt(1 + R), w = omega * s, z = xi > 0 ? xi * s : 0;
+  return z > 1 ? w * (z + sqrt(z * z - 1)) : w;
+}
+
+/* A floor under the steps the record takes (vbi/ode.h): every sample
+ * interval takes one, and rk8pd cannot step past |h lambda| ~ 5.5 (with
+ * room: VBI_ODE_REACH) on the fastest rate of the system, which is at
+ * least the bridge's top mode, each damper's sprung_rate at its point, and
+ * each sprung vehicle's (on the deck with R, on the road at omega_v).  The
+ * span is sampled at FLOOR_POINTS midpoints; rolling masses lower the
+ * bridge's frequencies, so they get the sample count alone, and a two-mass
+ * vehicle counts as the bridge (both floors of the true rate). */
+#define FLOOR_POINTS 256
+static int steps_floor(const sys_t *S, const vbi_roots_mode *m, double T, double t0, double tend, size_t n,
+                       double *floor_out) {
+  double samples = n ? (double)(n - 1) : 0.0, span = tend - t0;
+  *floor_out = samples;
+  if (S->rolling || !(span > 0)) return VBI_SUCCESS;
+  int N = S->N;
+  double w0 = 0;
+  for (int k = 0; k < N; k++) w0 = fmax(w0, m[k].omega);
+  for (size_t t = 0; t < S->NT; t++) {
+    double R = 0;
+    for (int k = 0; k < N; k++) R += S->tphi[t * (size_t)N + k] * S->tphi[t * (size_t)N + k] * S->inv_mA[k];
+    w0 = fmax(w0, sprung_rate(S->ti[t].omega, S->ti[t].xi, S->ti[t].m * R));
+  }
+  double best = w0 * span, sum[FLOOR_POINTS];
+  for (int i = 0; i < FLOOR_POINTS && S->V; i++) { /* sum Phi_n^2 / (mbar A_n) along the span */
+    double x = (i + 0.5) * S->L / FLOOR_POINTS, a = 0, d[4];
+    for (int k = 0; k < N; k++) {
+      int st = vbi_roots_phi(&m[k].shape, S->L, x, d);
+      if (st) return st;
+      a += d[0] * d[0] * S->inv_mA[k];
+    }
+    sum[i] = a;
+  }
+  for (size_t k = 0; k < S->V; k++) {
+    const veh_t *V = &S->veh[k];
+    if (V->wheel) continue;
+    double ts = fmax(V->t_start, t0), on0 = fmax(V->t_entry, ts), on1 = fmin(V->t_entry + T, tend);
+    double road = fmax(0.0, tend - ts) - fmax(0.0, on1 - on0), extra = fmax(0.0, V->omega - w0) * road;
+    for (int i = 0; i < FLOOR_POINTS; i++) {
+      double ti = V->t_entry + (i + 0.5) * T / FLOOR_POINTS;
+      if (ti < ts || ti > tend) continue;
+      double r = sprung_rate(V->omega, V->xi, S->coupled ? V->m * sum[i] : 0.0);
+      extra += fmax(0.0, r - w0) * T / FLOOR_POINTS;
+    }
+    best = fmax(best, w0 * span + extra);
+  }
+  *floor_out = fmax(samples, best / VBI_ODE_REACH);
+  return VBI_SUCCESS;
 }
 
 /* n (>= 1) elements of size, or NULL also when n * size overflows. */
@@ -687,8 +755,15 @@ static int solve(const vbi_analytic_params *p, const vbi_ode_options *opt, doubl
   }
   budget = left = opt->max_steps ? opt->max_steps : VBI_ODE_MAX_STEPS_DEFAULT(N);
   /* Vehicles that start before t = 0 are integrated from their start. */
-  double t = 0, tend = (double)(n ? n - 1 : 0) * dt;
+  double t = 0, tend = (double)(n ? n - 1 : 0) * dt, floor_steps;
   for (size_t k = 0; k < V; k++) t = fmin(t, vh[k].t_start);
+  /* A record that cannot fit the budget stops before its first step, not
+   * at the budget's end a minute later (NaN, infinity: refused too). */
+  if ((status = steps_floor(&S, m, info.T, t, tend, n, &floor_steps))) goto done;
+  if (!(floor_steps <= (double)budget)) {
+    status = VBI_EMAXITER;
+    goto done;
+  }
   size_t e = 0;
   for (size_t k = 0; k < n && !status;) {
     double tk = (double)k * dt;

@@ -851,9 +851,15 @@ static void test_limits(void) {
   vbi_ode_options_default(&o);
   size_t steps = 0;
   o.steps = &steps;
+  th_check(vbi_ode_solve(&p, &o, 1e-3, 200, &v, 0, NULL, NULL) == 0 && steps >= 199,
+           "the record takes a step per sample interval at least (%zu of 199)", steps);
+  size_t need = steps;
+  o.max_steps = need - 20;
+  th_check(vbi_ode_solve(&p, &o, 1e-3, 200, &v, 0, NULL, NULL) == VBI_EMAXITER && steps == need - 20,
+           "%zu steps are not enough: EMAXITER, after all of them (%zu)", need - 20, steps);
   o.max_steps = 50;
-  th_check(vbi_ode_solve(&p, &o, 1e-3, 200, &v, 0, NULL, NULL) == VBI_EMAXITER && steps == 50,
-           "50 steps are not enough: EMAXITER, after 50 (%zu)", steps);
+  th_check(vbi_ode_solve(&p, &o, 1e-3, 200, &v, 0, NULL, NULL) == VBI_EMAXITER && steps == 0,
+           "50 steps cannot cover 199 sample intervals: EMAXITER before the first step (%zu)", steps);
   int calls[2] = {0, 0};
   vbi_ode_options_default(&o);
   o.progress = count_progress;
@@ -862,9 +868,66 @@ static void test_limits(void) {
            "progress after each of the 200 samples (%d calls)", calls[0]);
 }
 
+/* Issue 29: a vehicle of 2^31 kg on a 57 t bridge (2 modes) crawled at
+ * 1e-7 s steps, its fast root 2 xi_v omega_v (1 + R) ~ 6e7 1/s, through the
+ * whole default budget (95 s, and rejected steps went uncounted): the
+ * stiffness floor refuses it before the first step, and a 2^31 Hz
+ * suspension too, coupled or not.  The floor never refuses a budget that
+ * suffices: each stiff set below, given exactly the steps its run took,
+ * runs again. */
+static void test_stiff_floor(void) {
+  vbi_analytic_params p;
+  vbi_analytic_params_default(&p);
+  p.modes = 2;
+  size_t n = 683, steps = 1;
+  double *a = calloc(n, sizeof *a);
+  vbi_signal v = {NULL, NULL, a};
+  vbi_ode_options o;
+  vbi_ode_options_default(&o);
+  o.steps = &steps;
+  p.mv = 2147483648.0;
+  th_check(vbi_ode_solve(&p, &o, 5e-3, n, &v, 0, NULL, NULL) == VBI_EMAXITER && steps == 0,
+           "mv = 2^31 kg on the default budget: EMAXITER before the first step (%zu)", steps);
+  p.mv = 2.268e4;
+  p.fv = 2147483648.0;
+  for (int c = 0; c < 2; c++) {
+    o.coupled = c;
+    steps = 1;
+    th_check(vbi_ode_solve(&p, &o, 5e-3, n, &v, 0, NULL, NULL) == VBI_EMAXITER && steps == 0,
+             "fv = 2^31 Hz (coupled %d): EMAXITER before the first step (%zu)", c, steps);
+  }
+  o.coupled = 1;
+  static const struct {
+    vbi_bc bc;
+    int modes;
+    double mv, fv, xi;
+  } set[] = {
+      {VBI_BC_FF, 2, 1e6, 300, 0.2},   /* 44 times the bridge's mass */
+      {VBI_BC_FF, 2, 2.268e4, 3000, 0.2},
+      {VBI_BC_FS, 5, 1e6, 300, 0.5},   /* overdamped on the deck */
+      {VBI_BC_SS, 4, 2.268e4, 300, 0.2},
+  };
+  for (size_t i = 0; i < sizeof set / sizeof set[0]; i++) {
+    vbi_analytic_params q = p;
+    q.bc = set[i].bc;
+    q.modes = set[i].modes;
+    q.mv = set[i].mv;
+    q.fv = set[i].fv;
+    q.xi_v = set[i].xi;
+    o.max_steps = 0;
+    int st = vbi_ode_solve(&q, &o, 5e-3, n, &v, 0, NULL, NULL);
+    size_t took = steps;
+    o.max_steps = took;
+    th_check(st == 0 && vbi_ode_solve(&q, &o, 5e-3, n, &v, 0, NULL, NULL) == 0 && steps == took,
+             "stiff set %zu: the floor lets it run on the %zu steps it takes (%zu)", i, took, steps);
+  }
+  free(a);
+}
+
 int main(void) {
   gsl_set_error_handler_off();
   test_limits();
+  test_stiff_floor();
   test_moving_force();
   test_superposition();
   test_harmonic_road();

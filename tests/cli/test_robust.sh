@@ -55,6 +55,16 @@ start=$(date +%s)
 run coupled --modes 100 --max-steps 2000
 _c() { [ "$RC" -eq 1 ] && grep -q "step limit" "$ERR" && \
   [ $(( $(date +%s) - start )) -lt 20 ] && [ ! -s "$OUT" ]; }; check "a stiff set at its step limit: exit 1 with a reason, quickly" _c
+# issue 29: a 2^31 kg vehicle (or a 2^31 Hz suspension) on 2 modes crawled
+# through the whole step budget (95 s): refused before the first step, in
+# one line naming the options (timeout: a hang guard, not a speed target)
+for args in "coupled --mv 2147483648" "coupled --fv 2147483648" "decoupling --mv 2147483648"; do
+  # shellcheck disable=SC2086
+  timeout 20 "$VBI" $args --modes 2 --dt 0.005 -o "$TMP/stiff.csv" >"$TMP/out" 2>"$TMP/err"; RC=$?
+  _c() { [ "$RC" -eq 1 ] && [ "$(wc -l <"$TMP/err")" -eq 1 ] && grep -q -- "step limit (--max-steps" "$TMP/err" && \
+    grep -q -- "--mv, --fv" "$TMP/err" && [ ! -e "$TMP/stiff.csv" ] && [ ! -s "$TMP/out" ]; }
+  check "vbi $args --modes 2: exit 1 at once, one line naming --max-steps and --mv" _c
+done
 printf '#!/bin/sh\nsleep 30\n' >"$TMP/slow-gnuplot"; chmod +x "$TMP/slow-gnuplot"
 start=$(date +%s)
 VBI_GNUPLOT=$TMP/slow-gnuplot VBI_GNUPLOT_TIMEOUT=1 run plot response -o "$TMP/slow.png"
