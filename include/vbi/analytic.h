@@ -88,6 +88,12 @@ typedef struct {
 
 /* Most tuned mass dampers on one deck. */
 #define VBI_TMDS_MAX 64
+/* Most modes and dampers together on a deck with dampers (modes + ntmds):
+ * their complex modes come from a dense nonsymmetric eigenproblem of twice
+ * that size and its inverse, O((modes + ntmds)^3) work (about a second at
+ * the cap on a 2026 core, 11 s at 400 modes, minutes at 1000), so more is
+ * refused ("modes: ..."). */
+#define VBI_TMD_SYSTEM_MAX 200
 
 /* A tuned mass damper (seed 002 eq. 75): a mass m_t on a spring k_t and a
  * dashpot c_t hung from the deck at x_t.  With z its displacement (up,
@@ -135,8 +141,9 @@ typedef struct {
    * last piece is made for that record; later times: VBI_EINVAL); the
    * bridge at any t >= 0. */
   double after;
-  /* Tuned mass dampers on the deck (ntmds of them, 0..VBI_TMDS_MAX), or
-   * NULL; read by vbi_analytic_build, which keeps a copy. */
+  /* Tuned mass dampers on the deck (ntmds of them, 0..VBI_TMDS_MAX, and
+   * modes + ntmds at most VBI_TMD_SYSTEM_MAX), or NULL; read by
+   * vbi_analytic_build, which keeps a copy. */
   const vbi_tmd *tmds;
   size_t ntmds;
 } vbi_analytic_params;
@@ -174,8 +181,9 @@ void vbi_analytic_params_default(vbi_analytic_params *p);
  * both xi_v and cv nonzero, xi_v in [0, 1) (also when derived from cv);
  * with one ("axles[j].offset" ...): 1..VBI_AXLES_MAX axles, offsets finite,
  * >= 0 and strictly increasing, loads finite > 0, and for a sprung axle the
- * same vehicle checks; approach and after finite >= 0; a sampled profile
- * covering [-approach, L]; every derived quantity finite. */
+ * same vehicle checks; approach and after finite >= 0; dampers valid,
+ * with modes + ntmds <= VBI_TMD_SYSTEM_MAX; a sampled profile covering
+ * [-approach, L]; every derived quantity finite. */
 int vbi_analytic_params_check(const vbi_analytic_params *p);
 /* The same, with the first reason written to buf (see vbi/common.h: it
  * starts with the field, "bridge.xi_b: must be in [0, 1) (got 1)"; "" when

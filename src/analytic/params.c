@@ -181,6 +181,12 @@ static int tmds_why(const vbi_analytic_params *p, char *buf, size_t size) {
   if (!p->tmds) return VBI_SUCCESS;
   if (p->ntmds > VBI_TMDS_MAX)
     return vbi__why(buf, size, VBI_EINVAL, "ntmds: must be in 0..%d (got %zu)", VBI_TMDS_MAX, p->ntmds);
+  /* the dense eigenproblem of the complex modes is cubic in its size */
+  size_t NT = p->ntmds;
+  if (NT && (size_t)p->modes + NT > VBI_TMD_SYSTEM_MAX)
+    return vbi__why(buf, size, VBI_EINVAL,
+                    "modes: must be in 1..%zu with %zu tuned mass damper%s (modes and dampers at most %d) (got %d)",
+                    VBI_TMD_SYSTEM_MAX - NT, NT, NT == 1 ? "" : "s", VBI_TMD_SYSTEM_MAX, p->modes);
   for (size_t j = 0; j < p->ntmds; j++) {
     const vbi_tmd *t = &p->tmds[j];
     if (!vbi__positive(t->m))

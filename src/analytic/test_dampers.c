@@ -396,7 +396,20 @@ static void test_refusals(void) {
   char why[200];
   th_check(vbi_analytic_params_why(&p, why, sizeof why) == VBI_EINVAL && strncmp(why, "ntmds:", 6) == 0,
            "too many dampers refused (%s)", why);
+  /* issue 29: 1000 modes and a damper took minutes in the dense
+   * eigenproblem; past VBI_TMD_SYSTEM_MAX coordinates they are refused
+   * before it, naming modes */
   p.ntmds = 1;
+  p.modes = 1000;
+  size_t cm_n = 7;
+  th_check(vbi_analytic_params_why(&p, why, sizeof why) == VBI_EINVAL &&
+               strcmp(why, "modes: must be in 1..199 with 1 tuned mass damper (modes and dampers at most 200) "
+                           "(got 1000)") == 0 &&
+               vbi_analytic_system_modes(&p, NULL, 0, &cm_n) == VBI_EINVAL && cm_n == 7,
+           "1000 modes and a damper refused before the eigenproblem (%s)", why);
+  p.modes = VBI_TMD_SYSTEM_MAX - 1;
+  th_check(vbi_analytic_params_check(&p) == 0, "199 modes and a damper are valid");
+  p.modes = 2;
   th_check(vbi_analytic_params_check(&p) == 0, "a damper at x = L (a support of ss) is valid");
   vbi_tmd_info ti;
   th_check(vbi_analytic_params_tmd(&p, 0, &ti) == 0 && fabs(ti.k - 100 * pow(6 * M_PI, 2)) < 1e-9 &&

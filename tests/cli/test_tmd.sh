@@ -148,6 +148,12 @@ usage_error "--tmd: '10,3,0.05' is not M_KG,F_HZ,XI,X" envelope --tmd 10,3,0.05 
 usage_error "--tmd: 'a,3,0.05,0.5' is not M_KG,F_HZ,XI,X" modes --tmd a,3,0.05,0.5
 usage_error "--tmd: at most 64 dampers" response $(for i in $(seq 65); do printf -- '--tmd 10,3,0.05,0.5 '; done)
 usage_error "unknown option '--tmd'" sweep --param v --values 10,20 --tmd 10,3,0.05,0.5
+# issue 29: the complex modes of 1000 modes and a damper took minutes (a dense
+# eigenproblem of 2002): past 200 modes and dampers, refused up front
+usage_error "--modes: must be in 1..199 with 1 tuned mass damper (modes and dampers at most 200)" \
+  modes --modes 1000 --tmd 2400,2.94,0.086,0.5
+usage_error "--modes: must be in 1..198 with 2 tuned mass dampers" \
+  response --modes 199 --tmd 2400,2.94,0.086,0.5 --tmd 2400,2.94,0.086,0.3
 run response --tmd 100,3,0.05,0 --dt 0.01
 _c() { [ "$RC" -eq 0 ] && [ "$(wc -l <"$ERR")" -eq 1 ] && grep -q "warning: --tmd 1: x = 0 m is a support" "$ERR" && [ "$(rows "$OUT")" -gt 10 ]; }
 check "response --tmd on a support: a warning, and the run goes on" _c
