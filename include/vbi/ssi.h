@@ -42,9 +42,13 @@ const char *vbi_ssi_kind_name(vbi_ssi_kind k);
 /* Most channels and block rows (the Toeplitz is at most 4096 square). */
 #define VBI_SSI_CHANNELS_MAX 64
 #define VBI_SSI_SIZE_MAX 4096
+/* The highest model order: every even order up to order_max is an N x N
+ * nonsymmetric eigenproblem, O(order_max^4) work in all (2 to 4 s at 200
+ * on a 2026 core, 45 s at 400). */
+#define VBI_SSI_ORDER_MAX 200
 
 typedef struct {
-  int order_min, order_max; /* model orders, even, 2 <= order_min <= order_max */
+  int order_min, order_max; /* model orders, even, 2 <= order_min <= order_max <= VBI_SSI_ORDER_MAX */
   int lags;                 /* block rows s (>= 2; 0: the fewest that reach order_max, and at least 2 periods of f_min) */
   double tol_f;             /* stability: |f - f'| / f, e.g. 0.01 */
   double tol_xi;            /* |xi - xi'| / xi, e.g. 0.05 */
@@ -63,8 +67,9 @@ void vbi_ssi_config_default(vbi_ssi_config *c);
 /* VBI_SUCCESS or VBI_EINVAL with the reason (naming "order_min",
  * "order_max", "lags", "tol_f", ..., "channels", "samples" or "dt") for
  * nch channels of n samples dt apart: orders even and ordered, order_max
- * at most (s - 1) nch, 2s lags fewer than n / 2, the Toeplitz within
- * VBI_SSI_SIZE_MAX, tolerances in (0, 1), 0 <= f_min < f_max. */
+ * at most VBI_SSI_ORDER_MAX and (s - 1) nch, 2s lags fewer than n / 2,
+ * the Toeplitz within VBI_SSI_SIZE_MAX, tolerances in (0, 1),
+ * 0 <= f_min < f_max. */
 int vbi_ssi_why(const vbi_ssi_config *c, size_t nch, size_t n, double dt, char *why, size_t size);
 
 typedef struct {

@@ -53,6 +53,8 @@ int vbi_ssi_why(const vbi_ssi_config *c, size_t nch, size_t n, double dt, char *
   if (c->order_max < c->order_min || c->order_max % 2)
     return vbi__why(why, size, VBI_EINVAL, "order_max: must be an even number >= order_min %d (got %d)", c->order_min,
                     c->order_max);
+  if (c->order_max > VBI_SSI_ORDER_MAX)
+    return vbi__why(why, size, VBI_EINVAL, "order_max: must be at most %d (got %d)", VBI_SSI_ORDER_MAX, c->order_max);
   if (c->lags < 0 || c->lags == 1) return vbi__why(why, size, VBI_EINVAL, "lags: must be 0 (auto) or >= 2 (got %d)", c->lags);
   if (!(c->tol_f > 0 && c->tol_f < 1))
     return vbi__why(why, size, VBI_EINVAL, "tol_f: must be in (0, 1) (got %g)", c->tol_f);

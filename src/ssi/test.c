@@ -189,6 +189,9 @@ static void test_refusals(void) {
   } bad[] = {{3, 40, 0, 0.01, 1, 4000, "order_min: must be an even number >= 2 (got 3)"},
              {10, 8, 0, 0.01, 1, 4000, "order_max: must be an even number >= order_min 10 (got 8)"},
              {2, 40, 10, 0.01, 1, 4000, "order_max: 40 is beyond what 10 block rows of 1 channels give (9)"},
+             /* issue 29: orders 2:400 took 45 s (each order an eigenproblem) */
+             {2, 400, 0, 0.01, 1, 100000, "order_max: must be at most 200 (got 400)"},
+             {2, 202, 0, 0.01, 64, 100000, "order_max: must be at most 200 (got 202)"},
              {2, 40, 1, 0.01, 1, 4000, "lags: must be 0 (auto) or >= 2 (got 1)"},
              {2, 40, 0, 0, 1, 4000, "tol_f: must be in (0, 1) (got 0)"},
              {2, 40, 0, 0.01, 0, 4000, "channels: must be in 1..64 (got 0)"},

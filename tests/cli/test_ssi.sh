@@ -93,6 +93,10 @@ usage_error "--axles: the set has no vehicle" residual --v1 9 --v2 10 --axles "$
 usage_error "--orders: must be an even number >= 2 (got 3)" identify --signal bridge --method ssi --orders 3:40
 usage_error "--orders: must be an even number >= order_min 10 (got 8)" identify --signal bridge --method ssi --orders 10:8
 usage_error "--orders: 'a:b' is not A:B" identify --signal bridge --method ssi --orders a:b
+# issue 29: orders 2:400 took 45 s (an eigenproblem per order): past 200, refused
+usage_error "--orders: must be at most 200 (got 400)" identify --signal vehicle --method ssi --orders 2:400
+usage_error "--orders: must be at most 200 (got 202)" identify --signal vehicle --method st-ssi --orders 2:202 \
+  --window 3 --step 0.1
 usage_error "--orders: 60 is beyond what 20 block rows" identify --signal bridge --method ssi --orders 2:60 --lags 20
 usage_error "--lags: must be 0 (auto) or >= 2 (got 1)" identify --signal bridge --method ssi --lags 1
 usage_error "--lags: samples: 3410 are too few for 3000 lags" identify --signal bridge --method ssi --lags 1500
