@@ -266,6 +266,54 @@ static size_t block_of(double maxr) {
 typedef void (*powers_fn)(double complex, double, size_t, double *restrict, double *restrict);
 static powers_fn powers_kernel(void);
 
+/* Exponents found by value in an open-addressing table of their indices,
+ * where a linear search would be quadratic: a sampled road's 500 000
+ * harmonics are as many exponents in one series (1e11 comparisons).  Keys
+ * compare with ==, as the searches did (-0 is +0, a NaN never matches). */
+#define INDEX_MIN_WORK 4096 /* below this many comparisons the search is cheaper */
+typedef struct {
+  size_t mask;
+  size_t *at; /* 1 + the index into s, 0: empty */
+  const double complex *s;
+} s_index;
+
+static uint64_t mix64(uint64_t h) { /* splitmix64's finaliser */
+  h ^= h >> 30;
+  h *= 0xbf58476d1ce4e5b9u;
+  h ^= h >> 27;
+  h *= 0x94d049bb133111ebu;
+  return h ^ (h >> 31);
+}
+
+static size_t s_hash(double complex x) {
+  double p[2] = {creal(x) + 0.0, cimag(x) + 0.0}; /* -0 + 0 is +0 */
+  uint64_t a, b;
+  memcpy(&a, &p[0], sizeof a);
+  memcpy(&b, &p[1], sizeof b);
+  return (size_t)mix64(a ^ mix64(b));
+}
+
+/* Room for n keys of s at most half full; 0, or VBI_ENOMEM. */
+static int s_index_make(size_t n, const double complex *s, s_index *ix) {
+  size_t cap = 16;
+  while (cap < 2 * n) {
+    if (cap > SIZE_MAX / 4) return VBI_ENOMEM;
+    cap *= 2;
+  }
+  ix->at = vbi__calloc(cap, sizeof *ix->at);
+  ix->mask = cap - 1;
+  ix->s = s;
+  return ix->at ? VBI_SUCCESS : VBI_ENOMEM;
+}
+
+/* The index of x in s, or SIZE_MAX; *slot: where it goes when absent. */
+static size_t s_index_find(const s_index *ix, double complex x, size_t *slot) {
+  size_t h = s_hash(x) & ix->mask;
+  while (ix->at[h] && ix->s[ix->at[h] - 1] != x) h = (h + 1) & ix->mask;
+  if (slot) *slot = h;
+  return ix->at[h] ? ix->at[h] - 1 : SIZE_MAX;
+}
+
 void vbi__powers_free(vbi__powers *pw) {
   if (!pw) return;
   vbi__free(pw->s); /* and the steps */
@@ -288,19 +336,32 @@ int vbi__powers_make(const vbi__series *ser, size_t nser, double dt, size_t max_
     return VBI_ENOMEM;
   }
   double maxr = 0;
+  size_t terms = 0;
+  for (size_t i = 0; i < nser; i++) terms += ser[i].nx;
+  s_index ix = {0, NULL, NULL};
+  if ((double)terms * (double)(terms < max_exponents ? terms : max_exponents) > INDEX_MIN_WORK &&
+      s_index_make(terms < max_exponents ? terms : max_exponents, pw->s, &ix)) {
+    vbi__powers_free(pw);
+    return VBI_ENOMEM;
+  }
   for (size_t i = 0; i < nser; i++)
     for (size_t j = 0; j < ser[i].nx; j++) {
       double complex x = ser[i].x[j].s;
-      size_t q = 0;
-      while (q < pw->n && pw->s[q] != x) q++;
+      size_t q = 0, slot = 0;
+      if (ix.at) q = s_index_find(&ix, x, &slot) == SIZE_MAX ? pw->n : 0;
+      else
+        while (q < pw->n && pw->s[q] != x) q++;
       if (q < pw->n) continue;
       if (pw->n == max_exponents) {
+        vbi__free(ix.at);
         vbi__powers_free(pw);
         return VBI_SUCCESS;
       }
+      if (ix.at) ix.at[slot] = pw->n + 1;
       pw->s[pw->n++] = x;
       maxr = fmax(maxr, fabs(creal(x)) * dt);
     }
+  vbi__free(ix.at);
   pw->B = block_of(maxr);
   if (max_len >= 1 && max_len < pw->B) pw->B = max_len; /* no piece is longer: no block either */
   pw->pr = vbi__malloc((pw->n ? pw->n : 1) * pw->B * sizeof *pw->pr);
@@ -503,9 +564,22 @@ int vbi__series_grid_pw(const vbi__series *ser, double dt, size_t k0, size_t k1,
     size_t B = pw->B;
     block_fn block = block_kernel();
     int status = VBI_SUCCESS;
-    for (size_t j = 0; j < nx; j++) {
+    s_index ix = {0, NULL, NULL};
+    if ((double)nx * (double)pw->n > INDEX_MIN_WORK) {
+      status = s_index_make(pw->n, pw->s, &ix);
+      for (size_t q = 0; !status && q < pw->n; q++) {
+        size_t slot;
+        if (s_index_find(&ix, pw->s[q], &slot) == SIZE_MAX) ix.at[slot] = q + 1; /* the first of equals, as the search */
+      }
+    }
+    for (size_t j = 0; !status && j < nx; j++) {
       size_t q = 0;
-      while (q < pw->n && pw->s[q] != ser->x[j].s) q++;
+      if (ix.at) {
+        q = s_index_find(&ix, ser->x[j].s, NULL);
+        if (q == SIZE_MAX) q = pw->n;
+      } else {
+        while (q < pw->n && pw->s[q] != ser->x[j].s) q++;
+      }
       if (q == pw->n) {
         status = VBI_EINVAL;
         break;
@@ -513,6 +587,7 @@ int vbi__series_grid_pw(const vbi__series *ser, double dt, size_t k0, size_t k1,
       q_of[j] = q;
       if (an) an[j].next = SIZE_MAX;
     }
+    vbi__free(ix.at);
     for (size_t kb = k0, blk = 0; !status && kb < k1; kb += B, blk++) {
       size_t nb = (k1 - kb < B) ? k1 - kb : B, nt = 0;
       double tb = (double)kb * dt;

@@ -79,6 +79,17 @@ run profile --profile "samples:$TMP/swap.csv" --L 3 --dx 1
 _c() { [ "$RC" -eq 0 ] && data "$OUT" | awk -F, 'BEGIN { split("0 0.001 0 -0.001", w, " ") }
   { d = $2 - w[NR]; if (d < 0) d = -d; if (d > 1e-15) bad = 1 } END { exit bad || NR != 4 }'; }; check "samples: columns in any order" _c
 
+# issue 29: a sampled profile of 10^6 rows (500 000 harmonics) took minutes
+# to build into the closed form (each exponent searched for among all the
+# others); now in about a second (timeout: a hang guard, not a speed target)
+awk 'BEGIN { print "x_m,r_m"; for (i = 0; i < 1000000; i++) printf "%.4f,%.6g\n", -20 + i * 0.0001, 0.001 * sin(i * 0.0002) }' \
+  >"$TMP/long.csv"
+timeout 60 "$VBI" response --profile "samples:$TMP/long.csv" --approach 20 --dt 1 -o "$TMP/long-out.csv" 2>"$TMP/err"
+RC=$?
+_c() { [ "$RC" -eq 0 ] && [ "$(rows "$TMP/long-out.csv")" -eq 4 ] && [ ! -s "$TMP/err" ]; }
+check "response on a 10^6-sample profile: built and written, no hang (rc $RC)" _c
+rm -f "$TMP/long.csv" "$TMP/long-out.csv"
+
 # ---- the PSD against the ISO target ----
 run profile --profile iso:D --L 100 --dx 0.05 --psd "$TMP/psd.csv" -o "$TMP/r.csv"
 _c() { [ "$RC" -eq 0 ] && [ -s "$TMP/psd.csv" ] && [ -s "$TMP/r.csv" ] && [ ! -s "$OUT" ]; }; check "psd: both files" _c
