@@ -2,7 +2,9 @@
  * one line reader that bounds every line. */
 #include <errno.h>
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "../common/internal.h"
@@ -164,6 +166,33 @@ static char *dup(const char *s) {
   return d;
 }
 
+typedef struct {
+  const char *name;
+  size_t at;
+} named;
+
+static int cmp_named(const void *pa, const void *pb) {
+  const named *a = pa, *b = pb;
+  int c = strcmp(a->name, b->name);
+  return c ? c : (a->at > b->at) - (a->at < b->at);
+}
+
+/* The first field (in line order) whose name an earlier field has: nf when
+ * none, SIZE_MAX when out of memory.  By sorting, as the pairwise check
+ * took 5e9 comparisons on a header of 100 000 columns. */
+static size_t first_repeat(char **fields, size_t nf) {
+  named *v = vbi__malloc((nf ? nf : 1) * sizeof *v);
+  if (!v) return SIZE_MAX;
+  for (size_t c = 0; c < nf; c++) v[c] = (named){fields[c], c};
+  qsort(v, nf, sizeof *v, cmp_named);
+  size_t first = nf;
+  for (size_t c = 1; c < nf; c++) /* each name's second field is its first repeat */
+    if (!strcmp(v[c].name, v[c - 1].name) && (c < 2 || strcmp(v[c].name, v[c - 2].name)) && v[c].at < first)
+      first = v[c].at;
+  vbi__free(v);
+  return first;
+}
+
 /* The first line: names the columns (header) or is the first row. */
 static int first_line(vbi_table *t, char **fields, size_t nf, size_t lineno, vbi_io_error *err) {
   size_t numeric = 0;
@@ -189,16 +218,17 @@ static int first_line(vbi_table *t, char **fields, size_t nf, size_t lineno, vbi
   t->word_text = vbi__calloc(nf, sizeof *t->word_text);
   if (!t->names || !t->bad_line || !t->bad_text || !t->word_line || !t->word_text)
     return vbi__io_fail(err, lineno, VBI_ENOMEM, "out of memory");
+  size_t twice;
+  if (t->header && (twice = first_repeat(fields, nf)) == SIZE_MAX)
+    return vbi__io_fail(err, lineno, VBI_ENOMEM, "out of memory");
+  if (t->header && twice < nf) {
+    char s[48];
+    shown(fields[twice], s);
+    return vbi__io_fail(err, lineno, VBI_EFORMAT, "column name '%s' appears twice", s);
+  }
   for (size_t c = 0; c < nf; c++) {
     char num[24];
     snprintf(num, sizeof num, "%zu", c + 1);
-    if (t->header)
-      for (size_t k = 0; k < c; k++)
-        if (strcmp(t->names[k], fields[c]) == 0) {
-          char s[48];
-          shown(fields[c], s);
-          return vbi__io_fail(err, lineno, VBI_EFORMAT, "column name '%s' appears twice", s);
-        }
     if (!(t->names[c] = dup(t->header ? fields[c] : num)))
       return vbi__io_fail(err, lineno, VBI_ENOMEM, "out of memory");
   }

@@ -50,6 +50,21 @@ static void test_tables(void) {
   refused("a first row that mixes numbers and names", "0,nan\n1,2\n", 10, VBI_EFORMAT, 1, "'nan' is not a number");
   refused("a ragged row", "t,a\n0,1\n1,2,3\n", 14, VBI_EFORMAT, 3, "3 fields where the first line has 2");
   refused("a duplicated name", "t,a,a\n0,1,2\n", 12, VBI_EFORMAT, 1, "column name 'a' appears twice");
+  /* the first repeat in line order, whichever name sorts first */
+  refused("two repeated names", "t,b,a,b,a\n", 10, VBI_EFORMAT, 1, "column name 'b' appears twice");
+  refused("a name three times", "z,a,a,a\n", 8, VBI_EFORMAT, 1, "column name 'a' appears twice");
+  /* issue 29: the pairwise check of 100 000 names took 20 s (a sort now);
+   * the repeat named is the last field, as before */
+  enum { WIDE = 100000 };
+  char *wide = malloc(WIDE * 8 + 16);
+  if (wide) {
+    size_t k = 0;
+    for (int c = 0; c < WIDE - 1; c++) k += (size_t)sprintf(wide + k, "c%d,", c);
+    k += (size_t)sprintf(wide + k, "c77\n");
+    refused("a 100 000-column header with a repeat at its end", wide, k, VBI_EFORMAT, 1,
+            "column name 'c77' appears twice");
+    free(wide);
+  }
   refused("a NUL byte", "t,a\n0,1\n\0\0\n", 12, VBI_EFORMAT, 3, "NUL byte");
   refused("a lone 0xEF", "\xef" "1,2\n", 5, VBI_EFORMAT, 1, "byte-order mark");
   size_t n = VBI_IO_LINE_MAX * 3;

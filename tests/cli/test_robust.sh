@@ -120,6 +120,16 @@ printf 't,av\n0,1\n\0\0\0\n' >"$TMP/nul.csv"; for i in $(seq 1 19); do echo "$i,
 usage_error "nul.csv:3: NUL byte" spectrum --signal vehicle --input "$TMP/nul.csv"
 printf 't,av,av\n' >"$TMP/dup.csv"; for i in $(seq 0 19); do echo "$i,1,2"; done >>"$TMP/dup.csv"
 usage_error "dup.csv:1: column name 'av' appears twice" spectrum --signal vehicle --input "$TMP/dup.csv"
+# issue 29: a header of 100 000 columns took 20 s to check for repeats before
+# it was refused (timeout: a hang guard, not a speed target)
+awk 'BEGIN { printf "t"; for (i = 1; i < 100000; i++) printf ",c%d", i; printf "\n0"; for (i = 1; i < 100000; i++) printf ",0"; print "" }' \
+  >"$TMP/wide.csv"
+awk 'BEGIN { printf "t"; for (i = 1; i < 100000; i++) printf ",c%d", i; print ",c5" }' >"$TMP/wide-dup.csv"
+for w in wide.csv:"1 samples, at least 16" wide-dup.csv:"column name 'c5' appears twice"; do
+  timeout 20 "$VBI" spectrum --signal vehicle --input "$TMP/${w%%:*}" --column c5 >"$TMP/out" 2>"$TMP/err"; RC=$?
+  _c() { [ "$RC" -eq 2 ] && [ "$(wc -l <"$TMP/err")" -eq 1 ] && grep -q -- "${w#*:}" "$TMP/err" && [ ! -s "$TMP/out" ]; }
+  check "a 100 000-column ${w%%:*}: refused at once, exit 2, one line naming ${w#*:}" _c
+done
 
 # ---- -o: never a device or a link replaced, never a temporary left ----
 tmps() { ls -a "$1" 2>/dev/null | grep -c '\.tmp[A-Za-z0-9]\{6\}$'; }
