@@ -36,6 +36,10 @@ extern "C" {
 #define VBI_PROFILE_MAX_HARMONICS 20000
 #define VBI_PROFILE_MAX_SAMPLES 1000000
 #define VBI_PROFILE_ISO_N0 0.1 /* cycles/m */
+/* An ISO profile's seeds are 1..VBI_PROFILE_ISO_SEED_MAX: mt19937 takes
+ * 32-bit seeds (larger ones would alias smaller), and GSL replaces seed 0
+ * by its default 4357 (0 would be that profile under another name). */
+#define VBI_PROFILE_ISO_SEED_MAX 4294967295UL
 
 #define VBI_PROFILE_KIND_MAP(X)                                            \
   X(VBI_PROFILE_ISO, "iso", "ISO 8608 class, random phases (seeded)")      \
@@ -57,8 +61,8 @@ typedef struct vbi_profile vbi_profile;
 double vbi_profile_iso_gd(char cls);
 
 /* ISO class cls, K harmonics over [nmin, nmax] cycles/m (0 < nmin < nmax),
- * phases from seed.  VBI_EINVAL with the reason in why (may be NULL):
- * "class", "band", "harmonics". */
+ * phases from seed (1..VBI_PROFILE_ISO_SEED_MAX).  VBI_EINVAL with the
+ * reason in why (may be NULL): "class", "seed", "band", "harmonics". */
 int vbi_profile_iso(char cls, unsigned long seed, double nmin, double nmax, int K, vbi_profile **out,
                     char *why, size_t size);
 /* K harmonics r = sum A cos(2 pi n x + phase): n > 0 finite, A finite

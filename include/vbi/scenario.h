@@ -64,7 +64,7 @@ typedef struct vbi_scenarios vbi_scenarios;
   X(VBI_SCENARIO_PROFILE_SEED, "profile_seed", "a road's seed")  \
   X(VBI_SCENARIO_AXLES, "axles", "an axle file of a list")
 typedef enum { VBI_SCENARIO_KIND_MAP(VBI_ENUM_ID) } vbi_scenario_kind;
-#define VBI_SCENARIO_PROFILE_SEED_MAX 4294967295.0
+#define VBI_SCENARIO_PROFILE_SEED_MAX ((double)VBI_PROFILE_ISO_SEED_MAX) /* vbi/profile.h's rule */
 
 /* A column of the set: what it sets, its name, the source line that gave
  * it, and how it varies (values: the list's or range's count; draw: its

@@ -322,7 +322,7 @@ static int load_iso(cli_road *r, const char *s, char *err, size_t size) {
       char *end;
       errno = 0;
       unsigned long x = strtoul(v, &end, 10);
-      if (!(*v >= '0' && *v <= '9') || *end || errno || x < 1 || x > CLI_ISO_SEED_MAX)
+      if (!(*v >= '0' && *v <= '9') || *end || errno) /* its range is vbi_profile_iso's to check */
         return say(err, size, CLI_USAGE, "--profile: seed: '%s' is not an integer in 1..%lu", v, CLI_ISO_SEED_MAX);
       seed = x;
     } else if (k == 3) {

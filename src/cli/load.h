@@ -77,7 +77,7 @@ int cli_axles_why(const cli_axles *a, const char *msg, char *out, size_t size);
  * (0.01 cycles/m is low enough for on-road vehicles; the tyre's
  * enveloping filters above 10 cycles/m). */
 #define CLI_ISO_SEED 1
-#define CLI_ISO_SEED_MAX 4294967295UL /* mt19937 takes 32-bit seeds */
+#define CLI_ISO_SEED_MAX VBI_PROFILE_ISO_SEED_MAX /* the library's rule */
 #define CLI_ISO_NMIN 0.01
 #define CLI_ISO_NMAX 10
 #define CLI_ISO_HARMONICS 200

@@ -53,6 +53,8 @@ int vbi_profile_iso(char cls, unsigned long seed, double nmin, double nmax, int 
   *out = NULL;
   double gd = vbi_profile_iso_gd(cls);
   if (isnan(gd)) return vbi__why(why, size, VBI_EINVAL, "class: must be an ISO 8608 class A..H (got '%c')", cls);
+  if (seed < 1 || seed > VBI_PROFILE_ISO_SEED_MAX)
+    return vbi__why(why, size, VBI_EINVAL, "seed: must be in 1..%lu (got %lu)", VBI_PROFILE_ISO_SEED_MAX, seed);
   if (!vbi__positive(nmin) || !vbi__positive(nmax) || !(nmin < nmax))
     return vbi__why(why, size, VBI_EINVAL, "band: needs 0 < nmin < nmax cycles/m (got %g, %g)", nmin, nmax);
   if (K < 1 || K > VBI_PROFILE_MAX_HARMONICS)

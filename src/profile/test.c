@@ -178,6 +178,21 @@ static void test_refusals(void) {
            "class J refused (%s)", why);
   th_check(vbi_profile_iso('A', 1, 1, 0.5, 10, &p, why, sizeof why) == VBI_EINVAL && strncmp(why, "band", 4) == 0,
            "nmin >= nmax refused");
+  /* issue 29: seed 0 was taken (GSL makes it seed 4357, the same profile
+   * under another name), while the CLI refused it */
+  vbi_profile *a = NULL, *b = NULL;
+  th_check(vbi_profile_iso('C', 0, 0.01, 1, 10, &p, why, sizeof why) == VBI_EINVAL && p == NULL &&
+               strcmp(why, "seed: must be in 1..4294967295 (got 0)") == 0,
+           "seed 0 refused (%s)", why);
+  th_check(vbi_profile_iso('C', VBI_PROFILE_ISO_SEED_MAX + 1, 0.01, 1, 10, &p, why, sizeof why) == VBI_EINVAL &&
+               strncmp(why, "seed:", 5) == 0,
+           "seed 2^32 refused (%s)", why);
+  th_check(vbi_profile_iso('C', 1, 0.01, 1, 10, &a, why, sizeof why) == 0 &&
+               vbi_profile_iso('C', VBI_PROFILE_ISO_SEED_MAX, 0.01, 1, 10, &b, why, sizeof why) == 0,
+           "seeds 1 and 2^32 - 1 taken");
+  vbi_profile_free(a);
+  vbi_profile_free(b);
+  p = (vbi_profile *)1;
   th_check(vbi_profile_iso('A', 1, 0.01, 1, 0, &p, why, sizeof why) == VBI_EINVAL &&
                vbi_profile_iso('A', 1, 0.01, 1, VBI_PROFILE_MAX_HARMONICS + 1, &p, why, sizeof why) == VBI_EINVAL &&
                strncmp(why, "harmonics", 9) == 0,

@@ -38,6 +38,8 @@ _c() { [ "$RC" -eq 0 ] && awk -F, '!/^#/ && $2 == "model" { k = $4; ok = k > 631
 check "driveby --vehicles model with --fv and --xi-v (the defaults' kv and cv give way)" _c
 
 usage_error "--classes" driveby --classes smooth,Z
+# seed 0 is GSL's 4357 under another name: refused, as vbi_profile_iso does
+usage_error "--road-seed: must be in 1..2147483647 (got 0)" driveby --road-seed 0
 usage_error "--vehicles" driveby --vehicles 4
 usage_error "--speeds" driveby --speeds 10:10
 usage_error "--speeds" driveby --speeds 10

@@ -118,6 +118,7 @@ refused "--profile" profile --profile iso:C,harmonics=0
 refused "--profile" profile --profile iso:C,harmonics=20001
 refused "--profile: seed" profile --profile iso:C,seed=0
 refused "--profile: seed" profile --profile iso:C,seed=-1
+refused "--profile: seed: must be in 1..4294967295 (got 4294967296)" profile --profile iso:C,seed=4294967296
 refused "--profile: seed" profile --profile iso:C,seed=4294967296
 refused "--profile: iso: unknown key" profile --profile iso:C,sead=3
 refused "--profile: iso: seed given twice" profile --profile iso:C,seed=1,seed=2
