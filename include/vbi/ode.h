@@ -27,8 +27,11 @@ extern "C" {
  * so about a minute): the step limit is this over the mode count.  Every
  * step tried counts, the ones the error control rejects too. */
 #define VBI_ODE_MAX_WORK_DEFAULT 20000000
-/* The default step limit for N modes. */
+/* The default step limit for N modes, one vehicle on a smooth road. */
 #define VBI_ODE_MAX_STEPS_DEFAULT(N) (VBI_ODE_MAX_WORK_DEFAULT / ((N) > 0 ? (size_t)(N) : 1))
+/* A harmonic of the road under a wheel costs about a fifth of a mode in a
+ * step (a sincos against a shape's exponentials). */
+#define VBI_ODE_HARMONICS_PER_MODE 5
 /* Before its first step the solve bounds the steps the record needs from
  * below, and returns VBI_EMAXITER at once (no step taken) when that floor
  * passes the step limit.  The floor is the sample count, or the time
@@ -87,6 +90,15 @@ typedef struct {
 /* Fills opt with tol 1e-10, coupled, no modal output, the default step
  * limit and no progress callback. */
 void vbi_ode_options_default(vbi_ode_options *opt);
+
+/* The step limit a solve of valid parameters p takes when max_steps is 0:
+ * VBI_ODE_MAX_WORK_DEFAULT over the work of a step in modes, which is the
+ * modes times the most axles on the bridge at once (the shapes under
+ * each), plus each vehicle's road harmonics over
+ * VBI_ODE_HARMONICS_PER_MODE, plus the modes again per damper: so about a
+ * minute whatever the train or the road (VBI_ODE_MAX_STEPS_DEFAULT(modes)
+ * for one vehicle on a smooth road).  0 for invalid parameters. */
+size_t vbi_ode_default_steps(const vbi_analytic_params *p);
 
 /* Same outputs and sampling as vbi_analytic_grid: t_k = k dt, k < n, of
  * vehicle 1 (veh; VBI_EINVAL when given and there is none) and the bridge;

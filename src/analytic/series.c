@@ -569,7 +569,7 @@ int vbi__series_grid_pw(const vbi__series *ser, double dt, size_t k0, size_t k1,
       status = s_index_make(pw->n, pw->s, &ix);
       for (size_t q = 0; !status && q < pw->n; q++) {
         size_t slot;
-        if (s_index_find(&ix, pw->s[q], &slot) == SIZE_MAX) ix.at[slot] = q + 1; /* the first of equals, as the search */
+        if (s_index_find(&ix, pw->s[q], &slot) == SIZE_MAX) ix.at[slot] = q + 1; /* the first of equals */
       }
     }
     for (size_t j = 0; !status && j < nx; j++) {

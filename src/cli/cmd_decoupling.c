@@ -50,9 +50,9 @@ static int run(const cli_command *c, void *va) {
   vbi_study_free(s);
   if (st == VBI_EMAXITER)
     return cli_fail(c->name, "the record needs more steps than the integrator's step limit (--max-steps %zu): "
-                             "raise it, loosen --tol, or take fewer --modes or a lighter, softer vehicle "
-                             "(--mv, --fv, --kv)",
-                    a->max_steps ? (size_t)a->max_steps : VBI_ODE_MAX_STEPS_DEFAULT(a->m.p.modes));
+                             "raise it, loosen --tol, or take fewer --modes or road harmonics or a lighter, "
+                             "softer vehicle (--mv, --fv, --kv)",
+                    a->max_steps ? (size_t)a->max_steps : vbi_ode_default_steps(&a->m.p));
   if (st) return cli_status(c->name, st, "the decoupling report");
   cli_out o;
   if (cli_out_open(c->name, a->out, &o)) return CLI_FAIL;

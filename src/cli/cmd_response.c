@@ -211,9 +211,9 @@ static int run(const cli_command *c, void *va) {
   cli_bar_end(&bar);
   if (st == VBI_EMAXITER) {
     rc = cli_fail(c->name, "the record needs more steps than the integrator's step limit (--max-steps %zu): "
-                           "raise it, loosen --tol, or take fewer --modes or a lighter, softer vehicle "
-                           "(--mv, --fv, --kv)",
-                  a->max_steps ? (size_t)a->max_steps : VBI_ODE_MAX_STEPS_DEFAULT(p->modes));
+                           "raise it, loosen --tol, or take fewer --modes or road harmonics or a lighter, "
+                           "softer vehicle (--mv, --fv, --kv)",
+                  a->max_steps ? (size_t)a->max_steps : vbi_ode_default_steps(p));
     goto done;
   }
   if (st) {

@@ -28,9 +28,11 @@ void cli_paper_sensors(char *buf, size_t size);
 /* The integrator's tolerance and step limit (vbi/ode.h). */
 #define CLI_OPT_TOL(T, m, h) \
   CLI_OPT_DOUBLE(T, m, "tol", "REL", h, CLI_RANGE(VBI_ODE_TOL_MIN, VBI_ODE_TOL_MAX))
-#define CLI_OPT_MAX_STEPS(T, m)                                                                        \
+#define CLI_OPT_MAX_STEPS(T, m)                                                                         \
   CLI_OPT_INT(T, m, "max-steps", "N", "step limit of the integrator over the record (every step tried)", \
-              CLI_ATLEAST(1), .def = CLI_STR(VBI_ODE_MAX_WORK_DEFAULT) " / modes (about a minute)")
+              CLI_ATLEAST(1),                                                                           \
+              .def = CLI_STR(VBI_ODE_MAX_WORK_DEFAULT) " / (modes x axles on the bridge + road "           \
+                                                       "harmonics / 5; about a minute)")
 
 /* s is exactly n comma-separated numbers of the number grammar
  * (vbi_parse_double), into v: 1, else 0 (v then unspecified). */

@@ -577,6 +577,39 @@ static void *alloc_array(size_t n, size_t size) {
   return bytes ? vbi__malloc(bytes) : NULL;
 }
 
+/* The most axles on the bridge at once: offsets increase and every axle
+ * stays for one crossing. */
+static size_t most_on(const vbi_axle_info *ax, size_t J, double L) {
+  size_t best = J ? 1 : 0, lo = 0;
+  for (size_t j = 0; j < J; j++) {
+    while (ax[j].offset - ax[lo].offset > L) lo++;
+    if (j - lo + 1 > best) best = j - lo + 1;
+  }
+  return best;
+}
+
+/* The default budget (vbi/ode.h) of N modes, on axles on at once, V
+ * vehicles, a road of K harmonics and NT dampers. */
+static size_t default_steps(size_t N, size_t on, size_t V, size_t K, size_t NT) {
+  double work = (double)N * (double)(on ? on : 1) + (double)V * (double)K / VBI_ODE_HARMONICS_PER_MODE +
+                (double)NT * (double)N;
+  double steps = floor((double)VBI_ODE_MAX_WORK_DEFAULT / fmax(work, 1.0));
+  return steps < 1 ? 1 : (size_t)steps;
+}
+
+size_t vbi_ode_default_steps(const vbi_analytic_params *p) {
+  vbi_analytic_info info;
+  vbi_profile_info pi;
+  if (vbi_analytic_params_check(p) || vbi_analytic_params_info(p, &info)) return 0;
+  size_t K = p->profile && !vbi_profile_get_info(p->profile, &pi) ? pi.harmonics : 0;
+  vbi_axle_info *ax = alloc_array(info.axles, sizeof *ax);
+  if (!ax) return 0;
+  for (size_t j = 0; j < info.axles; j++) vbi_analytic_params_axle(p, j, &ax[j]);
+  size_t on = most_on(ax, info.axles, p->bridge.L);
+  vbi__free(ax);
+  return default_steps((size_t)p->modes, on, info.vehicles, K, info.tmds);
+}
+
 /* Both public entry points: veh holds signals for vehicles 0..nveh-1. */
 static int solve(const vbi_analytic_params *p, const vbi_ode_options *opt, double dt, size_t n, vbi_signal *veh,
                  size_t nveh, size_t npts, const double *x, vbi_signal *out) {
@@ -753,7 +786,7 @@ static int solve(const vbi_analytic_params *p, const vbi_ode_options *opt, doubl
     status = VBI_ENOMEM;
     goto done;
   }
-  budget = left = opt->max_steps ? opt->max_steps : VBI_ODE_MAX_STEPS_DEFAULT(N);
+  budget = left = opt->max_steps ? opt->max_steps : default_steps(N_, most_on(ax, J, S.L), V, pi.harmonics, NT);
   /* Vehicles that start before t = 0 are integrated from their start. */
   double t = 0, tend = (double)(n ? n - 1 : 0) * dt, floor_steps;
   for (size_t k = 0; k < V; k++) t = fmin(t, vh[k].t_start);

@@ -924,10 +924,57 @@ static void test_stiff_floor(void) {
   free(a);
 }
 
+/* Issue 29 also: the default budget counted a step as the modes alone, but
+ * every axle on the bridge takes the shapes and every wheel the road's
+ * harmonics (20 000 of them cost 11 ms a step: the minute was hours).  The
+ * default is VBI_ODE_MAX_WORK_DEFAULT over that work, and a record whose
+ * sample count alone passes it stops before its first step. */
+static void test_default_budget(void) {
+  vbi_analytic_params p;
+  vbi_analytic_params_default(&p);
+  th_check(vbi_ode_default_steps(&p) == VBI_ODE_MAX_STEPS_DEFAULT(10), "one vehicle, smooth road: 2e7 / 10 (%zu)",
+           vbi_ode_default_steps(&p));
+  vbi_axle ax[4] = {{.offset = 0, .load = 1e5}, {.offset = 10, .load = 1e5}, {.offset = 20, .load = 1e5},
+                    {.offset = 40, .load = 1e5}}; /* at most three within L = 30.48 m */
+  vbi_analytic_params q = p;
+  q.axles = ax;
+  q.naxles = 4;
+  th_check(vbi_ode_default_steps(&q) == 20000000 / 30, "four axles, three on at once: 2e7 / 30 (%zu)",
+           vbi_ode_default_steps(&q));
+  vbi_tmd t = {2400, 2.94, 0, 0.086, 0, 15};
+  q = p;
+  q.tmds = &t;
+  q.ntmds = 1;
+  th_check(vbi_ode_default_steps(&q) == 20000000 / 20, "a damper: its modes too, 2e7 / 20 (%zu)",
+           vbi_ode_default_steps(&q));
+  vbi_profile *road = NULL;
+  th_check(vbi_profile_iso('C', 1, 0.01, 10, VBI_PROFILE_MAX_HARMONICS, &road, NULL, 0) == 0, "a 20 000-harmonic road");
+  q = p;
+  q.modes = 1;
+  q.profile = road;
+  q.approach = 20;
+  th_check(vbi_ode_default_steps(&q) == 20000000 / 4001, "1 mode and 20 000 harmonics: 2e7 / 4001 (%zu)",
+           vbi_ode_default_steps(&q));
+  q.bridge.L = -1;
+  th_check(vbi_ode_default_steps(&q) == 0, "invalid parameters: 0");
+  q.bridge.L = p.bridge.L;
+  size_t n = 11300, steps = 1; /* 5.65 s at 0.5 ms: more samples than the 4998 steps */
+  double *a = calloc(n, sizeof *a);
+  vbi_signal v = {NULL, NULL, a};
+  vbi_ode_options o;
+  vbi_ode_options_default(&o);
+  o.steps = &steps;
+  th_check(a && vbi_ode_solve(&q, &o, 5e-4, n, &v, 0, NULL, NULL) == VBI_EMAXITER && steps == 0,
+           "11 300 samples on that road: EMAXITER before the first step (%zu)", steps);
+  free(a);
+  vbi_profile_free(road);
+}
+
 int main(void) {
   gsl_set_error_handler_off();
   test_limits();
   test_stiff_floor();
+  test_default_budget();
   test_moving_force();
   test_superposition();
   test_harmonic_road();

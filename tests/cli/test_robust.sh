@@ -65,6 +65,13 @@ for args in "coupled --mv 2147483648" "coupled --fv 2147483648" "decoupling --mv
     grep -q -- "--mv, --fv" "$TMP/err" && [ ! -e "$TMP/stiff.csv" ] && [ ! -s "$TMP/out" ]; }
   check "vbi $args --modes 2: exit 1 at once, one line naming --max-steps and --mv" _c
 done
+# and the budget counts a step's real work: 20 000 road harmonics cost 11 ms a
+# step, so a record of 11 300 samples cannot fit 2e7 / 4001 steps
+timeout 20 "$VBI" coupled --modes 1 --profile iso:C,harmonics=20000 --approach 20 --dt 0.0005 -o "$TMP/rough.csv" \
+  >"$TMP/out" 2>"$TMP/err"; RC=$?
+_c() { [ "$RC" -eq 1 ] && [ "$(wc -l <"$TMP/err")" -eq 1 ] && grep -q -- "(--max-steps 4998)" "$TMP/err" && \
+  grep -q "road harmonics" "$TMP/err" && [ ! -e "$TMP/rough.csv" ]; }
+check "coupled on a 20 000-harmonic road: the step limit counts the road, refused at once" _c
 printf '#!/bin/sh\nsleep 30\n' >"$TMP/slow-gnuplot"; chmod +x "$TMP/slow-gnuplot"
 start=$(date +%s)
 VBI_GNUPLOT=$TMP/slow-gnuplot VBI_GNUPLOT_TIMEOUT=1 run plot response -o "$TMP/slow.png"
