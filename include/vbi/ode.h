@@ -23,9 +23,10 @@ extern "C" {
 #define VBI_ODE_TOL_MIN 1e-15
 #define VBI_ODE_TOL_MAX 1e-2
 /* The work the integrator may do over a whole record when max_steps is 0,
- * in steps times modes (a step costs about 3 us per mode on a 2026 core,
- * so about a minute): the step limit is this over the mode count.  Every
- * step tried counts, the ones the error control rejects too. */
+ * in steps times a step's work in modes (a step costs about 3 us per mode
+ * on a 2026 core, so about a minute): the step limit is this over that
+ * work (vbi_ode_default_steps).  Every step tried counts, the ones the
+ * error control rejects too. */
 #define VBI_ODE_MAX_WORK_DEFAULT 20000000
 /* The default step limit for N modes, one vehicle on a smooth road. */
 #define VBI_ODE_MAX_STEPS_DEFAULT(N) (VBI_ODE_MAX_WORK_DEFAULT / ((N) > 0 ? (size_t)(N) : 1))
@@ -74,7 +75,7 @@ typedef struct {
   /* Optional histories of the parameters' tuned mass dampers: NULL or an
    * array of ntmds signals (z_t, z_t', z_t''; NULL pointers skipped). */
   vbi_signal *tmds;
-  /* Step limit over the record (0: VBI_ODE_MAX_STEPS_DEFAULT(modes)): every
+  /* Step limit over the record (0: vbi_ode_default_steps(p)): every
    * step tried, rejected ones too; past it, or when the floor above passes
    * it, the solve stops with VBI_EMAXITER.  Stiff sets (many modes, a light
    * bridge, a heavy or stiff vehicle) need many steps: raise it, or loosen
@@ -105,7 +106,8 @@ size_t vbi_ode_default_steps(const vbi_analytic_params *p);
  * after the last exit the bridge vibrates freely, and after its own exit
  * each vehicle runs on rigid ground (with the road profile).
  * VBI_EINVAL for invalid parameters, tolerance, dt or points; VBI_ENOMEM;
- * VBI_EMAXITER at the step limit; VBI_ENOCONV when GSL's stepper fails;
+ * VBI_EMAXITER at the step limit (or before the first step when the floor
+ * above passes it); VBI_ENOCONV when GSL's stepper fails;
  * VBI_ERANGE when the state stops being finite.  On failure the arrays
  * hold the samples before the failure and zeros after it. */
 int vbi_ode_solve(const vbi_analytic_params *p, const vbi_ode_options *opt,
