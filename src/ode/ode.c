@@ -454,13 +454,21 @@ static int gsl_status(int s) {
   }
 }
 
-/* driver_apply within what is left of the step budget. */
+/* gsl_odeiv2_driver_apply's loop, with every step it tries taken from the
+ * budget: the driver counts accepted steps only, and a stiff set spends a
+ * quarter of its tries or more on rejected ones, each as dear as a step.
+ * The evolver counts every try that ran; one call's retries are bounded
+ * too (each shrinks h by a tenth at least, and stops at an ulp of t). */
 static int advance(gsl_odeiv2_driver *d, double *t, double t1, double *y, size_t *left) {
-  if (*left == 0) return VBI_EMAXITER;
-  gsl_odeiv2_driver_set_nmax(d, *left);
-  int s = gsl_odeiv2_driver_apply(d, t, t1, y);
-  *left = d->n >= *left ? 0 : *left - d->n;
-  return gsl_status(s);
+  while (*t < t1) {
+    if (*left == 0) return VBI_EMAXITER;
+    unsigned long before = d->e->count;
+    int s = gsl_odeiv2_evolve_apply(d->e, d->c, d->s, d->sys, t, t1, &d->h, y);
+    size_t tried = (size_t)(d->e->count - before);
+    *left = tried >= *left ? 0 : *left - tried;
+    if (s != GSL_SUCCESS) return gsl_status(s);
+  }
+  return VBI_SUCCESS;
 }
 
 static void zero(double *a, size_t n) {
@@ -503,10 +511,103 @@ static double road_scale(const vbi_profile_info *pi, double v, const veh_t *V) {
   return s;
 }
 
+/* The fastest rate |lambda| of a sprung mass (omega, xi) whose own inertia
+ * loads the deck, R = m sum Phi_n^2 / (mbar A_n) at its point: its relative
+ * motion obeys q'' = (1 + R) (-2 xi omega q' - omega^2 q), a pair at
+ * omega sqrt(1 + R) with ratio xi sqrt(1 + R), overdamped when that
+ * passes 1 (a heavy vehicle on a light bridge: then the fast root grows as
+ * 2 xi omega (1 + R)). */
+static double sprung_rate(double omega, double xi, double R) {
+  double s = sqrt(1 + R), w = omega * s, z = xi > 0 ? xi * s : 0;
+  return z > 1 ? w * (z + sqrt(z * z - 1)) : w;
+}
+
+/* A floor under the steps the record takes (vbi/ode.h): every sample
+ * interval takes one, and rk8pd cannot step past |h lambda| ~ 5.5 (with
+ * room: VBI_ODE_REACH) on the fastest rate of the system, which is at
+ * least the bridge's top mode, each damper's sprung_rate at its point, and
+ * each sprung vehicle's (on the deck with R, on the road at omega_v).  The
+ * span is sampled at FLOOR_POINTS midpoints; rolling masses lower the
+ * bridge's frequencies, so they get the sample count alone, and a two-mass
+ * vehicle counts as the bridge (both floors of the true rate). */
+#define FLOOR_POINTS 256
+static int steps_floor(const sys_t *S, const vbi_roots_mode *m, double T, double t0, double tend, size_t n,
+                       double *floor_out) {
+  double samples = n ? (double)(n - 1) : 0.0, span = tend - t0;
+  *floor_out = samples;
+  if (S->rolling || !(span > 0)) return VBI_SUCCESS;
+  int N = S->N;
+  double w0 = 0;
+  for (int k = 0; k < N; k++) w0 = fmax(w0, m[k].omega);
+  for (size_t t = 0; t < S->NT; t++) {
+    double R = 0;
+    for (int k = 0; k < N; k++) R += S->tphi[t * (size_t)N + k] * S->tphi[t * (size_t)N + k] * S->inv_mA[k];
+    w0 = fmax(w0, sprung_rate(S->ti[t].omega, S->ti[t].xi, S->ti[t].m * R));
+  }
+  double best = w0 * span, sum[FLOOR_POINTS];
+  for (int i = 0; i < FLOOR_POINTS && S->V; i++) { /* sum Phi_n^2 / (mbar A_n) along the span */
+    double x = (i + 0.5) * S->L / FLOOR_POINTS, a = 0, d[4];
+    for (int k = 0; k < N; k++) {
+      int st = vbi_roots_phi(&m[k].shape, S->L, x, d);
+      if (st) return st;
+      a += d[0] * d[0] * S->inv_mA[k];
+    }
+    sum[i] = a;
+  }
+  for (size_t k = 0; k < S->V; k++) {
+    const veh_t *V = &S->veh[k];
+    if (V->wheel) continue;
+    double ts = fmax(V->t_start, t0), on0 = fmax(V->t_entry, ts), on1 = fmin(V->t_entry + T, tend);
+    double road = fmax(0.0, tend - ts) - fmax(0.0, on1 - on0), extra = fmax(0.0, V->omega - w0) * road;
+    for (int i = 0; i < FLOOR_POINTS; i++) {
+      double ti = V->t_entry + (i + 0.5) * T / FLOOR_POINTS;
+      if (ti < ts || ti > tend) continue;
+      double r = sprung_rate(V->omega, V->xi, S->coupled ? V->m * sum[i] : 0.0);
+      extra += fmax(0.0, r - w0) * T / FLOOR_POINTS;
+    }
+    best = fmax(best, w0 * span + extra);
+  }
+  *floor_out = fmax(samples, best / VBI_ODE_REACH);
+  return VBI_SUCCESS;
+}
+
 /* n (>= 1) elements of size, or NULL also when n * size overflows. */
 static void *alloc_array(size_t n, size_t size) {
   size_t bytes = vbi__mul(n, size);
   return bytes ? vbi__malloc(bytes) : NULL;
+}
+
+/* The most axles on the bridge at once: offsets increase and every axle
+ * stays for one crossing. */
+static size_t most_on(const vbi_axle_info *ax, size_t J, double L) {
+  size_t best = J ? 1 : 0, lo = 0;
+  for (size_t j = 0; j < J; j++) {
+    while (ax[j].offset - ax[lo].offset > L) lo++;
+    if (j - lo + 1 > best) best = j - lo + 1;
+  }
+  return best;
+}
+
+/* The default budget (vbi/ode.h) of N modes, on axles on at once, V
+ * vehicles, a road of K harmonics and NT dampers. */
+static size_t default_steps(size_t N, size_t on, size_t V, size_t K, size_t NT) {
+  double work = (double)N * (double)(on ? on : 1) + (double)V * (double)K / VBI_ODE_HARMONICS_PER_MODE +
+                (double)NT * (double)N;
+  double steps = floor((double)VBI_ODE_MAX_WORK_DEFAULT / fmax(work, 1.0));
+  return steps < 1 ? 1 : (size_t)steps;
+}
+
+size_t vbi_ode_default_steps(const vbi_analytic_params *p) {
+  vbi_analytic_info info;
+  vbi_profile_info pi;
+  if (vbi_analytic_params_check(p) || vbi_analytic_params_info(p, &info)) return 0;
+  size_t K = p->profile && !vbi_profile_get_info(p->profile, &pi) ? pi.harmonics : 0;
+  vbi_axle_info *ax = alloc_array(info.axles, sizeof *ax);
+  if (!ax) return 0;
+  for (size_t j = 0; j < info.axles; j++) vbi_analytic_params_axle(p, j, &ax[j]);
+  size_t on = most_on(ax, info.axles, p->bridge.L);
+  vbi__free(ax);
+  return default_steps((size_t)p->modes, on, info.vehicles, K, info.tmds);
 }
 
 /* Both public entry points: veh holds signals for vehicles 0..nveh-1. */
@@ -688,10 +789,17 @@ static int solve(const vbi_analytic_params *p, const vbi_ode_options *opt, doubl
     status = VBI_ENOMEM;
     goto done;
   }
-  budget = left = opt->max_steps ? opt->max_steps : VBI_ODE_MAX_STEPS_DEFAULT(N);
+  budget = left = opt->max_steps ? opt->max_steps : default_steps(N_, most_on(ax, J, S.L), V, pi.harmonics, NT);
   /* Vehicles that start before t = 0 are integrated from their start. */
-  double t = 0, tend = (double)(n ? n - 1 : 0) * dt;
+  double t = 0, tend = (double)(n ? n - 1 : 0) * dt, floor_steps;
   for (size_t k = 0; k < V; k++) t = fmin(t, vh[k].t_start);
+  /* A record that cannot fit the budget stops before its first step, not
+   * at the budget's end a minute later (NaN, infinity: refused too). */
+  if ((status = steps_floor(&S, m, info.T, t, tend, n, &floor_steps))) goto done;
+  if (!(floor_steps <= (double)budget)) {
+    status = VBI_EMAXITER;
+    goto done;
+  }
   size_t e = 0;
   for (size_t k = 0; k < n && !status;) {
     double tk = (double)k * dt;

@@ -851,9 +851,15 @@ static void test_limits(void) {
   vbi_ode_options_default(&o);
   size_t steps = 0;
   o.steps = &steps;
+  th_check(vbi_ode_solve(&p, &o, 1e-3, 200, &v, 0, NULL, NULL) == 0 && steps >= 199,
+           "the record takes a step per sample interval at least (%zu of 199)", steps);
+  size_t need = steps;
+  o.max_steps = need - 20;
+  th_check(vbi_ode_solve(&p, &o, 1e-3, 200, &v, 0, NULL, NULL) == VBI_EMAXITER && steps == need - 20,
+           "%zu steps are not enough: EMAXITER, after all of them (%zu)", need - 20, steps);
   o.max_steps = 50;
-  th_check(vbi_ode_solve(&p, &o, 1e-3, 200, &v, 0, NULL, NULL) == VBI_EMAXITER && steps == 50,
-           "50 steps are not enough: EMAXITER, after 50 (%zu)", steps);
+  th_check(vbi_ode_solve(&p, &o, 1e-3, 200, &v, 0, NULL, NULL) == VBI_EMAXITER && steps == 0,
+           "50 steps cannot cover 199 sample intervals: EMAXITER before the first step (%zu)", steps);
   int calls[2] = {0, 0};
   vbi_ode_options_default(&o);
   o.progress = count_progress;
@@ -862,9 +868,113 @@ static void test_limits(void) {
            "progress after each of the 200 samples (%d calls)", calls[0]);
 }
 
+/* Issue 29: a vehicle of 2^31 kg on a 57 t bridge (2 modes) crawled at
+ * 1e-7 s steps, its fast root 2 xi_v omega_v (1 + R) ~ 6e7 1/s, through the
+ * whole default budget (95 s, and rejected steps went uncounted): the
+ * stiffness floor refuses it before the first step, and a 2^31 Hz
+ * suspension too, coupled or not.  The floor never refuses a budget that
+ * suffices: each stiff set below, given exactly the steps its run took,
+ * runs again. */
+static void test_stiff_floor(void) {
+  vbi_analytic_params p;
+  vbi_analytic_params_default(&p);
+  p.modes = 2;
+  size_t n = 683, steps = 1;
+  double *a = calloc(n, sizeof *a);
+  vbi_signal v = {NULL, NULL, a};
+  vbi_ode_options o;
+  vbi_ode_options_default(&o);
+  o.steps = &steps;
+  p.mv = 2147483648.0;
+  th_check(vbi_ode_solve(&p, &o, 5e-3, n, &v, 0, NULL, NULL) == VBI_EMAXITER && steps == 0,
+           "mv = 2^31 kg on the default budget: EMAXITER before the first step (%zu)", steps);
+  p.mv = 2.268e4;
+  p.fv = 2147483648.0;
+  for (int c = 0; c < 2; c++) {
+    o.coupled = c;
+    steps = 1;
+    th_check(vbi_ode_solve(&p, &o, 5e-3, n, &v, 0, NULL, NULL) == VBI_EMAXITER && steps == 0,
+             "fv = 2^31 Hz (coupled %d): EMAXITER before the first step (%zu)", c, steps);
+  }
+  o.coupled = 1;
+  static const struct {
+    vbi_bc bc;
+    int modes;
+    double mv, fv, xi;
+  } set[] = {
+      {VBI_BC_FF, 2, 1e6, 300, 0.2},   /* 44 times the bridge's mass */
+      {VBI_BC_FF, 2, 2.268e4, 3000, 0.2},
+      {VBI_BC_FS, 5, 1e6, 300, 0.5},   /* overdamped on the deck */
+      {VBI_BC_SS, 4, 2.268e4, 300, 0.2},
+  };
+  for (size_t i = 0; i < sizeof set / sizeof set[0]; i++) {
+    vbi_analytic_params q = p;
+    q.bc = set[i].bc;
+    q.modes = set[i].modes;
+    q.mv = set[i].mv;
+    q.fv = set[i].fv;
+    q.xi_v = set[i].xi;
+    o.max_steps = 0;
+    int st = vbi_ode_solve(&q, &o, 5e-3, n, &v, 0, NULL, NULL);
+    size_t took = steps;
+    o.max_steps = took;
+    th_check(st == 0 && vbi_ode_solve(&q, &o, 5e-3, n, &v, 0, NULL, NULL) == 0 && steps == took,
+             "stiff set %zu: the floor lets it run on the %zu steps it takes (%zu)", i, took, steps);
+  }
+  free(a);
+}
+
+/* Issue 29 also: the default budget counted a step as the modes alone, but
+ * every axle on the bridge takes the shapes and every wheel the road's
+ * harmonics (20 000 of them cost 11 ms a step: the minute was hours).  The
+ * default is VBI_ODE_MAX_WORK_DEFAULT over that work, and a record whose
+ * sample count alone passes it stops before its first step. */
+static void test_default_budget(void) {
+  vbi_analytic_params p;
+  vbi_analytic_params_default(&p);
+  th_check(vbi_ode_default_steps(&p) == VBI_ODE_MAX_STEPS_DEFAULT(10), "one vehicle, smooth road: 2e7 / 10 (%zu)",
+           vbi_ode_default_steps(&p));
+  vbi_axle ax[4] = {{.offset = 0, .load = 1e5}, {.offset = 10, .load = 1e5}, {.offset = 20, .load = 1e5},
+                    {.offset = 40, .load = 1e5}}; /* at most three within L = 30.48 m */
+  vbi_analytic_params q = p;
+  q.axles = ax;
+  q.naxles = 4;
+  th_check(vbi_ode_default_steps(&q) == 20000000 / 30, "four axles, three on at once: 2e7 / 30 (%zu)",
+           vbi_ode_default_steps(&q));
+  vbi_tmd t = {2400, 2.94, 0, 0.086, 0, 15};
+  q = p;
+  q.tmds = &t;
+  q.ntmds = 1;
+  th_check(vbi_ode_default_steps(&q) == 20000000 / 20, "a damper: its modes too, 2e7 / 20 (%zu)",
+           vbi_ode_default_steps(&q));
+  vbi_profile *road = NULL;
+  th_check(vbi_profile_iso('C', 1, 0.01, 10, VBI_PROFILE_MAX_HARMONICS, &road, NULL, 0) == 0, "a 20 000-harmonic road");
+  q = p;
+  q.modes = 1;
+  q.profile = road;
+  q.approach = 20;
+  th_check(vbi_ode_default_steps(&q) == 20000000 / 4001, "1 mode and 20 000 harmonics: 2e7 / 4001 (%zu)",
+           vbi_ode_default_steps(&q));
+  q.bridge.L = -1;
+  th_check(vbi_ode_default_steps(&q) == 0, "invalid parameters: 0");
+  q.bridge.L = p.bridge.L;
+  size_t n = 11300, steps = 1; /* 5.65 s at 0.5 ms: more samples than the 4998 steps */
+  double *a = calloc(n, sizeof *a);
+  vbi_signal v = {NULL, NULL, a};
+  vbi_ode_options o;
+  vbi_ode_options_default(&o);
+  o.steps = &steps;
+  th_check(a && vbi_ode_solve(&q, &o, 5e-4, n, &v, 0, NULL, NULL) == VBI_EMAXITER && steps == 0,
+           "11 300 samples on that road: EMAXITER before the first step (%zu)", steps);
+  free(a);
+  vbi_profile_free(road);
+}
+
 int main(void) {
   gsl_set_error_handler_off();
   test_limits();
+  test_stiff_floor();
+  test_default_budget();
   test_moving_force();
   test_superposition();
   test_harmonic_road();

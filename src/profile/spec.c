@@ -59,7 +59,7 @@ static int parse_iso(const char *s, vbi_profile **out, char *why, size_t size) {
       char *end;
       errno = 0;
       unsigned long x = strtoul(v, &end, 10);
-      if (!(*v >= '0' && *v <= '9') || *end || errno || x < 1 || x > VBI_PROFILE_ISO_SEED_MAX)
+      if (!(*v >= '0' && *v <= '9') || *end || errno) /* its range is vbi_profile_iso's to check */
         return vbi__why(why, size, VBI_EINVAL, "seed: '%s' is not an integer in 1..%lu", v, VBI_PROFILE_ISO_SEED_MAX);
       seed = x;
     } else if (k == 3) {

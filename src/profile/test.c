@@ -178,6 +178,21 @@ static void test_refusals(void) {
            "class J refused (%s)", why);
   th_check(vbi_profile_iso('A', 1, 1, 0.5, 10, &p, why, sizeof why) == VBI_EINVAL && strncmp(why, "band", 4) == 0,
            "nmin >= nmax refused");
+  /* issue 29: seed 0 was taken (GSL makes it seed 4357, the same profile
+   * under another name), while the CLI refused it */
+  vbi_profile *a = NULL, *b = NULL;
+  th_check(vbi_profile_iso('C', 0, 0.01, 1, 10, &p, why, sizeof why) == VBI_EINVAL && p == NULL &&
+               strcmp(why, "seed: must be in 1..4294967295 (got 0)") == 0,
+           "seed 0 refused (%s)", why);
+  th_check(vbi_profile_iso('C', VBI_PROFILE_ISO_SEED_MAX + 1, 0.01, 1, 10, &p, why, sizeof why) == VBI_EINVAL &&
+               strncmp(why, "seed:", 5) == 0,
+           "seed 2^32 refused (%s)", why);
+  th_check(vbi_profile_iso('C', 1, 0.01, 1, 10, &a, why, sizeof why) == 0 &&
+               vbi_profile_iso('C', VBI_PROFILE_ISO_SEED_MAX, 0.01, 1, 10, &b, why, sizeof why) == 0,
+           "seeds 1 and 2^32 - 1 taken");
+  vbi_profile_free(a);
+  vbi_profile_free(b);
+  p = (vbi_profile *)1;
   th_check(vbi_profile_iso('A', 1, 0.01, 1, 0, &p, why, sizeof why) == VBI_EINVAL &&
                vbi_profile_iso('A', 1, 0.01, 1, VBI_PROFILE_MAX_HARMONICS + 1, &p, why, sizeof why) == VBI_EINVAL &&
                strncmp(why, "harmonics", 9) == 0,
@@ -255,7 +270,7 @@ static void test_parse(void) {
   } bad[] = {
       {"iso", "is not one of", VBI_EINVAL},          {"cobble:3", "is not one of", VBI_EINVAL},
       {"iso:CC", "not an ISO 8608 class", VBI_EINVAL}, {"iso:C,colour=3", "unknown key 'colour'", VBI_EINVAL},
-      {"iso:C,seed=0", "seed: '0' is not an integer in 1..", VBI_EINVAL},
+      {"iso:C,seed=0", "seed: must be in 1..", VBI_EINVAL},
       {"iso:C,seed=1,seed=2", "seed given twice", VBI_EINVAL}, {"iso:C,nmin=x", "nmin: 'x' is not a number", VBI_EINVAL},
       {"iso:C,", "is not iso:C", VBI_EINVAL},         {"ramp:1,2", "ramp:H,X1,X2 needs 3 numbers", VBI_EINVAL},
       {"step:1,nan", "step:H,X: 'nan' is not a number", VBI_EINVAL}, {"samples:", "the file is missing", VBI_EINVAL},

@@ -55,6 +55,23 @@ start=$(date +%s)
 run coupled --modes 100 --max-steps 2000
 _c() { [ "$RC" -eq 1 ] && grep -q "step limit" "$ERR" && \
   [ $(( $(date +%s) - start )) -lt 20 ] && [ ! -s "$OUT" ]; }; check "a stiff set at its step limit: exit 1 with a reason, quickly" _c
+# issue 29: a 2^31 kg vehicle (or a 2^31 Hz suspension) on 2 modes crawled
+# through the whole step budget (95 s): refused before the first step, in
+# one line naming the options (timeout: a hang guard, not a speed target)
+for args in "coupled --mv 2147483648" "coupled --fv 2147483648" "decoupling --mv 2147483648"; do
+  # shellcheck disable=SC2086
+  timeout 20 "$VBI" $args --modes 2 --dt 0.005 -o "$TMP/stiff.csv" >"$TMP/out" 2>"$TMP/err"; RC=$?
+  _c() { [ "$RC" -eq 1 ] && [ "$(wc -l <"$TMP/err")" -eq 1 ] && grep -q -- "step limit (--max-steps" "$TMP/err" && \
+    grep -q -- "--mv, --fv" "$TMP/err" && [ ! -e "$TMP/stiff.csv" ] && [ ! -s "$TMP/out" ]; }
+  check "vbi $args --modes 2: exit 1 at once, one line naming --max-steps and --mv" _c
+done
+# and the budget counts a step's real work: 20 000 road harmonics cost 11 ms a
+# step, so a record of 11 300 samples cannot fit 2e7 / 4001 steps
+timeout 20 "$VBI" coupled --modes 1 --profile iso:C,harmonics=20000 --approach 20 --dt 0.0005 -o "$TMP/rough.csv" \
+  >"$TMP/out" 2>"$TMP/err"; RC=$?
+_c() { [ "$RC" -eq 1 ] && [ "$(wc -l <"$TMP/err")" -eq 1 ] && grep -q -- "(--max-steps 4998)" "$TMP/err" && \
+  grep -q "road harmonics" "$TMP/err" && [ ! -e "$TMP/rough.csv" ]; }
+check "coupled on a 20 000-harmonic road: the step limit counts the road, refused at once" _c
 printf '#!/bin/sh\nsleep 30\n' >"$TMP/slow-gnuplot"; chmod +x "$TMP/slow-gnuplot"
 start=$(date +%s)
 VBI_GNUPLOT=$TMP/slow-gnuplot VBI_GNUPLOT_TIMEOUT=1 run plot response -o "$TMP/slow.png"
@@ -139,6 +156,16 @@ printf 't,av\n0,1\n\0\0\0\n' >"$TMP/nul.csv"; for i in $(seq 1 19); do echo "$i,
 usage_error "nul.csv:3: NUL byte" spectrum --signal vehicle --input "$TMP/nul.csv"
 printf 't,av,av\n' >"$TMP/dup.csv"; for i in $(seq 0 19); do echo "$i,1,2"; done >>"$TMP/dup.csv"
 usage_error "dup.csv:1: column name 'av' appears twice" spectrum --signal vehicle --input "$TMP/dup.csv"
+# issue 29: a header of 100 000 columns took 20 s to check for repeats before
+# it was refused (timeout: a hang guard, not a speed target)
+awk 'BEGIN { printf "t"; for (i = 1; i < 100000; i++) printf ",c%d", i; printf "\n0"; for (i = 1; i < 100000; i++) printf ",0"; print "" }' \
+  >"$TMP/wide.csv"
+awk 'BEGIN { printf "t"; for (i = 1; i < 100000; i++) printf ",c%d", i; print ",c5" }' >"$TMP/wide-dup.csv"
+for w in wide.csv:"1 samples, at least 16" wide-dup.csv:"column name 'c5' appears twice"; do
+  timeout 20 "$VBI" spectrum --signal vehicle --input "$TMP/${w%%:*}" --column c5 >"$TMP/out" 2>"$TMP/err"; RC=$?
+  _c() { [ "$RC" -eq 2 ] && [ "$(wc -l <"$TMP/err")" -eq 1 ] && grep -q -- "${w#*:}" "$TMP/err" && [ ! -s "$TMP/out" ]; }
+  check "a 100 000-column ${w%%:*}: refused at once, exit 2, one line naming ${w#*:}" _c
+done
 
 # ---- -o: never a device or a link replaced, never a temporary left ----
 tmps() { ls -a "$1" 2>/dev/null | grep -c '\.tmp[A-Za-z0-9]\{6\}$'; }
