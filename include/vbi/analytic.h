@@ -168,7 +168,9 @@ typedef struct {
  * partial contact. */
 void vbi_analytic_params_default(vbi_analytic_params *p);
 
-/* VBI_SUCCESS or VBI_EINVAL.  Checks: bc, modes and bridge as in
+/* VBI_SUCCESS or VBI_EINVAL; VBI_ENOMEM too with a Rayleigh law on a
+ * deck that is not simply supported (the roots of modes 1 and N each take
+ * a GSL root solver).  Checks: bc, modes and bridge as in
  * vbi_roots_bridge_why; v > 0; contact valid; T = L / v finite > 0;
  * without an axle set: mv, g > 0, exactly one of fv > 0 or kv > 0, not
  * both xi_v and cv nonzero, xi_v in [0, 1) (also when derived from cv);
@@ -181,7 +183,8 @@ int vbi_analytic_params_check(const vbi_analytic_params *p);
  * starts with the field, "bridge.xi_b: must be in [0, 1) (got 1)"; "" when
  * valid).  buf may be NULL. */
 int vbi_analytic_params_why(const vbi_analytic_params *p, char *buf, size_t size);
-/* Derived quantities of valid parameters. */
+/* Derived quantities of valid parameters.  This and the getters below
+ * check p first and return the check's status (VBI_ENOMEM included). */
 int vbi_analytic_params_info(const vbi_analytic_params *p, vbi_analytic_info *info);
 /* Axle j (0-based, < info.axles) of valid parameters. */
 int vbi_analytic_params_axle(const vbi_analytic_params *p, size_t j, vbi_axle_info *out);
