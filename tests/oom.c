@@ -997,6 +997,11 @@ static int e_axles_read(fixture *f) {
   return st;
 }
 
+static int e_default_steps(fixture *f) {
+  size_t n = 0;
+  return vbi_ode_default_steps(&f->p, &n);
+}
+
 static int e_scan_why(fixture *f) {
   char why[400];
   int st = vbi_study_scan_why(&f->p, 3.4, 0, why, sizeof why);
@@ -1008,6 +1013,7 @@ static const oom_case cases[] = {
     {"vbi_profile_parse (samples:FILE, iso)", e_profile_parse, NULL, NULL},
     {"vbi_train_axles_read, vbi_train_axles_why", e_axles_read, NULL, NULL},
     {"vbi_study_scan_why, vbi_study_daf_why", e_scan_why, NULL, NULL},
+    {"vbi_ode_default_steps", e_default_steps, NULL, NULL},
     {"vbi_roots_beta", e_beta, NULL, NULL},
     {"vbi_analytic_build", e_build, c_build, r_build},
     {"vbi_analytic_grid", e_grid, NULL, NULL},

@@ -98,8 +98,9 @@ void vbi_ode_options_default(vbi_ode_options *opt);
  * each), plus each vehicle's road harmonics over
  * VBI_ODE_HARMONICS_PER_MODE, plus the modes again per damper: so about a
  * minute whatever the train or the road (VBI_ODE_MAX_STEPS_DEFAULT(modes)
- * for one vehicle on a smooth road).  0 for invalid parameters. */
-size_t vbi_ode_default_steps(const vbi_analytic_params *p);
+ * for one vehicle on a smooth road) into *steps.  VBI_EINVAL for invalid
+ * parameters, VBI_ENOMEM. */
+int vbi_ode_default_steps(const vbi_analytic_params *p, size_t *steps);
 
 /* Same outputs and sampling as vbi_analytic_grid: t_k = k dt, k < n, of
  * vehicle 1 (veh; VBI_EINVAL when given and there is none) and the bridge;

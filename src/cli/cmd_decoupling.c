@@ -39,6 +39,14 @@ static int check(const cli_command *c, void *va) {
   return cli_scenario_check(c, &a->m, &a->cfg);
 }
 
+/* The step limit a run had: --max-steps, or the library's default. */
+static size_t steps_of(int given, const vbi_analytic_params *p) {
+  size_t n = 0;
+  if (given) return (size_t)given;
+  vbi_ode_default_steps(p, &n);
+  return n;
+}
+
 static int run(const cli_command *c, void *va) {
   args_t *a = va;
   size_t n;
@@ -52,7 +60,7 @@ static int run(const cli_command *c, void *va) {
     return cli_fail(c->name, "the record needs more steps than the integrator's step limit (--max-steps %zu): "
                              "raise it, loosen --tol, or take fewer --modes or road harmonics or a lighter, "
                              "softer vehicle (--mv, --fv, --kv)",
-                    a->max_steps ? (size_t)a->max_steps : vbi_ode_default_steps(&a->m.p));
+                    steps_of(a->max_steps, &a->m.p));
   if (st) return cli_status(c->name, st, "the decoupling report");
   cli_out o;
   if (cli_out_open(c->name, a->out, &o)) return CLI_FAIL;

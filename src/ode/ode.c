@@ -597,17 +597,21 @@ static size_t default_steps(size_t N, size_t on, size_t V, size_t K, size_t NT) 
   return steps < 1 ? 1 : (size_t)steps;
 }
 
-size_t vbi_ode_default_steps(const vbi_analytic_params *p) {
+int vbi_ode_default_steps(const vbi_analytic_params *p, size_t *steps) {
   vbi_analytic_info info;
   vbi_profile_info pi;
-  if (vbi_analytic_params_check(p) || vbi_analytic_params_info(p, &info)) return 0;
+  if (!steps) return VBI_EINVAL;
+  int st = vbi_analytic_params_check(p);
+  if (!st) st = vbi_analytic_params_info(p, &info);
+  if (st) return st;
   size_t K = p->profile && !vbi_profile_get_info(p->profile, &pi) ? pi.harmonics : 0;
   vbi_axle_info *ax = alloc_array(info.axles, sizeof *ax);
-  if (!ax) return 0;
-  for (size_t j = 0; j < info.axles; j++) vbi_analytic_params_axle(p, j, &ax[j]);
-  size_t on = most_on(ax, info.axles, p->bridge.L);
+  if (!ax) return VBI_ENOMEM;
+  for (size_t j = 0; !st && j < info.axles; j++) st = vbi_analytic_params_axle(p, j, &ax[j]);
+  size_t on = st ? 0 : most_on(ax, info.axles, p->bridge.L);
   vbi__free(ax);
-  return default_steps((size_t)p->modes, on, info.vehicles, K, info.tmds);
+  if (!st) *steps = default_steps((size_t)p->modes, on, info.vehicles, K, info.tmds);
+  return st;
 }
 
 /* Both public entry points: veh holds signals for vehicles 0..nveh-1. */

@@ -932,33 +932,31 @@ static void test_stiff_floor(void) {
 static void test_default_budget(void) {
   vbi_analytic_params p;
   vbi_analytic_params_default(&p);
-  th_check(vbi_ode_default_steps(&p) == VBI_ODE_MAX_STEPS_DEFAULT(10), "one vehicle, smooth road: 2e7 / 10 (%zu)",
-           vbi_ode_default_steps(&p));
+  size_t n = 0;
+  th_check(vbi_ode_default_steps(&p, &n) == 0 && n == VBI_ODE_MAX_STEPS_DEFAULT(10), "one vehicle, smooth road: 2e7 / 10 (%zu)", n);
   vbi_axle ax[4] = {{.offset = 0, .load = 1e5}, {.offset = 10, .load = 1e5}, {.offset = 20, .load = 1e5},
                     {.offset = 40, .load = 1e5}}; /* at most three within L = 30.48 m */
   vbi_analytic_params q = p;
   q.axles = ax;
   q.naxles = 4;
-  th_check(vbi_ode_default_steps(&q) == 20000000 / 30, "four axles, three on at once: 2e7 / 30 (%zu)",
-           vbi_ode_default_steps(&q));
+  th_check(vbi_ode_default_steps(&q, &n) == 0 && n == 20000000 / 30, "four axles, three on at once: 2e7 / 30 (%zu)", n);
   vbi_tmd t = {2400, 2.94, 0, 0.086, 0, 15};
   q = p;
   q.tmds = &t;
   q.ntmds = 1;
-  th_check(vbi_ode_default_steps(&q) == 20000000 / 20, "a damper: its modes too, 2e7 / 20 (%zu)",
-           vbi_ode_default_steps(&q));
+  th_check(vbi_ode_default_steps(&q, &n) == 0 && n == 20000000 / 20, "a damper: its modes too, 2e7 / 20 (%zu)", n);
   vbi_profile *road = NULL;
   th_check(vbi_profile_iso('C', 1, 0.01, 10, VBI_PROFILE_MAX_HARMONICS, &road, NULL, 0) == 0, "a 20 000-harmonic road");
   q = p;
   q.modes = 1;
   q.profile = road;
   q.approach = 20;
-  th_check(vbi_ode_default_steps(&q) == 20000000 / 4001, "1 mode and 20 000 harmonics: 2e7 / 4001 (%zu)",
-           vbi_ode_default_steps(&q));
+  th_check(vbi_ode_default_steps(&q, &n) == 0 && n == 20000000 / 4001, "1 mode and 20 000 harmonics: 2e7 / 4001 (%zu)", n);
   q.bridge.L = -1;
-  th_check(vbi_ode_default_steps(&q) == 0, "invalid parameters: 0");
+  th_check(vbi_ode_default_steps(&q, &n) == VBI_EINVAL, "invalid parameters: VBI_EINVAL");
   q.bridge.L = p.bridge.L;
-  size_t n = 11300, steps = 1; /* 5.65 s at 0.5 ms: more samples than the 4998 steps */
+  n = 11300;
+  size_t steps = 1; /* 5.65 s at 0.5 ms: more samples than the 4998 steps */
   double *a = calloc(n, sizeof *a);
   vbi_signal v = {NULL, NULL, a};
   vbi_ode_options o;
