@@ -60,7 +60,8 @@ ALL_CXXFLAGS = $(filter-out -std=c11,$(CFLAGS_BASE)) -std=c++17 -fno-exceptions 
 TEST_SUB := $(wildcard src/*/test_*.c)
 MODULES  := common io profile roots analytic groups train ode fe fft ssi paper scenario study tmd driveby
 LIB_SRC  := $(filter-out %/test.c $(TEST_SUB),$(foreach m,$(MODULES),$(wildcard src/$(m)/*.c)))
-CLI_SRC  := $(filter-out src/cli/main.c src/cli/test.c,$(wildcard src/cli/*.c))
+# The CLI: its machinery beside main.c, the commands in src/cli/cmd/ (as git's builtin/).
+CLI_SRC  := $(filter-out src/cli/main.c src/cli/test.c,$(wildcard src/cli/*.c)) $(wildcard src/cli/cmd/*.c)
 TEST_MOD := $(foreach m,$(MODULES),$(if $(wildcard src/$(m)/test.c),$(m)))
 # A module's further test programs, src/<m>/test_<name>.c -> build/test-<name>.
 TEST_SUB_NAME = $(patsubst test_%,%,$(basename $(notdir $(1))))

@@ -10,7 +10,7 @@
 #endif
 
 #include "cmd.h"
-#include "envelope.h"
+#include "opt_envelope.h"
 #include "progress.h"
 
 #define PER_THREAD 64 /* scenarios per thread in a chunk: the batch's tail idles < 2 % */

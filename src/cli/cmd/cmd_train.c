@@ -1,10 +1,10 @@
 /* vbi train: a built-in train's axle list. */
 #include <string.h>
 
-#include "cmd.h"
-#include "load.h"
-#include "opt.h"
-#include "out.h"
+#include "../cmd.h"
+#include "../load.h"
+#include "../opt.h"
+#include "../out.h"
 
 typedef struct {
   const char *name;

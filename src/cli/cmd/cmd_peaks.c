@@ -4,10 +4,10 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "model.h"
-#include "nd.h"
-#include "options.h"
-#include "out.h"
+#include "../model.h"
+#include "../nd.h"
+#include "../options.h"
+#include "../out.h"
 #include "vbi/paper.h"
 #include "vbi/study.h"
 

@@ -1,8 +1,8 @@
 /* vbi spectrum: amplitude spectrum and PSD of a response or a file. */
 #include <stdlib.h>
 
-#include "out.h"
-#include "signal.h"
+#include "../out.h"
+#include "../signal.h"
 
 typedef cli_reading args_t;
 

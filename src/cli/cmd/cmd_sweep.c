@@ -5,11 +5,11 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "doc.h"
-#include "options.h"
-#include "rows.h"
-#include "stream.h"
-#include "sweep.h"
+#include "../doc.h"
+#include "../options.h"
+#include "../rows.h"
+#include "../stream.h"
+#include "../sweep.h"
 
 typedef struct {
   cli_sweep w;

@@ -3,9 +3,9 @@
 #include <math.h>
 #include <stdlib.h>
 
-#include "model.h"
-#include "noise.h"
-#include "out.h"
+#include "../model.h"
+#include "../noise.h"
+#include "../out.h"
 #include "vbi/study.h"
 
 typedef struct {

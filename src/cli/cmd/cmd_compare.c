@@ -4,11 +4,11 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "doc.h"
-#include "model.h"
-#include "options.h"
-#include "out.h"
-#include "signal.h"
+#include "../doc.h"
+#include "../model.h"
+#include "../options.h"
+#include "../out.h"
+#include "../signal.h"
 
 typedef struct {
   cli_model m;

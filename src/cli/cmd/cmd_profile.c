@@ -3,9 +3,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "model.h"
-#include "options.h"
-#include "out.h"
+#include "../model.h"
+#include "../options.h"
+#include "../out.h"
 
 /* What a run may cost: samples times harmonics (about 3 s per 1e9). */
 #define MAX_TERMS 2e9

@@ -8,8 +8,8 @@
 #include <string.h>
 #include <sys/stat.h>
 
-#include "cmd.h"
-#include "doc.h"
+#include "../cmd.h"
+#include "../doc.h"
 #include "vbi/study.h"
 
 typedef struct {

@@ -5,12 +5,12 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "model.h"
-#include "nd.h"
-#include "noise.h"
-#include "options.h"
-#include "out.h"
-#include "progress.h"
+#include "../model.h"
+#include "../nd.h"
+#include "../noise.h"
+#include "../options.h"
+#include "../out.h"
+#include "../progress.h"
 
 typedef struct {
   cli_model m;

@@ -4,9 +4,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "model.h"
-#include "options.h"
-#include "out.h"
+#include "../model.h"
+#include "../options.h"
+#include "../out.h"
 #include "vbi/rail.h"
 #include "vbi/study.h"
 

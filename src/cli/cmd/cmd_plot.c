@@ -3,14 +3,14 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "envelope.h"
-#include "options.h"
-#include "plot.h"
-#include "signal.h"
-#include "ssi.h"
-#include "sweep.h"
-#include "tmd.h"
-#include "fe.h"
+#include "../opt_envelope.h"
+#include "../options.h"
+#include "../plot.h"
+#include "../signal.h"
+#include "../opt_ssi.h"
+#include "../sweep.h"
+#include "../opt_tmd.h"
+#include "../opt_fe.h"
 #include "vbi/train.h"
 
 /* A number for a datablock; gnuplot skips NaN. */

@@ -4,7 +4,7 @@
 #ifndef VBI_CLI_TMD_H
 #define VBI_CLI_TMD_H
 
-#include "envelope.h"
+#include "opt_envelope.h"
 #include "vbi/tmd.h"
 
 typedef struct {

@@ -5,13 +5,13 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "doc.h"
-#include "model.h"
-#include "noise.h"
-#include "options.h"
-#include "out.h"
-#include "progress.h"
-#include "ssi.h"
+#include "../doc.h"
+#include "../model.h"
+#include "../noise.h"
+#include "../options.h"
+#include "../out.h"
+#include "../progress.h"
+#include "../opt_ssi.h"
 #include "vbi/driveby.h"
 
 enum { MAX_ITEMS = 16 };

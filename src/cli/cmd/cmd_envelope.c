@@ -2,9 +2,9 @@
  * range of speeds, with the Eurocode's acceleration limits. */
 #include <stdlib.h>
 
-#include "envelope.h"
-#include "nd.h"
-#include "out.h"
+#include "../opt_envelope.h"
+#include "../nd.h"
+#include "../out.h"
 #include "vbi/train.h"
 
 typedef struct {

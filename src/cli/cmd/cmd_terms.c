@@ -1,8 +1,8 @@
 /* vbi terms: the analytical frequency content of the vehicle response. */
 #include <stdlib.h>
 
-#include "model.h"
-#include "out.h"
+#include "../model.h"
+#include "../out.h"
 #include "vbi/study.h"
 
 typedef struct {

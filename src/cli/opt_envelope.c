@@ -1,5 +1,5 @@
 /* A train's envelope over speeds (see envelope.h). */
-#include "envelope.h"
+#include "opt_envelope.h"
 
 #include <math.h>
 #include <stdlib.h>

@@ -5,11 +5,11 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "doc.h"
-#include "model.h"
-#include "options.h"
-#include "fe.h"
-#include "out.h"
+#include "../doc.h"
+#include "../model.h"
+#include "../options.h"
+#include "../opt_fe.h"
+#include "../out.h"
 
 typedef struct {
   cli_model m;

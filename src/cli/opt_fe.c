@@ -1,5 +1,5 @@
 /* The --car and --spans options of vbi fe and vbi plot fe (see fe.h). */
-#include "fe.h"
+#include "opt_fe.h"
 
 #include <string.h>
 

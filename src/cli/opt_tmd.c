@@ -1,5 +1,5 @@
 /* A damper's design, shared by vbi tmd and vbi plot tmd (see tmd.h). */
-#include "tmd.h"
+#include "opt_tmd.h"
 
 #include <math.h>
 #include <stdio.h>

@@ -2,11 +2,11 @@
  * for a case: the exact decoupled solution against the coupled one. */
 #include <math.h>
 
-#include "doc.h"
-#include "model.h"
-#include "options.h"
-#include "out.h"
-#include "signal.h"
+#include "../doc.h"
+#include "../model.h"
+#include "../options.h"
+#include "../out.h"
+#include "../signal.h"
 
 typedef struct {
   cli_model m;

@@ -2,11 +2,11 @@
 #include <math.h>
 #include <stdlib.h>
 
-#include "doc.h"
-#include "options.h"
-#include "out.h"
-#include "signal.h"
-#include "ssi.h"
+#include "../doc.h"
+#include "../options.h"
+#include "../out.h"
+#include "../signal.h"
+#include "../opt_ssi.h"
 
 typedef struct {
   cli_reading r;

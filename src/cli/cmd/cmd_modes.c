@@ -1,8 +1,8 @@
 /* vbi modes: the mode table of a bridge. */
 #include <stdlib.h>
 
-#include "model.h"
-#include "out.h"
+#include "../model.h"
+#include "../out.h"
 
 typedef struct {
   cli_model m;

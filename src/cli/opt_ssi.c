@@ -1,5 +1,5 @@
 /* The SSI readings (see ssi.h). */
-#include "ssi.h"
+#include "opt_ssi.h"
 
 #include <math.h>
 #include <stdlib.h>

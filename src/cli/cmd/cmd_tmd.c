@@ -3,8 +3,8 @@
 #include <math.h>
 #include <stdlib.h>
 
-#include "out.h"
-#include "tmd.h"
+#include "../out.h"
+#include "../opt_tmd.h"
 
 typedef struct {
   cli_tmd t;
