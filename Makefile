@@ -112,6 +112,10 @@ $(BUILD)/pic/src/fft/plan.o: FILE_CFLAGS := -O3 -fno-math-errno
 $(BUILD)/obj/src/analytic/eval.o: FILE_CFLAGS := -O3
 $(BUILD)/pic/src/analytic/eval.o: FILE_CFLAGS := -O3
 
+# The tests include the harness by its name (tests/harness.h).
+TEST_OBJ := $(patsubst %.c,$(BUILD)/obj/%.o,$(wildcard src/*/test.c src/*/test_*.c tests/*.c))
+$(TEST_OBJ): FILE_CFLAGS += -Itests
+
 $(BUILD)/libvbi.a: $(LIB_OBJ)
 	@mkdir -p $(dir $@)
 	rm -f $@ && ar rcs $@ $^

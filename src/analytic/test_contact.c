@@ -10,7 +10,7 @@
 #include <gsl/gsl_deriv.h>
 #include <gsl/gsl_errno.h>
 
-#include "../../tests/harness.h"
+#include "harness.h"
 #include "vbi/analytic.h"
 #include "vbi/profile.h"
 

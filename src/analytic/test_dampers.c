@@ -12,7 +12,7 @@
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_poly.h>
 
-#include "../../tests/harness.h"
+#include "harness.h"
 #include "vbi/analytic.h"
 #include "vbi/ode.h"
 #include "vbi/profile.h"

@@ -12,7 +12,7 @@
 
 #include <gsl/gsl_errno.h>
 
-#include "../../tests/harness.h"
+#include "harness.h"
 #include "cmd.h"
 #include "load.h"
 #include "model.h"

@@ -8,7 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "../../tests/harness.h"
+#include "harness.h"
 #include "vbi/common.h"
 
 static void test_tables(void) {

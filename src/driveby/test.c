@@ -9,7 +9,7 @@
 
 #include <gsl/gsl_errno.h>
 
-#include "../../tests/harness.h"
+#include "harness.h"
 #include "vbi/driveby.h"
 
 /* seed 003's bridge as the study's defaults take it (checked against the

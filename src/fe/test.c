@@ -14,7 +14,7 @@
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_roots.h>
 
-#include "../../tests/harness.h"
+#include "harness.h"
 #include "vbi/fe.h"
 #include "vbi/ode.h"
 #include "vbi/study.h"

@@ -14,7 +14,7 @@
 #include <gsl/gsl_sort.h>
 #include <gsl/gsl_sort_vector.h>
 
-#include "../../tests/harness.h"
+#include "harness.h"
 #include "vbi/fe.h"
 #include "vbi/ode.h"
 #include "vbi/study.h"

@@ -11,7 +11,7 @@
 
 #include <gsl/gsl_errno.h>
 
-#include "../../tests/harness.h"
+#include "harness.h"
 #include "vbi/analytic.h"
 
 static double lcg(unsigned *s) {

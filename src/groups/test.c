@@ -10,7 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "../../tests/harness.h"
+#include "harness.h"
 #include "vbi/groups.h"
 
 static const vbi_group *find(const vbi_group *g, size_t n, const char *name) {

@@ -6,7 +6,7 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "../../tests/harness.h"
+#include "harness.h"
 #include "vbi/io.h"
 
 static int parse(const char *text, vbi_table *t, vbi_io_error *e) { return vbi_io_table_parse(text, strlen(text), t, e); }

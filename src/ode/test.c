@@ -17,7 +17,7 @@
 
 #include <gsl/gsl_errno.h>
 
-#include "../../tests/harness.h"
+#include "harness.h"
 
 static double rel_diff(const double *a, const double *b, size_t n) {
   double m = 0, d = 0;

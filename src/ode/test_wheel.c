@@ -11,7 +11,7 @@
 
 #include <gsl/gsl_errno.h>
 
-#include "../../tests/harness.h"
+#include "harness.h"
 #include "vbi/ode.h"
 
 typedef struct {

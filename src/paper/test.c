@@ -3,7 +3,7 @@
 #include <math.h>
 #include <string.h>
 
-#include "../../tests/harness.h"
+#include "harness.h"
 #include "vbi/paper.h"
 
 int main(void) {

@@ -9,7 +9,7 @@
 
 #include <gsl/gsl_errno.h>
 
-#include "../../tests/harness.h"
+#include "harness.h"
 #include "vbi/profile.h"
 
 static void test_iso(void) {

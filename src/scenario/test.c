@@ -6,7 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "../../tests/harness.h"
+#include "harness.h"
 #include "vbi.h"
 
 static vbi_scenarios *plan(const char *text) {

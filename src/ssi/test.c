@@ -11,7 +11,7 @@
 #include <gsl/gsl_randist.h>
 #include <gsl/gsl_rng.h>
 
-#include "../../tests/harness.h"
+#include "harness.h"
 #include "vbi/analytic.h"
 #include "vbi/ssi.h"
 

@@ -10,7 +10,7 @@
 
 #include <gsl/gsl_errno.h>
 
-#include "../../tests/harness.h"
+#include "harness.h"
 
 static vbi_study_result run(vbi_analytic_params *p, const vbi_study_config *c) {
   vbi_study_result r;

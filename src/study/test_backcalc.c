@@ -9,7 +9,7 @@
 
 #include <gsl/gsl_errno.h>
 
-#include "../../tests/harness.h"
+#include "harness.h"
 #include "vbi/study.h"
 
 /* q(t) = 0.3 - 1.2 t + 0.7 t^2 + 2.1 t^3 (and a quartic term when asked). */

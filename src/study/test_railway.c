@@ -9,7 +9,7 @@
 
 #include <gsl/gsl_errno.h>
 
-#include "../../tests/harness.h"
+#include "harness.h"
 #include "vbi/ode.h"
 #include "vbi/rail.h"
 #include "vbi/study.h"

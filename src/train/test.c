@@ -9,7 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "../../tests/harness.h"
+#include "harness.h"
 #include "vbi/train.h"
 
 static void test_hslm(void) {
