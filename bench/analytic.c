@@ -20,15 +20,13 @@ typedef struct {
 
 static void io_init(io_t *io, double L) {
   io->veh = (vbi_signal){io->buf[0], io->buf[1], io->buf[2]};
-  for (int p = 0; p < 3; p++)
-    io->br[p] = (vbi_signal){io->buf[3 + 3 * p], io->buf[4 + 3 * p], io->buf[5 + 3 * p]};
+  for (int p = 0; p < 3; p++) io->br[p] = (vbi_signal){io->buf[3 + 3 * p], io->buf[4 + 3 * p], io->buf[5 + 3 * p]};
   io->x[0] = 0.25 * L;
   io->x[1] = 0.45 * L;
   io->x[2] = 0.5 * L;
 }
 
-typedef int (*grid_fn)(const vbi_analytic *, double, size_t, vbi_signal *, size_t,
-                       const double *, vbi_signal *);
+typedef int (*grid_fn)(const vbi_analytic *, double, size_t, vbi_signal *, size_t, const double *, vbi_signal *);
 
 static double run_closed(const vbi_analytic_params *p, io_t *io, grid_fn g) {
   double t0 = bench_now();
@@ -75,11 +73,10 @@ int main(void) {
   printf("analytic benchmark: paper baseline (ff, 10 modes), 3410 samples, vehicle + 3 bridge points\n");
   printf("  closed form, build + grid (recurrence):  %8.3f ms   (target < 1 ms: %s)\n", c * 1e3,
          c < 1e-3 ? "met" : "NOT met");
-  printf("  closed form, build + direct exp:         %8.3f ms   recurrence speed-up %.1fx\n",
-         d * 1e3, d / c);
+  printf("  closed form, build + direct exp:         %8.3f ms   recurrence speed-up %.1fx\n", d * 1e3, d / c);
   printf("  GSL odeiv2 rk8pd at tol 1e-10:           %8.3f ms\n", ode * 1e3);
-  printf("  ratio ODE / closed form:                 %8.0fx     (target >= 500x: %s)\n",
-         ode / c2, ode / c2 >= 500 ? "met" : "NOT met");
+  printf("  ratio ODE / closed form:                 %8.0fx     (target >= 500x: %s)\n", ode / c2,
+         ode / c2 >= 500 ? "met" : "NOT met");
   printf("  (ODE at 1e-10 differs from the closed form by %.2g of max |ab@0.45|)\n", err / m);
   return 0;
 }

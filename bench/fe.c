@@ -22,13 +22,15 @@ int main(void) {
   const int elements[4] = {10, 20, 40, 80};
   const double dts[3] = {1e-3, 5e-4, 2.5e-4};
   printf("FE (seed 004 section 4.1, decoupled, average acceleration) against the exact closed form (60 modes)\n");
-  printf("| elements | dt (ms) | FE time per run (ms) | exact time (ms) | err yv | err yb |\n|---|---|---|---|---|---|\n");
+  printf(
+      "| elements | dt (ms) | FE time per run (ms) | exact time (ms) | err yv | err yb |\n|---|---|---|---|---|---|\n");
   for (int d = 0; d < 3; d++) {
     double dt = dts[d], T = p.bridge.L / p.v, xm = 12.5;
     size_t n = (size_t)floor(T / dt - 1e-9) + 1;
     double *b = malloc(4 * n * sizeof *b);
     if (!b) return 1;
-    vbi_signal ev = {b, NULL, NULL}, eb = {b + n, NULL, NULL}, fv = {b + 2 * n, NULL, NULL}, fb = {b + 3 * n, NULL, NULL};
+    vbi_signal ev = {b, NULL, NULL}, eb = {b + n, NULL, NULL}, fv = {b + 2 * n, NULL, NULL},
+               fb = {b + 3 * n, NULL, NULL};
     double te[5];
     for (int r = 0; r < 5; r++) { /* the closed form: build and grid */
       double t0 = bench_now();

@@ -42,7 +42,8 @@ int main(void) {
     if (run2(&p, &cp, &cr, &a, &b)) return 1;
     double bin = 1.0 / (a.samples * cp.dt);
     printf("\n%s (sensor %.2f L), bin %.4f Hz\n", vbi_bc_name(p.bc), vbi_paper_sensor(p.bc), bin);
-    printf("  mode  theory    | bridge: paper  ours(paper) bins | refined err%%  target | vehicle: paper  ours(paper) bins | refined err%%  target\n");
+    printf(
+        "  mode  theory    | bridge: paper  ours(paper) bins | refined err%%  target | vehicle: paper  ours(paper) bins | refined err%%  target\n");
     for (int k = 0; k < 5; k++) {
       double tb = target(p.bc, 0, k), tv = target(p.bc, 1, k);
       double eb = fabs(b.bridge[k].err_pct), ev = fabs(b.vehicle[k].err_pct);
@@ -50,9 +51,9 @@ int main(void) {
       double db = fabs(a.bridge[k].f_id - pb.bridge[k]) / bin;
       double dv = fabs(a.vehicle[k].f_id - pb.vehicle[k]) / bin;
       all_met &= okb && okv && db <= 1 && dv <= 1;
-      printf("  %d   %9.4f | %9.2f %9.3f %5.2f | %10.4f %6.2f %s | %9.2f %9.3f %5.2f | %10.4f ",
-             k + 1, a.bridge[k].f_theory, pb.bridge[k], a.bridge[k].f_id, db, b.bridge[k].err_pct,
-             tb, okb ? "ok" : "MISSED", pb.vehicle[k], a.vehicle[k].f_id, dv, b.vehicle[k].err_pct);
+      printf("  %d   %9.4f | %9.2f %9.3f %5.2f | %10.4f %6.2f %s | %9.2f %9.3f %5.2f | %10.4f ", k + 1,
+             a.bridge[k].f_theory, pb.bridge[k], a.bridge[k].f_id, db, b.bridge[k].err_pct, tb, okb ? "ok" : "MISSED",
+             pb.vehicle[k], a.vehicle[k].f_id, dv, b.vehicle[k].err_pct);
       if (isnan(tv)) printf("     -\n");
       else printf("%6.2f %s\n", tv, okv ? "ok" : "MISSED");
     }
@@ -62,8 +63,8 @@ int main(void) {
   p.v = 35.76;
   vbi_study_result a, b;
   if (run2(&p, &cp, &cr, &a, &b)) return 1;
-  printf("\nff at 35.76 m/s (record %.3f s, bin %.3f Hz): errors %% per mode\n",
-         a.samples * cp.dt, 1.0 / (a.samples * cp.dt));
+  printf("\nff at 35.76 m/s (record %.3f s, bin %.3f Hz): errors %% per mode\n", a.samples * cp.dt,
+         1.0 / (a.samples * cp.dt));
   const char *row[4] = {"bridge, paper's reading", "vehicle, paper's reading", "bridge, refined", "vehicle, refined"};
   for (int r = 0; r < 4; r++) {
     const vbi_id_result *x = r == 0 ? a.bridge : r == 1 ? a.vehicle : r == 2 ? b.bridge : b.vehicle;

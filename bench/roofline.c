@@ -32,8 +32,8 @@ static double term_samples(const vbi_analytic *s, double dt, size_t n) {
   size_t ntr = (size_t)s->N * (1 + s->V) + s->V;
   for (size_t i = 0; i < ntr; i++) {
     const vbi__track *tr = i < (size_t)s->N ? &s->bridge[i]
-                                             : (i < (size_t)s->N * (1 + s->V) ? &s->vmode[i - (size_t)s->N]
-                                                                                : &s->road[i - (size_t)s->N * (1 + s->V)]);
+                                            : (i < (size_t)s->N * (1 + s->V) ? &s->vmode[i - (size_t)s->N]
+                                                                             : &s->road[i - (size_t)s->N * (1 + s->V)]);
     for (size_t p = 0; p < tr->n; p++) {
       double a = tr->start[p], b = p + 1 < tr->n ? tr->start[p + 1] : (double)n * dt;
       double k = floor(fmin(b, (double)n * dt) / dt) - ceil(fmax(a, 0) / dt);
@@ -45,9 +45,9 @@ static double term_samples(const vbi_analytic *s, double dt, size_t n) {
 
 /* reps passes of c += a b over LANES complex numbers, at AVX2 + FMA */
 __attribute__((target("avx2,fma"), noinline)) static void cmadd(double *restrict cr, double *restrict ci,
-                                                                 const double *restrict ar, const double *restrict ai,
-                                                                 const double *restrict br, const double *restrict bi,
-                                                                 long reps) {
+                                                                const double *restrict ar, const double *restrict ai,
+                                                                const double *restrict br, const double *restrict bi,
+                                                                long reps) {
   for (long r = 0; r < reps; r++) {
 #pragma GCC ivdep
     for (int k = 0; k < LANES; k++) {

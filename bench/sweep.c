@@ -49,8 +49,7 @@ static void print_factors(size_t n) {
     for (; n % p == 0; n /= p, first = 0) printf("%s%zu", first ? "" : "*", p);
 }
 
-static double run(int threads, int n, const vbi_analytic_params *ps, const vbi_study_config *c,
-                  vbi_study_result *res) {
+static double run(int threads, int n, const vbi_analytic_params *ps, const vbi_study_config *c, vbi_study_result *res) {
   omp_set_num_threads(threads);
   vbi_study_batch_job job = {vbi_study_job_run, res, 1, NULL, NULL};
   double t0 = omp_get_wtime();
@@ -84,13 +83,13 @@ int main(void) {
   double t1 = bench_median(a1, 3), tn = bench_median(an, 3);
   int same = 1;
   for (int i = 0; i < N; i++)
-    for (int k = 0; k < 5; k++)
-      same &= r1[i].vehicle[k].f_id == r2[i].vehicle[k].f_id && r1[i].max_av == r2[i].max_av;
+    for (int k = 0; k < 5; k++) same &= r1[i].vehicle[k].f_id == r2[i].vehicle[k].f_id && r1[i].max_av == r2[i].max_av;
   printf("sweep benchmark: %d scenarios (ff baseline size: 10 modes, 3410 samples,\n"
-         "  exact response, two spectra, 5 modes read from the bridge and the vehicle)\n", N);
+         "  exact response, two spectra, 5 modes read from the bridge and the vehicle)\n",
+         N);
   printf("  1 thread:   %8.0f scenarios/s\n", N / t1);
-  printf("  %d threads:  %8.0f scenarios/s   speed-up %.2fx   (target >= 2000/s on 2 cores: %s)\n", th,
-         N / tn, t1 / tn, N / tn >= 2000 ? "met" : "NOT met");
+  printf("  %d threads:  %8.0f scenarios/s   speed-up %.2fx   (target >= 2000/s on 2 cores: %s)\n", th, N / tn, t1 / tn,
+         N / tn >= 2000 ? "met" : "NOT met");
   printf("  parallel results identical to serial: %s\n", same ? "yes" : "NO");
   /* issue-17 targets: 2.5x the 2380/s a machine ran when they were set
    * (bench/reference.py measures that code beside this in one run), 90 %
@@ -114,12 +113,13 @@ int main(void) {
     tp[0] += ta - t0, tp[1] += tb - ta, tp[2] += bench_now() - tb;
   }
   double parts = (tp[0] + tp[1] + tp[2]) / R, one = t1 / N;
-  printf("  against the performance targets: %d threads %.0f/s = %.2fx the 2380/s of their setting (target >= 2.5x: %s);\n"
-         "  parallel efficiency %.0f %% (target >= 90 %%: %s); one scenario %.3f ms, its parts alone %.3f ms (response\n"
-         "  %.3f, bridge spectrum + identification %.3f, vehicle's %.3f): %.2fx (target <= 1.5x: %s)\n",
-         th, N / tn, N / tn / 2380, N / tn / 2380 >= 2.5 ? "met" : "NOT met", 100 * eff, eff >= 0.9 ? "met" : "NOT met",
-         one * 1e3, parts * 1e3, tp[0] / R * 1e3, tp[1] / R * 1e3, tp[2] / R * 1e3, one / parts,
-         one / parts <= 1.5 ? "met" : "NOT met");
+  printf(
+      "  against the performance targets: %d threads %.0f/s = %.2fx the 2380/s of their setting (target >= 2.5x: %s);\n"
+      "  parallel efficiency %.0f %% (target >= 90 %%: %s); one scenario %.3f ms, its parts alone %.3f ms (response\n"
+      "  %.3f, bridge spectrum + identification %.3f, vehicle's %.3f): %.2fx (target <= 1.5x: %s)\n",
+      th, N / tn, N / tn / 2380, N / tn / 2380 >= 2.5 ? "met" : "NOT met", 100 * eff, eff >= 0.9 ? "met" : "NOT met",
+      one * 1e3, parts * 1e3, tp[0] / R * 1e3, tp[1] / R * 1e3, tp[2] / R * 1e3, one / parts,
+      one / parts <= 1.5 ? "met" : "NOT met");
   /* What 2.5x leaves a scenario: th / (2.5 x 2380) s of a thread. */
   size_t nfft = (size_t)c.pad * n, nsm = smooth7(nfft);
   double budget = th / (2.5 * 2380), f_now = r2c_time(nfft), f_sm = r2c_time(nsm);
@@ -130,7 +130,8 @@ int main(void) {
   print_factors(nfft);
   double at_sm = one - 2 * (f_now - f_sm);
   printf(" is %.3f ms of each, %.3f at the 7-smooth %zu,\n   which would move every spectrum's bins; with it a scenario"
-         " would take %.3f ms: %s)\n", f_now * 1e3, f_sm * 1e3, nsm, at_sm * 1e3, at_sm <= budget ? "within" : "still over");
+         " would take %.3f ms: %s)\n",
+         f_now * 1e3, f_sm * 1e3, nsm, at_sm * 1e3, at_sm <= budget ? "within" : "still over");
   free(buf);
   vbi_study_free(st);
   free(ps);

@@ -87,8 +87,8 @@ int main(void) {
   printf("  exact envelope with the damper (complex modes + exact peaks): %8.3f s\n", exact);
   printf("  the same by GSL odeiv2 rk8pd, tol 1e-8, sampled every 1 ms:   %8.3f s%s\n", ode,
          fails ? " (some runs FAILED)" : "");
-  printf("  ratio ODE / exact:                                            %8.1fx    (target >= 50x: %s)\n",
-         ode / exact, ode / exact >= 50 ? "met" : "NOT met");
+  printf("  ratio ODE / exact:                                            %8.1fx    (target >= 50x: %s)\n", ode / exact,
+         ode / exact >= 50 ? "met" : "NOT met");
   printf("  (the ODE's sampled peaks differ from the exact ones by up to %.2g of them)\n", worst);
   printf("  exact envelope without the damper: %.3f s; the damper takes the largest peak from %.3f to %.3f m/s^2\n",
          tbare, bare_best, tmd_best);

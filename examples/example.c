@@ -46,8 +46,7 @@ int main(void) {
     amax = fmax(amax, fabs(av[k]));
     ymax = fmax(ymax, fabs(yb[k]));
   }
-  printf("T = %.4f s, %zu samples; max|y_b(L/2)| = %.4e m; max|a_v|/g = %.4e\n", info.T, n, ymax,
-         amax / p.g);
+  printf("T = %.4f s, %zu samples; max|y_b(L/2)| = %.4e m; max|a_v|/g = %.4e\n", info.T, n, ymax, amax / p.g);
 
   /* 4. Plan the FFT once for this length, execute it on the signal. */
   vbi_fft_plan *plan;
@@ -65,8 +64,8 @@ int main(void) {
   for (int k = 0; k < 5; k++) vbi_analytic_get_mode(s, k + 1, &modes[k]);
   vbi_fft_identify(&spec, modes, 5, p.v, &o, id);
   for (int k = 0; k < 5; k++)
-    printf("mode %d: theory %9.4f Hz  from the vehicle %9.4f Hz  error %+.4f %%%s\n", k + 1,
-           id[k].f_theory, id[k].f_id, id[k].err_pct, id[k].resolved ? "  (camel humps)" : "");
+    printf("mode %d: theory %9.4f Hz  from the vehicle %9.4f Hz  error %+.4f %%%s\n", k + 1, id[k].f_theory, id[k].f_id,
+           id[k].err_pct, id[k].resolved ? "  (camel humps)" : "");
 
   vbi_spectrum_free(&spec);
   vbi_fft_plan_free(plan);

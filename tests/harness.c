@@ -27,8 +27,7 @@ int th_check(int ok, const char *fmt, ...) {
   return 0;
 }
 
-int th_close(double obs, double exp, double rtol, double atol, const char *fmt,
-             ...) {
+int th_close(double obs, double exp, double rtol, double atol, const char *fmt, ...) {
   double err = fabs(obs - exp);
   int ok = isfinite(obs) && isfinite(exp) && err <= atol + rtol * fabs(exp);
   if (ok) {

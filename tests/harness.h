@@ -11,12 +11,11 @@
 int th_check(int ok, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 
 /* |observed - expected| <= atol + rtol |expected|, both finite. */
-int th_close(double observed, double expected, double rtol, double atol,
-             const char *fmt, ...) __attribute__((format(printf, 5, 6)));
+int th_close(double observed, double expected, double rtol, double atol, const char *fmt, ...)
+    __attribute__((format(printf, 5, 6)));
 
 /* |observed| <= bound and finite. */
-int th_small(double observed, double bound, const char *fmt, ...)
-    __attribute__((format(printf, 3, 4)));
+int th_small(double observed, double bound, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
 
 /* max |a_i| and max |a_i - b_i| over n values (the gaps the tests bound). */
 double th_max_abs(const double *a, size_t n);

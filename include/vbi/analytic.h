@@ -51,7 +51,7 @@ extern "C" {
 #endif
 
 /* How the damper sees the bridge under the wheel. */
-#define VBI_CONTACT_MAP(X)                                                            \
+#define VBI_CONTACT_MAP(X)                                                                         \
   X(VBI_CONTACT_PARTIAL, "partial", "partial time derivative dz/dt under the wheel (the paper's)") \
   X(VBI_CONTACT_TOTAL, "total", "total derivative d/dt y_b(vt, t)")
 
@@ -62,9 +62,9 @@ int vbi_contact_parse(const char *name, vbi_contact *c);
 const char *vbi_contact_name(vbi_contact c); /* "?" if invalid */
 
 /* A displacement, velocity or acceleration. */
-#define VBI_QUANTITY_MAP(X)                                    \
-  X(VBI_QUANTITY_Y, "y", "displacement (m)")                   \
-  X(VBI_QUANTITY_V, "v", "velocity (m/s)")                     \
+#define VBI_QUANTITY_MAP(X)                  \
+  X(VBI_QUANTITY_Y, "y", "displacement (m)") \
+  X(VBI_QUANTITY_V, "v", "velocity (m/s)")   \
   X(VBI_QUANTITY_A, "a", "acceleration (m/s^2)")
 
 typedef enum { VBI_QUANTITY_MAP(VBI_ENUM_ID) } vbi_quantity;
@@ -79,10 +79,10 @@ const char *vbi_quantity_name(vbi_quantity q);
 
 /* One axle of a set: a moving force, or a sprung mass on its wheel. */
 typedef struct {
-  double offset; /* d_j, m behind the first axle's reference (>= 0, increasing) */
-  double load;   /* P_j, static load on the bridge, N (> 0) */
-  double mv;     /* sprung mass, kg; 0: a moving force (the rest unused) */
-  double fv, kv; /* frequency (Hz) or stiffness (N/m): one of them > 0 */
+  double offset;   /* d_j, m behind the first axle's reference (>= 0, increasing) */
+  double load;     /* P_j, static load on the bridge, N (> 0) */
+  double mv;       /* sprung mass, kg; 0: a moving force (the rest unused) */
+  double fv, kv;   /* frequency (Hz) or stiffness (N/m): one of them > 0 */
   double xi_v, cv; /* damping ratio in [0, 1) or damping (N s/m): at most one nonzero */
 } vbi_axle;
 
@@ -120,13 +120,13 @@ typedef struct {
   int modes;         /* N, 1..VBI_MODES_MAX */
   vbi_bridge bridge; /* L (m), EI (N m^2), mbar (kg/m), damping law and ratios */
   /* The single vehicle of the paper (used when axles is NULL): */
-  double mv;         /* vehicle mass, kg */
-  double fv;         /* vehicle frequency, Hz; 0 when kv is given */
-  double kv;         /* vehicle stiffness, N/m; 0 when fv is given */
-  double xi_v;       /* vehicle damping ratio in [0, 1); used when cv == 0 */
-  double cv;         /* vehicle damping, N s/m; 0 when xi_v is given */
-  double v;          /* speed, m/s */
-  double g;          /* gravitational acceleration, m/s^2 (the load mv g) */
+  double mv;   /* vehicle mass, kg */
+  double fv;   /* vehicle frequency, Hz; 0 when kv is given */
+  double kv;   /* vehicle stiffness, N/m; 0 when fv is given */
+  double xi_v; /* vehicle damping ratio in [0, 1); used when cv == 0 */
+  double cv;   /* vehicle damping, N s/m; 0 when xi_v is given */
+  double v;    /* speed, m/s */
+  double g;    /* gravitational acceleration, m/s^2 (the load mv g) */
   vbi_contact contact;
   /* An axle set (naxles of them, 1..VBI_AXLES_MAX), or NULL for the single
    * vehicle above.  Read by vbi_analytic_build, which keeps a copy. */
@@ -150,9 +150,9 @@ typedef struct {
 
 /* Derived quantities of a valid parameter set. */
 typedef struct {
-  double kv, cv;   /* N/m, N s/m (vehicle 1; 0 when there is none) */
-  double omega_v;  /* rad/s */
-  double fv;       /* Hz */
+  double kv, cv;  /* N/m, N s/m (vehicle 1; 0 when there is none) */
+  double omega_v; /* rad/s */
+  double fv;      /* Hz */
   double xi_v;
   double T;        /* crossing time L / v, s */
   size_t axles;    /* axles in the set (1 without one) */
@@ -163,12 +163,12 @@ typedef struct {
 
 /* An axle of a valid parameter set, resolved. */
 typedef struct {
-  double offset, load;  /* m, N */
-  double mv;            /* kg; 0 for a moving force */
+  double offset, load; /* m, N */
+  double mv;           /* kg; 0 for a moving force */
   double kv, cv, omega_v, fv, xi_v;
-  double t_entry;       /* d_j / v, s */
-  double t_start;       /* t_entry - approach / v: where it starts at rest */
-  long vehicle;         /* its vehicle's index (0-based), -1 for a moving force */
+  double t_entry; /* d_j / v, s */
+  double t_start; /* t_entry - approach / v: where it starts at rest */
+  long vehicle;   /* its vehicle's index (0-based), -1 for a moving force */
 } vbi_axle_info;
 
 /* The paper baseline (docs/formulation.md, section 0): ff, 10 modes,
@@ -224,17 +224,17 @@ int vbi_analytic_system_modes(const vbi_analytic_params *p, vbi_analytic_cmode *
 
 /* The parameters a study may vary one at a time (vbi sweep, scenario
  * files), with the name users give them and the C field they set. */
-#define VBI_FIELD_MAP(X)                                              \
-  X(VBI_FIELD_V, "v", "speed (m/s)")                                  \
-  X(VBI_FIELD_MV, "mv", "vehicle mass (kg)")                          \
-  X(VBI_FIELD_FV, "fv", "vehicle frequency (Hz; clears kv)")          \
-  X(VBI_FIELD_KV, "kv", "vehicle stiffness (N/m; clears fv)")         \
-  X(VBI_FIELD_XI_V, "xi_v", "vehicle damping ratio (clears cv)")      \
-  X(VBI_FIELD_CV, "cv", "vehicle damping (N s/m; clears xi_v)")       \
-  X(VBI_FIELD_XI_B, "xi_b", "bridge damping ratio of mode 1")         \
-  X(VBI_FIELD_L, "L", "span (m)")                                     \
-  X(VBI_FIELD_EI, "EI", "flexural rigidity (N m^2)")                  \
-  X(VBI_FIELD_MBAR, "mbar", "bridge mass per length (kg/m)")          \
+#define VBI_FIELD_MAP(X)                                         \
+  X(VBI_FIELD_V, "v", "speed (m/s)")                             \
+  X(VBI_FIELD_MV, "mv", "vehicle mass (kg)")                     \
+  X(VBI_FIELD_FV, "fv", "vehicle frequency (Hz; clears kv)")     \
+  X(VBI_FIELD_KV, "kv", "vehicle stiffness (N/m; clears fv)")    \
+  X(VBI_FIELD_XI_V, "xi_v", "vehicle damping ratio (clears cv)") \
+  X(VBI_FIELD_CV, "cv", "vehicle damping (N s/m; clears xi_v)")  \
+  X(VBI_FIELD_XI_B, "xi_b", "bridge damping ratio of mode 1")    \
+  X(VBI_FIELD_L, "L", "span (m)")                                \
+  X(VBI_FIELD_EI, "EI", "flexural rigidity (N m^2)")             \
+  X(VBI_FIELD_MBAR, "mbar", "bridge mass per length (kg/m)")     \
   X(VBI_FIELD_MODES, "modes", "number of bridge modes (an integer)")
 
 typedef enum { VBI_FIELD_MAP(VBI_ENUM_ID) } vbi_field;
@@ -282,8 +282,7 @@ int vbi_analytic_vehicle_at(const vbi_analytic *s, double t, vbi_state *out);
 /* Vehicle k (0-based, < info.vehicles) at time t >= 0. */
 int vbi_analytic_vehicle_k_at(const vbi_analytic *s, size_t k, double t, vbi_state *out);
 /* Bridge at x in [0, L] and t >= 0 (free vibration after the last exit). */
-int vbi_analytic_bridge_at(const vbi_analytic *s, double x, double t,
-                           vbi_state *out);
+int vbi_analytic_bridge_at(const vbi_analytic *s, double x, double t, vbi_state *out);
 /* Axle j of s, resolved (as vbi_analytic_params_axle). */
 int vbi_analytic_get_axle(const vbi_analytic *s, size_t j, vbi_axle_info *out);
 /* Damper j of s, resolved (as vbi_analytic_params_tmd). */
@@ -316,25 +315,23 @@ typedef struct {
  * p), evaluated by a recurrence re-anchored every block of samples.
  * VBI_EINVAL for a bad dt or point, VBI_ENOMEM, VBI_ERANGE when a sample
  * is not finite (the arrays then hold partial results). */
-int vbi_analytic_grid(const vbi_analytic *s, double dt, size_t n,
-                      vbi_signal *veh, size_t npts, const double *x,
+int vbi_analytic_grid(const vbi_analytic *s, double dt, size_t n, vbi_signal *veh, size_t npts, const double *x,
                       vbi_signal *out);
 
 /* The same by direct evaluation of every term at every sample (slower;
  * kept as the reference for the recurrence and for the benchmark). */
-int vbi_analytic_grid_direct(const vbi_analytic *s, double dt, size_t n,
-                             vbi_signal *veh, size_t npts, const double *x,
+int vbi_analytic_grid_direct(const vbi_analytic *s, double dt, size_t n, vbi_signal *veh, size_t npts, const double *x,
                              vbi_signal *out);
 
 /* The grid of every vehicle: veh is NULL or an array of info.vehicles
  * signals (veh[k] for vehicle k; entries with NULL pointers are skipped). */
-int vbi_analytic_grid_vehicles(const vbi_analytic *s, double dt, size_t n, vbi_signal *veh,
-                               size_t npts, const double *x, vbi_signal *out);
+int vbi_analytic_grid_vehicles(const vbi_analytic *s, double dt, size_t n, vbi_signal *veh, size_t npts,
+                               const double *x, vbi_signal *out);
 /* The part of the grid that mode m (1..N) gives (the bridge's and each
  * vehicle's response to it), or, for m = 0, the road's part of the
  * vehicles (zero on the bridge): the sum over m = 0..N is the grid. */
-int vbi_analytic_grid_mode(const vbi_analytic *s, int m, double dt, size_t n, vbi_signal *veh,
-                           size_t npts, const double *x, vbi_signal *out);
+int vbi_analytic_grid_mode(const vbi_analytic *s, int m, double dt, size_t n, vbi_signal *veh, size_t npts,
+                           const double *x, vbi_signal *out);
 
 /* The grid of every damper, samples t_k = k dt, k < n: z and stroke are
  * NULL or arrays of info.tmds signals (NULL pointers inside skipped). */
@@ -345,17 +342,16 @@ int vbi_analytic_grid_contact(const vbi_analytic *s, size_t k, double dt, size_t
 
 /* An output of a solution: vehicle k, or the bridge at x, and a quantity. */
 typedef struct {
-  int bridge;      /* 0: vehicle `vehicle`; 1: the bridge at x */
-  size_t vehicle;  /* 0-based */
-  double x;        /* m, in [0, L] */
+  int bridge;     /* 0: vehicle `vehicle`; 1: the bridge at x */
+  size_t vehicle; /* 0-based */
+  double x;       /* m, in [0, L] */
   vbi_quantity quantity;
 } vbi_analytic_output;
 
 /* Derivative order k (0..3) of an output's displacement at t >= 0 (so
  * k = 2 is its acceleration, k = 3 the jerk); at an entry or exit, where
  * accelerations jump, the value of the interval that ends there. */
-int vbi_analytic_output_at(const vbi_analytic *s, const vbi_analytic_output *o, double t, int k,
-                           double *value);
+int vbi_analytic_output_at(const vbi_analytic *s, const vbi_analytic_output *o, double t, int k, double *value);
 
 /* Extrema of an output over a record. */
 typedef struct {
@@ -378,18 +374,18 @@ typedef struct {
  * sample.  VBI_EINVAL for a bad output or times (t1 / dt past
  * VBI_ANALYTIC_PEAKS_MAX_SCAN among them), VBI_ERANGE, VBI_ENOCONV if a
  * root search fails. */
-int vbi_analytic_peaks(const vbi_analytic *s, const vbi_analytic_output *o, double t0, double t1,
-                       double dt, vbi_peaks *out);
+int vbi_analytic_peaks(const vbi_analytic *s, const vbi_analytic_output *o, double t0, double t1, double dt,
+                       vbi_peaks *out);
 
 /* Categories of the terms of the vehicle response (the paper's five and
  * the non-periodic drift). */
-#define VBI_TERM_MAP(X)                                                                   \
-  X(VBI_TERM_VEHICLE, "vehicle", "damped vehicle frequency")                              \
-  X(VBI_TERM_BRIDGE, "bridge", "damped bridge frequency omega_dn")                        \
-  X(VBI_TERM_BRIDGE_PLUS, "bridge+driving", "omega_dn + a_n v")                           \
-  X(VBI_TERM_BRIDGE_MINUS, "bridge-driving", "omega_dn - a_n v")                          \
-  X(VBI_TERM_DRIVING, "driving", "a_n v")                                                 \
-  X(VBI_TERM_TWICE_DRIVING, "twice_driving", "2 a_n v")                                   \
+#define VBI_TERM_MAP(X)                                            \
+  X(VBI_TERM_VEHICLE, "vehicle", "damped vehicle frequency")       \
+  X(VBI_TERM_BRIDGE, "bridge", "damped bridge frequency omega_dn") \
+  X(VBI_TERM_BRIDGE_PLUS, "bridge+driving", "omega_dn + a_n v")    \
+  X(VBI_TERM_BRIDGE_MINUS, "bridge-driving", "omega_dn - a_n v")   \
+  X(VBI_TERM_DRIVING, "driving", "a_n v")                          \
+  X(VBI_TERM_TWICE_DRIVING, "twice_driving", "2 a_n v")            \
   X(VBI_TERM_DRIFT, "drift", "non-periodic: e^{+-a_n v t}, e^{+-2 a_n v t}, constant")
 
 typedef enum { VBI_TERM_MAP(VBI_ENUM_ID) } vbi_term_category;
@@ -399,20 +395,19 @@ int vbi_term_category_parse(const char *name, vbi_term_category *c);
 const char *vbi_term_category_name(vbi_term_category c);
 
 typedef struct {
-  int mode;                   /* bridge mode n, 0 for shared terms */
+  int mode; /* bridge mode n, 0 for shared terms */
   vbi_term_category category;
-  double freq_hz;             /* |Im s| / 2 pi */
-  double growth;              /* Re s, 1/s (positive: grows) */
-  double amp_y;               /* largest |displacement| of the term on [0, T], m */
-  double amp_a;               /* largest |acceleration| of the term on [0, T], m/s^2 */
-  int confluent;              /* 1 for a resonant (confluent) group */
+  double freq_hz; /* |Im s| / 2 pi */
+  double growth;  /* Re s, 1/s (positive: grows) */
+  double amp_y;   /* largest |displacement| of the term on [0, T], m */
+  double amp_a;   /* largest |acceleration| of the term on [0, T], m/s^2 */
+  int confluent;  /* 1 for a resonant (confluent) group */
 } vbi_term;
 
 /* The terms of vehicle 1's response on its first interval on the bridge
  * (the whole crossing for a single vehicle), sorted by frequency.
  * Writes up to cap terms; *count receives the total number. */
-int vbi_analytic_vehicle_terms(const vbi_analytic *s, vbi_term *terms,
-                               size_t cap, size_t *count);
+int vbi_analytic_vehicle_terms(const vbi_analytic *s, vbi_term *terms, size_t cap, size_t *count);
 
 #ifdef __cplusplus
 }

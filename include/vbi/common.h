@@ -36,16 +36,16 @@ const char *vbi_version(void);
 
 /* ---- status codes: one table (X-macro), as libuv's UV_ERRNO_MAP ---- */
 
-#define VBI_STATUS_MAP(X)                                              \
-  X(SUCCESS, 0, "success")                                             \
-  X(EINVAL, 1, "invalid argument")                                     \
-  X(ENOMEM, 2, "out of memory or request too large")                   \
-  X(ENOCONV, 3, "iteration did not converge")                          \
-  X(ERANGE, 4, "result out of range")                                  \
-  X(EIO, 5, "input/output error")                                      \
-  X(EFORMAT, 6, "malformed input")                                     \
-  X(ENOTFOUND, 7, "not found")                                         \
-  X(ENOTFINITE, 8, "data not finite")                                  \
+#define VBI_STATUS_MAP(X)                            \
+  X(SUCCESS, 0, "success")                           \
+  X(EINVAL, 1, "invalid argument")                   \
+  X(ENOMEM, 2, "out of memory or request too large") \
+  X(ENOCONV, 3, "iteration did not converge")        \
+  X(ERANGE, 4, "result out of range")                \
+  X(EIO, 5, "input/output error")                    \
+  X(EFORMAT, 6, "malformed input")                   \
+  X(ENOTFOUND, 7, "not found")                       \
+  X(ENOTFINITE, 8, "data not finite")                \
   X(EMAXITER, 9, "step limit reached")
 
 enum {
@@ -100,10 +100,10 @@ const char *vbi_enum_name(const vbi_enum *e, int value);
 
 /* ---- supports ---- */
 
-#define VBI_BC_MAP(X)                                                          \
-  X(VBI_BC_SS, "ss", "simply supported (pinned-pinned)")                       \
-  X(VBI_BC_FF, "ff", "fixed-fixed")                                            \
-  X(VBI_BC_FS, "fs", "fixed-simply supported (fixed at x=0, pinned at x=L)")   \
+#define VBI_BC_MAP(X)                                                        \
+  X(VBI_BC_SS, "ss", "simply supported (pinned-pinned)")                     \
+  X(VBI_BC_FF, "ff", "fixed-fixed")                                          \
+  X(VBI_BC_FS, "fs", "fixed-simply supported (fixed at x=0, pinned at x=L)") \
   X(VBI_BC_CF, "cf", "cantilever (fixed at x=0, free at x=L)")
 
 typedef enum { VBI_BC_MAP(VBI_ENUM_ID) } vbi_bc;

@@ -39,8 +39,8 @@ int vbi_driveby_vehicle(int i, double *m, double *k, double *c);
  * the study's to set (vbi_driveby_case). */
 void vbi_driveby_params_default(vbi_analytic_params *p);
 
-#define VBI_DRIVEBY_METHOD_MAP(X)                                                    \
-  X(VBI_DRIVEBY_FFT_VEHICLE, "fft-vehicle", "FFT of the vehicle's acceleration")      \
+#define VBI_DRIVEBY_METHOD_MAP(X)                                                              \
+  X(VBI_DRIVEBY_FFT_VEHICLE, "fft-vehicle", "FFT of the vehicle's acceleration")               \
   X(VBI_DRIVEBY_FFT_CONTACT, "fft-contact", "FFT of the back-calculated contact acceleration") \
   X(VBI_DRIVEBY_SSI_RESIDUAL, "ssi-residual", "SSI-COV of the two-traverse residual")
 
@@ -54,19 +54,19 @@ const char *vbi_driveby_method_name(vbi_driveby_method m);
 #define VBI_DRIVEBY_SEQUENCE_MAX 100
 
 typedef struct {
-  double dt;            /* s: the records' step, and the residual's at v2 */
-  int K;                /* bridge modes judged, 1..VBI_STUDY_MAX_K */
-  double approach;      /* m of road before the bridge, > 0 */
-  int sequence;         /* vehicles in the sequence, 1..VBI_DRIVEBY_SEQUENCE_MAX: the last is read */
-  double spacing;       /* m between them (seed 003 section 3.2: 30) */
-  unsigned long seed;   /* the road's phases */
-  double nmin, nmax;    /* the road's band, cycles/m */
-  int harmonics;        /* its harmonics */
-  double tol_pct;       /* a mode is recovered within this error, % */
-  double noise_db;      /* measurement noise on every signal read, SNR dB (vbi_study_add_noise); NaN: none */
+  double dt;                /* s: the records' step, and the residual's at v2 */
+  int K;                    /* bridge modes judged, 1..VBI_STUDY_MAX_K */
+  double approach;          /* m of road before the bridge, > 0 */
+  int sequence;             /* vehicles in the sequence, 1..VBI_DRIVEBY_SEQUENCE_MAX: the last is read */
+  double spacing;           /* m between them (seed 003 section 3.2: 30) */
+  unsigned long seed;       /* the road's phases */
+  double nmin, nmax;        /* the road's band, cycles/m */
+  int harmonics;            /* its harmonics */
+  double tol_pct;           /* a mode is recovered within this error, % */
+  double noise_db;          /* measurement noise on every signal read, SNR dB (vbi_study_add_noise); NaN: none */
   unsigned long noise_seed; /* the vehicle's signal takes seed, the contact point's seed + 1, dP seed + 2 */
-  vbi_study_config fft; /* the FFT readings (its dt and K are the above) */
-  vbi_ssi_config ssi;   /* the residual's SSI */
+  vbi_study_config fft;     /* the FFT readings (its dt and K are the above) */
+  vbi_ssi_config ssi;       /* the residual's SSI */
   /* ST-SSI (the seed's): windows of st_window s every st_step s of the
    * residual's clock; 0: one SSI of the whole record.  A mode is then
    * recovered when at least half the windows give it (within tol_pct,
@@ -84,12 +84,12 @@ void vbi_driveby_config_default(vbi_driveby_config *c);
 /* One reading of one mode. */
 typedef struct {
   vbi_driveby_method method;
-  int mode;         /* 1..K */
-  double f_damped;  /* the exact f_dn, Hz */
-  double f_id;      /* NaN when not found */
-  double err_pct;   /* 100 (f_id - f_dn) / f_dn; NaN when not found */
-  int recovered;    /* |err_pct| < tol_pct (and stable, for SSI) */
-  int redundant;    /* the reading's frequencies that are no bridge mode's (the same on its K rows) */
+  int mode;        /* 1..K */
+  double f_damped; /* the exact f_dn, Hz */
+  double f_id;     /* NaN when not found */
+  double err_pct;  /* 100 (f_id - f_dn) / f_dn; NaN when not found */
+  int recovered;   /* |err_pct| < tol_pct (and stable, for SSI) */
+  int redundant;   /* the reading's frequencies that are no bridge mode's (the same on its K rows) */
 } vbi_driveby_row;
 
 /* One case: p's bridge and single vehicle (p->axles NULL; p->v, profile

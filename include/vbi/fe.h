@@ -45,15 +45,15 @@ extern "C" {
 
 #define VBI_FE_ELEMENTS_MAX 200000 /* elements in all */
 #define VBI_FE_SPANS_MAX 64
-#define VBI_FE_VDOF_MAX 10   /* DOFs of one vehicle */
-#define VBI_FE_WHEELS_MAX 4  /* wheels of one vehicle */
+#define VBI_FE_VDOF_MAX 10  /* DOFs of one vehicle */
+#define VBI_FE_WHEELS_MAX 4 /* wheels of one vehicle */
 #define VBI_FE_VEHICLES_MAX 1000
 #define VBI_FE_MODAL_DOFS_MAX 2000 /* free DOFs the constant law's modal damping takes (a dense eigensolve) */
 
 /* How a wheel meets the deck. */
-#define VBI_FE_CONTACT_MAP(X)                                                               \
-  X(VBI_FE_RIGID, "rigid", "the wheel follows the deck plus the road")                      \
-  X(VBI_FE_LINEAR, "linear", "a linear spring kc (and dashpot cc) between wheel and deck")  \
+#define VBI_FE_CONTACT_MAP(X)                                                              \
+  X(VBI_FE_RIGID, "rigid", "the wheel follows the deck plus the road")                     \
+  X(VBI_FE_LINEAR, "linear", "a linear spring kc (and dashpot cc) between wheel and deck") \
   X(VBI_FE_HERTZ, "hertz", "Hertz's F = C_H delta^(3/2), none when delta <= 0 (loss of contact)")
 
 typedef enum { VBI_FE_CONTACT_MAP(VBI_ENUM_ID) } vbi_fe_contact;
@@ -104,17 +104,18 @@ double vbi_fe_hertz_coefficient(double R);
 int vbi_fe_two_mass_vehicle(double mb, double kb, double cb, double mw, double g, vbi_fe_vehicle *out);
 
 typedef struct {
-  int elements;         /* per span, >= 1 */
-  const double *spans;  /* span lengths (m), or NULL: one span of the model's L and bc */
+  int elements;        /* per span, >= 1 */
+  const double *spans; /* span lengths (m), or NULL: one span of the model's L and bc */
   size_t nspans;
-  double beta, gamma;   /* Newmark: 1/4, 1/2 (average acceleration); unconditionally stable: 2 beta >= gamma >= 1/2, both <= 1 */
-  int coupled;          /* 0: the deck takes the static axle loads (decoupled); 1: the contact forces */
-  double tol;           /* the coupled iteration's relative tolerance on the contact forces (Newton's, for Hertz,
+  double beta,
+      gamma;   /* Newmark: 1/4, 1/2 (average acceleration); unconditionally stable: 2 beta >= gamma >= 1/2, both <= 1 */
+  int coupled; /* 0: the deck takes the static axle loads (decoupled); 1: the contact forces */
+  double tol;  /* the coupled iteration's relative tolerance on the contact forces (Newton's, for Hertz,
                            is to rounding, 100 iterations at most) */
-  int max_iter;         /* coupled iterations per step at most */
+  int max_iter; /* coupled iterations per step at most */
   vbi_fe_contact contact;
-  double kc, cc;        /* linear: N/m (> 0), N s/m (>= 0) */
-  double ch;            /* hertz: C_H, N/m^1.5 (> 0) */
+  double kc, cc; /* linear: N/m (> 0), N s/m (>= 0) */
+  double ch;     /* hertz: C_H, N/m^1.5 (> 0) */
   /* The vehicles, or NULL: the model's axle set (or single vehicle), each
    * sprung axle a body on a wheel of mass wheel_mass (0: massless: with a
    * contact spring the wheel is then quasi-static), each moving force a load.  Vehicle i's first wheel is
@@ -122,7 +123,7 @@ typedef struct {
   const vbi_fe_vehicle *vehicles;
   const double *offsets;
   size_t nvehicles;
-  double wheel_mass;    /* kg, >= 0: with the model's vehicles */
+  double wheel_mass; /* kg, >= 0: with the model's vehicles */
   /* NULL, or the histories of every vehicle DOF (vehicle by vehicle, nq
    * each; NULL pointers inside skipped). */
   vbi_signal *dofs;
@@ -134,21 +135,21 @@ typedef struct {
 void vbi_fe_options_default(vbi_fe_options *o);
 
 typedef struct {
-  size_t nodes, dofs;        /* nodes; free DOFs after the supports */
-  double length;             /* m, every span */
-  double alpha, beta;        /* the Rayleigh coefficients used (1/s, s; 0 with modal damping) */
-  size_t modal_modes;        /* the constant law: the FE modes damped (0 for the other laws) */
-  double t_start;            /* s: where the integration starts (<= 0) */
-  size_t steps;              /* Newmark steps taken */
-  int max_iterations;        /* the most a step needed (coupled) */
-  size_t vehicles, wheels;   /* the FE's vehicles and their wheels (fc arrays) */
+  size_t nodes, dofs;      /* nodes; free DOFs after the supports */
+  double length;           /* m, every span */
+  double alpha, beta;      /* the Rayleigh coefficients used (1/s, s; 0 with modal damping) */
+  size_t modal_modes;      /* the constant law: the FE modes damped (0 for the other laws) */
+  double t_start;          /* s: where the integration starts (<= 0) */
+  size_t steps;            /* Newmark steps taken */
+  int max_iterations;      /* the most a step needed (coupled) */
+  size_t vehicles, wheels; /* the FE's vehicles and their wheels (fc arrays) */
   /* Hertz: loss of contact */
-  size_t losses;             /* times a wheel left the deck */
-  double loss_t, loss_x;     /* the first: when (s) and where (m along the deck; < 0 before it) */
-  size_t loss_wheel;         /* which wheel (0-based over all vehicles) */
-  double loss_longest;       /* s, the longest */
-  int lost_at_end;           /* a wheel still off the deck when the record ends */
-  double fail_t;             /* on VBI_ENOCONV or VBI_ERANGE: the time of the step that failed (s); NaN otherwise */
+  size_t losses;         /* times a wheel left the deck */
+  double loss_t, loss_x; /* the first: when (s) and where (m along the deck; < 0 before it) */
+  size_t loss_wheel;     /* which wheel (0-based over all vehicles) */
+  double loss_longest;   /* s, the longest */
+  int lost_at_end;       /* a wheel still off the deck when the record ends */
+  double fail_t;         /* on VBI_ENOCONV or VBI_ERANGE: the time of the step that failed (s); NaN otherwise */
 } vbi_fe_info;
 
 /* The record of n samples at t_k = k dt: the vehicles' first DOF (the

@@ -27,13 +27,13 @@
 extern "C" {
 #endif
 
-#define VBI_WINDOW_MAP(X)                                                  \
-  X(VBI_WINDOW_RECT, "rect", "rectangular (the paper's)")                  \
+#define VBI_WINDOW_MAP(X)                                 \
+  X(VBI_WINDOW_RECT, "rect", "rectangular (the paper's)") \
   X(VBI_WINDOW_HANN, "hann", "periodic Hann, as scipy.signal.get_window('hann', n)")
 
-#define VBI_DETREND_MAP(X)                                      \
-  X(VBI_DETREND_NONE, "none", "nothing removed")                \
-  X(VBI_DETREND_MEAN, "mean", "the mean removed")               \
+#define VBI_DETREND_MAP(X)                        \
+  X(VBI_DETREND_NONE, "none", "nothing removed")  \
+  X(VBI_DETREND_MEAN, "mean", "the mean removed") \
   X(VBI_DETREND_LINEAR, "linear", "the least-squares line removed")
 
 typedef enum { VBI_WINDOW_MAP(VBI_ENUM_ID) } vbi_window;
@@ -43,9 +43,9 @@ enum { VBI_DETREND_COUNT = 0 VBI_DETREND_MAP(VBI_ENUM_ONE) };
 
 const vbi_enum *vbi_fft_window_enum(void);
 const vbi_enum *vbi_fft_detrend_enum(void);
-int vbi_fft_window_parse(const char *s, vbi_window *w);     /* "rect", "hann" */
-int vbi_fft_detrend_parse(const char *s, vbi_detrend *d);   /* "none", "mean", "linear" */
-const char *vbi_fft_window_name(vbi_window w);              /* "?" if invalid */
+int vbi_fft_window_parse(const char *s, vbi_window *w);   /* "rect", "hann" */
+int vbi_fft_detrend_parse(const char *s, vbi_detrend *d); /* "none", "mean", "linear" */
+const char *vbi_fft_window_name(vbi_window w);            /* "?" if invalid */
 const char *vbi_fft_detrend_name(vbi_detrend d);
 
 #define VBI_FFT_MIN_SAMPLES 16
@@ -57,8 +57,7 @@ typedef struct vbi_fft_plan vbi_fft_plan;
  * from their tables (else VBI_EINVAL).  VBI_ENOMEM when the arrays (or a
  * reserve of FFTW's own working memory, tried first because FFTW aborts
  * when its planner runs out) cannot be allocated. */
-int vbi_fft_plan_create(size_t n, int pad, vbi_window window, vbi_detrend detrend,
-                        vbi_fft_plan **out);
+int vbi_fft_plan_create(size_t n, int pad, vbi_window window, vbi_detrend detrend, vbi_fft_plan **out);
 vbi_window vbi_fft_plan_window(const vbi_fft_plan *p);
 vbi_detrend vbi_fft_plan_detrend(const vbi_fft_plan *p);
 int vbi_fft_plan_pad(const vbi_fft_plan *p);
@@ -73,11 +72,11 @@ size_t vbi_fft_plan_samples(const vbi_fft_plan *p); /* n */
  * so that the spectrum can be evaluated between bins. */
 typedef struct {
   size_t n, nfft, bins;
-  double dt, df;    /* s, Hz */
+  double dt, df; /* s, Hz */
   double wsum, w2sum;
-  double *y;        /* n conditioned samples w_k (x_k - trend_k) */
-  double *amp;      /* bins, unit of x */
-  double *psd;      /* bins, unit^2/Hz */
+  double *y;   /* n conditioned samples w_k (x_k - trend_k) */
+  double *amp; /* bins, unit of x */
+  double *psd; /* bins, unit^2/Hz */
 } vbi_spectrum;
 
 /* Executes the plan on x[0..n-1]; fills *out (release with
@@ -102,7 +101,7 @@ typedef struct {
 } vbi_peak_filter;
 
 typedef struct {
-  size_t index;      /* sample of the peak (middle of a plateau, rounded down) */
+  size_t index; /* sample of the peak (middle of a plateau, rounded down) */
   double height;
   double prominence;
   size_t left_base, right_base;
@@ -115,11 +114,10 @@ void vbi_peak_filter_default(vbi_peak_filter *f);
  * its middle); the first and last samples never are.  Writes up to cap
  * peaks in increasing index; *count gets the number found.  VBI_ENOTFINITE
  * when y holds NaN or infinity. */
-int vbi_fft_find_peaks(const double *y, size_t n, const vbi_peak_filter *f,
-                       vbi_peak *out, size_t cap, size_t *count);
+int vbi_fft_find_peaks(const double *y, size_t n, const vbi_peak_filter *f, vbi_peak *out, size_t cap, size_t *count);
 
-#define VBI_INTERP_MAP(X)                                                           \
-  X(VBI_INTERP_NONE, "none", "the bin itself")                                      \
+#define VBI_INTERP_MAP(X)                                                                    \
+  X(VBI_INTERP_NONE, "none", "the bin itself")                                               \
   X(VBI_INTERP_PARABOLIC, "parabolic", "log-parabola through 3 bins of the padded spectrum") \
   X(VBI_INTERP_DTFT, "dtft", "maximise the DTFT amplitude between the neighbours (slower)")
 
@@ -132,19 +130,18 @@ const char *vbi_fft_interp_name(vbi_interp i);
 /* Sub-bin frequency (Hz) and amplitude of the peak at bin index.
  * VBI_EINVAL for an invalid spectrum, bin or method; VBI_ENOMEM when GSL
  * cannot allocate its minimiser (dtft). */
-int vbi_fft_interpolate(const vbi_spectrum *s, size_t bin, vbi_interp method,
-                        double *f, double *amp);
+int vbi_fft_interpolate(const vbi_spectrum *s, size_t bin, vbi_interp method, double *f, double *amp);
 
 /* ---- identification of bridge frequencies ---- */
 
-#define VBI_ID_METHOD_MAP(X)                                                         \
-  X(VBI_ID_PEAK, "peak", "the dominant peak")                                        \
+#define VBI_ID_METHOD_MAP(X)                                                             \
+  X(VBI_ID_PEAK, "peak", "the dominant peak")                                            \
   X(VBI_ID_TROUGH, "trough", "the trough between the camel humps (the paper's reading)") \
   X(VBI_ID_MIDPOINT, "midpoint", "the midpoint of the camel humps")
 
-#define VBI_SIGNAL_KIND_MAP(X)                              \
-  X(VBI_SIGNAL_BRIDGE, "bridge", "a point of the bridge")   \
-  X(VBI_SIGNAL_VEHICLE, "vehicle", "the vehicle")             \
+#define VBI_SIGNAL_KIND_MAP(X)                            \
+  X(VBI_SIGNAL_BRIDGE, "bridge", "a point of the bridge") \
+  X(VBI_SIGNAL_VEHICLE, "vehicle", "the vehicle")         \
   X(VBI_SIGNAL_CONTACT, "contact", "the contact point under a wheel")
 
 typedef enum { VBI_ID_METHOD_MAP(VBI_ENUM_ID) } vbi_id_method;
@@ -160,31 +157,31 @@ const char *vbi_signal_kind_name(vbi_signal_kind k);
 
 typedef struct {
   vbi_signal_kind kind;
-  vbi_id_method method;  /* how f_id is read */
-  vbi_interp interp;     /* sub-bin interpolation of every peak */
+  vbi_id_method method; /* how f_id is read */
+  vbi_interp interp;    /* sub-bin interpolation of every peak */
 } vbi_id_options;
 
 typedef struct {
   int mode;
-  double f_theory;       /* undamped f_n, Hz (the paper's tables) */
-  double f_damped;       /* damped f_dn, Hz */
-  double split_theory;   /* 2 a_n v / 2 pi, Hz */
-  double f_id;           /* identified frequency, Hz */
-  double err_pct;        /* 100 (f_id - f_theory) / f_theory */
-  double left, right;    /* hump peaks, Hz (NaN when not resolved / bridge) */
-  double trough;         /* lowest bin between the humps, Hz (NaN if none) */
-  double split;          /* right - left, Hz (NaN if not resolved) */
-  double amplitude;      /* amplitude at f_id's peak */
-  int resolved;          /* 1: a hump pair was found; 0: a single peak */
-  int found;             /* 0: no peak near the mode */
+  double f_theory;     /* undamped f_n, Hz (the paper's tables) */
+  double f_damped;     /* damped f_dn, Hz */
+  double split_theory; /* 2 a_n v / 2 pi, Hz */
+  double f_id;         /* identified frequency, Hz */
+  double err_pct;      /* 100 (f_id - f_theory) / f_theory */
+  double left, right;  /* hump peaks, Hz (NaN when not resolved / bridge) */
+  double trough;       /* lowest bin between the humps, Hz (NaN if none) */
+  double split;        /* right - left, Hz (NaN if not resolved) */
+  double amplitude;    /* amplitude at f_id's peak */
+  int resolved;        /* 1: a hump pair was found; 0: a single peak */
+  int found;           /* 0: no peak near the mode */
 } vbi_id_result;
 
 /* For each mode k < K (modes[] from src/roots, v the speed in m/s; v is
  * only used for the hump split), reads the bridge frequency in the
  * spectrum s.  VBI_EINVAL for an empty or freed spectrum, K < 1, or an
  * option outside its table. */
-int vbi_fft_identify(const vbi_spectrum *s, const vbi_roots_mode *modes, int K,
-                     double v, const vbi_id_options *o, vbi_id_result *out);
+int vbi_fft_identify(const vbi_spectrum *s, const vbi_roots_mode *modes, int K, double v, const vbi_id_options *o,
+                     vbi_id_result *out);
 
 /* Blind mode: every peak of the amplitude spectrum whose prominence is at
  * least min_rel_prominence times the largest amplitude, strongest first,
@@ -194,8 +191,8 @@ typedef struct {
   size_t bin;
 } vbi_blind_peak;
 
-int vbi_fft_blind(const vbi_spectrum *s, double min_rel_prominence, vbi_interp interp,
-                  vbi_blind_peak *out, size_t cap, size_t *count);
+int vbi_fft_blind(const vbi_spectrum *s, double min_rel_prominence, vbi_interp interp, vbi_blind_peak *out, size_t cap,
+                  size_t *count);
 
 #ifdef __cplusplus
 }

@@ -24,8 +24,8 @@
 extern "C" {
 #endif
 
-#define VBI_IO_LINE_MAX ((size_t)1 << 20)   /* bytes in one line */
-#define VBI_IO_CELLS_MAX ((size_t)1 << 24)  /* rows x columns of one table (128 MiB of doubles) */
+#define VBI_IO_LINE_MAX ((size_t)1 << 20)  /* bytes in one line */
+#define VBI_IO_CELLS_MAX ((size_t)1 << 24) /* rows x columns of one table (128 MiB of doubles) */
 /* Steps of a uniform time column may differ from the mean step by this
  * fraction (room for printed rounding, not for jitter). */
 #define VBI_IO_STEP_TOL 1e-3
@@ -39,15 +39,15 @@ typedef struct {
 
 typedef struct {
   size_t ncol, nrow;
-  int header;       /* 1 when the first line named the columns */
+  int header;         /* 1 when the first line named the columns */
   size_t header_line; /* the header's source line (0: no header) */
-  char **names;     /* ncol names (the header's, or "1", "2", ...) */
-  double *data;     /* nrow x ncol, row-major; NaN where a cell is not a number */
-  size_t *line;     /* nrow source line numbers */
-  size_t *bad_line; /* per column: the first line with a cell that is not a number (0: none) */
-  char **bad_text;  /* per column: that cell */
-  size_t *word_line; /* per column: the first line with a cell neither a number nor empty (0: none) */
-  char **word_text;  /* per column: that cell */
+  char **names;       /* ncol names (the header's, or "1", "2", ...) */
+  double *data;       /* nrow x ncol, row-major; NaN where a cell is not a number */
+  size_t *line;       /* nrow source line numbers */
+  size_t *bad_line;   /* per column: the first line with a cell that is not a number (0: none) */
+  char **bad_text;    /* per column: that cell */
+  size_t *word_line;  /* per column: the first line with a cell neither a number nor empty (0: none) */
+  char **word_text;   /* per column: that cell */
 } vbi_table;
 
 /* Reads a file (path) or a buffer (text, len bytes).  VBI_EIO when the
@@ -79,16 +79,16 @@ int vbi_io_table_columns(const vbi_table *t, const char *const *names, size_t nn
 /* A time series: a time column and a value column of a table. */
 typedef struct {
   size_t n;
-  double *t, *x;    /* n samples */
-  size_t *line;     /* their source lines */
-  char column[64];  /* the value column's name */
+  double *t, *x;   /* n samples */
+  size_t *line;    /* their source lines */
+  char column[64]; /* the value column's name */
 } vbi_io_series;
 
 /* Reads columns tcol and col of a file: at least min_samples rows,
  * strictly increasing time, and when uniform is nonzero steps within
  * VBI_IO_STEP_TOL of the mean step (VBI_EFORMAT with the line). */
-int vbi_io_series_read(const char *path, const char *tcol, const char *col, size_t min_samples,
-                       int uniform, vbi_io_series *s, vbi_io_error *err);
+int vbi_io_series_read(const char *path, const char *tcol, const char *col, size_t min_samples, int uniform,
+                       vbi_io_series *s, vbi_io_error *err);
 void vbi_io_series_free(vbi_io_series *s);
 /* 1 when every step of s is within VBI_IO_STEP_TOL of the mean step,
  * which *dt receives (s->n >= 2). */

@@ -111,14 +111,13 @@ int vbi_ode_default_steps(const vbi_analytic_params *p, size_t *steps);
  * above passes it); VBI_ENOCONV when GSL's stepper fails;
  * VBI_ERANGE when the state stops being finite.  On failure the arrays
  * hold the samples before the failure and zeros after it. */
-int vbi_ode_solve(const vbi_analytic_params *p, const vbi_ode_options *opt,
-                  double dt, size_t n, vbi_signal *veh, size_t npts,
-                  const double *x, vbi_signal *out);
+int vbi_ode_solve(const vbi_analytic_params *p, const vbi_ode_options *opt, double dt, size_t n, vbi_signal *veh,
+                  size_t npts, const double *x, vbi_signal *out);
 
 /* The same for every vehicle: veh is NULL or an array of info.vehicles
  * signals (veh[k] for vehicle k; NULL pointers inside are skipped). */
-int vbi_ode_solve_vehicles(const vbi_analytic_params *p, const vbi_ode_options *opt, double dt,
-                           size_t n, vbi_signal *veh, size_t npts, const double *x, vbi_signal *out);
+int vbi_ode_solve_vehicles(const vbi_analytic_params *p, const vbi_ode_options *opt, double dt, size_t n,
+                           vbi_signal *veh, size_t npts, const double *x, vbi_signal *out);
 
 #ifdef __cplusplus
 }

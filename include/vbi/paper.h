@@ -19,11 +19,11 @@ extern "C" {
  * node of every even mode). */
 typedef struct {
   vbi_bc bc;
-  int printed;        /* 1 when the paper prints this support */
-  double sensor;      /* the bridge sensor, fraction of L: ff 0.45, fs 0.5, cf 0.25 */
-  double f_table1[5]; /* Table 1: natural frequencies, Hz */
+  int printed;                  /* 1 when the paper prints this support */
+  double sensor;                /* the bridge sensor, fraction of L: ff 0.45, fs 0.5, cf 0.25 */
+  double f_table1[5];           /* Table 1: natural frequencies, Hz */
   double bridge[5], vehicle[5]; /* Tables 2-4: identified from bridge and vehicle, Hz */
-  double max_av;      /* section 3: max |a_v|, m/s^2 */
+  double max_av;                /* section 3: max |a_v|, m/s^2 */
 } vbi_paper_support;
 
 /* Every support, ss included: VBI_EINVAL only for an invalid bc. */
@@ -47,9 +47,9 @@ typedef struct {
   const char *title; /* the table's caption */
   int rows;
   vbi_paper_case row[5];
-  double max_av[5];            /* m/s^2 */
+  double max_av[5];                     /* m/s^2 */
   double bridge_err[5], vehicle_err[5]; /* largest |error| over modes 1-5, % */
-  double psd_drop[5];          /* the PSD attenuation it prints, % */
+  double psd_drop[5];                   /* the PSD attenuation it prints, % */
 } vbi_paper_study;
 
 /* Table number 5..8; VBI_EINVAL otherwise. */

@@ -41,11 +41,11 @@ extern "C" {
  * by its default 4357 (0 would be that profile under another name). */
 #define VBI_PROFILE_ISO_SEED_MAX 4294967295UL
 
-#define VBI_PROFILE_KIND_MAP(X)                                            \
-  X(VBI_PROFILE_ISO, "iso", "ISO 8608 class, random phases (seeded)")      \
+#define VBI_PROFILE_KIND_MAP(X)                                                   \
+  X(VBI_PROFILE_ISO, "iso", "ISO 8608 class, random phases (seeded)")             \
   X(VBI_PROFILE_HARMONICS, "harmonics", "harmonics given as n, amplitude, phase") \
-  X(VBI_PROFILE_SAMPLES, "samples", "a measured profile on a uniform grid") \
-  X(VBI_PROFILE_RAMP, "ramp", "height h rising linearly from x1 to x2")    \
+  X(VBI_PROFILE_SAMPLES, "samples", "a measured profile on a uniform grid")       \
+  X(VBI_PROFILE_RAMP, "ramp", "height h rising linearly from x1 to x2")           \
   X(VBI_PROFILE_STEP, "step", "a step of height h at x")
 
 typedef enum { VBI_PROFILE_KIND_MAP(VBI_ENUM_ID) } vbi_profile_kind;
@@ -63,16 +63,15 @@ double vbi_profile_iso_gd(char cls);
 /* ISO class cls, K harmonics over [nmin, nmax] cycles/m (0 < nmin < nmax),
  * phases from seed (1..VBI_PROFILE_ISO_SEED_MAX).  VBI_EINVAL with the
  * reason in why (may be NULL): "class", "seed", "band", "harmonics". */
-int vbi_profile_iso(char cls, unsigned long seed, double nmin, double nmax, int K, vbi_profile **out,
-                    char *why, size_t size);
+int vbi_profile_iso(char cls, unsigned long seed, double nmin, double nmax, int K, vbi_profile **out, char *why,
+                    size_t size);
 /* K harmonics r = sum A cos(2 pi n x + phase): n > 0 finite, A finite
  * (reason names "harmonics[k]"). */
-int vbi_profile_harmonics(const double *n, const double *amp, const double *phase, size_t K,
-                          vbi_profile **out, char *why, size_t size);
+int vbi_profile_harmonics(const double *n, const double *amp, const double *phase, size_t K, vbi_profile **out,
+                          char *why, size_t size);
 /* N >= 4 samples r[i] at x0 + i dx (dx > 0): the trigonometric
  * interpolant. */
-int vbi_profile_samples(double x0, double dx, const double *r, size_t N, vbi_profile **out, char *why,
-                        size_t size);
+int vbi_profile_samples(double x0, double dx, const double *r, size_t N, vbi_profile **out, char *why, size_t size);
 /* A ramp of height h from x1 to x2 > x1, or a step of h at x. */
 int vbi_profile_ramp(double h, double x1, double x2, vbi_profile **out, char *why, size_t size);
 int vbi_profile_step(double h, double x, vbi_profile **out, char *why, size_t size);

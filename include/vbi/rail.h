@@ -42,12 +42,12 @@ int vbi_study_envelope_speeds(const vbi_analytic_params *p, const double *v, siz
 /* The classic dynamic amplification of one moving force (seed 002 section
  * 6) at the speed parameter alpha = v / (2 f_1 L). */
 typedef struct {
-  double alpha, v;        /* -, m/s */
-  double static_yb;       /* the static maximum at the point of a unit force, m/N */
-  double daf_span;        /* max |y| while the force is on the span / static */
-  double daf_free;        /* max |y| over one fundamental period after it leaves / static */
-  double daf;             /* the larger of the two */
-  double daf_one_mode;    /* the same (both phases) with mode 1 alone */
+  double alpha, v;     /* -, m/s */
+  double static_yb;    /* the static maximum at the point of a unit force, m/N */
+  double daf_span;     /* max |y| while the force is on the span / static */
+  double daf_free;     /* max |y| over one fundamental period after it leaves / static */
+  double daf;          /* the larger of the two */
+  double daf_one_mode; /* the same (both phases) with mode 1 alone */
 } vbi_study_daf_row;
 
 /* The DAF at x = P L (0 < P < 1) of p's bridge (its bc, modes, damping)

@@ -17,8 +17,8 @@ extern "C" {
 #endif
 
 /* Which solver gives a record. */
-#define VBI_SOLVER_MAP(X)                                                          \
-  X(VBI_SOLVER_EXACT, "exact", "the closed form of the decoupled model")           \
+#define VBI_SOLVER_MAP(X)                                                \
+  X(VBI_SOLVER_EXACT, "exact", "the closed form of the decoupled model") \
   X(VBI_SOLVER_COUPLED, "coupled", "the coupled equations integrated by GSL odeiv2 rk8pd")
 
 typedef enum { VBI_SOLVER_MAP(VBI_ENUM_ID) } vbi_solver;
@@ -35,10 +35,10 @@ const char *vbi_solver_name(vbi_solver v);
  * Named as vbi response's columns: "yv", "av2", "ab@0.45", "ac", "ac_est". */
 typedef struct {
   vbi_signal_kind kind;
-  double P;            /* fraction of L (bridge) */
+  double P; /* fraction of L (bridge) */
   vbi_quantity quantity;
-  size_t vehicle;      /* which vehicle, 0-based ("av" and "av1" are 0, "av2" is 1) */
-  int estimate;        /* contact: back-calculated from the vehicle's y, y', y'' */
+  size_t vehicle; /* which vehicle, 0-based ("av" and "av1" are 0, "av2" is 1) */
+  int estimate;   /* contact: back-calculated from the vehicle's y, y', y'' */
 } vbi_study_signal;
 
 /* Parses "vehicle", "contact", "contact-est" (each with an optional
@@ -57,9 +57,8 @@ int vbi_study_signal_name(const vbi_study_signal *sig, char *buf, size_t size);
  * x[] (out[]), from the closed form or the coupled integrator (ode: its
  * options, NULL for the defaults; used by VBI_SOLVER_COUPLED only).
  * Statuses of vbi_analytic_grid and vbi_ode_solve. */
-int vbi_study_response(const vbi_analytic_params *p, vbi_solver solver, const vbi_ode_options *ode,
-                       double dt, size_t n, vbi_signal *veh, size_t npts, const double *x,
-                       vbi_signal *out);
+int vbi_study_response(const vbi_analytic_params *p, vbi_solver solver, const vbi_ode_options *ode, double dt, size_t n,
+                       vbi_signal *veh, size_t npts, const double *x, vbi_signal *out);
 
 /* p with after raised so that a solution built from it covers t_end (a
  * solution on a rough road evaluates its vehicles up to the last exit
@@ -68,9 +67,8 @@ int vbi_study_params_for(const vbi_analytic_params *p, double t_end, vbi_analyti
 
 /* The same for every vehicle: veh is NULL or an array of one signal per
  * vehicle (info.vehicles of them; NULL pointers inside are skipped). */
-int vbi_study_response_vehicles(const vbi_analytic_params *p, vbi_solver solver, const vbi_ode_options *ode,
-                                double dt, size_t n, vbi_signal *veh, size_t npts, const double *x,
-                                vbi_signal *out);
+int vbi_study_response_vehicles(const vbi_analytic_params *p, vbi_solver solver, const vbi_ode_options *ode, double dt,
+                                size_t n, vbi_signal *veh, size_t npts, const double *x, vbi_signal *out);
 
 /* The same with the histories of the model's tuned mass dampers: z and
  * stroke NULL or arrays of ntmds signals (z_t and s_t = z_t - y_b(x_t);
@@ -103,15 +101,14 @@ int vbi_study_add_noise(double *x, size_t n, double snr_db, unsigned long seed);
  * alpha = 2 xi_v (v1 - v2) / (w_v L) (eq. 10), into road[i] (may be NULL);
  * alpha into *alpha.  VBI_EINVAL for invalid parameters (at either
  * speed), no sprung vehicle, v1 == v2, or a position outside [0, 1]. */
-int vbi_study_residual(const vbi_analytic_params *p, double v1, double v2, const double *x_frac, size_t n,
-                       double *dP, double *road, double *alpha);
+int vbi_study_residual(const vbi_analytic_params *p, double v1, double v2, const double *x_frac, size_t n, double *dP,
+                       double *road, double *alpha);
 /* The same for vehicle k (0-based) of the model (vehicle 1 above). */
-int vbi_study_residual_of(const vbi_analytic_params *p, size_t k, double v1, double v2, const double *x_frac,
-                          size_t n, double *dP, double *road, double *alpha);
+int vbi_study_residual_of(const vbi_analytic_params *p, size_t k, double v1, double v2, const double *x_frac, size_t n,
+                          double *dP, double *road, double *alpha);
 
 /* One signal of the exact record into x[0..n-1] (t = k dt). */
-int vbi_study_signal_record(const vbi_analytic_params *p, const vbi_study_signal *sig, double dt,
-                            size_t n, double *x);
+int vbi_study_signal_record(const vbi_analytic_params *p, const vbi_study_signal *sig, double dt, size_t n, double *x);
 /* The same at t = (k0 + k) dt, k < n. */
 int vbi_study_signal_record_at(const vbi_analytic_params *p, const vbi_study_signal *sig, double dt, size_t k0,
                                size_t n, double *x);
@@ -190,11 +187,9 @@ int vbi_study_converge(const vbi_analytic_params *p, int modes_ref, double tol, 
 
 /* max |x_k| over the samples on the bridge (k dt <= T) and over the whole
  * record (either output may be NULL); VBI_ENOTFINITE for NaN or infinity. */
-int vbi_study_max_abs(const double *x, size_t n, double dt, double T, double *on_bridge,
-                      double *all);
+int vbi_study_max_abs(const double *x, size_t n, double dt, double T, double *on_bridge, double *all);
 /* The same over the samples with t0 <= k dt <= t1 (a vehicle's time on the bridge). */
-int vbi_study_max_abs_between(const double *x, size_t n, double dt, double t0, double t1, double *within,
-                              double *all);
+int vbi_study_max_abs_between(const double *x, size_t n, double dt, double t0, double t1, double *within, double *all);
 
 /* Vehicle k's wheel on t = i dt, i < n: the contact force it would exert,
  * P + m a_v (N, from its acceleration a; what the decoupling leaves out

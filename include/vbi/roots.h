@@ -43,9 +43,9 @@ typedef struct {
   double norm;            /* A_n / L: 1/2 for ss, 1 otherwise */
 } vbi_roots_shape;
 
-#define VBI_DAMPING_MAP(X)                                                                   \
-  X(VBI_DAMPING_MASS, "mass", "xi_n = xi_b omega_1 / omega_n (the paper's)")                 \
-  X(VBI_DAMPING_CONSTANT, "constant", "xi_n = xi_b for every mode (railway practice)")       \
+#define VBI_DAMPING_MAP(X)                                                             \
+  X(VBI_DAMPING_MASS, "mass", "xi_n = xi_b omega_1 / omega_n (the paper's)")           \
+  X(VBI_DAMPING_CONSTANT, "constant", "xi_n = xi_b for every mode (railway practice)") \
   X(VBI_DAMPING_RAYLEIGH, "rayleigh", "alpha M + beta K fitted to two ratios at two frequencies")
 
 typedef enum { VBI_DAMPING_MAP(VBI_ENUM_ID) } vbi_damping;
@@ -56,12 +56,12 @@ const char *vbi_damping_name(vbi_damping d);
 
 /* Bridge properties (SI units). */
 typedef struct {
-  double L;    /* span, m */
-  double EI;   /* flexural rigidity, N m^2 */
-  double mbar; /* mass per length, kg/m */
-  double xi_b; /* damping ratio of mode 1 (mass) or of every mode (constant), in [0, 1) */
-  vbi_damping damping;         /* the law; 0 (mass) when left out */
-  double f1, xi1, f2, xi2;     /* rayleigh: the target ratios xi1 at f1 Hz, xi2 at f2 Hz */
+  double L;                /* span, m */
+  double EI;               /* flexural rigidity, N m^2 */
+  double mbar;             /* mass per length, kg/m */
+  double xi_b;             /* damping ratio of mode 1 (mass) or of every mode (constant), in [0, 1) */
+  vbi_damping damping;     /* the law; 0 (mass) when left out */
+  double f1, xi1, f2, xi2; /* rayleigh: the target ratios xi1 at f1 Hz, xi2 at f2 Hz */
 } vbi_bridge;
 
 /* The Rayleigh coefficients (alpha 1/s, beta s) of a bridge's targets. */
@@ -70,13 +70,13 @@ int vbi_roots_rayleigh(const vbi_bridge *bridge, double *alpha, double *beta);
 /* One mode of a given bridge. */
 typedef struct {
   vbi_roots_shape shape;
-  double a;     /* wavenumber a_n = beta_n / L, 1/m */
-  double A;     /* A_n = integral Phi_n^2 dx, m */
-  double omega; /* undamped circular frequency, rad/s */
-  double f;     /* undamped frequency, Hz */
-  double xi;    /* modal damping ratio xi_n */
+  double a;       /* wavenumber a_n = beta_n / L, 1/m */
+  double A;       /* A_n = integral Phi_n^2 dx, m */
+  double omega;   /* undamped circular frequency, rad/s */
+  double f;       /* undamped frequency, Hz */
+  double xi;      /* modal damping ratio xi_n */
   double omega_d; /* damped circular frequency omega sqrt(1 - xi^2), rad/s */
-  double f_d;   /* damped frequency, Hz */
+  double f_d;     /* damped frequency, Hz */
 } vbi_roots_mode;
 
 /* The bounded characteristic function of bc at beta (zero at every root):
@@ -104,14 +104,12 @@ int vbi_roots_shape_init(vbi_bc bc, int n, vbi_roots_shape *shape);
  * d[k] = d^k Phi / dx^k for k = 0..3 (units 1/m^k).  x may be anywhere in
  * [0, L]; outside it the analytic continuation is returned, and
  * VBI_ERANGE where that is not a finite double (nothing is written). */
-int vbi_roots_phi(const vbi_roots_shape *shape, double L, double x,
-                  double d[4]);
+int vbi_roots_phi(const vbi_roots_shape *shape, double L, double x, double d[4]);
 
 /* Any single derivative order k >= 0 of Phi at x; VBI_ERANGE (nothing
  * written) when the value is not a finite double (a^k or the continuation
  * overflows). */
-int vbi_roots_phi_deriv(const vbi_roots_shape *shape, double L, double x,
-                        int k, double *value);
+int vbi_roots_phi_deriv(const vbi_roots_shape *shape, double L, double x, int k, double *value);
 
 /* Checks a bridge: L, EI, mbar > 0 and finite, a damping law from its
  * table, xi_b in [0, 1) (mass, constant) or valid Rayleigh targets. */
@@ -133,8 +131,7 @@ int vbi_roots_support_at(vbi_bc bc, double L, double x);
 
 /* Modes 1..N (N <= VBI_MODES_MAX) of a bridge into out[0..N-1]; VBI_ERANGE
  * when a frequency is not finite. */
-int vbi_roots_bridge_modes(vbi_bc bc, const vbi_bridge *bridge, int N,
-                           vbi_roots_mode *out);
+int vbi_roots_bridge_modes(vbi_bc bc, const vbi_bridge *bridge, int N, vbi_roots_mode *out);
 
 #ifdef __cplusplus
 }

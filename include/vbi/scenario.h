@@ -42,10 +42,10 @@ extern "C" {
 #define VBI_SCENARIOS_MAX ((size_t)1 << 40) /* scenarios in one set */
 #define VBI_SCENARIOS_PLAN_BYTES ((size_t)1 << 20)
 
-#define VBI_DRAW_MAP(X)                                  \
-  X(VBI_DRAW_NONE, "none", "a range or a list")          \
-  X(VBI_DRAW_UNIFORM, "uniform", "uniform(a, b)")        \
-  X(VBI_DRAW_NORMAL, "normal", "normal(mu, sigma)")      \
+#define VBI_DRAW_MAP(X)                             \
+  X(VBI_DRAW_NONE, "none", "a range or a list")     \
+  X(VBI_DRAW_UNIFORM, "uniform", "uniform(a, b)")   \
+  X(VBI_DRAW_NORMAL, "normal", "normal(mu, sigma)") \
   X(VBI_DRAW_LOGNORMAL, "lognormal", "lognormal(mu, sigma) of ln x")
 
 typedef enum { VBI_DRAW_MAP(VBI_ENUM_ID) } vbi_draw;
@@ -59,9 +59,9 @@ typedef struct vbi_scenarios vbi_scenarios;
  * ISO 8608 profile (integers in 1..4294967295; the caller makes the road),
  * or an axle set from a list of files (a plan's  axles = a.csv, b.csv;
  * the value is the file's number in the list, from 1). */
-#define VBI_SCENARIO_KIND_MAP(X)                                 \
-  X(VBI_SCENARIO_FIELD, "field", "a parameter")                  \
-  X(VBI_SCENARIO_PROFILE_SEED, "profile_seed", "a road's seed")  \
+#define VBI_SCENARIO_KIND_MAP(X)                                \
+  X(VBI_SCENARIO_FIELD, "field", "a parameter")                 \
+  X(VBI_SCENARIO_PROFILE_SEED, "profile_seed", "a road's seed") \
   X(VBI_SCENARIO_AXLES, "axles", "an axle file of a list")
 typedef enum { VBI_SCENARIO_KIND_MAP(VBI_ENUM_ID) } vbi_scenario_kind;
 #define VBI_SCENARIO_PROFILE_SEED_MAX ((double)VBI_PROFILE_ISO_SEED_MAX) /* vbi/profile.h's rule */

@@ -29,8 +29,8 @@ extern "C" {
 #endif
 
 /* The two readings. */
-#define VBI_SSI_KIND_MAP(X)                                                   \
-  X(VBI_SSI_COV, "ssi", "covariance-driven SSI over the whole record")      \
+#define VBI_SSI_KIND_MAP(X)                                            \
+  X(VBI_SSI_COV, "ssi", "covariance-driven SSI over the whole record") \
   X(VBI_SSI_SHORT_TIME, "st-ssi", "SSI on sliding windows of the record (ST-SSI)")
 
 typedef enum { VBI_SSI_KIND_MAP(VBI_ENUM_ID) } vbi_ssi_kind;
@@ -49,13 +49,13 @@ const char *vbi_ssi_kind_name(vbi_ssi_kind k);
 
 typedef struct {
   int order_min, order_max; /* model orders, even, 2 <= order_min <= order_max <= VBI_SSI_ORDER_MAX */
-  int lags;                 /* block rows s (>= 2; 0: the fewest that reach order_max, and at least 2 periods of f_min) */
-  double tol_f;             /* stability: |f - f'| / f, e.g. 0.01 */
-  double tol_xi;            /* |xi - xi'| / xi, e.g. 0.05 */
-  double tol_mac;           /* 1 - MAC, e.g. 0.02 (one channel: MAC is 1) */
-  double xi_max;            /* poles damped more are not physical modes (e.g. 0.2) */
-  double f_min, f_max;      /* Hz: poles outside are dropped (f_max 0: Nyquist) */
-  int count_min;            /* a mode is a chain of stable poles through this many orders in a row (>= 1) */
+  int lags;            /* block rows s (>= 2; 0: the fewest that reach order_max, and at least 2 periods of f_min) */
+  double tol_f;        /* stability: |f - f'| / f, e.g. 0.01 */
+  double tol_xi;       /* |xi - xi'| / xi, e.g. 0.05 */
+  double tol_mac;      /* 1 - MAC, e.g. 0.02 (one channel: MAC is 1) */
+  double xi_max;       /* poles damped more are not physical modes (e.g. 0.2) */
+  double f_min, f_max; /* Hz: poles outside are dropped (f_max 0: Nyquist) */
+  int count_min;       /* a mode is a chain of stable poles through this many orders in a row (>= 1) */
 } vbi_ssi_config;
 
 /* orders 2..40, lags 0 (auto), tol_f 0.01, tol_xi 0.05, tol_mac 0.02,
@@ -79,9 +79,9 @@ typedef struct {
 } vbi_ssi_pole;
 
 typedef struct {
-  double f, xi;     /* the medians along its chain */
-  int order_first;  /* the chain's first order */
-  int order_count;  /* the orders it runs through */
+  double f, xi;    /* the medians along its chain */
+  int order_first; /* the chain's first order */
+  int order_count; /* the orders it runs through */
 } vbi_ssi_mode;
 
 typedef struct {
@@ -89,7 +89,7 @@ typedef struct {
   size_t npoles;
   vbi_ssi_mode *modes; /* by frequency */
   size_t nmodes;
-  int lags;            /* the block rows used */
+  int lags; /* the block rows used */
 } vbi_ssi_result;
 
 /* SSI-COV of y[c][k] (c < nch, k < n, dt s apart).  VBI_EINVAL (config

@@ -34,8 +34,8 @@ extern "C" {
 #define VBI_STUDY_MAX_BYTES_DEFAULT ((size_t)1 << 30)
 
 /* The two readings of the paper's studies. */
-#define VBI_READING_MAP(X)                                                                   \
-  X(VBI_READING_REFINED, "refined",                                                          \
+#define VBI_READING_MAP(X)                                                                                  \
+  X(VBI_READING_REFINED, "refined",                                                                         \
     "Hann window, 4x padding, linear detrend, parabolic interpolation, bridge peak, vehicle hump midpoint") \
   X(VBI_READING_PAPER, "paper", "rectangular window, no padding, no detrend, bins, hump trough")
 
@@ -45,18 +45,17 @@ const vbi_enum *vbi_reading_enum(void);
 int vbi_reading_parse(const char *s, vbi_reading *r);
 const char *vbi_reading_name(vbi_reading r);
 
-
 typedef struct {
-  double dt;            /* sampling step of computed records, s */
-  double sensor;        /* bridge sensor point, fraction of L; NaN: the
+  double dt;     /* sampling step of computed records, s */
+  double sensor; /* bridge sensor point, fraction of L; NaN: the
                            paper's (vbi_paper_sensor) */
-  int K;                /* modes read, 1..VBI_STUDY_MAX_K */
+  int K;         /* modes read, 1..VBI_STUDY_MAX_K */
   vbi_window window;
-  int pad;              /* zero padding factor, 1..VBI_FFT_MAX_PAD */
+  int pad; /* zero padding factor, 1..VBI_FFT_MAX_PAD */
   vbi_detrend detrend;
   vbi_interp interp;
   vbi_id_method bridge_method, vehicle_method;
-  size_t max_bytes;     /* working memory of one run; 0: VBI_STUDY_MAX_BYTES_DEFAULT */
+  size_t max_bytes; /* working memory of one run; 0: VBI_STUDY_MAX_BYTES_DEFAULT */
 } vbi_study_config;
 
 /* The refined reading: dt 1e-3, K 5, the paper's sensor, Hann, pad 4,
@@ -96,15 +95,13 @@ int vbi_study_samples(const vbi_analytic_params *p, const vbi_study_config *c, s
  * axles (its record is the study's), a record of at least
  * VBI_FFT_MIN_SAMPLES samples, and one run within c's max_bytes.  The
  * reason names the fields (vbi/common.h); n may be NULL. */
-int vbi_study_scenario_why(const vbi_analytic_params *p, const vbi_study_config *c, size_t *n,
-                           char *buf, size_t size);
+int vbi_study_scenario_why(const vbi_analytic_params *p, const vbi_study_config *c, size_t *n, char *buf, size_t size);
 
 /* The samples of any record of span seconds at dt (t_k < span; at least
  * one), holding `arrays` arrays of n doubles within max_bytes (0: the
  * default): VBI_SUCCESS with *n, or VBI_EINVAL / VBI_ENOMEM with a reason
  * naming "dt, bridge.L, v" (what sets the count). */
-int vbi_study_record_why(double span, double dt, size_t arrays, size_t max_bytes, size_t *n,
-                         char *buf, size_t size);
+int vbi_study_record_why(double span, double dt, size_t arrays, size_t max_bytes, size_t *n, char *buf, size_t size);
 /* The sensor point (fraction of L) a configuration uses for p. */
 double vbi_study_sensor(const vbi_analytic_params *p, const vbi_study_config *c);
 
@@ -118,27 +115,27 @@ int vbi_study_spectrum(const vbi_study *s, const double *x, double dt, vbi_spect
  * (exact, coupled, measured, another solver's), with the configured
  * method for that kind.  Only p's bc, bridge, modes count and v are used.
  * out: K results; spectrum: the spectrum taken, or NULL. */
-int vbi_study_identify(const vbi_study *s, const vbi_analytic_params *p, vbi_signal_kind kind,
-                       const double *x, double dt, vbi_id_result *out, vbi_spectrum *spectrum);
+int vbi_study_identify(const vbi_study *s, const vbi_analytic_params *p, vbi_signal_kind kind, const double *x,
+                       double dt, vbi_id_result *out, vbi_spectrum *spectrum);
 
 /* Every prominent peak of x's spectrum (see vbi_fft_blind), strongest
  * first: up to cap into out, *count the number found. */
-int vbi_study_blind(const vbi_study *s, const double *x, double dt, double min_rel_prominence,
-                    vbi_blind_peak *out, size_t cap, size_t *count);
+int vbi_study_blind(const vbi_study *s, const double *x, double dt, double min_rel_prominence, vbi_blind_peak *out,
+                    size_t cap, size_t *count);
 
 /* ---- another solver's record against the exact one ---- */
 
 typedef struct {
   size_t samples;
-  double max_abs_error;          /* max |x - exact| */
-  double max_rel_error;          /* that over max |exact| */
-  double rel_l2_error;           /* ||x - exact|| / ||exact|| */
-  double peak_exact, peak_input; /* the values of largest magnitude */
+  double max_abs_error;                    /* max |x - exact| */
+  double max_rel_error;                    /* that over max |exact| */
+  double rel_l2_error;                     /* ||x - exact|| / ||exact|| */
+  double peak_exact, peak_input;           /* the values of largest magnitude */
   double peak_time_exact, peak_time_input; /* their times, s */
-  int uniform;                   /* steps within VBI_IO_STEP_TOL of the mean */
-  int K;                         /* modes compared when uniform */
+  int uniform;                             /* steps within VBI_IO_STEP_TOL of the mean */
+  int K;                                   /* modes compared when uniform */
   vbi_id_result exact[VBI_STUDY_MAX_K], input[VBI_STUDY_MAX_K];
-  size_t bad_index;              /* the first time outside the record, on VBI_EINVAL */
+  size_t bad_index; /* the first time outside the record, on VBI_EINVAL */
 } vbi_study_comparison;
 
 /* Compares samples x at strictly increasing times t (n >= 2) with the
@@ -149,21 +146,21 @@ typedef struct {
  * a bad argument) when a time lies outside the record or does not
  * increase; VBI_ENOTFINITE for a sample that is not finite; other
  * statuses of the closed form. */
-int vbi_study_compare(const vbi_analytic_params *p, const vbi_study_signal *sig, const double *t,
-                      const double *x, size_t n, double after, int K, vbi_study_comparison *out);
+int vbi_study_compare(const vbi_analytic_params *p, const vbi_study_signal *sig, const double *t, const double *x,
+                      size_t n, double after, int K, vbi_study_comparison *out);
 
 /* ---- the paper's scenario study ---- */
 
 typedef struct {
   int K;
   size_t samples;
-  double sensor_x;         /* m */
+  double sensor_x; /* m */
   vbi_id_result bridge[VBI_STUDY_MAX_K], vehicle[VBI_STUDY_MAX_K];
   double max_err_bridge_pct, max_err_vehicle_pct; /* largest |err| over the K modes */
-  double max_av;           /* max |a_v| over the crossing, m/s^2 */
-  double max_av_over_g;    /* the decoupling check */
-  double max_yb;           /* max |y_b| at the sensor, m */
-  double psd_drop_pct;     /* 100 (A_K / A_1)^2 of the vehicle peaks */
+  double max_av;                                  /* max |a_v| over the crossing, m/s^2 */
+  double max_av_over_g;                           /* the decoupling check */
+  double max_yb;                                  /* max |y_b| at the sensor, m */
+  double psd_drop_pct;                            /* 100 (A_K / A_1)^2 of the vehicle peaks */
 } vbi_study_result;
 
 /* The spectra a run takes (bridge at the sensor, vehicle); release both
@@ -179,8 +176,7 @@ typedef struct {
  * and the attenuation of the vehicle's peaks from mode 1 to K.
  * spectra: filled when not NULL.  VBI_EINVAL for invalid parameters or a
  * record of another length. */
-int vbi_study_run(const vbi_study *s, const vbi_analytic_params *p, vbi_study_result *r,
-                  vbi_study_spectra *spectra);
+int vbi_study_run(const vbi_study *s, const vbi_analytic_params *p, vbi_study_result *r, vbi_study_spectra *spectra);
 /* vbi_study_run, handing out as well the record it analysed: the vehicle's
  * acceleration av and the deck's displacement yb and acceleration ab at
  * the sensor, vbi_study_get_samples(s) samples each (any may be NULL; on
@@ -193,16 +189,16 @@ int vbi_study_run_record(const vbi_study *s, const vbi_analytic_params *p, vbi_s
  * tolerance tol (vbi_ode_solve; step limit max_steps, 0 for the default),
  * over the same record. */
 typedef struct {
-  double d_yv, d_av, d_yb, d_ab;  /* max |coupled - decoupled| / max |decoupled| */
+  double d_yv, d_av, d_yb, d_ab;        /* max |coupled - decoupled| / max |decoupled| */
   double df_bridge_pct, df_vehicle_pct; /* largest |shift| of a frequency identified in
                                            both, % (NaN when none is) */
-  int lost_bridge, lost_vehicle;  /* modes found in the decoupled signal but not
+  int lost_bridge, lost_vehicle;        /* modes found in the decoupled signal but not
                                      in the coupled one (smeared by the moving mass) */
   vbi_study_result decoupled, coupled;
 } vbi_study_decoupling_report;
 
-int vbi_study_decoupling(const vbi_study *s, const vbi_analytic_params *p, double tol,
-                         size_t max_steps, vbi_study_decoupling_report *rep);
+int vbi_study_decoupling(const vbi_study *s, const vbi_analytic_params *p, double tol, size_t max_steps,
+                         vbi_study_decoupling_report *rep);
 
 /* The parameters of one of the paper's cases (the baseline with the
  * case's changes). */
@@ -212,13 +208,12 @@ int vbi_study_paper_case(const vbi_paper_case *c, vbi_analytic_params *p);
 
 /* One scenario of a batch: called from several threads at once, with the
  * study for its record length and its index; returns a status. */
-typedef int (*vbi_study_job)(const vbi_study *s, const vbi_analytic_params *p, size_t index,
-                             void *data);
+typedef int (*vbi_study_job)(const vbi_study *s, const vbi_analytic_params *p, size_t index, void *data);
 
 typedef struct {
   vbi_study_job job;
-  void *data;     /* passed to job */
-  double weight;  /* memory of one job in units of vbi_study_bytes (1 for a run), in (0, 1e6] */
+  void *data;    /* passed to job */
+  double weight; /* memory of one job in units of vbi_study_bytes (1 for a run), in (0, 1e6] */
   /* Called after each finished scenario with the count done; calls are
    * serialised.  NULL for none. */
   void (*progress)(size_t done, size_t total, void *data);
@@ -231,8 +226,8 @@ typedef struct {
  * scenario's status (may be NULL), the batch's own when it stops before
  * any (an invalid configuration, out of memory).  Returns VBI_SUCCESS when every one
  * succeeded, else the first failure's status in index order. */
-int vbi_study_batch(const vbi_study_config *c, const vbi_analytic_params *ps, size_t n,
-                    const vbi_study_batch_job *job, int *status);
+int vbi_study_batch(const vbi_study_config *c, const vbi_analytic_params *ps, size_t n, const vbi_study_batch_job *job,
+                    int *status);
 
 /* Ready-made jobs: vbi_study_run into ((vbi_study_result *)data)[index],
  * and vbi_study_decoupling into the reports of a vbi_study_decoupling_jobs. */
@@ -242,8 +237,7 @@ typedef struct {
   size_t max_steps;
   vbi_study_decoupling_report *reports;
 } vbi_study_decoupling_jobs;
-int vbi_study_job_decoupling(const vbi_study *s, const vbi_analytic_params *p, size_t index,
-                             void *data);
+int vbi_study_job_decoupling(const vbi_study *s, const vbi_analytic_params *p, size_t index, void *data);
 
 /* sizeof of a public struct by its name ("vbi_analytic_params"), 0 for
  * an unknown one: for bindings that mirror the structs (python/vbi). */

@@ -32,7 +32,7 @@
 extern "C" {
 #endif
 
-#define VBI_TMD_RULE_MAP(X)                                                                              \
+#define VBI_TMD_RULE_MAP(X)                                                                                    \
   X(VBI_TMD_RULE_DENHARTOG, "denhartog", "Den Hartog: f_t = f_n / (1 + mu), xi_t = sqrt(3 mu / (8 (1 + mu)))") \
   X(VBI_TMD_RULE_DAMPED, "damped", "the 2-DOF optimum with the mode's damping (least largest receptance)")     \
   X(VBI_TMD_RULE_TSAI, "tsai", "Den Hartog's f_t, xi_t = xi_n + sqrt(mu) (seed 002 eq. 87)")
@@ -63,8 +63,8 @@ typedef struct {
  * p's bridge by rule.  VBI_EINVAL with the reason in why (may be NULL)
  * naming "mode", "mu", "x" or "rule"; VBI_ENOCONV if the damped optimum
  * is not found. */
-int vbi_tmd_tune(const vbi_analytic_params *p, int n, double mu, double x, vbi_tmd_rule rule,
-                 vbi_tmd_design *out, char *why, size_t size);
+int vbi_tmd_tune(const vbi_analytic_params *p, int n, double mu, double x, vbi_tmd_rule rule, vbi_tmd_design *out,
+                 char *why, size_t size);
 
 /* The 2-DOF system of a primary (M, k, c) and a damper (m, kt, ct) on it,
  * under a harmonic force on the primary: the peaks of the primary's
@@ -92,28 +92,27 @@ typedef struct {
   size_t nv;
   const double *P;
   size_t npts;
-  double after, dt; /* as vbi_study_envelope */
+  double after, dt;      /* as vbi_study_envelope */
   vbi_quantity quantity; /* VBI_QUANTITY_A or VBI_QUANTITY_Y */
 } vbi_tmd_objective;
 
 /* The objective's value for p (with its dampers, or none) into *peak,
  * and per speed into per_speed[0..nv-1] (may be NULL). */
-int vbi_tmd_objective_eval(const vbi_analytic_params *p, const vbi_tmd_objective *obj, double *peak,
-                           double *per_speed);
+int vbi_tmd_objective_eval(const vbi_analytic_params *p, const vbi_tmd_objective *obj, double *peak, double *per_speed);
 
 typedef struct {
-  int move_x;        /* 1: x_t is optimised too (within [0, L]) */
-  size_t max_evals;  /* objective evaluations at most (e.g. 120) */
-  double tol;        /* stop when the simplex is this small in log f_t, logit xi_t (and x_t / L), e.g. 1e-3 */
+  int move_x;       /* 1: x_t is optimised too (within [0, L]) */
+  size_t max_evals; /* objective evaluations at most (e.g. 120) */
+  double tol;       /* stop when the simplex is this small in log f_t, logit xi_t (and x_t / L), e.g. 1e-3 */
 } vbi_tmd_optimise_config;
 
 typedef struct {
-  vbi_tmd best;            /* the best damper found */
-  double peak_bare;        /* the objective without any damper */
-  double peak_start;       /* with the starting damper */
-  double peak_best;        /* with the best one (<= peak_start) */
-  size_t evals;            /* objective evaluations made */
-  int converged;           /* 1: the simplex met tol; 0: max_evals ran out */
+  vbi_tmd best;      /* the best damper found */
+  double peak_bare;  /* the objective without any damper */
+  double peak_start; /* with the starting damper */
+  double peak_best;  /* with the best one (<= peak_start) */
+  size_t evals;      /* objective evaluations made */
+  int converged;     /* 1: the simplex met tol; 0: max_evals ran out */
 } vbi_tmd_optimise_result;
 
 /* Minimises the objective over f_t and xi_t (and x_t) of one damper

@@ -62,11 +62,11 @@ int vbi_train_spread(const vbi_axle *in, size_t n, double a, vbi_axle *out, size
  *   prestressed concrete      1.0 + 0.07 (20 - L) %,                1.0 %
  *   filler beam, reinforced   1.5 + 0.07 (20 - L) %,                1.5 %
  * (docs/railway.md says where these were checked). */
-#define VBI_DECK_MAP(X)                                                        \
-  X(VBI_DECK_STEEL, "steel", "steel: 0.5 + 0.125 (20 - L) %, 0.5 % from 20 m") \
-  X(VBI_DECK_COMPOSITE, "composite", "steel-concrete composite: as steel")     \
+#define VBI_DECK_MAP(X)                                                                                  \
+  X(VBI_DECK_STEEL, "steel", "steel: 0.5 + 0.125 (20 - L) %, 0.5 % from 20 m")                           \
+  X(VBI_DECK_COMPOSITE, "composite", "steel-concrete composite: as steel")                               \
   X(VBI_DECK_PRESTRESSED, "prestressed", "prestressed concrete: 1.0 + 0.07 (20 - L) %, 1.0 % from 20 m") \
-  X(VBI_DECK_FILLER, "filler", "filler beam: 1.5 + 0.07 (20 - L) %, 1.5 % from 20 m") \
+  X(VBI_DECK_FILLER, "filler", "filler beam: 1.5 + 0.07 (20 - L) %, 1.5 % from 20 m")                    \
   X(VBI_DECK_REINFORCED, "reinforced", "reinforced concrete: as filler beam")
 
 typedef enum { VBI_DECK_MAP(VBI_ENUM_ID) } vbi_deck;
@@ -80,8 +80,7 @@ int vbi_train_lower_damping(vbi_deck deck, double L, double *xi);
 /* The static Green's function g(x, xi), m/N, of the beam (x, xi in [0, L]). */
 int vbi_train_green(vbi_bc bc, const vbi_bridge *b, double x, double xi, double *g);
 /* The static deflection at x (m, positive up) with the first axle at s. */
-int vbi_train_static_at(vbi_bc bc, const vbi_bridge *b, const vbi_axle *axles, size_t n, double x, double s,
-                        double *w);
+int vbi_train_static_at(vbi_bc bc, const vbi_bridge *b, const vbi_axle *axles, size_t n, double x, double s, double *w);
 /* The largest static |deflection| at x over every position of the train,
  * exactly (on each interval between the positions where an axle enters,
  * passes x or leaves, the deflection is a cubic in s: its extrema are

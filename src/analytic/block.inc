@@ -8,8 +8,7 @@
  * each from the one POWER_LANES before (p_{k+8} = p_k m^8): eight
  * independent chains that vectorise, where one chain waited on every
  * multiply (and the rounding grows with k / 8, not k). */
-BLK_ATTR static void BLK(fill_powers)(double complex s, double dt, size_t B, double *restrict pr,
-                                      double *restrict pi) {
+BLK_ATTR static void BLK(fill_powers)(double complex s, double dt, size_t B, double *restrict pr, double *restrict pi) {
   double complex m = cexp(s * dt), p = 1;
   size_t k = 0;
   for (; k < B && k < POWER_LANES; k++) {
@@ -30,7 +29,7 @@ typedef double BLK(vd) __attribute__((vector_size(8 * BLK_W)));
 #define NV (CHUNK / BLK_W)
 
 /* unaligned, by memcpy */
-static inline __attribute__((always_inline)) BLK_ATTR void BLK(addv)(double *p, double w, const BLK(vd) *z) {
+static inline __attribute__((always_inline)) BLK_ATTR void BLK(addv)(double *p, double w, const BLK(vd) * z) {
   BLK(vd) x;
   memcpy(&x, p, sizeof x);
   x += w * *z;
@@ -41,9 +40,8 @@ static inline __attribute__((always_inline)) BLK_ATTR void BLK(addv)(double *p, 
  * after term, then w z added to every output.  (A scratch of the block's
  * z, written and read back for every term, made the loop bound by its
  * stores and spills: 2.4 cycles a term-sample.) */
-static inline __attribute__((always_inline)) BLK_ATTR void BLK(chunk)(const live_term *lt, size_t nt, size_t at,
-                                                                     size_t k0, const vbi__grid_out *outs,
-                                                                     size_t nouts) {
+static inline __attribute__((always_inline)) BLK_ATTR void
+BLK(chunk)(const live_term *lt, size_t nt, size_t at, size_t k0, const vbi__grid_out *outs, size_t nouts) {
   BLK(vd) y[NV] = {{0}}, v[NV] = {{0}}, a[NV] = {{0}};
   for (size_t j = 0; j < nt; j++) {
     const live_term *t = &lt[j];
@@ -76,9 +74,8 @@ static inline __attribute__((always_inline)) BLK_ATTR void BLK(chunk)(const live
 }
 
 /* the block's last n < CHUNK samples, the same sums */
-static inline __attribute__((always_inline)) BLK_ATTR void BLK(tail)(const live_term *lt, size_t nt, size_t at,
-                                                                    size_t k0, size_t n, const vbi__grid_out *outs,
-                                                                    size_t nouts) {
+static inline __attribute__((always_inline)) BLK_ATTR void
+BLK(tail)(const live_term *lt, size_t nt, size_t at, size_t k0, size_t n, const vbi__grid_out *outs, size_t nouts) {
   double zy[CHUNK], zv[CHUNK], za[CHUNK];
   for (size_t j = 0; j < nt; j++) {
     const live_term *t = &lt[j];
@@ -93,8 +90,8 @@ static inline __attribute__((always_inline)) BLK_ATTR void BLK(tail)(const live_
 
 /* One block of nb samples from kb: one term (free vibration) straight
  * into each output; several, CHUNK samples at a time (BLK(chunk)). */
-BLK_ATTR static void BLK(fused_block)(const live_term *lt, size_t nt, size_t nb, size_t kb,
-                                      const vbi__grid_out *outs, size_t nouts) {
+BLK_ATTR static void BLK(fused_block)(const live_term *lt, size_t nt, size_t nb, size_t kb, const vbi__grid_out *outs,
+                                      size_t nouts) {
   if (nt == 1) {
     for (size_t o = 0; o < nouts; o++) {
       const vbi__grid_out *g = &outs[o];

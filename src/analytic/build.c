@@ -43,8 +43,8 @@ int vbi__shape_pieces(const vbi_roots_mode *m, double v, double T, piece *pc) {
 }
 
 vbi__tag vbi__tag_add(vbi__tag a, vbi__tag b) {
-  vbi__tag t = {(signed char)(a.ni + b.ni), (signed char)(a.nr + b.nr),
-                (unsigned char)(a.pole | b.pole), (unsigned char)(a.veh | b.veh)};
+  vbi__tag t = {(signed char)(a.ni + b.ni), (signed char)(a.nr + b.nr), (unsigned char)(a.pole | b.pole),
+                (unsigned char)(a.veh | b.veh)};
   return t;
 }
 
@@ -58,8 +58,8 @@ static double complex free_coef(double complex r, double y, double yd) {
 /* The response on (t0, t0 + len] of (D - r)(D - conj r) y = sum of the nf
  * forcing terms f (in the local time t - t0; each gets the poles appended)
  * from the state (y, yd) at t0, appended to ser and merged. */
-int vbi__osc_piece(double complex r, vbi__tag rtag, vbi__dd *f, size_t nf, double len, double t0,
-                     double y, double yd, int mode, vbi__series *ser) {
+int vbi__osc_piece(double complex r, vbi__tag rtag, vbi__dd *f, size_t nf, double len, double t0, double y, double yd,
+                   int mode, vbi__series *ser) {
   size_t need = 1;
   for (size_t i = 0; i < nf; i++) need += (size_t)f[i].nn + 2;
   int status = vbi__series_reserve(ser, need);
@@ -123,9 +123,9 @@ static size_t index_of(const double *tb, size_t nb, double t, double tol) {
  * and folds into it; the real pieces (pc[2], pc[3]) have real coefficients.
  * *done = 0 (nothing written) when an exponent is within
  * VBI__CLUSTER_THETA / len of a pole. */
-static int lean_piece(double complex r1, const piece *pc, int np, const double complex *G, const bpiece *b,
-                      double len, double t0, double complex eosc, double ed, double *y, double *yd, int mode,
-                      vbi__series *ser, int *done) {
+static int lean_piece(double complex r1, const piece *pc, int np, const double complex *G, const bpiece *b, double len,
+                      double t0, double complex eosc, double ed, double *y, double *yd, int mode, vbi__series *ser,
+                      int *done) {
   double complex r2 = conj(r1);
   double th2 = VBI__LEAN_THETA * VBI__LEAN_THETA / (len * len);
   *done = 0;
@@ -169,8 +169,8 @@ static int lean_piece(double complex r1, const piece *pc, int np, const double c
 
 /* Bridge mode n: its track and the forcing of every interval (bp[i] for
  * (tb[i], tb[i+1]]). */
-int vbi__build_bridge(vbi_analytic *S, int n, const size_t *ent, const size_t *ext, bpiece *bp,
-                      double complex *ph, double *fd, double *fg, int track) {
+int vbi__build_bridge(vbi_analytic *S, int n, const size_t *ent, const size_t *ext, bpiece *bp, double complex *ph,
+                      double *fd, double *fg, int track) {
   const vbi_roots_mode *m = &S->modes[n - 1];
   double T = S->info.T, v = S->p.v;
   double complex r1 = -m->xi * m->omega + I * m->omega_d, r2 = conj(r1);
@@ -232,7 +232,7 @@ int vbi__build_bridge(vbi_analytic *S, int n, const size_t *ent, const size_t *e
       int grow = creal(pc[k].kappa) > 0;
       double complex C;
       if (k == 0) C = C0 * inv * pc[0].phi * rot0; /* e^{i a v (t0 - t_j)}: phasors, |.| = 1 */
-      else if (k == 1) C = conj(b->f[0].c);      /* -i a v: the conjugate of +i a v (phi too) */
+      else if (k == 1) C = conj(b->f[0].c);        /* -i a v: the conjugate of +i a v (phi too) */
       else C = (k == 2 ? Cg : Cd) * inv * pc[k].phi;
       vbi__dd *f = &b->f[k]; /* fields set one by one: a compound literal would clear the whole array */
       f->c = C;
@@ -244,8 +244,7 @@ int vbi__build_bridge(vbi_analytic *S, int n, const size_t *ent, const size_t *e
     b->A2 = free_coef(r1, y, yd);
     if (!track) continue; /* the dampers' system solves it (tmd.c) */
     int done = 0;
-    if ((status = lean_piece(r1, pc, np, G, b, len, t0, eosc, ed, &y, &yd, n, &tr->ser[i + 1], &done)))
-      return status;
+    if ((status = lean_piece(r1, pc, np, G, b, len, t0, eosc, ed, &y, &yd, n, &tr->ser[i + 1], &done))) return status;
     if (done) continue;
     vbi__dd f[4];
     memcpy(f, b->f, sizeof f);
@@ -291,15 +290,14 @@ static int build_vehicle_mode(vbi_analytic *S, size_t k, int n, const size_t *en
       double complex kq = pc[q].kappa, kt = total ? kq : 0.0;
       double complex ellq = kq * (t0 - a->t_entry - pc[q].tau);
       /* free vibration of the bridge times the shape piece */
-      f[nf++] = (vbi__dd){b->A2 * pc[q].phi * (wv2 + damp * (r1 + kt)), ellq, 1, {r1 + kq},
-                          {vbi__tag_add(TPOLE, pc[q].tag)}};
+      f[nf++] =
+          (vbi__dd){b->A2 * pc[q].phi * (wv2 + damp * (r1 + kt)), ellq, 1, {r1 + kq}, {vbi__tag_add(TPOLE, pc[q].tag)}};
       for (int c = 0; c < b->nf; c++) {
         const vbi__dd *bf = &b->f[c];
         double complex c0 = bf->c * pc[q].phi, ell = bf->ell + ellq;
         vbi__tag tk = vbi__tag_add(bf->tag[0], pc[q].tag), tp = vbi__tag_add(TPOLE, pc[q].tag);
         /* w^2 u + damp (Phi z' [+ v Phi' z]), D e[k, r1, r2] = r2 e[k, r1, r2] + e[k, r1] */
-        f[nf++] = (vbi__dd){c0 * (wv2 + damp * (r2 + kt)), ell, 3, {bf->node[0] + kq, r1 + kq, r2 + kq},
-                            {tk, tp, tp}};
+        f[nf++] = (vbi__dd){c0 * (wv2 + damp * (r2 + kt)), ell, 3, {bf->node[0] + kq, r1 + kq, r2 + kq}, {tk, tp, tp}};
         f[nf++] = (vbi__dd){c0 * damp, ell, 2, {bf->node[0] + kq, r1 + kq}, {tk, tp}};
       }
     }

@@ -48,8 +48,7 @@ static double complex hk(const double complex *x, int a, int b, int k) {
   return k == 1 ? s1 : 0.5 * (s1 * s1 + s2);
 }
 
-static int make_cterm(const vbi__dd *d, const int *mem, int m1,
-                      const int *other, int no, double T, double t0, int mode,
+static int make_cterm(const vbi__dd *d, const int *mem, int m1, const int *other, int no, double T, double t0, int mode,
                       vbi__series *s) {
   vbi__cterm ct;
   double complex x[VBI__DD_MAXNODES], u[VBI__DD_MAXNODES], mu = 0;
@@ -128,8 +127,7 @@ int vbi__dd_expand_theta(const vbi__dd *d, double T, double t0, int mode, double
   for (int i = 0; i < nn; i++) parent[i] = i;
   for (int i = 0; i < nn; i++)
     for (int j = i + 1; j < nn; j++)
-      if (norm2(d->node[i] - d->node[j]) * (T * T) < theta * theta)
-        parent[find(parent, i)] = find(parent, j);
+      if (norm2(d->node[i] - d->node[j]) * (T * T) < theta * theta) parent[find(parent, i)] = find(parent, j);
 
   for (int r = 0; r < nn; r++) {
     if (find(parent, r) != r) continue;

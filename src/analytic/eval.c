@@ -56,8 +56,7 @@ int vbi_analytic_vehicle_at(const vbi_analytic *s, double t, vbi_state *out) {
 }
 
 int vbi_analytic_bridge_at(const vbi_analytic *s, double x, double t, vbi_state *out) {
-  if (!s || !out || !isfinite(t) || t < 0 || !isfinite(x) || x < 0 || x > s->p.bridge.L)
-    return VBI_EINVAL;
+  if (!s || !out || !isfinite(t) || t < 0 || !isfinite(x) || x < 0 || x > s->p.bridge.L) return VBI_EINVAL;
   vbi_state st = {0, 0, 0};
   for (int n = 0; n < s->N; n++) {
     double phi;
@@ -84,8 +83,7 @@ static size_t count_through(double t, double dt, size_t n) {
 /* Adds a track, on every sample of [0, n), to the outputs (weights
  * theirs): each piece's terms are summed once per sample and spread over
  * the outputs (Phi_n(x_p) times them) by the kernel. */
-static int grid_track(const vbi__track *tr, double dt, size_t n, vbi__grid_out *outs, size_t nouts,
-                      kernel_fn kern) {
+static int grid_track(const vbi__track *tr, double dt, size_t n, vbi__grid_out *outs, size_t nouts, kernel_fn kern) {
   /* the pieces share their exponents: their powers are computed once */
   vbi__powers *pw = NULL;
   size_t longest = 0; /* samples of the longest piece: no power beyond it is used */
@@ -121,8 +119,8 @@ static int finite_signal(const vbi_signal *g, size_t n) {
 
 /* The grid of the vehicles in veh (V of them; NULL: none) and the bridge,
  * from mode m only (1..N), the road only (m = 0) or everything (m = -1). */
-static int grid(const vbi_analytic *s, int m, double dt, size_t n, vbi_signal *veh, size_t npts,
-                const double *x, vbi_signal *out, kernel_fn kern) {
+static int grid(const vbi_analytic *s, int m, double dt, size_t n, vbi_signal *veh, size_t npts, const double *x,
+                vbi_signal *out, kernel_fn kern) {
   if (!s || !(dt > 0) || !isfinite(dt) || (npts && (!x || !out)) || m < -1 || m > s->N) return VBI_EINVAL;
   for (size_t p = 0; p < npts; p++)
     if (!isfinite(x[p]) || x[p] < 0 || x[p] > s->p.bridge.L) return VBI_EINVAL;
@@ -179,13 +177,13 @@ static int grid1(const vbi_analytic *s, double dt, size_t n, vbi_signal *veh, si
   return status;
 }
 
-int vbi_analytic_grid(const vbi_analytic *s, double dt, size_t n, vbi_signal *veh, size_t npts,
-                      const double *x, vbi_signal *out) {
+int vbi_analytic_grid(const vbi_analytic *s, double dt, size_t n, vbi_signal *veh, size_t npts, const double *x,
+                      vbi_signal *out) {
   return grid1(s, dt, n, veh, npts, x, out, vbi__series_grid);
 }
 
-int vbi_analytic_grid_direct(const vbi_analytic *s, double dt, size_t n, vbi_signal *veh, size_t npts,
-                             const double *x, vbi_signal *out) {
+int vbi_analytic_grid_direct(const vbi_analytic *s, double dt, size_t n, vbi_signal *veh, size_t npts, const double *x,
+                             vbi_signal *out) {
   return grid1(s, dt, n, veh, npts, x, out, vbi__series_grid_direct);
 }
 
@@ -247,8 +245,8 @@ int vbi__output_grid(const vbi_analytic *s, const vbi_analytic_output *o, double
 
 int vbi__output_check(const vbi_analytic *s, const vbi_analytic_output *o) {
   if (!s || !o || !vbi__enum_valid(vbi_quantity_enum(), (int)o->quantity)) return VBI_EINVAL;
-  if (o->bridge) return (o->bridge == 1 && isfinite(o->x) && o->x >= 0 && o->x <= s->p.bridge.L) ? VBI_SUCCESS
-                                                                                                  : VBI_EINVAL;
+  if (o->bridge)
+    return (o->bridge == 1 && isfinite(o->x) && o->x >= 0 && o->x <= s->p.bridge.L) ? VBI_SUCCESS : VBI_EINVAL;
   return o->vehicle < s->V ? VBI_SUCCESS : VBI_EINVAL;
 }
 

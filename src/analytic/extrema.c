@@ -15,7 +15,7 @@
 
 #include "internal.h"
 
-#define ROOT_TOL 1e-13      /* s, or ROOT_REL of t: past 512 s one ulp of t exceeds 1e-13 s */
+#define ROOT_TOL 1e-13 /* s, or ROOT_REL of t: past 512 s one ulp of t exceeds 1e-13 s */
 #define ROOT_REL 4e-16
 #define ROOT_ITER 200
 
@@ -24,7 +24,7 @@ typedef struct {
   const vbi_analytic_output *o;
   const double *phi; /* the modes' shapes at a bridge output's point */
   int k;             /* the derivative order searched */
-  double tp; /* a time inside the segment: its pieces */
+  double tp;         /* a time inside the segment: its pieces */
   int status;
 } fn_t;
 
@@ -72,8 +72,7 @@ static int breakpoints(const vbi_analytic *s, const vbi_analytic_output *o, doub
  * it: on each smooth segment whose ends differ in sign, Brent's root and
  * its value are candidates. */
 static int refine(const vbi_analytic *s, const vbi_analytic_output *o, const double *phi, int q, double a, double b,
-                  const double *bp,
-                  size_t nbp, gsl_root_fsolver *sv, vbi_peaks *pk) {
+                  const double *bp, size_t nbp, gsl_root_fsolver *sv, vbi_peaks *pk) {
   double u = a;
   for (size_t i = vbi__first_at_least(bp, nbp, nextafter(a, INFINITY)); u < b; i++) {
     double w = (i < nbp && bp[i] < b) ? bp[i] : b, tp = 0.5 * (u + w), vu[4], vw[4];
@@ -117,8 +116,8 @@ static int settled(const vbi_analytic *s, const vbi_analytic_output *o, const do
 
 int vbi_analytic_peaks(const vbi_analytic *s, const vbi_analytic_output *o, double t0, double t1, double dt,
                        vbi_peaks *out) {
-  if (vbi__output_check(s, o) || !out || !isfinite(t0) || !isfinite(t1) || !(t0 >= 0) || !(t1 > t0) ||
-      !(dt > 0) || !isfinite(dt) || t1 / dt > VBI_ANALYTIC_PEAKS_MAX_SCAN || (!o->bridge && t1 > s->t_valid))
+  if (vbi__output_check(s, o) || !out || !isfinite(t0) || !isfinite(t1) || !(t0 >= 0) || !(t1 > t0) || !(dt > 0) ||
+      !isfinite(dt) || t1 / dt > VBI_ANALYTIC_PEAKS_MAX_SCAN || (!o->bridge && t1 > s->t_valid))
     return VBI_EINVAL;
   int q = o->quantity == VBI_QUANTITY_Y ? 0 : (o->quantity == VBI_QUANTITY_V ? 1 : 2);
   double *bp = NULL;

@@ -12,9 +12,9 @@
 #include "vbi/analytic.h"
 
 typedef struct {
-  size_t n;          /* pieces */
-  double *start;     /* n */
-  vbi__series *ser;  /* n */
+  size_t n;         /* pieces */
+  double *start;    /* n */
+  vbi__series *ser; /* n */
 } vbi__track;
 
 struct vbi_analytic {
@@ -66,12 +66,12 @@ typedef struct {
 
 /* Mode n's forcing on every interval into bp (nb of them); with track = 1
  * also its track S->bridge[n - 1] (the classically damped response). */
-int vbi__build_bridge(vbi_analytic *S, int n, const size_t *ent, const size_t *ext, vbi__bpiece *bp,
-                      double complex *ph, double *fd, double *fg, int track);
+int vbi__build_bridge(vbi_analytic *S, int n, const size_t *ent, const size_t *ext, vbi__bpiece *bp, double complex *ph,
+                      double *fd, double *fg, int track);
 /* The response on (t0, t0 + len] of (D - r)(D - conj r) y = the nf dd
  * terms f (local time t - t0), from the state (y, yd) at t0, into ser. */
-int vbi__osc_piece(double complex r, vbi__tag rtag, vbi__dd *f, size_t nf, double len, double t0, double y,
-                   double yd, int mode, vbi__series *ser);
+int vbi__osc_piece(double complex r, vbi__tag rtag, vbi__dd *f, size_t nf, double len, double t0, double y, double yd,
+                   int mode, vbi__series *ser);
 int vbi__state_at(const vbi__series *s, double t, double *y, double *yd);
 int vbi__track_alloc(vbi__track *tr, size_t n);
 void vbi__track_free(vbi__track *tr);

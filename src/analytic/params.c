@@ -125,10 +125,9 @@ static void info_of(const vbi_analytic_params *p, vbi_analytic_info *in) {
 }
 
 /* The sprung-mass checks, with the fields named prefix + "mv", ... */
-static int sprung_why(const char *pre, double mv, double fv, double kv, double xi_v, double cv,
-                      char *buf, size_t size) {
-  if (!vbi__positive(mv))
-    return vbi__why(buf, size, VBI_EINVAL, "%smv: must be a finite number > 0 (got %g)", pre, mv);
+static int sprung_why(const char *pre, double mv, double fv, double kv, double xi_v, double cv, char *buf,
+                      size_t size) {
+  if (!vbi__positive(mv)) return vbi__why(buf, size, VBI_EINVAL, "%smv: must be a finite number > 0 (got %g)", pre, mv);
   if (!isfinite(fv) || fv < 0)
     return vbi__why(buf, size, VBI_EINVAL, "%sfv: must be a finite number > 0 (got %g)", pre, fv);
   if (!isfinite(kv) || kv < 0)
@@ -157,12 +156,10 @@ static int axles_why(const vbi_analytic_params *p, char *buf, size_t size) {
   for (size_t j = 0; j < p->naxles; j++) {
     const vbi_axle *a = &p->axles[j];
     if (!isfinite(a->offset) || a->offset < 0)
-      return vbi__why(buf, size, VBI_EINVAL, "axles[%zu].offset: must be a finite number >= 0 (got %g)", j,
-                      a->offset);
+      return vbi__why(buf, size, VBI_EINVAL, "axles[%zu].offset: must be a finite number >= 0 (got %g)", j, a->offset);
     if (j > 0 && !(a->offset > p->axles[j - 1].offset))
-      return vbi__why(buf, size, VBI_EINVAL,
-                      "axles[%zu].offset: offsets must increase strictly (%g after %g)", j, a->offset,
-                      p->axles[j - 1].offset);
+      return vbi__why(buf, size, VBI_EINVAL, "axles[%zu].offset: offsets must increase strictly (%g after %g)", j,
+                      a->offset, p->axles[j - 1].offset);
     if (!vbi__positive(a->load))
       return vbi__why(buf, size, VBI_EINVAL, "axles[%zu].load: must be a finite number > 0 (got %g)", j, a->load);
     if (!isfinite(a->mv) || a->mv < 0)
@@ -254,15 +251,13 @@ int vbi_analytic_params_why(const vbi_analytic_params *p, char *buf, size_t size
      * cover everything a vehicle rides on the way in and over the bridge */
     if (lo > -p->approach || hi < p->bridge.L)
       return vbi__why(buf, size, VBI_EINVAL,
-                      "profile: the samples cover x in [%g, %g] m, shorter than the approach and bridge [%g, %g] m",
-                      lo, hi, -p->approach, p->bridge.L);
+                      "profile: the samples cover x in [%g, %g] m, shorter than the approach and bridge [%g, %g] m", lo,
+                      hi, -p->approach, p->bridge.L);
   }
   return VBI_SUCCESS;
 }
 
-int vbi_analytic_params_check(const vbi_analytic_params *p) {
-  return vbi_analytic_params_why(p, NULL, 0);
-}
+int vbi_analytic_params_check(const vbi_analytic_params *p) { return vbi_analytic_params_why(p, NULL, 0); }
 
 /* The getters below check p again, and the check can fail for want of
  * memory (a Rayleigh law's roots take a GSL solver): its status, not
@@ -323,10 +318,22 @@ int vbi_analytic_params_set(vbi_analytic_params *p, vbi_field f, double x) {
   switch (f) {
   case VBI_FIELD_V: p->v = x; break;
   case VBI_FIELD_MV: p->mv = x; break;
-  case VBI_FIELD_FV: p->fv = x; p->kv = 0; break;
-  case VBI_FIELD_KV: p->kv = x; p->fv = 0; break;
-  case VBI_FIELD_XI_V: p->xi_v = x; p->cv = 0; break;
-  case VBI_FIELD_CV: p->cv = x; p->xi_v = 0; break;
+  case VBI_FIELD_FV:
+    p->fv = x;
+    p->kv = 0;
+    break;
+  case VBI_FIELD_KV:
+    p->kv = x;
+    p->fv = 0;
+    break;
+  case VBI_FIELD_XI_V:
+    p->xi_v = x;
+    p->cv = 0;
+    break;
+  case VBI_FIELD_CV:
+    p->cv = x;
+    p->xi_v = 0;
+    break;
   case VBI_FIELD_XI_B: p->bridge.xi_b = x; break;
   case VBI_FIELD_L: p->bridge.L = x; break;
   case VBI_FIELD_EI: p->bridge.EI = x; break;

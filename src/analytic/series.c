@@ -172,9 +172,7 @@ int vbi__series_merge(vbi__series *s) {
   return VBI_SUCCESS;
 }
 
-double complex vbi__pole(double omega, double xi) {
-  return -xi * omega + I * omega * sqrt(1.0 - xi * xi);
-}
+double complex vbi__pole(double omega, double xi) { return -xi * omega + I * omega * sqrt(1.0 - xi * xi); }
 
 void vbi__series_eval3(const vbi__series *s, double t, double out[3]) {
   out[0] = out[1] = out[2] = 0.0;
@@ -222,13 +220,11 @@ double vbi__series_bound(const vbi__series *s, double t0, double t1, int k) {
   return b;
 }
 
-static double *slot(const vbi__grid_out *o, int k) {
-  return k == 0 ? o->y : (k == 1 ? o->v : o->a);
-}
+static double *slot(const vbi__grid_out *o, int k) { return k == 0 ? o->y : (k == 1 ? o->v : o->a); }
 
 /* Confluent terms are few (resonances only): direct evaluation. */
-static void grid_cterms(const vbi__series *ser, double dt, size_t k0, size_t k1,
-                        const vbi__grid_out *outs, size_t nouts) {
+static void grid_cterms(const vbi__series *ser, double dt, size_t k0, size_t k1, const vbi__grid_out *outs,
+                        size_t nouts) {
   for (size_t c = 0; c < ser->nc; c++)
     for (size_t i = k0; i < k1; i++) {
       double val[3];
@@ -241,8 +237,8 @@ static void grid_cterms(const vbi__series *ser, double dt, size_t k0, size_t k1,
     }
 }
 
-int vbi__series_grid_direct(const vbi__series *ser, double dt, size_t k0,
-                           size_t k1, const vbi__grid_out *outs, size_t nouts) {
+int vbi__series_grid_direct(const vbi__series *ser, double dt, size_t k0, size_t k1, const vbi__grid_out *outs,
+                            size_t nouts) {
   for (size_t i = k0; i < k1; i++) {
     double val[3];
     vbi__series_eval3(ser, (double)i * dt, val);
@@ -384,8 +380,9 @@ int vbi__powers_make(const vbi__series *ser, size_t nser, double dt, size_t max_
 
 /* y[k] += Re(A0 p_k), v[k] += Re(A1 p_k), a[k] += Re(A2 p_k), p_k = pr[k] + i pi[k]:
  * one pass over contiguous samples, vectorised (this file is built with -O3). */
-static inline __attribute__((always_inline)) void axpy3(double *restrict y, double *restrict v, double *restrict a, const double *restrict A,
-                  const double *restrict pr, const double *restrict pi, size_t n) {
+static inline __attribute__((always_inline)) void axpy3(double *restrict y, double *restrict v, double *restrict a,
+                                                        const double *restrict A, const double *restrict pr,
+                                                        const double *restrict pi, size_t n) {
   const double yr = A[0], yi = A[1], vr = A[2], vi = A[3], ar = A[4], ai = A[5];
   for (size_t k = 0; k < n; k++) {
     double p = pr[k], q = pi[k];
@@ -396,8 +393,9 @@ static inline __attribute__((always_inline)) void axpy3(double *restrict y, doub
 }
 
 /* Real exponents: Re[A p] with p real is Re(A) p, one multiply-add. */
-static inline __attribute__((always_inline)) void axpy3r(double *restrict y, double *restrict v, double *restrict a, const double *restrict A,
-                   const double *restrict pr, size_t n) {
+static inline __attribute__((always_inline)) void axpy3r(double *restrict y, double *restrict v, double *restrict a,
+                                                         const double *restrict A, const double *restrict pr,
+                                                         size_t n) {
   const double yr = A[0], vr = A[2], ar = A[4];
   for (size_t k = 0; k < n; k++) {
     double p = pr[k];
@@ -408,21 +406,23 @@ static inline __attribute__((always_inline)) void axpy3r(double *restrict y, dou
 }
 
 /* dst[k] += Re(A p_k) for one output. */
-static inline __attribute__((always_inline)) void axpy1(double *restrict dst, const double *restrict A, const double *restrict pr,
-                  const double *restrict pi, size_t n) {
+static inline __attribute__((always_inline)) void
+axpy1(double *restrict dst, const double *restrict A, const double *restrict pr, const double *restrict pi, size_t n) {
   const double ar = A[0], ai = A[1];
   for (size_t k = 0; k < n; k++) dst[k] += ar * pr[k] - ai * pi[k];
 }
 
-static inline __attribute__((always_inline)) void axpy1r(double *restrict dst, const double *restrict A, const double *restrict pr, size_t n) {
+static inline __attribute__((always_inline)) void axpy1r(double *restrict dst, const double *restrict A,
+                                                         const double *restrict pr, size_t n) {
   const double ar = A[0];
   for (size_t k = 0; k < n; k++) dst[k] += ar * pr[k];
 }
 
 /* axpy3 with = for the first term of a block: the scratch needs no clearing
  * pass (measured: clearing it costs the 50-axle bench 10 %). */
-static inline __attribute__((always_inline)) void set3(double *restrict y, double *restrict v, double *restrict a, const double *restrict A,
-                 const double *restrict pr, const double *restrict pi, size_t n) {
+static inline __attribute__((always_inline)) void set3(double *restrict y, double *restrict v, double *restrict a,
+                                                       const double *restrict A, const double *restrict pr,
+                                                       const double *restrict pi, size_t n) {
   const double yr = A[0], yi = A[1], vr = A[2], vi = A[3], ar = A[4], ai = A[5];
   for (size_t k = 0; k < n; k++) {
     double p = pr[k], q = pi[k];
@@ -432,8 +432,8 @@ static inline __attribute__((always_inline)) void set3(double *restrict y, doubl
   }
 }
 
-static inline __attribute__((always_inline)) void set3r(double *restrict y, double *restrict v, double *restrict a, const double *restrict A,
-                  const double *restrict pr, size_t n) {
+static inline __attribute__((always_inline)) void set3r(double *restrict y, double *restrict v, double *restrict a,
+                                                        const double *restrict A, const double *restrict pr, size_t n) {
   const double yr = A[0], vr = A[2], ar = A[4];
   for (size_t k = 0; k < n; k++) {
     double p = pr[k];
@@ -443,8 +443,10 @@ static inline __attribute__((always_inline)) void set3r(double *restrict y, doub
   }
 }
 
-static inline __attribute__((always_inline)) void spread3(double *restrict y, double *restrict v, double *restrict a, double w, const double *restrict zy,
-                    const double *restrict zv, const double *restrict za, size_t n) {
+static inline __attribute__((always_inline)) void spread3(double *restrict y, double *restrict v, double *restrict a,
+                                                          double w, const double *restrict zy,
+                                                          const double *restrict zv, const double *restrict za,
+                                                          size_t n) {
   for (size_t k = 0; k < n; k++) {
     y[k] += w * zy[k];
     v[k] += w * zv[k];
@@ -452,7 +454,8 @@ static inline __attribute__((always_inline)) void spread3(double *restrict y, do
   }
 }
 
-static inline __attribute__((always_inline)) void spread1(double *restrict y, double w, const double *restrict z, size_t n) {
+static inline __attribute__((always_inline)) void spread1(double *restrict y, double w, const double *restrict z,
+                                                          size_t n) {
   for (size_t k = 0; k < n; k++) y[k] += w * z[k];
 }
 
@@ -547,7 +550,7 @@ int vbi__series_grid_pw(const vbi__series *ser, double dt, size_t k0, size_t k1,
     enum { STACK_TERMS = 32 };
     live_term lt_stack[STACK_TERMS], *lt = lt_stack;
     size_t q_stack[STACK_TERMS], *q_of = q_stack; /* each term's powers, found once */
-    int spans = k1 - k0 > pw->B; /* then the powers have their steps */
+    int spans = k1 - k0 > pw->B;                  /* then the powers have their steps */
     anchor an_stack[STACK_TERMS], *an = spans ? an_stack : NULL;
     if (nx > STACK_TERMS) {
       lt = vbi__malloc(nx * sizeof *lt);
@@ -604,10 +607,8 @@ int vbi__series_grid_pw(const vbi__series *ser, double dt, size_t k0, size_t k1,
          * blocks: under the ~B ulps of the powers, and about the rounding
          * of s (t_b - tau) itself, which the direct anchor has too. */
         double complex a;
-        if (an && an[j].next == blk && blk % REANCHOR != 0)
-          a = an[j].a * pw->s[pw->n + q_of[j]];
-        else
-          a = expc(E);
+        if (an && an[j].next == blk && blk % REANCHOR != 0) a = an[j].a * pw->s[pw->n + q_of[j]];
+        else a = expc(E);
         if (an) {
           an[j].a = a;
           an[j].next = blk + 1;
@@ -633,7 +634,6 @@ int vbi__series_grid_pw(const vbi__series *ser, double dt, size_t k0, size_t k1,
   return VBI_SUCCESS;
 }
 
-int vbi__series_grid(const vbi__series *ser, double dt, size_t k0, size_t k1, const vbi__grid_out *outs,
-                     size_t nouts) {
+int vbi__series_grid(const vbi__series *ser, double dt, size_t k0, size_t k1, const vbi__grid_out *outs, size_t nouts) {
   return vbi__series_grid_pw(ser, dt, k0, k1, outs, nouts, NULL);
 }

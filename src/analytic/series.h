@@ -28,8 +28,8 @@
 
 /* Node tags: which physics an exponent comes from (for the categories). */
 typedef struct {
-  signed char ni;  /* net count of +i a v (+1) and -i a v (-1) shifts */
-  signed char nr;  /* net count of +a v and -a v shifts */
+  signed char ni;     /* net count of +i a v (+1) and -i a v (-1) shifts */
+  signed char nr;     /* net count of +a v and -a v shifts */
   unsigned char pole; /* contains a bridge pole r_n */
   unsigned char veh;  /* is a vehicle pole */
 } vbi__tag;
@@ -46,13 +46,13 @@ typedef struct {
  * u_i = x_i - mu the cluster nodes about their centre; h holds
  * h_j(u scale) / (j+p)!, the series then summed in powers of t / scale. */
 typedef struct {
-  int m1;                      /* cluster size, 2..VBI__DD_MAXNODES */
+  int m1; /* cluster size, 2..VBI__DD_MAXNODES */
   double complex mu, pref;
-  double t0;                   /* origin of the local time t - t0 it is written in */
-  double tau;                  /* local */
-  double scale;                /* the Taylor tables are in (t - t0) / scale (no overflow of u^j) */
+  double t0;    /* origin of the local time t - t0 it is written in */
+  double tau;   /* local */
+  double scale; /* the Taylor tables are in (t - t0) / scale (no overflow of u^j) */
   double complex h[VBI__DD_MAXNODES][VBI__TAYLOR_TERMS]; /* h_j(scale u_0..u_p) / (j+p)! */
-  double complex G[4][VBI__DD_MAXNODES];                /* (z^k w)[x_p..x_m], k = 0..3 */
+  double complex G[4][VBI__DD_MAXNODES];                 /* (z^k w)[x_p..x_m], k = 0..3 */
   int mode;
   vbi__tag tag;
 } vbi__cterm;
@@ -123,8 +123,7 @@ typedef struct {
 
 /* Accumulates samples k in [k0, k1) at t_k = k dt of every output (which
  * must all share the series ser) by the block recurrence. */
-int vbi__series_grid(const vbi__series *ser, double dt, size_t k0, size_t k1,
-                    const vbi__grid_out *outs, size_t nouts);
+int vbi__series_grid(const vbi__series *ser, double dt, size_t k0, size_t k1, const vbi__grid_out *outs, size_t nouts);
 /* Powers (e^{s dt})^k, k < B, of the exponents of several series (the
  * pieces of a track share theirs), and the steps e^{s B dt} from one
  * block's anchor to the next (s[n + q], after the exponents): computed
@@ -147,7 +146,7 @@ int vbi__series_grid_pw(const vbi__series *ser, double dt, size_t k0, size_t k1,
                         size_t nouts, const vbi__powers *pw);
 
 /* The same by direct evaluation at every sample. */
-int vbi__series_grid_direct(const vbi__series *ser, double dt, size_t k0,
-                           size_t k1, const vbi__grid_out *outs, size_t nouts);
+int vbi__series_grid_direct(const vbi__series *ser, double dt, size_t k0, size_t k1, const vbi__grid_out *outs,
+                            size_t nouts);
 
 #endif

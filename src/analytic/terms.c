@@ -6,8 +6,7 @@
 
 VBI__ENUM_DEFINE(vbi_term_category, vbi_term_category, "term category", VBI_TERM_MAP)
 
-static vbi_term_category categorize(const vbi_analytic *S, vbi__tag tag, int mode,
-                                    double complex s) {
+static vbi_term_category categorize(const vbi_analytic *S, vbi__tag tag, int mode, double complex s) {
   if (tag.veh) return VBI_TERM_VEHICLE;
   if (tag.pole) {
     if (tag.ni == 0) return VBI_TERM_BRIDGE;
@@ -27,8 +26,7 @@ static int cmp_term(const void *pa, const void *pb) {
   return a->mode - b->mode;
 }
 
-int vbi_analytic_vehicle_terms(const vbi_analytic *S, vbi_term *terms, size_t cap,
-                               size_t *count) {
+int vbi_analytic_vehicle_terms(const vbi_analytic *S, vbi_term *terms, size_t cap, size_t *count) {
   if (!S || !count || (cap && !terms) || S->V == 0) return VBI_EINVAL;
   /* vehicle 1's first piece on the bridge, every mode's terms merged */
   vbi__series merged = {0}, *v = &merged;
@@ -48,9 +46,13 @@ int vbi_analytic_vehicle_terms(const vbi_analytic *S, vbi_term *terms, size_t ca
   double t0 = S->vmode[0].start[1], T = S->vmode[0].n > 2 ? S->vmode[0].start[2] - t0 : S->info.T;
   for (size_t j = 0; j < v->nx; j++) {
     const vbi__xterm *x = &v->x[j];
-    all[j] = (vbi_term){x->mode, categorize(S, x->tag, x->mode, x->s),
-                        fabs(cimag(x->s)) / (2 * M_PI), creal(x->s), cabs(x->c),
-                        cabs(x->c * x->s * x->s), 0};
+    all[j] = (vbi_term){x->mode,
+                        categorize(S, x->tag, x->mode, x->s),
+                        fabs(cimag(x->s)) / (2 * M_PI),
+                        creal(x->s),
+                        cabs(x->c),
+                        cabs(x->c * x->s * x->s),
+                        0};
   }
   for (size_t j = 0; j < v->nc; j++) {
     const vbi__cterm *c = &v->c[j];
@@ -60,8 +62,8 @@ int vbi_analytic_vehicle_terms(const vbi_analytic *S, vbi_term *terms, size_t ca
       ay = fmax(ay, fabs(vbi__cterm_eval(c, t, 0)));
       aa = fmax(aa, fabs(vbi__cterm_eval(c, t, 2)));
     }
-    all[v->nx + j] = (vbi_term){c->mode, categorize(S, c->tag, c->mode, c->mu),
-                                fabs(cimag(c->mu)) / (2 * M_PI), creal(c->mu), ay, aa, 1};
+    all[v->nx + j] = (vbi_term){
+        c->mode, categorize(S, c->tag, c->mode, c->mu), fabs(cimag(c->mu)) / (2 * M_PI), creal(c->mu), ay, aa, 1};
   }
   qsort(all, total, sizeof *all, cmp_term);
   for (size_t j = 0; j < total && j < cap; j++) terms[j] = all[j];

@@ -21,7 +21,6 @@ static const vbi_bc all_bc[4] = {VBI_BC_SS, VBI_BC_FF, VBI_BC_FS, VBI_BC_CF};
 #define ORACLE_TOL 3e-15
 #define AGREE 1e-8
 
-
 /* 12 arrays: vehicle y v a, then y v a at two bridge points. */
 typedef struct {
   double *d[9];
@@ -41,8 +40,8 @@ static void rec_free(record_t *r) {
 
 /* Closed form vs ODE oracle for vehicle (y, a) and two bridge points (y, a),
  * over n samples of dt. */
-static void against_oracle(const char *label, const vbi_analytic_params *p,
-                           double dt, size_t n, const double xfrac[2]) {
+static void against_oracle(const char *label, const vbi_analytic_params *p, double dt, size_t n,
+                           const double xfrac[2]) {
   record_t A, B;
   rec_alloc(&A, n);
   rec_alloc(&B, n);
@@ -61,8 +60,8 @@ static void against_oracle(const char *label, const vbi_analytic_params *p,
   for (int w = 0; w < 6; w++) {
     int i = which[w];
     double m = th_max_abs(B.d[i], n);
-    th_small(th_max_diff(A.d[i], B.d[i], n) / m, AGREE, "%s: %s closed form vs ODE (rel. to max %.3g)",
-             label, names[i], m);
+    th_small(th_max_diff(A.d[i], B.d[i], n) / m, AGREE, "%s: %s closed form vs ODE (rel. to max %.3g)", label, names[i],
+             m);
   }
 out:
   vbi_analytic_free(s);
@@ -115,8 +114,8 @@ static void test_random_cases(void) {
     vbi_analytic_params_info(&p, &in);
     double dt = fmin(1e-3, in.T / 2000);
     char label[96];
-    snprintf(label, sizeof label, "random %d (%s, N %d, v %.1f, fv %.0f, xi_v %.2f, xi_b %.2f)", c,
-             vbi_bc_name(p.bc), p.modes, p.v, p.fv, p.xi_v, p.bridge.xi_b);
+    snprintf(label, sizeof label, "random %d (%s, N %d, v %.1f, fv %.0f, xi_v %.2f, xi_b %.2f)", c, vbi_bc_name(p.bc),
+             p.modes, p.v, p.fv, p.xi_v, p.bridge.xi_b);
     const double xf[2] = {0.37, 0.81};
     against_oracle(label, &p, dt, (size_t)(in.T / dt) + 100, xf);
   }
@@ -226,8 +225,7 @@ static void test_static_limit(void) {
       vbi_state b;
       vbi_analytic_bridge_at(s, x, t, &b);
       double ref = -static_deflection(p.bc, P, x, p.bridge.L, p.bridge.EI);
-      th_close(b.y, ref, 1e-4, 0, "%s: slow crossing = static deflection at %.1f L",
-               vbi_bc_name(p.bc), u);
+      th_close(b.y, ref, 1e-4, 0, "%s: slow crossing = static deflection at %.1f L", vbi_bc_name(p.bc), u);
     }
     vbi_analytic_free(s);
 
@@ -319,8 +317,8 @@ static void test_linearity_and_convergence(void) {
     double d200 = th_max_diff(A.d[i], B.d[i], n) / th_max_abs(B.d[i], n);
     double d100 = th_max_diff(C.d[i], B.d[i], n) / th_max_abs(B.d[i], n);
     th_small(d200, 1e-6, "%s: N=200 vs N=400 (rel. to max)", i ? "yb" : "yv");
-    th_check(d200 < d100 / 4, "%s: N=200 gap %.3g < 1/4 of N=100 gap %.3g (N^-3 convergence)",
-             i ? "yb" : "yv", d200, d100);
+    th_check(d200 < d100 / 4, "%s: N=200 gap %.3g < 1/4 of N=100 gap %.3g (N^-3 convergence)", i ? "yb" : "yv", d200,
+             d100);
   }
   vbi_analytic_free(s1);
   vbi_analytic_free(s2);
@@ -354,8 +352,8 @@ static void test_grid_overflow(void) {
   vbi_analytic_params_default(&p);
   enum { n = 3410 };
   static double buf[9 * n];
-  vbi_signal veh = {buf, buf + n, buf + 2 * n}, br[2] = {{buf + 3 * n, buf + 4 * n, buf + 5 * n},
-                                                         {buf + 6 * n, buf + 7 * n, buf + 8 * n}};
+  vbi_signal veh = {buf, buf + n, buf + 2 * n},
+             br[2] = {{buf + 3 * n, buf + 4 * n, buf + 5 * n}, {buf + 6 * n, buf + 7 * n, buf + 8 * n}};
   double x[2] = {0.45 * p.bridge.L, 0.5 * p.bridge.L};
   for (int big = 0; big < 2; big++) {
     p.g = big ? 1.7e308 : 1e300;
@@ -364,10 +362,8 @@ static void test_grid_overflow(void) {
     if (!st) st = vbi_analytic_grid(s, 1e-3, n, &veh, 2, x, br);
     int finite = 1;
     for (size_t k = 0; k < 9 * (size_t)n; k++) finite &= isfinite(buf[k]) != 0;
-    if (big)
-      th_check(st == VBI_ERANGE, "g = 1.7e308: VBI_ERANGE, no inf written (status %d)", st);
-    else
-      th_check(st == 0 && finite, "g = 1e300: every output finite (status %d)", st);
+    if (big) th_check(st == VBI_ERANGE, "g = 1.7e308: VBI_ERANGE, no inf written (status %d)", st);
+    else th_check(st == 0 && finite, "g = 1e300: every output finite (status %d)", st);
     vbi_analytic_free(s);
   }
 }
@@ -485,12 +481,12 @@ static void test_params(void) {
   vbi_analytic_params_info(&p, &in);
   th_close(in.kv, 8.0582e10, 1e-4, 0, "baseline kv matches the paper's 8.0582e10 N/m");
   th_close(in.T, 30.48 / 8.94, 1e-15, 0, "T = L / v");
-#define BAD(field, value, what)                                                    \
-  q = p;                                                                           \
-  q.field = value;                                                                 \
-  th_check(vbi_analytic_params_check(&q) == VBI_EINVAL, "refused: " what);         \
-  {                                                                                \
-    vbi_analytic *s = (vbi_analytic *)&q;                                          \
+#define BAD(field, value, what)                                                              \
+  q = p;                                                                                     \
+  q.field = value;                                                                           \
+  th_check(vbi_analytic_params_check(&q) == VBI_EINVAL, "refused: " what);                   \
+  {                                                                                          \
+    vbi_analytic *s = (vbi_analytic *)&q;                                                    \
     th_check(vbi_analytic_build(&q, &s) == VBI_EINVAL && s == NULL, "build refused: " what); \
   }
   BAD(bridge.L, 0, "L = 0");
@@ -522,8 +518,8 @@ static void test_params(void) {
     const char *field;
     int which;
     double value;
-  } named[] = {{"bridge.L: ", 0, -1}, {"bridge.xi_b: ", 1, 1}, {"mv: ", 2, 0}, {"v: ", 3, NAN},
-               {"fv and kv: give one", 4, 1e9}, {"xi_v: ", 5, 1.5}, {"fv: gives", 6, 1e300}, {"modes: ", 7, 0}};
+  } named[] = {{"bridge.L: ", 0, -1},           {"bridge.xi_b: ", 1, 1}, {"mv: ", 2, 0},          {"v: ", 3, NAN},
+               {"fv and kv: give one", 4, 1e9}, {"xi_v: ", 5, 1.5},      {"fv: gives", 6, 1e300}, {"modes: ", 7, 0}};
   for (size_t i = 0; i < sizeof named / sizeof named[0]; i++) {
     q = p;
     switch (named[i].which) {
@@ -551,7 +547,8 @@ static void test_params(void) {
                vbi_analytic_params_set(&q, VBI_FIELD_MODES, 7) == 0 && q.modes == 7,
            "modes must be an integer");
   th_check(vbi_analytic_params_set(&q, (vbi_field)99, 1) == VBI_EINVAL, "an unknown field");
-  th_check(strcmp(vbi_field_path(VBI_FIELD_XI_B), "bridge.xi_b") == 0 && strcmp(vbi_field_name(VBI_FIELD_XI_B), "xi_b") == 0,
+  th_check(strcmp(vbi_field_path(VBI_FIELD_XI_B), "bridge.xi_b") == 0 &&
+               strcmp(vbi_field_name(VBI_FIELD_XI_B), "xi_b") == 0,
            "a field's name and its path");
 }
 

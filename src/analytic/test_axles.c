@@ -16,7 +16,6 @@
 
 static double *dalloc(size_t n) { return calloc(n ? n : 1, sizeof(double)); }
 
-
 typedef struct {
   double *y, *v, *a;
 } rec;
@@ -135,8 +134,8 @@ static void test_oracle_train(void) {
       double dt = 2e-3;
       size_t n = (size_t)((9.0 / 20 + 1.0 + 1.0) / dt);
       double g = oracle_gap(&p, dt, n, 3e-13);
-      th_small(g, 1e-8, "oracle: 4 axles, ISO C, %s, %s damping, %s contact: worst gap %.3g",
-               vbi_bc_name((vbi_bc)bc), vbi_damping_name((vbi_damping)law), vbi_contact_name(p.contact), g);
+      th_small(g, 1e-8, "oracle: 4 axles, ISO C, %s, %s damping, %s contact: worst gap %.3g", vbi_bc_name((vbi_bc)bc),
+               vbi_damping_name((vbi_damping)law), vbi_contact_name(p.contact), g);
     }
   vbi_profile_free(prof);
 }
@@ -239,8 +238,8 @@ static void test_superposition(void) {
     th_small(gy, 1e-13, "superposition %s (%d modes): y gap %.3g", vbi_bc_name((vbi_bc)bc), p.modes, gy);
     /* accelerations of high modes carry the rounding of the absolute time
      * (omega_N t eps) */
-    th_small(ga, bc == 0 ? 1e-10 : 1e-12, "superposition %s (%d modes): a gap %.3g", vbi_bc_name((vbi_bc)bc),
-             p.modes, ga);
+    th_small(ga, bc == 0 ? 1e-10 : 1e-12, "superposition %s (%d modes): a gap %.3g", vbi_bc_name((vbi_bc)bc), p.modes,
+             ga);
     free(y);
     free(a);
     free(y1);
@@ -343,8 +342,8 @@ static void test_peaks(void) {
   double x = 9.0;
   st = vbi_analytic_grid_vehicles(s, dd, nd, sv, 1, &x, &sb);
   th_check(st == 0, "peaks: dense grid");
-  vbi_analytic_output outs[4] = {{1, 0, 9.0, VBI_QUANTITY_Y}, {1, 0, 9.0, VBI_QUANTITY_A},
-                                 {0, 0, 0, VBI_QUANTITY_Y}, {0, 1, 0, VBI_QUANTITY_A}};
+  vbi_analytic_output outs[4] = {
+      {1, 0, 9.0, VBI_QUANTITY_Y}, {1, 0, 9.0, VBI_QUANTITY_A}, {0, 0, 0, VBI_QUANTITY_Y}, {0, 1, 0, VBI_QUANTITY_A}};
   const double *dense[4] = {b.y, b.a, v[0].y, v[1].a};
   for (int i = 0; i < 4; i++) {
     vbi_peaks pk;
@@ -462,7 +461,9 @@ static void test_review(void) {
     /* quasi-static: the midspan's lowest is mv g L^3 / 48 EI, less the
      * 3-mode series' missing 0.23 % (sum over odd n > 3 of 96 / (pi n)^4) */
     double w = q.mv * q.g * pow(q.bridge.L, 3) / (48 * q.bridge.EI);
-    if (i) th_close(-pk.min, w * (1 + 1 / 81.0) * 96 / pow(M_PI, 4), 1e-4, 0, "slow crossing: yb's lowest is the static deflection");
+    if (i)
+      th_close(-pk.min, w * (1 + 1 / 81.0) * 96 / pow(M_PI, 4), 1e-4, 0,
+               "slow crossing: yb's lowest is the static deflection");
   }
   vbi_analytic_free(s);
   /* a rough road: the vehicles up to the last exit + max(after, T), the bridge at any time */
@@ -476,12 +477,14 @@ static void test_review(void) {
   if (!st) st = vbi_analytic_build(&p, &s);
   double tv = in.t_exit + fmax(p.after, in.T);
   vbi_state vs;
-  th_check(!st && vbi_analytic_vehicle_k_at(s, 1, tv, &vs) == 0 && vbi_analytic_vehicle_k_at(s, 1, tv * 1.01, &vs) == VBI_EINVAL &&
+  th_check(!st && vbi_analytic_vehicle_k_at(s, 1, tv, &vs) == 0 &&
+               vbi_analytic_vehicle_k_at(s, 1, tv * 1.01, &vs) == VBI_EINVAL &&
                vbi_analytic_bridge_at(s, 3.0, 10 * tv, &vs) == 0,
            "rough road: vehicles refused past the record made for, the bridge not");
   double buf[3];
   vbi_signal sv[2] = {{buf, NULL, NULL}, {NULL, NULL, NULL}};
-  th_check(!st && vbi_analytic_grid_vehicles(s, tv, 3, sv, 0, NULL, NULL) == VBI_EINVAL, "rough road: a grid past it refused");
+  th_check(!st && vbi_analytic_grid_vehicles(s, tv, 3, sv, 0, NULL, NULL) == VBI_EINVAL,
+           "rough road: a grid past it refused");
   vbi_analytic_free(s);
   vbi_profile_free(prof);
   /* a cantilever's exit: the vehicle's acceleration jumps; the peak's time gives its value */

@@ -91,8 +91,7 @@ static void test_derivatives(vbi_bc bc) {
       if (near_breakpoint(s, t)) continue;
       vbi_state u, b;
       double rr[3];
-      if (vbi_analytic_contact_at(s, k, t, &u) || vbi_analytic_bridge_at(s, x, t, &b) ||
-          vbi_profile_eval(r, x, rr)) {
+      if (vbi_analytic_contact_at(s, k, t, &u) || vbi_analytic_bridge_at(s, x, t, &b) || vbi_profile_eval(r, x, rr)) {
         th_check(0, "%s: evaluation at t %g", vbi_bc_name(bc), t);
         break;
       }
@@ -111,8 +110,7 @@ static void test_derivatives(vbi_bc bc) {
   }
   th_check(gy <= 1e-15 * uy, "%s: u = deck under the wheel + road: %.3g of %.3g", vbi_bc_name(bc), gy, uy);
   th_check(gv <= 1e-7 * uv, "%s: u' = d/dt u (GSL central difference): %.3g of %.3g", vbi_bc_name(bc), gv, uv);
-  th_check(ga <= 1e-7 * ua, "%s: u'' = d/dt u' (GSL central difference): %.3g of %.3g", vbi_bc_name(bc), ga,
-           ua);
+  th_check(ga <= 1e-7 * ua, "%s: u'' = d/dt u' (GSL central difference): %.3g of %.3g", vbi_bc_name(bc), ga, ua);
   vbi_analytic_free(s);
   vbi_profile_free(r);
 }
@@ -149,8 +147,7 @@ static void test_vehicle_equation(vbi_bc bc) {
       scale = fmax(scale, fmax(fabs(ax.mv * y.a), ax.kv * fabs(y.y - u.y)));
     }
   }
-  th_check(worst <= 1e-11 * scale, "%s: m y'' + c (y' - u') + k (y - u) = %.3g of %.3g", vbi_bc_name(bc), worst,
-           scale);
+  th_check(worst <= 1e-11 * scale, "%s: m y'' + c (y' - u') + k (y - u) = %.3g of %.3g", vbi_bc_name(bc), worst, scale);
   vbi_analytic_free(s);
   vbi_profile_free(r);
 }

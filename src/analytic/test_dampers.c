@@ -63,8 +63,7 @@ static void test_oracle(void) {
     deck(&p, bcs[b], 4);
     double f1 = f1_of(&p), L = p.bridge.L;
     /* one tuned near mode 1 where it moves most, one light and stiff elsewhere */
-    vbi_tmd t[2] = {{1500, 0.97 * f1, 0, 0.07, 0, bcs[b] == VBI_BC_CF ? L : 0.5 * L},
-                    {300, 0, 4e6, 0, 900, 0.3 * L}};
+    vbi_tmd t[2] = {{1500, 0.97 * f1, 0, 0.07, 0, bcs[b] == VBI_BC_CF ? L : 0.5 * L}, {300, 0, 4e6, 0, 900, 0.3 * L}};
     p.tmds = t;
     p.ntmds = 2;
     double dt = 1e-3, x[2] = {0.37 * L, 0.81 * L};
@@ -93,9 +92,9 @@ static void test_oracle(void) {
     opt.tmds = oz;
     int s3 = vbi_ode_solve_vehicles(&p, &opt, dt, n, ov, 2, x, od);
     th_check(s1 == 0 && s2 == 0 && s3 == 0, "%s: grids and the oracle run (%d %d %d)", vbi_bc_name(bcs[b]), s1, s2, s3);
-    const char *what[14] = {"deck y@0.37", "deck a@0.37", "deck y@0.81", "deck a@0.81", "vehicle 1 y",
-                            "vehicle 1 a", "vehicle 2 y", "vehicle 2 a", "damper 1 z", "damper 1 z'",
-                            "damper 1 z''", "damper 2 z", "damper 2 z'", "damper 2 z''"};
+    const char *what[14] = {"deck y@0.37",  "deck a@0.37", "deck y@0.81", "deck a@0.81", "vehicle 1 y",
+                            "vehicle 1 a",  "vehicle 2 y", "vehicle 2 a", "damper 1 z",  "damper 1 z'",
+                            "damper 1 z''", "damper 2 z",  "damper 2 z'", "damper 2 z''"};
     for (int i = 0; i < 14; i++) {
       double g = th_rel_gap(q[i], o[i], n);
       th_check(g < 1e-8 && th_max_abs(o[i], n) > 0, "%s: %s against the ODE oracle: gap %.3g of its peak",
@@ -116,10 +115,9 @@ static void test_oracle(void) {
  * damping). */
 static void test_oracle_hslm(void) {
   static const vbi_axle a1[] = {
-      {0, 170e3, 0, 0, 0, 0, 0},     {3, 170e3, 0, 0, 0, 0, 0},     {14, 170e3, 0, 0, 0, 0, 0},
-      {17, 170e3, 0, 0, 0, 0, 0},    {20, 170e3, 0, 0, 0, 0, 0},    {23, 170e3, 0, 0, 0, 0, 0},
-      {34, 170e3, 0, 0, 0, 0, 0},    {36, 170e3, 0, 0, 0, 0, 0},    {52, 170e3, 0, 0, 0, 0, 0},
-      {54, 170e3, 0, 0, 0, 0, 0},    {70, 170e3, 0, 0, 0, 0, 0},    {72, 170e3, 0, 0, 0, 0, 0},
+      {0, 170e3, 0, 0, 0, 0, 0},  {3, 170e3, 0, 0, 0, 0, 0},  {14, 170e3, 0, 0, 0, 0, 0}, {17, 170e3, 0, 0, 0, 0, 0},
+      {20, 170e3, 0, 0, 0, 0, 0}, {23, 170e3, 0, 0, 0, 0, 0}, {34, 170e3, 0, 0, 0, 0, 0}, {36, 170e3, 0, 0, 0, 0, 0},
+      {52, 170e3, 0, 0, 0, 0, 0}, {54, 170e3, 0, 0, 0, 0, 0}, {70, 170e3, 0, 0, 0, 0, 0}, {72, 170e3, 0, 0, 0, 0, 0},
   }; /* the head of an HSLM-like train: power car, end coach, two coaches (18 m, d = 2 m) */
   vbi_analytic_params p;
   vbi_analytic_params_default(&p);
@@ -157,12 +155,13 @@ static void test_oracle_hslm(void) {
     opt.tol = 1e-13;
     opt.tmds = &oz;
     int s4 = vbi_ode_solve_vehicles(&p, &opt, dt, n, NULL, 1, &x, &o);
-    th_check(!s1 && !s2 && !s3 && !s4, "HSLM head at %.4g m/s: built, grids, oracle (%d %d %d %d)", p.v, s1, s2, s3, s4);
+    th_check(!s1 && !s2 && !s3 && !s4, "HSLM head at %.4g m/s: built, grids, oracle (%d %d %d %d)", p.v, s1, s2, s3,
+             s4);
     double gy = th_rel_gap(e.y, o.y, n), ga = th_rel_gap(e.a, o.a, n), gz = th_rel_gap(ez.y, oz.y, n),
            gza = th_rel_gap(ez.a, oz.a, n);
     th_check(gy < 1e-8 && ga < 1e-8 && gz < 1e-8 && gza < 1e-8,
-             "HSLM head at %.4g m/s: deck y, a and damper z, z'' against the ODE: %.3g %.3g %.3g %.3g", p.v, gy, ga,
-             gz, gza);
+             "HSLM head at %.4g m/s: deck y, a and damper z, z'' against the ODE: %.3g %.3g %.3g %.3g", p.v, gy, ga, gz,
+             gza);
     free(b);
     vbi_analytic_free(s);
   }
@@ -242,8 +241,7 @@ static void test_node(void) {
   th_check(st == 0 && cnt == 4, "ss, damper at midspan: 4 system modes (%d, %zu)", st, cnt);
   double re2 = -m[1].xi * m[1].omega, im2 = m[1].omega_d, best = INFINITY;
   for (size_t k = 0; k < cnt && k < 8; k++) best = fmin(best, hypot(cm[k].re - re2, cm[k].im - im2));
-  th_check(best < 1e-12 * m[1].omega, "mode 2's eigenvalue is the bare one: gap %.3g rad/s of %.6g", best,
-           m[1].omega);
+  th_check(best < 1e-12 * m[1].omega, "mode 2's eigenvalue is the bare one: gap %.3g rad/s of %.6g", best, m[1].omega);
   /* mode 1 is split: none of the system's eigenvalues is the bare mode 1 */
   double near1 = INFINITY;
   for (size_t k = 0; k < cnt && k < 8; k++)

@@ -227,8 +227,8 @@ int vbi_analytic_system_modes(const vbi_analytic_params *p, vbi_analytic_cmode *
 
 /* The dd terms of coordinate p (< Nd) on interval i: eta_k's free motion
  * and every mode's forcing through e[kappa, lam_k]; returns the count. */
-static size_t coord_terms(const vbi__tmd_sys *sys, const vbi_analytic *S, size_t p, size_t i,
-                          const vbi__bpiece *bp, const double complex *eta, vbi__dd *d) {
+static size_t coord_terms(const vbi__tmd_sys *sys, const vbi_analytic *S, size_t p, size_t i, const vbi__bpiece *bp,
+                          const double complex *eta, vbi__dd *d) {
   size_t nd = 0, nk = sys->nk, Nd = sys->Nd;
   for (size_t k = 0; k < nk; k++) {
     double complex o = sys->out[p * nk + k], lam = sys->lam[k];
@@ -248,8 +248,7 @@ static size_t coord_terms(const vbi__tmd_sys *sys, const vbi_analytic *S, size_t
 
 /* Vehicle k's forcing from mode n on interval i (dd terms of q_n in d, nd
  * of them) into f: w^2 u + damp u' with u = Phi_n(x_j) q_n. */
-static size_t vehicle_terms(const vbi_analytic *S, size_t k, int n, size_t i, const vbi__dd *d, size_t nd,
-                            vbi__dd *f) {
+static size_t vehicle_terms(const vbi_analytic *S, size_t k, int n, size_t i, const vbi__dd *d, size_t nd, vbi__dd *f) {
   const vbi_roots_mode *m = &S->modes[n - 1];
   const vbi_axle_info *a = &S->ax[S->veh_axle[k]];
   double wv2 = a->omega_v * a->omega_v, damp = 2.0 * a->xi_v * a->omega_v, t0 = S->tb[i];
@@ -326,7 +325,7 @@ int vbi__tmd_build(vbi_analytic *S, const size_t *ent, const size_t *ext, const 
   int status = vbi__tmd_sys_make(&S->p, S->modes, &sys);
   if (status) return status;
   size_t Nd = sys->Nd, nk = sys->nk, N = sys->N, nb = S->nb;
-  size_t per = nk * (1 + 4 * N); /* dd terms of one coordinate on one interval */
+  size_t per = nk * (1 + 4 * N);                                 /* dd terms of one coordinate on one interval */
   vbi__dd *dq = S->V ? vbi__malloc(per * N * sizeof *dq) : NULL; /* every q_n's, for the vehicles */
   size_t *ndq = S->V ? vbi__malloc(N * sizeof *ndq) : NULL;
   vbi__dd *fv = S->V ? vbi__malloc(2 * 4 * per * sizeof *fv) : NULL;
@@ -410,7 +409,10 @@ int vbi__tmd_build(vbi_analytic *S, const size_t *ent, const size_t *ext, const 
             size_t q = (k * N + n) * 4 + (size_t)c;
             if (!slow[q]) continue;
             const vbi__dd *f = &bp[n * nb + i].f[c];
-            vbi__dd dd = {sys->out[p * nk + k] * sys->uv[k * Nd + n] * f->c, f->ell, 2, {f->node[0], sys->lam[k]},
+            vbi__dd dd = {sys->out[p * nk + k] * sys->uv[k * Nd + n] * f->c,
+                          f->ell,
+                          2,
+                          {f->node[0], sys->lam[k]},
                           {f->tag[0], TPOLE}};
             status = vbi__dd_expand_theta(&dd, len, t0, mode, VBI__LEAN_THETA, ser);
           }

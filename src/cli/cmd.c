@@ -75,8 +75,7 @@ int cli_why(const cli_command *c, const char *msg) {
 int cli_status(const char *cmd, int st, const char *what) {
   switch (st) {
   case VBI_ENOTFINITE: return cli_error(cmd, "%s: the signal holds values that are not finite", what);
-  case VBI_ERANGE:
-    return cli_error(cmd, "%s: the result is out of the double range for these parameters", what);
+  case VBI_ERANGE: return cli_error(cmd, "%s: the result is out of the double range for these parameters", what);
   case VBI_EINVAL: return cli_error(cmd, "%s: invalid input (%s)", what, vbi_strerror(st));
   case VBI_ENOMEM: /* the library's caps are what a user meets first: say them and what sets them */
     return cli_fail(cmd,

@@ -23,12 +23,12 @@ struct cli_command {
                               from library tables), or NULL */
   const cli_option *options;
   size_t args_size;
-  void (*init)(void *args);  /* the defaults */
+  void (*init)(void *args); /* the defaults */
   /* What the table cannot check (library validation, rules between
    * options): CLI_OK, or the status after printing one line. */
   int (*check)(const cli_command *c, void *args);
   int (*run)(const cli_command *c, void *args);
-  void (*cleanup)(void *args); /* frees what check or run left in args, or NULL */
+  void (*cleanup)(void *args);   /* frees what check or run left in args, or NULL */
   const cli_command *const *sub; /* subcommands, NULL-terminated (vbi plot) */
 };
 

@@ -22,8 +22,8 @@ struct cli_h5 {
   const cli_rows_spec *spec;
   cli_rows_spec own;
   hid_t file, group, hist;
-  hid_t *d; /* ncol + 3 datasets */
-  size_t n; /* rows written */
+  hid_t *d;   /* ncol + 3 datasets */
+  size_t n;   /* rows written */
   int failed; /* a write failed (said once, by cli_h5_put) */
 };
 
@@ -139,9 +139,9 @@ static int create(cli_h5 *h, const char *path) {
   if (dcpl < 0 || H5Pset_chunk(dcpl, 1, &chunk) < 0) bad = 1;
   for (size_t j = 0; j < nd && !bad; j++) {
     hid_t sp = H5Screate_simple(1, &zero, &unl);
-    h->d[j] = sp < 0 ? -1
-                     : H5Dcreate2(h->group, column_name(s, j), column_type(j, s->ncol), sp, H5P_DEFAULT, dcpl,
-                                  H5P_DEFAULT);
+    h->d[j] =
+        sp < 0 ? -1
+               : H5Dcreate2(h->group, column_name(s, j), column_type(j, s->ncol), sp, H5P_DEFAULT, dcpl, H5P_DEFAULT);
     if (sp >= 0) H5Sclose(sp);
     const char *unit = j < s->ncol ? s->units[j] : (j == s->ncol + 2 ? "0: success, else vbi_strerror's code" : "1");
     bad = h->d[j] < 0 || put_attr(h->d[j], "unit", unit);
@@ -228,8 +228,10 @@ int cli_h5_open(const cli_rows_spec *spec, const char *part, cli_h5 **out, size_
   if (bad || H5Fflush(h->file, H5F_SCOPE_GLOBAL) < 0) {
     release(h);
     if (!spec->resume) remove(part); /* nothing of the run is in it: no debris */
-    if (spec->resume && foreign) return cli_error(cmd, "--resume: %s is not this study's (its metadata or columns differ)", part);
-    if (spec->resume) return cli_error(cmd, "--resume: %s cannot be opened as HDF5 (missing, or damaged by the interruption)", part);
+    if (spec->resume && foreign)
+      return cli_error(cmd, "--resume: %s is not this study's (its metadata or columns differ)", part);
+    if (spec->resume)
+      return cli_error(cmd, "--resume: %s cannot be opened as HDF5 (missing, or damaged by the interruption)", part);
     return cli_error(cmd, "-o %s: cannot write %s as HDF5", spec->path, part);
   }
   *out = h;

@@ -71,7 +71,8 @@ int cli_axles_train(cli_axles *a, const char *spec, char *err, size_t size) {
     return CLI_OK;
   }
   FILE *probe = fopen(spec, "r");
-  if (!probe) return say(err, size, CLI_USAGE, "--train %s: not a built-in train (A1..A10, unit) nor a readable file", spec);
+  if (!probe)
+    return say(err, size, CLI_USAGE, "--train %s: not a built-in train (A1..A10, unit) nor a readable file", spec);
   fclose(probe);
   a->path = spec; /* a file: read as --axles reads it */
   return cli_axles_load(a, err, size);
@@ -105,7 +106,7 @@ int cli_axles_distribute(cli_axles *a, char *err, size_t size) {
 void cli_axles_spread_meta(FILE *f, const cli_axles *a) {
   if (a->spread)
     cli_fprintf(f, "# distributed: every load 25/50/25 %% at -%g, 0, +%g m (offsets shifted by %g m)\n",
-            VBI_TRAIN_SLEEPER_A, VBI_TRAIN_SLEEPER_A, VBI_TRAIN_SLEEPER_A);
+                VBI_TRAIN_SLEEPER_A, VBI_TRAIN_SLEEPER_A, VBI_TRAIN_SLEEPER_A);
 }
 
 void cli_axles_free(cli_axles *a) {
@@ -173,8 +174,7 @@ int cli_road_load(cli_road *r, char *err, size_t size) {
   if (st == VBI_ENOMEM) return say(err, size, CLI_FAIL, "--profile: out of memory");
   const char *file = vbi_profile_spec_file(r->spec);
   size_t n = file ? strlen(file) : 0;
-  if (file && !strncmp(why, file, n) && (why[n] == ':'))
-    return say(err, size, CLI_USAGE, "--profile %s", why);
+  if (file && !strncmp(why, file, n) && (why[n] == ':')) return say(err, size, CLI_USAGE, "--profile %s", why);
   return say(err, size, CLI_USAGE, "--profile: %s", why);
 }
 
@@ -192,18 +192,19 @@ void cli_road_meta(FILE *f, const cli_road *r) {
   char spec[1200];
   cli_escape(r->spec, spec, sizeof spec);
   const vbi_enum *e = vbi_profile_kind_enum();
-  cli_fprintf(f, "# profile: %s\n# profile_kind: %s (%s)\n", spec, vbi_profile_kind_name(in.kind), e->items[in.kind].help);
+  cli_fprintf(f, "# profile: %s\n# profile_kind: %s (%s)\n", spec, vbi_profile_kind_name(in.kind),
+              e->items[in.kind].help);
   switch (in.kind) {
   case VBI_PROFILE_ISO:
     cli_fprintf(f, "# profile_class: %c\n# profile_gd_n0_m3: %.17g\n# profile_n0_cyc_m: %.17g\n# profile_seed: %lu\n",
-            in.cls, vbi_profile_iso_gd(in.cls), VBI_PROFILE_ISO_N0, in.seed);
+                in.cls, vbi_profile_iso_gd(in.cls), VBI_PROFILE_ISO_N0, in.seed);
     cli_fprintf(f, "# profile_nmin_cyc_m: %.17g\n# profile_nmax_cyc_m: %.17g\n# profile_harmonics: %zu\n", in.nmin,
-            in.nmax, in.harmonics);
+                in.nmax, in.harmonics);
     break;
   case VBI_PROFILE_HARMONICS: cli_fprintf(f, "# profile_harmonics: %zu\n", in.harmonics); break;
   case VBI_PROFILE_SAMPLES:
     cli_fprintf(f, "# profile_samples: %zu\n# profile_x0_m: %.17g\n# profile_dx_m: %.17g\n# profile_harmonics: %zu\n",
-            in.samples, in.x0, in.dx, in.harmonics);
+                in.samples, in.x0, in.dx, in.harmonics);
     break;
   case VBI_PROFILE_RAMP:
     cli_fprintf(f, "# profile_h_m: %.17g\n# profile_x1_m: %.17g\n# profile_x2_m: %.17g\n", in.h, in.x1, in.x2);

@@ -30,14 +30,14 @@ int cli_loaded(const char *cmd, int rc, const char *msg);
 #define CLI_AXLE_COLUMNS VBI_TRAIN_AXLE_COLUMNS
 
 typedef struct {
-  const char *path; /* --axles FILE (an argv string), NULL: none */
-  const char *opt;  /* the option that gave it, for messages (NULL: --axles) */
+  const char *path;  /* --axles FILE (an argv string), NULL: none */
+  const char *opt;   /* the option that gave it, for messages (NULL: --axles) */
   const char *train; /* a built-in train's name ("HSLM-A1", "unit"); path NULL then */
-  vbi_axle *v;      /* n axles, loaded by cli_axles_load */
+  vbi_axle *v;       /* n axles, loaded by cli_axles_load */
   size_t n;
-  size_t *line;     /* the file line of each axle */
-  size_t vehicles;  /* how many carry a sprung mass */
-  int spread;       /* spread over sleepers (cli_axles_distribute) */
+  size_t *line;    /* the file line of each axle */
+  size_t vehicles; /* how many carry a sprung mass */
+  int spread;      /* spread over sleepers (cli_axles_distribute) */
 } cli_axles;
 
 /* Reads a->path (once: a loaded set is kept) by vbi_train_axles_read: its
@@ -54,8 +54,8 @@ int cli_axles_train(cli_axles *a, const char *spec, char *err, size_t size);
 void cli_axles_write(FILE *f, const vbi_axle *v, size_t n);
 
 /* --distributed, for the model options and vbi train alike. */
-#define CLI_OPT_DISTRIBUTED(T, m)                                                                          \
-  CLI_OPT_FLAG(T, m, "distributed",                                                                       \
+#define CLI_OPT_DISTRIBUTED(T, m)   \
+  CLI_OPT_FLAG(T, m, "distributed", \
                "spread every moving force of the train over three sleepers: 25/50/25 % at -0.6, 0, +0.6 m")
 
 /* --distributed: every moving force spread over three sleepers (25/50/25 %

@@ -25,7 +25,6 @@ static void usage(FILE *f) {
         f);
 }
 
-
 static int dispatch(int argc, char **argv);
 
 int main(int argc, char **argv) {

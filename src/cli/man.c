@@ -110,7 +110,8 @@ static void shared(FILE *f) {
   fputs(".SH \"MODEL OPTIONS\"\nTaken by every command that evaluates the model (vbi modes takes the\n"
         "bridge's).  They are checked together, by the library: a refusal names the option.\n"
         "The defaults below are the paper baseline's; a command with a model of its own\n"
-        "(vbi driveby: seed 003's bridge and vehicles) says its defaults in its \\-\\-help.\n", f);
+        "(vbi driveby: seed 003's bridge and vehicles) says its defaults in its \\-\\-help.\n",
+        f);
   for (size_t k = 0; fl && k < n; k++)
     if (fl[k].group && (fl[k].group->flags & CLI_G_SHARED)) option(f, fl[k].o, a, fl[k].off);
   free(fl);
@@ -186,25 +187,26 @@ void cli_man(FILE *f) {
   shared(f);
   fputs(".SH COMMANDS\n", f);
   for (const cli_command *const *c = cli_commands; *c; c++) command(f, *c);
-  fputs(".SH \"GLOBAL OPTIONS\"\n.TP\n.BR \\-h \", \" \\-\\-help\nHelp: vbi \\-\\-help, or vbi\n.I command\n\\-\\-help for a command.\n"
-        ".TP\n.B vbi \\-\\-version\nThe version.\n"
-        ".TP\n.B vbi \\-\\-man\nThis manual page, in roff.\n"
-        ".SH \"EXIT STATUS\"\n0 success; 1 failure (cannot write, gnuplot missing or failing, an\n"
-        "integrator at its step limit; for vbi compare only: beyond \\-\\-tol); 2 bad\n"
-        "usage or bad input (for vbi compare: every failure but \\-\\-tol).\n"
-        ".SH ENVIRONMENT\n.TP\n.B VBI_GNUPLOT\nThe gnuplot program vbi plot runs (default gnuplot on PATH).\n"
-        ".TP\n.B VBI_GNUPLOT_TIMEOUT\nSeconds gnuplot may take (default 60).\n"
-        ".TP\n.B OMP_NUM_THREADS\nThreads of vbi sweep and vbi tables.\n"
-        ".SH EXAMPLES\n.nf\nvbi modes \\-\\-bc cf \\-\\-modes 5\nvbi response \\-\\-at 0.45,0.25 \\-\\-after 1 \\-o response.csv\n"
-        "vbi identify \\-\\-signal vehicle \\-\\-v 17.88\n"
-        "vbi identify \\-\\-signal vehicle \\-\\-window rect \\-\\-pad 1 \\-\\-detrend none \\e\n"
-        "    \\-\\-method trough \\-\\-interp none        # the paper's reading\n"
-        "vbi sweep \\-\\-param v \\-\\-values 5:40:5 \\-o sweep.csv\n"
-        "vbi compare \\-\\-input mysolver.csv \\-\\-signal ab@0.5 \\-\\-tol 1e\\-4\n"
-        "vbi plot spectrum \\-\\-bc fs \\-o spectrum.png\n.fi\n"
-        ".SH \"SEE ALSO\"\nThe library: vbi.h and pkg\\-config \\-\\-cflags \\-\\-libs vbi; docs/api.md,\n"
-        "docs/architecture.md, docs/formulation.md and docs/identification.md in the\n"
-        "source tree.\n.PP\nZ. Shi and N. Uddin, Theoretical vehicle bridge interaction model for\n"
-        "bridges with non\\-simply supported boundary conditions.\n",
-        f);
+  fputs(
+      ".SH \"GLOBAL OPTIONS\"\n.TP\n.BR \\-h \", \" \\-\\-help\nHelp: vbi \\-\\-help, or vbi\n.I command\n\\-\\-help for a command.\n"
+      ".TP\n.B vbi \\-\\-version\nThe version.\n"
+      ".TP\n.B vbi \\-\\-man\nThis manual page, in roff.\n"
+      ".SH \"EXIT STATUS\"\n0 success; 1 failure (cannot write, gnuplot missing or failing, an\n"
+      "integrator at its step limit; for vbi compare only: beyond \\-\\-tol); 2 bad\n"
+      "usage or bad input (for vbi compare: every failure but \\-\\-tol).\n"
+      ".SH ENVIRONMENT\n.TP\n.B VBI_GNUPLOT\nThe gnuplot program vbi plot runs (default gnuplot on PATH).\n"
+      ".TP\n.B VBI_GNUPLOT_TIMEOUT\nSeconds gnuplot may take (default 60).\n"
+      ".TP\n.B OMP_NUM_THREADS\nThreads of vbi sweep and vbi tables.\n"
+      ".SH EXAMPLES\n.nf\nvbi modes \\-\\-bc cf \\-\\-modes 5\nvbi response \\-\\-at 0.45,0.25 \\-\\-after 1 \\-o response.csv\n"
+      "vbi identify \\-\\-signal vehicle \\-\\-v 17.88\n"
+      "vbi identify \\-\\-signal vehicle \\-\\-window rect \\-\\-pad 1 \\-\\-detrend none \\e\n"
+      "    \\-\\-method trough \\-\\-interp none        # the paper's reading\n"
+      "vbi sweep \\-\\-param v \\-\\-values 5:40:5 \\-o sweep.csv\n"
+      "vbi compare \\-\\-input mysolver.csv \\-\\-signal ab@0.5 \\-\\-tol 1e\\-4\n"
+      "vbi plot spectrum \\-\\-bc fs \\-o spectrum.png\n.fi\n"
+      ".SH \"SEE ALSO\"\nThe library: vbi.h and pkg\\-config \\-\\-cflags \\-\\-libs vbi; docs/api.md,\n"
+      "docs/architecture.md, docs/formulation.md and docs/identification.md in the\n"
+      "source tree.\n.PP\nZ. Shi and N. Uddin, Theoretical vehicle bridge interaction model for\n"
+      "bridges with non\\-simply supported boundary conditions.\n",
+      f);
 }

@@ -118,15 +118,19 @@ static const cli_option vehicle_options[] = {
 };
 
 const cli_option cli_road_options[] = {
-    CLI_OPT_CALLBACK(M, road, cli_road, "profile", "SPEC",
-                     "road profile r(x) under every vehicle (x = 0 at the bridge's entry): iso:C (ISO 8608 class "
-                     "A..H, random phases; seed=N in 1..4294967295 [" CLI_STR(VBI_PROFILE_ISO_SEED) "], band nmin=A to "
-                     "nmax=B cycles/m [" CLI_STR(VBI_PROFILE_ISO_NMIN) " to " CLI_STR(VBI_PROFILE_ISO_NMAX) "], harmonics=K in "
-                     "1.." CLI_STR(VBI_PROFILE_MAX_HARMONICS) " [" CLI_STR(VBI_PROFILE_ISO_HARMONICS) "]), harmonics:FILE "
-                     "(CSV n_cyc_m,amplitude_m,phase_rad: r = sum A cos(2 pi n x + phase)), samples:FILE (CSV x_m,r_m "
-                     "on a uniform grid covering the approach and the bridge), ramp:H,X1,X2 (a height H m reached "
-                     "linearly from x = X1 to X2) or step:H,X (H m from x = X on); without it the road is smooth",
-                     parse_profile, .field = "profile", .release = release_road, .def = ""),
+    CLI_OPT_CALLBACK(
+        M, road, cli_road, "profile", "SPEC",
+        "road profile r(x) under every vehicle (x = 0 at the bridge's entry): iso:C (ISO 8608 class "
+        "A..H, random phases; seed=N in 1..4294967295 [" CLI_STR(
+            VBI_PROFILE_ISO_SEED) "], band nmin=A to "
+                                  "nmax=B cycles/m [" CLI_STR(VBI_PROFILE_ISO_NMIN) " to " CLI_STR(
+                                      VBI_PROFILE_ISO_NMAX) "], harmonics=K in "
+                                                            "1.." CLI_STR(VBI_PROFILE_MAX_HARMONICS) " [" CLI_STR(
+                                                                VBI_PROFILE_ISO_HARMONICS) "]), harmonics:FILE "
+                                                                                           "(CSV n_cyc_m,amplitude_m,phase_rad: r = sum A cos(2 pi n x + phase)), samples:FILE (CSV x_m,r_m "
+                                                                                           "on a uniform grid covering the approach and the bridge), ramp:H,X1,X2 (a height H m reached "
+                                                                                           "linearly from x = X1 to X2) or step:H,X (H m from x = X on); without it the road is smooth",
+        parse_profile, .field = "profile", .release = release_road, .def = ""),
     CLI_OPT_DOUBLE(M, p.approach, "approach", "m",
                    "road ridden before the bridge: every vehicle starts at rest at x = -approach (with --profile)",
                    .field = "approach", .seen = CLI_SEEN(M, seen_approach)),
@@ -137,8 +141,8 @@ const cli_option cli_tmd_options[] = {
     CLI_OPT_GROUP("Tuned mass dampers"),
     CLI_OPT_CALLBACK(M, tmds, cli_tmds, "tmd", "M_KG,F_HZ,XI,X",
                      "a tuned mass damper of mass M_KG kg, frequency F_HZ Hz and damping ratio XI in [0, 1) hung "
-                     "from the deck at x = X L (X in [0, 1]); give it again for each further damper (up to "
-                     CLI_STR(VBI_TMDS_MAX) "): the bridge with them is solved exactly by its complex modes",
+                     "from the deck at x = X L (X in [0, 1]); give it again for each further damper (up to " CLI_STR(
+                         VBI_TMDS_MAX) "): the bridge with them is solved exactly by its complex modes",
                      parse_tmd, .field = "tmds", .repeat = 1, .def = "none"),
     CLI_OPT_END,
 };
@@ -178,9 +182,7 @@ int cli_model_road(const cli_command *c, cli_model *m, double lo, double hi) {
 /* "tmds[j].m: must be ..." as "--tmd 1: M_KG must be ..." (the fields the
  * option's four numbers fill). */
 static int tmd_why(const cli_command *c, const char *why) {
-  static const struct {
-    const char *field, *arg;
-  } name[] = {{"m", "M_KG"}, {"f", "F_HZ"}, {"xi", "XI"}, {"x", "X"}};
+  static const struct { const char *field, *arg; } name[] = {{"m", "M_KG"}, {"f", "F_HZ"}, {"xi", "XI"}, {"x", "X"}};
   unsigned long j = 0;
   int len = 0;
   if (sscanf(why, "tmds[%lu].%n", &j, &len) == 1 && len > 0) {
@@ -196,8 +198,9 @@ static int tmd_why(const cli_command *c, const char *why) {
 static void tmd_warn(const cli_command *c, const cli_model *m) {
   for (size_t j = 0; j < m->tmds.n; j++)
     if (vbi_roots_support_at(m->p.bc, m->p.bridge.L, m->tmds.v[j].x))
-      cli_fprintf(stderr, "vbi %s: warning: --tmd %zu: x = %g m is a support of the %s bridge: the damper does nothing\n",
-              c->name, j + 1, m->tmds.v[j].x, vbi_bc_name(m->p.bc));
+      cli_fprintf(stderr,
+                  "vbi %s: warning: --tmd %zu: x = %g m is a support of the %s bridge: the damper does nothing\n",
+                  c->name, j + 1, m->tmds.v[j].x, vbi_bc_name(m->p.bc));
 }
 
 int cli_model_check(const cli_command *c, cli_model *m, int vehicle) {
@@ -234,8 +237,11 @@ int cli_model_check(const cli_command *c, cli_model *m, int vehicle) {
     static const struct {
       vbi_field f;
       const char *flag;
-    } one[] = {{VBI_FIELD_MV, "--mv"}, {VBI_FIELD_FV, "--fv"}, {VBI_FIELD_KV, "--kv"},
-               {VBI_FIELD_XI_V, "--xi-v"}, {VBI_FIELD_CV, "--cv"}};
+    } one[] = {{VBI_FIELD_MV, "--mv"},
+               {VBI_FIELD_FV, "--fv"},
+               {VBI_FIELD_KV, "--kv"},
+               {VBI_FIELD_XI_V, "--xi-v"},
+               {VBI_FIELD_CV, "--cv"}};
     for (size_t i = 0; i < sizeof one / sizeof one[0]; i++)
       if (m->seen[one[i].f])
         return cli_error(c->name, "%s: not with %s (the set gives every axle's load and vehicle)", one[i].flag,
@@ -245,12 +251,17 @@ int cli_model_check(const cli_command *c, cli_model *m, int vehicle) {
     static const struct {
       vbi_field f;
       const char *flag;
-    } one[] = {{VBI_FIELD_MV, "--mv"}, {VBI_FIELD_FV, "--fv"}, {VBI_FIELD_KV, "--kv"},
-               {VBI_FIELD_XI_V, "--xi-v"}, {VBI_FIELD_CV, "--cv"}};
+    } one[] = {{VBI_FIELD_MV, "--mv"},
+               {VBI_FIELD_FV, "--fv"},
+               {VBI_FIELD_KV, "--kv"},
+               {VBI_FIELD_XI_V, "--xi-v"},
+               {VBI_FIELD_CV, "--cv"}};
     for (size_t i = 0; i < sizeof one / sizeof one[0]; i++)
-      if (m->seen[one[i].f]) return cli_error(c->name, "%s: not with --test-vehicle (it gives the vehicle)", one[i].flag);
+      if (m->seen[one[i].f])
+        return cli_error(c->name, "%s: not with --test-vehicle (it gives the vehicle)", one[i].flag);
     if (m->axles.path || m->train)
-      return cli_error(c->name, "--test-vehicle: not with %s (the set gives every vehicle)", m->train ? "--train" : "--axles");
+      return cli_error(c->name, "--test-vehicle: not with %s (the set gives every vehicle)",
+                       m->train ? "--train" : "--axles");
     vbi_driveby_vehicle(m->test_vehicle, &p->mv, &p->kv, &p->cv);
     p->fv = 0;
     p->xi_v = 0;
@@ -258,7 +269,7 @@ int cli_model_check(const cli_command *c, cli_model *m, int vehicle) {
   if (m->seen_approach && !m->road.spec)
     return cli_error(c->name, "--approach: only with --profile (on a smooth road nothing moves before the bridge)");
   int rc = m->train && !m->axles.v ? loaded(c, cli_axles_train(&m->axles, m->train, why, sizeof why), why)
-                                    : loaded(c, cli_axles_load(&m->axles, why, sizeof why), why);
+                                   : loaded(c, cli_axles_load(&m->axles, why, sizeof why), why);
   if (!rc && m->distributed) rc = loaded(c, cli_axles_distribute(&m->axles, why, sizeof why), why);
   if (!rc) rc = loaded(c, cli_road_load(&m->road, why, sizeof why), why);
   if (rc) return rc;
@@ -317,8 +328,8 @@ void cli_model_meta(FILE *f, const cli_model *m, int vehicle) {
   cli_fprintf(f, "# L_m: %.17g\n# EI_N_m2: %.17g\n# mbar_kg_m: %.17g\n", b->L, b->EI, b->mbar);
   if (b->damping != VBI_DAMPING_RAYLEIGH) cli_fprintf(f, "# xi_b: %.17g\n", b->xi_b);
   if (m->seen_lower)
-    cli_fprintf(f, "# lower_damping: %s (EN 1991-2 Table 6.6 at L %g m)\n", vbi_enum_name(vbi_deck_enum(), m->lower_deck),
-            b->L);
+    cli_fprintf(f, "# lower_damping: %s (EN 1991-2 Table 6.6 at L %g m)\n",
+                vbi_enum_name(vbi_deck_enum(), m->lower_deck), b->L);
   if (b->damping != VBI_DAMPING_MASS) {
     const vbi_enum *e = vbi_damping_enum();
     cli_fprintf(f, "# damping: %s (%s)\n", vbi_damping_name(b->damping), e->items[b->damping].help);
@@ -327,29 +338,25 @@ void cli_model_meta(FILE *f, const cli_model *m, int vehicle) {
     double alpha = NAN, beta = NAN;
     vbi_roots_rayleigh(b, &alpha, &beta);
     cli_fprintf(f, "# rayleigh_f1_hz: %.17g\n# rayleigh_xi1: %.17g\n# rayleigh_f2_hz: %.17g\n# rayleigh_xi2: %.17g\n",
-            b->f1, b->xi1, b->f2, b->xi2);
+                b->f1, b->xi1, b->f2, b->xi2);
     cli_fprintf(f, "# rayleigh_alpha_1_s: %.17g\n# rayleigh_beta_s: %.17g\n", alpha, beta);
   }
   for (size_t j = 0; j < m->tmds.n; j++) {
     vbi_tmd_info ti;
     if (vbi_analytic_params_tmd(p, j, &ti)) continue;
-    cli_fprintf(f, "# tmd_%zu: m_kg %.17g, f_hz %.17g, xi %.17g, x_m %.17g, k_N_m %.17g, c_N_s_m %.17g\n", j + 1,
-            ti.m, ti.f, ti.xi, ti.x, ti.k, ti.c);
+    cli_fprintf(f, "# tmd_%zu: m_kg %.17g, f_hz %.17g, xi %.17g, x_m %.17g, k_N_m %.17g, c_N_s_m %.17g\n", j + 1, ti.m,
+                ti.f, ti.xi, ti.x, ti.k, ti.c);
   }
   if (!vehicle) return;
   vbi_analytic_info in;
   vbi_analytic_params_info(p, &in);
-  if (p->axles)
-    axles_meta(f, m);
+  if (p->axles) axles_meta(f, m);
   else
     cli_fprintf(f, "# mv_kg: %.17g\n# fv_hz: %.17g\n# kv_N_m: %.17g\n# xi_v: %.17g\n# cv_N_s_m: %.17g\n", p->mv, in.fv,
-            in.kv, in.xi_v, in.cv);
-  cli_fprintf(f, "# v_m_s: %.17g\n# g_m_s2: %.17g\n# contact_velocity: %s\n", p->v, p->g,
-          vbi_contact_name(p->contact));
-  if (p->axles)
-    cli_fprintf(f, "# T_s: %.17g\n", in.T);
-  else
-    cli_fprintf(f, "# omega_v_rad_s: %.17g\n# T_s: %.17g\n", in.omega_v, in.T);
+                in.kv, in.xi_v, in.cv);
+  cli_fprintf(f, "# v_m_s: %.17g\n# g_m_s2: %.17g\n# contact_velocity: %s\n", p->v, p->g, vbi_contact_name(p->contact));
+  if (p->axles) cli_fprintf(f, "# T_s: %.17g\n", in.T);
+  else cli_fprintf(f, "# omega_v_rad_s: %.17g\n# T_s: %.17g\n", in.omega_v, in.T);
   if (p->profile) {
     cli_road_meta(f, &m->road);
     cli_fprintf(f, "# approach_m: %.17g\n", p->approach);

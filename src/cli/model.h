@@ -28,18 +28,18 @@ typedef struct {
   int seen[VBI_FIELD_COUNT]; /* which study fields were given (vbi_field) */
   int seen_rayleigh, seen_approach, seen_lower;
   int test_vehicle, seen_test_vehicle; /* --test-vehicle: seed 003's Table 2 */
-  int lower_deck; /* --lower-damping: a vbi_deck */
-  cli_axles axles; /* --axles or --train: loaded by cli_model_check into p.axles */
-  const char *train; /* --train SPEC */
-  int distributed;   /* --distributed */
-  cli_road road;   /* --profile: loaded by cli_model_check into p.profile */
-  cli_tmds tmds;   /* --tmd: into p.tmds by cli_model_check */
+  int lower_deck;                      /* --lower-damping: a vbi_deck */
+  cli_axles axles;                     /* --axles or --train: loaded by cli_model_check into p.axles */
+  const char *train;                   /* --train SPEC */
+  int distributed;                     /* --distributed */
+  cli_road road;                       /* --profile: loaded by cli_model_check into p.profile */
+  cli_tmds tmds;                       /* --tmd: into p.tmds by cli_model_check */
 } cli_model;
 
-extern const cli_option cli_bridge_options[];  /* bc, modes, L, EI, mbar, xi-b, damping, rayleigh */
-extern const cli_option cli_road_options[];    /* profile, approach */
-extern const cli_option cli_model_options[];   /* the bridge's, the vehicle's (or axles) and the road's */
-extern const cli_option cli_tmd_options[];     /* --tmd (repeatable), into a cli_model */
+extern const cli_option cli_bridge_options[]; /* bc, modes, L, EI, mbar, xi-b, damping, rayleigh */
+extern const cli_option cli_road_options[];   /* profile, approach */
+extern const cli_option cli_model_options[];  /* the bridge's, the vehicle's (or axles) and the road's */
+extern const cli_option cli_tmd_options[];    /* --tmd (repeatable), into a cli_model */
 
 /* The model options, then -o, closing a command's table. */
 #define CLI_OPT_MODEL_AND_OUTPUT(T, m, out) CLI_OPT_WITH_OUTPUT(T, m, cli_model_options, out)

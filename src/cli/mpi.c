@@ -38,7 +38,8 @@ int cli_mpi_start(int rc) { return rc; }
 
 #include "progress.h"
 
-#define TAG_WORK 1   /* rank 0 -> rank: a chunk's first index and size (rank 0's: ranks may run other
+#define TAG_WORK \
+  1                  /* rank 0 -> rank: a chunk's first index and size (rank 0's: ranks may run other
                         thread counts), or -1: stop */
 #define TAG_RESULT 2 /* rank -> rank 0: [chunk, len, payload...], chunk -1: ready */
 #define WINDOW_PER_RANK 4
@@ -167,7 +168,7 @@ int cli_mpi_run(const cli_stream *s, cli_rows *out, size_t done, size_t *failed)
   cli_stream_bar(s, &bar);
   size_t next = 0, written = 0;
   int rc = CLI_OK;
-#define START(c) (first + (c) * chunk)
+#define START(c) (first + (c)*chunk)
 #define SIZE(c) (end - START(c) < chunk ? end - START(c) : chunk)
   for (;;) {
     /* work for the ranks with credit, within the window; stop the rest */
@@ -210,8 +211,7 @@ int cli_mpi_run(const cli_stream *s, cli_rows *out, size_t done, size_t *failed)
     MPI_Iprobe(MPI_ANY_SOURCE, TAG_RESULT, MPI_COMM_WORLD, &flag, &ms);
     if (!flag && !mine) {
       int can_send = 0;
-      for (int r = 1; r < nr; r++)
-        can_send |= peer[r].credit > 0 && !peer[r].stopped && (rc || next >= nchunks);
+      for (int r = 1; r < nr; r++) can_send |= peer[r].credit > 0 && !peer[r].stopped && (rc || next >= nchunks);
       if (can_send) continue; /* tell them to stop first */
       MPI_Probe(MPI_ANY_SOURCE, TAG_RESULT, MPI_COMM_WORLD, &ms);
       flag = 1;

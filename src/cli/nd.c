@@ -40,11 +40,12 @@ void cli_nd_meta(FILE *f, const cli_nd *nd) {
   fputs("# dimensionless: tau = omega_B t, positions and displacements / L_B, velocities / (L_B omega_B), "
         "accelerations / (L_B omega_B^2), forces / (k_B L_B) (vbi groups)\n",
         f);
-  cli_fprintf(f, "# m_B_kg: %.17g\n# L_B_m: %.17g\n# omega_B_rad_s: %.17g\n# k_B_N_m: %.17g\n", r->m_B, r->L_B, r->omega_B,
-          r->k_B);
-  cli_fprintf(f, "# static_deflection_over_L_B: %.17g (the largest static deflection at x = %.17g L under the loads: "
-             "y / delta_st = y_nd / this)\n",
-          nd->static_over_L, r->x_peak / r->L_B);
+  cli_fprintf(f, "# m_B_kg: %.17g\n# L_B_m: %.17g\n# omega_B_rad_s: %.17g\n# k_B_N_m: %.17g\n", r->m_B, r->L_B,
+              r->omega_B, r->k_B);
+  cli_fprintf(f,
+              "# static_deflection_over_L_B: %.17g (the largest static deflection at x = %.17g L under the loads: "
+              "y / delta_st = y_nd / this)\n",
+              nd->static_over_L, r->x_peak / r->L_B);
 }
 
 void cli_nd_name(const cli_nd *nd, const char *name, char *buf, size_t size) {

@@ -8,10 +8,10 @@
 #include "cmd.h"
 #include "vbi/groups.h"
 
-#define CLI_OPT_DIMENSIONLESS(T, m)                                                                            \
-  CLI_OPT_FLAG(T, m, "dimensionless",                                                                         \
-               "outputs over the bridge's references (vbi groups): tau = omega_B t, positions and "           \
-               "displacements / L_B, velocities / (L_B omega_B), accelerations / (L_B omega_B^2), forces / "  \
+#define CLI_OPT_DIMENSIONLESS(T, m)                                                                          \
+  CLI_OPT_FLAG(T, m, "dimensionless",                                                                        \
+               "outputs over the bridge's references (vbi groups): tau = omega_B t, positions and "          \
+               "displacements / L_B, velocities / (L_B omega_B), accelerations / (L_B omega_B^2), forces / " \
                "(k_B L_B); columns named with _nd")
 
 /* The divisors of each kind of output (all 1 when off). */

@@ -60,9 +60,12 @@ int cli_noise_apply(const cli_command *c, const cli_noise *n, double *x, size_t 
 void cli_noise_meta(FILE *f, const cli_noise *n, int streams) {
   if (!n->seen) return;
   if (streams > 1)
-    cli_fprintf(f, "# noise: white Gaussian at snr_db %.17g on each signal, its generator seeded from seed %d and its column "
-               "(splitmix64; GSL mt19937)\n",
-            n->db, n->seed);
+    cli_fprintf(
+        f,
+        "# noise: white Gaussian at snr_db %.17g on each signal, its generator seeded from seed %d and its column "
+        "(splitmix64; GSL mt19937)\n",
+        n->db, n->seed);
   else
-    cli_fprintf(f, "# noise: white Gaussian at snr_db %.17g, seed %d (mixed by splitmix64; GSL mt19937)\n", n->db, n->seed);
+    cli_fprintf(f, "# noise: white Gaussian at snr_db %.17g, seed %d (mixed by splitmix64; GSL mt19937)\n", n->db,
+                n->seed);
 }

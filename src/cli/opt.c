@@ -113,10 +113,8 @@ static void range_text(const cli_option *o, char *buf, size_t size) {
   cli_snprintf(b, sizeof b, "%.15g", o->max);
   unsigned r = o->range;
   if ((r & CLI_R_MIN) && (r & CLI_R_MAX)) {
-    if (o->kind == CLI_OPT_INT_ && !(r & (CLI_R_MIN_OPEN | CLI_R_MAX_OPEN)))
-      cli_snprintf(buf, size, "in %s..%s", a, b);
-    else
-      cli_snprintf(buf, size, "in %c%s, %s%c", r & CLI_R_MIN_OPEN ? '(' : '[', a, b, r & CLI_R_MAX_OPEN ? ')' : ']');
+    if (o->kind == CLI_OPT_INT_ && !(r & (CLI_R_MIN_OPEN | CLI_R_MAX_OPEN))) cli_snprintf(buf, size, "in %s..%s", a, b);
+    else cli_snprintf(buf, size, "in %c%s, %s%c", r & CLI_R_MIN_OPEN ? '(' : '[', a, b, r & CLI_R_MAX_OPEN ? ')' : ']');
   } else if (r & CLI_R_MIN) {
     cli_snprintf(buf, size, "%s %s", r & CLI_R_MIN_OPEN ? ">" : ">=", a);
   } else {
@@ -169,7 +167,8 @@ static int parse_list(const cli_option *o, const char *s, cli_list *l, char *err
       free(v);
       if (st == VBI_ERANGE) {
         char text[300];
-        cli_snprintf(text, sizeof text, "item %zu ('%.128s') is out of the double range (overflow or underflow)", n + 1, item);
+        cli_snprintf(text, sizeof text, "item %zu ('%.128s') is out of the double range (overflow or underflow)", n + 1,
+                     item);
         return bad(err, size, o, "%s", text, 0);
       }
       return bad(err, size, o, "'%s' is not a comma-separated list of numbers", s, 0);

@@ -44,20 +44,20 @@ enum { CLI_G_SHARED = 1 }; /* printed once in the man page, under its own headin
 
 typedef struct cli_option {
   cli_kind kind;
-  const char *name;  /* without dashes; "o" is -o */
-  size_t off;        /* destination in the argument struct */
-  const char *arg;   /* argument name in help ("s", "FILE"); enums: the choices */
+  const char *name; /* without dashes; "o" is -o */
+  size_t off;       /* destination in the argument struct */
+  const char *arg;  /* argument name in help ("s", "FILE"); enums: the choices */
   const char *help;
-  double min, max;   /* range, for DOUBLE, INT and LIST items */
+  double min, max; /* range, for DOUBLE, INT and LIST items */
   unsigned range;
-  const vbi_enum *(*choices)(void); /* ENUM */
-  const vbi_enum *(*more)(void);    /* ENUM: a second table after the first (value count + index), or NULL */
-  const char *field; /* the library field it fills: messages naming it name the option */
-  const char *def;   /* the default as help shows it; NULL: from the initial value, "": none */
+  const vbi_enum *(*choices)(void);       /* ENUM */
+  const vbi_enum *(*more)(void);          /* ENUM: a second table after the first (value count + index), or NULL */
+  const char *field;                      /* the library field it fills: messages naming it name the option */
+  const char *def;                        /* the default as help shows it; NULL: from the initial value, "": none */
   void (*defgen)(char *buf, size_t size); /* or the default written from data */
-  size_t seen;       /* 1 + offset of an int set to 1 when given; 0: none */
-  unsigned flags;    /* GROUP: CLI_G_* */
-  int repeat;        /* CALLBACK: may be given more than once, parsed in order (else "given twice") */
+  size_t seen;                            /* 1 + offset of an int set to 1 when given; 0: none */
+  unsigned flags;                         /* GROUP: CLI_G_* */
+  int repeat;                   /* CALLBACK: may be given more than once, parsed in order (else "given twice") */
   const struct cli_option *sub; /* INCLUDE */
   /* CALLBACK: parses value into dest; CLI_OK, or CLI_USAGE with the
    * reason in err (without the option's name). */
@@ -80,27 +80,30 @@ typedef struct {
 #define CLI_OFF_ENUM(T, m) (offsetof(T, m) + 0 * sizeof(char[sizeof(((T *)0)->m) == sizeof(int) ? 1 : -1]))
 #define CLI_SEEN(T, m) (1 + CLI_OFF(T, m, int))
 
-#define CLI_OPT_END {.kind = CLI_OPT_END_}
-#define CLI_OPT_GROUP(text, ...) {.kind = CLI_OPT_GROUP_, .help = text, __VA_ARGS__}
-#define CLI_OPT_INCLUDE(T, m, table) {.kind = CLI_OPT_INCLUDE_, .off = offsetof(T, m), .sub = table}
+#define CLI_OPT_END \
+  { .kind = CLI_OPT_END_ }
+#define CLI_OPT_GROUP(text, ...) \
+  { .kind = CLI_OPT_GROUP_, .help = text, __VA_ARGS__ }
+#define CLI_OPT_INCLUDE(T, m, table) \
+  { .kind = CLI_OPT_INCLUDE_, .off = offsetof(T, m), .sub = table }
 /* Another table of the same struct. */
-#define CLI_OPT_ALSO(table) {.kind = CLI_OPT_INCLUDE_, .off = 0, .sub = table}
+#define CLI_OPT_ALSO(table) \
+  { .kind = CLI_OPT_INCLUDE_, .off = 0, .sub = table }
 #define CLI_OPT_DOUBLE(T, m, nm, a, h, ...) \
-  {.kind = CLI_OPT_DOUBLE_, .name = nm, .off = CLI_OFF(T, m, double), .arg = a, .help = h, __VA_ARGS__}
+  { .kind = CLI_OPT_DOUBLE_, .name = nm, .off = CLI_OFF(T, m, double), .arg = a, .help = h, __VA_ARGS__ }
 #define CLI_OPT_INT(T, m, nm, a, h, ...) \
-  {.kind = CLI_OPT_INT_, .name = nm, .off = CLI_OFF(T, m, int), .arg = a, .help = h, __VA_ARGS__}
+  { .kind = CLI_OPT_INT_, .name = nm, .off = CLI_OFF(T, m, int), .arg = a, .help = h, __VA_ARGS__ }
 #define CLI_OPT_STRING(T, m, nm, a, h, ...) \
-  {.kind = CLI_OPT_STRING_, .name = nm, .off = CLI_OFF(T, m, const char *), .arg = a, .help = h, __VA_ARGS__}
+  { .kind = CLI_OPT_STRING_, .name = nm, .off = CLI_OFF(T, m, const char *), .arg = a, .help = h, __VA_ARGS__ }
 #define CLI_OPT_ENUM(T, m, nm, table, h, ...) \
-  {.kind = CLI_OPT_ENUM_, .name = nm, .off = CLI_OFF_ENUM(T, m), .choices = table, .help = h, __VA_ARGS__}
+  { .kind = CLI_OPT_ENUM_, .name = nm, .off = CLI_OFF_ENUM(T, m), .choices = table, .help = h, __VA_ARGS__ }
 #define CLI_OPT_FLAG(T, m, nm, h, ...) \
-  {.kind = CLI_OPT_FLAG_, .name = nm, .off = CLI_OFF(T, m, int), .help = h, __VA_ARGS__}
+  { .kind = CLI_OPT_FLAG_, .name = nm, .off = CLI_OFF(T, m, int), .help = h, __VA_ARGS__ }
 #define CLI_OPT_LIST(T, m, nm, a, h, ...) \
-  {.kind = CLI_OPT_LIST_, .name = nm, .off = CLI_OFF(T, m, cli_list), .arg = a, .help = h, __VA_ARGS__}
+  { .kind = CLI_OPT_LIST_, .name = nm, .off = CLI_OFF(T, m, cli_list), .arg = a, .help = h, __VA_ARGS__ }
 
-#define CLI_OPT_CALLBACK(T, m, type, nm, a, h, fn, ...)                                              \
-  {.kind = CLI_OPT_CALLBACK_, .name = nm, .off = CLI_OFF(T, m, type), .arg = a, .help = h, .parse = fn, \
-   __VA_ARGS__}
+#define CLI_OPT_CALLBACK(T, m, type, nm, a, h, fn, ...) \
+  { .kind = CLI_OPT_CALLBACK_, .name = nm, .off = CLI_OFF(T, m, type), .arg = a, .help = h, .parse = fn, __VA_ARGS__ }
 
 /* Ranges (closed unless said). */
 #define CLI_RANGE(lo, hi) .min = (lo), .max = (hi), .range = CLI_R_MIN | CLI_R_MAX

@@ -15,7 +15,8 @@ const cli_option cli_envelope_options[] = {
     CLI_OPT_INCLUDE(cli_envelope, m, cli_tmd_options),
     CLI_OPT_GROUP("Envelope"),
     CLI_OPT_STRING(cli_envelope, speeds, "speeds", "A:B:STEP|a,b,c",
-                   "speeds from A to B by STEP, or a list, in --unit (vbi envelope and the plots need them)", .def = ""),
+                   "speeds from A to B by STEP, or a list, in --unit (vbi envelope and the plots need them)",
+                   .def = ""),
     CLI_OPT_STRING(cli_envelope, unit, "unit", "kmh|ms", "the unit of --speeds: km/h or m/s",
                    .seen = CLI_SEEN(cli_envelope, seen_unit)),
     CLI_OPT_LIST(cli_envelope, at, "at", "P1,P2,...", "deck points as fractions of L (the extrema over them)",
@@ -90,7 +91,8 @@ int cli_envelope_check(const cli_command *c, cli_envelope *a) {
 void cli_envelope_meta(FILE *f, const cli_envelope *a, int hslm) {
   const vbi_analytic_params *p = &a->m.p;
   cli_fprintf(f, "# frequency_rule_hz: %.17g (EN 1990 A2: every mode up to max(30 Hz, 1.5 f1, f3))\n", a->f_lim);
-  cli_fprintf(f, "# modes_by_rule: %d%s\n", a->rule_modes, a->m.seen[VBI_FIELD_MODES] ? " (--modes given instead)" : "");
+  cli_fprintf(f, "# modes_by_rule: %d%s\n", a->rule_modes,
+              a->m.seen[VBI_FIELD_MODES] ? " (--modes given instead)" : "");
   cli_fprintf(f, "# record: the first entry to the last exit plus after_s %.17g\n", a->after);
   if (a->span) fputs("# points: the whole span (every L/40, then a golden-section search in x)\n", f);
   else {
@@ -105,7 +107,7 @@ void cli_envelope_meta(FILE *f, const cli_envelope *a, int hslm) {
   /* a single force excites mode n at n pi v / L = omega_n */
   for (int n = 0; n < nm; n++)
     cli_fprintf(f, "# critical_speed_single_load_mode_%d_km_h: %.17g (v = 2 f_n L / n)\n", n + 1,
-            3.6 * 2 * m[n].f * p->bridge.L / (n + 1));
+                3.6 * 2 * m[n].f * p->bridge.L / (n + 1));
   vbi_train_hslm_row r;
   if (hslm && !vbi_train_hslm_params(hslm, &r))
     for (int n = 0; n < nm; n++) {

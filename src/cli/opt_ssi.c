@@ -22,8 +22,8 @@ const cli_option cli_ssi_options[] = {
                 .field = "lags", .seen = CLI_SEEN(S, seen[SEEN_LAGS])),
     CLI_OPT_DOUBLE(S, cfg.tol_f, "stab-f", "ratio", "stable: frequency within this of the previous order's pole",
                    .field = "tol_f", .seen = CLI_SEEN(S, seen[SEEN_TOL])),
-    CLI_OPT_DOUBLE(S, cfg.tol_xi, "stab-xi", "ratio", "stable: damping ratio within this (relative)",
-                   .field = "tol_xi", .seen = CLI_SEEN(S, seen[SEEN_TOL])),
+    CLI_OPT_DOUBLE(S, cfg.tol_xi, "stab-xi", "ratio", "stable: damping ratio within this (relative)", .field = "tol_xi",
+                   .seen = CLI_SEEN(S, seen[SEEN_TOL])),
     CLI_OPT_DOUBLE(S, cfg.tol_mac, "stab-mac", "ratio", "stable: 1 - MAC of the mode shapes within this",
                    .field = "tol_mac", .seen = CLI_SEEN(S, seen[SEEN_TOL])),
     CLI_OPT_INT(S, cfg.count_min, "count-min", "N", "a mode: stable through N orders in a row", .field = "count_min",
@@ -41,8 +41,8 @@ const cli_option cli_ssi_options[] = {
 
 /* ST-SSI's sliding window: seconds alone (a command without a spectrum),
  * or, in vbi identify, the spectrum's window name as well. */
-#define STEP_OPTION                                                                                       \
-  CLI_OPT_DOUBLE(S, step, "step", "S", "st-ssi: the sliding window's step, s", CLI_ABOVE(0),             \
+#define STEP_OPTION                                                                          \
+  CLI_OPT_DOUBLE(S, step, "step", "S", "st-ssi: the sliding window's step, s", CLI_ABOVE(0), \
                  .seen = CLI_SEEN(S, seen[SEEN_STEP]), .def = "")
 const cli_option cli_ssi_st_options[] = {
     CLI_OPT_STRING(S, window_text, "window", "S", "st-ssi: the sliding window's length, s", .def = ""),
@@ -84,8 +84,9 @@ void cli_ssi_init(cli_ssi *s) {
   vbi_ssi_config_default(&s->cfg);
 }
 
-static const char *const flag_of[] = {"--orders", "--lags", "--window", "--step", "--poles",
-                                      "--stab-f/--stab-xi/--stab-mac", "--count-min", "--f-min/--f-max", "--xi-max"};
+static const char *const flag_of[] = {"--orders",    "--lags",          "--window",
+                                      "--step",      "--poles",         "--stab-f/--stab-xi/--stab-mac",
+                                      "--count-min", "--f-min/--f-max", "--xi-max"};
 
 int cli_ssi_check(const cli_command *c, cli_ssi *s, int kind, size_t n, double dt) {
   if (kind < 0) {
@@ -145,12 +146,13 @@ int cli_ssi_run(const cli_command *c, const cli_ssi *s, int kind, const double *
 void cli_ssi_meta(FILE *f, const cli_ssi *s, int kind, const vbi_ssi_window *w, size_t nw) {
   const vbi_ssi_config *g = &s->cfg;
   cli_fprintf(f, "# method: %s (%s)\n# orders: %d:%d\n# lags: %d\n", vbi_ssi_kind_name((vbi_ssi_kind)kind),
-          vbi_ssi_kind_enum()->items[kind].help, g->order_min, g->order_max, nw ? w[0].r.lags : 0);
+              vbi_ssi_kind_enum()->items[kind].help, g->order_min, g->order_max, nw ? w[0].r.lags : 0);
   cli_fprintf(f, "# stable: |df|/f <= %.17g, |dxi|/xi <= %.17g, 1 - MAC <= %.17g, through %d orders in a row\n",
-          g->tol_f, g->tol_xi, g->tol_mac, g->count_min);
+              g->tol_f, g->tol_xi, g->tol_mac, g->count_min);
   cli_fprintf(f, "# poles kept: 0 < xi < %.17g, %.17g <= f <= %s\n", g->xi_max, g->f_min,
-          g->f_max > 0 ? "f_max" : "Nyquist");
-  if (kind == VBI_SSI_SHORT_TIME) cli_fprintf(f, "# window_s: %.17g\n# step_s: %.17g\n# windows: %zu\n", s->window, s->step, nw);
+              g->f_max > 0 ? "f_max" : "Nyquist");
+  if (kind == VBI_SSI_SHORT_TIME)
+    cli_fprintf(f, "# window_s: %.17g\n# step_s: %.17g\n# windows: %zu\n", s->window, s->step, nw);
 }
 
 void cli_ssi_write(int kind, const vbi_ssi_window *w, size_t nw, FILE *f) {
@@ -168,7 +170,8 @@ int cli_ssi_write_poles(const cli_command *c, const cli_ssi *s, int kind, const 
   int st_t = kind == VBI_SSI_SHORT_TIME;
   cli_out o;
   if (cli_out_open(c->name, s->poles, &o)) return CLI_FAIL;
-  cli_fprintf(o.f, "# vbi %s identify: every pole of the %s reading\n", VBI_VERSION, vbi_ssi_kind_name((vbi_ssi_kind)kind));
+  cli_fprintf(o.f, "# vbi %s identify: every pole of the %s reading\n", VBI_VERSION,
+              vbi_ssi_kind_name((vbi_ssi_kind)kind));
   cli_ssi_meta(o.f, s, kind, w, nw);
   fputs(st_t ? "t0_s,order,f_hz,xi,stable\n" : "order,f_hz,xi,stable\n", o.f);
   for (size_t i = 0; i < nw; i++)

@@ -11,11 +11,11 @@
 
 typedef struct {
   vbi_ssi_config cfg;
-  const char *orders;  /* --orders A:B */
+  const char *orders;      /* --orders A:B */
   const char *window_text; /* --window as given (seconds for st-ssi, or the spectrum's name) */
   double window, step;     /* st-ssi's window and step, s (cli_ssi_window sets window) */
-  const char *poles;   /* --poles FILE */
-  int seen[10];        /* which of the options were given */
+  const char *poles;       /* --poles FILE */
+  int seen[10];            /* which of the options were given */
 } cli_ssi;
 
 extern const cli_option cli_ssi_options[];

@@ -67,7 +67,8 @@ int cli_tmd_check(const cli_command *c, cli_tmd *t) {
   if (t->optimise_x && !t->optimise) return cli_error(c->name, "--optimise-x: only with --optimise");
   if (t->seen_evals && !t->optimise) return cli_error(c->name, "--max-evals: only with --optimise");
   if (t->seen_band && !t->mtmd) return cli_error(c->name, "--band: only with --mtmd");
-  if (t->optimise && !t->speeds) return cli_error(c->name, "--optimise: needs --speeds (and a --train to run over them)");
+  if (t->optimise && !t->speeds)
+    return cli_error(c->name, "--optimise: needs --speeds (and a --train to run over them)");
   if (t->reduction && !t->speeds) return cli_error(c->name, "--reduction: needs --speeds");
   if (t->mtmd && !t->speeds) return cli_error(c->name, "--mtmd: needs --speeds (the comparison runs over them)");
   double scale;
@@ -125,8 +126,8 @@ int cli_tmd_run(const cli_command *c, cli_tmd *t) {
   if (!t->per) return cli_fail(c->name, "out of memory (%zu speeds)", nv);
   for (int k = 0; k < 4; k++) t->peak[k] = NAN;
   for (size_t i = 0; i < 4 * nv; i++) t->per[i] = NAN;
-  vbi_tmd_objective obj = {e->v, nv, e->span ? NULL : e->at.v, e->span ? 0 : e->at.n, e->after, e->dt,
-                           (vbi_quantity)t->objective};
+  vbi_tmd_objective obj = {e->v,     nv,    e->span ? NULL : e->at.v,  e->span ? 0 : e->at.n,
+                           e->after, e->dt, (vbi_quantity)t->objective};
   int st = eval_with(t, &obj, NULL, 0, &t->peak[0], t->per);
   if (!st) st = eval_with(t, &obj, &t->d.tmd, 1, &t->peak[1], t->per + nv);
   if (st) return cli_status(c->name, st, "the envelope with and without the damper");

@@ -19,11 +19,11 @@ typedef struct {
   int seen_band, seen_evals;
   const char *reduction;
   /* set by cli_tmd_check / cli_tmd_run */
-  int speeds;             /* --speeds given */
+  int speeds; /* --speeds given */
   vbi_tmd_design d;
   vbi_tmd_optimise_result opt;
   vbi_tmd mt[VBI_TMDS_MAX];
-  double *per;            /* nv x 4: none, formula, optimised, mtmd */
+  double *per; /* nv x 4: none, formula, optimised, mtmd */
   double peak[4];
 } cli_tmd;
 

@@ -11,7 +11,8 @@ void cli_paper_sensors(char *buf, size_t size) {
   size_t k = (size_t)cli_snprintf(buf, size, "the paper's:");
   const vbi_enum *e = vbi_bc_enum();
   for (int i = 0; i < e->count && k < size; i++)
-    k += (size_t)cli_snprintf(buf + k, size - k, "%s %s %g", i ? "," : "", e->items[i].name, vbi_paper_sensor((vbi_bc)i));
+    k += (size_t)cli_snprintf(buf + k, size - k, "%s %s %g", i ? "," : "", e->items[i].name,
+                              vbi_paper_sensor((vbi_bc)i));
 }
 
 int cli_numbers(const char *s, size_t n, double *v) {

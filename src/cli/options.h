@@ -20,18 +20,17 @@ void cli_paper_sensors(char *buf, size_t size);
 #define CLI_OPT_PEAKS(T, m, h, ...) \
   CLI_OPT_INT(T, m, "peaks", "K", h ", 1.." CLI_STR(VBI_STUDY_MAX_K), .field = "K", __VA_ARGS__)
 /* One bridge point, a fraction of L (NaN: the paper's sensor). */
-#define CLI_OPT_SENSOR(T, m) \
+#define CLI_OPT_SENSOR(T, m)                                                                     \
   CLI_OPT_DOUBLE(T, m, "at", "P", "bridge sensor, a fraction of L in [0, 1]", .field = "sensor", \
                  .defgen = cli_paper_sensors)
 /* Free vibration after the vehicle leaves. */
 #define CLI_OPT_AFTER(T, m, h) CLI_OPT_DOUBLE(T, m, "after", "s", h, CLI_ATLEAST(0))
 /* The integrator's tolerance and step limit (vbi/ode.h). */
-#define CLI_OPT_TOL(T, m, h) \
-  CLI_OPT_DOUBLE(T, m, "tol", "REL", h, CLI_RANGE(VBI_ODE_TOL_MIN, VBI_ODE_TOL_MAX))
-#define CLI_OPT_MAX_STEPS(T, m)                                                                         \
+#define CLI_OPT_TOL(T, m, h) CLI_OPT_DOUBLE(T, m, "tol", "REL", h, CLI_RANGE(VBI_ODE_TOL_MIN, VBI_ODE_TOL_MAX))
+#define CLI_OPT_MAX_STEPS(T, m)                                                                          \
   CLI_OPT_INT(T, m, "max-steps", "N", "step limit of the integrator over the record (every step tried)", \
-              CLI_ATLEAST(1),                                                                           \
-              .def = CLI_STR(VBI_ODE_MAX_WORK_DEFAULT) " / (modes x axles on the bridge + road "           \
+              CLI_ATLEAST(1),                                                                            \
+              .def = CLI_STR(VBI_ODE_MAX_WORK_DEFAULT) " / (modes x axles on the bridge + road "         \
                                                        "harmonics / 5; about a minute)")
 
 /* s is exactly n comma-separated numbers of the number grammar

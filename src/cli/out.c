@@ -290,8 +290,8 @@ int cli_out_finish(const char *cmd, cli_out *o) {
   if (fclose(o->f) != 0) werr = 1;
   o->f = NULL;
   if (werr) {
-    int rc = cli_fail(cmd, "%s %s: write failed%s%s", o->opt ? o->opt : "-o", o->shown ? o->shown : "-", errno ? ": " : "",
-                      errno ? strerror(errno) : "");
+    int rc = cli_fail(cmd, "%s %s: write failed%s%s", o->opt ? o->opt : "-o", o->shown ? o->shown : "-",
+                      errno ? ": " : "", errno ? strerror(errno) : "");
     cli_out_discard(o);
     return rc;
   }

@@ -12,10 +12,10 @@
 
 typedef struct {
   FILE *f;
-  char *path; /* the file renamed onto (resolved); NULL when writing through */
-  char *tmp;  /* the temporary file */
-  int slot;   /* its cleanup slot, -1 for none */
-  int owned;  /* f is ours to close (not stdout) */
+  char *path;        /* the file renamed onto (resolved); NULL when writing through */
+  char *tmp;         /* the temporary file */
+  int slot;          /* its cleanup slot, -1 for none */
+  int owned;         /* f is ours to close (not stdout) */
   const char *shown; /* the name the user gave (messages) */
   const char *opt;   /* the option that gave it (messages): "-o", "--psd" */
 } cli_out;

@@ -39,8 +39,8 @@ int cli_plot_size(const char *value, void *dest, char *err, size_t size) {
   char a[16] = "";
   cli_size s;
   if (comma && (size_t)(comma - value) < sizeof a) memcpy(a, value, (size_t)(comma - value));
-  if (!comma || vbi_parse_int(a, &s.w) || vbi_parse_int(comma + 1, &s.h) || s.w < 100 || s.h < 100 ||
-      s.w > 10000 || s.h > 10000) {
+  if (!comma || vbi_parse_int(a, &s.w) || vbi_parse_int(comma + 1, &s.h) || s.w < 100 || s.h < 100 || s.w > 10000 ||
+      s.h > 10000) {
     cli_snprintf(err, size, "'%s' is not W,H in pixels (100..10000)", value);
     return CLI_USAGE;
   }
@@ -186,7 +186,8 @@ int cli_plot_end(const cli_command *c, cli_plot *p, const char *path) {
     if (io >= 0 && fds[io].revents) {
       ssize_t k = read(ofd, chunk, sizeof chunk);
       if (k > 0) {
-        if (image < sizeof head) memcpy(head + image, chunk, (size_t)k < sizeof head - image ? (size_t)k : sizeof head - image);
+        if (image < sizeof head)
+          memcpy(head + image, chunk, (size_t)k < sizeof head - image ? (size_t)k : sizeof head - image);
         werr |= fwrite(chunk, 1, (size_t)k, o.f) != (size_t)k;
         image += (size_t)k;
         if (image > PLOT_MAX_BYTES) {
@@ -238,7 +239,8 @@ int cli_plot_end(const cli_command *c, cli_plot *p, const char *path) {
     return cli_fail(c->name, "gnuplot failed (%s)%s%s; no plot written", how, *why ? ": " : "", why);
   }
   /* what came back is the image asked for, not diagnostics on stdout */
-  int png = memcmp(head, "\x89PNG\r\n\x1a\n", 8) == 0, svg = memcmp(head, "<?xml", 5) == 0 || memcmp(head, "<svg", 4) == 0;
+  int png = memcmp(head, "\x89PNG\r\n\x1a\n", 8) == 0,
+      svg = memcmp(head, "<?xml", 5) == 0 || memcmp(head, "<svg", 4) == 0;
   if (is_svg(path) ? !svg : !png) {
     cli_out_close(c->name, &o, 0);
     return cli_fail(c->name, "gnuplot wrote no %s image; no plot written", is_svg(path) ? "SVG" : "PNG");

@@ -18,11 +18,12 @@ typedef struct {
 } cli_size;
 /* --size W,H (pixels, 100..10000 each): an option callback. */
 int cli_plot_size(const char *value, void *dest, char *err, size_t size);
-#define CLI_OPT_SIZE(T, m) \
-  CLI_OPT_CALLBACK(T, m, cli_size, "size", "W,H", "image size in pixels, 100..10000 each", cli_plot_size, .def = "1200,800")
+#define CLI_OPT_SIZE(T, m)                                                                                \
+  CLI_OPT_CALLBACK(T, m, cli_size, "size", "W,H", "image size in pixels, 100..10000 each", cli_plot_size, \
+                   .def = "1200,800")
 
 typedef struct {
-  FILE *gp;    /* the script being written */
+  FILE *gp; /* the script being written */
   char *buf;
   size_t len;
 } cli_plot;
@@ -34,6 +35,5 @@ int cli_plot_begin(const cli_command *c, const char *path, cli_size size, cli_pl
 int cli_plot_end(const cli_command *c, cli_plot *p, const char *path);
 /* Frees a script not run. */
 void cli_plot_abort(cli_plot *p);
-
 
 #endif

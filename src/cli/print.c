@@ -55,48 +55,53 @@ int cli_vsnprintf(char *buf, size_t size, const char *fmt, va_list ap) {
     size_t nl = (size_t)(q - 1 - len);
     char *out = one; /* a conversion longer than one[] is made again in a buffer of its size */
     size_t cap = sizeof one;
-#define ONE(x)                                                                                             \
-  do {                                                                                                     \
-    for (int pass = 0; pass < 2; pass++) {                                                                 \
-      k = star_w && star_p ? snprintf(out, cap, spec, w, pr, x)                                            \
-          : star_w         ? snprintf(out, cap, spec, w, x)                                                \
-          : star_p         ? snprintf(out, cap, spec, pr, x)                                               \
-                           : snprintf(out, cap, spec, x);                                                  \
-      if (k < 0 || (size_t)k < cap || pass) break;                                                         \
-      if (!(out = malloc((size_t)k + 1))) return -1;                                                       \
-      cap = (size_t)k + 1;                                                                                 \
-    }                                                                                                      \
+#define ONE(x)                                                  \
+  do {                                                          \
+    for (int pass = 0; pass < 2; pass++) {                      \
+      k = star_w && star_p ? snprintf(out, cap, spec, w, pr, x) \
+          : star_w         ? snprintf(out, cap, spec, w, x)     \
+          : star_p         ? snprintf(out, cap, spec, pr, x)    \
+                           : snprintf(out, cap, spec, x);               \
+      if (k < 0 || (size_t)k < cap || pass) break;              \
+      if (!(out = malloc((size_t)k + 1))) return -1;            \
+      cap = (size_t)k + 1;                                      \
+    }                                                           \
   } while (0)
     switch (conv) {
-    case '%':
-      k = 1, one[0] = '%', one[1] = '\0';
-      break;
-    case 'd': case 'i':
+    case '%': k = 1, one[0] = '%', one[1] = '\0'; break;
+    case 'd':
+    case 'i':
       if (nl == 2 && len[0] == 'l') ONE(va_arg(ap, long long));
       else if (nl == 1 && len[0] == 'l') ONE(va_arg(ap, long));
       else if (nl == 1 && (len[0] == 'z' || len[0] == 't')) ONE(va_arg(ap, ptrdiff_t));
       else if (nl == 1 && len[0] == 'j') ONE(va_arg(ap, intmax_t));
       else ONE(va_arg(ap, int));
       break;
-    case 'u': case 'x': case 'X': case 'o':
+    case 'u':
+    case 'x':
+    case 'X':
+    case 'o':
       if (nl == 2 && len[0] == 'l') ONE(va_arg(ap, unsigned long long));
       else if (nl == 1 && len[0] == 'l') ONE(va_arg(ap, unsigned long));
       else if (nl == 1 && (len[0] == 'z' || len[0] == 't')) ONE(va_arg(ap, size_t));
       else if (nl == 1 && len[0] == 'j') ONE(va_arg(ap, uintmax_t));
       else ONE(va_arg(ap, unsigned));
       break;
-    case 'c':
-      ONE(va_arg(ap, int));
-      break;
+    case 'c': ONE(va_arg(ap, int)); break;
     case 's': {
       const char *s = va_arg(ap, const char *);
       ONE(s);
       break;
     }
-    case 'p':
-      ONE(va_arg(ap, void *));
-      break;
-    case 'f': case 'F': case 'e': case 'E': case 'g': case 'G': case 'a': case 'A':
+    case 'p': ONE(va_arg(ap, void *)); break;
+    case 'f':
+    case 'F':
+    case 'e':
+    case 'E':
+    case 'g':
+    case 'G':
+    case 'a':
+    case 'A':
       if (nl == 1 && len[0] == 'L') ONE(va_arg(ap, long double));
       else {
         double x = va_arg(ap, double);
@@ -104,8 +109,7 @@ int cli_vsnprintf(char *buf, size_t size, const char *fmt, va_list ap) {
         else ONE(x);
       }
       break;
-    default:
-      return -1; /* %n and unknown conversions are not used */
+    default: return -1; /* %n and unknown conversions are not used */
     }
 #undef ONE
     if (k >= 0) put(buf, size, &at, out, (size_t)k);

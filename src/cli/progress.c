@@ -30,11 +30,11 @@ void cli_bar_draw(cli_bar *b, double done, double total) {
   if (fill > w) fill = w;
   double el = t - b->t0, rate = el > 0 ? done / el : 0, left = rate > 0 ? (total - done) / rate : 0;
   if (*b->unit)
-    cli_fprintf(stderr, "\r[%.*s%*s] %.3g/%.3g %s, %.0f s left ", fill, "========================================",
-            w - fill, "", done, total, b->unit, left);
+    cli_fprintf(stderr, "\r[%.*s%*s] %.3g/%.3g %s, %.0f s left ", fill,
+                "========================================", w - fill, "", done, total, b->unit, left);
   else
     cli_fprintf(stderr, "\r[%.*s%*s] %.0f/%.0f, %.0f/s, %.0f s left ", fill,
-            "========================================", w - fill, "", done, total, rate, left);
+                "========================================", w - fill, "", done, total, rate, left);
   b->drawn = 1;
 }
 

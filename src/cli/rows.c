@@ -121,8 +121,8 @@ static int csv_resume(cli_rows *w, const char *pre, size_t *done) {
   free(buf);
   if (bad) {
     fclose(f);
-    return cli_error(cmd, "--resume: %s:%zu: not a row of this study (a scenario's %zu cells, in order)", w->part, line_no,
-                     w->spec.ncol + 3);
+    return cli_error(cmd, "--resume: %s:%zu: not a row of this study (a scenario's %zu cells, in order)", w->part,
+                     line_no, w->spec.ncol + 3);
   }
   if (ferror(f) || fflush(f) || ftruncate(fileno(f), keep) || fseek(f, keep, SEEK_SET)) {
     int e = errno;
@@ -137,7 +137,8 @@ static int csv_resume(cli_rows *w, const char *pre, size_t *done) {
 int cli_rows_open(const cli_rows_spec *spec, cli_rows **out, size_t *done) {
   const char *cmd = spec->cmd;
   *done = 0;
-  int h5 = cli_rows_is_h5(spec->path), std = !spec->path || !strcmp(spec->path, "-") || !strcmp(spec->path, "/dev/stdout");
+  int h5 = cli_rows_is_h5(spec->path),
+      std = !spec->path || !strcmp(spec->path, "-") || !strcmp(spec->path, "/dev/stdout");
   if (std && spec->resume) return cli_error(cmd, "--resume: needs -o FILE (the rows written so far are in FILE.part)");
   if (!h5 && spec->hist_columns) return cli_error(cmd, "--histories: needs -o FILE.h5 (an HDF5 output)");
   cli_rows *w = calloc(1, sizeof *w);
@@ -153,8 +154,9 @@ int cli_rows_open(const cli_rows_spec *spec, cli_rows **out, size_t *done) {
    * there is no FILE.part, so nothing to resume, and HDF5 needs a file */
   if (!rc && direct && !std) {
     if (spec->resume)
-      rc = cli_error(cmd, "--resume: -o %s is not a regular file: its rows were written through, not kept in a .part to resume",
-                     spec->path);
+      rc = cli_error(
+          cmd, "--resume: -o %s is not a regular file: its rows were written through, not kept in a .part to resume",
+          spec->path);
     else if (h5)
       rc = cli_error(cmd, "-o %s: an HDF5 output needs a regular file (this is a device, FIFO or pipe)", spec->path);
   }
@@ -168,13 +170,15 @@ int cli_rows_open(const cli_rows_spec *spec, cli_rows **out, size_t *done) {
     } else if (direct) {
       if (!(w->f = fopen(spec->path, "w"))) rc = cli_fail(cmd, "-o %s: cannot write: %s", spec->path, strerror(errno));
       else {
-        cli_note(cmd, "-o %s is not a regular file: rows are written through as they complete, and an interrupted run "
-                      "cannot be resumed",
+        cli_note(cmd,
+                 "-o %s is not a regular file: rows are written through as they complete, and an interrupted run "
+                 "cannot be resumed",
                  spec->path);
         if (fputs(pre, w->f) < 0 || fflush(w->f)) rc = cli_fail(cmd, "-o %s: %s", spec->path, strerror(errno));
       }
     } else if (spec->resume) rc = csv_resume(w, pre, done);
-    else if (!(w->f = fopen(w->part, "w"))) rc = cli_error(cmd, "-o %s: cannot write %s: %s", spec->path, w->part, strerror(errno));
+    else if (!(w->f = fopen(w->part, "w")))
+      rc = cli_error(cmd, "-o %s: cannot write %s: %s", spec->path, w->part, strerror(errno));
     else if (fputs(pre, w->f) < 0 || fflush(w->f)) rc = cli_fail(cmd, "-o %s: %s", spec->path, strerror(errno));
     free(pre);
   }
@@ -198,7 +202,8 @@ int cli_rows_put(cli_rows *w, const cli_row *rows, size_t m) {
     cli_fprintf(w->f, "%" PRIu64 ",%" PRIu64 ",%d\n", rows[i].scenario, rows[i].seed, rows[i].status);
   }
   if (fflush(w->f) || ferror(w->f))
-    return w->failed = 1, cli_fail(w->spec.cmd, "-o %s: %s", w->spec.path ? w->spec.path : "-", strerror(errno ? errno : EIO));
+    return w->failed = 1,
+           cli_fail(w->spec.cmd, "-o %s: %s", w->spec.path ? w->spec.path : "-", strerror(errno ? errno : EIO));
   return CLI_OK;
 }
 

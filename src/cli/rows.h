@@ -15,22 +15,22 @@
 
 typedef struct {
   const char *cmd;
-  const char *path;  /* NULL or "-": standard output (CSV) */
+  const char *path; /* NULL or "-": standard output (CSV) */
   int resume;
-  size_t ncol;       /* value columns, before scenario,seed,status */
+  size_t ncol; /* value columns, before scenario,seed,status */
   const char *const *names;
   const char *const *units;
-  const char *meta;  /* the '#' lines, each ending in a newline */
+  const char *meta;         /* the '#' lines, each ending in a newline */
   const char *hist_columns; /* "t_s,av_m_s2,..." when rows carry histories; NULL: none */
   size_t hist_width;
-  uint64_t first;    /* the scenarios before the first row (--subset): --resume checks the rows' numbers */
+  uint64_t first; /* the scenarios before the first row (--subset): --resume checks the rows' numbers */
 } cli_rows_spec;
 
 typedef struct {
   uint64_t scenario, seed; /* scenario: 1-based */
   int status;
-  const double *v;          /* ncol values (NaN: empty) */
-  const double *hist;       /* nhist x hist_width, row-major (histories only) */
+  const double *v;    /* ncol values (NaN: empty) */
+  const double *hist; /* nhist x hist_width, row-major (histories only) */
   size_t nhist;
 } cli_row;
 

@@ -22,8 +22,10 @@ const cli_option cli_signal_options[] = {
     CLI_OPT_DT(S, dt, "time step of the computed response", .seen = CLI_SEEN(S, seen_dt)),
     CLI_OPT_STRING(S, input, "input", "FILE",
                    "read the signal from FILE instead (CSV or whitespace separated, '#' comments, header "
-                   "optional)", .def = ""),
-    CLI_OPT_STRING(S, column, "column", "NAME|N", "its column", .def = "av, vv, yv or ab@P, ... as vbi response writes"),
+                   "optional)",
+                   .def = ""),
+    CLI_OPT_STRING(S, column, "column", "NAME|N", "its column",
+                   .def = "av, vv, yv or ab@P, ... as vbi response writes"),
     CLI_OPT_STRING(S, time_column, "time-column", "NAME|N", "its time column (uniform, increasing, s)",
                    .seen = CLI_SEEN(S, seen_time_column)),
     CLI_OPT_INCLUDE(S, noise, cli_noise_options),
@@ -34,8 +36,7 @@ const cli_option cli_signal_options[] = {
 #define C vbi_study_config
 const cli_option cli_spectrum_rest_options[] = {
     CLI_OPT_INT(C, pad, "pad", "K", "zero padding to K times the length, 1..64", .field = "pad"),
-    CLI_OPT_ENUM(C, detrend, "detrend", vbi_fft_detrend_enum, "trend removed before the window",
-                 .field = "detrend"),
+    CLI_OPT_ENUM(C, detrend, "detrend", vbi_fft_detrend_enum, "trend removed before the window", .field = "detrend"),
     CLI_OPT_END,
 };
 const cli_option cli_spectrum_options[] = {
@@ -65,8 +66,10 @@ int cli_model_single(const cli_command *c, const cli_model *m) {
   const char *set = m->train ? "--train" : "--axles";
   const char *opt = m->p.axles ? set : (m->p.profile ? "--profile" : (m->p.approach != 0 ? "--approach" : NULL));
   if (opt)
-    return cli_error(c->name, "%s: not taken by this command yet (vbi response, coupled, peaks, identify, spectrum, sweep and fe take it)",
-                     opt);
+    return cli_error(
+        c->name,
+        "%s: not taken by this command yet (vbi response, coupled, peaks, identify, spectrum, sweep and fe take it)",
+        opt);
   return CLI_OK;
 }
 
@@ -94,8 +97,7 @@ int cli_signal_check(const cli_command *c, cli_signal *s, const cli_model *m) {
   if (s->input && s->sig.estimate)
     return cli_error(c->name, "--signal: contact-est is computed from the model's vehicle, not read (--input): give "
                               "the contact column with --column");
-  if (s->input && s->seen_dt)
-    return cli_error(c->name, "--dt: not used with --input (the time column sets the step)");
+  if (s->input && s->seen_dt) return cli_error(c->name, "--dt: not used with --input (the time column sets the step)");
   if (!s->input && (s->column || s->seen_time_column))
     return cli_error(c->name, "--column, --time-column: only with --input");
   return cli_noise_check(c, &s->noise);
@@ -117,8 +119,7 @@ int cli_scenario_check(const cli_command *c, cli_model *m, const vbi_study_confi
   return CLI_OK;
 }
 
-static int study_make(const cli_command *c, const vbi_study_config *cfg, size_t n, int from_file,
-                      vbi_study **study) {
+static int study_make(const cli_command *c, const vbi_study_config *cfg, size_t n, int from_file, vbi_study **study) {
   char why[400];
   if (vbi_study_config_why(cfg, why, sizeof why)) return cli_why(c, why);
   size_t need = vbi_study_bytes(cfg, n), max = cfg->max_bytes ? cfg->max_bytes : VBI_STUDY_MAX_BYTES_DEFAULT;
@@ -147,8 +148,7 @@ static int from_file(const cli_command *c, cli_signal *s, double **x, size_t *n,
   vbi_study_signal_name(&s->sig, def, sizeof def);
   vbi_io_series ser;
   vbi_io_error e;
-  int st = vbi_io_series_read(s->input, s->time_column, s->column ? s->column : def, VBI_FFT_MIN_SAMPLES, 1,
-                              &ser, &e);
+  int st = vbi_io_series_read(s->input, s->time_column, s->column ? s->column : def, VBI_FFT_MIN_SAMPLES, 1, &ser, &e);
   if (st) return cli_io_error(c, s->input, st, &e);
   cli_snprintf(s->column_used, sizeof s->column_used, "%s", ser.column);
   vbi_io_series_uniform(&ser, dt);
@@ -203,8 +203,8 @@ static int computed(const cli_command *c, cli_signal *s, const cli_model *m, dou
   return CLI_OK;
 }
 
-int cli_signal_get(const cli_command *c, cli_signal *s, const cli_model *m, const vbi_study_config *cfg,
-                   double **x, size_t *n, double *dt, vbi_study **study) {
+int cli_signal_get(const cli_command *c, cli_signal *s, const cli_model *m, const vbi_study_config *cfg, double **x,
+                   size_t *n, double *dt, vbi_study **study) {
   *x = NULL;
   if (study) *study = NULL;
   int rc = s->input ? from_file(c, s, x, n, dt) : computed(c, s, m, x, n, dt);
@@ -228,16 +228,16 @@ void cli_signal_meta(FILE *f, const cli_signal *s, const vbi_study_config *cfg, 
     cli_fprintf(f, "# signal: %s (closed form, first entry to last exit)\n", s->signal);
   else {
     cli_fprintf(f, "# signal: %s (%s, vehicle %zu's crossing from t0_s)\n", s->signal,
-            s->sig.estimate ? "back-calculated from the closed form's vehicle y, y', y''" : "closed form",
-            s->sig.vehicle + 1);
+                s->sig.estimate ? "back-calculated from the closed form's vehicle y, y', y''" : "closed form",
+                s->sig.vehicle + 1);
     cli_fprintf(f, "# t0_s: %.17g\n", s->t0);
   }
   if (!s->input && s->sig.estimate)
     cli_fprintf(f, "# contact_est_gap: %.3g of the exact contact point's max |%s|\n", s->est_gap,
-            vbi_quantity_name(s->quantity));
+                vbi_quantity_name(s->quantity));
   cli_fprintf(f, "# quantity: %s\n# samples: %zu\n# dt_s: %.17g\n", vbi_quantity_name(s->quantity), n, dt);
   cli_noise_meta(f, &s->noise, 1);
   if (cfg) /* the spectrum's reading (none for SSI) */
     cli_fprintf(f, "# window: %s\n# pad: %d\n# detrend: %s\n", vbi_fft_window_name(cfg->window), cfg->pad,
-            vbi_fft_detrend_name(cfg->detrend));
+                vbi_fft_detrend_name(cfg->detrend));
 }

@@ -20,8 +20,8 @@ typedef struct {
   cli_noise noise;      /* --noise-snr-db, --noise-seed */
   vbi_study_signal sig; /* resolved by cli_signal_check */
   char column_used[64];
-  double t0;            /* the computed signal's first sample, s */
-  double est_gap;       /* contact-est: max |estimate - exact| / max |exact| */
+  double t0;      /* the computed signal's first sample, s */
+  double est_gap; /* contact-est: max |estimate - exact| / max |exact| */
 } cli_signal;
 
 /* What spectrum and identify share: the model, the signal, the reading of
@@ -33,8 +33,8 @@ typedef struct {
   const char *out;
 } cli_reading;
 
-extern const cli_option cli_signal_options[];   /* --signal --quantity --dt --input --column --time-column */
-extern const cli_option cli_spectrum_options[]; /* --window --pad --detrend, into a vbi_study_config */
+extern const cli_option cli_signal_options[];        /* --signal --quantity --dt --input --column --time-column */
+extern const cli_option cli_spectrum_options[];      /* --window --pad --detrend, into a vbi_study_config */
 extern const cli_option cli_spectrum_rest_options[]; /* --pad --detrend (a command whose --window says more) */
 
 void cli_signal_init(cli_signal *s);
@@ -50,8 +50,8 @@ int cli_model_single(const cli_command *c, const cli_model *m);
 /* The samples into a malloc'd *x, their count and step; the study for
  * them (cfg's reading) in *study (NULL: none is made, for a reading that
  * takes no spectrum).  CLI_OK or the status after the message. */
-int cli_signal_get(const cli_command *c, cli_signal *s, const cli_model *m, const vbi_study_config *cfg,
-                   double **x, size_t *n, double *dt, vbi_study **study);
+int cli_signal_get(const cli_command *c, cli_signal *s, const cli_model *m, const vbi_study_config *cfg, double **x,
+                   size_t *n, double *dt, vbi_study **study);
 /* The model, then a scenario of it under cfg (vbi_study_scenario_why). */
 int cli_scenario_check(const cli_command *c, cli_model *m, const vbi_study_config *cfg);
 /* The study of m's scenario record under cfg, and its length. */

@@ -15,11 +15,12 @@
 
 #define PER_THREAD 64 /* scenarios per thread in a chunk: the batch's tail idles < 2 % */
 
-static const char *const summary_cols[] = {"max_av_m_s2", "max_av_pct_g", "max_yb_m", "bridge_max_err_pct",
-                                           "vehicle_max_err_pct", "psd_drop_pct", "decoupling_av_over_g"};
+static const char *const summary_cols[] = {"max_av_m_s2",         "max_av_pct_g",        "max_yb_m",
+                                           "bridge_max_err_pct",  "vehicle_max_err_pct", "psd_drop_pct",
+                                           "decoupling_av_over_g"};
 static const char *const summary_units[] = {"m/s^2", "%", "m", "%", "%", "%", "1"};
-static const char *const envelope_cols[] = {"peak_yb_m", "t_peak_yb_s", "peak_ab_m_s2", "t_peak_ab_s", "static_yb_m",
-                                            "daf"};
+static const char *const envelope_cols[] = {"peak_yb_m",   "t_peak_yb_s", "peak_ab_m_s2",
+                                            "t_peak_ab_s", "static_yb_m", "daf"};
 static const char *const envelope_units[] = {"m", "s", "m/s^2", "s", "m", "1"};
 #define NSUM (sizeof summary_cols / sizeof *summary_cols)
 #define NENV (sizeof envelope_cols / sizeof *envelope_cols)
@@ -121,8 +122,8 @@ int cli_stream_compute(const cli_stream *s, size_t i0, size_t m, double **buf, s
   vbi_analytic_params *ps = malloc((m ? m : 1) * sizeof *ps);
   void **owned = calloc(m ? m : 1, sizeof *owned);
   int *status = malloc((m ? m : 1) * sizeof *status);
-  chunk_t c = {s, calloc(m ? m : 1, sizeof *c.res), calloc(m ? m : 1, sizeof *c.env),
-               calloc(m ? m : 1, sizeof *c.hist), calloc(m ? m : 1, sizeof *c.nhist)};
+  chunk_t c = {s, calloc(m ? m : 1, sizeof *c.res), calloc(m ? m : 1, sizeof *c.env), calloc(m ? m : 1, sizeof *c.hist),
+               calloc(m ? m : 1, sizeof *c.nhist)};
   int rc = ps && owned && status && c.res && c.env && c.hist && c.nhist ? VBI_SUCCESS : VBI_ENOMEM;
   for (size_t k = 0; !rc && k < m; k++) {
     uint64_t seed;

@@ -26,11 +26,11 @@ typedef struct {
   void (*release)(void *owned);
   const void *src;
   size_t nparam;
-  size_t first, count;    /* the scenarios run: first .. first + count - 1 */
+  size_t first, count; /* the scenarios run: first .. first + count - 1 */
   const vbi_study_config *cfg;
-  int use_bridge;         /* per-mode columns from the bridge, else from the vehicle */
-  int envelope;           /* the exact deck extrema at the sensor too */
-  int histories;          /* the records, per scenario (HDF5) */
+  int use_bridge; /* per-mode columns from the bridge, else from the vehicle */
+  int envelope;   /* the exact deck extrema at the sensor too */
+  int histories;  /* the records, per scenario (HDF5) */
   int progress;
 } cli_stream;
 

@@ -63,11 +63,12 @@ void cli_sweep_free(cli_sweep *w) {
   w->res = NULL;
 }
 
-
 /* A field or its alternative (fv for kv, ...) given as a model option: -1, or which. */
 static int given(const cli_sweep *w, int f) {
-  static const int alt[VBI_FIELD_COUNT] = {[VBI_FIELD_FV] = VBI_FIELD_KV + 1, [VBI_FIELD_KV] = VBI_FIELD_FV + 1,
-                                           [VBI_FIELD_XI_V] = VBI_FIELD_CV + 1, [VBI_FIELD_CV] = VBI_FIELD_XI_V + 1};
+  static const int alt[VBI_FIELD_COUNT] = {[VBI_FIELD_FV] = VBI_FIELD_KV + 1,
+                                           [VBI_FIELD_KV] = VBI_FIELD_FV + 1,
+                                           [VBI_FIELD_XI_V] = VBI_FIELD_CV + 1,
+                                           [VBI_FIELD_CV] = VBI_FIELD_XI_V + 1};
   return w->m.seen[f] ? f : (alt[f] && w->m.seen[alt[f] - 1] ? alt[f] - 1 : -1);
 }
 
@@ -77,8 +78,8 @@ void cli_sweep_release(void *owned) { vbi_profile_free(owned); }
  * (its refusals name the file and line), none with --axles or --train. */
 static int axle_files(const cli_command *c, cli_sweep *w, size_t j, const vbi_scenario_column *col) {
   if (w->m.axles.v)
-    return cli_error(c->name, "%s: not with --scenarios %s (its axles sets the axle set)", w->m.train ? "--train" : "--axles",
-                     w->scenarios);
+    return cli_error(c->name, "%s: not with --scenarios %s (its axles sets the axle set)",
+                     w->m.train ? "--train" : "--axles", w->scenarios);
   w->axsets = calloc(col->values, sizeof *w->axsets);
   if (!w->axsets) return cli_fail(c->name, "out of memory");
   w->axcol = j;
@@ -114,7 +115,8 @@ static int subset_of(const cli_command *c, cli_sweep *w, const char *what) {
              strlen(colon + 1) == strspn(colon + 1, "0123456789") && ni < 20 && strlen(colon + 1) < 20;
     if (ok) i = strtoull(s, NULL, 10), j = strtoull(colon + 1, NULL, 10);
     if (!ok) return cli_error(c->name, "--subset: '%s' is not I:J (two scenario numbers)", s);
-    if (i < 1 || j < i || j > w->n) return cli_error(c->name, "--subset: %s is not a range within 1..%zu (I <= J)", s, w->n);
+    if (i < 1 || j < i || j > w->n)
+      return cli_error(c->name, "--subset: %s is not a range within 1..%zu (I <= J)", s, w->n);
     w->first = (size_t)i - 1;
     w->count = (size_t)(j - i + 1);
   }
@@ -206,7 +208,8 @@ int cli_sweep_get(const void *vw, size_t i, vbi_analytic_params *p, double *valu
       vbi_profile_info in;
       vbi_profile *prof = NULL;
       st = vbi_profile_get_info(w->m.road.p, &in);
-      if (!st) st = vbi_profile_iso(in.cls, (unsigned long)v[w->seedcol], in.nmin, in.nmax, (int)in.harmonics, &prof, NULL, 0);
+      if (!st)
+        st = vbi_profile_iso(in.cls, (unsigned long)v[w->seedcol], in.nmin, in.nmax, (int)in.harmonics, &prof, NULL, 0);
       if (st) return st;
       p->profile = prof;
       *owned = prof;
@@ -225,15 +228,17 @@ int cli_sweep_check(const cli_command *c, cli_sweep *w) {
 
   if (rc) return rc;
   if (w->scenarios && (w->param >= 0 || w->values))
-    return cli_error(c->name, "--%s: not with --scenarios (the file gives the scenarios)", w->param >= 0 ? "param" : "values");
-  if (w->param < 0 && !w->scenarios) return cli_error(c->name, "--param: required (the parameter swept), or --scenarios FILE");
+    return cli_error(c->name, "--%s: not with --scenarios (the file gives the scenarios)",
+                     w->param >= 0 ? "param" : "values");
+  if (w->param < 0 && !w->scenarios)
+    return cli_error(c->name, "--param: required (the parameter swept), or --scenarios FILE");
   if (!w->scenarios && !w->values) return cli_error(c->name, "--values: required (A:B:STEP or a,b,c)");
   /* the swept field, or its alternative, given as a model option too */
   int also = w->scenarios ? -1 : given(w, w->param);
   if (also >= 0) {
     char msg[200];
     cli_snprintf(msg, sizeof msg, "%s: not with --param %s (the sweep sets it)", vbi_field_path((vbi_field)also),
-             vbi_field_name((vbi_field)w->param));
+                 vbi_field_name((vbi_field)w->param));
     return cli_why(c, msg);
   }
   vbi_study_config_default(&w->cfg);
@@ -260,7 +265,9 @@ int cli_sweep_check(const cli_command *c, cli_sweep *w) {
     w->ps[i] = w->m.p;
     if (i < w->first || i >= w->first + w->count) continue; /* not run: not checked */
     int st = vbi_analytic_params_set(&w->ps[i], (vbi_field)w->param, w->val[i]);
-    if (st) cli_snprintf(why, sizeof why, "%s: must be an integer in 1..%d", vbi_field_path((vbi_field)w->param), VBI_MODES_MAX);
+    if (st)
+      cli_snprintf(why, sizeof why, "%s: must be an integer in 1..%d", vbi_field_path((vbi_field)w->param),
+                   VBI_MODES_MAX);
     else st = vbi_study_scenario_why(&w->ps[i], &w->cfg, NULL, why, sizeof why);
     if (st) {
       cli_map_fields(c->options, why, mapped, sizeof mapped);

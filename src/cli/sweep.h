@@ -29,9 +29,9 @@ typedef struct {
   /* set by cli_sweep_check and cli_sweep_run */
   vbi_study_config cfg;
   int use_bridge;
-  double *val;         /* the swept values (--param) */
-  size_t n;            /* scenarios */
-  size_t ncol;         /* --scenarios: its columns, else 0 */
+  double *val;             /* the swept values (--param) */
+  size_t n;                /* scenarios */
+  size_t ncol;             /* --scenarios: its columns, else 0 */
   vbi_analytic_params *ps; /* --param: every scenario */
   vbi_study_result *res;
 } cli_sweep;

@@ -185,27 +185,32 @@ static void test_numbers(void) {
 /* cli_snprintf is snprintf but for %.17g (the shortest form). */
 static void test_print(void) {
   char a[256], b[256], big[2000];
-  int na = cli_snprintf(a, sizeof a, "%s|%5d|%-8.3f|%zu|%llu|%x|%c|%%|%*d|%.*s|%e|%g|%ld|%+.2e|%05.1f", "ab", -42, 3.14159,
-                        (size_t)77, 18446744073709551615ULL, 255u, 'q', 6, 9, 3, "abcdef", 1e-300, 0.5, -7L, 12345.678, 2.25);
-  int nb = snprintf(b, sizeof b, "%s|%5d|%-8.3f|%zu|%llu|%x|%c|%%|%*d|%.*s|%e|%g|%ld|%+.2e|%05.1f", "ab", -42, 3.14159,
-                    (size_t)77, 18446744073709551615ULL, 255u, 'q', 6, 9, 3, "abcdef", 1e-300, 0.5, -7L, 12345.678, 2.25);
+  int na = cli_snprintf(a, sizeof a, "%s|%5d|%-8.3f|%zu|%llu|%x|%c|%%|%*d|%.*s|%e|%g|%ld|%+.2e|%05.1f", "ab", -42,
+                        3.14159, (size_t)77, 18446744073709551615ULL, 255u, 'q', 6, 9, 3, "abcdef", 1e-300, 0.5, -7L,
+                        12345.678, 2.25);
+  int nb =
+      snprintf(b, sizeof b, "%s|%5d|%-8.3f|%zu|%llu|%x|%c|%%|%*d|%.*s|%e|%g|%ld|%+.2e|%05.1f", "ab", -42, 3.14159,
+               (size_t)77, 18446744073709551615ULL, 255u, 'q', 6, 9, 3, "abcdef", 1e-300, 0.5, -7L, 12345.678, 2.25);
   th_check(na == nb && !strcmp(a, b), "cli_snprintf: as snprintf without %%.17g ('%s' / '%s')", a, b);
   cli_snprintf(a, sizeof a, "t=%.17g,%.17g,%.17g,%.17g;%g", 0.1, -0.0, 1.0 / 3, 5e-324, 0.1);
   th_check(!strcmp(a, "t=0.1,-0,0.3333333333333333,5e-324;0.1"), "cli_snprintf: %%.17g the shortest form (%s)", a);
   int n = cli_snprintf(a, 8, "%.17g|%s", 0.30000000000000004, "tail");
-  th_check(n == 24 && !strcmp(a, "0.30000"), "cli_snprintf: cut to the buffer, the full length returned (%d, %s)", n, a);
+  th_check(n == 24 && !strcmp(a, "0.30000"), "cli_snprintf: cut to the buffer, the full length returned (%d, %s)", n,
+           a);
   memset(big, 'x', sizeof big - 1);
   big[sizeof big - 1] = '\0';
   char *out = malloc(4000);
   n = out ? cli_snprintf(out, 4000, "[%s]", big) : -1;
-  th_check(n == (int)sizeof big + 1 && out[n - 1] == ']' && out[1000] == 'x', "cli_snprintf: a long %%s is not cut (%d)", n);
+  th_check(n == (int)sizeof big + 1 && out[n - 1] == ']' && out[1000] == 'x',
+           "cli_snprintf: a long %%s is not cut (%d)", n);
   /* widths and precisions on long strings, as a symbolic link's target is made (out.c) */
   char *ref = malloc(4000);
   int same = out && ref;
   static const char *const fmts[] = {"%.*s/%s", "%-*s|", "%*.3s|"};
   for (int f = 0; same && f < 3; f++) {
     int a1 = cli_snprintf(out, 4000, fmts[f], 1500, big, "x"), b1 = snprintf(ref, 4000, fmts[f], 1500, big, "x");
-    int a2 = cli_snprintf(out + 2000, 100, fmts[f], 1500, big, "x"), b2 = snprintf(ref + 2000, 100, fmts[f], 1500, big, "x");
+    int a2 = cli_snprintf(out + 2000, 100, fmts[f], 1500, big, "x"),
+        b2 = snprintf(ref + 2000, 100, fmts[f], 1500, big, "x");
     same = a1 == b1 && a2 == b2 && !strcmp(out, ref) && !strcmp(out + 2000, ref + 2000);
   }
   th_check(same, "cli_snprintf: %%.*s, %%-*s and %%*.3s on a 1999-byte string as snprintf, whole or cut");
@@ -230,7 +235,8 @@ static void test_print_doubles(void) {
   }
   if (fa) fclose(fa);
   if (fb) fclose(fb);
-  th_check(ok && la == lb && la > 2 * 4096 && !memcmp(a, b, la), "cli_print_doubles: as cli_fprintf's %%.17g per number (%zu / %zu bytes)", la, lb);
+  th_check(ok && la == lb && la > 2 * 4096 && !memcmp(a, b, la),
+           "cli_print_doubles: as cli_fprintf's %%.17g per number (%zu / %zu bytes)", la, lb);
   free(a);
   free(b);
   /* a write that fails: a pipe whose reader is gone (EPIPE, SIGPIPE
@@ -265,7 +271,9 @@ static void test_map_fields(void) {
 
 static void test_escape(void) {
   char out[64];
-  cli_escape("a\nb\tc\x01" "d", out, sizeof out);
+  cli_escape("a\nb\tc\x01"
+             "d",
+             out, sizeof out);
   th_check(strcmp(out, "a\\nb\\tc\\x01d") == 0, "control characters escaped (%s)", out);
   char longs[300];
   memset(longs, 'x', sizeof longs - 1);
@@ -338,7 +346,8 @@ static void check_command(const cli_command *c, const char *man) {
     rflag[j] = '\0';
     const char *hit = sec ? strstr(sec, rflag) : NULL;
     int in_section = hit && (!end || hit < end);
-    int in_shared = fl[k].group && (fl[k].group->flags & CLI_G_SHARED) && strstr(strstr(man, ".SH \"MODEL OPTIONS\""), rflag);
+    int in_shared =
+        fl[k].group && (fl[k].group->flags & CLI_G_SHARED) && strstr(strstr(man, ".SH \"MODEL OPTIONS\""), rflag);
     if (!in_section || (fl[k].group && (fl[k].group->flags & CLI_G_SHARED) && !in_shared))
       missing_man++, printf("      %s: %s not in the man page\n", c->name, flag);
     for (size_t i = 0; i < k; i++)
@@ -400,7 +409,8 @@ static void axles_case(const char *what, const char *text, int rc_want, const ch
   write_file(path, sizeof path, "axles.csv", text);
   cli_axles a = {.path = path};
   int rc = cli_axles_load(&a, err, sizeof err);
-  th_check(rc == rc_want && (rc ? strstr(err, want) != NULL && a.v == NULL : 1), "axles: %s (rc %d: %s)", what, rc, err);
+  th_check(rc == rc_want && (rc ? strstr(err, want) != NULL && a.v == NULL : 1), "axles: %s (rc %d: %s)", what, rc,
+           err);
   cli_axles_free(&a);
   unlink(path);
 }
@@ -428,9 +438,10 @@ static void test_load_axles(void) {
                  strstr(out, ":4: xi_v and cv_N_s_m: give one"),
              "axles: xi_v and cv (%s)", out);
     strcpy(out, "untouched");
-    th_check(!cli_axles_why(&a, "axles[3].offset: x", out, sizeof out) && !cli_axles_why(&a, "bridge.L: x", out, sizeof out) &&
-                 !cli_axles_why(&a, "axles[0].frob: x", out, sizeof out) && !cli_axles_why(&a, "axles[0].mv", out, sizeof out) &&
-                 strcmp(out, "untouched") == 0,
+    th_check(!cli_axles_why(&a, "axles[3].offset: x", out, sizeof out) &&
+                 !cli_axles_why(&a, "bridge.L: x", out, sizeof out) &&
+                 !cli_axles_why(&a, "axles[0].frob: x", out, sizeof out) &&
+                 !cli_axles_why(&a, "axles[0].mv", out, sizeof out) && strcmp(out, "untouched") == 0,
              "axles: messages about no axle of the set are left alone");
   }
   cli_axles_free(&a);
@@ -444,7 +455,8 @@ static void test_load_axles(void) {
   axles_case("an empty required cell", "offset_m,load_N\n,1\n", CLI_USAGE, "axles.csv:2: offset_m: '' is not a number");
   axles_case("a word among optional cells", "offset_m,load_N,mv_kg\n0,1,\n1,1,heavy\n", CLI_USAGE,
              ":3: mv_kg: 'heavy' is not a number");
-  axles_case("an unknown column", "# x\noffset_m,load_N,speed\n0,1,2\n", CLI_USAGE, "axles.csv:2: unknown column 'speed'");
+  axles_case("an unknown column", "# x\noffset_m,load_N,speed\n0,1,2\n", CLI_USAGE,
+             "axles.csv:2: unknown column 'speed'");
   axles_case("a missing column", "load_N\n1\n", CLI_USAGE, ":1: no column 'offset_m' (required: offset_m, load_N)");
   axles_case("no header", "0,1\n", CLI_USAGE, ":1: the first line must name the columns");
   axles_case("no rows", "offset_m,load_N\n", CLI_USAGE, "no axles");
@@ -456,7 +468,8 @@ static void test_load_axles(void) {
   for (int j = 0; j <= VBI_AXLES_MAX; j++) k += (size_t)snprintf(big + k, sizeof big - k, "%d,1\n", j);
   axles_case("too many axles", big, CLI_USAGE, "at most");
   cli_axles missing = {.path = "/nonexistent/vbi.csv"};
-  th_check(cli_axles_load(&missing, err, sizeof err) == CLI_USAGE && strstr(err, "--axles /nonexistent/vbi.csv: No such file"),
+  th_check(cli_axles_load(&missing, err, sizeof err) == CLI_USAGE &&
+               strstr(err, "--axles /nonexistent/vbi.csv: No such file"),
            "axles: a missing file (%s)", err);
 }
 
@@ -497,7 +510,8 @@ static void test_load_road(void) {
                in.x0 == -1 && in.dx == 0.5 && strcmp(r.file, path) == 0,
            "samples: x0, dx, the file (%s)", err);
   th_check(cli_road_covers(&r, -1, 1.49, err, sizeof err) == CLI_OK, "samples: cover [x0, x0 + N dx)");
-  th_check(cli_road_covers(&r, -1.1, 1, err, sizeof err) == CLI_USAGE && strstr(err, "the samples cover x in [-1, 1.5) m"),
+  th_check(cli_road_covers(&r, -1.1, 1, err, sizeof err) == CLI_USAGE &&
+               strstr(err, "the samples cover x in [-1, 1.5) m"),
            "samples: not before x0 (%s)", err);
   cli_road_free(&r);
   unlink(path);

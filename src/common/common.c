@@ -119,10 +119,8 @@ int vbi_parse_double(const char *s, double *out) {
   if (point && strcmp(point, ".") != 0) {
     if (len + strlen(point) >= sizeof local) return VBI_EFORMAT;
     const char *dot = strchr(s, '.');
-    if (dot)
-      snprintf(local, sizeof local, "%.*s%s%s", (int)(dot - s), s, point, dot + 1);
-    else
-      snprintf(local, sizeof local, "%s", s);
+    if (dot) snprintf(local, sizeof local, "%.*s%s%s", (int)(dot - s), s, point, dot + 1);
+    else snprintf(local, sizeof local, "%s", s);
     text = local;
   }
   double v = strtod(text, NULL);

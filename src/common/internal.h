@@ -41,21 +41,20 @@ static inline int vbi__all_finite(const double *x, size_t n) {
 /* Defines the table, accessor, parse and name functions of an enum from
  * its X-macro map: VBI__ENUM_DEFINE(vbi_bc, bc, "support", VBI_BC_MAP). */
 #define VBI__ENUM_ITEM(id, name, help) {name, help},
-#define VBI__ENUM_DEFINE(type, prefix, what_text, MAP)                           \
-  static const vbi_enum_item prefix##_items_[] = {MAP(VBI__ENUM_ITEM)};        \
-  static const vbi_enum prefix##_enum_ = {                                     \
-      what_text, (int)(sizeof prefix##_items_ / sizeof prefix##_items_[0]),    \
-      prefix##_items_};                                                        \
-  const vbi_enum *prefix##_enum(void) { return &prefix##_enum_; }              \
-  int prefix##_parse(const char *s, type *out) {                               \
-    int v = 0;                                                                 \
-    int st = out ? vbi_enum_parse(&prefix##_enum_, s, &v) : VBI_EINVAL;        \
-    if (!st) *out = (type)v;                                                   \
-    return st;                                                                 \
-  }                                                                            \
-  const char *prefix##_name(type value) {                                      \
-    const char *n = vbi_enum_name(&prefix##_enum_, (int)value);                \
-    return n ? n : "?";                                                        \
+#define VBI__ENUM_DEFINE(type, prefix, what_text, MAP)                                                          \
+  static const vbi_enum_item prefix##_items_[] = {MAP(VBI__ENUM_ITEM)};                                         \
+  static const vbi_enum prefix##_enum_ = {what_text, (int)(sizeof prefix##_items_ / sizeof prefix##_items_[0]), \
+                                          prefix##_items_};                                                     \
+  const vbi_enum *prefix##_enum(void) { return &prefix##_enum_; }                                               \
+  int prefix##_parse(const char *s, type *out) {                                                                \
+    int v = 0;                                                                                                  \
+    int st = out ? vbi_enum_parse(&prefix##_enum_, s, &v) : VBI_EINVAL;                                         \
+    if (!st) *out = (type)v;                                                                                    \
+    return st;                                                                                                  \
+  }                                                                                                             \
+  const char *prefix##_name(type value) {                                                                       \
+    const char *n = vbi_enum_name(&prefix##_enum_, (int)value);                                                 \
+    return n ? n : "?";                                                                                         \
   }
 
 /* 1 when value is one of the enum's values. */
@@ -64,8 +63,7 @@ int vbi__enum_valid(const vbi_enum *e, int value);
 /* Writes "fmt..." into buf (may be NULL or size 0) and returns status:
  * the *_why functions end with  return vbi__why(buf, size, VBI_EINVAL,
  * "bridge.L: must be ... (got %g)", L). */
-int vbi__why(char *buf, size_t size, int status, const char *fmt, ...)
-    __attribute__((format(printf, 4, 5)));
+int vbi__why(char *buf, size_t size, int status, const char *fmt, ...) __attribute__((format(printf, 4, 5)));
 
 /* Finite and > 0. */
 int vbi__positive(double x);

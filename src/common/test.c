@@ -38,8 +38,8 @@ static void test_tables(void) {
   int got = sscanf(vbi_version(), "%u.%u.%u%c", &maj, &min, &pat, &tail);
   th_check(got == 3 && maj == VBI_VERSION_MAJOR && min == VBI_VERSION_MINOR && pat == VBI_VERSION_PATCH,
            "version: vbi_version() \"%s\" is MAJOR.MINOR.PATCH", vbi_version());
-  th_check((unsigned)VBI_VERSION_HEX == (maj << 16 | min << 8 | pat), "version: VBI_VERSION_HEX 0x%06x matches the string",
-           (unsigned)VBI_VERSION_HEX);
+  th_check((unsigned)VBI_VERSION_HEX == (maj << 16 | min << 8 | pat),
+           "version: VBI_VERSION_HEX 0x%06x matches the string", (unsigned)VBI_VERSION_HEX);
 }
 
 /* Sample counts against counting k dt < T (or <= T) one by one. */
@@ -76,14 +76,37 @@ static void test_numbers(void) {
     int st;
     double v;
   } c[] = {
-      {"0", 0, 0}, {"-0", 0, 0}, {"1", 0, 1}, {"1.5e3", 0, 1500}, {"1.5E+3", 0, 1500}, {"2.5e-3", 0, 2.5e-3},
-      {".5", 0, 0.5}, {"5.", 0, 5}, {"-.5e-1", 0, -0.05}, {"00012", 0, 12}, {"1e308", 0, 1e308},
-      {"2.2250738585072014e-308", 0, DBL_MIN}, {"0e-999", 0, 0},
-      {"", VBI_EFORMAT, 0}, {" 1", VBI_EFORMAT, 0}, {"1 ", VBI_EFORMAT, 0}, {"+1", VBI_EFORMAT, 0},
-      {"0x10", VBI_EFORMAT, 0}, {"inf", VBI_EFORMAT, 0}, {"-nan", VBI_EFORMAT, 0}, {"1e", VBI_EFORMAT, 0},
-      {"1e+", VBI_EFORMAT, 0}, {"e5", VBI_EFORMAT, 0}, {"1.2.3", VBI_EFORMAT, 0}, {"1,5", VBI_EFORMAT, 0},
-      {"--1", VBI_EFORMAT, 0}, {"1e400", VBI_ERANGE, 0}, {"-1e400", VBI_ERANGE, 0}, {"1e-400", VBI_ERANGE, 0},
-      {"4e-320", VBI_ERANGE, 0}, {"2.2250738585072e-308", VBI_ERANGE, 0},
+      {"0", 0, 0},
+      {"-0", 0, 0},
+      {"1", 0, 1},
+      {"1.5e3", 0, 1500},
+      {"1.5E+3", 0, 1500},
+      {"2.5e-3", 0, 2.5e-3},
+      {".5", 0, 0.5},
+      {"5.", 0, 5},
+      {"-.5e-1", 0, -0.05},
+      {"00012", 0, 12},
+      {"1e308", 0, 1e308},
+      {"2.2250738585072014e-308", 0, DBL_MIN},
+      {"0e-999", 0, 0},
+      {"", VBI_EFORMAT, 0},
+      {" 1", VBI_EFORMAT, 0},
+      {"1 ", VBI_EFORMAT, 0},
+      {"+1", VBI_EFORMAT, 0},
+      {"0x10", VBI_EFORMAT, 0},
+      {"inf", VBI_EFORMAT, 0},
+      {"-nan", VBI_EFORMAT, 0},
+      {"1e", VBI_EFORMAT, 0},
+      {"1e+", VBI_EFORMAT, 0},
+      {"e5", VBI_EFORMAT, 0},
+      {"1.2.3", VBI_EFORMAT, 0},
+      {"1,5", VBI_EFORMAT, 0},
+      {"--1", VBI_EFORMAT, 0},
+      {"1e400", VBI_ERANGE, 0},
+      {"-1e400", VBI_ERANGE, 0},
+      {"1e-400", VBI_ERANGE, 0},
+      {"4e-320", VBI_ERANGE, 0},
+      {"2.2250738585072e-308", VBI_ERANGE, 0},
   };
   int bad = 0;
   for (size_t i = 0; i < sizeof c / sizeof c[0]; i++) {
@@ -149,12 +172,9 @@ static int layout_ok(const char *b) {
   if (e10 < -4 || e10 >= 17)
     snprintf(want, sizeof want, "%s%c%s%se%c%d", neg ? "-" : "", g[0], ng > 1 ? "." : "", g + 1, e10 < 0 ? '-' : '+',
              e10 < 0 ? -e10 : e10);
-  else if (e10 < 0)
-    snprintf(want, sizeof want, "%s0.%.*s%s", neg ? "-" : "", -e10 - 1, "0000", g);
-  else if (e10 + 1 >= ng)
-    snprintf(want, sizeof want, "%s%s%.*s", neg ? "-" : "", g, e10 + 1 - ng, "0000000000000000");
-  else
-    snprintf(want, sizeof want, "%s%.*s.%s", neg ? "-" : "", e10 + 1, g, g + e10 + 1);
+  else if (e10 < 0) snprintf(want, sizeof want, "%s0.%.*s%s", neg ? "-" : "", -e10 - 1, "0000", g);
+  else if (e10 + 1 >= ng) snprintf(want, sizeof want, "%s%s%.*s", neg ? "-" : "", g, e10 + 1 - ng, "0000000000000000");
+  else snprintf(want, sizeof want, "%s%.*s.%s", neg ? "-" : "", e10 + 1, g, g + e10 + 1);
   return !strcmp(b, want);
 }
 
@@ -193,11 +213,40 @@ static void shortest_case(double x, int *bad_back, int *bad_short, int *bad_len)
 }
 
 static void test_shortest(void) {
-  static const double edge[] = {0.0, 0.1, 0.2, 0.3, 1.0 / 3.0, 2.0 / 3.0, 1e-4, 9.999999999999999e-5, 1e-5, 1e16, 1e17,
-                                123456789012345678.0, 5e-324, -5e-324, 2.2250738585072009e-308, 2.2250738585072014e-308,
-                                1.7976931348623157e308, -1.7976931348623157e308, 9007199254740993.0, 0.30000000000000004,
-                                1877.9, 8.94, 4.35, 100, 1e300, 1e-300, 3.0517578125e-05,
-                                0x1p-24, 0x1p-44, 0x1p+89, 0x1p-1017, 0x1p+60, 0x1p-1074, 0x1p+1023};
+  static const double edge[] = {0.0,
+                                0.1,
+                                0.2,
+                                0.3,
+                                1.0 / 3.0,
+                                2.0 / 3.0,
+                                1e-4,
+                                9.999999999999999e-5,
+                                1e-5,
+                                1e16,
+                                1e17,
+                                123456789012345678.0,
+                                5e-324,
+                                -5e-324,
+                                2.2250738585072009e-308,
+                                2.2250738585072014e-308,
+                                1.7976931348623157e308,
+                                -1.7976931348623157e308,
+                                9007199254740993.0,
+                                0.30000000000000004,
+                                1877.9,
+                                8.94,
+                                4.35,
+                                100,
+                                1e300,
+                                1e-300,
+                                3.0517578125e-05,
+                                0x1p-24,
+                                0x1p-44,
+                                0x1p+89,
+                                0x1p-1017,
+                                0x1p+60,
+                                0x1p-1074,
+                                0x1p+1023};
   int bb = 0, bs = 0, bl = 0;
   for (size_t i = 0; i < sizeof edge / sizeof edge[0]; i++) {
     shortest_case(edge[i], &bb, &bs, &bl);

@@ -111,20 +111,22 @@ int vbi_driveby_case(const vbi_analytic_params *p, const vbi_driveby_config *c, 
       !(c->tol_pct > 0 && c->tol_pct < 100) || c->sequence < 1 || c->sequence > VBI_DRIVEBY_SEQUENCE_MAX ||
       !vbi__positive(c->spacing) || isinf(c->noise_db) || !(c->st_window >= 0) ||
       (c->st_window > 0 && !vbi__positive(c->st_step)))
-    return vbi__why(why, size, VBI_EINVAL,
-                    "config: dt > 0, K in 1..%d, approach > 0, tol_pct in (0, 100), sequence 1..%d, spacing > 0, noise_db "
-                    "finite or NaN, st_window >= 0 (and st_step > 0 with it)",
-                    VBI_STUDY_MAX_K, VBI_DRIVEBY_SEQUENCE_MAX);
+    return vbi__why(
+        why, size, VBI_EINVAL,
+        "config: dt > 0, K in 1..%d, approach > 0, tol_pct in (0, 100), sequence 1..%d, spacing > 0, noise_db "
+        "finite or NaN, st_window >= 0 (and st_step > 0 with it)",
+        VBI_STUDY_MAX_K, VBI_DRIVEBY_SEQUENCE_MAX);
   /* every record runs from rest, approach metres before the bridge, to
    * the read vehicle's exit: its samples must fit before any is made */
   double span = (c->approach + (double)(c->sequence - 1) * c->spacing + p->bridge.L) / fmin(v1, v2);
   size_t samples = 0;
   int rst = vbi_sample_count(span, c->dt, VBI_SAMPLES_BEFORE, &samples);
   if (rst || (double)samples * 3 * sizeof(double) > (double)VBI_STUDY_MAX_BYTES_DEFAULT)
-    return vbi__why(why, size, VBI_ENOMEM,
-                    "config.approach: %g m of road before the bridge at %g m/s and dt %g s make a record of %.3g samples, "
-                    "more than fit in %zu MiB",
-                    c->approach, fmin(v1, v2), c->dt, span / c->dt, VBI_STUDY_MAX_BYTES_DEFAULT >> 20);
+    return vbi__why(
+        why, size, VBI_ENOMEM,
+        "config.approach: %g m of road before the bridge at %g m/s and dt %g s make a record of %.3g samples, "
+        "more than fit in %zu MiB",
+        c->approach, fmin(v1, v2), c->dt, span / c->dt, VBI_STUDY_MAX_BYTES_DEFAULT >> 20);
   vbi_profile *road = NULL;
   int st = VBI_SUCCESS;
   if (rrc && (st = vbi_profile_iso(rrc, c->seed, c->nmin, c->nmax, c->harmonics, &road, why, size))) return st;

@@ -68,7 +68,8 @@ static void test_smooth(void) {
   int st = vbi_driveby_case(&p, &c, 0, 9, 10, r, &alpha, why, sizeof why);
   th_check(st == 0, "vehicle 2, smooth road, 9 and 10 m/s (%d %s)", st, why);
   if (st) return;
-  th_close(alpha, p.cv * (9.0 - 10.0) / (p.kv * 30), 1e-13, 0, "alpha = 2 xi_v (v1 - v2) / (w_v L) = c (v1 - v2) / (k L)");
+  th_close(alpha, p.cv * (9.0 - 10.0) / (p.kv * 30), 1e-13, 0,
+           "alpha = 2 xi_v (v1 - v2) / (w_v L) = c (v1 - v2) / (k L)");
   for (int i = 0; i < 6; i++) {
     th_check(r[i].method == (vbi_driveby_method)(i / 2) && r[i].mode == i % 2 + 1, "row %d: method then mode", i);
     th_check(r[i].f_damped == m[i % 2].f_d, "row %d: the exact f_d%d", i, i % 2 + 1);

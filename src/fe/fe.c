@@ -35,7 +35,7 @@ VBI__ENUM_DEFINE(vbi_fe_contact, vbi_fe_contact, "contact", VBI_FE_CONTACT_MAP)
 typedef struct {
   size_t ne, nn, nd; /* elements, nodes, free DOFs */
   double h, length;
-  long *dof;         /* 2 nn */
+  long *dof; /* 2 nn */
 } mesh;
 
 static int mesh_make(const vbi_analytic_params *p, const vbi_fe_options *o, mesh *m) {
@@ -191,8 +191,7 @@ int vbi_fe_why(const vbi_analytic_params *p, const vbi_fe_options *o, char *why,
       return vbi__why(why, size, VBI_EINVAL, "profile: its samples cover [%g, %g] m, the road needs [%g, %g]", lo, hi,
                       -p->approach, deck);
   }
-  if (o->spans && ns > 1 && p->bc == VBI_BC_CF)
-    return vbi__why(why, size, VBI_EINVAL, "bc: a cantilever has one span");
+  if (o->spans && ns > 1 && p->bc == VBI_BC_CF) return vbi__why(why, size, VBI_EINVAL, "bc: a cantilever has one span");
   if (!vbi__positive(o->beta) || !vbi__positive(o->gamma) || o->beta > 1 || o->gamma > 1)
     return vbi__why(why, size, VBI_EINVAL, "beta, gamma: Newmark's, in (0, 1] (got %g, %g)", o->beta, o->gamma);
   if (!(o->gamma >= 0.5 && 2 * o->beta >= o->gamma))
@@ -214,9 +213,10 @@ int vbi_fe_why(const vbi_analytic_params *p, const vbi_fe_options *o, char *why,
     return vbi__why(why, size, VBI_EINVAL, "vehicles: 1..%d of them (got %zu)", VBI_FE_VEHICLES_MAX, o->nvehicles);
   for (size_t i = 0; o->vehicles && i < o->nvehicles; i++) {
     if (vehicle_check(&o->vehicles[i]))
-      return vbi__why(why, size, VBI_EINVAL, "vehicles[%zu]: 1..%d DOFs, 1..%d wheels on them, masses >= 0, "
-                      "symmetric finite matrices, static loads > 0, offsets >= 0, one wheel a DOF", i, VBI_FE_VDOF_MAX,
-                      VBI_FE_WHEELS_MAX);
+      return vbi__why(why, size, VBI_EINVAL,
+                      "vehicles[%zu]: 1..%d DOFs, 1..%d wheels on them, masses >= 0, "
+                      "symmetric finite matrices, static loads > 0, offsets >= 0, one wheel a DOF",
+                      i, VBI_FE_VDOF_MAX, VBI_FE_WHEELS_MAX);
     double off = o->offsets ? o->offsets[i] : 0, prev = i && o->offsets ? o->offsets[i - 1] : 0;
     if (!(off >= 0) || !isfinite(off) || off < prev)
       return vbi__why(why, size, VBI_EINVAL, "offsets: >= 0 and increasing (vehicle %zu at %g m)", i + 1, off);
@@ -255,12 +255,12 @@ static int road_at(const vbi_analytic_params *p, double x, double r[2]) {
  * step n and the trial at n + 1. */
 typedef struct {
   vbi_fe_vehicle v;
-  double off;                      /* its first wheel behind the set's reference, m */
+  double off; /* its first wheel behind the set's reference, m */
   double q[VBI_FE_VDOF_MAX], qd[VBI_FE_VDOF_MAX], qdd[VBI_FE_VDOF_MAX];
   double qn[VBI_FE_VDOF_MAX], qdn[VBI_FE_VDOF_MAX], qddn[VBI_FE_VDOF_MAX];
-  double F[VBI_FE_WHEELS_MAX];     /* contact forces at the trial */
-  double Fmag[VBI_FE_WHEELS_MAX];  /* the size of the terms they sum (their rounding's scale) */
-  double lost[VBI_FE_WHEELS_MAX];  /* hertz: when the wheel left the deck (NaN: in contact) */
+  double F[VBI_FE_WHEELS_MAX];    /* contact forces at the trial */
+  double Fmag[VBI_FE_WHEELS_MAX]; /* the size of the terms they sum (their rounding's scale) */
+  double lost[VBI_FE_WHEELS_MAX]; /* hertz: when the wheel left the deck (NaN: in contact) */
 } fveh;
 
 typedef struct {
@@ -799,8 +799,23 @@ int vbi_fe_solve(const vbi_analytic_params *p, const vbi_fe_options *o, double d
     int still = 0;
     for (size_t i = 0; V && i < NV; i++)
       for (size_t w = 0; w < V[i].v.nw; w++) still |= !isnan(V[i].lost[w]);
-    *info = (vbi_fe_info){m.nn, nd, m.length, ra, rb, nm, (double)k0 * dt, steps, worst, NV, NW,
-                          losses, loss_t, loss_x, loss_wheel, longest, still,
+    *info = (vbi_fe_info){m.nn,
+                          nd,
+                          m.length,
+                          ra,
+                          rb,
+                          nm,
+                          (double)k0 * dt,
+                          steps,
+                          worst,
+                          NV,
+                          NW,
+                          losses,
+                          loss_t,
+                          loss_x,
+                          loss_wheel,
+                          longest,
+                          still,
                           st == VBI_ENOCONV || st == VBI_ERANGE ? t_fail : NAN};
   }
   gsl_matrix_free(K);
@@ -815,7 +830,8 @@ int vbi_fe_solve(const vbi_analytic_params *p, const vbi_fe_options *o, double d
   return st;
 }
 
-int vbi_fe_counts(const vbi_analytic_params *p, const vbi_fe_options *o, size_t *vehicles, size_t *wheels, size_t *dofs) {
+int vbi_fe_counts(const vbi_analytic_params *p, const vbi_fe_options *o, size_t *vehicles, size_t *wheels,
+                  size_t *dofs) {
   int st = vbi_fe_why(p, o, NULL, 0);
   vbi_analytic_info in;
   if (!st) st = vbi_analytic_params_info(p, &in); /* checks p again: may run out of memory */
@@ -843,8 +859,8 @@ int vbi_fe_frequencies(const vbi_analytic_params *p, const vbi_fe_options *o, in
     vbi__free(m.dof);
     return VBI_EINVAL;
   }
-  gsl_matrix *Kb = gsl_matrix_alloc(nd, BAND + 1), *Mb = gsl_matrix_alloc(nd, BAND + 1),
-             *A = gsl_matrix_calloc(nd, nd), *B = gsl_matrix_calloc(nd, nd);
+  gsl_matrix *Kb = gsl_matrix_alloc(nd, BAND + 1), *Mb = gsl_matrix_alloc(nd, BAND + 1), *A = gsl_matrix_calloc(nd, nd),
+             *B = gsl_matrix_calloc(nd, nd);
   gsl_vector *ev = gsl_vector_alloc(nd);
   gsl_eigen_gensymm_workspace *w = gsl_eigen_gensymm_alloc(nd);
   if (!Kb || !Mb || !A || !B || !ev || !w) st = VBI_ENOMEM;

@@ -129,8 +129,10 @@ static void test_three_spans(void) {
   th_check(nr == 6, "three spans: six roots of the dynamic-stiffness determinant (%d)", nr);
   for (int k = 0; k < nr && !st; k++) {
     double fk = lam[k] * lam[k] / (2 * M_PI * 20 * 20) * sqrt(p.bridge.EI / p.bridge.mbar);
-    th_check(f[k] >= fk && f[k] - fk < 1e-5 * fk, "three spans, 30 elements a span: f_%d %.9g Hz, just above the "
-             "dynamic stiffness's %.9g Hz", k + 1, f[k], fk);
+    th_check(f[k] >= fk && f[k] - fk < 1e-5 * fk,
+             "three spans, 30 elements a span: f_%d %.9g Hz, just above the "
+             "dynamic stiffness's %.9g Hz",
+             k + 1, f[k], fk);
   }
   th_close(lam[0], M_PI, 1e-12, 0, "three spans: the first is a pinned span's, lambda = pi");
 }
@@ -169,12 +171,14 @@ static void test_decoupled(void) {
   if (st) return;
   for (int r = 1; r < 3; r++) {
     double o = log2(gt[r - 1][0] / gt[r][0]);
-    th_check(o > 1.85 && o < 2.15, "decoupled, the vehicle: order 2 in dt (%.3g -> %.3g: %.2f)", gt[r - 1][0], gt[r][0], o);
+    th_check(o > 1.85 && o < 2.15, "decoupled, the vehicle: order 2 in dt (%.3g -> %.3g: %.2f)", gt[r - 1][0], gt[r][0],
+             o);
     o = log2(gh[r - 1][0] / gh[r][0]);
     th_check(o > 2.8, "decoupled, the vehicle: order about 3 in the element size (%.3g -> %.3g: %.2f)", gh[r - 1][0],
              gh[r][0], o);
   }
-  th_check(gt[2][1] < gt[0][1] / 4, "decoupled, the deck at midspan: converges in dt (%.3g -> %.3g)", gt[0][1], gt[2][1]);
+  th_check(gt[2][1] < gt[0][1] / 4, "decoupled, the deck at midspan: converges in dt (%.3g -> %.3g)", gt[0][1],
+           gt[2][1]);
   th_small(gh[2][0], 3e-5, "decoupled, 20 elements, 0.125 ms: the vehicle within %.3g of the exact", gh[2][0]);
   th_small(gh[2][1], 3e-5, "decoupled, 20 elements, 0.125 ms: the deck within %.3g of the exact", gh[2][1]);
 }
@@ -236,7 +240,7 @@ static void test_defaults(void) {
   double *b = calloc(4 * n + 8 * nf, sizeof *b);
   if (!b) return;
   double *cb = b, *db = cb + n, *cv = db + n, *dv = cv + n; /* the defaults, coupled and decoupled */
-  double *ov = dv + n, *oa = ov + nf, *ob = oa + nf;         /* the ODE */
+  double *ov = dv + n, *oa = ov + nf, *ob = oa + nf;        /* the ODE */
   double *fv = ob + nf, *fa = fv + nf, *fb = fa + nf, *ua = fb + nf, *ub = ua + nf; /* refined */
   vbi_signal scv = {cv, NULL, NULL}, scb = {cb, NULL, NULL}, sdv = {dv, NULL, NULL}, sdb = {db, NULL, NULL},
              sov = {ov, NULL, oa}, sob = {ob, NULL, NULL}, sfv = {fv, NULL, fa}, sfb = {fb, NULL, NULL},
@@ -296,8 +300,8 @@ static void test_constant(void) {
   }
   th_check(st == 0, "constant law: FE errors (%d)", st);
   if (st) return;
-  th_check(g[1][2] < g[0][2] / 10 && g[1][2] < 2e-5, "constant law, modal damping: the vehicle %.3g -> %.3g",
-           g[0][2], g[1][2]);
+  th_check(g[1][2] < g[0][2] / 10 && g[1][2] < 2e-5, "constant law, modal damping: the vehicle %.3g -> %.3g", g[0][2],
+           g[1][2]);
   th_check(g[1][0] < 5e-5, "constant law, modal damping: the deck at midspan within %.3g", g[1][0]);
   /* without the modal damping (the same run undamped) the gap is large:
    * the damping is really there */

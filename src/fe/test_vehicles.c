@@ -140,8 +140,9 @@ static void test_hertz_stiff(void) {
   th_check(g[1][0] < g[0][0] && g[1][0] < 2e-4, "Hertz tends to rigid: the body %.3g (C_H 1e11), %.3g (1e13)", g[0][0],
            g[1][0]);
   th_check(g[1][1] < g[0][1], "Hertz tends to rigid: the contact force %.3g (1e11), %.3g (1e13)", g[0][1], g[1][1]);
-  th_close(fc[0][0], (p.mv + 500) * p.g, 1e-12, 0, "Hertz: after 900 Newton steps on the flat road the wheel still "
-                                                   "carries its load: its compression stays (W / C_H)^(2/3)");
+  th_close(fc[0][0], (p.mv + 500) * p.g, 1e-12, 0,
+           "Hertz: after 900 Newton steps on the flat road the wheel still "
+           "carries its load: its compression stays (W / C_H)^(2/3)");
   free(b);
 }
 
@@ -166,8 +167,10 @@ static void test_loss(void) {
   if (!st) st = fc0 ? vbi_fe_solve(&p, &o, 1e-4, n, NULL, 0, NULL, NULL, fc, &info) : VBI_ENOMEM;
   th_check(st == 0, "a step on the deck, Hertz (%d)", st);
   if (!st) {
-    th_check(info.losses >= 1 && info.loss_x >= 10 && info.loss_x < 12, "loss of contact just after the step at 10 m "
-             "(%zu, first at x %.4g m)", info.losses, info.loss_x);
+    th_check(info.losses >= 1 && info.loss_x >= 10 && info.loss_x < 12,
+             "loss of contact just after the step at 10 m "
+             "(%zu, first at x %.4g m)",
+             info.losses, info.loss_x);
     th_check(info.loss_longest > 0 && info.loss_longest < 0.1, "it lasts %.3g s", info.loss_longest);
     size_t zeros = 0;
     for (size_t k = 0; k < n; k++) zeros += fc0[k] == 0;

@@ -61,8 +61,8 @@ int vbi_fe_car_vehicle(const vbi_fe_car *car, double g, vbi_fe_vehicle *out) {
 }
 
 int vbi_fe_two_mass_vehicle(double mb, double kb, double cb, double mw, double g, vbi_fe_vehicle *out) {
-  if (!out || !vbi__positive(mb) || !vbi__positive(kb) || !(cb >= 0) || !isfinite(cb) || !(mw >= 0) ||
-      !isfinite(mw) || !vbi__positive(g))
+  if (!out || !vbi__positive(mb) || !vbi__positive(kb) || !(cb >= 0) || !isfinite(cb) || !(mw >= 0) || !isfinite(mw) ||
+      !vbi__positive(g))
     return VBI_EINVAL;
   vbi_fe_vehicle v;
   memset(&v, 0, sizeof v);

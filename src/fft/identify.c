@@ -39,13 +39,11 @@ static void two_largest(const vbi_spectrum *s, size_t lo, size_t hi, long *p1, l
 VBI__ENUM_DEFINE(vbi_id_method, vbi_fft_method, "identification method", VBI_ID_METHOD_MAP)
 VBI__ENUM_DEFINE(vbi_signal_kind, vbi_signal_kind, "signal", VBI_SIGNAL_KIND_MAP)
 
-int vbi_fft_identify(const vbi_spectrum *s, const vbi_roots_mode *modes, int K, double v,
-                     const vbi_id_options *o, vbi_id_result *out) {
-  if (!vbi__spectrum_ok(s) || !modes || !o || !out || K < 1 || !(v >= 0) || !isfinite(v))
-    return VBI_EINVAL;
+int vbi_fft_identify(const vbi_spectrum *s, const vbi_roots_mode *modes, int K, double v, const vbi_id_options *o,
+                     vbi_id_result *out) {
+  if (!vbi__spectrum_ok(s) || !modes || !o || !out || K < 1 || !(v >= 0) || !isfinite(v)) return VBI_EINVAL;
   if (!vbi__enum_valid(vbi_fft_method_enum(), (int)o->method) ||
-      !vbi__enum_valid(vbi_fft_interp_enum(), (int)o->interp) ||
-      !vbi__enum_valid(vbi_signal_kind_enum(), (int)o->kind))
+      !vbi__enum_valid(vbi_fft_interp_enum(), (int)o->interp) || !vbi__enum_valid(vbi_signal_kind_enum(), (int)o->kind))
     return VBI_EINVAL;
   double nyq = 0.5 / s->dt;
   for (int k = 0; k < K; k++) {
@@ -97,8 +95,8 @@ static int cmp_blind(const void *a, const void *b) {
   return (x->prominence < y->prominence) - (x->prominence > y->prominence);
 }
 
-int vbi_fft_blind(const vbi_spectrum *s, double rel, vbi_interp interp, vbi_blind_peak *out,
-                  size_t cap, size_t *count) {
+int vbi_fft_blind(const vbi_spectrum *s, double rel, vbi_interp interp, vbi_blind_peak *out, size_t cap,
+                  size_t *count) {
   if (!vbi__spectrum_ok(s) || !count || (cap && !out) || !(rel >= 0) || !isfinite(rel) ||
       !vbi__enum_valid(vbi_fft_interp_enum(), (int)interp))
     return VBI_EINVAL;

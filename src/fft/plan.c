@@ -29,12 +29,10 @@ size_t vbi_fft_bytes(size_t n, int pad) {
   if (pad < 1 || n > VBI_SAMPLES_MAX) return 0;
   size_t nfft = vbi__mul(n, (size_t)pad), bins = nfft / 2 + 1;
   if (!nfft) return 0;
-  return 2 * n * sizeof(double) + nfft * sizeof(double) +
-         bins * (sizeof(fftw_complex) + 2 * sizeof(double));
+  return 2 * n * sizeof(double) + nfft * sizeof(double) + bins * (sizeof(fftw_complex) + 2 * sizeof(double));
 }
 
-int vbi_fft_plan_create(size_t n, int pad, vbi_window window, vbi_detrend detrend,
-                        vbi_fft_plan **out) {
+int vbi_fft_plan_create(size_t n, int pad, vbi_window window, vbi_detrend detrend, vbi_fft_plan **out) {
   if (!out) return VBI_EINVAL;
   *out = NULL;
   if (n < VBI_FFT_MIN_SAMPLES || pad < 1 || pad > VBI_FFT_MAX_PAD) return VBI_EINVAL;
@@ -203,13 +201,11 @@ int vbi_fft_spectrum(const vbi_fft_plan *p, const double *x, double dt, vbi_spec
 
 int vbi__spectrum_ok(const vbi_spectrum *s) {
   return s && s->y && s->amp && s->psd && s->n >= VBI_FFT_MIN_SAMPLES && s->nfft >= s->n &&
-         s->bins == s->nfft / 2 + 1 && vbi__positive(s->dt) && vbi__positive(s->df) &&
-         vbi__positive(s->wsum);
+         s->bins == s->nfft / 2 + 1 && vbi__positive(s->dt) && vbi__positive(s->df) && vbi__positive(s->wsum);
 }
 
 int vbi_fft_amplitude_at(const vbi_spectrum *s, double f, double *amp) {
-  if (!vbi__spectrum_ok(s) || !amp || !isfinite(f) || f < 0 || f > 0.5 / s->dt * (1 + 1e-12))
-    return VBI_EINVAL;
+  if (!vbi__spectrum_ok(s) || !amp || !isfinite(f) || f < 0 || f > 0.5 / s->dt * (1 + 1e-12)) return VBI_EINVAL;
   /* Phasor recurrence, re-anchored every 256 samples against drift. */
   double th = -2.0 * M_PI * f * s->dt;
   double complex rot = cexp(I * th), sum = 0, e = 1;

@@ -71,8 +71,7 @@ static int cmp_prio(const void *a, const void *b) {
   return x->pos < y->pos ? -1 : (x->pos > y->pos);
 }
 
-int vbi_fft_find_peaks(const double *y, size_t n, const vbi_peak_filter *f,
-                       vbi_peak *out, size_t cap, size_t *count) {
+int vbi_fft_find_peaks(const double *y, size_t n, const vbi_peak_filter *f, vbi_peak *out, size_t cap, size_t *count) {
   if (!y || !count || (cap && !out)) return VBI_EINVAL;
   vbi_peak_filter def;
   vbi_peak_filter_default(&def);
@@ -166,10 +165,8 @@ static int parabolic(const vbi_spectrum *s, size_t b, double *f, double *amp) {
 
 VBI__ENUM_DEFINE(vbi_interp, vbi_fft_interp, "interpolation", VBI_INTERP_MAP)
 
-int vbi_fft_interpolate(const vbi_spectrum *s, size_t b, vbi_interp method, double *f,
-                        double *amp) {
-  if (!vbi__spectrum_ok(s) || !f || !amp || b >= s->bins ||
-      !vbi__enum_valid(vbi_fft_interp_enum(), (int)method))
+int vbi_fft_interpolate(const vbi_spectrum *s, size_t b, vbi_interp method, double *f, double *amp) {
+  if (!vbi__spectrum_ok(s) || !f || !amp || b >= s->bins || !vbi__enum_valid(vbi_fft_interp_enum(), (int)method))
     return VBI_EINVAL;
   if (method == VBI_INTERP_NONE) {
     *f = (double)b * s->df;
@@ -184,8 +181,7 @@ int vbi_fft_interpolate(const vbi_spectrum *s, size_t b, vbi_interp method, doub
   gsl_min_fminimizer *m = gsl_min_fminimizer_alloc(gsl_min_fminimizer_brent);
   if (!m) return VBI_ENOMEM;
   double lo = (double)(b - 1) * s->df, hi = (double)(b + 1) * s->df, x = (double)b * s->df;
-  int st = gsl_min_fminimizer_set_with_values(m, &F, x, -s->amp[b], lo, -s->amp[b - 1], hi,
-                                              -s->amp[b + 1]);
+  int st = gsl_min_fminimizer_set_with_values(m, &F, x, -s->amp[b], lo, -s->amp[b - 1], hi, -s->amp[b + 1]);
   for (int it = 0; st == GSL_SUCCESS && it < 100; it++) {
     if ((st = gsl_min_fminimizer_iterate(m)) != GSL_SUCCESS) break;
     lo = gsl_min_fminimizer_x_lower(m);

@@ -72,8 +72,7 @@ static void test_parseval_and_invariants(void) {
         ms += x[k] * x[k] / n;
       }
       rhs /= s.w2sum;
-      th_close(lhs, rhs, 1e-12, 0, "%s pad %d: Parseval sum psd df = sum (wx)^2/sum w^2",
-               w ? "hann" : "rect", pad);
+      th_close(lhs, rhs, 1e-12, 0, "%s pad %d: Parseval sum psd df = sum (wx)^2/sum w^2", w ? "hann" : "rect", pad);
       if (!w) th_close(lhs, ms, 1e-12, 0, "rect pad %d: sum psd df = mean square", pad);
       vbi_spectrum_free(&s);
       vbi_fft_plan_free(p);
@@ -140,12 +139,11 @@ static void test_parseval_and_invariants(void) {
   vbi_fft_plan *bad;
   th_check(vbi_fft_plan_create(15, 1, VBI_WINDOW_RECT, VBI_DETREND_NONE, &bad) == VBI_EINVAL,
            "fewer than 16 samples refused");
-  th_check(vbi_fft_plan_create(100, 0, VBI_WINDOW_RECT, VBI_DETREND_NONE, &bad) == VBI_EINVAL,
-           "pad 0 refused");
+  th_check(vbi_fft_plan_create(100, 0, VBI_WINDOW_RECT, VBI_DETREND_NONE, &bad) == VBI_EINVAL, "pad 0 refused");
 }
 
-static int peaks_equal(const double *y, size_t n, const vbi_peak_filter *f, const size_t *want,
-                       size_t nwant, const char *label) {
+static int peaks_equal(const double *y, size_t n, const vbi_peak_filter *f, const size_t *want, size_t nwant,
+                       const char *label) {
   vbi_peak pk[32];
   size_t np = 0;
   vbi_fft_find_peaks(y, n, f, pk, 32, &np);
@@ -174,8 +172,7 @@ static void test_find_peaks(void) {
   vbi_peak pk[4];
   size_t np;
   vbi_fft_find_peaks(y6, 5, &f, pk, 4, &np);
-  th_check(np == 2 && pk[0].prominence == 2 && pk[1].prominence == 4,
-           "prominences 2 and 4 of [0 3 1 4 0]");
+  th_check(np == 2 && pk[0].prominence == 2 && pk[1].prominence == 4, "prominences 2 and 4 of [0 3 1 4 0]");
   th_check(np == 2 && pk[0].left_base == 0 && pk[0].right_base == 2, "bases of the first peak");
   f.distance = 3;
   const size_t w6[] = {3};
@@ -214,8 +211,7 @@ static void test_interpolation(void) {
     for (double d = 0.0; d < 1.0; d += 0.17) {
       double f0 = (b + d) * df;
       for (size_t k = 0; k < n; k++)
-        x[k] = 2.0 * exp(-0.4 * k * dt) * cos(2 * M_PI * f0 * k * dt + 0.7) +
-               0.3 * cos(2 * M_PI * 3.3 * f0 * k * dt);
+        x[k] = 2.0 * exp(-0.4 * k * dt) * cos(2 * M_PI * f0 * k * dt + 0.7) + 0.3 * cos(2 * M_PI * 3.3 * f0 * k * dt);
       vbi_spectrum s, s4;
       vbi_fft_spectrum(p, x, dt, &s);
       vbi_fft_spectrum(p4, x, dt, &s4);
@@ -237,10 +233,8 @@ static void test_interpolation(void) {
       vbi_spectrum_free(&s4);
     }
   th_small(worst_dtft, 0.01, "Hann, DTFT interpolation: error <= 0.01 bin (worst %.2g)", worst_dtft);
-  th_small(worst_par_pad, 0.01, "Hann x4 padding, parabolic: error <= 0.01 bin (worst %.2g)",
-           worst_par_pad);
-  th_small(worst_par, 0.1, "Hann, parabolic without padding: error <= 0.1 bin (worst %.2g)",
-           worst_par);
+  th_small(worst_par_pad, 0.01, "Hann x4 padding, parabolic: error <= 0.01 bin (worst %.2g)", worst_par_pad);
+  th_small(worst_par, 0.1, "Hann, parabolic without padding: error <= 0.1 bin (worst %.2g)", worst_par);
   vbi_fft_plan_free(p);
   vbi_fft_plan_free(p4);
   free(x);
@@ -331,13 +325,13 @@ static void test_paper_targets(void) {
           const char *what = sig ? "vehicle" : "bridge";
           if (!refined) {
             double paper = sig ? tab[i].vehicle[k] : tab[i].bridge[k];
-            th_close(r[k].f_id, paper, 0, sp.df, "%s %s mode %d: paper's reading = its table within one bin",
-                     bc, what, k + 1);
+            th_close(r[k].f_id, paper, 0, sp.df, "%s %s mode %d: paper's reading = its table within one bin", bc, what,
+                     k + 1);
           } else {
             double bound = !sig ? 0.02 : (p.bc == VBI_BC_CF ? (k == 0 ? 0.5 : 1e9) : (k == 0 ? 0.05 : 0.01));
             if (bound < 1e9)
-              th_small(r[k].err_pct, bound, "%s %s mode %d: refined error %.4f%% <= %g%%", bc, what,
-                       k + 1, r[k].err_pct, bound);
+              th_small(r[k].err_pct, bound, "%s %s mode %d: refined error %.4f%% <= %g%%", bc, what, k + 1,
+                       r[k].err_pct, bound);
           }
         }
         vbi_spectrum_free(&sp);
@@ -383,7 +377,8 @@ static void test_prominence_oracle(void) {
     }
     free(y);
   }
-  th_check(total > 1000 && bad == 0, "prominences and bases equal the walk from each peak (%d of %d differ)", bad, total);
+  th_check(total > 1000 && bad == 0, "prominences and bases equal the walk from each peak (%d of %d differ)", bad,
+           total);
 }
 
 /* Bad arguments and bad data: a status, never a crash or an infinity. */
@@ -421,8 +416,10 @@ static void test_refusals(void) {
   o.kind = VBI_SIGNAL_BRIDGE;
   size_t nb;
   vbi_blind_peak bp[4];
-  th_check(vbi_fft_identify(&s, m, 2, 1, &o, r) == VBI_EINVAL && vbi_fft_blind(&s, 0.1, VBI_INTERP_NONE, bp, 4, &nb) == VBI_EINVAL &&
-               vbi_fft_amplitude_at(&s, 1, &a) == VBI_EINVAL && vbi_fft_interpolate(&s, 1, VBI_INTERP_NONE, &f, &a) == VBI_EINVAL,
+  th_check(vbi_fft_identify(&s, m, 2, 1, &o, r) == VBI_EINVAL &&
+               vbi_fft_blind(&s, 0.1, VBI_INTERP_NONE, bp, 4, &nb) == VBI_EINVAL &&
+               vbi_fft_amplitude_at(&s, 1, &a) == VBI_EINVAL &&
+               vbi_fft_interpolate(&s, 1, VBI_INTERP_NONE, &f, &a) == VBI_EINVAL,
            "a freed spectrum is refused by every reader");
   x[7] = NAN;
   th_check(vbi_fft_spectrum(p, x, 1e-3, &s) == VBI_ENOTFINITE && s.amp == NULL && s.bins == 0,
@@ -447,7 +444,8 @@ static void test_refusals(void) {
       ok = isfinite(si.amp[k]) && isfinite(si.psd[k]);
       top = fmax(top, si.psd[k]);
     }
-    th_check(ok && top > 1e306, "an impulse of 9e153: every bin finite (psd up to %.3g), though they sum past DBL_MAX", top);
+    th_check(ok && top > 1e306, "an impulse of 9e153: every bin finite (psd up to %.3g), though they sum past DBL_MAX",
+             top);
     if (ok) vbi_spectrum_free(&si);
     double zero[64] = {0};
     ok = vbi_fft_spectrum(pr, zero, 1e308, &si) == 0;

@@ -28,10 +28,8 @@ static int scale_profile(const vbi_profile *a, double lambda, vbi_profile **out)
   int st = vbi_profile_get_info(a, &pi);
   if (st) return st;
   switch (pi.kind) {
-  case VBI_PROFILE_RAMP:
-    return vbi_profile_ramp(pi.h * lambda, pi.x1 * lambda, pi.x2 * lambda, out, NULL, 0);
-  case VBI_PROFILE_STEP:
-    return vbi_profile_step(pi.h * lambda, pi.x1 * lambda, out, NULL, 0);
+  case VBI_PROFILE_RAMP: return vbi_profile_ramp(pi.h * lambda, pi.x1 * lambda, pi.x2 * lambda, out, NULL, 0);
+  case VBI_PROFILE_STEP: return vbi_profile_step(pi.h * lambda, pi.x1 * lambda, out, NULL, 0);
   case VBI_PROFILE_SAMPLES: {
     /* the interpolant passes through the samples: take them back */
     double *r = vbi__malloc(vbi__mul(pi.samples, sizeof *r));
@@ -62,7 +60,8 @@ int vbi_groups_similar_make(const vbi_analytic_params *a, double length, double 
   if (!out) return vbi__why(why, size, VBI_EINVAL, "out: NULL");
   *out = NULL;
   if (!a) return vbi__why(why, size, VBI_EINVAL, "params: NULL");
-  if (!vbi__positive(length)) return vbi__why(why, size, VBI_EINVAL, "scale_length: must be finite > 0 (got %g)", length);
+  if (!vbi__positive(length))
+    return vbi__why(why, size, VBI_EINVAL, "scale_length: must be finite > 0 (got %g)", length);
   if (!vbi__positive(mass)) return vbi__why(why, size, VBI_EINVAL, "scale_mass: must be finite > 0 (got %g)", mass);
   int st = vbi_analytic_params_why(a, why, size);
   if (st) return st;
@@ -110,8 +109,9 @@ int vbi_groups_similar_make(const vbi_analytic_params *a, double length, double 
   char inner[400];
   if ((st = vbi_analytic_params_why(p, inner, sizeof inner))) {
     vbi_groups_similar_free(s);
-    return st == VBI_ENOMEM ? st
-                            : vbi__why(why, size, VBI_ERANGE, "scale_length: the similar model is out of range (%s)", inner);
+    return st == VBI_ENOMEM
+               ? st
+               : vbi__why(why, size, VBI_ERANGE, "scale_length: the similar model is out of range (%s)", inner);
   }
   *out = s;
   return VBI_SUCCESS;

@@ -50,14 +50,16 @@ static void test_reference(void) {
     th_check(r.phi_peak >= best * (1 - 1e-15), "%s: never below a sample", name);
     th_close(r.x_peak, xb, 0, 1e-4 * p.bridge.L, "%s: where |Phi_1| peaks", name);
     if (!isnan(want[b].phi)) th_close(r.phi_peak, want[b].phi, 1e-13, 0, "%s: textbook max |Phi_1|", name);
-    if (!isnan(want[b].where)) th_close(r.x_peak / p.bridge.L, want[b].where, 0, 1e-9, "%s: textbook x of the peak", name);
+    if (!isnan(want[b].where))
+      th_close(r.x_peak / p.bridge.L, want[b].where, 0, 1e-9, "%s: textbook x of the peak", name);
     th_close(r.m_B, p.bridge.mbar * m.A / (best * best), 1e-9, 0, "%s: m_B = mbar int Phi^2 / max Phi^2", name);
     /* by hand: omega_1 = (beta_1 / L)^2 sqrt(EI / mbar), beta_1 = pi (ss) and
      * 1.8751040687119611 (cf, published digits); k_B the modal stiffness at
      * the peak: pi^4 EI / (2 L^3) for ss, beta_1^4 EI / (4 L^3) for cf */
     double L = p.bridge.L, EI = p.bridge.EI, beta = p.bc == VBI_BC_SS ? M_PI : 1.8751040687119611;
     if (p.bc == VBI_BC_SS || p.bc == VBI_BC_CF) {
-      double w = beta * beta / (L * L) * sqrt(EI / p.bridge.mbar), k = pow(beta, 4) * EI / ((p.bc == VBI_BC_SS ? 2 : 4) * L * L * L);
+      double w = beta * beta / (L * L) * sqrt(EI / p.bridge.mbar),
+             k = pow(beta, 4) * EI / ((p.bc == VBI_BC_SS ? 2 : 4) * L * L * L);
       th_close(r.omega_B, w, 1e-14, 0, "%s: omega_B by hand", name);
       th_close(r.k_B, k, 1e-13, 0, "%s: k_B by hand", name);
       th_close(r.a_B, L * w * w, 1e-13, 0, "%s: a_B = L omega_B^2 by hand", name);
@@ -111,9 +113,12 @@ static void test_table1(void) {
   static const struct {
     const char *name;
     double printed, digit;
-  } groups[] = {{"d_2", 0.69, 0.01},           {"S_v", 0.08, 0.01},
-                {"mass_ratio", 0.19, 0.01},    {"stiffness_ratio", 0.012, 0.001},
-                {"impedance_ratio", 0.008, 0.001}, {"weight", 2.2e-5, 0.1e-5}};
+  } groups[] = {{"d_2", 0.69, 0.01},
+                {"S_v", 0.08, 0.01},
+                {"mass_ratio", 0.19, 0.01},
+                {"stiffness_ratio", 0.012, 0.001},
+                {"impedance_ratio", 0.008, 0.001},
+                {"weight", 2.2e-5, 0.1e-5}};
   for (int k = 0; k < 2; k++) {
     vbi_axle ax[2];
     vbi_analytic_params p;
@@ -128,8 +133,8 @@ static void test_table1(void) {
     /* k_B is printed to five digits from the rounded f_B: within its rounding */
     th_close(value(g, n, "k_B"), sys[k].k_B, 0.003, 0, "Table 1 %c: k_B = m_B omega_B^2 as printed", "AB"[k]);
     for (size_t i = 0; i < sizeof groups / sizeof groups[0]; i++)
-      th_close(value(g, n, groups[i].name), groups[i].printed, 0, groups[i].digit / 2,
-               "Table 1 %c: %s = %g as printed", "AB"[k], groups[i].name, groups[i].printed);
+      th_close(value(g, n, groups[i].name), groups[i].printed, 0, groups[i].digit / 2, "Table 1 %c: %s = %g as printed",
+               "AB"[k], groups[i].name, groups[i].printed);
     /* (the pitch group M_phi = I_c / (m_B L^2) our vehicles do not have:
      * 1064400 / (306000 36^2) = 0.002684, as printed 0.0027) */
     vbi_groups_free(g);
@@ -257,8 +262,7 @@ static void test_similarity(void) {
       /* the dimensionless response (y / L_B, v / (L_B omega_B), a / (L_B omega_B^2) at equal tau)
        * of A and B the same: B's dimensional record is A's times the references' ratios */
       double nd = gap(&ya, &yb, rb.L_B / ra.L_B, rb.v_B / ra.v_B, rb.a_B / ra.a_B);
-      th_small(nd, 1e-12, "%s x %g, mass x %g: dimensionless response of A and B the same (gap %.2e)", name, L, M,
-               nd);
+      th_small(nd, 1e-12, "%s x %g, mass x %g: dimensionless response of A and B the same (gap %.2e)", name, L, M, nd);
       /* the stated factors: displacements x L, velocities x sqrt(L), accelerations x 1 */
       double dim = gap(&ya, &yb, L, T, 1);
       th_small(dim, 1e-12, "%s x %g: B = A with y x %g, v x %g, a x 1 (gap %.2e)", name, L, L, T, dim);
@@ -285,7 +289,8 @@ static void test_similarity(void) {
         double d = fabs(ga[i].value - x->value), big = fabs(ga[i].value);
         worst_group = fmax(worst_group, big > 0 ? d / big : d);
       }
-      th_check(same && compared + 3 + 5 == nga && worst_group < 1e-13, "%s x %g: every group of B equals A's (worst %.2e)", name, L, worst_group);
+      th_check(same && compared + 3 + 5 == nga && worst_group < 1e-13,
+               "%s x %g: every group of B equals A's (worst %.2e)", name, L, worst_group);
       vbi_groups_free(gb);
       free(yb.y);
       vbi_groups_similar_free(sim);
@@ -368,11 +373,13 @@ static void test_bad(void) {
            "a scale that overflows the model: VBI_ERANGE (%s)", why);
   a.bridge.mbar = 0;
   s = (vbi_groups_similar *)&a;
-  th_check(vbi_groups_similar_make(&a, 2, 1, &s, why, sizeof why) == VBI_EINVAL && !s && !strncmp(why, "bridge.mbar", 11),
+  th_check(vbi_groups_similar_make(&a, 2, 1, &s, why, sizeof why) == VBI_EINVAL && !s &&
+               !strncmp(why, "bridge.mbar", 11),
            "a massless bridge: refused (%s)", why);
   vbi_group *g = (vbi_group *)&a;
   size_t n = 7;
-  th_check(vbi_groups_list(&a, &g, &n) == VBI_EINVAL && !g && n == 0, "groups of a massless bridge: refused, nothing out");
+  th_check(vbi_groups_list(&a, &g, &n) == VBI_EINVAL && !g && n == 0,
+           "groups of a massless bridge: refused, nothing out");
   vbi_analytic_params_default(&a);
   th_check(vbi_groups_list(&a, NULL, &n) == VBI_EINVAL, "NULL output refused");
   /* one vehicle (no axle set): one row per group, no _j */

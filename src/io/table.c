@@ -14,7 +14,7 @@ typedef struct {
   FILE *f;          /* a file, or */
   const char *text; /* a buffer of len bytes */
   size_t len, pos;
-  char *line;       /* the current line, NUL-terminated */
+  char *line; /* the current line, NUL-terminated */
   size_t cap, n, lineno;
   int started; /* a byte was read: a byte-order mark is only at the very start */
 } reader;
@@ -90,8 +90,7 @@ static int next_line(reader *r, vbi_io_error *err) {
 static char *trim(char *s) {
   while (*s == ' ' || *s == '\t' || *s == '\r' || *s == '\v' || *s == '\f') s++;
   char *e = s + strlen(s);
-  while (e > s && (e[-1] == ' ' || e[-1] == '\t' || e[-1] == '\r' || e[-1] == '\v' || e[-1] == '\f'))
-    *--e = '\0';
+  while (e > s && (e[-1] == ' ' || e[-1] == '\t' || e[-1] == '\r' || e[-1] == '\v' || e[-1] == '\f')) *--e = '\0';
   return s;
 }
 
@@ -204,8 +203,7 @@ static int first_line(vbi_table *t, char **fields, size_t nf, size_t lineno, vbi
         char s[48];
         shown(fields[c], s);
         return vbi__io_fail(err, lineno, VBI_EFORMAT,
-                    "field %zu '%s' is not a number, but the line has numbers (a header has none)",
-                    c + 1, s);
+                            "field %zu '%s' is not a number, but the line has numbers (a header has none)", c + 1, s);
       }
   }
   t->header = numeric == 0;
@@ -336,8 +334,7 @@ static int find_column(const vbi_table *t, const char *sel, size_t *col, vbi_io_
   for (size_t k = 0; k < t->ncol && c == t->ncol; k++)
     if (strcmp(t->names[k], sel) == 0) c = k;
   int idx;
-  if (c == t->ncol && vbi_parse_int(sel, &idx) == 0 && idx >= 1 && (size_t)idx <= t->ncol)
-    c = (size_t)idx - 1;
+  if (c == t->ncol && vbi_parse_int(sel, &idx) == 0 && idx >= 1 && (size_t)idx <= t->ncol) c = (size_t)idx - 1;
   if (c == t->ncol) {
     char s[48];
     shown(sel, s);

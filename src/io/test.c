@@ -9,7 +9,9 @@
 #include "harness.h"
 #include "vbi/io.h"
 
-static int parse(const char *text, vbi_table *t, vbi_io_error *e) { return vbi_io_table_parse(text, strlen(text), t, e); }
+static int parse(const char *text, vbi_table *t, vbi_io_error *e) {
+  return vbi_io_table_parse(text, strlen(text), t, e);
+}
 
 static void accepted(const char *what, const char *text, size_t ncol, size_t nrow, int header, double last) {
   vbi_table t;
@@ -37,7 +39,10 @@ static void test_tables(void) {
   accepted("no final newline", "t,a\n0,1\n1,8", 2, 2, 1, 8);
   accepted("spaces around CSV cells", "t , a\n 0 , 1 \n1,  9\n", 2, 2, 1, 9);
   accepted("a BOM before the header", "\xef\xbb\xbft,a\n0,1\n", 2, 1, 1, 1);
-  accepted("a BOM before a headerless first row", "\xef\xbb\xbf" "0,1\n1,3\n", 2, 2, 0, 3);
+  accepted("a BOM before a headerless first row",
+           "\xef\xbb\xbf"
+           "0,1\n1,3\n",
+           2, 2, 0, 3);
   accepted("a text column", "t,a,note\n0,1,x\n1,2,y\n", 3, 2, 1, NAN);
   accepted("a header only", "t,a\n", 2, 0, 1, 0);
   accepted("exponents and signs", "t,a\n0,-1.5e-3\n1,2E+2\n", 2, 2, 1, 200);
@@ -66,7 +71,10 @@ static void test_tables(void) {
     free(wide);
   }
   refused("a NUL byte", "t,a\n0,1\n\0\0\n", 12, VBI_EFORMAT, 3, "NUL byte");
-  refused("a lone 0xEF", "\xef" "1,2\n", 5, VBI_EFORMAT, 1, "byte-order mark");
+  refused("a lone 0xEF",
+          "\xef"
+          "1,2\n",
+          5, VBI_EFORMAT, 1, "byte-order mark");
   size_t n = VBI_IO_LINE_MAX * 3;
   char *huge = malloc(n);
   if (huge) {
@@ -83,8 +91,10 @@ static void test_columns(void) {
   size_t c = 99;
   th_check(vbi_io_table_column(&t, "av", &c, &e) == 0 && c == 1, "a column by name");
   th_check(vbi_io_table_column(&t, "1", &c, &e) == 0 && c == 0, "a column by number");
-  th_check(vbi_io_table_column(&t, "zz", &c, &e) == VBI_ENOTFOUND && strstr(e.msg, "no column 'zz'"), "a missing column");
-  th_check(vbi_io_table_column(&t, "note", &c, &e) == VBI_EFORMAT && e.line == 2 && strstr(e.msg, "'x' is not a number"),
+  th_check(vbi_io_table_column(&t, "zz", &c, &e) == VBI_ENOTFOUND && strstr(e.msg, "no column 'zz'"),
+           "a missing column");
+  th_check(vbi_io_table_column(&t, "note", &c, &e) == VBI_EFORMAT && e.line == 2 &&
+               strstr(e.msg, "'x' is not a number"),
            "a text column, used: refused at its first line (%zu: %s)", e.line, e.msg);
   th_check(vbi_io_table_column(&t, "4", &c, &e) == VBI_ENOTFOUND, "a number past the last column");
   vbi_io_table_free(&t);
@@ -133,12 +143,14 @@ static void test_series(void) {
   f = fopen(path, "w");
   fputs("t,a\n0,1\n1,1\n2.5,1\n3,1\n", f);
   fclose(f);
-  th_check(vbi_io_series_read(path, "t", "a", 2, 1, &s, &e) == VBI_EFORMAT && e.line == 4 && strstr(e.msg, "non-uniform"),
+  th_check(vbi_io_series_read(path, "t", "a", 2, 1, &s, &e) == VBI_EFORMAT && e.line == 4 &&
+               strstr(e.msg, "non-uniform"),
            "a non-uniform step where uniform is wanted");
   th_check(vbi_io_series_read(path, "t", "a", 2, 0, &s, &e) == 0 && s.n == 4, "... accepted where it is not");
   vbi_io_series_free(&s);
   unlink(path);
-  th_check(vbi_io_series_read(path, "t", "a", 2, 0, &s, &e) == VBI_EIO && strstr(e.msg, "No such file"), "a missing file: EIO");
+  th_check(vbi_io_series_read(path, "t", "a", 2, 0, &s, &e) == VBI_EIO && strstr(e.msg, "No such file"),
+           "a missing file: EIO");
 }
 
 int main(void) {

@@ -31,8 +31,8 @@ static int fail(vbi_io_error *err, size_t line, int status, const char *fmt, dou
   return status;
 }
 
-int vbi_io_series_read(const char *path, const char *tcol, const char *col, size_t min_samples,
-                       int uniform, vbi_io_series *s, vbi_io_error *err) {
+int vbi_io_series_read(const char *path, const char *tcol, const char *col, size_t min_samples, int uniform,
+                       vbi_io_series *s, vbi_io_error *err) {
   if (err) memset(err, 0, sizeof *err);
   if (!s) return VBI_EINVAL;
   memset(s, 0, sizeof *s);
@@ -55,11 +55,9 @@ int vbi_io_series_read(const char *path, const char *tcol, const char *col, size
   for (size_t k = 1; k < N; k++) {
     double tk = tb.data[k * C + ct], tp = tb.data[(k - 1) * C + ct];
     if (!(tk > tp))
-      st = fail(err, tb.line[k], VBI_EFORMAT, "time does not increase (step %.9g s, mean step %.9g s)",
-                tk - tp, step);
+      st = fail(err, tb.line[k], VBI_EFORMAT, "time does not increase (step %.9g s, mean step %.9g s)", tk - tp, step);
     else if (uniform && !(fabs((tk - tp) - step) <= VBI_IO_STEP_TOL * step))
-      st = fail(err, tb.line[k], VBI_EFORMAT, "non-uniform time step (step %.9g s, mean step %.9g s)",
-                tk - tp, step);
+      st = fail(err, tb.line[k], VBI_EFORMAT, "non-uniform time step (step %.9g s, mean step %.9g s)", tk - tp, step);
     if (st) {
       vbi_io_table_free(&tb);
       return st;

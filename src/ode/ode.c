@@ -70,25 +70,25 @@ typedef struct {
   const vbi_axle_info *ax; /* every axle, resolved */
   const veh_t *veh;
   size_t V;
-  double *inv_mA;          /* 1 / (mbar A_n) */
+  double *inv_mA; /* 1 / (mbar A_n) */
   /* The axles on the bridge are [lo, hi): offsets increase and all run at
    * v, so they enter and leave in index order.  Their mode shapes at the
    * last right-hand side are kept in a ring of cap slots (axle j in slot
    * j % cap; cap is the most that are ever on at once). */
   size_t lo, hi, cap;
-  double *ring;            /* 3 N cap: Phi, Phi', Phi'' per mode */
-  double *g;               /* scratch: N modal forces */
-  double *acc;             /* V: each vehicle's acceleration at the last rhs */
-  double *accw;            /* V: each wheel's, for two-mass vehicles */
-  size_t wheel0;           /* where the wheels' states start: 2 N + 2 V */
+  double *ring;  /* 3 N cap: Phi, Phi', Phi'' per mode */
+  double *g;     /* scratch: N modal forces */
+  double *acc;   /* V: each vehicle's acceleration at the last rhs */
+  double *accw;  /* V: each wheel's, for two-mass vehicles */
+  size_t wheel0; /* where the wheels' states start: 2 N + 2 V */
   /* Rolling masses (vbi_ode_options.rolling): every vehicle a mass riding
    * the deck rigidly, whose inertia m_j (Phi z'' + 2 v Phi' z' + v^2 Phi'' z)
    * loads the bridge; the k on at once give a k x k system per rhs. */
   int rolling;
-  size_t *on_roll;         /* cap: the rolling axles on the bridge */
+  size_t *on_roll;            /* cap: the rolling axles on the bridge */
   double *sysm, *sysr, *conv; /* cap^2, cap, cap: the system, its rhs, each one's convective part */
-  int *started;            /* V */
-  int *piece;              /* V: road breakpoints behind the wheel */
+  int *started;               /* V */
+  int *piece;                 /* V: road breakpoints behind the wheel */
   /* The road */
   const vbi_profile *prof;
   double approach, h, x1, x2; /* the ramp or step (h = 0: none) */
@@ -375,8 +375,7 @@ static int apply(sys_t *S, const event_t *e, double *y) {
     if (S->nbreak == 1) {
       w[0] -= S->h;
       if (!V->wheel) w[1] += 2.0 * V->xi * V->omega * S->h;
-      else { /* the tyre's damper takes the impulse: the wheel's speed jumps, the body's does not */
-        ww[0] -= S->h;
+      else { /* the tyre's damper takes the impulse: the wheel's speed jumps, the body's does not */ ww[0] -= S->h;
         ww[1] += V->cw * S->h / V->mw;
       }
     } else {
@@ -393,8 +392,8 @@ static int apply(sys_t *S, const event_t *e, double *y) {
 
 /* Writes sample k from the state at t_k (f: scratch of dim; phix: the mode
  * shapes at the output points, npts x N). */
-static int record(sys_t *S, const double *y, double t, size_t k, double *f, vbi_signal *veh, size_t nveh,
-                  size_t npts, const double *phix, vbi_signal *out, vbi_signal *tmds) {
+static int record(sys_t *S, const double *y, double t, size_t k, double *f, vbi_signal *veh, size_t nveh, size_t npts,
+                  const double *phix, vbi_signal *out, vbi_signal *tmds) {
   int N = S->N;
   if (rhs(t, y, f, S) != GSL_SUCCESS) return VBI_ERANGE;
   for (size_t j = 0; tmds && j < S->NT; j++) {
@@ -591,8 +590,8 @@ static size_t most_on(const vbi_axle_info *ax, size_t J, double L) {
 /* The default budget (vbi/ode.h) of N modes, on axles on at once, V
  * vehicles, a road of K harmonics and NT dampers. */
 static size_t default_steps(size_t N, size_t on, size_t V, size_t K, size_t NT) {
-  double work = (double)N * (double)(on ? on : 1) + (double)V * (double)K / VBI_ODE_HARMONICS_PER_MODE +
-                (double)NT * (double)N;
+  double work =
+      (double)N * (double)(on ? on : 1) + (double)V * (double)K / VBI_ODE_HARMONICS_PER_MODE + (double)NT * (double)N;
   double steps = floor((double)VBI_ODE_MAX_WORK_DEFAULT / fmax(work, 1.0));
   return steps < 1 ? 1 : (size_t)steps;
 }
@@ -683,8 +682,7 @@ static int solve(const vbi_analytic_params *p, const vbi_ode_options *opt, doubl
   S.m = m;
   for (int k = 0; k < N; k++) S.inv_mA[k] = 1.0 / (p->bridge.mbar * m[k].A);
   for (size_t q = 0; q < npts && !status; q++)
-    for (int k = 0; k < N && !status; k++)
-      status = vbi_roots_phi_deriv(&m[k].shape, S.L, x[q], 0, &phix[q * N_ + k]);
+    for (int k = 0; k < N && !status; k++) status = vbi_roots_phi_deriv(&m[k].shape, S.L, x[q], 0, &phix[q * N_ + k]);
   for (size_t q = 0; q < NT && !status; q++)
     for (int k = 0; k < N && !status; k++)
       status = vbi_roots_phi_deriv(&m[k].shape, S.L, S.ti[q].x, 0, &S.tphi[q * N_ + k]);
@@ -787,8 +785,8 @@ static int solve(const vbi_analytic_params *p, const vbi_ode_options *opt, doubl
     }
 
   gsl_odeiv2_system sys = {rhs, NULL, dim, &S};
-  d = gsl_odeiv2_driver_alloc_scaled_new(&sys, gsl_odeiv2_step_rk8pd, fmin(dt, 1e-4), opt->tol, opt->tol, 1.0,
-                                         0.0, scale);
+  d = gsl_odeiv2_driver_alloc_scaled_new(&sys, gsl_odeiv2_step_rk8pd, fmin(dt, 1e-4), opt->tol, opt->tol, 1.0, 0.0,
+                                         scale);
   if (!d) {
     status = VBI_ENOMEM;
     goto done;

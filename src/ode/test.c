@@ -74,8 +74,8 @@ static void test_tolerance(void) {
   }
   for (int w = 0; w < 2; w++) {
     double e7 = rel_diff(r + w * n, r + (4 + w) * n, n), e9 = rel_diff(r + (2 + w) * n, r + (4 + w) * n, n);
-    th_check(e9 < e7 / 10, "%s: coupled converges as tol tightens (1e-7: %.2g, 1e-9: %.2g vs 1e-13)",
-             w ? "ab" : "av", e7, e9);
+    th_check(e9 < e7 / 10, "%s: coupled converges as tol tightens (1e-7: %.2g, 1e-9: %.2g vs 1e-13)", w ? "ab" : "av",
+             e7, e9);
     th_small(e9, 1e-4, "%s: tol 1e-9 within 1e-4 of tol 1e-13", w ? "ab" : "av");
   }
   vbi_ode_options bad = {.tol = 0, .coupled = 1, .z = NULL, .zdot = NULL};
@@ -130,8 +130,7 @@ static void test_energy(void) {
     worst = fmax(worst, fabs(E[k] - E[0] - W));
   }
   th_check(scale > 0, "the load does work on the system (E changes by %.3g J)", scale);
-  th_small(worst / scale, 1e-10, "undamped coupled: E(t) - E(0) = work of the load (rel. %.2g)",
-           worst / scale);
+  th_small(worst / scale, 1e-10, "undamped coupled: E(t) - E(0) = work of the load (rel. %.2g)", worst / scale);
   free(yv);
   free(vv);
   free(z);
@@ -511,8 +510,7 @@ static double expsum_at(const expsum *e, int k, double t) {
  * y'(t0) = v0, for F a sum of exponentials: the particular solution
  * sum F_i e^{i W_i t} / (w^2 - W_i^2 + 2 i xi w W_i) plus the damped free
  * vibration that meets the start.  out: y, y', y''. */
-static void oscillator(const expsum *F, double w, double xi, double t0, double y0, double v0, double t,
-                       double out[3]) {
+static void oscillator(const expsum *F, double w, double xi, double t0, double y0, double v0, double t, double out[3]) {
   expsum yp = {0};
   for (int i = 0; i < F->n; i++)
     expsum_add(&yp, F->c[i] / (w * w - F->W[i] * F->W[i] + 2 * I * xi * w * F->W[i]), F->W[i]);
@@ -582,7 +580,7 @@ static void test_follower(void) {
     wheel_forcing(&zon, W, t1, w, xi, total, &F1);
     wheel_forcing(&zoff, W, t1, w, xi, total, &F2);
     double s1[3], s2[3], yt[3], err[3] = {0, 0, 0}, mx[3] = {0, 0, 0};
-    oscillator(&F1, w, xi, t1, 0, 0, T, s1);           /* the state when the force leaves */
+    oscillator(&F1, w, xi, t1, 0, 0, T, s1);             /* the state when the force leaves */
     oscillator(&F2, w, xi, T, s1[0], s1[1], t1 + T, s2); /* and when the vehicle does */
     for (size_t k = 0; k < n; k++) {
       double t = (double)k * dt;
@@ -902,9 +900,9 @@ static void test_stiff_floor(void) {
     int modes;
     double mv, fv, xi;
   } set[] = {
-      {VBI_BC_FF, 2, 1e6, 300, 0.2},   /* 44 times the bridge's mass */
+      {VBI_BC_FF, 2, 1e6, 300, 0.2}, /* 44 times the bridge's mass */
       {VBI_BC_FF, 2, 2.268e4, 3000, 0.2},
-      {VBI_BC_FS, 5, 1e6, 300, 0.5},   /* overdamped on the deck */
+      {VBI_BC_FS, 5, 1e6, 300, 0.5}, /* overdamped on the deck */
       {VBI_BC_SS, 4, 2.268e4, 300, 0.2},
   };
   for (size_t i = 0; i < sizeof set / sizeof set[0]; i++) {
@@ -933,8 +931,11 @@ static void test_default_budget(void) {
   vbi_analytic_params p;
   vbi_analytic_params_default(&p);
   size_t n = 0;
-  th_check(vbi_ode_default_steps(&p, &n) == 0 && n == VBI_ODE_MAX_STEPS_DEFAULT(10), "one vehicle, smooth road: 2e7 / 10 (%zu)", n);
-  vbi_axle ax[4] = {{.offset = 0, .load = 1e5}, {.offset = 10, .load = 1e5}, {.offset = 20, .load = 1e5},
+  th_check(vbi_ode_default_steps(&p, &n) == 0 && n == VBI_ODE_MAX_STEPS_DEFAULT(10),
+           "one vehicle, smooth road: 2e7 / 10 (%zu)", n);
+  vbi_axle ax[4] = {{.offset = 0, .load = 1e5},
+                    {.offset = 10, .load = 1e5},
+                    {.offset = 20, .load = 1e5},
                     {.offset = 40, .load = 1e5}}; /* at most three within L = 30.48 m */
   vbi_analytic_params q = p;
   q.axles = ax;
@@ -951,7 +952,8 @@ static void test_default_budget(void) {
   q.modes = 1;
   q.profile = road;
   q.approach = 20;
-  th_check(vbi_ode_default_steps(&q, &n) == 0 && n == 20000000 / 4001, "1 mode and 20 000 harmonics: 2e7 / 4001 (%zu)", n);
+  th_check(vbi_ode_default_steps(&q, &n) == 0 && n == 20000000 / 4001, "1 mode and 20 000 harmonics: 2e7 / 4001 (%zu)",
+           n);
   q.bridge.L = -1;
   th_check(vbi_ode_default_steps(&q, &n) == VBI_EINVAL, "invalid parameters: VBI_EINVAL");
   q.bridge.L = p.bridge.L;

@@ -44,7 +44,8 @@ int main(void) {
   vbi_signal bs = {b, NULL, NULL};
   int st = deck(&q, 1, dt, n, a);
   int se = vbi_study_response_vehicles(&q, VBI_SOLVER_EXACT, NULL, dt, n, NULL, 1, &x, &bs);
-  th_small(st || se ? 1 : th_rel_gap(a, b, n), 1e-7, "a 1 g rolling mass = the exact moving force (gap %.2g)", th_rel_gap(a, b, n));
+  th_small(st || se ? 1 : th_rel_gap(a, b, n), 1e-7, "a 1 g rolling mass = the exact moving force (gap %.2g)",
+           th_rel_gap(a, b, n));
 
   /* the paper's 22.68 t: a stiffening spring converges to the rolling mass */
   vbi_axle heavy = {0, 222264, 22680, 300, 0, 0.2, 0};
@@ -59,10 +60,12 @@ int main(void) {
            "sprung 300 Hz and 3000 Hz -> rolling: gaps %.2g and %.2g (falling with the stiffness)", g300, g3000);
   /* and the mass's inertia matters: 5 % from the moving force here */
   se = vbi_study_response_vehicles(&q, VBI_SOLVER_EXACT, NULL, dt, n, NULL, 1, &x, &bs);
-  th_check(!se && th_rel_gap(a, b, n) > 0.04, "the rolling mass differs from the moving force (%.3g)", th_rel_gap(a, b, n));
+  th_check(!se && th_rel_gap(a, b, n) > 0.04, "the rolling mass differs from the moving force (%.3g)",
+           th_rel_gap(a, b, n));
 
   /* three masses on the span at once against their stiff sprung twins */
-  vbi_axle three[3] = {{0, 100e3, 10e3, 3000, 0, 0.1, 0}, {4, 80e3, 8e3, 3000, 0, 0.1, 0}, {9, 120e3, 12e3, 3000, 0, 0.1, 0}};
+  vbi_axle three[3] = {
+      {0, 100e3, 10e3, 3000, 0, 0.1, 0}, {4, 80e3, 8e3, 3000, 0, 0.1, 0}, {9, 120e3, 12e3, 3000, 0, 0.1, 0}};
   q.axles = three;
   q.naxles = 3;
   vbi_analytic_info in;

@@ -59,7 +59,8 @@ int main(void) {
     /* over a step an undamped wheel hops at sqrt(kw / mw) with the step's
      * height whatever its mass: the body's acceleration keeps that ripple,
      * so only displacements have the series limit there */
-    th_check(!s1 && !s2 && th_rel_gap(a.yb, b.yb, n) < 1e-4 && th_rel_gap(a.yv, b.yv, n) < 1e-4 && (r == 2 || th_rel_gap(a.av, b.av, n) < 2e-3),
+    th_check(!s1 && !s2 && th_rel_gap(a.yb, b.yb, n) < 1e-4 && th_rel_gap(a.yv, b.yv, n) < 1e-4 &&
+                 (r == 2 || th_rel_gap(a.av, b.av, n) < 2e-3),
              "%s: a 0.1 kg wheel = the body on kb, kw in series (yb %.2g, yv %.2g, av %.2g)", name[r],
              th_rel_gap(a.yb, b.yb, n), th_rel_gap(a.yv, b.yv, n), th_rel_gap(a.av, b.av, n));
     /* a 0.1 kg body: the 5 t wheel on its damped tyre */
@@ -69,8 +70,8 @@ int main(void) {
     s1 = run(&q, &w2, dt, n, &a);
     q.axles = &wheel;
     s2 = run(&q, NULL, dt, n, &b);
-    th_check(!s1 && !s2 && th_rel_gap(a.yb, b.yb, n) < 1e-5, "%s: a 0.1 kg body = the wheel on its tyre (yb %.2g)", name[r],
-             th_rel_gap(a.yb, b.yb, n));
+    th_check(!s1 && !s2 && th_rel_gap(a.yb, b.yb, n) < 1e-5, "%s: a 0.1 kg body = the wheel on its tyre (yb %.2g)",
+             name[r], th_rel_gap(a.yb, b.yb, n));
   }
   vbi_ode_options o;
   vbi_ode_options_default(&o);

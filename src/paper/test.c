@@ -16,11 +16,12 @@ int main(void) {
     int full = s.printed;
     for (int k = 0; k < 5 && s.printed; k++) full &= s.f_table1[k] > 0 && s.bridge[k] > 0 && s.vehicle[k] > 0;
     printed += full;
-    if (!s.printed) th_check(isnan(s.f_table1[0]) && isnan(s.max_av), "%s: not printed, no values", vbi_bc_name((vbi_bc)b));
+    if (!s.printed)
+      th_check(isnan(s.f_table1[0]) && isnan(s.max_av), "%s: not printed, no values", vbi_bc_name((vbi_bc)b));
   }
   th_check(printed == 3, "the paper prints ff, fs and cf");
-  th_check(vbi_paper_sensor(VBI_BC_FF) == 0.45 && vbi_paper_sensor(VBI_BC_FS) == 0.5 && vbi_paper_sensor(VBI_BC_CF) == 0.25 &&
-               isnan(vbi_paper_sensor((vbi_bc)9)),
+  th_check(vbi_paper_sensor(VBI_BC_FF) == 0.45 && vbi_paper_sensor(VBI_BC_FS) == 0.5 &&
+               vbi_paper_sensor(VBI_BC_CF) == 0.25 && isnan(vbi_paper_sensor((vbi_bc)9)),
            "the sensors of its section 3");
   vbi_paper_support s;
   th_check(vbi_paper_support_get((vbi_bc)9, &s) == VBI_EINVAL, "an invalid support refused");
@@ -33,6 +34,7 @@ int main(void) {
   th_check(vbi_paper_study_get(4, &st) == VBI_EINVAL && vbi_paper_study_get(9, &st) == VBI_EINVAL, "tables 5-8 only");
   const vbi_paper_case *c;
   size_t n;
-  th_check(vbi_paper_decoupling_cases(&c, &n) == 0 && n == 9 && strcmp(c[0].name, "ff baseline") == 0, "nine decoupling cases");
+  th_check(vbi_paper_decoupling_cases(&c, &n) == 0 && n == 9 && strcmp(c[0].name, "ff baseline") == 0,
+           "nine decoupling cases");
   return th_summary("paper");
 }

@@ -47,8 +47,8 @@ double vbi_profile_iso_gd(char cls) {
   return 16e-6 * pow(4.0, cls - 'A'); /* ISO 8608 Table 1: x4 per class */
 }
 
-int vbi_profile_iso(char cls, unsigned long seed, double nmin, double nmax, int K, vbi_profile **out,
-                    char *why, size_t size) {
+int vbi_profile_iso(char cls, unsigned long seed, double nmin, double nmax, int K, vbi_profile **out, char *why,
+                    size_t size) {
   if (!out) return VBI_EINVAL;
   *out = NULL;
   double gd = vbi_profile_iso_gd(cls);
@@ -84,12 +84,13 @@ int vbi_profile_iso(char cls, unsigned long seed, double nmin, double nmax, int 
   return VBI_SUCCESS;
 }
 
-int vbi_profile_harmonics(const double *n, const double *amp, const double *phase, size_t K,
-                          vbi_profile **out, char *why, size_t size) {
+int vbi_profile_harmonics(const double *n, const double *amp, const double *phase, size_t K, vbi_profile **out,
+                          char *why, size_t size) {
   if (!out) return VBI_EINVAL;
   *out = NULL;
   if (!n || !amp || !phase || K < 1 || K > VBI_PROFILE_MAX_HARMONICS)
-    return vbi__why(why, size, VBI_EINVAL, "harmonics: between 1 and %d needed (got %zu)", VBI_PROFILE_MAX_HARMONICS, K);
+    return vbi__why(why, size, VBI_EINVAL, "harmonics: between 1 and %d needed (got %zu)", VBI_PROFILE_MAX_HARMONICS,
+                    K);
   for (size_t k = 0; k < K; k++)
     if (!vbi__positive(n[k]) || !isfinite(amp[k]) || !isfinite(phase[k]))
       return vbi__why(why, size, VBI_EINVAL, "harmonics[%zu]: needs n > 0, amplitude and phase finite", k);
@@ -103,13 +104,13 @@ int vbi_profile_harmonics(const double *n, const double *amp, const double *phas
   return VBI_SUCCESS;
 }
 
-int vbi_profile_samples(double x0, double dx, const double *r, size_t N, vbi_profile **out, char *why,
-                        size_t size) {
+int vbi_profile_samples(double x0, double dx, const double *r, size_t N, vbi_profile **out, char *why, size_t size) {
   if (!out) return VBI_EINVAL;
   *out = NULL;
   if (!r || N < 4 || N > VBI_PROFILE_MAX_SAMPLES)
     return vbi__why(why, size, VBI_EINVAL, "samples: between 4 and %d needed (got %zu)", VBI_PROFILE_MAX_SAMPLES, N);
-  if (!isfinite(x0) || !vbi__positive(dx)) return vbi__why(why, size, VBI_EINVAL, "samples: needs a finite x0 and dx > 0");
+  if (!isfinite(x0) || !vbi__positive(dx))
+    return vbi__why(why, size, VBI_EINVAL, "samples: needs a finite x0 and dx > 0");
   for (size_t i = 0; i < N; i++)
     if (!isfinite(r[i])) return vbi__why(why, size, VBI_ENOTFINITE, "samples[%zu]: not finite", i);
   size_t bins = N / 2 + 1, K = bins - 1; /* harmonics m = 1..N/2 */
@@ -167,7 +168,8 @@ int vbi_profile_ramp(double h, double x1, double x2, vbi_profile **out, char *wh
 int vbi_profile_step(double h, double x, vbi_profile **out, char *why, size_t size) {
   if (!out) return VBI_EINVAL;
   *out = NULL;
-  if (!isfinite(h) || !isfinite(x)) return vbi__why(why, size, VBI_EINVAL, "step: needs finite h and x (got %g, %g)", h, x);
+  if (!isfinite(h) || !isfinite(x))
+    return vbi__why(why, size, VBI_EINVAL, "step: needs finite h and x (got %g, %g)", h, x);
   int st = alloc(0, VBI_PROFILE_STEP, out);
   if (st) return st;
   (*out)->info.h = h;

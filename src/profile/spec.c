@@ -39,7 +39,8 @@ static int numbers(const char *what, const char *s, int n, double *v, char *why,
 static int parse_iso(const char *s, vbi_profile **out, char *why, size_t size) {
   char b[5][ITEM];
   int n = items(s, b, 5);
-  if (n < 0) return vbi__why(why, size, VBI_EINVAL, "'iso:%s' is not iso:C[,seed=N][,nmin=A][,nmax=B][,harmonics=K]", s);
+  if (n < 0)
+    return vbi__why(why, size, VBI_EINVAL, "'iso:%s' is not iso:C[,seed=N][,nmin=A][,nmax=B][,harmonics=K]", s);
   if (strlen(b[0]) != 1) return vbi__why(why, size, VBI_EINVAL, "iso: '%s' is not an ISO 8608 class A..H", b[0]);
   char cls = b[0][0];
   unsigned long seed = VBI_PROFILE_ISO_SEED;
@@ -113,7 +114,8 @@ static int parse_harmonics(const char *path, vbi_profile **out, char *why, size_
   if (!st && !v) st = vbi__why(why, size, VBI_ENOMEM, "%s: out of memory", path);
   for (size_t k = 0; !st && k < t.nrow; k++) {
     for (size_t i = 0; i < 3; i++) v[i * t.nrow + k] = t.data[k * t.ncol + col[i]];
-    if (!(v[k] > 0)) st = vbi__why(why, size, VBI_EFORMAT, "%s:%zu: n_cyc_m: must be > 0 (got %g)", path, t.line[k], v[k]);
+    if (!(v[k] > 0))
+      st = vbi__why(why, size, VBI_EFORMAT, "%s:%zu: n_cyc_m: must be > 0 (got %g)", path, t.line[k], v[k]);
   }
   if (!st) st = vbi_profile_harmonics(v, v + t.nrow, v + 2 * t.nrow, t.nrow, out, why, size);
   vbi__free(v);
@@ -138,8 +140,8 @@ static int parse_samples(const char *path, vbi_profile **out, char *why, size_t 
     if (!(step > 0))
       st = vbi__why(why, size, VBI_EFORMAT, "%s:%zu: x_m: does not increase (step %.9g m)", path, t.line[k], step);
     else if (!(fabs(step - dx) <= VBI_IO_STEP_TOL * dx))
-      st = vbi__why(why, size, VBI_EFORMAT, "%s:%zu: x_m: not uniform (step %.9g m, mean step %.9g m)", path,
-                    t.line[k], step, dx);
+      st = vbi__why(why, size, VBI_EFORMAT, "%s:%zu: x_m: not uniform (step %.9g m, mean step %.9g m)", path, t.line[k],
+                    step, dx);
   }
   double *v = st ? NULL : vbi__malloc(N * sizeof *v);
   if (!st && !v) st = vbi__why(why, size, VBI_ENOMEM, "%s: out of memory", path);

@@ -38,10 +38,12 @@ static void test_iso(void) {
     /* the target's integral over the octave: G_d(n0) n0^2 (1/lo - 1/hi) */
     double want = gd * 0.01 * (1 / lo - 1 / hi);
     if (fabs(got - want) > 0.05 * want) bad++;
-    if (fabs(got - want) > 0.05 * want) printf("      octave [%.3g, %.3g) cycles/m: realised %.4g, target %.4g m^2 (%+.2f %%)\n", lo, hi, got, want,
-           100 * (got - want) / want);
+    if (fabs(got - want) > 0.05 * want)
+      printf("      octave [%.3g, %.3g) cycles/m: realised %.4g, target %.4g m^2 (%+.2f %%)\n", lo, hi, got, want,
+             100 * (got - want) / want);
   }
-  th_check(octaves == 5 && bad == 0, "ISO C: the mean realised PSD within 5 %% of the target in every octave (%d off)", bad);
+  th_check(octaves == 5 && bad == 0, "ISO C: the mean realised PSD within 5 %% of the target in every octave (%d off)",
+           bad);
   free(psd);
   free(mean);
   /* class ratios: each four times the one before, A = 16e-6 m^3 */
@@ -174,7 +176,8 @@ static void test_grid(void) {
 static void test_refusals(void) {
   vbi_profile *p = (vbi_profile *)1;
   char why[200];
-  th_check(vbi_profile_iso('J', 1, 0.01, 1, 10, &p, why, sizeof why) == VBI_EINVAL && p == NULL && strncmp(why, "class", 5) == 0,
+  th_check(vbi_profile_iso('J', 1, 0.01, 1, 10, &p, why, sizeof why) == VBI_EINVAL && p == NULL &&
+               strncmp(why, "class", 5) == 0,
            "class J refused (%s)", why);
   th_check(vbi_profile_iso('A', 1, 1, 0.5, 10, &p, why, sizeof why) == VBI_EINVAL && strncmp(why, "band", 4) == 0,
            "nmin >= nmax refused");
@@ -227,7 +230,8 @@ static void test_parse(void) {
            "parse: iso:C (%s)", why);
   double a[3], b[3];
   int same = p && q;
-  for (double x = -20; same && x < 30; x += 0.37) same = !vbi_profile_eval(p, x, a) && !vbi_profile_eval(q, x, b) && a[0] == b[0];
+  for (double x = -20; same && x < 30; x += 0.37)
+    same = !vbi_profile_eval(p, x, a) && !vbi_profile_eval(q, x, b) && a[0] == b[0];
   th_check(same, "parse: iso:C is the constructor's profile with the stated defaults");
   vbi_profile_free(p);
   vbi_profile_free(q);
@@ -268,12 +272,17 @@ static void test_parse(void) {
     const char *spec, *reason;
     int status;
   } bad[] = {
-      {"iso", "is not one of", VBI_EINVAL},          {"cobble:3", "is not one of", VBI_EINVAL},
-      {"iso:CC", "not an ISO 8608 class", VBI_EINVAL}, {"iso:C,colour=3", "unknown key 'colour'", VBI_EINVAL},
+      {"iso", "is not one of", VBI_EINVAL},
+      {"cobble:3", "is not one of", VBI_EINVAL},
+      {"iso:CC", "not an ISO 8608 class", VBI_EINVAL},
+      {"iso:C,colour=3", "unknown key 'colour'", VBI_EINVAL},
       {"iso:C,seed=0", "seed: must be in 1..", VBI_EINVAL},
-      {"iso:C,seed=1,seed=2", "seed given twice", VBI_EINVAL}, {"iso:C,nmin=x", "nmin: 'x' is not a number", VBI_EINVAL},
-      {"iso:C,", "is not iso:C", VBI_EINVAL},         {"ramp:1,2", "ramp:H,X1,X2 needs 3 numbers", VBI_EINVAL},
-      {"step:1,nan", "step:H,X: 'nan' is not a number", VBI_EINVAL}, {"samples:", "the file is missing", VBI_EINVAL},
+      {"iso:C,seed=1,seed=2", "seed given twice", VBI_EINVAL},
+      {"iso:C,nmin=x", "nmin: 'x' is not a number", VBI_EINVAL},
+      {"iso:C,", "is not iso:C", VBI_EINVAL},
+      {"ramp:1,2", "ramp:H,X1,X2 needs 3 numbers", VBI_EINVAL},
+      {"step:1,nan", "step:H,X: 'nan' is not a number", VBI_EINVAL},
+      {"samples:", "the file is missing", VBI_EINVAL},
   };
   for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
     int st = vbi_profile_parse(bad[i].spec, &p, why, sizeof why);
@@ -281,11 +290,13 @@ static void test_parse(void) {
   }
   scratch_file(path, sizeof path, "d.csv", "x_m,r_m\n0,0\n1,0\n0.5,0\n3,0\n4,0\n");
   snprintf(spec, sizeof spec, "samples:%s", path);
-  th_check(vbi_profile_parse(spec, &p, why, sizeof why) == VBI_EFORMAT && !p && strstr(why, "d.csv:4: x_m: does not increase"),
+  th_check(vbi_profile_parse(spec, &p, why, sizeof why) == VBI_EFORMAT && !p &&
+               strstr(why, "d.csv:4: x_m: does not increase"),
            "parse: a file's refusal names its line (%s)", why);
   scratch_file(path, sizeof path, "u.csv", "x_m,speed\n0,0\n1,0\n2,0\n3,0\n");
   snprintf(spec, sizeof spec, "samples:%s", path);
-  th_check(vbi_profile_parse(spec, &p, why, sizeof why) == VBI_EFORMAT && strstr(why, "u.csv:1: unknown column 'speed'"),
+  th_check(vbi_profile_parse(spec, &p, why, sizeof why) == VBI_EFORMAT &&
+               strstr(why, "u.csv:1: unknown column 'speed'"),
            "parse: an unknown column (%s)", why);
   th_check(vbi_profile_parse("samples:/nonexistent/vbi/none.csv", &p, why, sizeof why) == VBI_EIO && !p,
            "parse: a file that cannot be read: VBI_EIO (%s)", why);

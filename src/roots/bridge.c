@@ -12,8 +12,7 @@ static int ratio(double x) { return isfinite(x) && x >= 0.0 && x < 1.0; }
 int vbi_roots_rayleigh(const vbi_bridge *br, double *alpha, double *beta) {
   if (!br || !alpha || !beta) return VBI_EINVAL;
   double w1 = 2 * M_PI * br->f1, w2 = 2 * M_PI * br->f2;
-  if (!vbi__positive(w1) || !vbi__positive(w2) || w1 == w2 || !ratio(br->xi1) || !ratio(br->xi2))
-    return VBI_EINVAL;
+  if (!vbi__positive(w1) || !vbi__positive(w2) || w1 == w2 || !ratio(br->xi1) || !ratio(br->xi2)) return VBI_EINVAL;
   /* xi = alpha / (2 w) + beta w / 2 at both targets */
   double d = w2 * w2 - w1 * w1;
   *alpha = 2 * w1 * w2 * (br->xi1 * w2 - br->xi2 * w1) / d;
@@ -32,8 +31,7 @@ static double modal_ratio(const vbi_bridge *br, double w, double w1, double alph
 
 int vbi_roots_bridge_check(const vbi_bridge *br) {
   if (!br) return VBI_EINVAL;
-  if (!vbi__positive(br->L) || !vbi__positive(br->EI) || !vbi__positive(br->mbar))
-    return VBI_EINVAL;
+  if (!vbi__positive(br->L) || !vbi__positive(br->EI) || !vbi__positive(br->mbar)) return VBI_EINVAL;
   if (!vbi__enum_valid(vbi_damping_enum(), (int)br->damping)) return VBI_EINVAL;
   if (br->damping == VBI_DAMPING_RAYLEIGH) {
     double a, b;
@@ -54,14 +52,11 @@ int vbi_roots_bridge_why(vbi_bc bc, const vbi_bridge *br, int N, char *buf, size
   static const struct {
     const char *name;
     size_t off;
-  } pos[3] = {{"L", offsetof(vbi_bridge, L)},
-              {"EI", offsetof(vbi_bridge, EI)},
-              {"mbar", offsetof(vbi_bridge, mbar)}};
+  } pos[3] = {{"L", offsetof(vbi_bridge, L)}, {"EI", offsetof(vbi_bridge, EI)}, {"mbar", offsetof(vbi_bridge, mbar)}};
   for (int i = 0; i < 3; i++) {
     double x = *(const double *)((const char *)br + pos[i].off);
     if (!vbi__positive(x))
-      return vbi__why(buf, size, VBI_EINVAL, "bridge.%s: must be a finite number > 0 (got %g)",
-                      pos[i].name, x);
+      return vbi__why(buf, size, VBI_EINVAL, "bridge.%s: must be a finite number > 0 (got %g)", pos[i].name, x);
   }
   if (!vbi__enum_valid(vbi_damping_enum(), (int)br->damping))
     return vbi__why(buf, size, VBI_EINVAL, "bridge.damping: unknown damping law (%d)", (int)br->damping);
@@ -69,8 +64,8 @@ int vbi_roots_bridge_why(vbi_bc bc, const vbi_bridge *br, int N, char *buf, size
   if (br->damping == VBI_DAMPING_RAYLEIGH) {
     if (vbi_roots_rayleigh(br, &alpha, &beta))
       return vbi__why(buf, size, VBI_EINVAL,
-                      "bridge.rayleigh: needs f1 != f2 > 0 Hz and ratios in [0, 1) (got %g Hz %g, %g Hz %g)",
-                      br->f1, br->xi1, br->f2, br->xi2);
+                      "bridge.rayleigh: needs f1 != f2 > 0 Hz and ratios in [0, 1) (got %g Hz %g, %g Hz %g)", br->f1,
+                      br->xi1, br->f2, br->xi2);
     if (alpha < 0 || beta < 0)
       return vbi__why(buf, size, VBI_EINVAL,
                       "bridge.rayleigh: the targets give a negative %s (alpha %g 1/s, beta %g s)",
@@ -89,7 +84,8 @@ int vbi_roots_bridge_why(vbi_bc bc, const vbi_bridge *br, int N, char *buf, size
   if (!(w1 >= DBL_MIN * 1e10) || !(wN <= DBL_MAX / 1e10))
     return vbi__why(buf, size, VBI_EINVAL,
                     "bridge.L, bridge.EI, bridge.mbar: give frequencies out of range "
-                    "(sqrt(EI/mbar)/L^2 = %g rad/s)", scale);
+                    "(sqrt(EI/mbar)/L^2 = %g rad/s)",
+                    scale);
   if (br->damping == VBI_DAMPING_RAYLEIGH) {
     /* xi(w) is convex: its largest over the modes is at mode 1 or N */
     static const int ends[2] = {1, 0};
@@ -101,8 +97,8 @@ int vbi_roots_bridge_why(vbi_bc bc, const vbi_bridge *br, int N, char *buf, size
       double w = b * b * scale, xi = alpha / (2 * w) + beta * w / 2;
       if (!(xi < 1))
         return vbi__why(buf, size, VBI_EINVAL,
-                        "bridge.rayleigh: gives xi = %g >= 1 at mode %d (%g Hz): take fewer modes or other targets",
-                        xi, n, w / (2 * M_PI));
+                        "bridge.rayleigh: gives xi = %g >= 1 at mode %d (%g Hz): take fewer modes or other targets", xi,
+                        n, w / (2 * M_PI));
     }
   }
   return VBI_SUCCESS;

@@ -88,9 +88,7 @@ int vbi_roots_beta(vbi_bc bc, int n, double *beta) {
   int it = 0, gs = GSL_CONTINUE;
   while (gs == GSL_CONTINUE && it++ < 200) {
     if (gsl_root_fsolver_iterate(s) != GSL_SUCCESS) break;
-    gs = gsl_root_test_interval(gsl_root_fsolver_x_lower(s),
-                                gsl_root_fsolver_x_upper(s), 0.0,
-                                2.0 * DBL_EPSILON);
+    gs = gsl_root_test_interval(gsl_root_fsolver_x_lower(s), gsl_root_fsolver_x_upper(s), 0.0, 2.0 * DBL_EPSILON);
   }
   b = gsl_root_fsolver_root(s);
   lo = gsl_root_fsolver_x_lower(s);

@@ -52,17 +52,27 @@ int vbi_roots_shape_init(vbi_bc bc, int n, vbi_roots_shape *sh) {
 static void quarter_turn(double theta, int k, double *ck, double *sk) {
   double c = cos(theta), s = sin(theta);
   switch (k & 3) {
-  case 0: *ck = c; *sk = s; break;
-  case 1: *ck = -s; *sk = c; break;
-  case 2: *ck = -c; *sk = -s; break;
-  default: *ck = s; *sk = -c; break;
+  case 0:
+    *ck = c;
+    *sk = s;
+    break;
+  case 1:
+    *ck = -s;
+    *sk = c;
+    break;
+  case 2:
+    *ck = -c;
+    *sk = -s;
+    break;
+  default:
+    *ck = s;
+    *sk = -c;
+    break;
   }
 }
 
-int vbi_roots_phi_deriv(const vbi_roots_shape *sh, double L, double x, int k,
-                        double *value) {
-  if (!sh || !value || k < 0 || !(L > 0.0) || !isfinite(L) || !isfinite(x))
-    return VBI_EINVAL;
+int vbi_roots_phi_deriv(const vbi_roots_shape *sh, double L, double x, int k, double *value) {
+  if (!sh || !value || k < 0 || !(L > 0.0) || !isfinite(L) || !isfinite(x)) return VBI_EINVAL;
   double a = sh->beta / L, ck, sk;
   quarter_turn(a * x, k, &ck, &sk);
   double ak = pow(a, (double)k), v;
@@ -70,8 +80,7 @@ int vbi_roots_phi_deriv(const vbi_roots_shape *sh, double L, double x, int k,
     v = sk;
   } else {
     double sign = (k & 1) ? -1.0 : 1.0;
-    v = ck - sh->sigma * sk - sh->P * exp(a * (x - L)) -
-        sign * sh->Q * exp(-a * x);
+    v = ck - sh->sigma * sk - sh->P * exp(a * (x - L)) - sign * sh->Q * exp(-a * x);
   }
   v *= ak;
   if (!isfinite(v)) return VBI_ERANGE;

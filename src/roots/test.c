@@ -31,8 +31,7 @@ static void test_reference_digits(void) {
       double b = 0;
       int st = vbi_roots_beta(ref[i].bc, n, &b);
       th_check(st == 0, "beta %s n=%d status %d", vbi_bc_name(ref[i].bc), n, st);
-      th_close(b, ref[i].beta[n - 1], 1e-15, 0, "beta %s n=%d vs reference",
-               vbi_bc_name(ref[i].bc), n);
+      th_close(b, ref[i].beta[n - 1], 1e-15, 0, "beta %s n=%d vs reference", vbi_bc_name(ref[i].bc), n);
     }
   /* ss: the double nearest n pi, checked against n pi in double-double
    * (pi = M_PI + PI_LO); fma makes b - n M_PI exact. */
@@ -58,7 +57,10 @@ static void test_charfn_at_roots(void) {
     int bad_sign = 0, bad_size = 0, bad_asym = 0;
     for (int n = 1; n <= 1000; n++) {
       double b, f, fm, fp, g;
-      if (vbi_roots_beta(bc, n, &b)) { bad_sign++; continue; }
+      if (vbi_roots_beta(bc, n, &b)) {
+        bad_sign++;
+        continue;
+      }
       vbi_roots_charfn(bc, b, &f);
       vbi_roots_charfn(bc, nextafter(b, -INFINITY), &fm);
       vbi_roots_charfn(bc, nextafter(b, INFINITY), &fp);
@@ -69,12 +71,9 @@ static void test_charfn_at_roots(void) {
       /* Roots tend to the asymptote like e^{-beta}: by beta > 40 equal. */
       if (b > 40.0 && fabs(b - g) > 1e-15 * g) bad_asym++;
     }
-    th_check(bad_sign == 0, "%s: %d roots n<=1000 not bracketed by neighbours",
-             vbi_bc_name(bc), bad_sign);
-    th_check(bad_size == 0, "%s: %d roots n<=1000 with |f| above bound",
-             vbi_bc_name(bc), bad_size);
-    th_check(bad_asym == 0, "%s: %d large roots differ from asymptote",
-             vbi_bc_name(bc), bad_asym);
+    th_check(bad_sign == 0, "%s: %d roots n<=1000 not bracketed by neighbours", vbi_bc_name(bc), bad_sign);
+    th_check(bad_size == 0, "%s: %d roots n<=1000 with |f| above bound", vbi_bc_name(bc), bad_size);
+    th_check(bad_asym == 0, "%s: %d large roots differ from asymptote", vbi_bc_name(bc), bad_asym);
   }
   /* Root n is the n-th positive root: roots increase, one per bracket, and
    * the first lies below the first asymptote + pi/4. */
@@ -107,17 +106,15 @@ static void test_sigma_naive(void) {
       th_close(sh.sigma, s, 1e-13, 0, "%s n=%d sigma vs naive", vbi_bc_name(all_bc[i]), n);
       /* Naive 1 - s carries an absolute error of a few 1e-16, which the
        * factor e^{b}/2 of P magnifies. */
-      th_close(sh.one_minus_sigma, 1.0 - s, 0, 1e-15,
-               "%s n=%d 1-sigma vs naive", vbi_bc_name(all_bc[i]), n);
-      th_close(sh.P, 0.5 * (1.0 - s) * exp(b), 0, 1e-15 * exp(b),
-               "%s n=%d P vs naive", vbi_bc_name(all_bc[i]), n);
+      th_close(sh.one_minus_sigma, 1.0 - s, 0, 1e-15, "%s n=%d 1-sigma vs naive", vbi_bc_name(all_bc[i]), n);
+      th_close(sh.P, 0.5 * (1.0 - s) * exp(b), 0, 1e-15 * exp(b), "%s n=%d P vs naive", vbi_bc_name(all_bc[i]), n);
       for (double u = 0; u <= 1.0; u += 0.125) {
         double L = 30.48, x = u * L, a = b / L, d[4];
         vbi_roots_phi(&sh, L, x, d);
         double naive = cos(a * x) - cosh(a * x) - s * (sin(a * x) - sinh(a * x));
         /* the naive form loses eps cosh(a x) to cancellation */
-        th_close(d[0], naive, 0, 4e-16 * cosh(a * x) + 1e-15, "%s n=%d Phi(%.3f L) vs naive",
-                 vbi_bc_name(all_bc[i]), n, u);
+        th_close(d[0], naive, 0, 4e-16 * cosh(a * x) + 1e-15, "%s n=%d Phi(%.3f L) vs naive", vbi_bc_name(all_bc[i]), n,
+                 u);
       }
     }
 }
@@ -136,10 +133,30 @@ static double max_abs_phi(const vbi_roots_shape *sh, double L) {
 /* Which derivative orders vanish at x=0 and x=L. */
 static void bc_orders(vbi_bc bc, int left[2], int right[2]) {
   switch (bc) {
-  case VBI_BC_SS: left[0] = 0; left[1] = 2; right[0] = 0; right[1] = 2; break;
-  case VBI_BC_FF: left[0] = 0; left[1] = 1; right[0] = 0; right[1] = 1; break;
-  case VBI_BC_FS: left[0] = 0; left[1] = 1; right[0] = 0; right[1] = 2; break;
-  default: left[0] = 0; left[1] = 1; right[0] = 2; right[1] = 3; break;
+  case VBI_BC_SS:
+    left[0] = 0;
+    left[1] = 2;
+    right[0] = 0;
+    right[1] = 2;
+    break;
+  case VBI_BC_FF:
+    left[0] = 0;
+    left[1] = 1;
+    right[0] = 0;
+    right[1] = 1;
+    break;
+  case VBI_BC_FS:
+    left[0] = 0;
+    left[1] = 1;
+    right[0] = 0;
+    right[1] = 2;
+    break;
+  default:
+    left[0] = 0;
+    left[1] = 1;
+    right[0] = 2;
+    right[1] = 3;
+    break;
   }
 }
 
@@ -164,8 +181,7 @@ static void test_boundary_conditions(void) {
         if (rL > worst) worst = rL;
       }
     }
-    th_check(bad == 0, "%s: boundary conditions n<=200 (worst %.3g)",
-             vbi_bc_name(all_bc[i]), worst);
+    th_check(bad == 0, "%s: boundary conditions n<=200 (worst %.3g)", vbi_bc_name(all_bc[i]), worst);
   }
 }
 
@@ -195,15 +211,13 @@ static void test_orthogonality(void) {
         pair_t p = {&sh[m], &sh[n], L};
         gsl_function F = {phi_product, &p};
         double r, err;
-        int st = gsl_integration_qag(&F, 0, L, 1e-13 * L, 1e-13, 2000, GSL_INTEG_GAUSS61,
-                                     ws, &r, &err);
+        int st = gsl_integration_qag(&F, 0, L, 1e-13 * L, 1e-13, 2000, GSL_INTEG_GAUSS61, ws, &r, &err);
         double An = sh[n].norm * L, expect = (m == n) ? An : 0.0;
         double rel = fabs(r - expect) / An;
         if (st || !(rel <= 1e-10)) bad++;
         if (rel > worst) worst = rel;
       }
-    th_check(bad == 0, "%s: integral Phi_m Phi_n = A_n delta_mn, m,n<=20 (worst %.3g)",
-             vbi_bc_name(all_bc[i]), worst);
+    th_check(bad == 0, "%s: integral Phi_m Phi_n = A_n delta_mn, m,n<=20 (worst %.3g)", vbi_bc_name(all_bc[i]), worst);
   }
   gsl_integration_workspace_free(ws);
 }
@@ -246,8 +260,8 @@ static void test_derivatives(void) {
           if (rel > worst) worst = rel;
         }
       }
-      th_check(bad == 0, "%s n=%d: derivatives vs numerical, Phi''''=a^4 Phi (worst %.3g)",
-               vbi_bc_name(all_bc[i]), n, worst);
+      th_check(bad == 0, "%s n=%d: derivatives vs numerical, Phi''''=a^4 Phi (worst %.3g)", vbi_bc_name(all_bc[i]), n,
+               worst);
     }
 }
 
@@ -267,10 +281,9 @@ static void test_table1(void) {
     int st = vbi_roots_bridge_modes(t1[i].bc, &br, 5, m);
     th_check(st == 0, "bridge modes %s", vbi_bc_name(t1[i].bc));
     for (int n = 0; n < 5; n++) {
-      th_close(m[n].f, t1[i].f[n], 0, 0.005 + 1e-12, "Table 1 %s f_%d (Hz)",
+      th_close(m[n].f, t1[i].f[n], 0, 0.005 + 1e-12, "Table 1 %s f_%d (Hz)", vbi_bc_name(t1[i].bc), n + 1);
+      th_close(m[n].xi * m[n].omega, m[0].xi * m[0].omega, 1e-14, 0, "%s xi_n omega_n constant (n=%d)",
                vbi_bc_name(t1[i].bc), n + 1);
-      th_close(m[n].xi * m[n].omega, m[0].xi * m[0].omega, 1e-14, 0,
-               "%s xi_n omega_n constant (n=%d)", vbi_bc_name(t1[i].bc), n + 1);
     }
     th_close(m[0].xi, 0.01, 1e-15, 0, "xi_1 = xi_b");
   }
@@ -292,8 +305,7 @@ static void test_mode_1000(void) {
     vbi_roots_shape sh;
     int st = vbi_roots_shape_init(all_bc[i], 1000, &sh);
     th_check(st == 0, "%s n=1000 status", vbi_bc_name(all_bc[i]));
-    th_check(isfinite(sh.sigma) && isfinite(sh.P) && isfinite(sh.Q) &&
-                 isfinite(sh.one_minus_sigma),
+    th_check(isfinite(sh.sigma) && isfinite(sh.P) && isfinite(sh.Q) && isfinite(sh.one_minus_sigma),
              "%s n=1000 coefficients finite", vbi_bc_name(all_bc[i]));
     int finite = 1;
     for (int j = 0; j <= 1000; j++) {
@@ -307,8 +319,7 @@ static void test_mode_1000(void) {
     double g;
     vbi_roots_asymptote(all_bc[i], 1000, &g);
     th_close(sh.beta, g, 1e-15, 0, "%s n=1000 root equals asymptote", vbi_bc_name(all_bc[i]));
-    if (all_bc[i] != VBI_BC_SS)
-      th_close(sh.sigma, 1.0, 1e-15, 0, "%s n=1000 sigma -> 1", vbi_bc_name(all_bc[i]));
+    if (all_bc[i] != VBI_BC_SS) th_close(sh.sigma, 1.0, 1e-15, 0, "%s n=1000 sigma -> 1", vbi_bc_name(all_bc[i]));
   }
 }
 
@@ -328,9 +339,11 @@ static void test_refusals(void) {
   th_check(vbi_roots_phi(&sh, 30.48, 30.48e6, d) == VBI_ERANGE && d[0] == 1 && d[3] == 4, "phi: nothing half written");
   char why[200];
   vbi_bridge br = {.L = 30.48, .EI = 5.0695e10, .mbar = 1.8779e3, .xi_b = 0.01};
-  th_check(vbi_roots_bridge_why(VBI_BC_FF, &br, 10, why, sizeof why) == 0 && why[0] == 0, "the baseline bridge is valid");
+  th_check(vbi_roots_bridge_why(VBI_BC_FF, &br, 10, why, sizeof why) == 0 && why[0] == 0,
+           "the baseline bridge is valid");
   br.xi_b = 1;
-  th_check(vbi_roots_bridge_why(VBI_BC_FF, &br, 10, why, sizeof why) == VBI_EINVAL && strncmp(why, "bridge.xi_b: ", 13) == 0,
+  th_check(vbi_roots_bridge_why(VBI_BC_FF, &br, 10, why, sizeof why) == VBI_EINVAL &&
+               strncmp(why, "bridge.xi_b: ", 13) == 0,
            "the reason names the field (%s)", why);
   br.xi_b = 0.01;
   br.L = 1e-300;
@@ -342,7 +355,8 @@ static void test_refusals(void) {
   th_check(vbi_roots_bridge_modes(VBI_BC_FF, &br, VBI_MODES_MAX + 1, big) == VBI_EINVAL,
            "more than VBI_MODES_MAX modes refused, as vbi_roots_bridge_why does");
   th_check(vbi_roots_bridge_why((vbi_bc)9, &br, 10, why, sizeof why) == VBI_EINVAL && strncmp(why, "bc: ", 4) == 0 &&
-               vbi_roots_bridge_why(VBI_BC_FF, &br, 1001, why, sizeof why) == VBI_EINVAL && strncmp(why, "modes: ", 7) == 0,
+               vbi_roots_bridge_why(VBI_BC_FF, &br, 1001, why, sizeof why) == VBI_EINVAL &&
+               strncmp(why, "modes: ", 7) == 0,
            "bc and modes named");
 }
 
@@ -384,7 +398,8 @@ static void test_damping(void) {
   th_check(vbi_roots_bridge_why(VBI_BC_FF, &br, 10, why, sizeof why) == VBI_EINVAL && strstr(why, "f1 != f2"),
            "equal frequencies refused (%s)", why);
   br.f2 = 177.89395;
-  th_check(vbi_roots_bridge_why(VBI_BC_FF, &br, 1000, why, sizeof why) == VBI_EINVAL && strstr(why, ">= 1 at mode 1000"),
+  th_check(vbi_roots_bridge_why(VBI_BC_FF, &br, 1000, why, sizeof why) == VBI_EINVAL &&
+               strstr(why, ">= 1 at mode 1000"),
            "a mode Rayleigh overdamps is refused, with its number (%s)", why);
   br.damping = (vbi_damping)7;
   th_check(vbi_roots_bridge_why(VBI_BC_FF, &br, 10, why, sizeof why) == VBI_EINVAL && strstr(why, "bridge.damping"),

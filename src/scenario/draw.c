@@ -45,8 +45,8 @@ int vbi__scol_draw_setup(vbi__scol *c, char *why, size_t size) {
   c->ma = c->upper ? gsl_cdf_ugaussian_Q(c->za) : gsl_cdf_ugaussian_P(c->za);
   c->mb = c->upper ? gsl_cdf_ugaussian_Q(c->zb) : gsl_cdf_ugaussian_P(c->zb);
   if (!(fabs(c->mb - c->ma) > 0))
-    return vbi__why(why, size, VBI_EFORMAT, "the bounds [%g, %g] hold none of %s(%g, %g)'s mass", c->c.lo, c->c.hi,
-                    law, p1, p2);
+    return vbi__why(why, size, VBI_EFORMAT, "the bounds [%g, %g] hold none of %s(%g, %g)'s mass", c->c.lo, c->c.hi, law,
+                    p1, p2);
   return VBI_SUCCESS;
 }
 

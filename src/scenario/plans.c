@@ -11,7 +11,6 @@
 #include "../io/internal.h"
 #include "internal.h"
 
-
 void vbi_scenarios_free(vbi_scenarios *s) {
   if (!s) return;
   for (size_t j = 0; j < s->ncol; j++) {
@@ -28,9 +27,7 @@ void vbi_scenarios_free(vbi_scenarios *s) {
 size_t vbi_scenarios_count(const vbi_scenarios *s) { return s ? (s->table ? s->nrow : s->count) : 0; }
 size_t vbi_scenarios_columns(const vbi_scenarios *s) { return s ? s->ncol : 0; }
 int vbi_scenarios_is_table(const vbi_scenarios *s) { return s ? s->table : 0; }
-size_t vbi_scenarios_line(const vbi_scenarios *s, size_t i) {
-  return s && s->table && i < s->nrow ? s->lines[i] : 0;
-}
+size_t vbi_scenarios_line(const vbi_scenarios *s, size_t i) { return s && s->table && i < s->nrow ? s->lines[i] : 0; }
 
 const char *vbi_scenarios_file(const vbi_scenarios *s, size_t j, size_t k) {
   if (!s || j >= s->ncol || !s->col[j].files || k < 1 || k > s->col[j].c.values) return NULL;
@@ -93,7 +90,8 @@ static int values_of(vbi__scol *c, char *v, size_t line, vbi_io_error *err) {
       p = e ? e + 1 : p;
     }
     if (!(x[2] > 0)) return vbi__io_fail(err, line, VBI_EFORMAT, "%s: the step must be > 0 (got %g)", name, x[2]);
-    if (!(x[1] >= x[0])) return vbi__io_fail(err, line, VBI_EFORMAT, "%s: the range %g:%g is empty (B < A)", name, x[0], x[1]);
+    if (!(x[1] >= x[0]))
+      return vbi__io_fail(err, line, VBI_EFORMAT, "%s: the range %g:%g is empty (B < A)", name, x[0], x[1]);
     double count = floor((x[1] - x[0]) / x[2] + 1e-9) + 1;
     if (!(count <= (double)VBI_SCENARIOS_MAX))
       return vbi__io_fail(err, line, VBI_ERANGE, "%s: %.3g values (at most %zu)", name, count, VBI_SCENARIOS_MAX);
@@ -109,7 +107,8 @@ static int values_of(vbi__scol *c, char *v, size_t line, vbi_io_error *err) {
       char *e = strchr(p, ',');
       if (e) *e = '\0';
       if (number(p, &c->list[i]))
-        return vbi__io_fail(err, line, VBI_EFORMAT, "%s: '%.40s' is not a number", name, *trim(p) ? trim(p) : "(empty)");
+        return vbi__io_fail(err, line, VBI_EFORMAT, "%s: '%.40s' is not a number", name,
+                            *trim(p) ? trim(p) : "(empty)");
       p = e ? e + 1 : p;
     }
     c->c.values = n;
@@ -136,7 +135,8 @@ static int integers(const vbi__scol *c, size_t line, vbi_io_error *err) {
    * integers in range when its first and last are and its step is whole:
    * the second value stands for a fractional step */
   size_t n = c->list ? c->c.values : (c->c.values > 1 ? 3 : 1);
-  double range[3] = {c->a, c->a + (double)(c->c.values - 1) * c->step, c->step == floor(c->step) ? c->a : c->a + c->step};
+  double range[3] = {c->a, c->a + (double)(c->c.values - 1) * c->step,
+                     c->step == floor(c->step) ? c->a : c->a + c->step};
   for (size_t k = 0; k < n; k++) {
     double m = c->list ? c->list[k] : range[k];
     if (!integer_ok(&c->c, m, &hi))
@@ -172,29 +172,31 @@ static int draw_of(vbi__scol *c, char *v, size_t line, vbi_io_error *err) {
   const char *name = c->c.name;
   if (c->c.kind != VBI_SCENARIO_FIELD || c->c.field == VBI_FIELD_MODES)
     return vbi__io_fail(err, line, VBI_EFORMAT, "%s: takes a %s, not a draw", name,
-                c->c.kind == VBI_SCENARIO_AXLES ? "list of files" : "range or a list of integers");
+                        c->c.kind == VBI_SCENARIO_AXLES ? "list of files" : "range or a list of integers");
   char *open = strchr(v, '('), *close = open ? strchr(open, ')') : NULL;
   if (!open || !close)
-    return vbi__io_fail(err, line, VBI_EFORMAT, "%s: '%.60s' is not uniform(a, b), normal(mu, sigma) or lognormal(mu, sigma)",
-                name, v);
+    return vbi__io_fail(err, line, VBI_EFORMAT,
+                        "%s: '%.60s' is not uniform(a, b), normal(mu, sigma) or lognormal(mu, sigma)", name, v);
   *open = '\0';
   *close = '\0';
   if (vbi_draw_parse(trim(v), &c->c.draw) || c->c.draw == VBI_DRAW_NONE)
-    return vbi__io_fail(err, line, VBI_EFORMAT, "%s: '%.40s' is not a distribution (uniform, normal, lognormal)", name, trim(v));
+    return vbi__io_fail(err, line, VBI_EFORMAT, "%s: '%.40s' is not a distribution (uniform, normal, lognormal)", name,
+                        trim(v));
   char *comma = strchr(open + 1, ',');
   if (!comma || strchr(comma + 1, ','))
     return vbi__io_fail(err, line, VBI_EFORMAT, "%s: %s takes two arguments", name, vbi_draw_name(c->c.draw));
   *comma = '\0';
   if (number(open + 1, &c->c.arg[0]) || number(comma + 1, &c->c.arg[1]))
-    return vbi__io_fail(err, line, VBI_EFORMAT, "%s: the arguments of %s must be numbers", name, vbi_draw_name(c->c.draw));
+    return vbi__io_fail(err, line, VBI_EFORMAT, "%s: the arguments of %s must be numbers", name,
+                        vbi_draw_name(c->c.draw));
   c->c.lo = -INFINITY;
   c->c.hi = INFINITY;
   char *rest = trim(close + 1);
   if (*rest) {
     char *lb = strchr(rest, '['), *rb = lb ? strchr(lb, ']') : NULL, *mid = lb ? strchr(lb, ',') : NULL;
     if (strncmp(rest, "in", 2) || !lb || *trim(rest + 2) != '[' || !rb || !mid || mid > rb || *trim(rb + 1))
-      return vbi__io_fail(err, line, VBI_EFORMAT, "%s: after the distribution only 'in [lo, hi]' may follow (got '%.40s')", name,
-                  rest);
+      return vbi__io_fail(err, line, VBI_EFORMAT,
+                          "%s: after the distribution only 'in [lo, hi]' may follow (got '%.40s')", name, rest);
     *mid = '\0';
     *rb = '\0';
     if (number(lb + 1, &c->c.lo) || number(mid + 1, &c->c.hi))
@@ -218,7 +220,8 @@ static int column_kind(const char *name, vbi_scenario_kind *kind, vbi_field *f) 
 }
 
 static const char *column_name(vbi_scenario_kind kind, vbi_field f) {
-  return kind == VBI_SCENARIO_PROFILE_SEED ? "profile_seed" : (kind == VBI_SCENARIO_AXLES ? "axles" : vbi_field_name(f));
+  return kind == VBI_SCENARIO_PROFILE_SEED ? "profile_seed"
+                                           : (kind == VBI_SCENARIO_AXLES ? "axles" : vbi_field_name(f));
 }
 
 static int plan_line(vbi_scenarios *s, char *text, size_t line, size_t *cap, int *seen_draws, int *seen_seed,
@@ -235,7 +238,9 @@ static int plan_line(vbi_scenarios *s, char *text, size_t line, size_t *cap, int
     if (d ? (*seen_draws)++ : (*seen_seed)++) return vbi__io_fail(err, line, VBI_EFORMAT, "%s: given twice", name);
     uint64_t x;
     if (unsigned64(v, &x) || (d && (x < 1 || x > VBI_SCENARIOS_MAX)))
-      return vbi__io_fail(err, line, VBI_EFORMAT, d ? "draws: '%.40s' is not an integer in 1..2^40" : "seed: '%.40s' is not an integer in 0..2^64-1", v);
+      return vbi__io_fail(
+          err, line, VBI_EFORMAT,
+          d ? "draws: '%.40s' is not an integer in 1..2^40" : "seed: '%.40s' is not an integer in 0..2^64-1", v);
     if (d) s->draws = (size_t)x;
     else s->seed = x;
     return VBI_SUCCESS;
@@ -275,7 +280,8 @@ static int plan_parse(char *text, vbi_scenarios *s, vbi_io_error *err) {
     }
     p = nl ? nl + 1 : NULL;
   }
-  if (s->ncol == 0) return vbi__io_fail(err, 0, VBI_EFORMAT, "no parameter (a line NAME = VALUES or NAME ~ DISTRIBUTION)");
+  if (s->ncol == 0)
+    return vbi__io_fail(err, 0, VBI_EFORMAT, "no parameter (a line NAME = VALUES or NAME ~ DISTRIBUTION)");
   double count = (double)s->draws;
   for (size_t j = 0; j < s->ncol; j++) {
     count *= (double)s->col[j].c.values;
@@ -297,16 +303,19 @@ static int table_of(const vbi_table *t, vbi_scenarios *s, vbi_io_error *err) {
     vbi_field f = VBI_FIELD_V;
     vbi_scenario_kind kind;
     if (column_kind(t->names[j], &kind, &f))
-      return vbi__io_fail(err, t->header_line, VBI_EFORMAT, "column '%.40s' is not a parameter (" PARAMS ")", t->names[j]);
+      return vbi__io_fail(err, t->header_line, VBI_EFORMAT, "column '%.40s' is not a parameter (" PARAMS ")",
+                          t->names[j]);
     if (kind == VBI_SCENARIO_AXLES)
-      return vbi__io_fail(err, t->header_line, VBI_EFORMAT, "column axles: only a plan takes axle files (axles = a.csv, b.csv)");
+      return vbi__io_fail(err, t->header_line, VBI_EFORMAT,
+                          "column axles: only a plan takes axle files (axles = a.csv, b.csv)");
     for (size_t k = 0; k < j; k++)
       if (!strcmp(s->col[k].c.name, t->names[j]))
         return vbi__io_fail(err, t->header_line, VBI_EFORMAT, "column '%s' twice", t->names[j]);
     if (t->bad_line[j])
-      return vbi__io_fail(err, t->bad_line[j], VBI_EFORMAT, "'%.40s' is not a number (column %s)", t->bad_text[j], t->names[j]);
-    s->col[j].c = (vbi_scenario_column){kind, column_name(kind, f), f, t->header_line, VBI_DRAW_NONE, t->nrow, {0, 0},
-                                        -INFINITY, INFINITY};
+      return vbi__io_fail(err, t->bad_line[j], VBI_EFORMAT, "'%.40s' is not a number (column %s)", t->bad_text[j],
+                          t->names[j]);
+    s->col[j].c = (vbi_scenario_column){
+        kind, column_name(kind, f), f, t->header_line, VBI_DRAW_NONE, t->nrow, {0, 0}, -INFINITY, INFINITY};
     for (size_t i = 0; i < t->nrow; i++) {
       double v = t->data[i * t->ncol + j], hi;
       if (!integer_ok(&s->col[j].c, v, &hi))
@@ -354,7 +363,8 @@ int vbi_scenarios_parse(const char *text, size_t len, vbi_scenarios **out, vbi_i
   if (!s) return vbi__io_fail(err, 0, VBI_ENOMEM, "out of memory");
   int st;
   if (is_plan(text, len)) {
-    if (len > VBI_SCENARIOS_PLAN_BYTES) st = vbi__io_fail(err, 0, VBI_EFORMAT, "a plan of more than %zu bytes", VBI_SCENARIOS_PLAN_BYTES);
+    if (len > VBI_SCENARIOS_PLAN_BYTES)
+      st = vbi__io_fail(err, 0, VBI_EFORMAT, "a plan of more than %zu bytes", VBI_SCENARIOS_PLAN_BYTES);
     else if (memchr(text, '\0', len)) st = vbi__io_fail(err, 0, VBI_EFORMAT, "NUL byte in the plan");
     else {
       char *copy = vbi__malloc(len + 1);

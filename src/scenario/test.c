@@ -122,9 +122,11 @@ static void test_draws(void) {
 }
 
 static void test_seeds(void) {
-  const char *text = "v = 5:10:1\nxi_b ~ normal(0.02, 0.004) in [0.005, 0.05]\nfv ~ uniform(1, 3)\ndraws = 50\nseed = 99\n";
+  const char *text =
+      "v = 5:10:1\nxi_b ~ normal(0.02, 0.004) in [0.005, 0.05]\nfv ~ uniform(1, 3)\ndraws = 50\nseed = 99\n";
   vbi_scenarios *a = plan(text), *b = plan(text);
-  vbi_scenarios *c = plan("v = 5:10:1\nxi_b ~ normal(0.02, 0.004) in [0.005, 0.05]\nfv ~ uniform(1, 3)\ndraws = 50\nseed = 100\n");
+  vbi_scenarios *c =
+      plan("v = 5:10:1\nxi_b ~ normal(0.02, 0.004) in [0.005, 0.05]\nfv ~ uniform(1, 3)\ndraws = 50\nseed = 100\n");
   vbi_analytic_params base;
   vbi_analytic_params_default(&base);
   size_t n = vbi_scenarios_count(a);
@@ -173,8 +175,9 @@ static void test_roads_and_axles(void) {
            c2.values == 2 && !strcmp(vbi_scenarios_file(s, 2, 2), "dir/b.csv") && !vbi_scenarios_file(s, 2, 3) &&
            !vbi_scenarios_file(s, 1, 1);
   for (size_t i = 0; ok && i < 6; i++)
-    ok = !vbi_scenarios_get(s, i, &base, v, &p) && v[0] == 8 && v[1] == 1 + (double)(i / 2) && v[2] == 1 + (double)(i % 2) &&
-         p.v == 8 && p.profile == base.profile && p.axles == base.axles && p.bridge.xi_b == base.bridge.xi_b;
+    ok = !vbi_scenarios_get(s, i, &base, v, &p) && v[0] == 8 && v[1] == 1 + (double)(i / 2) &&
+         v[2] == 1 + (double)(i % 2) && p.v == 8 && p.profile == base.profile && p.axles == base.axles &&
+         p.bridge.xi_b == base.bridge.xi_b;
   th_check(ok, "profile_seed and axles: product dimensions, the file's number as the value, the params untouched");
   vbi_scenarios_free(s);
   s = plan("profile_seed,v\n7,8\n4294967295,9\n");

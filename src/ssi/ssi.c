@@ -55,7 +55,8 @@ int vbi_ssi_why(const vbi_ssi_config *c, size_t nch, size_t n, double dt, char *
                     c->order_max);
   if (c->order_max > VBI_SSI_ORDER_MAX)
     return vbi__why(why, size, VBI_EINVAL, "order_max: must be at most %d (got %d)", VBI_SSI_ORDER_MAX, c->order_max);
-  if (c->lags < 0 || c->lags == 1) return vbi__why(why, size, VBI_EINVAL, "lags: must be 0 (auto) or >= 2 (got %d)", c->lags);
+  if (c->lags < 0 || c->lags == 1)
+    return vbi__why(why, size, VBI_EINVAL, "lags: must be 0 (auto) or >= 2 (got %d)", c->lags);
   if (!(c->tol_f > 0 && c->tol_f < 1))
     return vbi__why(why, size, VBI_EINVAL, "tol_f: must be in (0, 1) (got %g)", c->tol_f);
   if (!(c->tol_xi > 0 && c->tol_xi < 1))
@@ -92,9 +93,9 @@ typedef struct {
   int order;
   double f, xi;
   double complex *shape;
-  long match;   /* the pole of the previous order it is stable against (its closest in f), -1: none (not stable) */
-  int chain;    /* orders in a row it is stable through: 1 + its match's */
-  int used;     /* 1: a later pole of a chain matches it */
+  long match; /* the pole of the previous order it is stable against (its closest in f), -1: none (not stable) */
+  int chain;  /* orders in a row it is stable through: 1 + its match's */
+  int used;   /* 1: a later pole of a chain matches it */
 } pole_t;
 
 static double mac(const double complex *a, const double complex *b, size_t l) {
@@ -319,7 +320,8 @@ int vbi_ssi_run(const double *const *y, size_t nch, size_t n, double dt, const v
     qsort(out->modes, nm, sizeof *out->modes, cmp_mode_f);
     out->nmodes = nm;
     qsort(poles, np, sizeof *poles, cmp_pole); /* matches are indices: sorted only now */
-    for (size_t i = 0; i < np; i++) out->poles[i] = (vbi_ssi_pole){poles[i].order, poles[i].f, poles[i].xi, poles[i].match >= 0};
+    for (size_t i = 0; i < np; i++)
+      out->poles[i] = (vbi_ssi_pole){poles[i].order, poles[i].f, poles[i].xi, poles[i].match >= 0};
     out->npoles = np;
     out->lags = (int)s;
   }

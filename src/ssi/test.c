@@ -51,14 +51,15 @@ static const vbi_ssi_mode *nearest(const vbi_ssi_result *r, double f) {
 
 static void test_synthetic(void) {
   /* decay rates xi w of 0.1 to 0.25 1/s: the 20 s record keeps ringing */
-  const sig_mode all[6] = {{1.2, 0.02, 1, 0}, {3.7, 0.008, 0.6, 1}, {8.1, 0.004, 0.3, 2},
+  const sig_mode all[6] = {{1.2, 0.02, 1, 0},        {3.7, 0.008, 0.6, 1},    {8.1, 0.004, 0.3, 2},
                            {12.5, 0.002, 0.25, 0.5}, {17.3, 0.002, 0.4, 2.5}, {22.9, 0.0012, 0.15, 1.5}};
   const int counts[3] = {2, 4, 6};
   size_t n = 4000;
   double dt = 0.005, *y = malloc(3 * n * sizeof *y);
   struct {
     double snr, tf, txi;
-  } level[3] = {{INFINITY, 1e-12, 1e-9}, {60, 1e-4, 0.02}, {20, 2e-3, 0.3}}; /* seen: 7e-15, 2e-12; 1e-5, 1.2e-3; 9e-4, 0.15 */
+  } level[3] = {
+      {INFINITY, 1e-12, 1e-9}, {60, 1e-4, 0.02}, {20, 2e-3, 0.3}}; /* seen: 7e-15, 2e-12; 1e-5, 1.2e-3; 9e-4, 0.15 */
   for (int ci = 0; ci < 3; ci++)
     for (int li = 0; li < 3; li++)
       for (int nch = 1; nch <= 3; nch += 2) {
@@ -88,8 +89,8 @@ static void test_synthetic(void) {
         th_check(r.nmodes == (size_t)nm, "%d modes, %d channel(s), SNR %g dB: %zu identified", nm, nch, level[li].snr,
                  r.nmodes);
         th_check(ef <= level[li].tf && ex <= level[li].txi,
-                 "%d modes, %d channel(s), SNR %g dB: f within %g (%.2g), xi within %g (%.2g)", nm, nch,
-                 level[li].snr, level[li].tf, ef, level[li].txi, ex);
+                 "%d modes, %d channel(s), SNR %g dB: f within %g (%.2g), xi within %g (%.2g)", nm, nch, level[li].snr,
+                 level[li].tf, ef, level[li].txi, ex);
         vbi_ssi_result_free(&r);
       }
   free(y);
@@ -168,7 +169,7 @@ static void test_windows(void) {
   for (size_t i = 0; !st && i < nw; i++) {
     const vbi_ssi_mode *m2 = nearest(&w[i].r, 2), *m5 = nearest(&w[i].r, 5);
     int has2 = m2 && fabs(m2->f - 2) < 1e-3, has5 = m5 && fabs(m5->f - 5) < 1e-3;
-    int want2 = w[i].t0 < 30, want5 = w[i].t1 > 30;
+    int want2 = w[i].t0<30, want5 = w[i].t1> 30;
     th_check(has2 == want2 && has5 == want5, "ST-SSI window [%g, %g] s: 2 Hz %s, 5 Hz %s", w[i].t0, w[i].t1,
              has2 ? "found" : "absent", has5 ? "found" : "absent");
   }
@@ -204,8 +205,7 @@ static void test_refusals(void) {
     c.lags = bad[i].lags;
     c.tol_f = bad[i].tf;
     int st = vbi_ssi_why(&c, bad[i].nch, bad[i].n, 0.01, why, sizeof why);
-    th_check(st == VBI_EINVAL && !strncmp(why, bad[i].msg, strlen(bad[i].msg)), "refused \"%s\" (%s)", bad[i].msg,
-             why);
+    th_check(st == VBI_EINVAL && !strncmp(why, bad[i].msg, strlen(bad[i].msg)), "refused \"%s\" (%s)", bad[i].msg, why);
   }
   double y[400];
   for (int k = 0; k < 400; k++) y[k] = sin(0.3 * k);

@@ -31,8 +31,7 @@ int vbi_study_job_run(const vbi_study *s, const vbi_analytic_params *p, size_t i
   return vbi_study_run(s, p, &((vbi_study_result *)data)[index], NULL);
 }
 
-int vbi_study_job_decoupling(const vbi_study *s, const vbi_analytic_params *p, size_t index,
-                             void *data) {
+int vbi_study_job_decoupling(const vbi_study *s, const vbi_analytic_params *p, size_t index, void *data) {
   vbi_study_decoupling_jobs *j = data;
   if (!j || !j->reports) return VBI_EINVAL;
   return vbi_study_decoupling(s, p, j->tol, j->max_steps, &j->reports[index]);
@@ -55,8 +54,8 @@ static int every(int *status, size_t n, int st);
 static int batch(const vbi_study_config *c, const vbi_analytic_params *ps, size_t n, const vbi_study_batch_job *job,
                  int *status);
 
-int vbi_study_batch(const vbi_study_config *c, const vbi_analytic_params *ps, size_t n,
-                    const vbi_study_batch_job *job, int *status) {
+int vbi_study_batch(const vbi_study_config *c, const vbi_analytic_params *ps, size_t n, const vbi_study_batch_job *job,
+                    int *status) {
   if (!c || (n && !ps) || !job || !job->job || !(job->weight > 0 && job->weight <= 1e6)) return VBI_EINVAL;
   int st = vbi_study_config_why(c, NULL, 0);
   if (!st && n && (!vbi__mul(n, sizeof(item)) || !vbi__mul(n, sizeof(vbi_study *)))) st = VBI_ENOMEM;

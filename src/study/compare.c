@@ -13,8 +13,8 @@ static double pick(const vbi_state *st, vbi_quantity q) {
 /* The refined reading of both signals, when they are uniform.  A record
  * the study cannot read leaves the frequencies out; running out of memory
  * is the comparison's failure (the result must not depend on it). */
-static int frequencies(const vbi_analytic_params *p, const vbi_study_signal *sig, const double *e,
-                       const double *x, size_t n, double dt, int K, vbi_study_comparison *r) {
+static int frequencies(const vbi_analytic_params *p, const vbi_study_signal *sig, const double *e, const double *x,
+                       size_t n, double dt, int K, vbi_study_comparison *r) {
   vbi_study_config c;
   vbi_study_config_default(&c);
   c.K = K;
@@ -29,8 +29,8 @@ static int frequencies(const vbi_analytic_params *p, const vbi_study_signal *sig
   return VBI_SUCCESS;
 }
 
-int vbi_study_compare(const vbi_analytic_params *p, const vbi_study_signal *sig, const double *t,
-                      const double *x, size_t n, double after, int K, vbi_study_comparison *r) {
+int vbi_study_compare(const vbi_analytic_params *p, const vbi_study_signal *sig, const double *t, const double *x,
+                      size_t n, double after, int K, vbi_study_comparison *r) {
   if (!r) return VBI_EINVAL;
   memset(r, 0, sizeof *r);
   r->bad_index = SIZE_MAX;

@@ -56,8 +56,7 @@ static double deriv(const double *q, size_t n, size_t i, double h, int order) {
     if (o == 0) return sg * (-25 * Q(0) + 48 * Q(1) - 36 * Q(2) + 16 * Q(3) - 3 * Q(4)) / (12 * h);
     return sg * (-3 * Q(0) - 10 * Q(1) + 18 * Q(2) - 6 * Q(3) + Q(4)) / (12 * h);
   }
-  if (i >= 2 && i + 2 < n)
-    return (-q[i - 2] + 16 * q[i - 1] - 30 * q[i] + 16 * q[i + 1] - q[i + 2]) / (12 * h * h);
+  if (i >= 2 && i + 2 < n) return (-q[i - 2] + 16 * q[i - 1] - 30 * q[i] + 16 * q[i + 1] - q[i + 2]) / (12 * h * h);
   size_t b = i < 2 ? 0 : n - 1, o = i < 2 ? i : n - 1 - i;
   if (o == 0) return (45 * Q(0) - 154 * Q(1) + 214 * Q(2) - 156 * Q(3) + 61 * Q(4) - 10 * Q(5)) / (12 * h * h);
   return (10 * Q(0) - 15 * Q(1) - 4 * Q(2) + 14 * Q(3) - 6 * Q(4) + Q(5)) / (12 * h * h);

@@ -11,7 +11,7 @@
 #include "vbi/study.h"
 #include "vbi/train.h"
 
-#define SPAN_GRID 40   /* intervals of the span search's first pass */
+#define SPAN_GRID 40    /* intervals of the span search's first pass */
 #define GOLDEN_ITERS 40 /* shrink 0.618^40 ~ 4e-9 of a grid interval */
 
 /* |peak| of one bridge output at x on [0, t1], with its time */
@@ -255,7 +255,8 @@ static int daf_parts(const vbi_analytic_params *p, int N, double x, double alpha
 
 int vbi_study_daf_why(const vbi_analytic_params *p, double P, double alpha, char *buf, size_t size) {
   if (!(P > 0 && P < 1)) return vbi__why(buf, size, VBI_EINVAL, "P: must be in (0, 1) (got %g)", P);
-  if (!(alpha > 0) || !isfinite(alpha)) return vbi__why(buf, size, VBI_EINVAL, "alpha: must be finite > 0 (got %g)", alpha);
+  if (!(alpha > 0) || !isfinite(alpha))
+    return vbi__why(buf, size, VBI_EINVAL, "alpha: must be finite > 0 (got %g)", alpha);
   int st = vbi_analytic_params_why(p, buf, size);
   if (st) return st;
   vbi_roots_mode m1;

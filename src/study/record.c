@@ -98,9 +98,8 @@ int vbi_study_signal_name(const vbi_study_signal *sig, char *buf, size_t size) {
   return VBI_SUCCESS;
 }
 
-int vbi_study_response(const vbi_analytic_params *p, vbi_solver solver, const vbi_ode_options *ode,
-                       double dt, size_t n, vbi_signal *veh, size_t npts, const double *x,
-                       vbi_signal *out) {
+int vbi_study_response(const vbi_analytic_params *p, vbi_solver solver, const vbi_ode_options *ode, double dt, size_t n,
+                       vbi_signal *veh, size_t npts, const double *x, vbi_signal *out) {
   vbi_analytic_info in;
   int st = vbi_analytic_params_info(p, &in);
   if (st) return st;
@@ -126,9 +125,8 @@ int vbi_study_params_for(const vbi_analytic_params *p, double t_end, vbi_analyti
 
 /* The coupled integration with the dampers' histories: their z from the
  * integrator, the deck under each from extra output points. */
-static int coupled_tmds(const vbi_analytic_params *p, const vbi_ode_options *o, double dt, size_t n,
-                        vbi_signal *veh, size_t npts, const double *x, vbi_signal *out, vbi_signal *z,
-                        vbi_signal *stroke) {
+static int coupled_tmds(const vbi_analytic_params *p, const vbi_ode_options *o, double dt, size_t n, vbi_signal *veh,
+                        size_t npts, const double *x, vbi_signal *out, vbi_signal *z, vbi_signal *stroke) {
   size_t NT = p->tmds ? p->ntmds : 0, m = npts + (stroke ? NT : 0);
   vbi_ode_options q = *o;
   double *xs = vbi__malloc((m ? m : 1) * sizeof *xs), *buf = NULL;
@@ -156,8 +154,8 @@ static int coupled_tmds(const vbi_analytic_params *p, const vbi_ode_options *o, 
   if (!st) st = vbi_ode_solve_vehicles(p, &q, dt, n, veh, m, xs, os);
   for (size_t j = 0; !st && buf && j < NT; j++) {
     const double *b = buf + 6 * j * n;
-    double *dst[3] = {stroke[j].y, stroke[j].v, stroke[j].a}, *zd[3] = {z ? z[j].y : NULL, z ? z[j].v : NULL,
-                                                                          z ? z[j].a : NULL};
+    double *dst[3] = {stroke[j].y, stroke[j].v, stroke[j].a},
+           *zd[3] = {z ? z[j].y : NULL, z ? z[j].v : NULL, z ? z[j].a : NULL};
     for (int c = 0; c < 3; c++)
       for (size_t k = 0; k < n; k++) {
         if (dst[c]) dst[c][k] = b[c * n + k] - b[(3 + c) * n + k];
@@ -194,9 +192,8 @@ int vbi_study_response_tmds(const vbi_analytic_params *p, vbi_solver solver, con
   return st;
 }
 
-int vbi_study_response_vehicles(const vbi_analytic_params *p, vbi_solver solver, const vbi_ode_options *ode,
-                                double dt, size_t n, vbi_signal *veh, size_t npts, const double *x,
-                                vbi_signal *out) {
+int vbi_study_response_vehicles(const vbi_analytic_params *p, vbi_solver solver, const vbi_ode_options *ode, double dt,
+                                size_t n, vbi_signal *veh, size_t npts, const double *x, vbi_signal *out) {
   return vbi_study_response_tmds(p, solver, ode, dt, n, veh, npts, x, out, NULL, NULL);
 }
 
@@ -220,8 +217,7 @@ int vbi_study_add_noise(double *x, size_t n, double snr_db, unsigned long seed) 
 
 int vbi_study_signal_window(const vbi_analytic_params *p, const vbi_study_signal *sig, double dt, size_t *k0,
                             size_t *n) {
-  if (!p || !sig || !k0 || !n || !(dt > 0) || !isfinite(dt) ||
-      !vbi__enum_valid(vbi_signal_kind_enum(), (int)sig->kind))
+  if (!p || !sig || !k0 || !n || !(dt > 0) || !isfinite(dt) || !vbi__enum_valid(vbi_signal_kind_enum(), (int)sig->kind))
     return VBI_EINVAL;
   vbi_analytic_info in;
   int st = vbi_analytic_params_info(p, &in);
@@ -285,13 +281,11 @@ int vbi_study_signal_record_at(const vbi_analytic_params *p, const vbi_study_sig
   return st;
 }
 
-int vbi_study_signal_record(const vbi_analytic_params *p, const vbi_study_signal *sig, double dt,
-                            size_t n, double *x) {
+int vbi_study_signal_record(const vbi_analytic_params *p, const vbi_study_signal *sig, double dt, size_t n, double *x) {
   return vbi_study_signal_record_at(p, sig, dt, 0, n, x);
 }
 
-int vbi_study_max_abs_between(const double *x, size_t n, double dt, double t0, double t1, double *within,
-                              double *all) {
+int vbi_study_max_abs_between(const double *x, size_t n, double dt, double t0, double t1, double *within, double *all) {
   if ((n && !x) || !(dt > 0)) return VBI_EINVAL;
   double a = 0, b = 0;
   for (size_t k = 0; k < n; k++) {

@@ -17,13 +17,13 @@ static int excitation(const vbi_analytic *s, size_t k, const vbi_axle_info *a, d
   return isfinite(*P) ? VBI_SUCCESS : VBI_ERANGE;
 }
 
-int vbi_study_residual(const vbi_analytic_params *p, double v1, double v2, const double *x_frac, size_t n,
-                       double *dP, double *road, double *alpha) {
+int vbi_study_residual(const vbi_analytic_params *p, double v1, double v2, const double *x_frac, size_t n, double *dP,
+                       double *road, double *alpha) {
   return vbi_study_residual_of(p, 0, v1, v2, x_frac, n, dP, road, alpha);
 }
 
-int vbi_study_residual_of(const vbi_analytic_params *p, size_t k, double v1, double v2, const double *x_frac,
-                          size_t n, double *dP, double *road, double *alpha) {
+int vbi_study_residual_of(const vbi_analytic_params *p, size_t k, double v1, double v2, const double *x_frac, size_t n,
+                          double *dP, double *road, double *alpha) {
   if (!p || !alpha || (n && (!x_frac || !dP)) || !vbi__positive(v1) || !vbi__positive(v2) || v1 == v2)
     return VBI_EINVAL;
   for (size_t i = 0; i < n; i++)

@@ -7,8 +7,8 @@
 
 /* The scalar results of a scenario from its identified modes and signals
  * (av: vehicle, yb: bridge at the sensor). */
-static void scalars(const vbi_study_config *c, const vbi_analytic_params *p, size_t n, double x,
-                    const double *av, const double *yb, vbi_study_result *r) {
+static void scalars(const vbi_study_config *c, const vbi_analytic_params *p, size_t n, double x, const double *av,
+                    const double *yb, vbi_study_result *r) {
   double T = p->bridge.L / p->v;
   r->K = c->K;
   r->samples = n;
@@ -19,20 +19,16 @@ static void scalars(const vbi_study_config *c, const vbi_analytic_params *p, siz
   r->max_err_bridge_pct = r->max_err_vehicle_pct = 0;
   for (int k = 0; k < c->K; k++) {
     /* a mode not found counts as an infinite error */
-    r->max_err_bridge_pct =
-        fmax(r->max_err_bridge_pct, r->bridge[k].found ? fabs(r->bridge[k].err_pct) : INFINITY);
-    r->max_err_vehicle_pct =
-        fmax(r->max_err_vehicle_pct, r->vehicle[k].found ? fabs(r->vehicle[k].err_pct) : INFINITY);
+    r->max_err_bridge_pct = fmax(r->max_err_bridge_pct, r->bridge[k].found ? fabs(r->bridge[k].err_pct) : INFINITY);
+    r->max_err_vehicle_pct = fmax(r->max_err_vehicle_pct, r->vehicle[k].found ? fabs(r->vehicle[k].err_pct) : INFINITY);
   }
   double a1 = r->vehicle[0].amplitude, aK = r->vehicle[c->K - 1].amplitude;
-  r->psd_drop_pct = (r->vehicle[0].found && r->vehicle[c->K - 1].found && a1 > 0)
-                        ? 100.0 * (aK / a1) * (aK / a1)
-                        : NAN;
+  r->psd_drop_pct = (r->vehicle[0].found && r->vehicle[c->K - 1].found && a1 > 0) ? 100.0 * (aK / a1) * (aK / a1) : NAN;
 }
 
 /* Identification from both signals, then the scalars. */
-static int analyse(const vbi_study *s, const vbi_analytic_params *p, double x, const double *av,
-                   const double *ab, const double *yb, vbi_study_result *r, vbi_study_spectra *sp) {
+static int analyse(const vbi_study *s, const vbi_analytic_params *p, double x, const double *av, const double *ab,
+                   const double *yb, vbi_study_result *r, vbi_study_spectra *sp) {
   const vbi_study_config *c = vbi_study_get_config(s);
   size_t n = vbi_study_get_samples(s);
   int st = vbi_study_identify(s, p, VBI_SIGNAL_BRIDGE, ab, c->dt, r->bridge, sp ? &sp->bridge : NULL);
@@ -85,8 +81,7 @@ int vbi_study_run_record(const vbi_study *s, const vbi_analytic_params *p, vbi_s
   return st;
 }
 
-int vbi_study_run(const vbi_study *s, const vbi_analytic_params *p, vbi_study_result *r,
-                  vbi_study_spectra *spectra) {
+int vbi_study_run(const vbi_study *s, const vbi_analytic_params *p, vbi_study_result *r, vbi_study_spectra *spectra) {
   return vbi_study_run_record(s, p, r, spectra, NULL, NULL, NULL);
 }
 
@@ -99,8 +94,8 @@ static double rel_diff(const double *a, const double *b, size_t n) {
   return m > 0 ? d / m : d;
 }
 
-int vbi_study_decoupling(const vbi_study *s, const vbi_analytic_params *p, double tol,
-                         size_t max_steps, vbi_study_decoupling_report *rep) {
+int vbi_study_decoupling(const vbi_study *s, const vbi_analytic_params *p, double tol, size_t max_steps,
+                         vbi_study_decoupling_report *rep) {
   size_t n;
   int st = record_of(s, p, &n);
   if (st) return st;

@@ -7,8 +7,7 @@
 #include "../common/internal.h"
 #include "vbi/study.h"
 
-_Static_assert(sizeof(vbi_window) == sizeof(int) && sizeof(vbi_id_method) == sizeof(int),
-               "enums are int-sized");
+_Static_assert(sizeof(vbi_window) == sizeof(int) && sizeof(vbi_id_method) == sizeof(int), "enums are int-sized");
 
 struct vbi_study {
   vbi_study_config c;
@@ -16,9 +15,7 @@ struct vbi_study {
   vbi_fft_plan *plan;
 };
 
-static size_t budget(const vbi_study_config *c) {
-  return c->max_bytes ? c->max_bytes : VBI_STUDY_MAX_BYTES_DEFAULT;
-}
+static size_t budget(const vbi_study_config *c) { return c->max_bytes ? c->max_bytes : VBI_STUDY_MAX_BYTES_DEFAULT; }
 
 size_t vbi_study_bytes(const vbi_study_config *c, size_t n) {
   if (!c) return 0;
@@ -33,20 +30,18 @@ static const char *mb(double bytes, char buf[32]) {
   return buf;
 }
 
-int vbi_study_record_why(double span, double dt, size_t arrays, size_t max_bytes, size_t *n,
-                         char *buf, size_t size) {
+int vbi_study_record_why(double span, double dt, size_t arrays, size_t max_bytes, size_t *n, char *buf, size_t size) {
   if (buf && size) buf[0] = '\0';
   size_t k = 0;
   int st = vbi_sample_count(span, dt, VBI_SAMPLES_BEFORE, &k);
   if (st == VBI_EINVAL)
-    return vbi__why(buf, size, st, "dt: must be a finite number > 0 over a finite span (got %g s over %g s)",
-                    dt, span);
+    return vbi__why(buf, size, st, "dt: must be a finite number > 0 over a finite span (got %g s over %g s)", dt, span);
   size_t limit = (max_bytes ? max_bytes : VBI_STUDY_MAX_BYTES_DEFAULT) / (8 * (arrays ? arrays : 1));
   if (st || k > limit) {
     char a[32];
     return vbi__why(buf, size, VBI_ENOMEM,
-                    "dt, bridge.L, v: dt = %g s over %g s gives %.3g samples, more than the %zu that fit in %s",
-                    dt, span, span / dt, limit, mb((double)(max_bytes ? max_bytes : VBI_STUDY_MAX_BYTES_DEFAULT), a));
+                    "dt, bridge.L, v: dt = %g s over %g s gives %.3g samples, more than the %zu that fit in %s", dt,
+                    span, span / dt, limit, mb((double)(max_bytes ? max_bytes : VBI_STUDY_MAX_BYTES_DEFAULT), a));
   }
   if (n) *n = k;
   return VBI_SUCCESS;
@@ -60,8 +55,7 @@ int vbi_study_samples(const vbi_analytic_params *p, const vbi_study_config *c, s
   return vbi_sample_count(p->bridge.L / p->v, c->dt, VBI_SAMPLES_BEFORE, n);
 }
 
-int vbi_study_scenario_why(const vbi_analytic_params *p, const vbi_study_config *c, size_t *n,
-                           char *buf, size_t size) {
+int vbi_study_scenario_why(const vbi_analytic_params *p, const vbi_study_config *c, size_t *n, char *buf, size_t size) {
   int st = vbi_analytic_params_why(p, buf, size);
   if (!st) st = vbi_study_config_why(c, buf, size);
   if (st) return st;
@@ -77,14 +71,14 @@ int vbi_study_scenario_why(const vbi_analytic_params *p, const vbi_study_config 
   if ((st = vbi_study_record_why(T, c->dt, 3, budget(c), &k, buf, size))) return st;
   if (k < VBI_FFT_MIN_SAMPLES)
     return vbi__why(buf, size, VBI_EINVAL,
-                    "dt, bridge.L, v: %g s gives %zu samples over the crossing (T = %g s), at least %d needed",
-                    c->dt, k, T, VBI_FFT_MIN_SAMPLES);
+                    "dt, bridge.L, v: %g s gives %zu samples over the crossing (T = %g s), at least %d needed", c->dt,
+                    k, T, VBI_FFT_MIN_SAMPLES);
   size_t need = vbi_study_bytes(c, k);
   if (need > budget(c)) {
     char a[32], b[32];
     return vbi__why(buf, size, VBI_ENOMEM,
-                    "dt, bridge.L, v: %g s gives %zu samples over T = %g s: a run needs %s, more than %s",
-                    c->dt, k, T, mb((double)need, a), mb((double)budget(c), b));
+                    "dt, bridge.L, v: %g s gives %zu samples over T = %g s: a run needs %s, more than %s", c->dt, k, T,
+                    mb((double)need, a), mb((double)budget(c), b));
   }
   if (n) *n = k;
   return VBI_SUCCESS;
@@ -125,8 +119,8 @@ int vbi_study_spectrum(const vbi_study *s, const double *x, double dt, vbi_spect
   return vbi_fft_spectrum(s->plan, x, dt, out);
 }
 
-int vbi_study_identify(const vbi_study *s, const vbi_analytic_params *p, vbi_signal_kind kind,
-                       const double *x, double dt, vbi_id_result *out, vbi_spectrum *spectrum) {
+int vbi_study_identify(const vbi_study *s, const vbi_analytic_params *p, vbi_signal_kind kind, const double *x,
+                       double dt, vbi_id_result *out, vbi_spectrum *spectrum) {
   if (spectrum) memset(spectrum, 0, sizeof *spectrum);
   if (!s || !p || !out || !vbi__enum_valid(vbi_signal_kind_enum(), (int)kind)) return VBI_EINVAL;
   vbi_roots_mode m[VBI_STUDY_MAX_K];
@@ -135,16 +129,15 @@ int vbi_study_identify(const vbi_study *s, const vbi_analytic_params *p, vbi_sig
   int st = vbi_roots_bridge_modes(p->bc, &p->bridge, K, m);
   if (!st) st = vbi_fft_spectrum(s->plan, x, dt, &sp);
   if (st) return st;
-  vbi_id_options o = {kind, kind != VBI_SIGNAL_BRIDGE ? s->c.vehicle_method : s->c.bridge_method,
-                      s->c.interp};
+  vbi_id_options o = {kind, kind != VBI_SIGNAL_BRIDGE ? s->c.vehicle_method : s->c.bridge_method, s->c.interp};
   st = vbi_fft_identify(&sp, m, K, p->v, &o, out);
   if (spectrum && !st) *spectrum = sp;
   else vbi_spectrum_free(&sp);
   return st;
 }
 
-int vbi_study_blind(const vbi_study *s, const double *x, double dt, double rel, vbi_blind_peak *out,
-                    size_t cap, size_t *count) {
+int vbi_study_blind(const vbi_study *s, const double *x, double dt, double rel, vbi_blind_peak *out, size_t cap,
+                    size_t *count) {
   if (!s) return VBI_EINVAL;
   vbi_spectrum sp;
   int st = vbi_fft_spectrum(s->plan, x, dt, &sp);

@@ -55,8 +55,7 @@ static void test_paper_max_av(void) {
     p.xi_v = cases[i].xi_v;
     p.bridge.xi_b = cases[i].xi_b;
     vbi_study_result r = run(&p, &c);
-    th_close(r.max_av, cases[i].av, 5e-3, 0, "%s: max|a_v| vs the paper's %.4g m/s^2", cases[i].what,
-             cases[i].av);
+    th_close(r.max_av, cases[i].av, 5e-3, 0, "%s: max|a_v| vs the paper's %.4g m/s^2", cases[i].what, cases[i].av);
     th_close(r.max_av_over_g, r.max_av / 9.8, 1e-15, 0, "%s: decoupling ratio", cases[i].what);
   }
 }
@@ -71,8 +70,8 @@ static void test_trends(void) {
   p.fv = 5;
   vbi_study_result lowf = run(&p, &c);
   th_check(lowf.psd_drop_pct < base.psd_drop_pct / 10,
-           "a 5 Hz vehicle attenuates mode 5 far more than a 300 Hz one (%.3g%% vs %.3g%%)",
-           lowf.psd_drop_pct, base.psd_drop_pct);
+           "a 5 Hz vehicle attenuates mode 5 far more than a 300 Hz one (%.3g%% vs %.3g%%)", lowf.psd_drop_pct,
+           base.psd_drop_pct);
   vbi_analytic_params_default(&p);
   p.v = 35.76;
   vbi_study_result fast = run(&p, &c);
@@ -116,7 +115,8 @@ static void test_study_object(void) {
   /* the spectra of a run are those of the signals it reads */
   vbi_study_spectra sp;
   th_check(vbi_study_run(s, &p, &b, &sp) == 0 && sp.vehicle.bins == 4 * 3410 / 2 + 1 &&
-               sp.bridge.bins == sp.vehicle.bins, "a run returns its spectra on request");
+               sp.bridge.bins == sp.vehicle.bins,
+           "a run returns its spectra on request");
   double amp = 0;
   vbi_fft_amplitude_at(&sp.bridge, b.bridge[2].f_id, &amp);
   th_close(amp, b.bridge[2].amplitude, 0.02, 0, "the returned bridge spectrum holds mode 3's peak");
@@ -130,9 +130,11 @@ static void test_study_object(void) {
     int ok = rec && vbi_study_run_record(s, &p, &rr, NULL, rec, rec + n, rec + 2 * n) == 0 &&
              vbi_study_response(&p, VBI_SOLVER_EXACT, NULL, c.dt, n, &veh, 1, &x, &br) == 0 &&
              !memcmp(rec, rec + 3 * n, 3 * n * sizeof *rec) && rr.max_av == b.max_av;
-    for (int k = 0; ok && k < 5; k++) ok = rr.vehicle[k].f_id == b.vehicle[k].f_id && rr.bridge[k].f_id == b.bridge[k].f_id;
+    for (int k = 0; ok && k < 5; k++)
+      ok = rr.vehicle[k].f_id == b.vehicle[k].f_id && rr.bridge[k].f_id == b.bridge[k].f_id;
     th_check(ok, "vbi_study_run_record: vbi_study_run's result, and the record: av, yb, ab as vbi_study_response");
-    th_check(rec && vbi_study_run_record(s, &p, &rr, NULL, NULL, rec, NULL) == 0 && !memcmp(rec, rec + 4 * n, n * sizeof *rec),
+    th_check(rec && vbi_study_run_record(s, &p, &rr, NULL, NULL, rec, NULL) == 0 &&
+                 !memcmp(rec, rec + 4 * n, n * sizeof *rec),
              "vbi_study_run_record: any array may be left out");
     free(rec);
   }
@@ -148,8 +150,8 @@ static void test_study_object(void) {
   cp.pad = c.pad;
   vbi_study_result r1 = run(&p, &cp);
   th_check(fabs(r1.vehicle[0].amplitude - a.vehicle[0].amplitude) > 1e-2 * a.vehicle[0].amplitude,
-           "the reading and the plan cannot disagree (rect %.4g vs hann %.4g)",
-           r1.vehicle[0].amplitude, a.vehicle[0].amplitude);
+           "the reading and the plan cannot disagree (rect %.4g vs hann %.4g)", r1.vehicle[0].amplitude,
+           a.vehicle[0].amplitude);
   c.K = 0;
   th_check(vbi_study_create(&c, n, &s) == VBI_EINVAL && s == NULL, "K = 0 refused");
   char why[200];
@@ -235,7 +237,8 @@ static void test_batch(void) {
   vbi_study_decoupling_report rep[2];
   vbi_study_decoupling_jobs dj = {1e-8, 0, rep};
   vbi_study_batch_job d = {vbi_study_job_decoupling, &dj, 3, NULL, NULL};
-  th_check(vbi_study_batch(&c, ps, 2, &d, NULL) == 0 && rep[0].d_yv > 0 && rep[0].d_yv < 1e-3, "a batch of decoupling reports");
+  th_check(vbi_study_batch(&c, ps, 2, &d, NULL) == 0 && rep[0].d_yv > 0 && rep[0].d_yv < 1e-3,
+           "a batch of decoupling reports");
 }
 
 /* Signals by name, statistics, the check of another solver's record. */
@@ -244,23 +247,27 @@ static void test_records(void) {
   int hq = -1;
   char name[48];
   th_check(vbi_study_signal_parse("yb@0.45", &s, &hq) == 0 && hq == 1 && s.kind == VBI_SIGNAL_BRIDGE && s.P == 0.45 &&
-               s.quantity == VBI_QUANTITY_Y && vbi_study_signal_name(&s, name, sizeof name) == 0 && strcmp(name, "yb@0.45") == 0,
+               s.quantity == VBI_QUANTITY_Y && vbi_study_signal_name(&s, name, sizeof name) == 0 &&
+               strcmp(name, "yb@0.45") == 0,
            "yb@0.45 parses and names back");
   th_check(vbi_study_signal_parse("vehicle", &s, &hq) == 0 && hq == 0 && s.kind == VBI_SIGNAL_VEHICLE &&
                s.quantity == VBI_QUANTITY_Y,
            "vehicle keeps the quantity given");
   static const char *bad[] = {"bridge@2", "bridge@", "ab@", "ab@x", "av0", "wheel", "bridge@0x1", "zb@0.5", ""};
   int refused = 0;
-  for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) refused += vbi_study_signal_parse(bad[i], &s, NULL) == VBI_EINVAL;
+  for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++)
+    refused += vbi_study_signal_parse(bad[i], &s, NULL) == VBI_EINVAL;
   th_check(refused == 9, "malformed signals refused (%d of 9)", refused);
-  th_check(vbi_study_signal_parse("av12", &s, &hq) == 0 && s.vehicle == 11 && vbi_study_signal_name(&s, name, sizeof name) == 0 &&
-               strcmp(name, "av12") == 0,
+  th_check(vbi_study_signal_parse("av12", &s, &hq) == 0 && s.vehicle == 11 &&
+               vbi_study_signal_name(&s, name, sizeof name) == 0 && strcmp(name, "av12") == 0,
            "av12 is vehicle 12 and names back");
-  th_check(vbi_study_signal_parse("yv1", &s, &hq) == 0 && s.vehicle == 0 && vbi_study_signal_parse("av01", &s, &hq) == VBI_EINVAL &&
+  th_check(vbi_study_signal_parse("yv1", &s, &hq) == 0 && s.vehicle == 0 &&
+               vbi_study_signal_parse("av01", &s, &hq) == VBI_EINVAL &&
                vbi_study_signal_parse("av1x", &s, &hq) == VBI_EINVAL,
            "yv1 is vehicle 1; av01, av1x refused");
   double x[5] = {1, -3, 2, -7, 4}, on, all;
-  th_check(vbi_study_max_abs(x, 5, 1.0, 2.5, &on, &all) == 0 && on == 3 && all == 7, "max |x| on the bridge and overall");
+  th_check(vbi_study_max_abs(x, 5, 1.0, 2.5, &on, &all) == 0 && on == 3 && all == 7,
+           "max |x| on the bridge and overall");
   th_check(vbi_study_max_abs_between(x, 5, 1.0, 1.0, 3.0, &on, &all) == 0 && on == 7 && all == 7 &&
                vbi_study_max_abs_between(x, 5, 1.0, 3.5, 9.0, &on, &all) == 0 && on == 4,
            "max |x| between two times (1..3 s: 7; 3.5..9 s: 4)");
@@ -272,13 +279,17 @@ static void test_records(void) {
     wp.naxles = 2;
     double acc[3] = {0, 1.5, -2}, fc[3], r[3];
     th_check(vbi_study_wheel(&wp, 0, 1e-3, 3, acc, fc, r) == 0 && fc[0] == 6e4 && fc[1] == 6e4 + 3e3 &&
-                 fc[2] == 6e4 - 4e3 && r[0] == 0 && r[2] == 0 && vbi_study_wheel(&wp, 1, 1e-3, 3, acc, fc, r) == VBI_EINVAL,
+                 fc[2] == 6e4 - 4e3 && r[0] == 0 && r[2] == 0 &&
+                 vbi_study_wheel(&wp, 1, 1e-3, 3, acc, fc, r) == VBI_EINVAL,
              "the wheel of vehicle 1 (axle 2): P + m a, a smooth road; no vehicle 2");
   }
   x[2] = NAN;
-  th_check(vbi_study_max_abs(x, 5, 1.0, 2.5, &on, &all) == VBI_ENOTFINITE, "a NaN sample: ENOTFINITE, not a silent skip");
-  vbi_study_signal odd = {(vbi_signal_kind)7, 0.5, (vbi_quantity)9, 0, 0}, nanp = {VBI_SIGNAL_BRIDGE, NAN, VBI_QUANTITY_A, 0, 0};
-  th_check(vbi_study_signal_name(&odd, name, sizeof name) == VBI_EINVAL && vbi_study_signal_name(&nanp, name, sizeof name) == VBI_EINVAL,
+  th_check(vbi_study_max_abs(x, 5, 1.0, 2.5, &on, &all) == VBI_ENOTFINITE,
+           "a NaN sample: ENOTFINITE, not a silent skip");
+  vbi_study_signal odd = {(vbi_signal_kind)7, 0.5, (vbi_quantity)9, 0, 0},
+                   nanp = {VBI_SIGNAL_BRIDGE, NAN, VBI_QUANTITY_A, 0, 0};
+  th_check(vbi_study_signal_name(&odd, name, sizeof name) == VBI_EINVAL &&
+               vbi_study_signal_name(&nanp, name, sizeof name) == VBI_EINVAL,
            "no name for an invalid signal or a point that is not in [0, 1]");
 
   vbi_analytic_params p;
@@ -291,7 +302,8 @@ static void test_records(void) {
   for (size_t k = 0; k < n; k++) m = fmax(m, fabs(a[k])), t[k] = (double)k * 1e-3;
   th_check(vbi_study_crossing_max_av(&p, 1e-3, &max) == 0 && max == m, "max|a_v| over the crossing (%.6g)", max);
   vbi_study_comparison cmp;
-  th_check(vbi_study_compare(&p, &av, t, a, n, 0, 5, &cmp) == 0 && cmp.max_rel_error <= 1e-12 && cmp.uniform && cmp.K == 5,
+  th_check(vbi_study_compare(&p, &av, t, a, n, 0, 5, &cmp) == 0 && cmp.max_rel_error <= 1e-12 && cmp.uniform &&
+               cmp.K == 5,
            "the exact record against itself: no error (%.3g)", cmp.max_rel_error);
   a[100] += 1e-5;
   th_check(vbi_study_compare(&p, &av, t, a, n, 0, 5, &cmp) == 0 && fabs(cmp.max_abs_error - 1e-5) < 1e-12,
@@ -368,9 +380,11 @@ static void test_noise(void) {
   /* 20 dB: noise power p / 100; the estimate's spread is sqrt(2 / N) = 0.3 % */
   th_close(10.0 * log10(p / q), 20.0, 0, 0.03, "noise: 20 dB measured as %.4f dB", 10.0 * log10(p / q));
   memcpy(z, x, N * sizeof *x);
-  th_check(vbi_study_add_noise(z, N, 20.0, 8) == 0 && memcmp(y, z, N * sizeof *y) != 0, "noise: another seed, other noise");
+  th_check(vbi_study_add_noise(z, N, 20.0, 8) == 0 && memcmp(y, z, N * sizeof *y) != 0,
+           "noise: another seed, other noise");
   memcpy(z, x, N * sizeof *x);
-  th_check(vbi_study_add_noise(z, N, VBI_NOISE_SNR_DB_MAX, 1) == 0 && vbi_study_add_noise(z, N, -VBI_NOISE_SNR_DB_MAX, 1) == 0,
+  th_check(vbi_study_add_noise(z, N, VBI_NOISE_SNR_DB_MAX, 1) == 0 &&
+               vbi_study_add_noise(z, N, -VBI_NOISE_SNR_DB_MAX, 1) == 0,
            "noise: the ends of the range are taken");
   static const double bad_db[] = {300.0000001, -1e308, 1e308, NAN, INFINITY};
   for (size_t i = 0; i < sizeof bad_db / sizeof bad_db[0]; i++) {
@@ -391,7 +405,8 @@ static void test_scan_why(void) {
   vbi_analytic_params p;
   vbi_analytic_params_default(&p);
   char why[400] = "x";
-  th_check(vbi_study_scan_why(&p, 3.4, 0, why, sizeof why) == 0 && why[0] == '\0', "scan: the baseline's search is taken");
+  th_check(vbi_study_scan_why(&p, 3.4, 0, why, sizeof why) == 0 && why[0] == '\0',
+           "scan: the baseline's search is taken");
   double dt;
   vbi_study_peak_step(&p, &dt);
   /* the cap by its definition: t_end / dt samples */
@@ -418,8 +433,8 @@ static void test_scan_why(void) {
   th_check(vbi_study_scenario_why(&f, &cf, NULL, why, sizeof why) == VBI_EINVAL && strncmp(why, "axles: ", 7) == 0,
            "scenario: moving forces alone refused, naming axles (%s)", why);
   p.modes = 10;
-  th_check(vbi_study_daf_why(&p, 0.5, 0.05, why, sizeof why) == 0 && vbi_study_daf_why(&p, 1, 0.05, why, sizeof why) ==
-               VBI_EINVAL && strncmp(why, "P: ", 3) == 0,
+  th_check(vbi_study_daf_why(&p, 0.5, 0.05, why, sizeof why) == 0 &&
+               vbi_study_daf_why(&p, 1, 0.05, why, sizeof why) == VBI_EINVAL && strncmp(why, "P: ", 3) == 0,
            "daf: 10 modes taken, P = 1 refused (%s)", why);
 }
 

@@ -45,8 +45,7 @@ static void test_polynomial(void) {
     double tau = dt / lam[c], xi = tau * w / 2;
     /* past dt / tau = 1 the rates come from differences of u, which cannot
      * follow a transient faster than dt: start on the steady solution */
-    double u0 = c ? qpoly(0, 0, 0) - tau * qpoly(0, 1, 0) + tau * tau * qpoly(0, 2, 0) - tau * tau * tau * 12.6
-                  : u00;
+    double u0 = c ? qpoly(0, 0, 0) - tau * qpoly(0, 1, 0) + tau * tau * qpoly(0, 2, 0) - tau * tau * tau * 12.6 : u00;
     for (int i = 0; i < N; i++) {
       y[i] = qpoly(i * dt, 0, 0); /* y' = y'' = 0: q = y */
       z[i] = 0;
@@ -137,8 +136,7 @@ static void test_engine(void) {
       double order = log2(g1[c] / g2[c]);
       th_check(order > 3.5 && order < 4.6, "%s road, %s: fourth order (%.3g at 0.5 ms, %.3g at 0.25 ms: %.2f)",
                rough ? "ISO B" : "smooth", name[c], g1[c], g2[c], order);
-      th_small(g2[c], bound[c], "%s road, %s at 0.25 ms: %.3g of its peak", rough ? "ISO B" : "smooth", name[c],
-               g2[c]);
+      th_small(g2[c], bound[c], "%s road, %s at 0.25 ms: %.3g of its peak", rough ? "ISO B" : "smooth", name[c], g2[c]);
     }
   }
   /* partial contact: the vehicle does not feel v Phi' z, so the estimate
@@ -146,8 +144,8 @@ static void test_engine(void) {
   model(&p, VBI_CONTACT_PARTIAL);
   double gp[3];
   st = gaps(&p, 0, 2.5e-4, T, 0, gp);
-  th_check(st == 0 && gp[1] > 1e3 * bound[1], "partial contact: the estimate's u' differs by %.3g (the model's v Phi' z)",
-           gp[1]);
+  th_check(st == 0 && gp[1] > 1e3 * bound[1],
+           "partial contact: the estimate's u' differs by %.3g (the model's v Phi' z)", gp[1]);
   vbi_profile_free(road);
 }
 
@@ -251,8 +249,8 @@ static void test_names(void) {
     if (!st) st = vbi_study_signal_name(&sg, buf, sizeof buf);
     th_check(st == 0 && strcmp(buf, out[i]) == 0, "'%s' names '%s' (%s)", in[i], out[i], buf);
   }
-  const char *bad[] = {"contact0", "contact-", "contact-est-", "ac_es", "av_est", "ab_est", "contactx", "yc0",
-                       "ac1001", "vehicle01"};
+  const char *bad[] = {"contact0", "contact-", "contact-est-", "ac_es",  "av_est",
+                       "ab_est",   "contactx", "yc0",          "ac1001", "vehicle01"};
   for (int i = 0; i < 10; i++) {
     vbi_study_signal sg = {VBI_SIGNAL_BRIDGE, 0.5, VBI_QUANTITY_A, 0, 0};
     th_check(vbi_study_signal_parse(bad[i], &sg, NULL) == VBI_EINVAL, "'%s' refused", bad[i]);

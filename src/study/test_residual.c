@@ -93,7 +93,8 @@ static void test_contact(void) {
     worst = fmax(worst, fabs(P[0] - P[1] - dP[i]));
     big = fmax(big, fabs(dP[i]));
   }
-  th_check(!st && worst < 1e-11 * big, "dP from the vehicle's state = from the contact point: %.3g of %.3g", worst, big);
+  th_check(!st && worst < 1e-11 * big, "dP from the vehicle's state = from the contact point: %.3g of %.3g", worst,
+           big);
   vbi_analytic_free(s[0]);
   vbi_analytic_free(s[1]);
   vbi_profile_free(road);

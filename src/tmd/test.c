@@ -23,7 +23,8 @@ static double rec(double M, double k, double c, double m, double kt, double ct, 
 
 /* The two largest local maxima of a dense sampling over (0.5, 1.5) w_n. */
 static void sampled_peaks(double M, double k, double c, double m, double kt, double ct, double *p1, double *p2) {
-  double wn = sqrt(k / M), h = 1e-6 * wn, prev = rec(M, k, c, m, kt, ct, 0.5 * wn), cur = rec(M, k, c, m, kt, ct, 0.5 * wn + h);
+  double wn = sqrt(k / M), h = 1e-6 * wn, prev = rec(M, k, c, m, kt, ct, 0.5 * wn),
+         cur = rec(M, k, c, m, kt, ct, 0.5 * wn + h);
   *p1 = *p2 = 0;
   int found = 0;
   for (double w = 0.5 * wn + 2 * h; w < 1.5 * wn; w += h) {
@@ -77,8 +78,10 @@ static void test_den_hartog(void) {
     th_close(fmax(p1, p2), sqrt(1 + 2 / mu), 0.02, 0, "Den Hartog mu %g: peak near sqrt(1 + 2/mu)", mu);
     double xi3 = sqrt(3 * mu / (8 * pow(1 + mu, 3))), q1, q2;
     sampled_peaks(1, 1, 0, m, kt, 2 * xi3 * m * r, &q1, &q2);
-    th_check(fabs(q1 - q2) / fmax(q1, q2) > gap, "mu %g: the ratio of the primary's critical damping parts the peaks "
-             "more (%.2g)", mu, fabs(q1 - q2) / fmax(q1, q2));
+    th_check(fabs(q1 - q2) / fmax(q1, q2) > gap,
+             "mu %g: the ratio of the primary's critical damping parts the peaks "
+             "more (%.2g)",
+             mu, fabs(q1 - q2) / fmax(q1, q2));
     /* the module's tuning and peak finder give the same */
     vbi_analytic_params p;
     vbi_analytic_params_default(&p);
@@ -125,8 +128,10 @@ static void test_damped(void) {
     double rh = dh.tmd.f / dh.f_n;
     sampled_peaks(1, 1, 2 * xis[i], mu, mu * rh * rh, 2 * dh.tmd.xi * mu * rh, &q1, &q2);
     th_check(fabs(p1 - p2) < 1e-4 * fmax(p1, p2), "damped optimum at xi_n %g: equal peaks %.8g %.8g", xis[i], p1, p2);
-    th_check(fmax(p1, p2) <= fmax(q1, q2) * (1 + 1e-9), "damped optimum at xi_n %g no higher than Den Hartog's: "
-             "%.6g vs %.6g", xis[i], fmax(p1, p2), fmax(q1, q2));
+    th_check(fmax(p1, p2) <= fmax(q1, q2) * (1 + 1e-9),
+             "damped optimum at xi_n %g no higher than Den Hartog's: "
+             "%.6g vs %.6g",
+             xis[i], fmax(p1, p2), fmax(q1, q2));
     th_check(d.tmd.f < dh.tmd.f, "damping lowers the optimal frequency (%.6g < %.6g Hz)", d.tmd.f, dh.tmd.f);
   }
   p.bridge.xi_b = 0; /* undamped primary: the damped optimum is nearly Den Hartog's */
@@ -221,8 +226,9 @@ static void test_optimise(void) {
   bad.xi = 0.01;
   if (!st) st = vbi_tmd_optimise(&p, &obj, &bad, &cfg, &r);
   th_check(st == 0, "optimise from a detuned start (%d)", st);
-  if (!st) th_check(r.peak_best < 0.9 * r.peak_start, "a detuned start improves by more than 10 %%: %.6g from %.6g",
-                    r.peak_best, r.peak_start);
+  if (!st)
+    th_check(r.peak_best < 0.9 * r.peak_start, "a detuned start improves by more than 10 %%: %.6g from %.6g",
+             r.peak_best, r.peak_start);
   th_check(vbi_tmd_optimise(&p, &obj, &d.tmd, &(vbi_tmd_optimise_config){0, 0, 1e-3}, &r) == VBI_EINVAL,
            "no evaluations refused");
 }

@@ -171,8 +171,8 @@ static int damped_optimum(double mu, double xi_n, double *ratio, double *xi) {
   return st;
 }
 
-int vbi_tmd_tune(const vbi_analytic_params *p, int n, double mu, double x, vbi_tmd_rule rule,
-                 vbi_tmd_design *out, char *why, size_t size) {
+int vbi_tmd_tune(const vbi_analytic_params *p, int n, double mu, double x, vbi_tmd_rule rule, vbi_tmd_design *out,
+                 char *why, size_t size) {
   if (why && size) why[0] = '\0';
   if (!p || !out) return vbi__why(why, size, VBI_EINVAL, "params: none given");
   int st = vbi_roots_bridge_why(p->bc, &p->bridge, p->modes, why, size); /* VBI_ENOMEM too */

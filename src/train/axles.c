@@ -17,9 +17,12 @@ static const struct {
   const char *name, *field;
   size_t off;
 } axle_col[] = {
-    {"offset_m", "offset", offsetof(vbi_axle, offset)}, {"load_N", "load", offsetof(vbi_axle, load)},
-    {"mv_kg", "mv", offsetof(vbi_axle, mv)},            {"fv_hz", "fv", offsetof(vbi_axle, fv)},
-    {"kv_N_m", "kv", offsetof(vbi_axle, kv)},           {"xi_v", "xi_v", offsetof(vbi_axle, xi_v)},
+    {"offset_m", "offset", offsetof(vbi_axle, offset)},
+    {"load_N", "load", offsetof(vbi_axle, load)},
+    {"mv_kg", "mv", offsetof(vbi_axle, mv)},
+    {"fv_hz", "fv", offsetof(vbi_axle, fv)},
+    {"kv_N_m", "kv", offsetof(vbi_axle, kv)},
+    {"xi_v", "xi_v", offsetof(vbi_axle, xi_v)},
     {"cv_N_s_m", "cv", offsetof(vbi_axle, cv)},
 };
 enum { AXLE_COLS = sizeof axle_col / sizeof axle_col[0], AXLE_REQUIRED = 2 };
@@ -52,8 +55,10 @@ int vbi_train_axles_read(const char *path, vbi_axle **axles, size_t **lines, siz
   const char *names[AXLE_COLS];
   for (size_t i = 0; i < AXLE_COLS; i++) names[i] = axle_col[i].name;
   size_t col[AXLE_COLS];
-  if ((st = vbi_io_table_columns(&t, names, AXLE_COLS, AXLE_REQUIRED, col, &e))) st = file_fail(path, st, &e, NULL, why, size);
-  if (!st && t.nrow == 0) st = vbi__why(why, size, VBI_EFORMAT, "%s: no axles (one row per axle after the header)", path);
+  if ((st = vbi_io_table_columns(&t, names, AXLE_COLS, AXLE_REQUIRED, col, &e)))
+    st = file_fail(path, st, &e, NULL, why, size);
+  if (!st && t.nrow == 0)
+    st = vbi__why(why, size, VBI_EFORMAT, "%s: no axles (one row per axle after the header)", path);
   if (!st && t.nrow > VBI_AXLES_MAX)
     st = vbi__why(why, size, VBI_EFORMAT, "%s: %zu axles, at most %d", path, t.nrow, VBI_AXLES_MAX);
   for (size_t i = 0; !st && i < AXLE_COLS; i++) {
@@ -83,8 +88,8 @@ int vbi_train_axles_read(const char *path, vbi_axle **axles, size_t **lines, siz
       double c;
       memcpy(&c, (const char *)x + axle_col[i].off, sizeof c);
       if (c != 0)
-        st = vbi__why(why, size, VBI_EFORMAT, "%s:%zu: %s: given for a moving force (mv_kg empty or 0)", path, t.line[j],
-                      names[i]);
+        st = vbi__why(why, size, VBI_EFORMAT, "%s:%zu: %s: given for a moving force (mv_kg empty or 0)", path,
+                      t.line[j], names[i]);
     }
   }
   if (st) {

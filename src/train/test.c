@@ -23,8 +23,8 @@ static void test_hslm(void) {
   for (int k = 1; k <= 10; k++) {
     size_t n = 0;
     int st = vbi_train_hslm(k, ax, VBI_TRAIN_HSLM_AXLES_MAX, &n);
-    int ok = !st && (int)n == want[k - 1].axles && fabs(ax[n - 1].offset - want[k - 1].span) < 1e-12 &&
-             ax[0].offset == 0;
+    int ok =
+        !st && (int)n == want[k - 1].axles && fabs(ax[n - 1].offset - want[k - 1].span) < 1e-12 && ax[0].offset == 0;
     /* EN 1991-2 Table E.4's point forces, kN */
     static const double P_kN[10] = {170, 200, 180, 190, 170, 180, 190, 190, 210, 210};
     for (size_t j = 0; ok && j < n; j++)
@@ -37,7 +37,8 @@ static void test_hslm(void) {
   }
   size_t n = 0;
   vbi_train_hslm(1, ax, 50, &n);
-  th_close(ax[n - 1].offset + 3.525, 397.525, 0, 1e-12, "HSLM-A1: last axle 397.525 m behind the nose (3.525 m ahead of the first)");
+  th_close(ax[n - 1].offset + 3.525, 397.525, 0, 1e-12,
+           "HSLM-A1: last axle 397.525 m behind the nose (3.525 m ahead of the first)");
   th_check(VBI_TRAIN_HSLM_NOSE == 3.525, "the nose 3.525 m ahead of the first axle");
   th_check(ax[6].offset - ax[5].offset == 11 && ax[8].offset - ax[6].offset == 18 && ax[7].offset - ax[6].offset == 2,
            "HSLM-A1: 11 m to the first articulated bogie, D = 18 m between bogies, d = 2 m");
@@ -120,8 +121,8 @@ static void test_green(void) {
     th_small(recip, bc == VBI_BC_FS ? 1e-12 : 1e-14, "%s: reciprocity g(x, xi) = g(xi, x) (rel %.2g)",
              vbi_bc_name((vbi_bc)bc), recip);
   }
-  th_check(vbi_train_green(VBI_BC_SS, &b, -1, 1, &g) == VBI_EINVAL && vbi_train_green(VBI_BC_SS, &b, 1, 21, &g) ==
-               VBI_EINVAL,
+  th_check(vbi_train_green(VBI_BC_SS, &b, -1, 1, &g) == VBI_EINVAL &&
+               vbi_train_green(VBI_BC_SS, &b, 1, 21, &g) == VBI_EINVAL,
            "a point off the span refused");
 }
 
@@ -162,7 +163,7 @@ static void test_lower_damping(void) {
   static const struct {
     vbi_deck d;
     double L, pct;
-  } c[] = {{VBI_DECK_STEEL, 15, 1.125},      {VBI_DECK_STEEL, 25, 0.5},  {VBI_DECK_COMPOSITE, 19, 0.625},
+  } c[] = {{VBI_DECK_STEEL, 15, 1.125},     {VBI_DECK_STEEL, 25, 0.5},       {VBI_DECK_COMPOSITE, 19, 0.625},
            {VBI_DECK_PRESTRESSED, 10, 1.7}, {VBI_DECK_PRESTRESSED, 30, 1.0}, {VBI_DECK_FILLER, 20, 1.5},
            {VBI_DECK_REINFORCED, 5, 2.55}};
   for (size_t i = 0; i < sizeof c / sizeof c[0]; i++) {

@@ -27,9 +27,8 @@ int vbi_train_lower_damping(vbi_deck deck, double L, double *xi) {
 
 /* EN 1991-2 Table E.4 */
 static const vbi_train_hslm_row HSLM[VBI_TRAIN_HSLM_COUNT] = {
-    {18, 18, 2.0, 170e3}, {17, 19, 3.5, 200e3}, {16, 20, 2.0, 180e3}, {15, 21, 3.0, 190e3},
-    {14, 22, 2.0, 170e3}, {13, 23, 2.0, 180e3}, {13, 24, 2.0, 190e3}, {12, 25, 2.5, 190e3},
-    {11, 26, 2.0, 210e3}, {11, 27, 2.0, 210e3},
+    {18, 18, 2.0, 170e3}, {17, 19, 3.5, 200e3}, {16, 20, 2.0, 180e3}, {15, 21, 3.0, 190e3}, {14, 22, 2.0, 170e3},
+    {13, 23, 2.0, 180e3}, {13, 24, 2.0, 190e3}, {12, 25, 2.5, 190e3}, {11, 26, 2.0, 210e3}, {11, 27, 2.0, 210e3},
 };
 
 int vbi_train_hslm_params(int k, vbi_train_hslm_row *row) {
@@ -92,8 +91,7 @@ int vbi_train_spread(const vbi_axle *in, size_t n, double a, vbi_axle *out, size
    * nanometre apart are one (d + a and d' - a of axles 2a apart) */
   size_t w = 0;
   for (size_t j = 0; j < 3 * n; j++) {
-    if (w && out[j].offset - out[w - 1].offset <= 1e-9 * fmax(1.0, fabs(out[j].offset)))
-      out[w - 1].load += out[j].load;
+    if (w && out[j].offset - out[w - 1].offset <= 1e-9 * fmax(1.0, fabs(out[j].offset))) out[w - 1].load += out[j].load;
     else out[w++] = out[j];
   }
   *nout = w;
@@ -121,19 +119,14 @@ int vbi_train_green(vbi_bc bc, const vbi_bridge *b, double x, double xi, double 
   double L = b->L, EI = b->EI;
   switch (bc) {
   case VBI_BC_SS:
-  case VBI_BC_FF:
-    *g = x <= xi ? g_left(bc, L, EI, x, xi) : g_left(bc, L, EI, L - x, L - xi);
-    break;
-  case VBI_BC_CF:
-    *g = g_cantilever(x, xi, EI);
-    break;
+  case VBI_BC_FF: *g = x <= xi ? g_left(bc, L, EI, x, xi) : g_left(bc, L, EI, L - x, L - xi); break;
+  case VBI_BC_CF: *g = g_cantilever(x, xi, EI); break;
   case VBI_BC_FS: { /* the cantilever's, less the prop's reaction R at L (w(L) = 0) */
     double R = xi * xi * (3 * L - xi) / (2 * L * L * L);
     *g = g_cantilever(x, xi, EI) - R * x * x * (3 * L - x) / (6 * EI);
     break;
   }
-  default:
-    return VBI_EINVAL;
+  default: return VBI_EINVAL;
   }
   if (*g < 0) *g = 0; /* rounding at a support: the function is >= 0 */
   return VBI_SUCCESS;

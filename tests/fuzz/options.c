@@ -9,7 +9,6 @@
 
 #include "../../src/cli/cmd.h"
 
-
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   if (size > 4096) return 0;
   char *text = malloc(size + 1);

@@ -20,8 +20,8 @@ typedef struct {
   const char *name, *kind, *source;
   const char *args; /* model options, as vbi response takes them (no quoting) */
   int what;
-  double at;        /* the deck point, fraction of L */
-  double after;     /* s of record after the last exit */
+  double at;    /* the deck point, fraction of L */
+  double after; /* s of record after the last exit */
 } cat_case;
 
 #define YY "--bc ss --L 25 --EI 8.323e9 --mbar 2303 --mv 5750 --kv 1595e3 --xi-v 0 --xi-b 0 --v 27.777777777777779"
@@ -56,9 +56,8 @@ static const cat_case cases[] = {
     {"vbi2d-sprung-coupled", "coupled",
      "the same, coupled as VBI-2D solves it, with 10 modes (VBI-2D's other setting): GSL rk8pd at 1e-10, 0.1 ms samples",
      VB10, CASE_COUPLED, 0.5, 0},
-    {"vbi2d-ramp", "decoupled-exact",
-     "VBI-2D verification (RampOn): the same with a 10 mm ramp from L/3 to L/2", VB RAMP,
-     CASE_PEAKS, 0.5, 0},
+    {"vbi2d-ramp", "decoupled-exact", "VBI-2D verification (RampOn): the same with a 10 mm ramp from L/3 to L/2",
+     VB RAMP, CASE_PEAKS, 0.5, 0},
     {"vbi2d-ramp-coupled", "coupled", "the same, coupled, 10 modes: GSL rk8pd at 1e-10, 0.1 ms samples", VB10 RAMP,
      CASE_COUPLED, 0.5, 0},
 };
@@ -209,8 +208,9 @@ static void history(FILE *f, const cat_case *cs) {
     fputc('\n', f);
     return;
   }
-  cli_fprintf(f, "# history: vbi %s%s%s --at %g --after %g --dt %s\n", cs->what == CASE_COUPLED ? "coupled" : "response",
-          *cs->args ? " " : "", cs->args, cs->at, cs->after, cs->what == CASE_COUPLED ? "1e-4" : "1e-3");
+  cli_fprintf(f, "# history: vbi %s%s%s --at %g --after %g --dt %s\n",
+              cs->what == CASE_COUPLED ? "coupled" : "response", *cs->args ? " " : "", cs->args, cs->at, cs->after,
+              cs->what == CASE_COUPLED ? "1e-4" : "1e-3");
 }
 
 static int run(const cli_command *c, void *va) {
@@ -228,7 +228,7 @@ static int run(const cli_command *c, void *va) {
   } else {
     const cat_case *cs = a->cs;
     cli_fprintf(f, "# case: %s\n# kind: %s\n# source: %s\n# options: %s\n", cs->name, cs->kind, cs->source,
-            *cs->args ? cs->args : "(the defaults)");
+                *cs->args ? cs->args : "(the defaults)");
     history(f, cs);
     cli_model_meta(f, &a->m, cs->what != CASE_DAF);
     fputs("quantity,value\n", f);

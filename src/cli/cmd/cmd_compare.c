@@ -23,14 +23,15 @@ static const cli_option options[] = {
     CLI_OPT_STRING(args_t, input, "input", "FILE", "the other solver's output (required)", .def = ""),
     CLI_OPT_STRING(args_t, signal, "signal", "S",
                    "what it holds: vehicle yv vv av (m, m/s, m/s^2), or the bridge at x = P L: yb@P vb@P ab@P "
-                   "(required)", .def = ""),
+                   "(required)",
+                   .def = ""),
     CLI_OPT_STRING(args_t, column, "column", "NAME|N", "its column", .def = "the signal's name"),
     CLI_OPT_STRING(args_t, tcol, "time-column", "NAME|N", "its time column, s, increasing"),
     CLI_OPT_AFTER(args_t, after, "the record may extend this far past T (free vibration)"),
     CLI_OPT_PEAKS(args_t, K, "bridge frequencies compared"),
     CLI_OPT_DOUBLE(args_t, tol, "tol", "REL",
-                   "exit 0 if the max relative error is <= REL, 1 if not (for another project's CI)",
-                   CLI_ATLEAST(0), .seen = CLI_SEEN(args_t, seen_tol), .def = ""),
+                   "exit 0 if the max relative error is <= REL, 1 if not (for another project's CI)", CLI_ATLEAST(0),
+                   .seen = CLI_SEEN(args_t, seen_tol), .def = ""),
     CLI_OPT_MODEL_AND_OUTPUT(args_t, m, out),
 };
 
@@ -91,9 +92,10 @@ static int run(const cli_command *c, void *va) {
   }
   const char *unit = a->sig.quantity == VBI_QUANTITY_Y ? "m" : (a->sig.quantity == VBI_QUANTITY_V ? "m/s" : "m/s^2");
   cli_fprintf(o.f, "# vbi %s compare: %s column '%s' against the exact %s\n", VBI_VERSION, a->input, ser.column,
-          a->signal);
+              a->signal);
   cli_model_meta(o.f, &a->m, 1);
-  cli_fprintf(o.f, "# samples: %zu\n# sampling: %s\n", ser.n, r.uniform ? "uniform" : "non-uniform (no frequency comparison)");
+  cli_fprintf(o.f, "# samples: %zu\n# sampling: %s\n", ser.n,
+              r.uniform ? "uniform" : "non-uniform (no frequency comparison)");
   fputs("metric,value,unit\n", o.f);
   row(o.f, "samples", (double)r.samples, "");
   row(o.f, "max_abs_error", r.max_abs_error, unit);
@@ -135,16 +137,15 @@ static int run_compare(const cli_command *c, void *va) {
 const cli_command cli_cmd_compare = {
     CLI_ABOUT("compare", "--input FILE --signal yv|vv|av|yb@P|vb@P|ab@P [options]",
               "check another solver's time history against the exact one"),
-    .description =
-        "Reads a time history computed elsewhere (finite elements, Newmark, modal\n"
-        "codes, commercial software; CSV or whitespace separated, with or without a\n"
-        "header, '#' comments), evaluates the exact solution at the same times, and\n"
-        "prints metric,value,unit rows: max absolute error, max error relative to the\n"
-        "exact signal's max, relative L2 error, peak values and times and their\n"
-        "differences, and (for uniform sampling) the differences of the first bridge\n"
-        "frequencies identified from both signals.\n"
-        "Exit status: 0 within --tol (or no --tol), 1 beyond --tol, 2 for anything\n"
-        "else (bad input, an unwritable -o, a model that cannot be evaluated), so\n"
-        "that a CI job can tell them apart.",
+    .description = "Reads a time history computed elsewhere (finite elements, Newmark, modal\n"
+                   "codes, commercial software; CSV or whitespace separated, with or without a\n"
+                   "header, '#' comments), evaluates the exact solution at the same times, and\n"
+                   "prints metric,value,unit rows: max absolute error, max error relative to the\n"
+                   "exact signal's max, relative L2 error, peak values and times and their\n"
+                   "differences, and (for uniform sampling) the differences of the first bridge\n"
+                   "frequencies identified from both signals.\n"
+                   "Exit status: 0 within --tol (or no --tol), 1 beyond --tol, 2 for anything\n"
+                   "else (bad input, an unwritable -o, a model that cannot be evaluated), so\n"
+                   "that a CI job can tell them apart.",
     CLI_HANDLERS(args_t, options, init, check, run_compare),
 };

@@ -55,8 +55,10 @@ static int check(const cli_command *c, void *va) {
   args_t *a = va;
   int rc = cli_model_check(c, &a->m, 0);
   if (rc) return rc;
-  if (!(a->at > 0 && a->at < 1)) return cli_error(c->name, "--at: the point must be inside the span, in (0, 1) (got %g)", a->at);
-  if (a->abacus && a->alpha != alpha_default) return cli_error(c->name, "--alpha: not with --abacus (it has its own grid)");
+  if (!(a->at > 0 && a->at < 1))
+    return cli_error(c->name, "--at: the point must be inside the span, in (0, 1) (got %g)", a->at);
+  if (a->abacus && a->alpha != alpha_default)
+    return cli_error(c->name, "--alpha: not with --abacus (it has its own grid)");
   if (a->abacus && a->m.seen[VBI_FIELD_MODES]) return cli_error(c->name, "--modes: not with --abacus (mode 1 alone)");
   if ((rc = cli_range(c->name, "--alpha", a->alpha, 1, ALPHAS_MAX, &a->alphas, &a->n))) return rc;
   char why[400];
@@ -117,14 +119,15 @@ static int run(const cli_command *c, void *va) {
   cli_out o;
   if (!rc) rc = cli_out_open(c->name, a->out, &o);
   if (!rc) {
-    cli_fprintf(o.f, "# vbi %s daf: one moving force, exact in time, over the static maximum at the point\n", VBI_VERSION);
+    cli_fprintf(o.f, "# vbi %s daf: one moving force, exact in time, over the static maximum at the point\n",
+                VBI_VERSION);
     cli_model_meta(o.f, &a->m, 0);
     cli_fprintf(o.f, "# at: %.17g (fraction of L)\n# static_yb_m_per_N: %.17g\n", a->at, r[0].static_yb);
     fputs("# daf_span: while the force is on the span; daf_free: one fundamental period after it leaves\n", o.f);
     fputs("alpha,daf_span,daf_free,daf,daf_one_mode\n", o.f);
     for (size_t i = 0; i < a->n; i++)
       cli_fprintf(o.f, "%.17g,%.17g,%.17g,%.17g,%.17g\n", r[i].alpha, r[i].daf_span, r[i].daf_free, r[i].daf,
-              r[i].daf_one_mode);
+                  r[i].daf_one_mode);
     rc = cli_out_close(c->name, &o, 1);
   }
   free(r);

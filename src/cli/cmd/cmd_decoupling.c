@@ -57,9 +57,10 @@ static int run(const cli_command *c, void *va) {
   int st = vbi_study_decoupling(s, &a->m.p, a->tol, (size_t)a->max_steps, &r);
   vbi_study_free(s);
   if (st == VBI_EMAXITER)
-    return cli_fail(c->name, "the record needs more steps than the integrator's step limit (--max-steps %zu): "
-                             "raise it, loosen --tol, or take fewer --modes or road harmonics or a lighter, "
-                             "softer vehicle (--mv, --fv, --kv)",
+    return cli_fail(c->name,
+                    "the record needs more steps than the integrator's step limit (--max-steps %zu): "
+                    "raise it, loosen --tol, or take fewer --modes or road harmonics or a lighter, "
+                    "softer vehicle (--mv, --fv, --kv)",
                     steps_of(a->max_steps, &a->m.p));
   if (st) return cli_status(c->name, st, "the decoupling report");
   cli_out o;
@@ -67,27 +68,27 @@ static int run(const cli_command *c, void *va) {
   cli_fprintf(o.f, "# vbi %s decoupling report: exact decoupled vs coupled (rk8pd, tol %.3g)\n", VBI_VERSION, a->tol);
   cli_model_meta(o.f, &a->m, 1);
   cli_fprintf(o.f, "# sensor: %.17g\n# samples: %zu\n# dt_s: %.17g\n", vbi_study_sensor(&a->m.p, &a->cfg), n,
-          a->cfg.dt);
+              a->cfg.dt);
   fputs("d_yv,d_av,d_yb,d_ab,df_bridge_pct,df_vehicle_pct,lost_bridge,lost_vehicle,"
-        "max_av_decoupled_m_s2,max_av_coupled_m_s2,decoupling_av_over_g\n", o.f);
+        "max_av_decoupled_m_s2,max_av_coupled_m_s2,decoupling_av_over_g\n",
+        o.f);
   char x[32], y[32];
   cli_fprintf(o.f, "%.17g,%.17g,%.17g,%.17g,%s,%s,%d,%d,%.17g,%.17g,%.17g\n", r.d_yv, r.d_av, r.d_yb, r.d_ab,
-          cli_num(x, 32, r.df_bridge_pct), cli_num(y, 32, r.df_vehicle_pct), r.lost_bridge, r.lost_vehicle,
-          r.decoupled.max_av, r.coupled.max_av, r.decoupled.max_av_over_g);
+              cli_num(x, 32, r.df_bridge_pct), cli_num(y, 32, r.df_vehicle_pct), r.lost_bridge, r.lost_vehicle,
+              r.decoupled.max_av, r.coupled.max_av, r.decoupled.max_av_over_g);
   return cli_out_close(c->name, &o, 1);
 }
 
 const cli_command cli_cmd_decoupling = {
     CLI_ABOUT("decoupling", "[options]", "how far the decoupled solution is from the coupled one"),
-    .description =
-        "Compares the exact decoupled solution with the coupled one (vbi coupled)\n"
-        "over the crossing and prints one CSV row:\n"
-        "  d_yv,d_av,d_yb,d_ab,df_bridge_pct,df_vehicle_pct,lost_bridge,lost_vehicle,\n"
-        "  max_av_decoupled_m_s2,max_av_coupled_m_s2,decoupling_av_over_g\n"
-        "d_*: max |coupled - decoupled| / max |decoupled| of the vehicle and of the\n"
-        "bridge at the sensor (displacement, acceleration); df_*: the largest shift of\n"
-        "the first K frequencies identified from the bridge and the vehicle (refined\n"
-        "reading), over the modes found in both; lost_*: modes the coupled signal\n"
-        "smears beyond identification.",
+    .description = "Compares the exact decoupled solution with the coupled one (vbi coupled)\n"
+                   "over the crossing and prints one CSV row:\n"
+                   "  d_yv,d_av,d_yb,d_ab,df_bridge_pct,df_vehicle_pct,lost_bridge,lost_vehicle,\n"
+                   "  max_av_decoupled_m_s2,max_av_coupled_m_s2,decoupling_av_over_g\n"
+                   "d_*: max |coupled - decoupled| / max |decoupled| of the vehicle and of the\n"
+                   "bridge at the sensor (displacement, acceleration); df_*: the largest shift of\n"
+                   "the first K frequencies identified from the bridge and the vehicle (refined\n"
+                   "reading), over the modes found in both; lost_*: modes the coupled signal\n"
+                   "smears beyond identification.",
     CLI_HANDLERS(args_t, options, init, check, run),
 };

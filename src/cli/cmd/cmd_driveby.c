@@ -38,8 +38,8 @@ static const cli_option options[] = {
                    "road classes: smooth and ISO 8608 A..H (one road, scaled per class)"),
     CLI_OPT_STRING(args_t, vehicles, "vehicles", "LIST",
                    "test vehicles: 1, 2, 3 (seed 003's Table 2) and model (the --mv.. --cv vehicle)"),
-    CLI_OPT_STRING(args_t, speeds, "speeds", "V1:V2,...",
-                   "speed pairs, m/s, for every vehicle", .def = "seed 003's: vehicle 1 9.8:10, the others 9:10"),
+    CLI_OPT_STRING(args_t, speeds, "speeds", "V1:V2,...", "speed pairs, m/s, for every vehicle",
+                   .def = "seed 003's: vehicle 1 9.8:10, the others 9:10"),
     CLI_OPT_DT(args_t, dt, "time step of the records (and of the residual, at v2)"),
     CLI_OPT_INT(args_t, K, "peaks", "K", "bridge modes judged, 1..10", CLI_RANGE(1, VBI_STUDY_MAX_K)),
     CLI_OPT_DOUBLE(args_t, tol, "tol-pct", "%", "a mode is recovered within this error of f_dn", .min = 0, .max = 100,
@@ -47,7 +47,8 @@ static const cli_option options[] = {
     CLI_OPT_DOUBLE(args_t, approach, "road-before", "m", "road before the bridge, where the vehicle starts at rest",
                    CLI_ABOVE(0), .field = "config.approach"),
     CLI_OPT_INT(args_t, sequence, "sequence", "N",
-                "a sequence of N such vehicles (seed 003 section 3.2: 5), read from the last, 1..100", CLI_RANGE(1, 100)),
+                "a sequence of N such vehicles (seed 003 section 3.2: 5), read from the last, 1..100",
+                CLI_RANGE(1, 100)),
     CLI_OPT_DOUBLE(args_t, spacing, "spacing", "m", "the sequence's spacing", CLI_ABOVE(0)),
     CLI_OPT_INT(args_t, seed, "road-seed", "N", "the road's phases (GSL mt19937), 1..2147483647 (vbi/profile.h)",
                 CLI_RANGE(1, 2147483647)),
@@ -98,11 +99,14 @@ static int item(const char **s, char *buf, size_t size) {
 static int check(const cli_command *c, void *va) {
   args_t *a = va;
   cli_model *m = &a->m;
-  if (m->p.axles || m->train) return cli_error(c->name, "%s: not taken (the study drives one vehicle at a time)", m->train ? "--train" : "--axles");
+  if (m->p.axles || m->train)
+    return cli_error(c->name, "%s: not taken (the study drives one vehicle at a time)",
+                     m->train ? "--train" : "--axles");
   if (m->road.spec) return cli_error(c->name, "--profile: not taken (--classes sets the roads)");
   if (m->seen_approach) return cli_error(c->name, "--approach: not taken (--road-before sets it)");
   if (m->seen[VBI_FIELD_V]) return cli_error(c->name, "--v: not taken (--speeds sets the speeds)");
-  if (!(a->nmin < a->nmax)) return cli_error(c->name, "--road-nmin: must be below --road-nmax (%g >= %g)", a->nmin, a->nmax);
+  if (!(a->nmin < a->nmax))
+    return cli_error(c->name, "--road-nmin: must be below --road-nmax (%g >= %g)", a->nmin, a->nmax);
   /* the defaults are kv and cv: a given fv or xi_v replaces them */
   if (m->seen[VBI_FIELD_FV] && !m->seen[VBI_FIELD_KV]) m->p.kv = 0;
   if (m->seen[VBI_FIELD_XI_V] && !m->seen[VBI_FIELD_CV]) m->p.cv = 0;
@@ -112,7 +116,8 @@ static int check(const cli_command *c, void *va) {
   if (a->ssi.poles) return cli_error(c->name, "--poles: not taken by this command (many SSI readings per run)");
   int st_ssi = a->ssi.window_text || a->ssi.step > 0;
   if (st_ssi && !(a->ssi.window_text && a->ssi.step > 0))
-    return cli_error(c->name, "--%s: ST-SSI needs both --window S and --step S", a->ssi.window_text ? "step" : "window");
+    return cli_error(c->name, "--%s: ST-SSI needs both --window S and --step S",
+                     a->ssi.window_text ? "step" : "window");
   if (st_ssi && (rc = cli_ssi_window(c, &a->ssi, 1, NULL))) return rc;
   if ((rc = cli_ssi_check(c, &a->ssi, st_ssi ? VBI_SSI_SHORT_TIME : VBI_SSI_COV, 1000000, a->dt))) return rc;
   char buf[64];
@@ -157,7 +162,8 @@ static int check(const cli_command *c, void *va) {
   a->cfg.ssi = a->ssi.cfg;
   a->cfg.st_window = st_ssi ? a->ssi.window : 0;
   a->cfg.st_step = st_ssi ? a->ssi.step : 0;
-  if (a->K > m->p.modes) return cli_error(c->name, "--peaks: %d modes judged, the model has --modes %d", a->K, m->p.modes);
+  if (a->K > m->p.modes)
+    return cli_error(c->name, "--peaks: %d modes judged, the model has --modes %d", a->K, m->p.modes);
   return CLI_OK;
 }
 
@@ -204,7 +210,8 @@ static int run(const cli_command *c, void *va) {
     /* every case its own noise: three streams each */
     a->cfg.noise_db = a->noise.seen ? a->noise.db : NAN;
     a->cfg.noise_seed = cli_noise_seed((unsigned long)a->noise.seed, (unsigned long)i);
-    int st = vbi_driveby_case(&k->p, &a->cfg, a->rrc[k->ic], k->v1, k->v2, rows + i * 3 * K, &k->alpha, why, sizeof why);
+    int st =
+        vbi_driveby_case(&k->p, &a->cfg, a->rrc[k->ic], k->v1, k->v2, rows + i * 3 * K, &k->alpha, why, sizeof why);
     if ((st == VBI_EINVAL || st == VBI_ENOMEM) && why[0]) rc = cli_why(c, why); /* a cap is said like a refusal */
     else if (st) rc = cli_status(c->name, st, "the study");
     cli_bar_draw(&bar, (double)(i + 1), (double)ncase);
@@ -215,28 +222,35 @@ static int run(const cli_command *c, void *va) {
   if (!rc) {
     const vbi_analytic_params *p = &a->m.p;
     cli_fprintf(o.f, "# vbi %s driveby: seed 003's study, exact records of each case\n", VBI_VERSION);
-    cli_fprintf(o.f, "# bc: %s\n# L_m: %.17g\n# EI_N_m2: %.17g\n# mbar_kg_m: %.17g\n# damping: %s\n# xi_b: %.17g\n# modes: %d\n",
-            vbi_bc_name(p->bc), p->bridge.L, p->bridge.EI, p->bridge.mbar, vbi_damping_name(p->bridge.damping),
-            p->bridge.xi_b, p->modes);
-    cli_fprintf(o.f, "# contact_velocity: %s\n# dt_s: %.17g\n# road: ISO 8608, seed %d, %.17g..%.17g cycles/m, %d harmonics, "
-                 "one road scaled per class; the vehicle starts at rest %.17g m before the bridge\n",
-            vbi_contact_name(p->contact), a->dt, a->seed, a->nmin, a->nmax, a->harmonics, a->approach);
+    cli_fprintf(
+        o.f,
+        "# bc: %s\n# L_m: %.17g\n# EI_N_m2: %.17g\n# mbar_kg_m: %.17g\n# damping: %s\n# xi_b: %.17g\n# modes: %d\n",
+        vbi_bc_name(p->bc), p->bridge.L, p->bridge.EI, p->bridge.mbar, vbi_damping_name(p->bridge.damping),
+        p->bridge.xi_b, p->modes);
+    cli_fprintf(
+        o.f,
+        "# contact_velocity: %s\n# dt_s: %.17g\n# road: ISO 8608, seed %d, %.17g..%.17g cycles/m, %d harmonics, "
+        "one road scaled per class; the vehicle starts at rest %.17g m before the bridge\n",
+        vbi_contact_name(p->contact), a->dt, a->seed, a->nmin, a->nmax, a->harmonics, a->approach);
     if (a->noise.seen)
-      cli_fprintf(o.f, "# noise: white Gaussian at snr_db %.17g on every signal read, each case's generators seeded from "
-                   "seed %d and the case (splitmix64), + 0 (vehicle), 1 (contact point), 2 (dP) (GSL mt19937)\n",
-              a->noise.db, a->noise.seed);
+      cli_fprintf(o.f,
+                  "# noise: white Gaussian at snr_db %.17g on every signal read, each case's generators seeded from "
+                  "seed %d and the case (splitmix64), + 0 (vehicle), 1 (contact point), 2 (dP) (GSL mt19937)\n",
+                  a->noise.db, a->noise.seed);
     if (a->sequence > 1)
       cli_fprintf(o.f, "# sequence: %d vehicles %.17g m apart, the last read\n", a->sequence, a->spacing);
-    cli_fprintf(o.f, "# recovered: |err_pct| < %.17g (ssi-residual: a stable mode); redundant: the reading's modes that "
-                 "are no bridge mode's (ssi-residual only)\n",
-            a->tol);
+    cli_fprintf(o.f,
+                "# recovered: |err_pct| < %.17g (ssi-residual: a stable mode); redundant: the reading's modes that "
+                "are no bridge mode's (ssi-residual only)\n",
+                a->tol);
     fputs("# fft-vehicle: FFT of run 1's vehicle acceleration; fft-contact: of its contact acceleration back-"
           "calculated from the vehicle; ssi-residual: SSI-COV of dP = P(v1) - P(v2) at x = i v2 dt, on run 2's clock\n",
           o.f);
     if (a->cfg.st_window > 0)
-      cli_fprintf(o.f, "# st_ssi: windows of %.17g s every %.17g s; a mode recovered in at least half of them, at their "
-                   "median\n",
-              a->cfg.st_window, a->cfg.st_step);
+      cli_fprintf(o.f,
+                  "# st_ssi: windows of %.17g s every %.17g s; a mode recovered in at least half of them, at their "
+                  "median\n",
+                  a->cfg.st_window, a->cfg.st_step);
     fputs("rrc,vehicle,m_kg,k_N_m,c_N_s_m,v1_m_s,v2_m_s,alpha,method,mode,f_damped_hz,f_id_hz,err_pct,recovered,"
           "redundant\n",
           o.f);
@@ -248,9 +262,9 @@ static int run(const cli_command *c, void *va) {
         const vbi_driveby_row *w = &rows[i * 3 * K + r];
         char c1[32], c2[32];
         cli_fprintf(o.f, "%s,%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%s,%d,%.17g,%s,%s,%d,%d\n",
-                a->rrc[k->ic] ? (char[2]){a->rrc[k->ic], 0} : "smooth", a->veh[k->iv] ? vn : "model", k->p.mv,
-                k->in.kv, k->in.cv, k->v1, k->v2, k->alpha, vbi_driveby_method_name(w->method), w->mode, w->f_damped, cli_num(c1, 32, w->f_id),
-                cli_num(c2, 32, w->err_pct), w->recovered, w->redundant);
+                    a->rrc[k->ic] ? (char[2]){a->rrc[k->ic], 0} : "smooth", a->veh[k->iv] ? vn : "model", k->p.mv,
+                    k->in.kv, k->in.cv, k->v1, k->v2, k->alpha, vbi_driveby_method_name(w->method), w->mode,
+                    w->f_damped, cli_num(c1, 32, w->f_id), cli_num(c2, 32, w->err_pct), w->recovered, w->redundant);
       }
     }
     rc = cli_out_close(c->name, &o, 1);
@@ -262,17 +276,16 @@ static int run(const cli_command *c, void *va) {
 
 const cli_command cli_cmd_driveby = {
     CLI_ABOUT("driveby", "[options]", "drive-by identification study on rough roads (seed 003's Tables 3, 5)"),
-    .description =
-        "For every road class, test vehicle and speed pair, the vehicle crosses the bridge twice over\n"
-        "the same road, and three readings of the exact records are judged against the bridge's exact\n"
-        "damped frequencies f_dn, as CSV, one row per reading and mode:\n"
-        "  rrc,vehicle,m_kg,k_N_m,c_N_s_m,v1_m_s,v2_m_s,alpha,method,mode,f_damped_hz,f_id_hz,\n"
-        "  err_pct,recovered,redundant\n"
-        "fft-vehicle reads run 1's vehicle acceleration (the refined FFT reading), fft-contact its\n"
-        "contact point's acceleration back-calculated from the vehicle by its equation of motion, and\n"
-        "ssi-residual the two-traverse residual dP (vbi residual) by SSI-COV (the SSI options; with\n"
-        "--window S and --step S by ST-SSI, as the seed: recovered in half the windows).  alpha\n"
-        "is seed 003's eq. 10: the road's part left in dP is alpha r'(x).  The defaults are seed 003's\n"
-        "30 m simply supported bridge (f_1 4.15 Hz), its three vehicles and speeds, total contact.",
+    .description = "For every road class, test vehicle and speed pair, the vehicle crosses the bridge twice over\n"
+                   "the same road, and three readings of the exact records are judged against the bridge's exact\n"
+                   "damped frequencies f_dn, as CSV, one row per reading and mode:\n"
+                   "  rrc,vehicle,m_kg,k_N_m,c_N_s_m,v1_m_s,v2_m_s,alpha,method,mode,f_damped_hz,f_id_hz,\n"
+                   "  err_pct,recovered,redundant\n"
+                   "fft-vehicle reads run 1's vehicle acceleration (the refined FFT reading), fft-contact its\n"
+                   "contact point's acceleration back-calculated from the vehicle by its equation of motion, and\n"
+                   "ssi-residual the two-traverse residual dP (vbi residual) by SSI-COV (the SSI options; with\n"
+                   "--window S and --step S by ST-SSI, as the seed: recovered in half the windows).  alpha\n"
+                   "is seed 003's eq. 10: the road's part left in dP is alpha r'(x).  The defaults are seed 003's\n"
+                   "30 m simply supported bridge (f_1 4.15 Hz), its three vehicles and speeds, total contact.",
     CLI_HANDLERS(args_t, options, init, check, run),
 };

@@ -14,7 +14,8 @@
 typedef struct {
   cli_model m;
   double dt, after, beta, gamma, tol, kc, cc, ch, wheel_mass, car_spacing, radius;
-  int elements, decoupled, convergence, max_iter, contact, cars, seen_car_spacing, seen_kc, seen_cc, seen_ch, seen_radius;
+  int elements, decoupled, convergence, max_iter, contact, cars, seen_car_spacing, seen_kc, seen_cc, seen_ch,
+      seen_radius;
   const char *car, *newmark;
   vbi_fe_car carp;
   vbi_fe_vehicle *veh; /* --car: the cars */
@@ -35,12 +36,14 @@ static const cli_option options[] = {
     CLI_OPT_FLAG(args_t, decoupled, "decoupled",
                  "the deck takes the static axle loads only (the exact engine's model) instead of the contact forces"),
     CLI_OPT_STRING(args_t, newmark, "newmark", "BETA,GAMMA",
-                   "Newmark's parameters, unconditionally stable: 2 BETA >= GAMMA >= 1/2", .def = "0.25,0.5 (average "
-                   "acceleration)"),
+                   "Newmark's parameters, unconditionally stable: 2 BETA >= GAMMA >= 1/2",
+                   .def = "0.25,0.5 (average "
+                          "acceleration)"),
     CLI_OPT_DOUBLE(args_t, tol, "tol", "REL", "coupled: the contact forces' tolerance within a step", CLI_ABOVE(0)),
     CLI_OPT_INT(args_t, max_iter, "max-iter", "N", "coupled: iterations within a step at most", CLI_RANGE(1, 100000)),
     CLI_OPT_ENUM(args_t, contact, "contact", vbi_fe_contact_enum, "how each wheel meets the deck"),
-    CLI_OPT_DOUBLE(args_t, kc, "kc", "N/m", "linear contact: the spring", CLI_ABOVE(0), .seen = CLI_SEEN(args_t, seen_kc)),
+    CLI_OPT_DOUBLE(args_t, kc, "kc", "N/m", "linear contact: the spring", CLI_ABOVE(0),
+                   .seen = CLI_SEEN(args_t, seen_kc)),
     CLI_OPT_DOUBLE(args_t, cc, "cc", "N*s/m", "linear contact: the dashpot", CLI_ATLEAST(0),
                    .seen = CLI_SEEN(args_t, seen_cc)),
     CLI_OPT_DOUBLE(args_t, ch, "ch", "N/m^1.5", "Hertz contact: C_H in F = C_H delta^(3/2)", CLI_ABOVE(0),
@@ -130,8 +133,9 @@ static int check(const cli_command *c, void *va) {
     if (!cli_numbers(a->newmark, 2, bg) || !(bg[0] > 0 && bg[0] <= 1) || !(bg[1] > 0 && bg[1] <= 1))
       return cli_error(c->name, "--newmark: '%.40s' is not BETA,GAMMA (two numbers in (0, 1])", a->newmark);
     if (!(bg[1] >= 0.5 && 2 * bg[0] >= bg[1]))
-      return cli_error(c->name, "--newmark: %g,%g refused: Newmark is unconditionally stable only for 2 BETA >= GAMMA >= "
-                                "1/2, and the FE's highest element modes would grow",
+      return cli_error(c->name,
+                       "--newmark: %g,%g refused: Newmark is unconditionally stable only for 2 BETA >= GAMMA >= "
+                       "1/2, and the FE's highest element modes would grow",
                        bg[0], bg[1]);
     a->beta = bg[0];
     a->gamma = bg[1];
@@ -142,9 +146,11 @@ static int check(const cli_command *c, void *va) {
     return cli_error(c->name, "--%s: only with --contact hertz", a->seen_ch ? "ch" : "wheel-radius");
   if (a->seen_ch && a->seen_radius) return cli_error(c->name, "--wheel-radius: not with --ch (it gives C_H)");
   if (a->seen_radius) a->ch = vbi_fe_hertz_coefficient(a->radius);
-  if ((a->cars > 1 || a->seen_car_spacing) && !a->car) return cli_error(c->name, "--%s: only with --car", a->cars > 1 ? "cars" : "car-spacing");
+  if ((a->cars > 1 || a->seen_car_spacing) && !a->car)
+    return cli_error(c->name, "--%s: only with --car", a->cars > 1 ? "cars" : "car-spacing");
   if (a->car) {
-    if (a->m.axles.path || a->m.train) return cli_error(c->name, "--car: not with %s (the cars are the vehicles)", a->m.train ? "--train" : "--axles");
+    if (a->m.axles.path || a->m.train)
+      return cli_error(c->name, "--car: not with %s (the cars are the vehicles)", a->m.train ? "--train" : "--axles");
     if (a->wheel_mass > 0) return cli_error(c->name, "--wheel-mass: not with --car (the car has its wheelsets)");
     vbi_fe_vehicle one;
     int rc = cli_fe_car(c, a->car, a->m.p.g, &a->carp, &one);
@@ -226,25 +232,26 @@ static int run_convergence(const cli_command *c, args_t *a) {
     }
   cli_out o;
   if (cli_out_open(c->name, a->out, &o)) return CLI_FAIL;
-  cli_fprintf(o.f, "# vbi %s fe --convergence: the decoupled FE against the exact closed form (%d modes)\n", VBI_VERSION,
-          a->m.p.modes);
+  cli_fprintf(o.f, "# vbi %s fe --convergence: the decoupled FE against the exact closed form (%d modes)\n",
+              VBI_VERSION, a->m.p.modes);
   cli_model_meta(o.f, &a->m, 1);
-  cli_fprintf(o.f, "# at: %.17g\n# err: max |fe - exact| / max |exact| over the crossing of the deck at --at (yb, ab) "
-               "and the vehicle (yv, av)\n",
-          a->at.v[0]);
+  cli_fprintf(o.f,
+              "# at: %.17g\n# err: max |fe - exact| / max |exact| over the crossing of the deck at --at (yb, ab) "
+              "and the vehicle (yv, av)\n",
+              a->at.v[0]);
   fputs("# rows: dt, dt/2, dt/4 at 8N elements, then N, 2N, 4N elements at dt/16\n", o.f);
   fputs("elements,dt_s,err_yb,err_ab,err_yv,err_av\n", o.f);
   for (int r = 0; r < 2; r++)
     for (int i = 0; i < 3; i++) {
       int ne = r ? a->elements * mult[i] : a->elements * 8;
       cli_fprintf(o.f, "%d,%.17g,%.17g,%.17g,%.17g,%.17g\n", ne, r ? a->dt / 16 : a->dt / mult[i], err[r][i][0],
-              err[r][i][1], err[r][i][2], err[r][i][3]);
+                  err[r][i][1], err[r][i][2], err[r][i][3]);
     }
   char b[4][32];
   for (int r = 0; r < 2; r++)
     cli_fprintf(o.f, "# order_%s: yb %s, ab %s, yv %s, av %s (fitted, log err on log %s)\n", r ? "h" : "dt",
-            cli_num(b[0], 32, ord[r][0]), cli_num(b[1], 32, ord[r][1]), cli_num(b[2], 32, ord[r][2]),
-            cli_num(b[3], 32, ord[r][3]), r ? "h" : "dt");
+                cli_num(b[0], 32, ord[r][0]), cli_num(b[1], 32, ord[r][1]), cli_num(b[2], 32, ord[r][2]),
+                cli_num(b[3], 32, ord[r][3]), r ? "h" : "dt");
   return cli_out_close(c->name, &o, 1);
 }
 
@@ -285,8 +292,9 @@ static int run(const cli_command *c, void *va) {
   vbi_fe_info info;
   int st = vbi_fe_solve(p, &o, a->dt, n, V ? veh : NULL, np, x, br, W ? fc : NULL, &info);
   if (st == VBI_ENOCONV) {
-    rc = cli_fail(c->name, "the iteration did not converge at t = %.9g s (within --max-iter %d, --tol %g; Newton "
-                           "at most 100): raise them, or take a smaller --dt",
+    rc = cli_fail(c->name,
+                  "the iteration did not converge at t = %.9g s (within --max-iter %d, --tol %g; Newton "
+                  "at most 100): raise them, or take a smaller --dt",
                   info.fail_t, a->max_iter, a->tol);
     goto done;
   }
@@ -306,38 +314,43 @@ static int run(const cli_command *c, void *va) {
     goto done;
   }
   FILE *f = out.f;
-  cli_fprintf(f, "# vbi %s fe: finite elements (Hermite beams, consistent mass), Newmark beta %.17g gamma %.17g, %s, %s "
-             "contact\n",
-          VBI_VERSION, a->beta, a->gamma, a->decoupled ? "decoupled (static axle loads)" : "coupled (contact forces)",
-          vbi_fe_contact_name(o.contact));
+  cli_fprintf(f,
+              "# vbi %s fe: finite elements (Hermite beams, consistent mass), Newmark beta %.17g gamma %.17g, %s, %s "
+              "contact\n",
+              VBI_VERSION, a->beta, a->gamma,
+              a->decoupled ? "decoupled (static axle loads)" : "coupled (contact forces)",
+              vbi_fe_contact_name(o.contact));
   if (car)
-    cli_fprintf(f, "# car: %d of seed 004's 10-DOF cars %.17g m apart: Mv %.17g Iv %.17g ms %.17g Is %.17g mw %.17g k1 %.17g "
-               "c1 %.17g k2 %.17g c2 %.17g lv %.17g lw %.17g\n",
-            a->cars, a->car_spacing, a->carp.Mv, a->carp.Iv, a->carp.ms, a->carp.Is, a->carp.mw, a->carp.k1, a->carp.c1,
-            a->carp.k2, a->carp.c2, a->carp.lv, a->carp.lw);
-  else
-    cli_model_meta(f, &a->m, 1);
+    cli_fprintf(
+        f,
+        "# car: %d of seed 004's 10-DOF cars %.17g m apart: Mv %.17g Iv %.17g ms %.17g Is %.17g mw %.17g k1 %.17g "
+        "c1 %.17g k2 %.17g c2 %.17g lv %.17g lw %.17g\n",
+        a->cars, a->car_spacing, a->carp.Mv, a->carp.Iv, a->carp.ms, a->carp.Is, a->carp.mw, a->carp.k1, a->carp.c1,
+        a->carp.k2, a->carp.c2, a->carp.lv, a->carp.lw);
+  else cli_model_meta(f, &a->m, 1);
   if (car) /* the model's bridge and road (its vehicle is not used) */
     cli_fprintf(f, "# bc: %s\n# L_m: %.17g\n# EI_N_m2: %.17g\n# mbar_kg_m: %.17g\n# v_m_s: %.17g\n", vbi_bc_name(p->bc),
-            p->bridge.L, p->bridge.EI, p->bridge.mbar, p->v);
+                p->bridge.L, p->bridge.EI, p->bridge.mbar, p->v);
   if (o.contact == VBI_FE_LINEAR) cli_fprintf(f, "# kc_N_m: %.17g\n# cc_N_s_m: %.17g\n", o.kc, o.cc);
   if (o.contact == VBI_FE_HERTZ) {
-    cli_fprintf(f, "# ch_N_m1.5: %.17g%s\n", o.ch, a->seen_radius ? " (from --wheel-radius: G^-3/2, G = 3.86e-8 R^-0.115)" : "");
+    cli_fprintf(f, "# ch_N_m1.5: %.17g%s\n", o.ch,
+                a->seen_radius ? " (from --wheel-radius: G^-3/2, G = 3.86e-8 R^-0.115)" : "");
     if (info.losses)
-      cli_fprintf(f, "# loss_of_contact: %zu times; the first at t %.17g s, x %.17g m, wheel %zu; the longest %.17g s%s\n",
-              info.losses, info.loss_t, info.loss_x, info.loss_wheel + 1, info.loss_longest,
-              info.lost_at_end ? "; a wheel is still off the deck when the record ends (it separated for good)" : "");
-    else
-      fputs("# loss_of_contact: none\n", f);
+      cli_fprintf(
+          f, "# loss_of_contact: %zu times; the first at t %.17g s, x %.17g m, wheel %zu; the longest %.17g s%s\n",
+          info.losses, info.loss_t, info.loss_x, info.loss_wheel + 1, info.loss_longest,
+          info.lost_at_end ? "; a wheel is still off the deck when the record ends (it separated for good)" : "");
+    else fputs("# loss_of_contact: none\n", f);
   }
   if (a->wheel_mass > 0) cli_fprintf(f, "# wheel_mass_kg: %.17g\n", a->wheel_mass);
   cli_fprintf(f, "# elements_per_span: %d\n# spans: %zu\n# deck_length_m: %.17g\n# nodes: %zu\n# free_dofs: %zu\n",
-          a->elements, a->spans.n ? a->spans.n : 1, Ld, info.nodes, info.dofs);
+              a->elements, a->spans.n ? a->spans.n : 1, Ld, info.nodes, info.dofs);
   cli_fprintf(f, "# rayleigh_alpha_1_s: %.17g\n# rayleigh_beta_s: %.17g\n", info.alpha, info.beta);
   if (info.modal_modes)
     cli_fprintf(f, "# damping: modal, xi_b on the FE's first %zu modes (the exact engine's), the higher undamped\n",
-            info.modal_modes);
-  cli_fprintf(f, "# dt_s: %.17g\n# samples: %zu\n# after_s: %.17g\n# t_start_s: %.17g\n", a->dt, n, a->after, info.t_start);
+                info.modal_modes);
+  cli_fprintf(f, "# dt_s: %.17g\n# samples: %zu\n# after_s: %.17g\n# t_start_s: %.17g\n", a->dt, n, a->after,
+              info.t_start);
   if (!a->decoupled) cli_fprintf(f, "# iterations_per_step_max: %d\n", info.max_iterations);
   fputs("t,x", f);
   static const char *vq[6] = {"yv", "vv", "av", "pv", "vpv", "apv"};

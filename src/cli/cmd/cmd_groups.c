@@ -20,8 +20,8 @@ static const cli_option groups_options[] = {CLI_OPT_MODEL_AND_OUTPUT(args_t, m, 
 static const cli_option similar_options[] = {
     CLI_OPT_INCLUDE(args_t, m, cli_model_options),
     CLI_OPT_GROUP("Similarity"),
-    CLI_OPT_DOUBLE(args_t, length, "scale-length", "L", "every length times L (> 0; required); times then scale by sqrt(L)",
-                   .def = ""),
+    CLI_OPT_DOUBLE(args_t, length, "scale-length", "L",
+                   "every length times L (> 0; required); times then scale by sqrt(L)", .def = ""),
     CLI_OPT_DOUBLE(args_t, mass, "scale-mass", "M", "every mass times M (> 0)"),
     CLI_OPT_STRING(args_t, axles_out, "axles-out", "FILE",
                    "where to write the scaled axle set (required with --axles or --train)", .def = ""),
@@ -52,7 +52,7 @@ static int run_groups(const cli_command *c, void *va) {
   int rc = cli_out_open(c->name, a->out, &o);
   if (!rc) {
     cli_fprintf(o.f, "# vbi %s groups: the dimensionless groups of the model (references m_B, L_B, 1/omega_B)\n",
-            VBI_VERSION);
+                VBI_VERSION);
     cli_model_meta(o.f, &a->m, 1);
     fputs("name,value,definition\n", o.f);
     for (size_t i = 0; i < n; i++) cli_fprintf(o.f, "%s,%.17g,%s\n", g[i].name, g[i].value, g[i].definition);
@@ -105,7 +105,7 @@ static void shell_word(FILE *f, const char *s) {
 
 static void axle_file(FILE *f, const vbi_analytic_params *b, double length, double mass) {
   cli_fprintf(f, "# vbi %s similar: the axle set scaled by %.17g in length and %.17g in mass\n", VBI_VERSION, length,
-          mass);
+              mass);
   cli_axles_write(f, b->axles, b->naxles);
 }
 
@@ -135,8 +135,8 @@ static int profile_file(const cli_command *c, FILE *f, const vbi_profile *prof, 
 /* B's model options on one line. */
 static void options_line(FILE *f, const args_t *a, const vbi_analytic_params *b) {
   const vbi_bridge *br = &b->bridge;
-  cli_fprintf(f, "--bc %s --modes %d --L %.17g --EI %.17g --mbar %.17g --damping %s", vbi_bc_name(b->bc), b->modes, br->L,
-          br->EI, br->mbar, vbi_damping_name(br->damping));
+  cli_fprintf(f, "--bc %s --modes %d --L %.17g --EI %.17g --mbar %.17g --damping %s", vbi_bc_name(b->bc), b->modes,
+              br->L, br->EI, br->mbar, vbi_damping_name(br->damping));
   if (br->damping == VBI_DAMPING_RAYLEIGH)
     cli_fprintf(f, " --rayleigh %.17g,%.17g,%.17g,%.17g", br->f1, br->xi1, br->f2, br->xi2);
   else cli_fprintf(f, " --xi-b %.17g", br->xi_b);
@@ -158,7 +158,8 @@ static void options_line(FILE *f, const args_t *a, const vbi_analytic_params *b)
     else {
       cli_fprintf(f, " --profile ");
       char spec[1200];
-      cli_snprintf(spec, sizeof spec, "%s:%s", pi.kind == VBI_PROFILE_SAMPLES ? "samples" : "harmonics", a->profile_out);
+      cli_snprintf(spec, sizeof spec, "%s:%s", pi.kind == VBI_PROFILE_SAMPLES ? "samples" : "harmonics",
+                   a->profile_out);
       shell_word(f, spec);
     }
     cli_fprintf(f, " --approach %.17g", b->approach);
@@ -208,34 +209,32 @@ static int run_similar(const cli_command *c, void *va) {
 
 const cli_command cli_cmd_groups = {
     CLI_ABOUT("groups", "[options]", "the dimensionless groups of a model"),
-    .description =
-        "The dimensionless groups of the model, as CSV:\n"
-        "  name,value,definition\n"
-        "References: m_B (mode 1's generalised mass referred to its largest amplitude;\n"
-        "mbar L / 2 for ss), L_B (the span), 1 / omega_B (omega_B = omega_1), k_B =\n"
-        "m_B omega_B^2.  Then S_v = v / (omega_B L_B), alpha = v / (2 f_1 L), the\n"
-        "damping ratios, gravity g / (L_B omega_B^2), and per axle d (d_j / L_B),\n"
-        "weight (P_j / (k_B L_B)), mass_ratio, stiffness_ratio, impedance_ratio, xi_v,\n"
-        "frequency_ratio (one row when every axle has the same value, else one per\n"
-        "axle: name_j), then the road's scaled amplitude.  Two models with the same\n"
-        "groups, support, modes and damping law give the same dimensionless response\n"
-        "(the dimensionless option of response, peaks and envelope); vbi similar\n"
-        "makes one.",
+    .description = "The dimensionless groups of the model, as CSV:\n"
+                   "  name,value,definition\n"
+                   "References: m_B (mode 1's generalised mass referred to its largest amplitude;\n"
+                   "mbar L / 2 for ss), L_B (the span), 1 / omega_B (omega_B = omega_1), k_B =\n"
+                   "m_B omega_B^2.  Then S_v = v / (omega_B L_B), alpha = v / (2 f_1 L), the\n"
+                   "damping ratios, gravity g / (L_B omega_B^2), and per axle d (d_j / L_B),\n"
+                   "weight (P_j / (k_B L_B)), mass_ratio, stiffness_ratio, impedance_ratio, xi_v,\n"
+                   "frequency_ratio (one row when every axle has the same value, else one per\n"
+                   "axle: name_j), then the road's scaled amplitude.  Two models with the same\n"
+                   "groups, support, modes and damping law give the same dimensionless response\n"
+                   "(the dimensionless option of response, peaks and envelope); vbi similar\n"
+                   "makes one.",
     CLI_HANDLERS(args_t, groups_options, init, check_groups, run_groups),
 };
 
 const cli_command cli_cmd_similar = {
     CLI_ABOUT("similar", "--scale-length L [--scale-mass M] [options]",
               "the model options of a physically similar model"),
-    .description =
-        "The model physically similar to the given one with gravity kept, as its model\n"
-        "options on one line: lengths times L, masses times M, times times sqrt(L), so\n"
-        "velocities times sqrt(L), accelerations unchanged, forces times M, stiffnesses\n"
-        "times M / L, damping coefficients times M / sqrt(L), EI times M L^2, mbar times\n"
-        "M / L, frequencies over sqrt(L).  Every dimensionless group (vbi groups) is\n"
-        "the same, so the two give the same dimensionless response; sample the copy\n"
-        "with time steps and records sqrt(L) times longer.  An axle set is written to\n"
-        "--axles-out, an iso or harmonics road as harmonics (n / L, amplitude x L) and\n"
-        "a sampled one as samples to --profile-out; all files or none are written.",
+    .description = "The model physically similar to the given one with gravity kept, as its model\n"
+                   "options on one line: lengths times L, masses times M, times times sqrt(L), so\n"
+                   "velocities times sqrt(L), accelerations unchanged, forces times M, stiffnesses\n"
+                   "times M / L, damping coefficients times M / sqrt(L), EI times M L^2, mbar times\n"
+                   "M / L, frequencies over sqrt(L).  Every dimensionless group (vbi groups) is\n"
+                   "the same, so the two give the same dimensionless response; sample the copy\n"
+                   "with time steps and records sqrt(L) times longer.  An axle set is written to\n"
+                   "--axles-out, an iso or harmonics road as harmonics (n / L, amplitude x L) and\n"
+                   "a sampled one as samples to --profile-out; all files or none are written.",
     CLI_HANDLERS(args_t, similar_options, init, check_similar, run_similar),
 };

@@ -54,14 +54,16 @@ static int check(const cli_command *c, void *va) {
   if (rc) return rc;
   if (a->seen_minprom && !a->blind) return cli_error(c->name, "--min-prominence: only with --blind");
   if (a->blind && (a->method >= 0 || a->seen_peaks))
-    return cli_error(c->name, "--%s: not with --blind (it lists every prominent peak)", a->method >= 0 ? "method" : "peaks");
+    return cli_error(c->name, "--%s: not with --blind (it lists every prominent peak)",
+                     a->method >= 0 ? "method" : "peaks");
   int st_ssi = a->method >= VBI_ID_METHOD_COUNT && a->method - VBI_ID_METHOD_COUNT == VBI_SSI_SHORT_TIME;
   if ((rc = cli_ssi_window(c, &a->ssi, st_ssi, &a->r.cfg.window))) return rc;
   if (a->method >= VBI_ID_METHOD_COUNT) { /* an SSI reading */
     a->kind = a->method - VBI_ID_METHOD_COUNT;
     if (a->blind) return cli_error(c->name, "--blind: not with --method %s", vbi_ssi_kind_name((vbi_ssi_kind)a->kind));
-    if (a->seen_peaks) return cli_error(c->name, "--peaks: not with --method %s (it lists every mode it finds)",
-                                        vbi_ssi_kind_name((vbi_ssi_kind)a->kind));
+    if (a->seen_peaks)
+      return cli_error(c->name, "--peaks: not with --method %s (it lists every mode it finds)",
+                       vbi_ssi_kind_name((vbi_ssi_kind)a->kind));
     if (a->ssi.poles) {
       const char *opt[2] = {"--poles", "-o"}, *path[2] = {a->ssi.poles, a->r.out};
       if ((rc = cli_out_distinct(c->name, 2, opt, path))) return rc;
@@ -167,14 +169,15 @@ static int run(const cli_command *c, void *va) {
     int veh = a->s.sig.kind != VBI_SIGNAL_BRIDGE; /* a moving sensor: humps */
     cli_fprintf(o.f, "# method: %s\n", vbi_fft_method_name(veh ? a->cfg.vehicle_method : a->cfg.bridge_method));
     fputs("mode,f_theory_hz,f_damped_hz,f_id_hz,err_pct,hump_left_hz,hump_right_hz,trough_hz,"
-          "split_hz,split_theory_hz,resolved\n", o.f);
+          "split_hz,split_theory_hz,resolved\n",
+          o.f);
     for (int k = 0; k < K; k++) {
       const vbi_id_result *r = &res[k];
       char c1[32], c2[32], c3[32], c4[32], c5[32], c6[32], c7[32];
       cli_fprintf(o.f, "%d,%.17g,%.17g,%s,%s,%s,%s,%s,%s,%s,%d\n", r->mode, r->f_theory, r->f_damped,
-              cli_num(c1, 32, r->found ? r->f_id : NAN), cli_num(c2, 32, r->found ? r->err_pct : NAN),
-              cli_num(c3, 32, r->left), cli_num(c4, 32, r->right), cli_num(c5, 32, r->trough),
-              cli_num(c6, 32, r->split), cli_num(c7, 32, veh ? r->split_theory : NAN), r->resolved);
+                  cli_num(c1, 32, r->found ? r->f_id : NAN), cli_num(c2, 32, r->found ? r->err_pct : NAN),
+                  cli_num(c3, 32, r->left), cli_num(c4, 32, r->right), cli_num(c5, 32, r->trough),
+                  cli_num(c6, 32, r->split), cli_num(c7, 32, veh ? r->split_theory : NAN), r->resolved);
     }
   }
   free(bp);
@@ -184,23 +187,22 @@ static int run(const cli_command *c, void *va) {
 const cli_command cli_cmd_identify = {
     CLI_ABOUT("identify", "--signal vehicle|contact|contact-est|bridge@P [options]",
               "bridge frequencies from a bridge or vehicle signal"),
-    .description =
-        "Reads the first K bridge frequencies in the spectrum of a signal, as CSV:\n"
-        "  mode,f_theory_hz,f_damped_hz,f_id_hz,err_pct,hump_left_hz,hump_right_hz,\n"
-        "  trough_hz,split_hz,split_theory_hz,resolved\n"
-        "f_theory: undamped f_n (the paper's tables), f_damped: f_dn; err_pct is\n"
-        "against f_theory.  Vehicle signals show each bridge frequency as a camel-hump\n"
-        "pair at f_dn -+ a_n v / 2pi: hump_left/right are its interpolated peaks,\n"
-        "trough the lowest bin between them (the paper's reading), split their\n"
-        "distance (theory: 2 a_n v / 2pi); resolved 0 marks a single peak.  Empty\n"
-        "cells: not applicable or not found.  The theory comes from the model options.\n"
-        "The paper's own reading: --window rect --pad 1 --detrend none --method trough --interp none\n"
-        "--method ssi reads the modes by covariance-driven stochastic subspace identification\n"
-        "instead (no theory needed), as CSV:\n"
-        "  f_hz,xi,order_first,order_count\n"
-        "f = |lambda| / 2 pi, xi = -Re(lambda) / |lambda| of the pole, the medians along a chain of\n"
-        "poles stable through order_count orders in a row from order_first; --method st-ssi does\n"
-        "it on sliding windows (--window S, --step S), t0_s,t1_s first.  --poles FILE writes every\n"
-        "pole (order,f_hz,xi,stable) for a stabilization diagram (vbi plot stabilization).",
+    .description = "Reads the first K bridge frequencies in the spectrum of a signal, as CSV:\n"
+                   "  mode,f_theory_hz,f_damped_hz,f_id_hz,err_pct,hump_left_hz,hump_right_hz,\n"
+                   "  trough_hz,split_hz,split_theory_hz,resolved\n"
+                   "f_theory: undamped f_n (the paper's tables), f_damped: f_dn; err_pct is\n"
+                   "against f_theory.  Vehicle signals show each bridge frequency as a camel-hump\n"
+                   "pair at f_dn -+ a_n v / 2pi: hump_left/right are its interpolated peaks,\n"
+                   "trough the lowest bin between them (the paper's reading), split their\n"
+                   "distance (theory: 2 a_n v / 2pi); resolved 0 marks a single peak.  Empty\n"
+                   "cells: not applicable or not found.  The theory comes from the model options.\n"
+                   "The paper's own reading: --window rect --pad 1 --detrend none --method trough --interp none\n"
+                   "--method ssi reads the modes by covariance-driven stochastic subspace identification\n"
+                   "instead (no theory needed), as CSV:\n"
+                   "  f_hz,xi,order_first,order_count\n"
+                   "f = |lambda| / 2 pi, xi = -Re(lambda) / |lambda| of the pole, the medians along a chain of\n"
+                   "poles stable through order_count orders in a row from order_first; --method st-ssi does\n"
+                   "it on sliding windows (--window S, --step S), t0_s,t1_s first.  --poles FILE writes every\n"
+                   "pole (order,f_hz,xi,stable) for a stabilization diagram (vbi plot stabilization).",
     CLI_HANDLERS(args_t, options, init, check, run),
 };

@@ -32,9 +32,10 @@ static int run_system(const cli_command *c, args_t *a) {
   cli_out o;
   int rc = st ? cli_status(c->name, st, "the modes of the bridge with its dampers") : cli_out_open(c->name, a->out, &o);
   if (!rc) {
-    cli_fprintf(o.f, "# vbi %s modes: the bridge's %d modes with %zu tuned mass dampers, the eigenvalues lambda of "
-                 "the first-order system (one of each complex pair)\n",
-            VBI_VERSION, p->modes, p->ntmds);
+    cli_fprintf(o.f,
+                "# vbi %s modes: the bridge's %d modes with %zu tuned mass dampers, the eigenvalues lambda of "
+                "the first-order system (one of each complex pair)\n",
+                VBI_VERSION, p->modes, p->ntmds);
     cli_model_meta(o.f, &a->m, 0);
     fputs("# f_hz = |lambda| / 2 pi, xi = -Re(lambda) / |lambda|\n", o.f);
     fputs("n,f_hz,xi\n", o.f); /* lambda = 2 pi f (-xi + i sqrt(1 - xi^2)) */

@@ -44,8 +44,10 @@ static const cli_option peaks_options[] = {
 static const cli_option converge_options[] = {
     CLI_OPT_INCLUDE(args_t, m, cli_model_options),
     CLI_OPT_GROUP("Convergence"),
-    CLI_OPT_DOUBLE(args_t, tol, "tol", "ratio", "relative tolerance on the peak and on the history", CLI_RANGE(1e-12, 1)),
-    CLI_OPT_INT(args_t, modes_ref, "reference-modes", "N", "modes of the reference answer, 1..1000", CLI_RANGE(1, 1000)),
+    CLI_OPT_DOUBLE(args_t, tol, "tol", "ratio", "relative tolerance on the peak and on the history",
+                   CLI_RANGE(1e-12, 1)),
+    CLI_OPT_INT(args_t, modes_ref, "reference-modes", "N", "modes of the reference answer, 1..1000",
+                CLI_RANGE(1, 1000)),
     CLI_OPT_DOUBLE(args_t, at, "at", "P", "bridge point as a fraction of L (default: the paper's sensor)",
                    CLI_RANGE(0, 1), .def = ""),
     CLI_OPT_DT(args_t, dt, "sampling step of the histories"),
@@ -58,8 +60,7 @@ static const cli_option converge_options[] = {
 static void signal_label(const vbi_study_signal *sg, size_t vehicles, char *name, size_t size) {
   if (sg->kind == VBI_SIGNAL_VEHICLE && vehicles > 1 && sg->vehicle == 0)
     cli_snprintf(name, size, "%sv1", vbi_quantity_name(sg->quantity));
-  else
-    vbi_study_signal_name(sg, name, size);
+  else vbi_study_signal_name(sg, name, size);
 }
 
 static void init(void *va) {
@@ -96,7 +97,8 @@ static int check_peaks(const cli_command *c, void *va) {
   a->nsig = 0;
   while (1) {
     size_t len = strcspn(s, ",");
-    if (len == 0 || len >= sizeof buf) return cli_error(c->name, "--signal: an empty or overlong name in '%s'", a->signals);
+    if (len == 0 || len >= sizeof buf)
+      return cli_error(c->name, "--signal: an empty or overlong name in '%s'", a->signals);
     memcpy(buf, s, len);
     buf[len] = '\0';
     vbi_study_signal sg = {VBI_SIGNAL_VEHICLE, 0, VBI_QUANTITY_Y, 0, 0};
@@ -146,7 +148,7 @@ static int run_peaks(const cli_command *c, void *va) {
   cli_out o;
   if (cli_out_open(c->name, a->out, &o)) return CLI_FAIL;
   cli_fprintf(o.f, "# vbi %s peaks: exact extrema of the closed form (root of the derivative, GSL Brent)\n",
-          VBI_VERSION);
+              VBI_VERSION);
   cli_model_meta(o.f, &a->m, 1);
   cli_fprintf(o.f, "# record_s: 0 to %.17g\n# search_dt_s: %.17g\n", a->t_end, a->dt);
   cli_nd_meta(o.f, &nd);
@@ -158,7 +160,7 @@ static int run_peaks(const cli_command *c, void *va) {
     signal_label(&a->sig[i], in.vehicles, name, sizeof name);
     double by = cli_nd_of(&nd, a->sig[i].quantity);
     cli_fprintf(o.f, "%s,%.17g,%.17g,%.17g,%.17g\n", name, pk[i].max / by, pk[i].t_max / nd.t, pk[i].min / by,
-            pk[i].t_min / nd.t);
+                pk[i].t_min / nd.t);
   }
   return cli_out_close(c->name, &o, 1);
 }
@@ -183,7 +185,7 @@ static int run_converge(const cli_command *c, void *va) {
   cli_fprintf(o.f, "# vbi %s converge: modes each output needs against %d modes\n", VBI_VERSION, a->modes_ref);
   cli_model_meta(o.f, &a->m, 1);
   cli_fprintf(o.f, "# tol: %.17g\n# reference_modes: %d\n# dt_s: %.17g\n# record_s: 0 to %.17g\n", a->tol, a->modes_ref,
-          a->dt, a->t_end);
+              a->dt, a->t_end);
   fputs("output,modes_peak,modes_history\n", o.f);
   for (size_t i = 0; i < count; i++) {
     char name[48];
@@ -196,26 +198,24 @@ static int run_converge(const cli_command *c, void *va) {
 
 const cli_command cli_cmd_peaks = {
     CLI_ABOUT("peaks", "[--signal S,...] [options]", "exact maxima and minima of outputs over the record"),
-    .description =
-        "The exact extrema of each output over the record (t = 0 to the last exit\n"
-        "plus --after), as CSV:\n"
-        "  signal,max,t_max_s,min,t_min_s\n"
-        "Samples --dt apart bracket every extremum; its time is the root of the\n"
-        "output's derivative (GSL Brent, to 1e-13 s); entries, exits and road corners,\n"
-        "where accelerations jump, are candidates too.  Never below the largest sample.\n"
-        "--dimensionless: the values over the bridge's references (vbi groups), as\n"
-        "  signal,max_nd,t_max_nd,min_nd,t_min_nd",
+    .description = "The exact extrema of each output over the record (t = 0 to the last exit\n"
+                   "plus --after), as CSV:\n"
+                   "  signal,max,t_max_s,min,t_min_s\n"
+                   "Samples --dt apart bracket every extremum; its time is the root of the\n"
+                   "output's derivative (GSL Brent, to 1e-13 s); entries, exits and road corners,\n"
+                   "where accelerations jump, are candidates too.  Never below the largest sample.\n"
+                   "--dimensionless: the values over the bridge's references (vbi groups), as\n"
+                   "  signal,max_nd,t_max_nd,min_nd,t_min_nd",
     CLI_HANDLERS(args_t, peaks_options, init, check_peaks, run_peaks),
 };
 
 const cli_command cli_cmd_converge = {
     CLI_ABOUT("converge", "[--tol R] [options]", "the number of modes each output needs"),
-    .description =
-        "For yb and ab at the point --at and every vehicle's yv and av, the fewest modes\n"
-        "N from which the peak max|x| (modes_peak) and the whole history (modes_history:\n"
-        "max|x_N - x_ref| <= tol max|x_ref|) stay within --tol of the answer with\n"
-        "--reference-modes modes, as CSV:\n"
-        "  output,modes_peak,modes_history\n"
-        "The N-mode answers are partial sums of one exact solution.",
+    .description = "For yb and ab at the point --at and every vehicle's yv and av, the fewest modes\n"
+                   "N from which the peak max|x| (modes_peak) and the whole history (modes_history:\n"
+                   "max|x_N - x_ref| <= tol max|x_ref|) stay within --tol of the answer with\n"
+                   "--reference-modes modes, as CSV:\n"
+                   "  output,modes_peak,modes_history\n"
+                   "The N-mode answers are partial sums of one exact solution.",
     CLI_HANDLERS(args_t, converge_options, init_converge, check_converge, run_converge),
 };

@@ -41,9 +41,8 @@ typedef struct {
   size_t n;
 } resp_t;
 
-#define PLOT_OPTIONS(T)                                                          \
-  CLI_OPT_GROUP("Plot"),                                                         \
-      CLI_OPT_SIZE(T, size),                                                     \
+#define PLOT_OPTIONS(T)                         \
+  CLI_OPT_GROUP("Plot"), CLI_OPT_SIZE(T, size), \
       CLI_OPT_STRING(T, out, "o", "FILE", "the image: FILE.png or FILE.svg (required)", .def = "")
 
 static const cli_option resp_options[] = {
@@ -99,11 +98,13 @@ static int resp_run(const cli_command *c, void *va) {
   FILE *g = pl.gp;
   fputs("$d << EOD\n", g);
   for (size_t k = 0; k < n; k++)
-    cli_fprintf(g, "%.9g %.9g %.9g %.9g %.9g\n", (double)k * a->dt, b[2 * n + k] * 1e3, b[3 * n + k], b[k] * 1e3, b[n + k]);
+    cli_fprintf(g, "%.9g %.9g %.9g %.9g %.9g\n", (double)k * a->dt, b[2 * n + k] * 1e3, b[3 * n + k], b[k] * 1e3,
+                b[n + k]);
   fputs("EOD\n", g);
   cli_fprintf(g, "set multiplot layout 2,2 title \"%s bridge, v = %g m/s, f_v = %.4g Hz, %d modes (exact)\"\n",
-          vbi_bc_describe(a->m.p.bc), a->m.p.v, in.fv, a->m.p.modes);
-  cli_fprintf(g, "set xlabel 't (s)'\nset arrow 1 from %.9g, graph 0 to %.9g, graph 1 nohead dt 3 lc rgb 'gray'\n", in.T, in.T);
+              vbi_bc_describe(a->m.p.bc), a->m.p.v, in.fv, a->m.p.modes);
+  cli_fprintf(g, "set xlabel 't (s)'\nset arrow 1 from %.9g, graph 0 to %.9g, graph 1 nohead dt 3 lc rgb 'gray'\n",
+              in.T, in.T);
   cli_fprintf(g, "set ylabel 'y_b (mm)'\nplot $d u 1:2 w l lw 1.5 lc rgb '#1f77b4' title 'bridge at %g L'\n", a->at);
   cli_fprintf(g, "set ylabel 'a_b (m/s^2)'\nplot $d u 1:3 w l lc rgb '#1f77b4' title 'bridge at %g L'\n", a->at);
   fputs("set ylabel 'y_v (mm)'\nplot $d u 1:4 w l lw 1.5 lc rgb '#d62728' title 'vehicle'\n", g);
@@ -125,8 +126,7 @@ typedef struct {
 static const cli_option spec_options[] = {
     PLOT_OPTIONS(spec_t),
     CLI_OPT_SENSOR(spec_t, cfg.sensor),
-    CLI_OPT_DOUBLE(spec_t, fmax, "fmax", "Hz", "upper end of the frequency axis", CLI_ABOVE(0),
-                   .def = "1.1 f_dK + 2"),
+    CLI_OPT_DOUBLE(spec_t, fmax, "fmax", "Hz", "upper end of the frequency axis", CLI_ABOVE(0), .def = "1.1 f_dK + 2"),
     CLI_OPT_PEAKS(spec_t, cfg.K, "modes marked"),
     CLI_OPT_INCLUDE(spec_t, cfg, cli_spectrum_options),
     CLI_OPT_INCLUDE(spec_t, m, cli_model_options),
@@ -187,8 +187,9 @@ static int spec_run(const cli_command *c, void *va) {
       }
     fputs("EOD\n", g);
   }
-  cli_fprintf(g, "set multiplot layout 2,1 title \"%s bridge, v = %g m/s: spectra of the accelerations (%s window, pad %d)\"\n",
-          vbi_bc_describe(a->m.p.bc), a->m.p.v, vbi_fft_window_name(a->cfg.window), a->cfg.pad);
+  cli_fprintf(
+      g, "set multiplot layout 2,1 title \"%s bridge, v = %g m/s: spectra of the accelerations (%s window, pad %d)\"\n",
+      vbi_bc_describe(a->m.p.bc), a->m.p.v, vbi_fft_window_name(a->cfg.window), a->cfg.pad);
   cli_fprintf(g, "set logscale y\nset format y '10^{%%L}'\nset xrange [0:%.9g]\nset xlabel 'f (Hz)'\n", fmax);
   for (int q = 0; q < 2; q++) {
     fputs("unset arrow\n", g);
@@ -196,16 +197,18 @@ static int spec_run(const cli_command *c, void *va) {
       double fd = r.vehicle[k].f_damped, d = r.vehicle[k].split_theory / 2;
       cli_fprintf(g, "set arrow from %.9g, graph 0 to %.9g, graph 1 nohead dt 2 lc rgb 'gray40'\n", fd, fd);
       if (q)
-        cli_fprintf(g, "set arrow from %.9g, graph 0 to %.9g, graph 1 nohead dt 3 lc rgb 'gray70'\n"
-                   "set arrow from %.9g, graph 0 to %.9g, graph 1 nohead dt 3 lc rgb 'gray70'\n",
-                fd - d, fd - d, fd + d, fd + d);
+        cli_fprintf(g,
+                    "set arrow from %.9g, graph 0 to %.9g, graph 1 nohead dt 3 lc rgb 'gray70'\n"
+                    "set arrow from %.9g, graph 0 to %.9g, graph 1 nohead dt 3 lc rgb 'gray70'\n",
+                    fd - d, fd - d, fd + d, fd + d);
     }
     if (!q) cli_fprintf(g, "set title 'bridge at %g L; dashed: theoretical f_{dn}'\n", P);
     else fputs("set title 'vehicle; dotted: f_{dn} -+ a_n v / 2{/Symbol p}'\n", g);
-    cli_fprintf(g, "set ylabel '|A| (m/s^2)'\nplot $s%d u 1:2 w l lc rgb '%s' title '%s', "
-               "$e%d u 1:2 w p pt 7 ps 1.2 lc rgb 'black' title 'estimate'%s\n",
-            q, q ? "#d62728" : "#1f77b4", q ? "vehicle" : "bridge", q,
-            q ? ", $h u 1:2 w p pt 9 ps 1.2 lc rgb '#2ca02c' title 'camel humps'" : "");
+    cli_fprintf(g,
+                "set ylabel '|A| (m/s^2)'\nplot $s%d u 1:2 w l lc rgb '%s' title '%s', "
+                "$e%d u 1:2 w p pt 7 ps 1.2 lc rgb 'black' title 'estimate'%s\n",
+                q, q ? "#d62728" : "#1f77b4", q ? "vehicle" : "bridge", q,
+                q ? ", $h u 1:2 w p pt 9 ps 1.2 lc rgb '#2ca02c' title 'camel humps'" : "");
   }
   fputs("unset multiplot\n", g);
   vbi_spectrum_free(&spc.bridge);
@@ -256,8 +259,10 @@ static void panel(FILE *g, const cli_sweep *w, const int *col, const char *const
     cli_fprintf(g, "%s$d u 1:%d %s", first ? "plot " : ", ", col[s], style[s]);
     first = 0;
   }
-  if (first) fputs("set label 1 'no mode identified' at graph 0.5, graph 0.5 center\nset yrange [0:1]\nplot NaN notitle\n"
-                   "unset label 1\nset autoscale y", g);
+  if (first)
+    fputs("set label 1 'no mode identified' at graph 0.5, graph 0.5 center\nset yrange [0:1]\nplot NaN notitle\n"
+          "unset label 1\nset autoscale y",
+          g);
   fputc('\n', g);
 }
 
@@ -279,7 +284,7 @@ static int sweep_run(const cli_command *c, void *va) {
   }
   fputs("EOD\n", g);
   cli_fprintf(g, "set multiplot layout 2,1 title \"sweep of %s (%s bridge, %s reading)\"\nset xlabel '%s'\n", param,
-          vbi_bc_describe(w->m.p.bc), vbi_reading_name(w->reading), param);
+              vbi_bc_describe(w->m.p.bc), vbi_reading_name(w->reading), param);
   static const int c1[1] = {2}, c2[2] = {3, 4};
   static const char *const s1[1] = {"w lp pt 7 lc rgb '#d62728' title 'decoupling check'"};
   static const char *const s2[2] = {"w lp pt 5 lc rgb '#1f77b4' title 'from the bridge'",
@@ -338,12 +343,14 @@ static int env_run(const cli_command *c, void *va) {
       one.m.p.naxles = nh[k];
       cli_snprintf(label[k], sizeof label[k], "HSLM-A%d", k + 1);
     } else {
-      cli_snprintf(label[k], sizeof label[k], "%s%.40s", e->m.axles.train && strcmp(e->m.axles.train, "unit") ? "HSLM-" : "",
-               e->m.axles.train ? e->m.axles.train : "the axle set");
+      cli_snprintf(label[k], sizeof label[k], "%s%.40s",
+                   e->m.axles.train && strcmp(e->m.axles.train, "unit") ? "HSLM-" : "",
+                   e->m.axles.train ? e->m.axles.train : "the axle set");
     }
     rc = cli_envelope_run(c, &one, rows + (size_t)k * e->nv);
     for (size_t i = 0; !rc && i < e->nv; i++)
-      if (rows[(size_t)k * e->nv + i].max_ab > rows[(size_t)worst_set * e->nv + worst_i].max_ab) worst_set = k, worst_i = i;
+      if (rows[(size_t)k * e->nv + i].max_ab > rows[(size_t)worst_set * e->nv + worst_i].max_ab)
+        worst_set = k, worst_i = i;
   }
   /* the envelope over the span of the worst train and speed */
   double ys[ENV_SPAN + 1], as[ENV_SPAN + 1];
@@ -384,8 +391,9 @@ static int env_run(const cli_command *c, void *va) {
     num(g, as[i], 1);
   }
   fputs("EOD\n", g);
-  cli_fprintf(g, "set multiplot layout 3,1 title \"%s, L %g m, %d modes\"\nset key outside right\nset xlabel 'speed (km/h)'\n",
-          vbi_bc_describe(e->m.p.bc), e->m.p.bridge.L, e->m.p.modes);
+  cli_fprintf(
+      g, "set multiplot layout 3,1 title \"%s, L %g m, %d modes\"\nset key outside right\nset xlabel 'speed (km/h)'\n",
+      vbi_bc_describe(e->m.p.bc), e->m.p.bridge.L, e->m.p.modes);
   /* ten distinguishable colours (gnuplot's default cycle has eight) */
   static const char *const colour[ENV_SETS] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd",
                                                "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
@@ -397,10 +405,12 @@ static int env_run(const cli_command *c, void *va) {
   fputs("set ylabel 'DAF (displacement)'\nplot ", g);
   for (int k = 0; k < nsets; k++)
     cli_fprintf(g, "%s$d u 1:%d w l lw 1.5 lc rgb '%s' title '%s'", k ? ", " : "", 3 + 2 * k, colour[k], label[k]);
-  cli_fprintf(g, "\nset autoscale x\nset xlabel 'x / L'\nset ylabel 'max |y_b| (mm)'\nset y2label 'max |a_b| (m/s^2)'\nset y2tics\n"
-             "set title '%s at %.6g km/h: the envelope over the span'\n"
-             "plot $s u 1:2 w lp pt 7 title 'displacement', $s u 1:3 axes x1y2 w lp pt 5 title 'acceleration'\n",
-          label[worst_set], cli_envelope_kmh(e, worst_i));
+  cli_fprintf(
+      g,
+      "\nset autoscale x\nset xlabel 'x / L'\nset ylabel 'max |y_b| (mm)'\nset y2label 'max |a_b| (m/s^2)'\nset y2tics\n"
+      "set title '%s at %.6g km/h: the envelope over the span'\n"
+      "plot $s u 1:2 w lp pt 7 title 'displacement', $s u 1:3 axes x1y2 w lp pt 5 title 'acceleration'\n",
+      label[worst_set], cli_envelope_kmh(e, worst_i));
   fputs("unset multiplot\n", g);
   free(rows);
   return cli_plot_end(c, &pl, a->out);
@@ -474,18 +484,20 @@ static int tmd_run(const cli_command *c, void *va) {
   }
   fputs("EOD\n", g);
   int acc = t->objective == VBI_QUANTITY_A;
-  cli_fprintf(g, "set multiplot layout 2,1 title \"%s, L %g m: a damper of %.3g kg (mu %.3g) for mode %d at x = %.3g L\"\n",
-          vbi_bc_describe(e->m.p.bc), e->m.p.bridge.L, d->tmd.m, d->mu, d->mode, d->x / e->m.p.bridge.L);
+  cli_fprintf(
+      g, "set multiplot layout 2,1 title \"%s, L %g m: a damper of %.3g kg (mu %.3g) for mode %d at x = %.3g L\"\n",
+      vbi_bc_describe(e->m.p.bc), e->m.p.bridge.L, d->tmd.m, d->mu, d->mode, d->x / e->m.p.bridge.L);
   cli_fprintf(g, "set key outside right\nset xlabel 'speed (km/h)'\nset ylabel 'peak deck %s (%s)'\n",
-          acc ? "acceleration" : "displacement", acc ? "m/s^2" : "mm");
+              acc ? "acceleration" : "displacement", acc ? "m/s^2" : "mm");
   double sc = acc ? 1 : 1e3;
-  cli_fprintf(g, "plot $d u 1:($2*%g) w l lw 2 lc rgb 'black' title 'no damper', "
-             "$d u 1:($3*%g) w l lw 1.5 lc rgb '#1f77b4' title '%s'",
-          sc, sc, vbi_tmd_rule_name((vbi_tmd_rule)t->rule));
+  cli_fprintf(g,
+              "plot $d u 1:($2*%g) w l lw 2 lc rgb 'black' title 'no damper', "
+              "$d u 1:($3*%g) w l lw 1.5 lc rgb '#1f77b4' title '%s'",
+              sc, sc, vbi_tmd_rule_name((vbi_tmd_rule)t->rule));
   if (t->optimise) cli_fprintf(g, ", $d u 1:($4*%g) w l lw 1.5 lc rgb '#d62728' title 'optimised'", sc);
   if (t->mtmd) cli_fprintf(g, ", $d u 1:($5*%g) w l lw 1.5 dt 4 lc rgb '#2ca02c' title 'MTMD x %d'", sc, t->mtmd);
-  if (acc) fputs(", 3.5 w l dt 2 lc rgb 'gray' title 'ballasted 3.5', 5 w l dt 3 lc rgb 'gray' title 'direct fastening 5'",
-                 g);
+  if (acc)
+    fputs(", 3.5 w l dt 2 lc rgb 'gray' title 'ballasted 3.5', 5 w l dt 3 lc rgb 'gray' title 'direct fastening 5'", g);
   fputs("\nset xlabel 'f / f_n'\nset ylabel '|X/F| k (mode as an oscillator)'\nset logscale y\n", g);
   fputs("plot $f u 1:2 w l lw 2 lc rgb 'black' title 'no damper', $f u 1:3 w l lw 1.5 lc rgb '#1f77b4' title 'tuned'",
         g);
@@ -555,28 +567,30 @@ static int stab_run(const cli_command *c, void *va) {
   for (int q = 0; q < 2; q++) { /* $u: unstable poles, $s: stable ones */
     cli_fprintf(g, "$%c << EOD\n", q ? 's' : 'u');
     for (size_t k = 0; k < r->npoles; k++)
-      if (r->poles[k].stable == q && r->poles[k].f <= fmax) cli_fprintf(g, "%.9g %d\n", r->poles[k].f, r->poles[k].order);
+      if (r->poles[k].stable == q && r->poles[k].f <= fmax)
+        cli_fprintf(g, "%.9g %d\n", r->poles[k].f, r->poles[k].order);
     fputs("EOD\n", g);
   }
   fputs("$m << EOD\n", g);
   for (size_t k = 0; k < r->nmodes; k++) cli_fprintf(g, "%.9g\n", r->modes[k].f);
   fputs("EOD\n", g);
-  cli_fprintf(g, "set title \"stabilization diagram: %s, SSI-COV, %zu samples, %d block rows\"\n", a->r.s.signal, n, r->lags);
-  cli_fprintf(g, "set xlabel 'frequency (Hz)'\nset ylabel 'model order'\nset xrange [0:%.9g]\nset yrange [0:%d]\n", fmax,
-          a->ssi.cfg.order_max + 2);
+  cli_fprintf(g, "set title \"stabilization diagram: %s, SSI-COV, %zu samples, %d block rows\"\n", a->r.s.signal, n,
+              r->lags);
+  cli_fprintf(g, "set xlabel 'frequency (Hz)'\nset ylabel 'model order'\nset xrange [0:%.9g]\nset yrange [0:%d]\n",
+              fmax, a->ssi.cfg.order_max + 2);
   fputs("set key outside right\n", g);
   for (int k = 0; theory && k < nm; k++)
     cli_fprintf(g, "set arrow from %.9g, graph 0 to %.9g, graph 1 nohead dt 2 lc rgb 'gray40'\n", md[k].f_d, md[k].f_d);
-  cli_fprintf(g, "plot $m u 1:(0):(0):(%d) w vectors nohead lc rgb '#1f77b4' lw 1.5 title 'identified mode', "
-             "$u u 1:2 w p pt 6 ps 0.6 lc rgb '#9a9a9a' title 'pole', "
-             "$s u 1:2 w p pt 7 ps 0.8 lc rgb '#d62728' title 'stable pole'",
-          a->ssi.cfg.order_max + 2);
+  cli_fprintf(g,
+              "plot $m u 1:(0):(0):(%d) w vectors nohead lc rgb '#1f77b4' lw 1.5 title 'identified mode', "
+              "$u u 1:2 w p pt 6 ps 0.6 lc rgb '#9a9a9a' title 'pole', "
+              "$s u 1:2 w p pt 7 ps 0.8 lc rgb '#d62728' title 'stable pole'",
+              a->ssi.cfg.order_max + 2);
   if (theory) fputs(", NaN w l dt 2 lc rgb 'gray40' title 'theory f_dn'", g);
   fputc('\n', g);
   vbi_ssi_windows_free(w, nw);
   return cli_plot_end(c, &pl, a->out);
 }
-
 
 /* ---- plot fe ---- */
 
@@ -586,7 +600,7 @@ typedef struct {
   int elements, decoupled, convergence;
   cli_list spans;
   const char *car;
-  vbi_fe_car carp;     /* --car, parsed by fe_check */
+  vbi_fe_car carp; /* --car, parsed by fe_check */
   vbi_fe_vehicle veh;
   cli_size size;
   const char *out;
@@ -650,8 +664,7 @@ static int fe_check(const cli_command *c, void *va) {
     if ((rc = cli_fe_car(c, a->car, a->m.p.g, &a->carp, &a->veh))) return rc;
     span = (a->m.p.bridge.L * (double)(a->spans.n ? a->spans.n : 1) + a->carp.lv + a->carp.lw) / a->m.p.v;
   }
-  if (vbi_study_record_why(span, a->dt, 8, PLOT_SAMPLES * sizeof(double), &a->n, why,
-                           sizeof why)) {
+  if (vbi_study_record_why(span, a->dt, 8, PLOT_SAMPLES * sizeof(double), &a->n, why, sizeof why)) {
     const char *rest = strstr(why, ": ");
     return cli_error(c->name, "--dt%s (a plot takes at most %d samples)", rest ? rest : why, PLOT_SAMPLES);
   }
@@ -706,16 +719,21 @@ static int fe_car_run(const cli_command *c, fe_t *a) {
     fputc('\n', g);
   }
   fputs("EOD\n", g);
-  cli_fprintf(g, "set multiplot layout 2,2 title \"seed 004's car at %g m/s over %zu span%s of %g m: %d elements a span, dt %g "
-             "s (FE, %s)\"\n",
-          a->m.p.v, ns, ns == 1 ? "" : "s", a->m.p.bridge.L, a->elements, a->dt, a->decoupled ? "decoupled" : "coupled");
+  cli_fprintf(
+      g,
+      "set multiplot layout 2,2 title \"seed 004's car at %g m/s over %zu span%s of %g m: %d elements a span, dt %g "
+      "s (FE, %s)\"\n",
+      a->m.p.v, ns, ns == 1 ? "" : "s", a->m.p.bridge.L, a->elements, a->dt, a->decoupled ? "decoupled" : "coupled");
   fputs("set xlabel 't (s)'\nset key bottom right\nset ylabel 'deck deflection (mm)'\nplot ", g);
-  for (size_t i = 0; i < ns; i++) cli_fprintf(g, "%s$d u 1:%zu w l lw 1.5 title 'middle of span %zu'", i ? ", " : "", i + 2, i + 1);
+  for (size_t i = 0; i < ns; i++)
+    cli_fprintf(g, "%s$d u 1:%zu w l lw 1.5 title 'middle of span %zu'", i ? ", " : "", i + 2, i + 1);
   fputc('\n', g);
   cli_fprintf(g, "set ylabel 'carbody bounce (mm)'\nplot $d u 1:%zu w l lw 1.5 lc rgb '#d62728' notitle\n", ns + 2);
-  cli_fprintf(g, "set ylabel 'carbody bounce acceleration (m/s^2)'\nplot $d u 1:%zu w l lc rgb '#d62728' notitle\n", ns + 3);
-  cli_fprintf(g, "set ylabel 'carbody pitch (mrad)'\nplot $d u 1:%zu w l lw 1.5 lc rgb '#2ca02c' notitle\nunset multiplot\n",
-          ns + 4);
+  cli_fprintf(g, "set ylabel 'carbody bounce acceleration (m/s^2)'\nplot $d u 1:%zu w l lc rgb '#d62728' notitle\n",
+              ns + 3);
+  cli_fprintf(
+      g, "set ylabel 'carbody pitch (mrad)'\nplot $d u 1:%zu w l lw 1.5 lc rgb '#2ca02c' notitle\nunset multiplot\n",
+      ns + 4);
   free(b);
   return cli_plot_end(c, &pl, a->out);
 }
@@ -744,17 +762,20 @@ static int fe_conv_run(const cli_command *c, fe_t *a) {
       cli_fprintf(g, "%.9g %.9g %.9g %.9g %.9g\n", h[r][i], err[r][i][0], err[r][i][1], err[r][i][2], err[r][i][3]);
     fputs("EOD\n", g);
   }
-  cli_fprintf(g, "set multiplot layout 1,2 title \"%s bridge, v = %g m/s: the decoupled FE against the exact closed form "
-             "(%d modes)\"\n",
-          vbi_bc_describe(a->m.p.bc), a->m.p.v, a->m.p.modes);
-  fputs("set logscale xy\nset format y '10^{%L}'\nset ylabel 'max |FE - exact| / max |exact|'\nset key bottom right\n", g);
+  cli_fprintf(g,
+              "set multiplot layout 1,2 title \"%s bridge, v = %g m/s: the decoupled FE against the exact closed form "
+              "(%d modes)\"\n",
+              vbi_bc_describe(a->m.p.bc), a->m.p.v, a->m.p.modes);
+  fputs("set logscale xy\nset format y '10^{%L}'\nset ylabel 'max |FE - exact| / max |exact|'\nset key bottom right\n",
+        g);
   const char *st[4] = {"y_b", "a_b", "y_v", "a_v"}, *col[4] = {"#1f77b4", "#9467bd", "#d62728", "#ff7f0e"};
   for (int r = 0; r < 2; r++) {
     cli_fprintf(g, "set xlabel '%s'\nplot ", r ? "element size h (m), dt/32" : "dt (s), 16 N elements");
     for (int q = 0; q < 4; q++)
       cli_fprintf(g, "$%c u 1:%d w lp pt 7 lw 1.5 lc rgb '%s' title '%s', ", r ? 'h' : 't', q + 2, col[q], st[q]);
     /* slopes 2 (dt) and 3 (h) through the vehicle's last point */
-    cli_fprintf(g, "%.9g * (x / %.9g)**%d w l dt 2 lc rgb 'gray' title 'order %d'\n", err[r][3][2], h[r][3], r ? 3 : 2, r ? 3 : 2);
+    cli_fprintf(g, "%.9g * (x / %.9g)**%d w l dt 2 lc rgb 'gray' title 'order %d'\n", err[r][3][2], h[r][3], r ? 3 : 2,
+                r ? 3 : 2);
   }
   fputs("unset multiplot\n", g);
   return cli_plot_end(c, &pl, a->out);
@@ -778,13 +799,14 @@ static int fe_run(const cli_command *c, void *va) {
   FILE *g = pl.gp;
   fputs("$d << EOD\n", g);
   for (size_t k = 0; k < n; k++)
-    cli_fprintf(g, "%.9g %.9g %.9g %.9g %.9g %.9g %.9g %.9g %.9g\n", (double)k * a->dt, b[2 * n + k] * 1e3, b[6 * n + k] * 1e3,
-            b[3 * n + k], b[7 * n + k], b[k] * 1e3, b[4 * n + k] * 1e3, b[n + k], b[5 * n + k]);
+    cli_fprintf(g, "%.9g %.9g %.9g %.9g %.9g %.9g %.9g %.9g %.9g\n", (double)k * a->dt, b[2 * n + k] * 1e3,
+                b[6 * n + k] * 1e3, b[3 * n + k], b[7 * n + k], b[k] * 1e3, b[4 * n + k] * 1e3, b[n + k], b[5 * n + k]);
   fputs("EOD\n", g);
-  cli_fprintf(g, "set multiplot layout 2,2 title \"%s bridge, v = %g m/s: %d elements, dt %g s (%s) against the exact "
-             "closed form (%d modes)\"\n",
-          vbi_bc_describe(a->m.p.bc), a->m.p.v, a->elements, a->dt, a->decoupled ? "decoupled" : "coupled",
-          a->m.p.modes);
+  cli_fprintf(g,
+              "set multiplot layout 2,2 title \"%s bridge, v = %g m/s: %d elements, dt %g s (%s) against the exact "
+              "closed form (%d modes)\"\n",
+              vbi_bc_describe(a->m.p.bc), a->m.p.v, a->elements, a->dt, a->decoupled ? "decoupled" : "coupled",
+              a->m.p.modes);
   fputs("set xlabel 't (s)'\nset key bottom right\n", g);
   const char *ex = "w l lw 2 lc rgb '#1f77b4' title 'exact'", *fe = "w p pt 7 ps 0.4 lc rgb '#d62728' title 'FE'";
   cli_fprintf(g, "set ylabel 'y_b at %g L (mm)'\nplot $d u 1:2 %s, $d u 1:3 %s\n", a->at, ex, fe);
@@ -863,8 +885,8 @@ static const cli_command plot_fe = {
     CLI_HANDLERS(fe_t, fe_options, fe_init, fe_check, fe_run),
 };
 
-static const cli_command *const plots[] = {&plot_response, &plot_spectrum, &plot_sweep, &plot_envelope, &plot_tmd,
-                                           &plot_stabilization, &plot_fe, NULL};
+static const cli_command *const plots[] = {&plot_response, &plot_spectrum,      &plot_sweep, &plot_envelope,
+                                           &plot_tmd,      &plot_stabilization, &plot_fe,    NULL};
 
 const cli_command cli_cmd_plot = {
     CLI_ABOUT("plot", "response|spectrum|sweep|envelope|tmd|stabilization|fe [options] -o FILE.png|FILE.svg",

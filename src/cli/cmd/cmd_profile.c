@@ -50,8 +50,8 @@ static int check(const cli_command *c, void *va) {
   double span = p->bridge.L + p->approach;
   int st = vbi_sample_count(span, a->dx, VBI_SAMPLES_THROUGH, &a->n);
   if (st || a->n > VBI_PROFILE_MAX_SAMPLES)
-    return cli_error(c->name, "--dx: %g m over x in [%g, %g] m gives more than %d samples (take a larger --dx)",
-                     a->dx, 0.0 - p->approach, p->bridge.L, VBI_PROFILE_MAX_SAMPLES);
+    return cli_error(c->name, "--dx: %g m over x in [%g, %g] m gives more than %d samples (take a larger --dx)", a->dx,
+                     0.0 - p->approach, p->bridge.L, VBI_PROFILE_MAX_SAMPLES);
   if (a->psd && a->n < 16)
     return cli_error(c->name, "--psd: %zu samples, at least 16 needed (take a smaller --dx)", a->n);
   if (!a->m.road.spec) return CLI_OK; /* the smooth road, r = 0 */
@@ -72,7 +72,7 @@ static void meta(FILE *f, const args_t *a) {
   if (a->m.road.p) cli_road_meta(f, &a->m.road);
   else fputs("# profile: none (a smooth road, r = 0)\n", f);
   cli_fprintf(f, "# approach_m: %.17g\n# L_m: %.17g\n# dx_m: %.17g\n# samples: %zu\n# x0_m: %.17g\n", p->approach,
-          p->bridge.L, a->dx, a->n, 0.0 - p->approach);
+              p->bridge.L, a->dx, a->n, 0.0 - p->approach);
 }
 
 static int run(const cli_command *c, void *va) {
@@ -113,9 +113,9 @@ static int run(const cli_command *c, void *va) {
   if (psd) {
     double dn = 1.0 / ((double)n * a->dx);
     cli_fprintf(q.f,
-            "# vbi %s profile psd: one-sided periodogram of the samples (rectangular window, sum psd dn = mean "
-            "square) against the ISO 8608 target G_d(n) (0 for other kinds)\n",
-            VBI_VERSION);
+                "# vbi %s profile psd: one-sided periodogram of the samples (rectangular window, sum psd dn = mean "
+                "square) against the ISO 8608 target G_d(n) (0 for other kinds)\n",
+                VBI_VERSION);
     meta(q.f, a);
     cli_fprintf(q.f, "# dn_cyc_m: %.17g\n", dn);
     fputs("n_cyc_m,psd_m3,target_m3\n", q.f);
@@ -149,17 +149,16 @@ done:
 
 const cli_command cli_cmd_profile = {
     CLI_ABOUT("profile", "[--profile SPEC] [options]", "a road profile r(x) and its PSD against the ISO 8608 target"),
-    .description =
-        "The road profile of --profile (as the model options take it) sampled at\n"
-        "x = -approach + k dx up to x = L, as CSV:\n"
-        "  x_m,r_m\n"
-        "r in m, positive up; # lines carry the profile's kind and parameters (class,\n"
-        "seed, band, harmonics) printed to round-trip.  The same seed gives the same\n"
-        "profile on every machine.  --psd FILE adds the realised one-sided PSD of the\n"
-        "samples against the ISO 8608 target G_d(n) = G_d(n0) (n/n0)^-2, n0 = 0.1\n"
-        "cycles/m, as CSV:\n"
-        "  n_cyc_m,psd_m3,target_m3\n"
-        "A file of the samples reads back as --profile samples:FILE, whose interpolant\n"
-        "passes through every sample.  Without --profile: the smooth road, r = 0.",
+    .description = "The road profile of --profile (as the model options take it) sampled at\n"
+                   "x = -approach + k dx up to x = L, as CSV:\n"
+                   "  x_m,r_m\n"
+                   "r in m, positive up; # lines carry the profile's kind and parameters (class,\n"
+                   "seed, band, harmonics) printed to round-trip.  The same seed gives the same\n"
+                   "profile on every machine.  --psd FILE adds the realised one-sided PSD of the\n"
+                   "samples against the ISO 8608 target G_d(n) = G_d(n0) (n/n0)^-2, n0 = 0.1\n"
+                   "cycles/m, as CSV:\n"
+                   "  n_cyc_m,psd_m3,target_m3\n"
+                   "A file of the samples reads back as --profile samples:FILE, whose interpolant\n"
+                   "passes through every sample.  Without --profile: the smooth road, r = 0.",
     CLI_HANDLERS(args_t, options, init, check, run),
 };

@@ -39,7 +39,8 @@ static void init(void *va) {
 
 static int check(const cli_command *c, void *va) {
   args_t *a = va;
-  if (!a->seen_v1 || !a->seen_v2) return cli_error(c->name, "--%s: required (the two runs' speeds)", a->seen_v1 ? "v2" : "v1");
+  if (!a->seen_v1 || !a->seen_v2)
+    return cli_error(c->name, "--%s: required (the two runs' speeds)", a->seen_v1 ? "v2" : "v1");
   if (a->v1 == a->v2) return cli_error(c->name, "--v2: equal to --v1 (two traverses at one speed leave no residual)");
   if (a->m.seen[VBI_FIELD_V]) return cli_error(c->name, "--v: not used (--v1 and --v2 are the speeds)");
   int rc = cli_model_check(c, &a->m, 1);
@@ -83,14 +84,15 @@ static int run(const cli_command *c, void *va) {
   cli_out o;
   int rc = cli_out_open(c->name, a->out, &o);
   if (!rc) {
-    cli_fprintf(o.f, "# vbi %s residual: two traverses at v1 %.17g and v2 %.17g m/s over the same road (seed 003 eq. 8)\n",
-            VBI_VERSION, a->v1, a->v2);
+    cli_fprintf(o.f,
+                "# vbi %s residual: two traverses at v1 %.17g and v2 %.17g m/s over the same road (seed 003 eq. 8)\n",
+                VBI_VERSION, a->v1, a->v2);
     cli_model_meta(o.f, &a->m, 1);
     cli_noise_meta(o.f, &a->noise, 1);
     fputs("# dP = P(v1) - P(v2) at the vehicle's place x_frac = x / L, P = (y + 2 xi_v y'/w_v + y''/w_v^2) / L\n", o.f);
     fputs("# road_dP: the road's part left in dP, alpha r'(x), alpha = 2 xi_v (v1 - v2) / (w_v L) (eq. 10)\n", o.f);
     cli_fprintf(o.f, "# alpha: %.17g\n# rms_dP: %.17g\n# rms_road_dP: %.17g\n", alpha, sqrt(s1 / (double)n),
-            sqrt(s2 / (double)n));
+                sqrt(s2 / (double)n));
     fputs("x_frac,dP,alpha,road_dP\n", o.f);
     for (size_t i = 0; i < n; i++) cli_fprintf(o.f, "%.17g,%.17g,%.17g,%.17g\n", x[i], dP[i], alpha, road[i]);
     rc = cli_out_close(c->name, &o, 1);
@@ -101,13 +103,12 @@ static int run(const cli_command *c, void *va) {
 
 const cli_command cli_cmd_residual = {
     CLI_ABOUT("residual", "--v1 V --v2 V [options]", "two traverses over the same road and their residual (drive-by)"),
-    .description =
-        "The first vehicle of the model crosses twice, at --v1 and --v2, over the same road (--profile);\n"
-        "at each of --points places x_frac = x / L on the span, as CSV:\n"
-        "  x_frac,dP,alpha,road_dP\n"
-        "dP = P_1 - P_2, P = (y + 2 xi_v y'/w_v + y''/w_v^2) / L from the vehicle's exact response\n"
-        "when it is there (the seed's Delta P: the contact point's u + 2 xi_v u'/w_v, over L), alpha =\n"
-        "2 xi_v (v1 - v2) / (w_v L) and road_dP = alpha r'(x), the road's part left in dP: the rest is\n"
-        "the bridge's (docs/identification.md).",
+    .description = "The first vehicle of the model crosses twice, at --v1 and --v2, over the same road (--profile);\n"
+                   "at each of --points places x_frac = x / L on the span, as CSV:\n"
+                   "  x_frac,dP,alpha,road_dP\n"
+                   "dP = P_1 - P_2, P = (y + 2 xi_v y'/w_v + y''/w_v^2) / L from the vehicle's exact response\n"
+                   "when it is there (the seed's Delta P: the contact point's u + 2 xi_v u'/w_v, over L), alpha =\n"
+                   "2 xi_v (v1 - v2) / (w_v L) and road_dP = alpha r'(x), the road's part left in dP: the rest is\n"
+                   "the bridge's (docs/identification.md).",
     CLI_HANDLERS(args_t, options, init, check, run),
 };

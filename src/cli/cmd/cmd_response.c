@@ -18,7 +18,7 @@ typedef struct {
   int max_steps, progress;
   const char *vehicle; /* vbi coupled --vehicle sprung|mass */
   int rolling;
-  const char *wheel;   /* vbi coupled --wheel MW,KW,CW */
+  const char *wheel; /* vbi coupled --wheel MW,KW,CW */
   vbi_ode_wheel w;
   cli_list at;
   double at_default[1];
@@ -26,14 +26,14 @@ typedef struct {
   int dimensionless;
   int contact; /* vbi response --contact */
   cli_noise noise;
-  size_t n;    /* samples, set by check */
+  size_t n; /* samples, set by check */
 } args_t;
 
-#define RECORD_OPTIONS                                                                            \
-  CLI_OPT_GROUP("Sampling and output"), CLI_OPT_DT(args_t, dt, "time step"),                    \
+#define RECORD_OPTIONS                                                                                 \
+  CLI_OPT_GROUP("Sampling and output"), CLI_OPT_DT(args_t, dt, "time step"),                           \
       CLI_OPT_LIST(args_t, at, "at", "P1,P2,...", "bridge points as fractions of L", CLI_RANGE(0, 1)), \
-      CLI_OPT_AFTER(args_t, after, "free vibration after the vehicle leaves"),                             \
-      CLI_OPT_DIMENSIONLESS(args_t, dimensionless), CLI_OPT_INCLUDE(args_t, noise, cli_noise_options),      \
+      CLI_OPT_AFTER(args_t, after, "free vibration after the vehicle leaves"),                         \
+      CLI_OPT_DIMENSIONLESS(args_t, dimensionless), CLI_OPT_INCLUDE(args_t, noise, cli_noise_options), \
       CLI_OPT_OUTPUT(args_t, out)
 
 static const cli_option response_options[] = {
@@ -104,8 +104,8 @@ static int check(const cli_command *c, void *va) {
     double w[3] = {0, 0, 0};
     int ok = cli_numbers(a->wheel, 3, w);
     a->w = (vbi_ode_wheel){w[0], w[1], w[2]};
-    if (!ok || !(a->w.mw > 0) ||
-        !(a->w.kw > 0) || !(a->w.cw >= 0) || !isfinite(a->w.mw) || !isfinite(a->w.kw) || !isfinite(a->w.cw))
+    if (!ok || !(a->w.mw > 0) || !(a->w.kw > 0) || !(a->w.cw >= 0) || !isfinite(a->w.mw) || !isfinite(a->w.kw) ||
+        !isfinite(a->w.cw))
       return cli_error(c->name, "--wheel: '%.60s' is not MW,KW,CW (kg > 0, N/m > 0, N*s/m >= 0)", a->wheel);
     if (a->rolling) return cli_error(c->name, "--wheel: not with --vehicle mass (a rolling mass has no tyre)");
   }
@@ -115,7 +115,8 @@ static int check(const cli_command *c, void *va) {
   if (a->rolling && a->m.p.profile) {
     vbi_profile_info pi;
     if (!vbi_profile_get_info(a->m.p.profile, &pi) && pi.h != 0)
-      return cli_error(c->name, "--vehicle mass: not over a ramp or a step (a rigid mass takes an impulse at each corner)");
+      return cli_error(c->name,
+                       "--vehicle mass: not over a ramp or a step (a rigid mass takes an impulse at each corner)");
   }
   vbi_analytic_info in;
   vbi_analytic_params_info(&a->m.p, &in);
@@ -205,8 +206,8 @@ static int run(const cli_command *c, void *va) {
     zt[j] = (vbi_signal){buf + (t0c + j) * n, NULL, NULL};
     stk[j] = (vbi_signal){buf + (t0c + NT + j) * n, buf + (t0c + 2 * NT + j) * n, NULL};
   }
-  int st = vbi_study_response_tmds(p, coupled ? VBI_SOLVER_COUPLED : VBI_SOLVER_EXACT, &oo, a->dt, n,
-                                   V ? veh : NULL, np, x, br, NT ? zt : NULL, NT ? stk : NULL);
+  int st = vbi_study_response_tmds(p, coupled ? VBI_SOLVER_COUPLED : VBI_SOLVER_EXACT, &oo, a->dt, n, V ? veh : NULL,
+                                   np, x, br, NT ? zt : NULL, NT ? stk : NULL);
   for (size_t j = 0; !st && j < NT; j++) { /* the force each damper exerts on the deck, k s + c s' */
     vbi_tmd_info ti;
     vbi_analytic_params_tmd(p, j, &ti);
@@ -218,9 +219,10 @@ static int run(const cli_command *c, void *va) {
   free(wheels);
   cli_bar_end(&bar);
   if (st == VBI_EMAXITER) {
-    rc = cli_fail(c->name, "the record needs more steps than the integrator's step limit (--max-steps %zu): "
-                           "raise it, loosen --tol, or take fewer --modes or road harmonics or a lighter, "
-                           "softer vehicle (--mv, --fv, --kv)",
+    rc = cli_fail(c->name,
+                  "the record needs more steps than the integrator's step limit (--max-steps %zu): "
+                  "raise it, loosen --tol, or take fewer --modes or road harmonics or a lighter, "
+                  "softer vehicle (--mv, --fv, --kv)",
                   steps_of(a->max_steps, p));
     goto done;
   }
@@ -229,7 +231,8 @@ static int run(const cli_command *c, void *va) {
     goto done;
   }
   /* the moving forces' exact bridge response beside the rolling masses' */
-  for (size_t i = 0; a->rolling && i < np; i++) br[i] = (vbi_signal){br[i].y + 3 * np * n, br[i].v + 3 * np * n, br[i].a + 3 * np * n};
+  for (size_t i = 0; a->rolling && i < np; i++)
+    br[i] = (vbi_signal){br[i].y + 3 * np * n, br[i].v + 3 * np * n, br[i].a + 3 * np * n};
   if (a->rolling && (st = vbi_study_response_vehicles(p, VBI_SOLVER_EXACT, NULL, a->dt, n, NULL, np, x, br))) {
     rc = cli_status(c->name, st, "the moving-force response");
     goto done;
@@ -279,11 +282,12 @@ static int run(const cli_command *c, void *va) {
   }
   if (coupled) {
     cli_fprintf(o.f, "# vbi %s coupled: coupled model%s, GSL odeiv2 rk8pd, tol %.3g\n", VBI_VERSION,
-            a->rolling ? " with rolling masses (yb_force@P: the exact moving-force response)"
-                       : (a->wheel ? " with two-mass vehicles (yv, vv, av: the body)" : ""),
-            a->tol);
+                a->rolling ? " with rolling masses (yb_force@P: the exact moving-force response)"
+                           : (a->wheel ? " with two-mass vehicles (yv, vv, av: the body)" : ""),
+                a->tol);
     if (a->wheel)
-      cli_fprintf(o.f, "# wheel_mw_kg: %.17g\n# wheel_kw_N_m: %.17g\n# wheel_cw_N_s_m: %.17g\n", a->w.mw, a->w.kw, a->w.cw);
+      cli_fprintf(o.f, "# wheel_mw_kg: %.17g\n# wheel_kw_N_m: %.17g\n# wheel_cw_N_s_m: %.17g\n", a->w.mw, a->w.kw,
+                  a->w.cw);
   } else {
     cli_fprintf(o.f, "# vbi %s response: exact closed form, decoupled model\n", VBI_VERSION);
   }
@@ -294,17 +298,17 @@ static int run(const cli_command *c, void *va) {
   if (!ext) {
     double amax, amax_all;
     vbi_study_max_abs(veh[0].a, n, a->dt, in.T, &amax, &amax_all);
-    cli_fprintf(o.f, "# max_abs_av_on_bridge_m_s2: %.17g\n# decoupling_max_abs_av_over_g: %.17g\n", amax,
-            amax / p->g);
+    cli_fprintf(o.f, "# max_abs_av_on_bridge_m_s2: %.17g\n# decoupling_max_abs_av_over_g: %.17g\n", amax, amax / p->g);
     if (a->after > 0) cli_fprintf(o.f, "# max_abs_av_record_m_s2: %.17g\n", amax_all);
   } else {
     cli_fprintf(o.f, "# t_exit_s: %.17g\n", in.t_exit);
     for (size_t k = 0; k < V; k++) {
       double on = 0, all = 0;
       vbi_study_max_abs_between(veh[k].a, n, a->dt, ax[k].t_entry, ax[k].t_entry + in.T, &on, &all);
-      cli_fprintf(o.f, "# vehicle_%zu: axle %zu, offset_m %.17g, max_abs_av_on_bridge_m_s2 %.17g, "
-                   "max_abs_av_record_m_s2 %.17g, decoupling_max_abs_av_over_g %.17g\n",
-              k + 1, aj[k] + 1, ax[k].offset, on, all, on / p->g);
+      cli_fprintf(o.f,
+                  "# vehicle_%zu: axle %zu, offset_m %.17g, max_abs_av_on_bridge_m_s2 %.17g, "
+                  "max_abs_av_record_m_s2 %.17g, decoupling_max_abs_av_over_g %.17g\n",
+                  k + 1, aj[k] + 1, ax[k].offset, on, all, on / p->g);
     }
   }
   for (size_t k = 0; a->contact && k < V; k++) {
@@ -321,14 +325,17 @@ static int run(const cli_command *c, void *va) {
       }
       g[q] = big > 0 ? gap / big : gap;
     }
-    cli_fprintf(o.f, "# contact_%zu: estimate vs exact over the crossing, max gap / max |exact|: yc %.3g, vc %.3g, ac %.3g "
-                 "(tau = c/k %.17g s; fourth order in dt where the contact point is smooth%s)\n",
-            k + 1, g[0], g[1], g[2], ax[k].cv / ax[k].kv,
-            p->contact == VBI_CONTACT_PARTIAL ? "; partial contact: the vehicle does not feel v Phi' z, the "
-                                                "estimate assumes it does: --contact-velocity total removes that gap"
-                                              : "");
+    cli_fprintf(o.f,
+                "# contact_%zu: estimate vs exact over the crossing, max gap / max |exact|: yc %.3g, vc %.3g, ac %.3g "
+                "(tau = c/k %.17g s; fourth order in dt where the contact point is smooth%s)\n",
+                k + 1, g[0], g[1], g[2], ax[k].cv / ax[k].kv,
+                p->contact == VBI_CONTACT_PARTIAL
+                    ? "; partial contact: the vehicle does not feel v Phi' z, the "
+                      "estimate assumes it does: --contact-velocity total removes that gap"
+                    : "");
   }
-  if (zero_cols) cli_fprintf(o.f, "# noise_left_out: %zu all-zero columns stay exact (no level to set noise by)\n", zero_cols);
+  if (zero_cols)
+    cli_fprintf(o.f, "# noise_left_out: %zu all-zero columns stay exact (no level to set noise by)\n", zero_cols);
   /* measurement noise on every column but t and x, each its own stream,
    * after the metadata (they describe the exact record) */
   for (size_t col = 0; a->noise.seen && col < ncol; col++) {
@@ -432,43 +439,41 @@ done:
 
 const cli_command cli_cmd_response = {
     CLI_ABOUT("response", "[options]", "exact vehicle and bridge time histories"),
-    .description =
-        "Exact closed-form response (decoupled model), as CSV:\n"
-        "  t,x,yv,vv,av,yb@P,vb@P,ab@P,...\n"
-        "t time (s), x = v t vehicle position (m), yv vv av vehicle displacement (m),\n"
-        "velocity (m/s), acceleration (m/s^2); yb vb ab the bridge at x = P L for each\n"
-        "point P.  Displacements are positive up, from the static position.\n"
-        "Samples t = k dt for 0 <= t < T (T = L/v), then --after seconds of free\n"
-        "vibration (bridge free, vehicle on rigid ground).  # lines carry every\n"
-        "parameter, omega_v, T and the decoupling check max|a_v|/g.\n"
-        "With --axles or --profile: x is the first axle's position, the record runs\n"
-        "to the last exit plus --after, and each vehicle k (sprung axle) has\n"
-        "yvk,vvk,avk (yv,vv,av when there is one); then fc1..fck, the contact forces\n"
-        "P + m a_v (N, what the decoupling leaves out of the bridge load), and r1..rk,\n"
-        "the road under each wheel (m).  A set of moving forces alone has no vehicle\n"
-        "columns.  With --tmd, each damper j adds ztj (its displacement, m), then\n"
-        "stj (its stroke z - y_b(x_t), m), sdtj (the stroke's rate, m/s) and ftj (the\n"
-        "force it exerts on the deck, k s + c s', N; up), in groups zt1..ztk,st1..,\n"
-        "sdt1..,ft1..  --contact adds, per vehicle, its wheel's contact point: yc,vc,ac\n"
-        "exact (the deck under it plus the road, total time derivatives) and\n"
-        "yc_est,vc_est,ac_est back-calculated from yv,vv,av by the vehicle's equation\n"
-        "of motion, as from measurements (numbered yc1.. with several vehicles); the\n"
-        "metadata give their gaps.  --dimensionless divides every column by the\n"
-        "bridge's reference (vbi groups) and names it with _nd: t_nd,x_nd,yv_nd,...",
+    .description = "Exact closed-form response (decoupled model), as CSV:\n"
+                   "  t,x,yv,vv,av,yb@P,vb@P,ab@P,...\n"
+                   "t time (s), x = v t vehicle position (m), yv vv av vehicle displacement (m),\n"
+                   "velocity (m/s), acceleration (m/s^2); yb vb ab the bridge at x = P L for each\n"
+                   "point P.  Displacements are positive up, from the static position.\n"
+                   "Samples t = k dt for 0 <= t < T (T = L/v), then --after seconds of free\n"
+                   "vibration (bridge free, vehicle on rigid ground).  # lines carry every\n"
+                   "parameter, omega_v, T and the decoupling check max|a_v|/g.\n"
+                   "With --axles or --profile: x is the first axle's position, the record runs\n"
+                   "to the last exit plus --after, and each vehicle k (sprung axle) has\n"
+                   "yvk,vvk,avk (yv,vv,av when there is one); then fc1..fck, the contact forces\n"
+                   "P + m a_v (N, what the decoupling leaves out of the bridge load), and r1..rk,\n"
+                   "the road under each wheel (m).  A set of moving forces alone has no vehicle\n"
+                   "columns.  With --tmd, each damper j adds ztj (its displacement, m), then\n"
+                   "stj (its stroke z - y_b(x_t), m), sdtj (the stroke's rate, m/s) and ftj (the\n"
+                   "force it exerts on the deck, k s + c s', N; up), in groups zt1..ztk,st1..,\n"
+                   "sdt1..,ft1..  --contact adds, per vehicle, its wheel's contact point: yc,vc,ac\n"
+                   "exact (the deck under it plus the road, total time derivatives) and\n"
+                   "yc_est,vc_est,ac_est back-calculated from yv,vv,av by the vehicle's equation\n"
+                   "of motion, as from measurements (numbered yc1.. with several vehicles); the\n"
+                   "metadata give their gaps.  --dimensionless divides every column by the\n"
+                   "bridge's reference (vbi groups) and names it with _nd: t_nd,x_nd,yv_nd,...",
     CLI_HANDLERS(args_t, response_options, init, check, run),
 };
 
 const cli_command cli_cmd_coupled = {
     CLI_ABOUT("coupled", "[options]", "the coupled equations integrated numerically (GSL odeiv2)"),
-    .description =
-        "The coupled equations (no |a_v| << g assumption: the bridge carries\n"
-        "mv (g + a_v)) integrated by GSL odeiv2 rk8pd, adaptive, with the options and\n"
-        "CSV columns of vbi response:\n"
-        "  t,x,yv,vv,av,yb@P,vb@P,ab@P,...\n"
-        "Stiff sets (many modes, a light bridge, a heavy or stiff vehicle) take many\n"
-        "steps: past --max-steps the run stops with a message (at once when the\n"
-        "stiffness alone shows the record cannot fit); a progress bar shows on a\n"
-        "terminal.  vbi decoupling reports how far the coupled solution is from the\n"
-        "exact decoupled one.",
+    .description = "The coupled equations (no |a_v| << g assumption: the bridge carries\n"
+                   "mv (g + a_v)) integrated by GSL odeiv2 rk8pd, adaptive, with the options and\n"
+                   "CSV columns of vbi response:\n"
+                   "  t,x,yv,vv,av,yb@P,vb@P,ab@P,...\n"
+                   "Stiff sets (many modes, a light bridge, a heavy or stiff vehicle) take many\n"
+                   "steps: past --max-steps the run stops with a message (at once when the\n"
+                   "stiffness alone shows the record cannot fit); a progress bar shows on a\n"
+                   "terminal.  vbi decoupling reports how far the coupled solution is from the\n"
+                   "exact decoupled one.",
     CLI_HANDLERS(args_t, coupled_options, init, check, run),
 };

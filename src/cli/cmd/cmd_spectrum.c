@@ -43,8 +43,7 @@ static int run(const cli_command *c, void *va) {
 }
 
 const cli_command cli_cmd_spectrum = {
-    CLI_ABOUT("spectrum", "--signal vehicle|bridge@P [options]",
-              "amplitude spectrum and PSD of a response or a file"),
+    CLI_ABOUT("spectrum", "--signal vehicle|bridge@P [options]", "amplitude spectrum and PSD of a response or a file"),
     .description = "One-sided spectrum of a signal, as CSV: f_hz,amplitude,psd\n"
                    "amplitude: a sinusoid of amplitude A reads A (unit of the signal);\n"
                    "psd: unit^2/Hz, with sum(psd) df = sum (w x)^2 / sum w^2 (Parseval).\n"

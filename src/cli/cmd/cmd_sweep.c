@@ -50,7 +50,8 @@ static int check(const cli_command *c, void *va) {
   args_t *a = va;
   int rc = cli_sweep_check(c, &a->w);
   if (rc) return rc;
-  if (a->histories && !cli_rows_is_h5(a->out)) return cli_error(c->name, "--histories: needs -o FILE.h5 (an HDF5 output)");
+  if (a->histories && !cli_rows_is_h5(a->out))
+    return cli_error(c->name, "--histories: needs -o FILE.h5 (an HDF5 output)");
   if (a->resume && (!a->out || !strcmp(a->out, "-")))
     return cli_error(c->name, "--resume: needs -o FILE (the rows written so far are in FILE.part)");
   return CLI_OK;
@@ -65,10 +66,8 @@ static char *metadata(const args_t *a, size_t first, size_t count) {
   if (!f) return NULL;
   char sensors[200];
   cli_paper_sensors(sensors, sizeof sensors);
-  if (w->set)
-    cli_fprintf(f, "# vbi %s sweep of %zu scenarios from %s\n", VBI_VERSION, w->n, w->scenarios);
-  else
-    cli_fprintf(f, "# vbi %s sweep of %s over %zu values\n", VBI_VERSION, vbi_field_name((vbi_field)w->param), w->n);
+  if (w->set) cli_fprintf(f, "# vbi %s sweep of %zu scenarios from %s\n", VBI_VERSION, w->n, w->scenarios);
+  else cli_fprintf(f, "# vbi %s sweep of %s over %zu values\n", VBI_VERSION, vbi_field_name((vbi_field)w->param), w->n);
   /* the model lines below are the base: say which of them each row sets */
   fputs("# varied: ", f);
   if (!w->set) fputs(vbi_field_name((vbi_field)w->param), f);
@@ -89,7 +88,7 @@ static char *metadata(const args_t *a, size_t first, size_t count) {
   if (w->seedcol != (size_t)-1) fputs("# profile_seed: each scenario's road is --profile's with its profile_seed\n", f);
   cli_model_meta(f, &w->m, 1);
   cli_fprintf(f, "# reading: %s\n# signal: %s\n# dt_s: %.17g\n# sensor: %s\n", vbi_reading_name(w->reading), w->signal,
-          w->dt, w->use_bridge && !isnan(w->cfg.sensor) ? w->signal + 7 : sensors);
+              w->dt, w->use_bridge && !isnan(w->cfg.sensor) ? w->signal + 7 : sensors);
   if (fclose(f)) {
     free(text);
     return NULL;
@@ -98,12 +97,10 @@ static char *metadata(const args_t *a, size_t first, size_t count) {
 }
 
 static const char *param_unit(vbi_field f) {
-  static const char *const u[VBI_FIELD_COUNT] = {[VBI_FIELD_V] = "m/s",     [VBI_FIELD_MV] = "kg",
-                                                 [VBI_FIELD_FV] = "Hz",     [VBI_FIELD_KV] = "N/m",
-                                                 [VBI_FIELD_XI_V] = "1",    [VBI_FIELD_CV] = "N*s/m",
-                                                 [VBI_FIELD_XI_B] = "1",    [VBI_FIELD_L] = "m",
-                                                 [VBI_FIELD_EI] = "N*m^2",  [VBI_FIELD_MBAR] = "kg/m",
-                                                 [VBI_FIELD_MODES] = "1"};
+  static const char *const u[VBI_FIELD_COUNT] = {
+      [VBI_FIELD_V] = "m/s",    [VBI_FIELD_MV] = "kg",     [VBI_FIELD_FV] = "Hz",  [VBI_FIELD_KV] = "N/m",
+      [VBI_FIELD_XI_V] = "1",   [VBI_FIELD_CV] = "N*s/m",  [VBI_FIELD_XI_B] = "1", [VBI_FIELD_L] = "m",
+      [VBI_FIELD_EI] = "N*m^2", [VBI_FIELD_MBAR] = "kg/m", [VBI_FIELD_MODES] = "1"};
   return (int)f >= 0 && (int)f < VBI_FIELD_COUNT && u[f] ? u[f] : "1";
 }
 
@@ -112,8 +109,8 @@ static int run(const cli_command *c, void *va) {
   cli_sweep *w = &a->w;
   size_t first = w->first, count = w->count;
   int rc = CLI_OK;
-  cli_stream s = {c->name, cli_sweep_get, cli_sweep_release, w, w->set ? w->ncol : 1, first, count, &w->cfg,
-                  w->use_bridge, a->envelope, a->histories, w->progress};
+  cli_stream s = {c->name, cli_sweep_get, cli_sweep_release, w,           w->set ? w->ncol : 1, first,
+                  count,   &w->cfg,       w->use_bridge,     a->envelope, a->histories,         w->progress};
   /* the columns: the scenario's, then the results (scenario,seed,status added by the rows) */
   size_t np = s.nparam, cap = np + 7 + 2 * (size_t)w->K + 6;
   const char **names = malloc(cap * sizeof *names), **units = malloc(cap * sizeof *units);
@@ -135,10 +132,19 @@ static int run(const cli_command *c, void *va) {
   cli_rows *out = NULL;
   size_t done = 0, failed = 0;
   if (!rc && cli_mpi_rank() == 0) {
-    cli_rows_spec spec = {c->name, a->out, a->resume, nc, names, units, meta,
-                          a->histories ? CLI_STREAM_HIST_COLUMNS : NULL, CLI_STREAM_HIST_WIDTH, first};
+    cli_rows_spec spec = {c->name,
+                          a->out,
+                          a->resume,
+                          nc,
+                          names,
+                          units,
+                          meta,
+                          a->histories ? CLI_STREAM_HIST_COLUMNS : NULL,
+                          CLI_STREAM_HIST_WIDTH,
+                          first};
     rc = cli_rows_open(&spec, &out, &done);
-    if (!rc && done > count) rc = cli_error(c->name, "--resume: %s.part holds %zu rows, more than the run's %zu", a->out, done, count);
+    if (!rc && done > count)
+      rc = cli_error(c->name, "--resume: %s.part holds %zu rows, more than the run's %zu", a->out, done, count);
   }
   rc = cli_mpi_start(rc);
   if (!rc) rc = cli_mpi_run(&s, out, done, &failed);
@@ -159,25 +165,24 @@ static int run(const cli_command *c, void *va) {
 const cli_command cli_cmd_sweep = {
     CLI_ABOUT("sweep", "--param NAME --values A:B:STEP|a,b,c | --scenarios FILE [options]",
               "parameter studies, one row per scenario, in parallel"),
-    .description =
-        "Runs one scenario per value (every other parameter from the model options) and\n"
-        "prints one CSV row each:\n"
-        "  <param>,max_av_m_s2,max_av_pct_g,max_yb_m,bridge_max_err_pct,vehicle_max_err_pct,\n"
-        "  psd_drop_pct,decoupling_av_over_g,f_id_1_hz,err_1_pct,...,f_id_K_hz,err_K_pct,\n"
-        "  [envelope columns,]scenario,seed,status\n"
-        "max_yb at the bridge sensor; the errors are the largest |error| over the K modes\n"
-        "read from the bridge (at the sensor) and from the vehicle; f_id/err per mode are\n"
-        "from --signal.  scenario numbers the scenarios from 1 (stable: --subset reruns any\n"
-        "of them alone); seed is the scenario's own (its draws); status is 0, or the\n"
-        "library's code when the scenario failed (its cells empty, the run goes on, the exit\n"
-        "status 1).  Scenarios run in parallel (OpenMP; OMP_NUM_THREADS, no more at once\n"
-        "than 1 GiB of working memory allows), in chunks whose rows are written in order\n"
-        "as they complete: memory does not grow with the scenarios.  Every scenario is\n"
-        "checked before any work starts.  --scenarios FILE runs a plan (a Cartesian\n"
-        "product of ranges and lists, with Monte-Carlo draws) or a CSV of parameter sets;\n"
-        "the rows then begin with its columns, in its order (docs/scenarios.md).  In a\n"
-        "build with MPI (make MPI=1), mpirun -np K vbi sweep ... spreads the chunks over\n"
-        "the ranks as they ask for work; rank 0 writes the rows, the same as one process.",
+    .description = "Runs one scenario per value (every other parameter from the model options) and\n"
+                   "prints one CSV row each:\n"
+                   "  <param>,max_av_m_s2,max_av_pct_g,max_yb_m,bridge_max_err_pct,vehicle_max_err_pct,\n"
+                   "  psd_drop_pct,decoupling_av_over_g,f_id_1_hz,err_1_pct,...,f_id_K_hz,err_K_pct,\n"
+                   "  [envelope columns,]scenario,seed,status\n"
+                   "max_yb at the bridge sensor; the errors are the largest |error| over the K modes\n"
+                   "read from the bridge (at the sensor) and from the vehicle; f_id/err per mode are\n"
+                   "from --signal.  scenario numbers the scenarios from 1 (stable: --subset reruns any\n"
+                   "of them alone); seed is the scenario's own (its draws); status is 0, or the\n"
+                   "library's code when the scenario failed (its cells empty, the run goes on, the exit\n"
+                   "status 1).  Scenarios run in parallel (OpenMP; OMP_NUM_THREADS, no more at once\n"
+                   "than 1 GiB of working memory allows), in chunks whose rows are written in order\n"
+                   "as they complete: memory does not grow with the scenarios.  Every scenario is\n"
+                   "checked before any work starts.  --scenarios FILE runs a plan (a Cartesian\n"
+                   "product of ranges and lists, with Monte-Carlo draws) or a CSV of parameter sets;\n"
+                   "the rows then begin with its columns, in its order (docs/scenarios.md).  In a\n"
+                   "build with MPI (make MPI=1), mpirun -np K vbi sweep ... spreads the chunks over\n"
+                   "the ranks as they ask for work; rank 0 writes the rows, the same as one process.",
     CLI_HANDLERS(args_t, options, init, check, run),
     .cleanup = cleanup,
 };

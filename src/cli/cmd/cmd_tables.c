@@ -31,7 +31,9 @@ static void init(void *a) { ((args_t *)a)->dir = "tables"; }
 static void table1(cli_doc *d) {
   cli_doc_init(d, "table1_modes", "Table 1: roots and natural frequencies of the paper baseline",
                "bc,n,beta,sigma,omega_rad_s,f_hz,f_paper_hz");
-  cli_doc_note(d, "Bridge: L = 30.48 m, EI = 5.0695e10 N m^2, mbar = 1877.9 kg/m. beta = a_n L; sigma empty for ss; f_paper_hz as printed in the paper's Table 1.");
+  cli_doc_note(
+      d,
+      "Bridge: L = 30.48 m, EI = 5.0695e10 N m^2, mbar = 1877.9 kg/m. beta = a_n L; sigma empty for ss; f_paper_hz as printed in the paper's Table 1.");
   vbi_analytic_params p;
   vbi_analytic_params_default(&p);
   for (int b = 0; b < VBI_BC_COUNT; b++) {
@@ -58,24 +60,28 @@ static void table_bc(cli_doc *d, int number, vbi_bc bc, const vbi_study_result *
   char name[32], title[160];
   cli_snprintf(name, sizeof name, "table%d_%s", number, vbi_bc_name(bc));
   cli_snprintf(title, sizeof title, "Table %d: frequencies identified on the %s bridge (paper baseline)", number,
-           vbi_bc_describe(bc));
+               vbi_bc_describe(bc));
   cli_doc_init(d, name, title,
                "mode,f_theory_hz,f_damped_hz,bridge_paper_hz,bridge_paper_reading_hz,"
                "bridge_paper_reading_err_pct,bridge_refined_hz,bridge_refined_err_pct,"
                "vehicle_paper_hz,vehicle_paper_reading_hz,vehicle_paper_reading_err_pct,"
                "vehicle_refined_hz,vehicle_refined_err_pct,vehicle_split_hz,vehicle_split_theory_hz");
-  cli_doc_note(d, "Bridge acceleration at %.2f L and vehicle acceleration over 0 <= t < T = %.4f s (%zu samples of 1 ms). Errors against the undamped f_theory, as in the paper.",
-               pb.sensor, a->samples * 1e-3, a->samples);
-  cli_doc_note(d, "*_paper_hz: printed in the paper; *_paper_reading: the paper's reading (rect window, no padding, bins, hump trough; one bin = %.4f Hz); *_refined: Hann, 4x padding, linear detrend, parabolic interpolation, bridge peak, vehicle hump midpoint.",
-               1.0 / (a->samples * 1e-3));
+  cli_doc_note(
+      d,
+      "Bridge acceleration at %.2f L and vehicle acceleration over 0 <= t < T = %.4f s (%zu samples of 1 ms). Errors against the undamped f_theory, as in the paper.",
+      pb.sensor, a->samples * 1e-3, a->samples);
+  cli_doc_note(
+      d,
+      "*_paper_hz: printed in the paper; *_paper_reading: the paper's reading (rect window, no padding, bins, hump trough; one bin = %.4f Hz); *_refined: Hann, 4x padding, linear detrend, parabolic interpolation, bridge peak, vehicle hump midpoint.",
+      1.0 / (a->samples * 1e-3));
   cli_doc_note(d, "vehicle_split: distance of the camel-hump pair (empty where not resolved); theory 2 a_n v / 2 pi.");
   for (int k = 0; k < 5; k++) {
     char sp[32];
     cli_cell(sp, sizeof sp, HZ, b->vehicle[k].split);
-    cli_doc_row(d, "%d," HZ "," HZ ",%.2f," HZ "," PCT "," HZ "," PCT ",%.2f," HZ "," PCT "," HZ "," PCT ",%s," HZ, k + 1,
-                a->bridge[k].f_theory, a->bridge[k].f_damped, pb.bridge[k], a->bridge[k].f_id, a->bridge[k].err_pct,
-                b->bridge[k].f_id, b->bridge[k].err_pct, pb.vehicle[k], a->vehicle[k].f_id, a->vehicle[k].err_pct,
-                b->vehicle[k].f_id, b->vehicle[k].err_pct, sp, b->vehicle[k].split_theory);
+    cli_doc_row(d, "%d," HZ "," HZ ",%.2f," HZ "," PCT "," HZ "," PCT ",%.2f," HZ "," PCT "," HZ "," PCT ",%s," HZ,
+                k + 1, a->bridge[k].f_theory, a->bridge[k].f_damped, pb.bridge[k], a->bridge[k].f_id,
+                a->bridge[k].err_pct, b->bridge[k].f_id, b->bridge[k].err_pct, pb.vehicle[k], a->vehicle[k].f_id,
+                a->vehicle[k].err_pct, b->vehicle[k].f_id, b->vehicle[k].err_pct, sp, b->vehicle[k].split_theory);
   }
 }
 
@@ -94,16 +100,22 @@ static void table_study(cli_doc *d, int table, const vbi_paper_study *s, const v
   static const char *const cols[4] = {"fv_hz", "v_m_s", "mv_pct_of_bridge,mv_kg", "xi_v,xi_b"};
   char header[512];
   cli_snprintf(header, sizeof header,
-           "%s,max_av_m_s2,max_av_pct_g,paper_max_av_m_s2,max_yb_m,"
-           "bridge_paper_reading_max_err_pct,vehicle_paper_reading_max_err_pct,"
-           "paper_bridge_max_err_pct,paper_vehicle_max_err_pct,"
-           "bridge_refined_max_err_pct,vehicle_refined_max_err_pct,"
-           "psd_drop_paper_reading_pct,psd_drop_refined_pct,paper_psd_drop_pct,decoupling_av_over_g",
-           cols[table - 5]);
+               "%s,max_av_m_s2,max_av_pct_g,paper_max_av_m_s2,max_yb_m,"
+               "bridge_paper_reading_max_err_pct,vehicle_paper_reading_max_err_pct,"
+               "paper_bridge_max_err_pct,paper_vehicle_max_err_pct,"
+               "bridge_refined_max_err_pct,vehicle_refined_max_err_pct,"
+               "psd_drop_paper_reading_pct,psd_drop_refined_pct,paper_psd_drop_pct,decoupling_av_over_g",
+               cols[table - 5]);
   cli_doc_init(d, s->name, s->title, header);
-  cli_doc_note(d, "Fixed-fixed bridge of the paper baseline; other parameters at their baseline values. Records 0 <= t < T, 1 ms steps; max_yb at the 0.45 L sensor.");
-  cli_doc_note(d, "Errors: largest |error| over modes 1-5, against the undamped frequencies; paper_*: as printed in the paper (empty: not printed).");
-  cli_doc_note(d, "psd_drop: 100 (A_5 / A_1)^2 of the vehicle spectrum's peaks at modes 5 and 1; the paper does not define its PSD ratio, so its printed numbers are for comparison of trends.");
+  cli_doc_note(
+      d,
+      "Fixed-fixed bridge of the paper baseline; other parameters at their baseline values. Records 0 <= t < T, 1 ms steps; max_yb at the 0.45 L sensor.");
+  cli_doc_note(
+      d,
+      "Errors: largest |error| over modes 1-5, against the undamped frequencies; paper_*: as printed in the paper (empty: not printed).");
+  cli_doc_note(
+      d,
+      "psd_drop: 100 (A_5 / A_1)^2 of the vehicle spectrum's peaks at modes 5 and 1; the paper does not define its PSD ratio, so its printed numbers are for comparison of trends.");
   cli_doc_note(d, "decoupling_av_over_g: max|a_v| / g, the paper's assumption |a_v| << g.");
   for (int i = 0; i < s->rows; i++) {
     char lead[64], c[4][32];
@@ -121,9 +133,15 @@ static void table9(cli_doc *d, const vbi_paper_case *cases, size_t n, const vbi_
   cli_doc_init(d, "table9_decoupling", "Table 9: the decoupled exact solution against the coupled equations",
                "case,bc,fv_hz,v_m_s,mv_kg,xi_v,xi_b,d_yv,d_av,d_yb,d_ab,df_bridge_pct,df_vehicle_pct,"
                "lost_bridge,lost_vehicle,decoupling_av_over_g");
-  cli_doc_note(d, "Coupled: g replaced by g + a_v in the bridge load, integrated by GSL odeiv2 rk8pd at tolerance 1e-10; records 0 <= t < T, 1 ms steps; bridge at the paper's sensor.");
-  cli_doc_note(d, "d_*: max |coupled - decoupled| / max |decoupled| (vehicle y, a; bridge y, a); df_*: largest shift of the first five frequencies identified (refined reading) in both; lost_*: modes found in the decoupled signal but smeared beyond identification in the coupled one.");
-  cli_doc_note(d, "Displacements agree to max|a_v|/g or so, as the paper's assumption says; accelerations and frequencies do not: the coupled bridge carries the vehicle's inertia, which moves its frequencies while the vehicle crosses (40%% of the bridge mass in the baseline).");
+  cli_doc_note(
+      d,
+      "Coupled: g replaced by g + a_v in the bridge load, integrated by GSL odeiv2 rk8pd at tolerance 1e-10; records 0 <= t < T, 1 ms steps; bridge at the paper's sensor.");
+  cli_doc_note(
+      d,
+      "d_*: max |coupled - decoupled| / max |decoupled| (vehicle y, a; bridge y, a); df_*: largest shift of the first five frequencies identified (refined reading) in both; lost_*: modes found in the decoupled signal but smeared beyond identification in the coupled one.");
+  cli_doc_note(
+      d,
+      "Displacements agree to max|a_v|/g or so, as the paper's assumption says; accelerations and frequencies do not: the coupled bridge carries the vehicle's inertia, which moves its frequencies while the vehicle crosses (40%% of the bridge mass in the baseline).");
   for (size_t i = 0; i < n; i++) {
     char a[32], b[32];
     cli_doc_row(d, "%s,%s,%g,%g,%.6g,%g,%g,%.4e,%.4e,%.4e,%.4e,%s,%s,%d,%d,%.4e", cases[i].name, vbi_bc_name(p[i].bc),
@@ -209,17 +227,16 @@ static int run(const cli_command *c, void *va) {
 
 const cli_command cli_cmd_tables = {
     CLI_ABOUT("tables", "[-o DIR]", "regenerate the paper's benchmark tables (CSV and Markdown)"),
-    .description =
-        "Regenerates the paper's benchmark tables from the exact solution into DIR,\n"
-        "each as NAME.csv and NAME.md, all or none:\n"
-        "  table1_modes                roots and frequencies, 10 modes, ss ff fs cf\n"
-        "  table2_ff, table3_fs, table4_cf  frequencies identified from the bridge and\n"
-        "                              the vehicle: the paper's values, its reading by\n"
-        "                              this toolkit, and the refined reading\n"
-        "  table5_vehicle_frequency, table6_speed, table7_mass, table8_damping\n"
-        "                              the paper's section 4 parameter studies (ff)\n"
-        "  table9_decoupling           the decoupled solution against the coupled one\n"
-        "The readings:",
+    .description = "Regenerates the paper's benchmark tables from the exact solution into DIR,\n"
+                   "each as NAME.csv and NAME.md, all or none:\n"
+                   "  table1_modes                roots and frequencies, 10 modes, ss ff fs cf\n"
+                   "  table2_ff, table3_fs, table4_cf  frequencies identified from the bridge and\n"
+                   "                              the vehicle: the paper's values, its reading by\n"
+                   "                              this toolkit, and the refined reading\n"
+                   "  table5_vehicle_frequency, table6_speed, table7_mass, table8_damping\n"
+                   "                              the paper's section 4 parameter studies (ff)\n"
+                   "  table9_decoupling           the decoupled solution against the coupled one\n"
+                   "The readings:",
     .more = readings,
     CLI_HANDLERS(args_t, options, init, NULL, run),
 };

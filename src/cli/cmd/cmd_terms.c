@@ -26,7 +26,8 @@ static int check(const cli_command *c, void *va) {
   vbi_analytic_info in;
   vbi_analytic_params_info(&a->m.p, &in);
   if (in.vehicles == 0)
-    return cli_error(c->name, "--axles: the set has only moving forces: no vehicle response to list (give an axle an mv_kg)");
+    return cli_error(c->name,
+                     "--axles: the set has only moving forces: no vehicle response to list (give an axle an mv_kg)");
   char why[400];
   size_t n;
   double T = a->m.p.bridge.L / a->m.p.v;
@@ -57,7 +58,7 @@ static int run(const cli_command *c, void *va) {
     fputs("mode,category,freq_hz,growth_1_s,amp_y_m,amp_a_m_s2,confluent\n", o.f);
     for (size_t k = 0; k < n; k++)
       cli_fprintf(o.f, "%d,%s,%.17g,%.17g,%.17g,%.17g,%d\n", t[k].mode, vbi_term_category_name(t[k].category),
-              t[k].freq_hz, t[k].growth, t[k].amp_y, t[k].amp_a, t[k].confluent);
+                  t[k].freq_hz, t[k].growth, t[k].amp_y, t[k].amp_a, t[k].confluent);
     rc = cli_out_close(c->name, &o, 1);
   }
   free(t);
@@ -66,13 +67,12 @@ static int run(const cli_command *c, void *va) {
 
 const cli_command cli_cmd_terms = {
     CLI_ABOUT("terms", "[options]", "frequency content of the vehicle response, term by term"),
-    .description =
-        "Every term of the exact vehicle response on the bridge, as CSV:\n"
-        "  mode,category,freq_hz,growth_1_s,amp_y_m,amp_a_m_s2,confluent\n"
-        "A term is Re[c e^{s t}]: freq_hz = |Im s|/2pi, growth_1_s = Re s, amp_y_m and\n"
-        "amp_a_m_s2 its largest displacement and acceleration on 0 <= t <= T.\n"
-        "mode 0: shared by all modes.  confluent 1: a resonant group evaluated as one\n"
-        "term.  The categories (omega_dn +- a_n v is the camel-hump pair):",
+    .description = "Every term of the exact vehicle response on the bridge, as CSV:\n"
+                   "  mode,category,freq_hz,growth_1_s,amp_y_m,amp_a_m_s2,confluent\n"
+                   "A term is Re[c e^{s t}]: freq_hz = |Im s|/2pi, growth_1_s = Re s, amp_y_m and\n"
+                   "amp_a_m_s2 its largest displacement and acceleration on 0 <= t <= T.\n"
+                   "mode 0: shared by all modes.  confluent 1: a resonant group evaluated as one\n"
+                   "term.  The categories (omega_dn +- a_n v is the camel-hump pair):",
     .more = categories,
     CLI_HANDLERS(args_t, options, init, check, run),
 };
