@@ -56,9 +56,15 @@ ALL_CFLAGS = $(CFLAGS_BASE) -fopenmp $(PKG_CFLAGS) $(FILE_CFLAGS) $(CFLAGS)
 ALL_LIBS   = $(PKG_LIBS) -lstdc++ -lm -fopenmp $(LDSAN)
 ALL_CXXFLAGS = $(filter-out -std=c11,$(CFLAGS_BASE)) -std=c++17 -fno-exceptions -fno-rtti $(CXXFLAGS)
 
-# Library modules, lowest layer first (docs/architecture.md).
+# Library modules by tier, one line a tier (docs/architecture.md): a module
+# uses only modules of lower tiers (and, among the leaves, io).
 TEST_SUB := $(wildcard src/*/test_*.c)
-MODULES  := common io profile roots analytic groups train ode fe fft ssi paper scenario study tmd driveby
+MODULES  := common \
+            io profile roots train paper fft ssi \
+            analytic \
+            groups ode fe scenario \
+            study \
+            tmd driveby
 LIB_SRC  := $(filter-out %/test.c $(TEST_SUB),$(foreach m,$(MODULES),$(wildcard src/$(m)/*.c)))
 # The CLI: its machinery beside main.c, the commands in src/cli/cmd/ (as git's builtin/).
 CLI_SRC  := $(filter-out src/cli/main.c src/cli/test.c,$(wildcard src/cli/*.c)) $(wildcard src/cli/cmd/*.c)
