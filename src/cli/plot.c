@@ -2,6 +2,7 @@
 #include "plot.h"
 
 #include <errno.h>
+#include <math.h>
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
@@ -12,6 +13,12 @@
 #include <unistd.h>
 
 #include "out.h"
+
+void cli_plot_num(FILE *g, double v, int last) {
+  if (isfinite(v)) cli_fprintf(g, "%.9g", v);
+  else fputs("NaN", g);
+  fputc(last ? '\n' : ' ', g);
+}
 
 /* An image is never larger than this; past it gnuplot is stopped. */
 #define PLOT_MAX_BYTES (256 << 20)

@@ -22,6 +22,14 @@ int cli_plot_size(const char *value, void *dest, char *err, size_t size);
   CLI_OPT_CALLBACK(T, m, cli_size, "size", "W,H", "image size in pixels, 100..10000 each", cli_plot_size, \
                    .def = "1200,800")
 
+/* Every plot's options: the image's size and file (members size, out). */
+#define CLI_OPT_PLOT(T)                         \
+  CLI_OPT_GROUP("Plot"), CLI_OPT_SIZE(T, size), \
+      CLI_OPT_STRING(T, out, "o", "FILE", "the image: FILE.png or FILE.svg (required)", .def = "")
+
+/* Plots hold at most this many samples (the data go through a pipe). */
+#define CLI_PLOT_SAMPLES 2000000
+
 typedef struct {
   FILE *gp; /* the script being written */
   char *buf;
@@ -35,5 +43,8 @@ int cli_plot_begin(const cli_command *c, const char *path, cli_size size, cli_pl
 int cli_plot_end(const cli_command *c, cli_plot *p, const char *path);
 /* Frees a script not run. */
 void cli_plot_abort(cli_plot *p);
+/* A number for a datablock (%.9g; NaN, which gnuplot skips, for one that
+ * is not finite), then a space, or a newline when last. */
+void cli_plot_num(FILE *g, double v, int last);
 
 #endif

@@ -241,3 +241,13 @@ void cli_signal_meta(FILE *f, const cli_signal *s, const vbi_study_config *cfg, 
     cli_fprintf(f, "# window: %s\n# pad: %d\n# detrend: %s\n", vbi_fft_window_name(cfg->window), cfg->pad,
                 vbi_fft_detrend_name(cfg->detrend));
 }
+
+int cli_plot_sensor(const cli_command *c, const cli_model *m, double at, double *P) {
+  vbi_study_config cfg;
+  vbi_study_config_default(&cfg);
+  cfg.sensor = at;
+  char why[300];
+  if (vbi_study_config_why(&cfg, why, sizeof why)) return cli_why(c, why);
+  *P = vbi_study_sensor(&m->p, &cfg);
+  return CLI_OK;
+}

@@ -66,4 +66,9 @@ int cli_io_error(const cli_command *c, const char *path, int status, const vbi_i
 /* cfg: the spectrum's reading, or NULL when none is taken (SSI). */
 void cli_signal_meta(FILE *f, const cli_signal *s, const vbi_study_config *cfg, size_t n, double dt);
 
+/* A deck point (fraction of L; NaN: the paper's sensor for m's support)
+ * checked as a study's sensor, into *P: CLI_OK, or CLI_USAGE after the
+ * message naming the option. */
+int cli_plot_sensor(const cli_command *c, const cli_model *m, double at, double *P);
+
 #endif

@@ -1,0 +1,103 @@
+/* vbi plot stabilization (one file a subcommand; shared drawing in ../plot.c). */
+#include <math.h>
+#include <stdlib.h>
+
+#include "../plot.h"
+#include "../signal.h"
+#include "../opt_ssi.h"
+
+/* ---- plot stabilization ---- */
+
+typedef struct {
+  cli_reading r;
+  cli_ssi ssi;
+  double fmax;
+  cli_size size;
+  const char *out;
+} stab_t;
+
+static const cli_option stab_options[] = {
+    CLI_OPT_PLOT(stab_t),
+    CLI_OPT_DOUBLE(stab_t, fmax, "fmax", "Hz", "upper end of the frequency axis", CLI_ABOVE(0),
+                   .def = "1.2 f_d5 (or Nyquist)"),
+    CLI_OPT_INCLUDE(stab_t, r.s, cli_signal_options),
+    CLI_OPT_INCLUDE(stab_t, ssi, cli_ssi_options),
+    CLI_OPT_INCLUDE(stab_t, r.m, cli_model_options),
+    CLI_OPT_END,
+};
+
+static void stab_init(void *va) {
+  stab_t *a = va;
+  cli_reading_init(&a->r);
+  cli_ssi_init(&a->ssi);
+  a->fmax = NAN;
+  a->size = (cli_size){1200, 800};
+}
+
+static int stab_check(const cli_command *c, void *va) {
+  stab_t *a = va;
+  if (a->ssi.poles) return cli_error(c->name, "--poles: not here (vbi identify --method ssi writes them)");
+  return cli_reading_check(c, &a->r);
+}
+
+static int stab_run(const cli_command *c, void *va) {
+  stab_t *a = va;
+  double *x, dt;
+  size_t n;
+  int rc = cli_signal_get(c, &a->r.s, &a->r.m, &a->r.cfg, &x, &n, &dt, NULL);
+  if (rc) return rc;
+  rc = cli_ssi_check(c, &a->ssi, VBI_SSI_COV, n, dt);
+  vbi_ssi_window *w = NULL;
+  size_t nw = 0;
+  if (!rc) rc = cli_ssi_run(c, &a->ssi, VBI_SSI_COV, x, n, dt, &w, &nw);
+  free(x);
+  if (rc) return rc;
+  enum { SHOWN = 5 };
+  vbi_roots_mode md[SHOWN];
+  int nm = a->r.m.p.modes < SHOWN ? a->r.m.p.modes : SHOWN, theory = !a->r.s.input;
+  if (theory && vbi_roots_bridge_modes(a->r.m.p.bc, &a->r.m.p.bridge, nm, md)) theory = 0;
+  double fmax = !isnan(a->fmax) ? a->fmax : (theory ? 1.2 * md[nm - 1].f_d : 0.5 / dt);
+  cli_plot pl;
+  if ((rc = cli_plot_begin(c, a->out, a->size, &pl))) {
+    vbi_ssi_windows_free(w, nw);
+    return rc;
+  }
+  FILE *g = pl.gp;
+  const vbi_ssi_result *r = &w[0].r;
+  for (int q = 0; q < 2; q++) { /* $u: unstable poles, $s: stable ones */
+    cli_fprintf(g, "$%c << EOD\n", q ? 's' : 'u');
+    for (size_t k = 0; k < r->npoles; k++)
+      if (r->poles[k].stable == q && r->poles[k].f <= fmax)
+        cli_fprintf(g, "%.9g %d\n", r->poles[k].f, r->poles[k].order);
+    fputs("EOD\n", g);
+  }
+  fputs("$m << EOD\n", g);
+  for (size_t k = 0; k < r->nmodes; k++) cli_fprintf(g, "%.9g\n", r->modes[k].f);
+  fputs("EOD\n", g);
+  cli_fprintf(g, "set title \"stabilization diagram: %s, SSI-COV, %zu samples, %d block rows\"\n", a->r.s.signal, n,
+              r->lags);
+  cli_fprintf(g, "set xlabel 'frequency (Hz)'\nset ylabel 'model order'\nset xrange [0:%.9g]\nset yrange [0:%d]\n",
+              fmax, a->ssi.cfg.order_max + 2);
+  fputs("set key outside right\n", g);
+  for (int k = 0; theory && k < nm; k++)
+    cli_fprintf(g, "set arrow from %.9g, graph 0 to %.9g, graph 1 nohead dt 2 lc rgb 'gray40'\n", md[k].f_d, md[k].f_d);
+  cli_fprintf(g,
+              "plot $m u 1:(0):(0):(%d) w vectors nohead lc rgb '#1f77b4' lw 1.5 title 'identified mode', "
+              "$u u 1:2 w p pt 6 ps 0.6 lc rgb '#9a9a9a' title 'pole', "
+              "$s u 1:2 w p pt 7 ps 0.8 lc rgb '#d62728' title 'stable pole'",
+              a->ssi.cfg.order_max + 2);
+  if (theory) fputs(", NaN w l dt 2 lc rgb 'gray40' title 'theory f_dn'", g);
+  fputc('\n', g);
+  vbi_ssi_windows_free(w, nw);
+  return cli_plot_end(c, &pl, a->out);
+}
+
+const cli_command cli_cmd_plot_stabilization = {
+    CLI_ABOUT("plot stabilization", "--signal vehicle|bridge[@P] [options] -o FILE.png|FILE.svg",
+              "the SSI stabilization diagram of a signal: poles by order, stable ones marked, f_dn dashed"),
+    .description = "Every pole of the covariance-driven SSI of the signal by model order (grey), the stable\n"
+                   "ones (red), the identified modes (blue lines) and, for the model's own signal, the\n"
+                   "theoretical damped bridge frequencies f_dn (dashed), as the seed's Figs. 3-5; takes the\n"
+                   "signal and SSI options of vbi identify.",
+    CLI_HANDLERS(stab_t, stab_options, stab_init, stab_check, stab_run),
+};
