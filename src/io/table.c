@@ -216,10 +216,9 @@ static int first_line(vbi_table *t, char **fields, size_t nf, size_t lineno, vbi
   t->word_text = vbi__calloc(nf, sizeof *t->word_text);
   if (!t->names || !t->bad_line || !t->bad_text || !t->word_line || !t->word_text)
     return vbi__io_fail(err, lineno, VBI_ENOMEM, "out of memory");
-  size_t twice;
-  if (t->header && (twice = first_repeat(fields, nf)) == SIZE_MAX)
-    return vbi__io_fail(err, lineno, VBI_ENOMEM, "out of memory");
-  if (t->header && twice < nf) {
+  size_t twice = t->header ? first_repeat(fields, nf) : nf; /* nf: none */
+  if (twice == SIZE_MAX) return vbi__io_fail(err, lineno, VBI_ENOMEM, "out of memory");
+  if (twice < nf) {
     char s[48];
     shown(fields[twice], s);
     return vbi__io_fail(err, lineno, VBI_EFORMAT, "column name '%s' appears twice", s);
