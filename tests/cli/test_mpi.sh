@@ -10,7 +10,7 @@ if [ -z "${VBI_MPI:-}" ]; then
 fi
 MPIRUN=(mpirun --oversubscribe -x OMP_NUM_THREADS=1)
 [ "$(id -u)" -eq 0 ] && MPIRUN+=(--allow-run-as-root)
-h5col() { h5dump -A 0 -m %.17g -d "$2" -y -O /dev/null "$1" | tr ',' '\n' | tr -d ' ' | sed '/^$/d'; }
+h5col() { h5dump -A 0 -m %.17g -d "$2" -y -O "$TMP/h5col.ddl" "$1" | tr ',' '\n' | tr -d ' ' | sed '/^$/d'; }
 
 cat >"$TMP/mc.plan" <<'EOF'
 v = 5:30:1
