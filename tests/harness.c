@@ -65,6 +65,15 @@ void th_scratch(char *path, size_t size, const char *name) {
   snprintf(path, size, "%s/vbi-%d-%s", dir && *dir ? dir : "/tmp", (int)getpid(), name);
 }
 
+void th_scratch_file(char *path, size_t size, const char *name, const char *text) {
+  th_scratch(path, size, name);
+  FILE *f = fopen(path, "w");
+  if (f) {
+    fputs(text, f);
+    fclose(f);
+  }
+}
+
 int th_summary(const char *suite) {
   printf("%s: %d passed, %d failed\n", suite, n_pass, n_fail);
   return n_fail ? 1 : 0;

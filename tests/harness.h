@@ -27,6 +27,8 @@ double th_rel_gap(const double *a, const double *b, size_t n);
 /* A scratch file's path for this process: $TMPDIR/vbi-PID-NAME (TMPDIR:
  * tests/run gives every suite a fresh one; /tmp when unset). */
 void th_scratch(char *path, size_t size, const char *name);
+/* The same path, with a file of text written there. */
+void th_scratch_file(char *path, size_t size, const char *name, const char *text);
 
 /* Prints the summary and returns the process exit code (0 if all passed). */
 int th_summary(const char *suite);

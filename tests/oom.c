@@ -962,19 +962,10 @@ static int e_scenarios_read(fixture *f) {
 
 /* ---- specs and files the library reads for the CLI and Python ---- */
 
-static void write_scratch(char *path, size_t size, const char *name, const char *text) {
-  th_scratch(path, size, name);
-  FILE *f = fopen(path, "w");
-  if (f) {
-    fputs(text, f);
-    fclose(f);
-  }
-}
-
 static int e_profile_parse(fixture *f) {
   (void)f;
   char path[512], spec[600], why[600];
-  write_scratch(path, sizeof path, "oom-s.csv", "x_m,r_m\n-1,0\n-0.5,0.001\n0,0\n0.5,-0.001\n1,0\n");
+  th_scratch_file(path, sizeof path, "oom-s.csv", "x_m,r_m\n-1,0\n-0.5,0.001\n0,0\n0.5,-0.001\n1,0\n");
   snprintf(spec, sizeof spec, "samples:%s", path);
   vbi_profile *p = (vbi_profile *)f; /* must become NULL on failure */
   int st = vbi_profile_parse(spec, &p, why, sizeof why);
@@ -989,7 +980,7 @@ static int e_profile_parse(fixture *f) {
 static int e_axles_read(fixture *f) {
   (void)f;
   char path[512], why[600], out[700];
-  write_scratch(path, sizeof path, "oom-axles.csv", "offset_m,load_N,mv_kg,fv_hz\n0,1e5,8000,2.5\n4,1e5,,\n");
+  th_scratch_file(path, sizeof path, "oom-axles.csv", "offset_m,load_N,mv_kg,fv_hz\n0,1e5,8000,2.5\n4,1e5,,\n");
   vbi_axle *v = (vbi_axle *)f;
   size_t *line = (size_t *)f, n = 7;
   int st = vbi_train_axles_read(path, &v, &line, &n, why, sizeof why);

@@ -96,3 +96,12 @@ int cli_range(const char *cmd, const char *opt, const char *s, int positive, siz
   *n = (size_t)count;
   return CLI_OK;
 }
+
+int cli_ode_step_limit(const char *cmd, int given, const vbi_analytic_params *p) {
+  size_t n = (size_t)given;
+  if (!given) vbi_ode_default_steps(p, &n);
+  return cli_fail(cmd,
+                  "the record needs more steps than the integrator's step limit (--max-steps %zu): raise it, loosen "
+                  "--tol, or take fewer --modes or road harmonics or a lighter, softer vehicle (--mv, --fv, --kv)",
+                  n);
+}

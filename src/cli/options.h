@@ -47,4 +47,9 @@ int cli_points_distinct(const char *cmd, const char *opt, cli_list *l);
  * or CLI_USAGE / CLI_FAIL after one line naming opt. */
 int cli_range(const char *cmd, const char *opt, const char *s, int positive, size_t max, double **v, size_t *n);
 
+/* The integrator's step limit reached (VBI_EMAXITER): one line saying the
+ * limit the run had (--max-steps given, else the library's default for p)
+ * and what to change; CLI_FAIL. */
+int cli_ode_step_limit(const char *cmd, int given, const vbi_analytic_params *p);
+
 #endif

@@ -403,3 +403,11 @@ int vbi_io_table_columns(const vbi_table *t, const char *const *names, size_t nn
       return vbi__io_fail(err, t->header_line, VBI_EFORMAT, "no column '%s' (required: %s)", names[i], req);
   return VBI_SUCCESS;
 }
+
+int vbi__io_file_why(const char *path, int status, const vbi_io_error *e, const char *name, char *why, size_t size) {
+  const char *rest = name ? strstr(e->msg, "': ") : NULL;
+  if (rest && !strncmp(e->msg, "column '", 8))
+    return vbi__why(why, size, status, "%s:%zu: %s: %s", path, e->line, name, rest + 3);
+  if (e->line) return vbi__why(why, size, status, "%s:%zu: %s", path, e->line, e->msg);
+  return vbi__why(why, size, status, "%s: %s", path, e->msg);
+}

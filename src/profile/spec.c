@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "../common/internal.h"
+#include "../io/internal.h"
 #include "vbi/io.h"
 #include "vbi/profile.h"
 
@@ -74,28 +75,18 @@ static int parse_iso(const char *s, vbi_profile **out, char *why, size_t size) {
   return vbi_profile_iso(cls, seed, nmin, nmax, K, out, why, size);
 }
 
-/* A refusal of the table reader, "FILE:LINE: reason" (a refused cell of
- * column name as "FILE:LINE: name: 'x' is not a number"). */
-static int file_fail(const char *path, int st, const vbi_io_error *e, const char *name, char *why, size_t size) {
-  const char *rest = name ? strstr(e->msg, "': ") : NULL;
-  if (rest && !strncmp(e->msg, "column '", 8))
-    return vbi__why(why, size, st, "%s:%zu: %s: %s", path, e->line, name, rest + 3);
-  if (e->line) return vbi__why(why, size, st, "%s:%zu: %s", path, e->line, e->msg);
-  return vbi__why(why, size, st, "%s: %s", path, e->msg);
-}
-
 /* The table of a profile file with its columns names[0..n-1], all
  * required and numbers: col[] their indices. */
 static int read_file(const char *path, const char *const *names, size_t n, vbi_table *t, size_t *col, char *why,
                      size_t size) {
   vbi_io_error e;
   int st = vbi_io_table_read(path, t, &e);
-  if (st) return file_fail(path, st, &e, NULL, why, size);
+  if (st) return vbi__io_file_why(path, st, &e, NULL, why, size);
   st = vbi_io_table_columns(t, names, n, n, col, &e);
-  if (st) st = file_fail(path, st, &e, NULL, why, size);
+  if (st) st = vbi__io_file_why(path, st, &e, NULL, why, size);
   for (size_t i = 0; !st && i < n; i++) {
     size_t c;
-    if ((st = vbi_io_table_column(t, names[i], &c, &e))) st = file_fail(path, st, &e, names[i], why, size);
+    if ((st = vbi_io_table_column(t, names[i], &c, &e))) st = vbi__io_file_why(path, st, &e, names[i], why, size);
   }
   if (st) vbi_io_table_free(t);
   return st;

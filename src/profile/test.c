@@ -208,16 +208,6 @@ static void test_refusals(void) {
            "a negative spatial frequency refused");
 }
 
-/* A scratch file of text; its path in path. */
-static void scratch_file(char *path, size_t size, const char *name, const char *text) {
-  th_scratch(path, size, name);
-  FILE *f = fopen(path, "w");
-  if (f) {
-    fputs(text, f);
-    fclose(f);
-  }
-}
-
 /* The spec grammar: each form gives the profile its constructor gives,
  * every refusal a reason, the file forms with the file and line. */
 static void test_parse(void) {
@@ -253,14 +243,14 @@ static void test_parse(void) {
   vbi_profile_free(p);
   p = NULL;
   char path[512], spec[600];
-  scratch_file(path, sizeof path, "h.csv", "n_cyc_m,amplitude_m,phase_rad\n0.5,0.002,0\n");
+  th_scratch_file(path, sizeof path, "h.csv", "n_cyc_m,amplitude_m,phase_rad\n0.5,0.002,0\n");
   snprintf(spec, sizeof spec, "harmonics:%s", path);
   th_check(vbi_profile_parse(spec, &p, why, sizeof why) == 0 && !vbi_profile_eval(p, 1, a) &&
                fabs(a[0] - 0.002 * cos(2 * M_PI * 0.5)) < 1e-17 && vbi_profile_spec_file(spec) == spec + 10,
            "parse: harmonics:FILE, r = A cos(2 pi n x + phase) (%s)", why);
   vbi_profile_free(p);
   p = NULL;
-  scratch_file(path, sizeof path, "s.csv", "x_m,r_m\n-1,0\n-0.5,0.001\n0,0\n0.5,-0.001\n1,0\n");
+  th_scratch_file(path, sizeof path, "s.csv", "x_m,r_m\n-1,0\n-0.5,0.001\n0,0\n0.5,-0.001\n1,0\n");
   snprintf(spec, sizeof spec, "samples:%s", path);
   vbi_profile_info in;
   th_check(vbi_profile_parse(spec, &p, why, sizeof why) == 0 && !vbi_profile_get_info(p, &in) && in.samples == 5 &&
@@ -288,12 +278,12 @@ static void test_parse(void) {
     int st = vbi_profile_parse(bad[i].spec, &p, why, sizeof why);
     th_check(st == bad[i].status && !p && strstr(why, bad[i].reason), "parse: '%s' refused: %s", bad[i].spec, why);
   }
-  scratch_file(path, sizeof path, "d.csv", "x_m,r_m\n0,0\n1,0\n0.5,0\n3,0\n4,0\n");
+  th_scratch_file(path, sizeof path, "d.csv", "x_m,r_m\n0,0\n1,0\n0.5,0\n3,0\n4,0\n");
   snprintf(spec, sizeof spec, "samples:%s", path);
   th_check(vbi_profile_parse(spec, &p, why, sizeof why) == VBI_EFORMAT && !p &&
                strstr(why, "d.csv:4: x_m: does not increase"),
            "parse: a file's refusal names its line (%s)", why);
-  scratch_file(path, sizeof path, "u.csv", "x_m,speed\n0,0\n1,0\n2,0\n3,0\n");
+  th_scratch_file(path, sizeof path, "u.csv", "x_m,speed\n0,0\n1,0\n2,0\n3,0\n");
   snprintf(spec, sizeof spec, "samples:%s", path);
   th_check(vbi_profile_parse(spec, &p, why, sizeof why) == VBI_EFORMAT &&
                strstr(why, "u.csv:1: unknown column 'speed'"),

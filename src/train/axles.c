@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "../common/internal.h"
+#include "../io/internal.h"
 #include "vbi/io.h"
 #include "vbi/train.h"
 
@@ -27,16 +28,6 @@ static const struct {
 };
 enum { AXLE_COLS = sizeof axle_col / sizeof axle_col[0], AXLE_REQUIRED = 2 };
 
-/* A refusal of the table reader, "FILE:LINE: reason" (a refused cell of
- * column name as "FILE:LINE: name: 'x' is not a number"). */
-static int file_fail(const char *path, int st, const vbi_io_error *e, const char *name, char *why, size_t size) {
-  const char *rest = name ? strstr(e->msg, "': ") : NULL;
-  if (rest && !strncmp(e->msg, "column '", 8))
-    return vbi__why(why, size, st, "%s:%zu: %s: %s", path, e->line, name, rest + 3);
-  if (e->line) return vbi__why(why, size, st, "%s:%zu: %s", path, e->line, e->msg);
-  return vbi__why(why, size, st, "%s: %s", path, e->msg);
-}
-
 void vbi_train_axles_free(vbi_axle *axles, size_t *lines) {
   vbi__free(axles);
   vbi__free(lines);
@@ -51,12 +42,12 @@ int vbi_train_axles_read(const char *path, vbi_axle **axles, size_t **lines, siz
   vbi_table t;
   vbi_io_error e;
   int st = vbi_io_table_read(path, &t, &e);
-  if (st) return file_fail(path, st, &e, NULL, why, size);
+  if (st) return vbi__io_file_why(path, st, &e, NULL, why, size);
   const char *names[AXLE_COLS];
   for (size_t i = 0; i < AXLE_COLS; i++) names[i] = axle_col[i].name;
   size_t col[AXLE_COLS];
   if ((st = vbi_io_table_columns(&t, names, AXLE_COLS, AXLE_REQUIRED, col, &e)))
-    st = file_fail(path, st, &e, NULL, why, size);
+    st = vbi__io_file_why(path, st, &e, NULL, why, size);
   if (!st && t.nrow == 0)
     st = vbi__why(why, size, VBI_EFORMAT, "%s: no axles (one row per axle after the header)", path);
   if (!st && t.nrow > VBI_AXLES_MAX)
@@ -66,7 +57,7 @@ int vbi_train_axles_read(const char *path, vbi_axle **axles, size_t **lines, siz
     if (col[i] == t.ncol) continue;
     st = i < AXLE_REQUIRED ? vbi_io_table_column(&t, names[i], &c, &e)
                            : vbi_io_table_column_optional(&t, names[i], &c, &e);
-    if (st) st = file_fail(path, st, &e, names[i], why, size);
+    if (st) st = vbi__io_file_why(path, st, &e, names[i], why, size);
   }
   vbi_axle *v = NULL;
   size_t *ln = NULL;

@@ -178,24 +178,15 @@ static void test_lower_damping(void) {
            "lower damping: a span <= 0 or an unknown deck refused");
 }
 
-/* A scratch file of text; its path in path. */
-static void scratch_file(char *path, size_t size, const char *name, const char *text) {
-  th_scratch(path, size, name);
-  FILE *f = fopen(path, "w");
-  if (f) {
-    fputs(text, f);
-    fclose(f);
-  }
-}
-
 /* Axle files: the values as written, the source lines, the refusals with
  * the file and line, and a library message mapped to the file's names. */
 static void test_axles_read(void) {
   char path[512], why[700];
   vbi_axle *v = NULL;
   size_t *line = NULL, n = 0;
-  scratch_file(path, sizeof path, "set.csv",
-               "# a comment\nload_N,offset_m,mv_kg,kv_N_m,cv_N_s_m\n1e5,0,8000,2e6,\n\n2e5,4.5,,,\n3e5,9,9000,,150\n");
+  th_scratch_file(
+      path, sizeof path, "set.csv",
+      "# a comment\nload_N,offset_m,mv_kg,kv_N_m,cv_N_s_m\n1e5,0,8000,2e6,\n\n2e5,4.5,,,\n3e5,9,9000,,150\n");
   int st = vbi_train_axles_read(path, &v, &line, &n, why, sizeof why);
   th_check(st == 0 && n == 3 && v[0].offset == 0 && v[0].load == 1e5 && v[0].mv == 8000 && v[0].kv == 2e6 &&
                v[0].cv == 0 && v[1].offset == 4.5 && v[1].mv == 0 && v[2].cv == 150 && v[2].kv == 0 && line[0] == 3 &&
@@ -227,7 +218,7 @@ static void test_axles_read(void) {
       {"offset_m,load_N\n", "no axles"},
   };
   for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
-    scratch_file(path, sizeof path, "bad.csv", bad[i].text);
+    th_scratch_file(path, sizeof path, "bad.csv", bad[i].text);
     v = (vbi_axle *)&p;
     st = vbi_train_axles_read(path, &v, &line, &n, why, sizeof why);
     th_check(st == VBI_EFORMAT && !v && !line && n == 0 && strstr(why, bad[i].reason), "axles: refused: %s", why);

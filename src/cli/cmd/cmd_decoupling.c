@@ -39,14 +39,6 @@ static int check(const cli_command *c, void *va) {
   return cli_scenario_check(c, &a->m, &a->cfg);
 }
 
-/* The step limit a run had: --max-steps, or the library's default. */
-static size_t steps_of(int given, const vbi_analytic_params *p) {
-  size_t n = 0;
-  if (given) return (size_t)given;
-  vbi_ode_default_steps(p, &n);
-  return n;
-}
-
 static int run(const cli_command *c, void *va) {
   args_t *a = va;
   size_t n;
@@ -56,12 +48,7 @@ static int run(const cli_command *c, void *va) {
   vbi_study_decoupling_report r;
   int st = vbi_study_decoupling(s, &a->m.p, a->tol, (size_t)a->max_steps, &r);
   vbi_study_free(s);
-  if (st == VBI_EMAXITER)
-    return cli_fail(c->name,
-                    "the record needs more steps than the integrator's step limit (--max-steps %zu): "
-                    "raise it, loosen --tol, or take fewer --modes or road harmonics or a lighter, "
-                    "softer vehicle (--mv, --fv, --kv)",
-                    steps_of(a->max_steps, &a->m.p));
+  if (st == VBI_EMAXITER) return cli_ode_step_limit(c->name, a->max_steps, &a->m.p);
   if (st) return cli_status(c->name, st, "the decoupling report");
   cli_out o;
   if (cli_out_open(c->name, a->out, &o)) return CLI_FAIL;

@@ -138,14 +138,6 @@ static int check(const cli_command *c, void *va) {
 
 static void progress(double t, double t_end, void *data) { cli_bar_draw(data, t, t_end); }
 
-/* The step limit a run had: --max-steps, or the library's default. */
-static size_t steps_of(int given, const vbi_analytic_params *p) {
-  size_t n = 0;
-  if (given) return (size_t)given;
-  vbi_ode_default_steps(p, &n);
-  return n;
-}
-
 static int run(const cli_command *c, void *va) {
   args_t *a = va;
   int coupled = c->options == coupled_options, ext = extended(a);
@@ -219,11 +211,7 @@ static int run(const cli_command *c, void *va) {
   free(wheels);
   cli_bar_end(&bar);
   if (st == VBI_EMAXITER) {
-    rc = cli_fail(c->name,
-                  "the record needs more steps than the integrator's step limit (--max-steps %zu): "
-                  "raise it, loosen --tol, or take fewer --modes or road harmonics or a lighter, "
-                  "softer vehicle (--mv, --fv, --kv)",
-                  steps_of(a->max_steps, p));
+    rc = cli_ode_step_limit(c->name, a->max_steps, p);
     goto done;
   }
   if (st) {
